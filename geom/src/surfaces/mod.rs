@@ -1,0 +1,36 @@
+//! Explicit surfaces: each generator takes typed parameters, validates them and returns a
+//! [`Surface`] (connectivity + positions in ℝ³).
+
+use glam::DVec3;
+
+use crate::error::Result;
+use crate::mesh::SurfaceMesh;
+
+mod grid;
+mod platonic;
+mod revolution;
+mod sphere;
+mod voxel;
+
+pub use grid::{rectangle_grid, DiagonalPattern};
+pub use platonic::{icosahedron, octahedron, tetrahedron};
+pub use revolution::{catenoid_annulus, cylinder, disk, torus};
+pub use sphere::icosphere;
+pub use voxel::{cube, pretzel, voxel_surface};
+
+/// A triangle mesh immersed in ℝ³.
+#[derive(Debug, Clone)]
+pub struct Surface {
+    /// Connectivity.
+    pub mesh: SurfaceMesh,
+    /// One position per vertex.
+    pub positions: Vec<DVec3>,
+}
+
+impl Surface {
+    /// Validates connectivity and pairs it with positions.
+    pub fn new(positions: Vec<DVec3>, faces: Vec<[usize; 3]>) -> Result<Self> {
+        let mesh = SurfaceMesh::new(positions.len(), faces)?;
+        Ok(Surface { mesh, positions })
+    }
+}

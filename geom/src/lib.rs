@@ -15,6 +15,7 @@ pub mod error;
 pub mod geometry;
 pub mod io;
 pub mod mesh;
+pub mod operators;
 pub mod surfaces;
 
 pub use error::{GeomError, Result};

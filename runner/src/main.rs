@@ -1,1 +1,5 @@
-fn main() {}
+fn main() {
+    for k in polycmc::kinds::registry() {
+        println!("{} — {}", k.name(), k.doc());
+    }
+}

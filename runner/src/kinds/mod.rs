@@ -1,0 +1,92 @@
+//! The registry of experiment kinds: the one place a new kind is added.
+
+use std::marker::PhantomData;
+
+use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
+
+pub mod topology;
+
+/// Every registered kind, in the order `polycmc list` shows them.
+pub fn registry() -> Vec<&'static dyn DynKind> {
+    vec![&Adapter::<topology::Topology>(PhantomData), &Adapter::<topology::Sleep>(PhantomData)]
+}
+
+/// Looks a kind up by name.
+pub fn find(name: &str) -> Option<&'static dyn DynKind> {
+    registry().into_iter().find(|k| k.name() == name)
+}
+
+/// A parameter problem found before running: the offending key (if known) and why.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamError {
+    /// The parameter key the problem is about, if it can be named.
+    pub key: Option<String>,
+    /// Human-readable reason.
+    pub message: String,
+}
+
+/// Object-safe view of an [`ExperimentKind`], working on TOML tables.
+pub trait DynKind: Send + Sync {
+    /// `kind = "…"` name.
+    fn name(&self) -> &'static str;
+    /// Description.
+    fn doc(&self) -> &'static str;
+    /// Output version (part of the cache key).
+    fn version(&self) -> u32;
+    /// Parameter documentation.
+    fn params(&self) -> Vec<ParamDoc>;
+    /// Parses and validates a point's parameters and returns them canonicalized (defaults filled
+    /// in, typed values re-serialized) — the form that is hashed and recorded.
+    fn canonicalize(&self, table: &toml::Table) -> Result<toml::Table, ParamError>;
+    /// Runs a point from canonical parameters.
+    fn run(&self, canonical: &toml::Table, ctx: &PointContext) -> Result<PointOutput, KindError>;
+}
+
+struct Adapter<K>(PhantomData<K>);
+
+impl<K: ExperimentKind> Adapter<K> {
+    fn parse(table: &toml::Table) -> Result<K::Params, ParamError> {
+        let params: K::Params = toml::Value::Table(table.clone()).try_into().map_err(|e: toml::de::Error| {
+            let message = e.message().trim().to_string();
+            ParamError { key: backticked(&message).or_else(|| first_key_in_path(&e)), message }
+        })?;
+        K::validate(&params).map_err(|(key, message)| ParamError { key: Some(key), message })?;
+        Ok(params)
+    }
+}
+
+fn backticked(message: &str) -> Option<String> {
+    let start = message.find('`')? + 1;
+    let len = message[start..].find('`')?;
+    Some(message[start..start + len].to_string())
+}
+
+fn first_key_in_path(_e: &toml::de::Error) -> Option<String> {
+    None
+}
+
+impl<K: ExperimentKind> DynKind for Adapter<K> {
+    fn name(&self) -> &'static str {
+        K::NAME
+    }
+    fn doc(&self) -> &'static str {
+        K::DOC
+    }
+    fn version(&self) -> u32 {
+        K::VERSION
+    }
+    fn params(&self) -> Vec<ParamDoc> {
+        K::Params::docs()
+    }
+    fn canonicalize(&self, table: &toml::Table) -> Result<toml::Table, ParamError> {
+        let params = Self::parse(table)?;
+        match toml::Value::try_from(&params) {
+            Ok(toml::Value::Table(t)) => Ok(t),
+            Ok(_) | Err(_) => Err(ParamError { key: None, message: "parameters do not serialize to a table".into() }),
+        }
+    }
+    fn run(&self, canonical: &toml::Table, ctx: &PointContext) -> Result<PointOutput, KindError> {
+        let params = Self::parse(canonical).map_err(|e| KindError(e.message))?;
+        K::run(&params, ctx)
+    }
+}

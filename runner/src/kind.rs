@@ -145,6 +145,9 @@ pub struct ParamDoc {
 pub trait Params: DeserializeOwned + Serialize + std::fmt::Debug + Send + Sync {
     /// One entry per field, in declaration order.
     fn docs() -> Vec<ParamDoc>;
+    /// The first key of `table` whose value alone fails to deserialize (names the key of a type
+    /// error, which serde's message does not).
+    fn key_of_type_error(table: &toml::Table) -> Option<String>;
 }
 
 /// An experiment kind. Implement it, then register it in [`crate::kinds::registry`].
@@ -215,6 +218,13 @@ macro_rules! params {
                             doc: [$($fdoc),*].iter().map(|s: &&str| s.trim()).collect::<Vec<_>>().join(" "),
                         },
                     )*]
+                }
+                fn key_of_type_error(table: &toml::Table) -> Option<String> {
+                    table.iter().find_map(|(k, v)| {
+                        let mut one = toml::Table::new();
+                        one.insert(k.clone(), v.clone());
+                        toml::Value::Table(one).try_into::<Raw>().err().map(|_| k.clone())
+                    })
                 }
             }
         };

@@ -48,7 +48,9 @@ impl<K: ExperimentKind> Adapter<K> {
     fn parse(table: &toml::Table) -> Result<K::Params, ParamError> {
         let params: K::Params = toml::Value::Table(table.clone()).try_into().map_err(|e: toml::de::Error| {
             let message = e.message().trim().to_string();
-            ParamError { key: backticked(&message).or_else(|| first_key_in_path(&e)), message }
+            let named = ["unknown field", "missing field"].iter().any(|m| message.starts_with(m));
+            let key = if named { backticked(&message) } else { K::Params::key_of_type_error(table) };
+            ParamError { key, message }
         })?;
         K::validate(&params).map_err(|(key, message)| ParamError { key: Some(key), message })?;
         Ok(params)
@@ -59,10 +61,6 @@ fn backticked(message: &str) -> Option<String> {
     let start = message.find('`')? + 1;
     let len = message[start..].find('`')?;
     Some(message[start..start + len].to_string())
-}
-
-fn first_key_in_path(_e: &toml::de::Error) -> Option<String> {
-    None
 }
 
 impl<K: ExperimentKind> DynKind for Adapter<K> {

@@ -1,0 +1,225 @@
+//! The runner's use cases, shared by the CLI subcommands: run (optionally sharded), finalize
+//! (tables, plots, expectations, manifest), check, bless, merge.
+
+use std::path::{Path, PathBuf};
+
+use crate::baseline::{self, Difference, ExpectOutcome};
+use crate::config::{Experiment, ResolvedPoint};
+use crate::error::{Error, Result};
+use crate::exec::{self, cache, PointStatus, RunOptions};
+use crate::kind::PointOutput;
+use crate::output::manifest::{self, Manifest, ManifestPoint};
+use crate::output::table::{self, Table};
+use crate::output::{plot, write_atomic};
+
+/// Where outputs and baselines go.
+#[derive(Debug, Clone, Default)]
+pub struct Dirs {
+    /// `--out`: parent of the per-experiment output directories (default `<root>/results/out`).
+    pub out: Option<PathBuf>,
+    /// `--baselines`: parent of the per-experiment baseline directories.
+    pub baselines: Option<PathBuf>,
+}
+
+impl Dirs {
+    /// Output directory of an experiment.
+    pub fn out_dir(&self, exp: &Experiment) -> PathBuf {
+        self.out.clone().unwrap_or_else(|| exp.root.join("results/out")).join(&exp.name)
+    }
+    /// Baseline directory of an experiment.
+    pub fn baseline_dir(&self, exp: &Experiment) -> PathBuf {
+        self.baselines.clone().unwrap_or_else(|| exp.root.join("results/baselines")).join(&exp.name)
+    }
+}
+
+/// What happened to one experiment.
+#[derive(Debug, Default)]
+pub struct Outcome {
+    /// Per-point statuses.
+    pub statuses: Vec<PointStatus>,
+    /// Assembled tables (empty for shard runs).
+    pub tables: Vec<Table>,
+    /// Expectation results.
+    pub expectations: Vec<ExpectOutcome>,
+    /// Problems drawing plots.
+    pub plot_errors: Vec<String>,
+}
+
+impl Outcome {
+    /// Number of failed points.
+    pub fn failed(&self) -> usize {
+        self.statuses.iter().filter(|s| s.status == "failed").count()
+    }
+    /// Number of failed expectations.
+    pub fn failed_expectations(&self) -> usize {
+        self.expectations.iter().filter(|e| !e.ok).count()
+    }
+}
+
+/// Runs an experiment; unsharded runs are finalized, sharded ones only record their points.
+pub fn run(exp: &Experiment, dirs: &Dirs, opts: &RunOptions) -> Result<Outcome> {
+    let out = dirs.out_dir(exp);
+    let started = manifest::now_rfc3339();
+    let (statuses, records) = exec::run_points(exp, &out, opts)?;
+    for s in statuses.iter().filter(|s| s.status == "failed") {
+        eprintln!("{}: point {} ({}) failed: {}", exp.name, s.index, s.id, s.message.as_deref().unwrap_or(""));
+    }
+    let manifest_name = match opts.shard {
+        Some((i, n)) => format!("manifest.shard-{i}-of-{n}.json"),
+        None => "manifest.json".to_string(),
+    };
+    write_manifest(exp, &out.join(manifest_name), &statuses, opts, &started)?;
+    if opts.shard.is_some() {
+        return Ok(Outcome { statuses, ..Default::default() });
+    }
+    let outputs: Vec<(usize, PointOutput)> = records.iter().map(|(i, r)| (*i, r.output())).collect();
+    let mut outcome = finalize(exp, &out, &outputs)?;
+    outcome.statuses = statuses;
+    Ok(outcome)
+}
+
+/// Writes tables, plots and the expectation report from the points' outputs.
+pub fn finalize(exp: &Experiment, out: &Path, outputs: &[(usize, PointOutput)]) -> Result<Outcome> {
+    let pairs: Vec<(&ResolvedPoint, &PointOutput)> = outputs.iter().map(|(i, o)| (&exp.points[*i], o)).collect();
+    let tables = table::assemble(&pairs);
+    for t in &tables {
+        table::write_csv(out, t)?;
+    }
+    let mut plot_errors = Vec::new();
+    for spec in &exp.raw.plots {
+        let result = match tables.iter().find(|t| t.name == spec.table) {
+            Some(t) => plot::draw(out, &exp.name, spec, t),
+            None => Err(Error::Other(format!("plot `{}`: no table `{}` was produced", spec.name, spec.table))),
+        };
+        if let Err(e) = result {
+            eprintln!("{}: {e}", exp.name);
+            plot_errors.push(e.to_string());
+        }
+    }
+    let expectations = baseline::evaluate_expectations(&tables, &exp.raw.expect);
+    write_expectations(out, &expectations)?;
+    for e in expectations.iter().filter(|e| !e.ok) {
+        eprintln!("{}: expectation failed: {}", exp.name, e.message);
+    }
+    Ok(Outcome { statuses: Vec::new(), tables, expectations, plot_errors })
+}
+
+fn write_expectations(out: &Path, list: &[ExpectOutcome]) -> Result<()> {
+    let mut s = String::from("expect,ok,detail\n");
+    for e in list {
+        s.push_str(&format!("{},{},\"{}\"\n", e.index, e.ok, e.message.replace('"', "'")));
+    }
+    write_atomic(&out.join("expectations.csv"), s.as_bytes())
+}
+
+fn write_manifest(
+    exp: &Experiment,
+    path: &Path,
+    statuses: &[PointStatus],
+    opts: &RunOptions,
+    started: &str,
+) -> Result<()> {
+    let (git_commit, git_dirty) = manifest::git_state(&exp.root);
+    let points = statuses
+        .iter()
+        .map(|s| ManifestPoint { status: s.clone(), params: exp.points[s.index].canonical.clone() })
+        .collect();
+    let m = Manifest {
+        experiment: exp.name.clone(),
+        kind: exp.kind.name().to_string(),
+        kind_version: exp.kind.version(),
+        file: exp.file.display().to_string(),
+        resolved_config: toml::to_string(&exp.raw).unwrap_or_default(),
+        git_commit,
+        git_dirty,
+        polycmc_version: env!("CARGO_PKG_VERSION"),
+        rustc_version: env!("POLYCMC_RUSTC_VERSION"),
+        code_version: cache::code_version().to_string(),
+        threads: opts.jobs,
+        shard: opts.shard.map(|(i, n)| [i, n]),
+        started: started.to_string(),
+        finished: manifest::now_rfc3339(),
+        points,
+    };
+    let json = serde_json::to_vec_pretty(&m).map_err(|e| Error::io(path, e))?;
+    write_atomic(path, &json)
+}
+
+/// Compares the outcome's tables with the baselines.
+pub fn check(exp: &Experiment, dirs: &Dirs, outcome: &Outcome) -> Vec<Difference> {
+    baseline::compare(&outcome.tables, &dirs.baseline_dir(exp), &exp.raw.checks)
+}
+
+/// Writes the outcome's tables as baselines.
+pub fn bless(exp: &Experiment, dirs: &Dirs, outcome: &Outcome) -> Result<PathBuf> {
+    let dir = dirs.baseline_dir(exp);
+    let selected: Vec<Table> = outcome
+        .tables
+        .iter()
+        .filter(|t| exp.raw.checks.tables.is_empty() || exp.raw.checks.tables.contains(&t.name))
+        .cloned()
+        .collect();
+    baseline::bless(&selected, &dir)?;
+    Ok(dir)
+}
+
+/// Assembles the tables of a sharded run from the point records in the output directory and in
+/// any extra shard output directories (`from`, each the `--out` of a shard run).
+pub fn merge(exp: &Experiment, dirs: &Dirs, from: &[PathBuf]) -> Result<Outcome> {
+    let out = dirs.out_dir(exp);
+    let mut outputs = Vec::new();
+    let mut missing = Vec::new();
+    for p in &exp.points {
+        let key = cache::point_key(exp.kind.name(), exp.kind.version(), &p.canonical);
+        let found =
+            cache::load(&out, &key).or_else(|| from.iter().find_map(|d| import(&d.join(&exp.name), &out, &key)));
+        match found {
+            Some(rec) => outputs.push((p.index, rec.output())),
+            None => missing.push(p.index),
+        }
+    }
+    if !missing.is_empty() {
+        let failures = shard_failures(&out, from, &exp.name);
+        return Err(Error::Other(format!(
+            "{}: {} of {} points have no result (indices {:?}){}",
+            exp.name,
+            missing.len(),
+            exp.points.len(),
+            &missing[..missing.len().min(20)],
+            failures
+        )));
+    }
+    finalize(exp, &out, &outputs)
+}
+
+/// Copies a record and its artefacts from a shard's output directory into `out`.
+fn import(shard_out: &Path, out: &Path, key: &str) -> Option<cache::PointRecord> {
+    let rec = cache::load(shard_out, key)?;
+    for f in &rec.artefact_files {
+        let bytes = std::fs::read(shard_out.join(f)).ok()?;
+        write_atomic(&out.join(f), &bytes).ok()?;
+    }
+    cache::store(out, &rec).ok()?;
+    Some(rec)
+}
+
+/// Failure messages recorded in shard manifests, for the merge error.
+fn shard_failures(out: &Path, from: &[PathBuf], name: &str) -> String {
+    let mut lines = Vec::new();
+    for dir in std::iter::once(out.to_path_buf()).chain(from.iter().map(|d| d.join(name))) {
+        let Ok(entries) = std::fs::read_dir(&dir) else { continue };
+        let mut files: Vec<PathBuf> = entries
+            .filter_map(|e| e.ok().map(|e| e.path()))
+            .filter(|p| p.file_name().is_some_and(|n| n.to_string_lossy().starts_with("manifest.shard-")))
+            .collect();
+        files.sort();
+        for f in files {
+            let Ok(text) = std::fs::read_to_string(&f) else { continue };
+            let Ok(v) = serde_json::from_str::<serde_json::Value>(&text) else { continue };
+            for p in v["points"].as_array().into_iter().flatten().filter(|p| p["status"] == "failed") {
+                lines.push(format!("\n  point {} failed: {}", p["index"], p["message"].as_str().unwrap_or("")));
+            }
+        }
+    }
+    lines.concat()
+}

@@ -170,7 +170,7 @@ pub fn merge(exp: &Experiment, dirs: &Dirs, from: &[PathBuf]) -> Result<Outcome>
     let mut outputs = Vec::new();
     let mut missing = Vec::new();
     for p in &exp.points {
-        let key = cache::point_key(exp.kind.name(), exp.kind.version(), &p.canonical);
+        let key = cache::point_key(exp, p);
         let found =
             cache::load(&out, &key).or_else(|| from.iter().find_map(|d| import(&d.join(&exp.name), &out, &key)));
         match found {

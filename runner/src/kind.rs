@@ -115,6 +115,8 @@ pub struct PointContext {
     pub point_id: String,
     /// Position of the point in the expanded sweep.
     pub index: usize,
+    /// Directory of the experiment file: relative input paths (OBJ meshes) resolve against it.
+    pub base_dir: std::path::PathBuf,
 }
 
 /// A point's failure: the message is recorded and the rest of the sweep goes on.
@@ -163,6 +165,10 @@ pub trait ExperimentKind: Send + Sync + 'static {
     /// Rejects impossible parameter combinations before anything runs: `Err((key, reason))`.
     fn validate(_params: &Self::Params) -> Result<(), (String, String)> {
         Ok(())
+    }
+    /// Input files (relative to the experiment file) whose contents are part of the cache key.
+    fn input_files(_params: &Self::Params) -> Vec<String> {
+        Vec::new()
     }
     /// Computes one point.
     fn run(params: &Self::Params, ctx: &PointContext) -> Result<PointOutput, KindError>;

@@ -148,7 +148,12 @@ pub fn evaluate_expectations(tables: &[Table], expects: &[ExpectSpec]) -> Vec<Ex
 
 fn check_expect(i: usize, e: &ExpectSpec, cell: &str) -> ExpectOutcome {
     let reason = e.reason.as_deref().map(|r| format!(" [{r}]")).unwrap_or_default();
-    let what = format!("{}.{} where {}", e.table, e.column, cell_text(&toml::Value::Table(e.filter.clone())));
+    let filter = if e.filter.is_empty() {
+        String::new()
+    } else {
+        format!(" where {}", cell_text(&toml::Value::Table(e.filter.clone())))
+    };
+    let what = format!("{}.{}{filter}", e.table, e.column);
     let ok = match (crate::sweep::numeric(&e.value), parse_number(cell)) {
         (Some(want), Some(got)) => Tolerance { abs: e.abs, rel: e.rel }.accepts(got, want),
         _ => cell_text(&e.value) == cell,

@@ -60,6 +60,13 @@ pub struct Experiment {
     pub points: Vec<ResolvedPoint>,
 }
 
+impl Experiment {
+    /// Directory of the experiment file.
+    pub fn base_dir(&self) -> PathBuf {
+        self.file.parent().map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."))
+    }
+}
+
 /// Loads `path` (following `include`s) into the experiments it defines, in order.
 pub fn load(path: &Path, overrides: &[Override]) -> Result<Vec<Experiment>> {
     let mut out = Vec::new();

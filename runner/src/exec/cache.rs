@@ -8,6 +8,7 @@ use std::sync::OnceLock;
 use serde::{Deserialize, Serialize};
 
 use crate::canonical::canonical_string;
+use crate::config::{Experiment, ResolvedPoint};
 use crate::error::{Error, Result};
 use crate::kind::{PointOutput, Row};
 use crate::output::write_atomic;
@@ -46,12 +47,19 @@ pub fn code_version() -> &'static str {
     })
 }
 
-/// Cache key of a point.
-pub fn point_key(kind: &str, kind_version: u32, canonical: &toml::Table) -> String {
+/// Cache key of a point: kind name and version, canonical parameters, code version, and the
+/// contents of the kind's input files (a missing file hashes as such; the run then reports it).
+pub fn point_key(exp: &Experiment, p: &ResolvedPoint) -> String {
     let mut h = blake3::Hasher::new();
-    for part in [kind, &kind_version.to_string(), &canonical_string(canonical), code_version()] {
+    for part in [exp.kind.name(), &exp.kind.version().to_string(), &canonical_string(&p.canonical), code_version()] {
         h.update(part.as_bytes());
         h.update(b"\0");
+    }
+    for f in exp.kind.input_files(&p.canonical) {
+        match std::fs::read(exp.base_dir().join(&f)) {
+            Ok(bytes) => h.update(blake3::hash(&bytes).as_bytes()),
+            Err(_) => h.update(b"missing"),
+        };
     }
     h.finalize().to_hex()[..32].to_string()
 }

@@ -90,7 +90,7 @@ pub fn run_points(
 }
 
 fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, force: bool) -> (PointStatus, Option<PointRecord>) {
-    let key = cache::point_key(exp.kind.name(), exp.kind.version(), &p.canonical);
+    let key = cache::point_key(exp, p);
     let status = |s: &str, message: Option<String>, seconds: f64| PointStatus {
         index: p.index,
         id: p.id.clone(),
@@ -104,7 +104,7 @@ fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, force: bool) -> (P
             return (status("cached", None, rec.seconds), Some(rec));
         }
     }
-    let ctx = PointContext { point_id: p.id.clone(), index: p.index };
+    let ctx = PointContext { point_id: p.id.clone(), index: p.index, base_dir: exp.base_dir() };
     let start = Instant::now();
     let outcome = catch_unwind(AssertUnwindSafe(|| exp.kind.run(&p.canonical, &ctx)));
     let seconds = start.elapsed().as_secs_f64();

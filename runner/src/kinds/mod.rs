@@ -4,11 +4,12 @@ use std::marker::PhantomData;
 
 use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
 
+pub mod sleep;
 pub mod topology;
 
 /// Every registered kind, in the order `polycmc list` shows them.
 pub fn registry() -> Vec<&'static dyn DynKind> {
-    vec![&Adapter::<topology::Topology>(PhantomData), &Adapter::<topology::Sleep>(PhantomData)]
+    vec![&Adapter::<topology::Topology>(PhantomData), &Adapter::<sleep::Sleep>(PhantomData)]
 }
 
 /// Looks a kind up by name.
@@ -38,6 +39,8 @@ pub trait DynKind: Send + Sync {
     /// Parses and validates a point's parameters and returns them canonicalized (defaults filled
     /// in, typed values re-serialized) — the form that is hashed and recorded.
     fn canonicalize(&self, table: &toml::Table) -> Result<toml::Table, ParamError>;
+    /// Input files of a point (see [`ExperimentKind::input_files`]).
+    fn input_files(&self, canonical: &toml::Table) -> Vec<String>;
     /// Runs a point from canonical parameters.
     fn run(&self, canonical: &toml::Table, ctx: &PointContext) -> Result<PointOutput, KindError>;
 }
@@ -82,6 +85,9 @@ impl<K: ExperimentKind> DynKind for Adapter<K> {
             Ok(toml::Value::Table(t)) => Ok(t),
             Ok(_) | Err(_) => Err(ParamError { key: None, message: "parameters do not serialize to a table".into() }),
         }
+    }
+    fn input_files(&self, canonical: &toml::Table) -> Vec<String> {
+        Self::parse(canonical).map(|p| K::input_files(&p)).unwrap_or_default()
     }
     fn run(&self, canonical: &toml::Table, ctx: &PointContext) -> Result<PointOutput, KindError> {
         let params = Self::parse(canonical).map_err(|e| KindError(e.message))?;

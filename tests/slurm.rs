@@ -1,0 +1,67 @@
+//! End-to-end test of `polycmc slurm` against a real single-node SLURM (slurmctld + slurmd on
+//! localhost, started by .ci/start-slurm). Without SLURM the test prints that it is skipped —
+//! and fails instead if POLYCMC_REQUIRE_SLURM is set (as .ci/run does once SLURM is up).
+
+mod common;
+
+use std::fs;
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+use common::{polycmc, OutputText, Sandbox};
+
+fn slurm_available() -> bool {
+    Command::new("sinfo").arg("-h").output().is_ok_and(|o| o.status.success() && !o.stdout.is_empty())
+}
+
+#[test]
+fn array_job_and_dependent_merge_reproduce_the_unsharded_run() {
+    if !slurm_available() {
+        assert!(
+            std::env::var_os("POLYCMC_REQUIRE_SLURM").is_none(),
+            "POLYCMC_REQUIRE_SLURM is set but SLURM is not available"
+        );
+        eprintln!("SKIPPED: SLURM (sinfo) not available on this machine; run .ci/start-slurm to enable this test");
+        return;
+    }
+    let sb = Sandbox::new("slurm");
+    let text =
+        "name = \"arr\"\nkind = \"sleep\"\n[params]\nwork = 1000\nfail_at = 7.0\n[sweep]\nx = { range = [0, 7, 1] }\n";
+    let file = sb.write("experiments/arr.toml", &text.replace("range = [0, 7, 1]", "linspace = [0.0, 6.0, 7]"));
+    let f = file.to_str().unwrap();
+    let full = sb.path("full");
+    assert!(polycmc(&["run", f, "--out", full.to_str().unwrap(), "-q"]).status.success());
+
+    let out = sb.path("cluster");
+    let gen = polycmc(&["slurm", f, "--array", "3", "--out", out.to_str().unwrap()]);
+    assert!(gen.status.success(), "{}", gen.stderr_text());
+    let submit = gen.stdout_text().trim().to_string();
+    let task = fs::read_to_string(out.join("arr/slurm/task.sh")).unwrap();
+    assert!(task.contains("#SBATCH --array=0-2") && task.contains("--shard \"${SLURM_ARRAY_TASK_ID}/3\""));
+    let sub = Command::new("bash").arg(&submit).output().unwrap();
+    assert!(sub.status.success(), "{}", String::from_utf8_lossy(&sub.stderr));
+    let ids = String::from_utf8_lossy(&sub.stdout).to_string();
+    let merge_id = ids.split("merge=").nth(1).unwrap().trim().to_string();
+
+    let start = Instant::now();
+    let merged_csv = out.join("arr/values.csv");
+    loop {
+        let q = Command::new("squeue").args(["-h", "-j", &merge_id]).output().unwrap();
+        if String::from_utf8_lossy(&q.stdout).trim().is_empty() && merged_csv.exists() {
+            break;
+        }
+        assert!(start.elapsed() < Duration::from_secs(240), "SLURM jobs did not finish in 240 s ({ids})");
+        std::thread::sleep(Duration::from_millis(500));
+    }
+    assert_eq!(fs::read(&merged_csv).unwrap(), fs::read(full.join("arr/values.csv")).unwrap());
+    // Per-task status comes from the runner's own shard manifests.
+    for i in 0..3 {
+        let m: serde_json::Value =
+            serde_json::from_str(&fs::read_to_string(out.join(format!("arr/manifest.shard-{i}-of-3.json"))).unwrap())
+                .unwrap();
+        assert_eq!(m["shard"], serde_json::json!([i, 3]));
+        assert!(m["points"].as_array().unwrap().iter().all(|p| p["index"].as_u64().unwrap() % 3 == i as u64));
+    }
+    let log = fs::read_to_string(out.join("arr/slurm/merge.log")).unwrap_or_default();
+    assert!(log.contains("merged 7 points"), "merge log: {log}");
+}

@@ -50,19 +50,7 @@ fn count(n: f64, what: &str) -> Result<usize, String> {
 
 fn linspace(args: &toml::Value) -> Result<Vec<toml::Value>, String> {
     let [a, b, n] = three_numbers(args, "linspace")?;
-    let n = count(n, "linspace")?;
-    Ok((0..n)
-        .map(|i| {
-            let x = if n == 1 {
-                a
-            } else if i == n - 1 {
-                b
-            } else {
-                a + (b - a) * i as f64 / (n - 1) as f64
-            };
-            toml::Value::Float(x)
-        })
-        .collect())
+    spaced(a, b, count(n, "linspace")?, |t| a + (b - a) * t)
 }
 
 fn geomspace(args: &toml::Value) -> Result<Vec<toml::Value>, String> {
@@ -70,16 +58,14 @@ fn geomspace(args: &toml::Value) -> Result<Vec<toml::Value>, String> {
     if !(a > 0.0 && b > 0.0) {
         return Err(format!("`geomspace` needs positive ends, got [{a}, {b}]"));
     }
-    let n = count(n, "geomspace")?;
+    spaced(a, b, count(n, "geomspace")?, |t| a * (b / a).powf(t))
+}
+
+/// `n` values `at(i / (n−1))`, with both ends exactly `a` and `b`.
+fn spaced(a: f64, b: f64, n: usize, at: impl Fn(f64) -> f64) -> Result<Vec<toml::Value>, String> {
     Ok((0..n)
         .map(|i| {
-            let x = if n == 1 {
-                a
-            } else if i == n - 1 {
-                b
-            } else {
-                a * (b / a).powf(i as f64 / (n - 1) as f64)
-            };
+            let x = if i == 0 { a } else if i == n - 1 { b } else { at(i as f64 / (n - 1) as f64) };
             toml::Value::Float(x)
         })
         .collect())

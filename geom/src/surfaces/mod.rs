@@ -6,12 +6,16 @@ use glam::DVec3;
 use crate::error::Result;
 use crate::mesh::SurfaceMesh;
 
+mod discrete_catenoid;
 mod grid;
 mod platonic;
 mod revolution;
 mod sphere;
 mod voxel;
 
+pub use discrete_catenoid::{
+    discrete_catenoid, discrete_catenoid_from_rings, unit_catenoid_spacing, DiscreteCatenoidParams,
+};
 pub use grid::{rectangle_grid, DiagonalPattern};
 pub use platonic::{icosahedron, octahedron, tetrahedron};
 pub use revolution::{catenoid_annulus, cylinder, disk, torus};

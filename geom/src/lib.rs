@@ -14,6 +14,7 @@
 pub mod error;
 pub mod geometry;
 pub mod io;
+pub mod linalg;
 pub mod mesh;
 pub mod operators;
 pub mod surfaces;

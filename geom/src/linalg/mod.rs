@@ -1,0 +1,30 @@
+//! Linear algebra for the Jacobi spectra (thesis §6.4): one thin wrapper over faer.
+//!
+//! - [`SparseMatrix`]: compressed sparse columns built from (row, column, value) triplets with
+//!   duplicates summed, and a sequential (deterministic) matrix–vector product.
+//! - [`SparseLu`]: a sparse LU with partial pivoting of a general (here: symmetric indefinite
+//!   Q − σS) matrix.
+//! - [`generalized_eigen_dense`]: all eigenpairs of Q x = λ S x for symmetric Q and SPD S
+//!   (Cholesky S = L Lᵀ, then the symmetric eigenproblem of L⁻¹ Q L⁻ᵀ).
+//! - [`shift_invert_eigen`]: the k eigenpairs nearest σ by a Krylov–Schur (thick-restart)
+//!   Lanczos on (Q − σS)⁻¹ S in the S inner product.
+//!
+//! Every faer call runs with `Par::Seq`, so results do not depend on the thread count.
+
+mod dense_eigen;
+mod lanczos;
+mod sparse;
+
+pub use dense_eigen::{dense_from_triplets, generalized_eigen_dense};
+pub use lanczos::{shift_invert_eigen, LanczosOptions};
+pub use sparse::{SparseLu, SparseMatrix};
+
+/// Eigenpairs of Q x = λ S x, sorted by increasing λ; the vectors are S-orthonormal
+/// (xᵢᵀ S xⱼ = δᵢⱼ).
+#[derive(Debug, Clone, PartialEq)]
+pub struct EigenPairs {
+    /// Eigenvalues in increasing order.
+    pub values: Vec<f64>,
+    /// One vector per eigenvalue (same order).
+    pub vectors: Vec<Vec<f64>>,
+}

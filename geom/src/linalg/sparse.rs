@@ -1,0 +1,113 @@
+//! Sparse matrices from triplets and a sparse LU factorization, over faer.
+
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, NumericLu, SymbolicLu};
+use faer::sparse::{SparseColMat, Triplet as FaerTriplet};
+use faer::{Conj, MatMut, Par};
+
+use crate::error::{GeomError, Result};
+use crate::operators::Triplet;
+
+/// A square sparse matrix in compressed sparse column form.
+#[derive(Debug, Clone)]
+pub struct SparseMatrix {
+    inner: SparseColMat<usize, f64>,
+}
+
+impl SparseMatrix {
+    /// n × n matrix Σ over triplets (duplicates summed). Non-finite values or indices ≥ n are errors.
+    pub fn from_triplets(n: usize, triplets: &[Triplet]) -> Result<Self> {
+        let mut entries = Vec::with_capacity(triplets.len());
+        for (k, &(i, j, v)) in triplets.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(GeomError::NonFinite { what: "sparse matrix triplet", index: k });
+            }
+            if i >= n || j >= n {
+                return Err(GeomError::LinearAlgebra(format!("triplet {k} ({i}, {j}) outside a {n} × {n} matrix")));
+            }
+            entries.push(FaerTriplet::new(i, j, v));
+        }
+        let inner = SparseColMat::try_new_from_triplets(n, n, &entries)
+            .map_err(|e| GeomError::LinearAlgebra(format!("sparse matrix from triplets: {e:?}")))?;
+        Ok(SparseMatrix { inner })
+    }
+
+    /// Dimension n.
+    pub fn dim(&self) -> usize {
+        self.inner.nrows()
+    }
+
+    /// Number of stored entries.
+    pub fn nnz(&self) -> usize {
+        self.inner.compute_nnz()
+    }
+
+    /// The faer matrix.
+    pub fn faer(&self) -> &SparseColMat<usize, f64> {
+        &self.inner
+    }
+
+    /// y = A x, column by column in storage order (deterministic).
+    pub fn mul_vec(&self, x: &[f64], y: &mut [f64]) {
+        y.iter_mut().for_each(|v| *v = 0.0);
+        let a = self.inner.as_ref();
+        let (col_ptr, row_idx, val) = (a.col_ptr(), a.row_idx(), a.val());
+        for j in 0..self.dim() {
+            let xj = x[j];
+            for k in col_ptr[j]..col_ptr[j + 1] {
+                y[row_idx[k]] += val[k] * xj;
+            }
+        }
+    }
+
+    /// The entries (row, column, value) in storage order.
+    pub fn triplets(&self) -> Vec<Triplet> {
+        let a = self.inner.as_ref();
+        let (col_ptr, row_idx, val) = (a.col_ptr(), a.row_idx(), a.val());
+        (0..self.dim()).flat_map(|j| (col_ptr[j]..col_ptr[j + 1]).map(move |k| (row_idx[k], j, val[k]))).collect()
+    }
+
+    /// Matrix Market coordinate text (`general`, 1-based), e.g. for cross-checks with scipy.
+    pub fn to_matrix_market(&self) -> String {
+        let t = self.triplets();
+        let mut s =
+            format!("%%MatrixMarket matrix coordinate real general\n{} {} {}\n", self.dim(), self.dim(), t.len());
+        for (i, j, v) in t {
+            s.push_str(&format!("{} {} {:e}\n", i + 1, j + 1, v));
+        }
+        s
+    }
+}
+
+/// Sparse LU with partial pivoting and a fill-reducing column ordering (faer, sequential).
+#[derive(Debug)]
+pub struct SparseLu {
+    symbolic: SymbolicLu<usize>,
+    numeric: NumericLu<usize, f64>,
+    n: usize,
+}
+
+impl SparseLu {
+    /// Factors `a`; a singular matrix is a `LinearAlgebra` error.
+    pub fn factor(a: &SparseMatrix) -> Result<Self> {
+        let m = a.faer().as_ref();
+        let symbolic = factorize_symbolic_lu(m.symbolic(), Default::default())
+            .map_err(|e| GeomError::LinearAlgebra(format!("symbolic LU: {e:?}")))?;
+        let mut numeric = NumericLu::new();
+        let par = Par::Seq;
+        let mut buf = MemBuffer::new(symbolic.factorize_numeric_lu_scratch::<f64>(par, Default::default()));
+        symbolic
+            .factorize_numeric_lu(&mut numeric, m, par, MemStack::new(&mut buf), Default::default())
+            .map_err(|e| GeomError::LinearAlgebra(format!("numeric LU (is Q − σS singular? move σ): {e:?}")))?;
+        Ok(SparseLu { symbolic, numeric, n: a.dim() })
+    }
+
+    /// Solves A x = b in place.
+    pub fn solve_in_place(&self, b: &mut [f64]) {
+        let lu = LuRef::new_unchecked(&self.symbolic, &self.numeric);
+        let par = Par::Seq;
+        let mut buf = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(1, par));
+        let rhs = MatMut::from_column_major_slice_mut(b, self.n, 1);
+        lu.solve_in_place_with_conj(Conj::No, rhs, par, MemStack::new(&mut buf));
+    }
+}

@@ -41,32 +41,36 @@ impl SurfaceMesh {
         self.boundary_loops().len()
     }
 
-    /// Number of connected components (through shared edges; vertex stars are single fans, so
-    /// this equals connectivity through shared vertices).
-    pub fn connected_component_count(&self) -> usize {
-        let mut label = vec![usize::MAX; self.face_count()];
+    /// Connected component label (0, 1, …, in order of the smallest vertex) of every vertex.
+    /// Vertex stars are single fans, so connectivity through vertices and through edges agree.
+    pub fn vertex_components(&self) -> Vec<usize> {
+        let mut label = vec![usize::MAX; self.vertex_count()];
         let mut count = 0;
         let mut stack = Vec::new();
-        for seed in 0..self.face_count() {
+        for seed in 0..self.vertex_count() {
             if label[seed] != usize::MAX {
                 continue;
             }
             label[seed] = count;
             stack.push(seed);
-            while let Some(f) = stack.pop() {
-                for i in 0..3 {
-                    if let Some(t) = self.twin(self.face_halfedge(f, i)) {
-                        let g = self.he_face(t);
-                        if label[g] == usize::MAX {
-                            label[g] = count;
-                            stack.push(g);
+            while let Some(v) = stack.pop() {
+                for h in self.outgoing(v) {
+                    for q in [self.head(h), self.opposite_vertex(h)] {
+                        if label[q] == usize::MAX {
+                            label[q] = count;
+                            stack.push(q);
                         }
                     }
                 }
             }
             count += 1;
         }
-        count
+        label
+    }
+
+    /// Number of connected components.
+    pub fn connected_component_count(&self) -> usize {
+        self.vertex_components().into_iter().max().map_or(0, |m| m + 1)
     }
 
     /// Genus of a connected oriented surface from 2 − 2g − χ = b (eq. 1.4), i.e. the genus of its

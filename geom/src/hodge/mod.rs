@@ -1,0 +1,18 @@
+//! Discrete vector fields and their Hodge–Helmholtz decomposition (thesis ch. 7).
+//!
+//! A discrete vector field ξ ∈ Λ¹_h is one constant tangent vector per triangle (§7.1). Scalar
+//! potentials live in S_h (piecewise linear, vertex values). `J` rotates a tangent vector of a
+//! triangle by +π/2 about its unit normal, `J v = N × v` (the Hodge star on 1-forms, Def. 173).
+
+mod critical_points;
+mod decomposition;
+mod differential;
+mod face_field;
+
+pub use critical_points::{critical_points, CriticalKind, CriticalPoint};
+pub use decomposition::{hodge_decomposition, CoexactSpace, HodgeDecomposition};
+pub use differential::{divergence, divergence_at_edges, rotation, rotation_at_edges};
+pub use face_field::{cogradient, face_inner_product, gradient, tangential_part, FaceField};
+
+#[cfg(test)]
+mod tests;

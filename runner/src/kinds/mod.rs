@@ -4,12 +4,17 @@ use std::marker::PhantomData;
 
 use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
 
+pub mod hodge;
 pub mod sleep;
 pub mod topology;
 
 /// Every registered kind, in the order `polycmc list` shows them.
 pub fn registry() -> Vec<&'static dyn DynKind> {
-    vec![&Adapter::<topology::Topology>(PhantomData), &Adapter::<sleep::Sleep>(PhantomData)]
+    vec![
+        &Adapter::<topology::Topology>(PhantomData), // ch. 1
+        &Adapter::<hodge::Hodge>(PhantomData),       // ch. 7
+        &Adapter::<sleep::Sleep>(PhantomData),       // runner tests
+    ]
 }
 
 /// Looks a kind up by name.

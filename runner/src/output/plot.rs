@@ -166,6 +166,10 @@ where
         .build_cartesian_2d(xr, yr)
         .map_err(|x| e(&x))?;
     c.configure_mesh()
+        .x_labels(10)
+        .y_labels(10)
+        .x_label_formatter(&|v| tick(*v))
+        .y_label_formatter(&|v| tick(*v))
         .x_desc(spec.x_label.as_deref().unwrap_or(&spec.x))
         .y_desc(spec.y_label.as_deref().unwrap_or(&spec.y))
         .label_style(("sans-serif", 14))
@@ -206,6 +210,26 @@ where
             .map_err(|x| e(&x))?;
     }
     Ok(())
+}
+
+/// Compact tick text: plain decimals in [1e-3, 1e5), otherwise mantissa·exponent, trailing zeros
+/// dropped.
+fn tick(v: f64) -> String {
+    let a = v.abs();
+    let s = if v == 0.0 {
+        "0".to_string()
+    } else if (1e-3..1e5).contains(&a) {
+        format!("{v:.4}")
+    } else {
+        format!("{v:.2e}")
+    };
+    if let Some((m, e)) = s.split_once('e') {
+        format!("{}e{e}", m.trim_end_matches('0').trim_end_matches('.'))
+    } else if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
 }
 
 fn color_range(series: &[Series]) -> (f64, f64) {

@@ -1,0 +1,231 @@
+//! `hodge`: Hodge–Helmholtz decomposition of discrete vector fields and the singularities of its
+//! potentials (thesis ch. 7: Thm 176, §7.5, Figs. 7.1–7.2).
+
+use glam::DVec3;
+
+use geom::geometry::embedded::face_points;
+use geom::hodge::{self, CoexactSpace, CriticalKind, FaceField};
+use geom::surfaces::{self, DiagonalPattern};
+use geom::Surface;
+
+use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use crate::params;
+
+params! {
+    /// Parameters of the `hodge` kind.
+    pub struct HodgeParams {
+        /// Surface: square ([-1,1]², alternating diagonals), torus (R = 3, r = 1), pretzel (genus 2), icosphere.
+        surface: String = "square".to_string(),
+        /// Grid squares per side (square), segments around the axis (torus, tube: half of it),
+        /// squares per unit cube edge (pretzel), subdivision level (icosphere).
+        resolution: usize = 32,
+        /// Field: `test` (a source at `source` plus a vortex at `vortex`, Fig. 7.2; planar surfaces),
+        /// `rotation` (tangential part of the rotation field e_z × x of space, Fig. 7.1), or `random`.
+        field: String = "test".to_string(),
+        /// Space of the co-exact potential: `nonconforming` (S*_h, complete decomposition) or `conforming` (S_h, Thm 176 as stated).
+        space: String = "nonconforming".to_string(),
+        /// Centre of the source of the test field (x, y).
+        source: [f64; 2] = [-0.4, -0.2],
+        /// Centre of the vortex of the test field (x, y).
+        vortex: [f64; 2] = [0.35, 0.3],
+        /// Width σ of the Gaussian potentials of the test field.
+        width: f64 = 0.35,
+        /// Seed of the random field.
+        seed: u64 = 1,
+    }
+}
+
+/// The hodge kind. The potentials solve Neumann problems (the functionals 7.11/7.13 carry no
+/// boundary conditions), so on surfaces with boundary the three parts are not mutually
+/// L²-orthogonal; on closed surfaces they are, to rounding.
+pub struct Hodge;
+
+impl ExperimentKind for Hodge {
+    type Params = HodgeParams;
+    const NAME: &'static str = "hodge";
+    const DOC: &'static str = "Hodge–Helmholtz decomposition ξ = du + δ(wω) + v of a piecewise constant tangent field \
+        (thesis Thm 176): component energies, orthogonality, div/rot residuals of v, harmonic dimension check, and the \
+        critical points of the potentials u and w as detected sources/sinks and vortices (§7.5, Figs. 7.1–7.2)";
+
+    fn validate(p: &HodgeParams) -> Result<(), (String, String)> {
+        let one_of = |key: &str, v: &str, allowed: &[&str]| {
+            if allowed.contains(&v) {
+                Ok(())
+            } else {
+                Err((key.to_string(), format!("unknown {key} `{v}`; expected one of {}", allowed.join(", "))))
+            }
+        };
+        one_of("surface", &p.surface, &["square", "torus", "pretzel", "icosphere"])?;
+        one_of("field", &p.field, &["test", "rotation", "random"])?;
+        one_of("space", &p.space, &["nonconforming", "conforming"])?;
+        if p.field == "test" && p.surface != "square" {
+            return Err((
+                "field".into(),
+                "the test field (source + vortex in the plane) needs surface = \"square\"".into(),
+            ));
+        }
+        if !(p.width > 0.0) {
+            return Err(("width".into(), "must be > 0".into()));
+        }
+        if p.resolution < 2 || (p.surface == "icosphere" && p.resolution > 7) {
+            return Err(("resolution".into(), "must be ≥ 2 (and ≤ 7 for the icosphere level)".into()));
+        }
+        Ok(())
+    }
+
+    fn run(p: &HodgeParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
+        let s = build_surface(p)?;
+        let (m, pos) = (&s.mesh, &s.positions);
+        let xi = build_field(p, &s);
+        let space = if p.space == "conforming" { CoexactSpace::Conforming } else { CoexactSpace::NonConforming };
+        let d = hodge::hodge_decomposition(m, pos, &xi, space)?;
+        let ip = |a: &[DVec3], b: &[DVec3]| hodge::face_inner_product(m, pos, a, b);
+        let total = ip(&xi, &xi);
+        let interior = |v: Vec<f64>| {
+            (0..m.vertex_count()).filter(|&q| !m.is_boundary_vertex(q)).map(|q| v[q].abs()).fold(0.0, f64::max)
+        };
+        let mut out = PointOutput::default();
+        out.push(
+            "decomposition",
+            Row::new()
+                .int("vertices", m.vertex_count() as i64)
+                .int("faces", m.face_count() as i64)
+                .int("genus", m.genus())
+                .float("h", mean_edge_length(&s))
+                .float("energy_field", total)
+                .float("energy_exact", ip(&d.exact, &d.exact))
+                .float("energy_coexact", ip(&d.coexact, &d.coexact))
+                .float("energy_harmonic", ip(&d.harmonic, &d.harmonic))
+                .float("orthogonality_exact_coexact", ip(&d.exact, &d.coexact) / total)
+                .float("orthogonality_exact_harmonic", ip(&d.exact, &d.harmonic) / total)
+                .float("orthogonality_coexact_harmonic", ip(&d.coexact, &d.harmonic) / total)
+                .float("max_div_harmonic", interior(hodge::divergence(m, pos, &d.harmonic)))
+                .float("max_rot_harmonic", interior(hodge::rotation(m, pos, &d.harmonic))),
+        );
+        push_critical_points(&mut out, p, &s, "u", &d.u);
+        if space == CoexactSpace::Conforming {
+            push_critical_points(&mut out, p, &s, "w", &d.w);
+        } else {
+            // Critical points are defined for vertex functions: average the midpoint values of w.
+            push_critical_points(&mut out, p, &s, "w", &vertex_average(&s, &d.w));
+        }
+        Ok(out)
+    }
+}
+
+fn build_surface(p: &HodgeParams) -> Result<Surface, KindError> {
+    let n = p.resolution;
+    let mut s = match p.surface.as_str() {
+        "square" => surfaces::rectangle_grid(2.0, 2.0, n, n, DiagonalPattern::Alternating)?,
+        "torus" => surfaces::torus(3.0, 1.0, n, (n / 2).max(3))?,
+        "pretzel" => surfaces::pretzel(1.0, n, 2 * n)?,
+        _ => surfaces::icosphere(1.0, n)?,
+    };
+    if p.surface == "square" {
+        for q in &mut s.positions {
+            *q -= DVec3::new(1.0, 1.0, 0.0);
+        }
+    }
+    Ok(s)
+}
+
+fn centroid(s: &Surface, f: usize) -> DVec3 {
+    face_points(&s.mesh, &s.positions, f).iter().sum::<DVec3>() / 3.0
+}
+
+/// The field sampled at face centroids, projected to the faces.
+fn build_field(p: &HodgeParams, s: &Surface) -> FaceField {
+    let raw: Vec<DVec3> = (0..s.mesh.face_count())
+        .map(|f| {
+            let x = centroid(s, f);
+            match p.field.as_str() {
+                "test" => test_field(p, x),
+                "rotation" => DVec3::Z.cross(x),
+                _ => random_vector(p.seed, f),
+            }
+        })
+        .collect();
+    hodge::tangential_part(&s.mesh, &s.positions, &raw)
+}
+
+/// ∇f + J∇g with f = −exp(−|x − s|²/σ²) (a source at s) and g = exp(−|x − c|²/σ²) (a
+/// counter-clockwise vortex around c).
+fn test_field(p: &HodgeParams, x: DVec3) -> DVec3 {
+    let gauss_grad = |c: [f64; 2]| {
+        let d = x - DVec3::new(c[0], c[1], 0.0);
+        -2.0 / (p.width * p.width) * (-d.length_squared() / (p.width * p.width)).exp() * d
+    };
+    -gauss_grad(p.source) + DVec3::Z.cross(gauss_grad(p.vortex))
+}
+
+fn random_vector(seed: u64, f: usize) -> DVec3 {
+    let h = |k: u64| {
+        let mut z = (seed ^ 0x5851_F42D_4C95_7F2D).wrapping_mul(6364136223846793005).wrapping_add(3 * f as u64 + k);
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        (z ^ (z >> 31)) as f64 / u64::MAX as f64 - 0.5
+    };
+    DVec3::new(h(0), h(1), h(2))
+}
+
+fn mean_edge_length(s: &Surface) -> f64 {
+    let m = &s.mesh;
+    (0..m.edge_count()).map(|e| m.edge_vertices(e)).map(|[a, b]| s.positions[a].distance(s.positions[b])).sum::<f64>()
+        / m.edge_count() as f64
+}
+
+fn vertex_average(s: &Surface, w: &[f64]) -> Vec<f64> {
+    let mut sum = vec![0.0; s.mesh.vertex_count()];
+    let mut count = vec![0.0; s.mesh.vertex_count()];
+    for (e, &we) in w.iter().enumerate() {
+        for v in s.mesh.edge_vertices(e) {
+            sum[v] += we;
+            count[v] += 1.0;
+        }
+    }
+    sum.iter().zip(&count).map(|(s, c)| s / c).collect()
+}
+
+/// One row per critical point, plus for the test field the distance of the global minimum of u
+/// to the source and of the global maximum of w to the vortex centre.
+fn push_critical_points(out: &mut PointOutput, p: &HodgeParams, s: &Surface, name: &str, f: &[f64]) {
+    let cps = hodge::critical_points(&s.mesh, f);
+    let index_sum: i32 = cps.iter().map(|c| c.index).sum();
+    for c in &cps {
+        let x = s.positions[c.vertex];
+        let kind = match c.kind {
+            CriticalKind::Minimum => "minimum",
+            CriticalKind::Maximum => "maximum",
+            CriticalKind::Saddle => "saddle",
+        };
+        out.push(
+            "critical_points",
+            Row::new()
+                .text("potential", name)
+                .int("vertex", c.vertex as i64)
+                .text("type", kind)
+                .int("index", c.index as i64)
+                .float("x", x.x)
+                .float("y", x.y)
+                .float("z", x.z)
+                .float("value", f[c.vertex]),
+        );
+    }
+    let mut row =
+        Row::new().text("potential", name).int("critical_points", cps.len() as i64).int("index_sum", index_sum as i64);
+    if p.field == "test" {
+        let (target, extreme) =
+            if name == "u" { (p.source, CriticalKind::Minimum) } else { (p.vortex, CriticalKind::Maximum) };
+        let best = cps.iter().filter(|c| c.kind == extreme).max_by(|a, b| {
+            let (va, vb) = (f[a.vertex], f[b.vertex]);
+            if extreme == CriticalKind::Minimum {
+                vb.total_cmp(&va)
+            } else {
+                va.total_cmp(&vb)
+            }
+        });
+        let err = best.map_or(f64::NAN, |c| s.positions[c.vertex].distance(DVec3::new(target[0], target[1], 0.0)));
+        row = row.float("centre_error", err);
+    }
+    out.push("singularities", row);
+}

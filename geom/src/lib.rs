@@ -13,6 +13,7 @@
 
 pub mod error;
 pub mod geometry;
+pub mod hierarchy;
 pub mod hodge;
 pub mod io;
 pub mod linalg;

@@ -4,6 +4,7 @@ use std::marker::PhantomData;
 
 use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
 
+pub mod hierarchy;
 pub mod hodge;
 pub mod sleep;
 pub mod topology;
@@ -11,9 +12,10 @@ pub mod topology;
 /// Every registered kind, in the order `polycmc list` shows them.
 pub fn registry() -> Vec<&'static dyn DynKind> {
     vec![
-        &Adapter::<topology::Topology>(PhantomData), // ch. 1
-        &Adapter::<hodge::Hodge>(PhantomData),       // ch. 7
-        &Adapter::<sleep::Sleep>(PhantomData),       // runner tests
+        &Adapter::<topology::Topology>(PhantomData),   // ch. 1
+        &Adapter::<hodge::Hodge>(PhantomData),         // ch. 7
+        &Adapter::<hierarchy::Hierarchy>(PhantomData), // ch. 8
+        &Adapter::<sleep::Sleep>(PhantomData),         // runner tests
     ]
 }
 

@@ -1,0 +1,180 @@
+//! `hierarchy`: adaptive Rivara hierarchies and interpolation between differently refined key
+//! hierarchies (thesis ch. 8: Alg. 177, Thm 180, §8.4, Figs. 8.9 and 8.12).
+
+use glam::DVec3;
+
+use geom::geometry::IntrinsicGeometry;
+use geom::hierarchy::{bernstein_weights, interpolate, TriangleHierarchy};
+use geom::surfaces;
+
+use crate::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use crate::params;
+
+params! {
+    /// Parameters of the `hierarchy` kind.
+    pub struct HierarchyParams {
+        /// `adaptive`: refine an icosahedron towards the unit sphere until every leaf's centroid is
+        /// within `tolerance` of it; `interpolation`: build view-dependent key hierarchies of
+        /// `keys` shapes and interpolate them at time `t`.
+        mode: String = "adaptive".to_string(),
+        /// Refinement threshold on the radial distance of a leaf's centroid from its surface.
+        tolerance: f64 = 1e-3,
+        /// Interpolation time in [0, 1] (mode = interpolation).
+        t: f64 = 0.5,
+        /// Number of key hierarchies (2: linear, 3: quadratic Bernstein): sphere, ellipsoid
+        /// (1.5, 1, 0.6), superellipsoid |x|⁴+|y|⁴+|z|⁴ = 1, each refined only where it faces its
+        /// own camera (+z, +x, +y).
+        keys: usize = 2,
+        /// Attach the leaf mesh as an OBJ/PLY artefact.
+        write_mesh: bool = false,
+    }
+}
+
+/// The hierarchy kind.
+pub struct Hierarchy;
+
+impl ExperimentKind for Hierarchy {
+    type Params = HierarchyParams;
+    const NAME: &'static str = "hierarchy";
+    const DOC: &'static str = "Adaptive Rivara bisection hierarchies (Alg. 177) approximating smooth shapes, and \
+        interpolation between view-dependent key hierarchies on the union of their trees (Thm 180, §8.4)";
+
+    fn validate(p: &HierarchyParams) -> Result<(), (String, String)> {
+        if p.mode != "adaptive" && p.mode != "interpolation" {
+            return Err(("mode".into(), format!("unknown mode `{}`; expected adaptive or interpolation", p.mode)));
+        }
+        if !(p.tolerance >= 1e-6 && p.tolerance < 1.0) {
+            return Err((
+                "tolerance".into(),
+                "must be in [1e-6, 1) (smaller tolerances need millions of triangles)".into(),
+            ));
+        }
+        if !(0.0..=1.0).contains(&p.t) {
+            return Err(("t".into(), "must be in [0, 1]".into()));
+        }
+        if !(2..=3).contains(&p.keys) {
+            return Err(("keys".into(), "must be 2 or 3".into()));
+        }
+        Ok(())
+    }
+
+    fn run(p: &HierarchyParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
+        let mut out = PointOutput::default();
+        let h = if p.mode == "adaptive" {
+            let h = key_hierarchy(Shape::Sphere, None, p.tolerance)?;
+            out.push("adaptive", surface_row(&h, Shape::Sphere)?);
+            h
+        } else {
+            let shapes = [Shape::Sphere, Shape::Ellipsoid, Shape::Superellipsoid];
+            let cameras = [DVec3::Z, DVec3::X, DVec3::Y];
+            let keys: Vec<TriangleHierarchy> = (0..p.keys)
+                .map(|i| key_hierarchy(shapes[i], Some(cameras[i]), p.tolerance))
+                .collect::<Result<_, _>>()?;
+            let refs: Vec<&TriangleHierarchy> = keys.iter().collect();
+            let h = interpolate(&refs, &bernstein_weights(p.keys - 1, p.t))?;
+            let mut row = Row::new()
+                .int("union_triangles", h.leaves().len() as i64)
+                .bool("conforming", h.is_conforming())
+                .float("area", area(&h)?);
+            // Thm 180 at the end points: the union at weight eᵢ has exactly the shape of key i.
+            let mut defect: f64 = 0.0;
+            for i in [0, p.keys - 1] {
+                let mut w = vec![0.0; p.keys];
+                w[i] = 1.0;
+                defect = defect.max((area(&interpolate(&refs, &w)?)? - area(&keys[i])?).abs() / area(&keys[i])?);
+            }
+            row = row.float("endpoint_area_defect", defect);
+            for (i, k) in keys.iter().enumerate() {
+                row = row
+                    .int(&format!("key{i}_triangles", i = i), k.leaves().len() as i64)
+                    .float(&format!("key{i}_area"), area(k)?);
+            }
+            out.push("interpolation", row);
+            h
+        };
+        if p.write_mesh {
+            let s = h.leaf_surface()?;
+            out.artefact(Artefact::Mesh {
+                name: "leaves".into(),
+                positions: s.positions.iter().map(|q| q.to_array()).collect(),
+                faces: s.mesh.faces().to_vec(),
+            });
+        }
+        Ok(out)
+    }
+}
+
+#[derive(Clone, Copy, PartialEq)]
+enum Shape {
+    Sphere,
+    Ellipsoid,
+    Superellipsoid,
+}
+
+impl Shape {
+    /// Radial projection of `p` onto the shape.
+    fn project(self, p: DVec3) -> DVec3 {
+        let d = p.normalize();
+        let r = match self {
+            Shape::Sphere => 1.0,
+            Shape::Ellipsoid => 1.0 / ((d.x / 1.5).powi(2) + d.y.powi(2) + (d.z / 0.6).powi(2)).sqrt(),
+            Shape::Superellipsoid => (d.x.powi(4) + d.y.powi(4) + d.z.powi(4)).powf(-0.25),
+        };
+        d * r
+    }
+}
+
+/// Radial distance of a leaf's centroid from the shape.
+fn deviation(h: &TriangleHierarchy, n: usize, shape: Shape) -> f64 {
+    let c = h.vertices(n).iter().map(|&v| h.positions[v]).sum::<DVec3>() / 3.0;
+    (shape.project(c) - c).length()
+}
+
+/// Icosahedron refined until every leaf (facing `camera`, if given) deviates less than `tol`.
+fn key_hierarchy(shape: Shape, camera: Option<DVec3>, tol: f64) -> Result<TriangleHierarchy, KindError> {
+    // Condition 178.2: every key uses the marking of the unit icosahedron, whatever its shape.
+    let base = surfaces::icosahedron()?;
+    let marking = TriangleHierarchy::from_surface(&base);
+    let roots: Vec<[usize; 3]> = (0..marking.root_count()).map(|r| marking.vertices(r)).collect();
+    let mut h =
+        TriangleHierarchy::from_marked_roots(base.positions.iter().map(|&q| shape.project(q)).collect(), &roots);
+    loop {
+        let marked: Vec<usize> = h
+            .leaves()
+            .into_iter()
+            .filter(|&n| {
+                let facing =
+                    camera.is_none_or(|c| h.vertices(n).iter().any(|&v| h.positions[v].normalize().dot(c) > 0.0));
+                facing && deviation(&h, n, shape) > tol
+            })
+            .collect();
+        if marked.is_empty() {
+            return Ok(h);
+        }
+        if h.leaves().len() > 2_000_000 {
+            return Err(KindError("more than 2·10⁶ triangles; raise the tolerance".into()));
+        }
+        h.refine(&marked, &mut |a, b| shape.project(0.5 * (a + b)))?;
+    }
+}
+
+fn area(h: &TriangleHierarchy) -> geom::Result<f64> {
+    let s = h.leaf_surface()?;
+    Ok(IntrinsicGeometry::from_positions(&s.mesh, &s.positions)?.total_area())
+}
+
+fn surface_row(h: &TriangleHierarchy, shape: Shape) -> Result<Row, KindError> {
+    let s = h.leaf_surface()?;
+    let g = IntrinsicGeometry::from_positions(&s.mesh, &s.positions)?;
+    let max_dev = h.leaves().into_iter().map(|n| deviation(h, n, shape)).fold(0.0, f64::max);
+    let min_angle = g.corner_angles.iter().flatten().cloned().fold(f64::INFINITY, f64::min);
+    Ok(Row::new()
+        .int("triangles", s.mesh.face_count() as i64)
+        .int("vertices", s.mesh.vertex_count() as i64)
+        .int("depth", h.leaves().into_iter().map(|n| h.path(n).1.len()).max().unwrap_or(0) as i64)
+        .bool("conforming", h.is_conforming())
+        .int("chi", s.mesh.euler_characteristic())
+        .float("max_deviation", max_dev)
+        .float("area_error", (g.total_area() - 4.0 * std::f64::consts::PI).abs())
+        .float("min_angle_degrees", min_angle.to_degrees()))
+}

@@ -91,7 +91,7 @@ pub fn hodge_decomposition(
 
 /// A piecewise linear function space on the faces: per face, the three basis functions' dofs
 /// and their gradients times the face area; the stiffness matrix; the quadrature weights.
-struct PiecewiseLinearSpace {
+pub(super) struct PiecewiseLinearSpace {
     dofs: usize,
     /// Per face: (dof, area·∇basis) for its three basis functions.
     face_basis: Vec<[(usize, DVec3); 3]>,
@@ -103,7 +103,11 @@ struct PiecewiseLinearSpace {
 }
 
 /// S_h: hat functions φ_p, area·∇φ_p|_T = ½ J c_p (c_p the edge opposite p, counter-clockwise).
-fn vertex_space(mesh: &SurfaceMesh, positions: &[DVec3], geometry: &IntrinsicGeometry) -> PiecewiseLinearSpace {
+pub(super) fn vertex_space(
+    mesh: &SurfaceMesh,
+    positions: &[DVec3],
+    geometry: &IntrinsicGeometry,
+) -> PiecewiseLinearSpace {
     let face_basis = (0..mesh.face_count())
         .map(|f| {
             let n = face_area_vector(mesh, positions, f).normalize_or_zero();
@@ -129,7 +133,11 @@ fn vertex_space(mesh: &SurfaceMesh, positions: &[DVec3], geometry: &IntrinsicGeo
 
 /// S*_h: Crouzeix–Raviart functions ψ_e = 1 − 2φ_q on each face (q opposite to e), so
 /// area·∇ψ_e|_T = −J c_e with c_e the edge itself, counter-clockwise in T.
-fn edge_space(mesh: &SurfaceMesh, positions: &[DVec3], geometry: &IntrinsicGeometry) -> PiecewiseLinearSpace {
+pub(super) fn edge_space(
+    mesh: &SurfaceMesh,
+    positions: &[DVec3],
+    geometry: &IntrinsicGeometry,
+) -> PiecewiseLinearSpace {
     let face_basis: Vec<[(usize, DVec3); 3]> = (0..mesh.face_count())
         .map(|f| {
             let n = face_area_vector(mesh, positions, f).normalize_or_zero();
@@ -156,7 +164,7 @@ fn edge_space(mesh: &SurfaceMesh, positions: &[DVec3], geometry: &IntrinsicGeome
 }
 
 /// rhs_i = ∫ ⟨ξ, ∇basis_i⟩, or ∫ ⟨ξ, J∇basis_i⟩ when `rotated`.
-fn load(
+pub(super) fn load(
     mesh: &SurfaceMesh,
     positions: &[DVec3],
     xi: &[DVec3],
@@ -174,9 +182,14 @@ fn load(
 }
 
 impl PiecewiseLinearSpace {
+    /// Number of degrees of freedom.
+    pub(super) fn dof_count(&self) -> usize {
+        self.dofs
+    }
+
     /// Solves the Neumann problem K x = rhs with one pinned dof per component, then subtracts
     /// the mean per component.
-    fn minimize(&self, rhs: &[f64]) -> Result<Vec<f64>> {
+    pub(super) fn minimize(&self, rhs: &[f64]) -> Result<Vec<f64>> {
         let mut seen = std::collections::BTreeSet::new();
         let mut next = 0;
         let reduced: Vec<Option<usize>> = (0..self.dofs)
@@ -206,17 +219,21 @@ impl PiecewiseLinearSpace {
         Ok(x)
     }
 
-    /// J∇x per face.
-    fn rotated_gradient(&self, mesh: &SurfaceMesh, positions: &[DVec3], x: &[f64]) -> FaceField {
+    /// ∇x per face.
+    pub(super) fn gradient(&self, mesh: &SurfaceMesh, positions: &[DVec3], x: &[f64]) -> FaceField {
         self.face_basis
             .iter()
             .enumerate()
             .map(|(f, basis)| {
-                let a = face_area_vector(mesh, positions, f);
-                let n = a.normalize_or_zero();
-                let g: DVec3 = basis.iter().map(|&(i, g)| x[i] * g).sum::<DVec3>() / a.length().max(f64::MIN_POSITIVE);
-                n.cross(g)
+                basis.iter().map(|&(i, g)| x[i] * g).sum::<DVec3>()
+                    / face_area_vector(mesh, positions, f).length().max(f64::MIN_POSITIVE)
             })
             .collect()
+    }
+
+    /// J∇x per face.
+    pub(super) fn rotated_gradient(&self, mesh: &SurfaceMesh, positions: &[DVec3], x: &[f64]) -> FaceField {
+        let g = self.gradient(mesh, positions, x);
+        (0..mesh.face_count()).map(|f| face_area_vector(mesh, positions, f).normalize_or_zero().cross(g[f])).collect()
     }
 }

@@ -187,3 +187,33 @@ fn critical_point_indices_sum_to_euler_characteristic() {
     let c = critical_points(&s.mesh, &z);
     assert_eq!(c.len(), 2);
 }
+
+/// §3.4 on the unit disk: u harmonic in S_h with boundary values Re z², its conjugate in S*_h has
+/// zero closedness residual (Prop. 69), the same Dirichlet energy (Cor. 72), approximates Im z²
+/// at the edge midpoints, and conjugating back gives −u (Thm 71.3).
+#[test]
+fn conjugate_harmonic_pairs_on_the_disk() {
+    let s = surfaces::disk(1.0, 48, 16).unwrap();
+    let (m, pos) = (&s.mesh, &s.positions);
+    let u = harmonic_extension(m, pos, |p| p.x * p.x - p.y * p.y).unwrap();
+    let star = conjugate_harmonic(m, pos, &u, FunctionSpace::Conforming).unwrap();
+    let eu = dirichlet_energy(m, pos, &u, FunctionSpace::Conforming).unwrap();
+    assert!(star.residual < 1e-20 * eu.max(1.0) + 1e-22, "closedness residual {}", star.residual);
+    assert!((star.energy - eu).abs() < 1e-12 * eu, "Cor. 72: {} vs {eu}", star.energy);
+    let exact: Vec<f64> = (0..m.edge_count())
+        .map(|e| {
+            let [a, b] = m.edge_vertices(e);
+            let c = 0.5 * (pos[a] + pos[b]);
+            2.0 * c.x * c.y
+        })
+        .collect();
+    let err = star.values.iter().zip(&exact).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(err < 2e-2, "Im z² at midpoints: {err}");
+    let back = conjugate_harmonic(m, pos, &star.values, FunctionSpace::NonConforming).unwrap();
+    let u0 = mean_removed(&s, &u);
+    let diff = back.values.iter().zip(&u0).map(|(a, b)| (a + b).abs()).fold(0.0, f64::max);
+    assert!(back.residual < 1e-20 + 1e-12 * eu && diff < 1e-9, "u** = −u: {diff}");
+    // A non-harmonic u has a closedness defect.
+    let v: Vec<f64> = pos.iter().map(|p| p.x * p.x).collect();
+    assert!(conjugate_harmonic(m, pos, &v, FunctionSpace::Conforming).unwrap().residual > 1e-3);
+}

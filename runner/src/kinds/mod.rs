@@ -4,6 +4,7 @@ use std::marker::PhantomData;
 
 use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
 
+pub mod harmonic_conjugate;
 pub mod hierarchy;
 pub mod hodge;
 pub mod sleep;
@@ -12,10 +13,11 @@ pub mod topology;
 /// Every registered kind, in the order `polycmc list` shows them.
 pub fn registry() -> Vec<&'static dyn DynKind> {
     vec![
-        &Adapter::<topology::Topology>(PhantomData),   // ch. 1
-        &Adapter::<hodge::Hodge>(PhantomData),         // ch. 7
-        &Adapter::<hierarchy::Hierarchy>(PhantomData), // ch. 8
-        &Adapter::<sleep::Sleep>(PhantomData),         // runner tests
+        &Adapter::<topology::Topology>(PhantomData),                    // ch. 1
+        &Adapter::<harmonic_conjugate::HarmonicConjugate>(PhantomData), // ch. 3
+        &Adapter::<hodge::Hodge>(PhantomData),                          // ch. 7
+        &Adapter::<hierarchy::Hierarchy>(PhantomData),                  // ch. 8
+        &Adapter::<sleep::Sleep>(PhantomData),                          // runner tests
     ]
 }
 

@@ -16,6 +16,7 @@ pub mod geometry;
 pub mod io;
 pub mod mesh;
 pub mod operators;
+pub mod s3;
 pub mod surfaces;
 
 pub use error::{GeomError, Result};

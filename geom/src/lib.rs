@@ -11,8 +11,10 @@
 //! The library does no file I/O, no printing and no CLI; every fallible function returns
 //! [`GeomError`].
 
+pub mod conjugation;
 pub mod error;
 pub mod geometry;
+pub mod harmonic;
 pub mod io;
 pub mod mesh;
 pub mod operators;

@@ -7,13 +7,19 @@ use crate::error::Result;
 use crate::mesh::SurfaceMesh;
 
 mod grid;
+pub mod pentagon;
 mod platonic;
+pub mod polygon_patch;
 mod revolution;
 mod sphere;
 mod voxel;
 
 pub use grid::{rectangle_grid, DiagonalPattern};
+pub use pentagon::{pentagon_mesh, THESIS_PENTAGON_SIZES};
 pub use platonic::{icosahedron, octahedron, tetrahedron};
+pub use polygon_patch::{
+    quadrilateral_polygon_mesh, triangle_polygon_mesh, BoundaryLabel, ContourPatch, PlanarPolygonMesh,
+};
 pub use revolution::{catenoid_annulus, cylinder, disk, torus};
 pub use sphere::icosphere;
 pub use voxel::{cube, pretzel, voxel_surface};

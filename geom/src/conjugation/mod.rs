@@ -1,0 +1,17 @@
+//! Discrete conjugation: the Euclidean id* of discrete minimal surfaces (Thm 103, non-conforming
+//! at edge midpoints) and the conjugation of discrete harmonic maps into S³ to discrete CMC
+//! surfaces in ℝ³ (Def. 135, Thm 137), with the O,C-TO period (notes §5) and the reflection group
+//! that extends a fundamental patch to a cube cell.
+
+mod euclidean;
+mod period;
+mod reflection;
+mod spherical;
+
+pub use euclidean::{conjugate_conforming, conjugate_nonconforming, ConformingConjugate, NonConformingConjugate};
+pub use period::{arc_planes, octo_period, ArcPlane, OctoPeriod};
+pub use reflection::{reflect_patch, reflection_group};
+pub use spherical::{conjugate_s3, SphericalConjugate};
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,148 @@
+//! Conjugation of a discrete harmonic map F: N → M ⊂ S³ (Def. 135, Lemma 136, Thm 137): one
+//! conjugate point X*(T) ∈ ℝ³ per triangle, with
+//!   X*(T_L) − X*(T_R) = w_pq · Im(P⁻¹Q)        (P = F(p), Q = F(q), w from the domain N)
+//! across every interior directed edge p → q with T_L on its left, because
+//! *dF(w₁) = −P⁻¹ cot α π_P(Q − P) on the mid-perpendiculars and Im(P⁻¹Q) = P⁻¹ π_P(Q − P)
+//! (Lemma 134). Going around an interior vertex p the differences sum to P⁻¹ Σ w π_P(Q − P),
+//! so the dual 1-form is closed exactly where the balancing condition (5.7) holds.
+//! Boundary edges get conjugate points X*(m_pq) = X*(T) − ½ cot α_T Im(P⁻¹Q) (notes §4).
+
+use std::collections::VecDeque;
+
+use glam::{DVec3, DVec4};
+
+use crate::error::{GeomError, Result};
+use crate::mesh::{SurfaceMesh, VertexId};
+use crate::s3::{im, qconj, qmul};
+
+/// The conjugate of a harmonic map into S³.
+#[derive(Debug, Clone)]
+pub struct SphericalConjugate {
+    /// X*(T) per face.
+    pub face_points: Vec<DVec3>,
+    /// X*(m_e) for boundary edges (None for interior edges), indexed by edge.
+    pub boundary_points: Vec<Option<DVec3>>,
+    /// |Σ_{q ~ p} w_pq Im(P⁻¹Q)| at interior vertices (0 at boundary vertices): the closedness
+    /// defect of the dual cell of p.
+    pub closedness: Vec<f64>,
+    /// max over interior edges of |X*(T_L) − X*(T_R) − w Im(P⁻¹Q)| after integrating along a
+    /// spanning tree of the dual graph (0 for edges of the tree).
+    pub integration_mismatch: f64,
+}
+
+/// The left-translated edge vector Im(P⁻¹Q).
+fn lie_edge(p: DVec4, q: DVec4) -> DVec3 {
+    im(qmul(qconj(p), q))
+}
+
+/// Integrates the dual 1-form of F (image positions on S³, weights from the domain) over the dual
+/// graph by breadth-first search from face 0 (X*(T₀) = 0).
+pub fn conjugate_s3(mesh: &SurfaceMesh, weights: &[f64], image: &[DVec4]) -> Result<SphericalConjugate> {
+    if image.len() != mesh.vertex_count() || weights.len() != mesh.edge_count() {
+        return Err(GeomError::InvalidParameter {
+            name: "image/weights",
+            value: format!("{} / {}", image.len(), weights.len()),
+            reason: "need one image point per vertex and one weight per edge".into(),
+        });
+    }
+    if let Some(v) = image.iter().position(|p| !p.is_finite()) {
+        return Err(GeomError::NonFinite { what: "image positions", index: v });
+    }
+    let nf = mesh.face_count();
+    let mut x: Vec<Option<DVec3>> = vec![None; nf];
+    let step = |h: usize| weights[mesh.he_edge(h)] * lie_edge(image[mesh.tail(h)], image[mesh.head(h)]);
+    x[0] = Some(DVec3::ZERO);
+    let mut queue = VecDeque::from([0usize]);
+    while let Some(f) = queue.pop_front() {
+        let xf = x[f].unwrap_or(DVec3::ZERO);
+        for i in 0..3 {
+            let h = mesh.face_halfedge(f, i); // f is T_L of h
+            if let Some(t) = mesh.twin(h) {
+                let g = mesh.he_face(t);
+                if x[g].is_none() {
+                    x[g] = Some(xf - step(h));
+                    queue.push_back(g);
+                }
+            }
+        }
+    }
+    let face_points: Vec<DVec3> = x
+        .into_iter()
+        .enumerate()
+        .map(|(f, p)| {
+            p.ok_or(GeomError::InvalidParameter {
+                name: "mesh",
+                value: format!("face {f}"),
+                reason: "the mesh is not connected".into(),
+            })
+        })
+        .collect::<Result<_>>()?;
+    let mut mismatch: f64 = 0.0;
+    let mut boundary_points = vec![None; mesh.edge_count()];
+    for h in 0..mesh.halfedge_count() {
+        match mesh.twin(h) {
+            Some(t) => {
+                let d = face_points[mesh.he_face(h)] - face_points[mesh.he_face(t)] - step(h);
+                mismatch = mismatch.max(d.length());
+            }
+            None => boundary_points[mesh.he_edge(h)] = Some(face_points[mesh.he_face(h)] - step(h)),
+        }
+    }
+    let closedness = (0..mesh.vertex_count()).map(|v| vertex_closedness(mesh, weights, image, v)).collect();
+    Ok(SphericalConjugate { face_points, boundary_points, closedness, integration_mismatch: mismatch })
+}
+
+fn vertex_closedness(mesh: &SurfaceMesh, weights: &[f64], image: &[DVec4], v: VertexId) -> f64 {
+    if mesh.is_boundary_vertex(v) {
+        return 0.0;
+    }
+    mesh.outgoing(v)
+        .map(|h| weights[mesh.he_edge(h)] * lie_edge(image[v], image[mesh.head(h)]))
+        .fold(DVec3::ZERO, |a, b| a + b)
+        .length()
+}
+
+impl SphericalConjugate {
+    /// The dual cells triangulated with one centre vertex each (Remark 138). Vertices: the face
+    /// points, then the boundary points, then one centre per primal vertex, `centre(v, mean)`
+    /// mapping the mean of the cell's points to the centre (e.g. projecting boundary cells' centres
+    /// onto their symmetry planes). Interior cells are closed fans; boundary cells are fans over
+    /// the chain m_out, X*(T₀), …, X*(T_n), m_in.
+    pub fn triangulated_dual(
+        &self,
+        mesh: &SurfaceMesh,
+        centre: &dyn Fn(VertexId, DVec3) -> DVec3,
+    ) -> (Vec<DVec3>, Vec<[usize; 3]>) {
+        let mut positions = self.face_points.clone();
+        let mut boundary_index = vec![usize::MAX; mesh.edge_count()];
+        for (e, p) in self.boundary_points.iter().enumerate() {
+            if let Some(p) = p {
+                boundary_index[e] = positions.len();
+                positions.push(*p);
+            }
+        }
+        let mut faces = Vec::new();
+        for v in 0..mesh.vertex_count() {
+            let fan: Vec<usize> = mesh.outgoing(v).collect();
+            let mut chain: Vec<usize> = Vec::with_capacity(fan.len() + 2);
+            let boundary = mesh.is_boundary_vertex(v);
+            if boundary {
+                chain.push(boundary_index[mesh.he_edge(fan[0])]);
+            }
+            chain.extend(fan.iter().map(|&h| mesh.he_face(h)));
+            if boundary {
+                let last = *fan.last().unwrap_or(&fan[0]);
+                chain.push(boundary_index[mesh.he_edge(mesh.prev(last))]);
+            }
+            let mean = chain.iter().map(|&i| positions[i]).fold(DVec3::ZERO, |a, b| a + b) / chain.len() as f64;
+            let c = positions.len();
+            positions.push(centre(v, mean));
+            let n = chain.len();
+            let pairs = if boundary { n - 1 } else { n };
+            for i in 0..pairs {
+                faces.push([c, chain[i], chain[(i + 1) % n]]);
+            }
+        }
+        (positions, faces)
+    }
+}

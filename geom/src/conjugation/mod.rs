@@ -4,13 +4,19 @@
 //! that extends a fundamental patch to a cube cell.
 
 mod euclidean;
+mod octo;
 mod period;
 mod reflection;
+mod root_bracket;
 mod spherical;
 
 pub use euclidean::{conjugate_conforming, conjugate_nonconforming, ConformingConjugate, NonConformingConjugate};
-pub use period::{arc_planes, octo_period, ArcPlane, OctoPeriod};
+pub use octo::{
+    evaluate_octo, octo_patch_mesh, octo_period_per_step, solve_octo_root, OctoEvaluation, OctoRoot, OctoSetup,
+};
+pub use period::{arc_planes, conjugate_corner_angles, octo_period, ArcPlane, OctoPeriod};
 pub use reflection::{reflect_patch, reflection_group};
+pub use root_bracket::{brent_root, BracketedRoot};
 pub use spherical::{conjugate_s3, SphericalConjugate};
 
 #[cfg(test)]

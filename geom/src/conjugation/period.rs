@@ -112,3 +112,59 @@ pub fn octo_period(planes: &[ArcPlane]) -> Result<OctoPeriod> {
         max_plane_spread,
     })
 }
+
+/// Conjugate corner angles (Thm 141 (1)). At the corner between arcs k−1 and k the conjugate
+/// boundary points adjacent to the corner, m_{k−1} (last of arc k−1) and m_k (first of arc k), are
+/// joined to the point X_C of the line L = plane_{k−1} ∩ plane_k nearest to their mean; the angle
+/// between the two chords projected onto L^⊥ is the angle between the planes' traces on the
+/// surface, which equals the contour angle α or π − α depending on which wedge the patch occupies.
+pub fn conjugate_corner_angles(
+    patch: &ContourPatch,
+    conjugate: &SphericalConjugate,
+    planes: &[ArcPlane],
+) -> Result<Vec<f64>> {
+    let n = patch.contour.arcs.len();
+    let mesh = &patch.mesh;
+    (0..n)
+        .map(|k| {
+            let corner = patch.labels.iter().position(|l| *l == crate::surfaces::BoundaryLabel::Corner(k)).ok_or(
+                GeomError::InvalidParameter {
+                    name: "patch",
+                    value: format!("corner {k}"),
+                    reason: "missing corner vertex".into(),
+                },
+            )?;
+            let out_edge = mesh.he_edge(mesh.vertex_halfedge(corner)); // boundary edge leaving the corner: arc k
+            let last = mesh.outgoing(corner).last().unwrap_or(mesh.vertex_halfedge(corner));
+            let in_edge = mesh.he_edge(mesh.prev(last)); // boundary edge arriving: arc k−1
+            let (mk, mk1) = match (conjugate.boundary_points[out_edge], conjugate.boundary_points[in_edge]) {
+                (Some(a), Some(b)) => (a, b),
+                _ => {
+                    return Err(GeomError::InvalidParameter {
+                        name: "patch",
+                        value: format!("corner {k}"),
+                        reason: "corner edges are not boundary edges".into(),
+                    })
+                }
+            };
+            let (pa, pb) = (&planes[(k + n - 1) % n], &planes[k]);
+            let line = pa.normal.cross(pb.normal);
+            let l = line.length();
+            if !(l > 1e-12) {
+                return Err(GeomError::InvalidParameter {
+                    name: "planes",
+                    value: format!("corner {k}"),
+                    reason: "adjacent symmetry planes are parallel".into(),
+                });
+            }
+            let line = line / l;
+            let perp = |x: DVec3| x - x.dot(line) * line;
+            let a = perp(mk1);
+            let b = perp(mk);
+            // X_C's component ⊥ L is fixed by the two plane equations; along L it drops out.
+            let m = glam::DMat3::from_cols(pa.normal, pb.normal, line).transpose();
+            let xc = perp(m.inverse() * DVec3::new(pa.height, pb.height, 0.0));
+            Ok((a - xc).angle_between(b - xc))
+        })
+        .collect()
+}

@@ -180,3 +180,45 @@ pub fn pentagon_mesh(triangles: usize, side_weights: [f64; 5]) -> Result<PlanarP
     m.equalize()?;
     Ok(m)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::mesh::SurfaceMesh;
+
+    /// The thesis sizes come out exactly, as disks (χ = 1, one boundary loop) with every side's
+    /// vertices equally spaced, and with positive-area, counter-clockwise planar triangles.
+    #[test]
+    fn pentagon_meshes_have_the_thesis_sizes() {
+        let r = 2f64.sqrt();
+        for n in THESIS_PENTAGON_SIZES.into_iter().chain([8, 500]) {
+            let m = pentagon_mesh(n, [1.0, 0.2, r, 0.8, r]).unwrap();
+            assert_eq!(m.faces.len(), n);
+            let mesh = SurfaceMesh::new(m.positions.len(), m.faces.clone()).unwrap();
+            assert_eq!(mesh.euler_characteristic(), 1);
+            let vb = m.labels.iter().filter(|l| **l != BoundaryLabel::Interior).count();
+            let vi = m.labels.len() - vb;
+            assert_eq!(n, vb + 2 * vi - 2, "T = V_b + 2 V_i − 2");
+            for f in &m.faces {
+                let [a, b, c] = f.map(|v| m.positions[v]);
+                assert!((b - a).perp_dot(c - a) > 0.0);
+            }
+            for k in 0..5 {
+                let mut s: Vec<f64> = m
+                    .labels
+                    .iter()
+                    .filter_map(|l| match *l {
+                        BoundaryLabel::Side(j, s) if j == k => Some(s),
+                        _ => None,
+                    })
+                    .collect();
+                s.sort_by(f64::total_cmp);
+                for (i, x) in s.iter().enumerate() {
+                    assert!((x - (i + 1) as f64 / (s.len() + 1) as f64).abs() < 1e-15);
+                }
+            }
+        }
+        assert!(pentagon_mesh(6, [1.0; 5]).is_err());
+        assert!(pentagon_mesh(10, [1.0, 1.0, 1.0, 1.0, 5.0]).is_err());
+    }
+}

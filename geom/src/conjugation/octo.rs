@@ -1,0 +1,206 @@
+//! The O,C-TO period problem (thesis §5.6, Alg. 144): contour (notes §2) → Pinkall–Polthier
+//! iteration in S³ (§5.3) → conjugation of the last harmonic map (Thm 137) → arc planes and period
+//! (notes §5), with the checks of Thm 141 on every evaluation, and the root of the period along
+//! a one-parameter family t(τ) = t0 + τ(t1 − t0) of contours at fixed l1.
+
+use glam::DVec3;
+
+use super::period::{arc_planes, conjugate_corner_angles, octo_period, ArcPlane, OctoPeriod};
+use super::root_bracket::brent_root;
+use super::spherical::{conjugate_s3, SphericalConjugate};
+use crate::error::{GeomError, Result};
+use crate::harmonic::{pinkall_polthier_s3, HarmonicOptions, StepLog};
+use crate::s3::{close_octo_contour, Branch, SphericalContour};
+use crate::surfaces::{pentagon_mesh, ContourPatch, PlanarPolygonMesh};
+
+/// Fixed data of an O,C-TO computation.
+#[derive(Debug, Clone)]
+pub struct OctoSetup {
+    /// Length of arc 1 (the contour size).
+    pub l1: f64,
+    /// Side of the family.
+    pub branch: Branch,
+    /// The planar pentagon mesh (its combinatorics are the same for every contour).
+    pub mesh: PlanarPolygonMesh,
+    /// Harmonic-map steps of the Pinkall–Polthier iteration.
+    pub steps: usize,
+    /// Solver tolerance.
+    pub options: HarmonicOptions,
+    /// Largest allowed plane spread (Thm 141 (3)) before an evaluation is rejected.
+    pub plane_tolerance: f64,
+}
+
+impl OctoSetup {
+    /// A setup with a `triangles`-triangle pentagon mesh built for the Euclidean reference polygon
+    /// at t = 0.2 (sides 1, 0.2, √2, 0.8, √2).
+    pub fn new(l1: f64, branch: Branch, triangles: usize, steps: usize) -> Result<Self> {
+        crate::error::require_positive("l1", l1)?;
+        crate::error::require_at_least("steps", steps, 1)?;
+        let r = 2f64.sqrt();
+        let mesh = pentagon_mesh(triangles, [1.0, 0.2, r, 0.8, r])?;
+        // 1e-9: four orders above the gradient tolerance times the weight scale; Thm 141 makes
+        // the spread vanish with the balancing residual.
+        Ok(OctoSetup { l1, branch, mesh, steps, options: HarmonicOptions::default(), plane_tolerance: 1e-9 })
+    }
+}
+
+/// One evaluation of the period at handle ratio t.
+#[derive(Debug, Clone)]
+pub struct OctoEvaluation {
+    /// t = l2/l1.
+    pub t: f64,
+    /// The closed contour.
+    pub contour: SphericalContour,
+    /// The mesh placed on it (M_0).
+    pub patch: ContourPatch,
+    /// Pinkall–Polthier log.
+    pub log: Vec<StepLog>,
+    /// Image of the last harmonic map (M_{n+1}).
+    pub image: Vec<glam::DVec4>,
+    /// Conjugate of the last harmonic map.
+    pub conjugate: SphericalConjugate,
+    /// The five arc planes.
+    pub planes: Vec<ArcPlane>,
+    /// Period quantities.
+    pub period: OctoPeriod,
+    /// Contour corner angles (Remark 115).
+    pub contour_angles: Vec<f64>,
+    /// Conjugate corner angles (Thm 141 (1)).
+    pub conjugate_angles: Vec<f64>,
+}
+
+impl OctoEvaluation {
+    /// max over corners of |conjugate angle − contour angle|.
+    pub fn max_angle_error(&self) -> f64 {
+        self.contour_angles.iter().zip(&self.conjugate_angles).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max)
+    }
+}
+
+/// Conjugates F: domain → image on the patch and checks Thm 141.
+fn conjugate_and_check(
+    setup: &OctoSetup,
+    patch: &ContourPatch,
+    weights: &[f64],
+    image: &[glam::DVec4],
+) -> Result<(SphericalConjugate, Vec<ArcPlane>, OctoPeriod, Vec<f64>)> {
+    patch.check_boundary_order(image)?;
+    let conjugate = conjugate_s3(&patch.mesh, weights, image)?;
+    let planes = arc_planes(patch, &conjugate)?;
+    let period = octo_period(&planes)?;
+    if !(period.max_plane_spread <= setup.plane_tolerance) {
+        return Err(GeomError::NotConverged {
+            method: "Thm 141 plane check",
+            detail: format!(
+                "conjugate boundary leaves its plane by {:e} > {:e}",
+                period.max_plane_spread, setup.plane_tolerance
+            ),
+        });
+    }
+    let angles = conjugate_corner_angles(patch, &conjugate, &planes)?;
+    Ok((conjugate, planes, period, angles))
+}
+
+/// Period of the O,C-TO patch at handle ratio t.
+pub fn evaluate_octo(setup: &OctoSetup, t: f64) -> Result<OctoEvaluation> {
+    let contour = close_octo_contour(setup.l1, t, setup.branch)?;
+    let patch = ContourPatch::place(&setup.mesh, &contour)?;
+    let pp = pinkall_polthier_s3(&patch.mesh, &patch.constraints, &patch.positions, setup.steps, setup.options)?;
+    let (conjugate, planes, period, conjugate_angles) = conjugate_and_check(setup, &patch, &pp.weights, &pp.image)?;
+    let contour_angles = contour.corner_angles();
+    let out = OctoEvaluation {
+        t,
+        contour,
+        patch,
+        log: pp.log,
+        image: pp.image,
+        conjugate,
+        planes,
+        period,
+        contour_angles,
+        conjugate_angles,
+    };
+    // 1e-8 rad: the angle is fixed by the plane normals once the points are planar (Thm 141).
+    if !(out.max_angle_error() < 1e-8) {
+        return Err(GeomError::NotConverged {
+            method: "Thm 141 corner-angle check",
+            detail: format!(
+                "conjugate corner angles {:?} differ from the contour's {:?}",
+                out.conjugate_angles, out.contour_angles
+            ),
+        });
+    }
+    Ok(out)
+}
+
+/// The period after each harmonic-map step 1..=setup.steps (thesis table 2): the conjugate of
+/// every intermediate map F_i: M_i → M_{i+1}.
+pub fn octo_period_per_step(setup: &OctoSetup, t: f64) -> Result<Vec<(StepLog, OctoPeriod)>> {
+    let contour = close_octo_contour(setup.l1, t, setup.branch)?;
+    let patch = ContourPatch::place(&setup.mesh, &contour)?;
+    let mut current = patch.positions.clone();
+    let mut out = Vec::with_capacity(setup.steps);
+    for step in 1..=setup.steps {
+        let pp = pinkall_polthier_s3(&patch.mesh, &patch.constraints, &current, 1, setup.options)?;
+        let (_, _, period, _) = conjugate_and_check(setup, &patch, &pp.weights, &pp.image)?;
+        let mut log = pp.log[0];
+        log.step = step;
+        out.push((log, period));
+        current = pp.image;
+    }
+    Ok(out)
+}
+
+/// The period root along t(τ) = t0 + τ(t1 − t0), τ ∈ [0, 1].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OctoRoot {
+    /// τ* with the bracket narrower than the tolerance.
+    pub tau: f64,
+    /// t* = t(τ*).
+    pub t: f64,
+    /// Period at τ*.
+    pub period: f64,
+    /// Cube half-size a at τ* (= H·a).
+    pub half_size: f64,
+    /// Period evaluations.
+    pub evaluations: usize,
+}
+
+/// Brent's method in τ to `tolerance` (e.g. 1e-10).
+pub fn solve_octo_root(setup: &OctoSetup, t0: f64, t1: f64, tolerance: f64) -> Result<OctoRoot> {
+    let t_of = |tau: f64| t0 + tau * (t1 - t0);
+    let root = brent_root(|tau| Ok(evaluate_octo(setup, t_of(tau))?.period.period), 0.0, 1.0, tolerance, 100)?;
+    let at = evaluate_octo(setup, t_of(root.x))?;
+    Ok(OctoRoot {
+        tau: root.x,
+        t: t_of(root.x),
+        period: at.period.period,
+        half_size: at.period.half_size,
+        evaluations: root.evaluations,
+    })
+}
+
+/// The conjugate patch as a triangle mesh (dual cells with centres, Remark 138), boundary cell
+/// centres projected onto their symmetry planes (corner centres onto the line of both).
+pub fn octo_patch_mesh(eval: &OctoEvaluation) -> (Vec<DVec3>, Vec<[usize; 3]>) {
+    let patch = &eval.patch;
+    let planes = &eval.planes;
+    let n = planes.len();
+    let project = |x: DVec3, p: &ArcPlane| x - (x.dot(p.normal) - p.height) * p.normal;
+    let centre = |v: usize, mean: DVec3| -> DVec3 {
+        match patch.labels[v] {
+            crate::surfaces::BoundaryLabel::Interior => mean,
+            crate::surfaces::BoundaryLabel::Side(k, _) => project(mean, &planes[k]),
+            crate::surfaces::BoundaryLabel::Corner(k) => {
+                let (a, b) = (&planes[(k + n - 1) % n], &planes[k]);
+                // alternate projections converge to the intersection line; 60 rounds suffice for
+                // the angles ≥ π/4 here (contraction cos²(π/4) = ½ per round).
+                let mut x = mean;
+                for _ in 0..60 {
+                    x = project(project(x, a), b);
+                }
+                x
+            }
+        }
+    };
+    eval.conjugate.triangulated_dual(&patch.mesh, &centre)
+}

@@ -16,6 +16,7 @@ pub mod error;
 pub mod geometry;
 pub mod harmonic;
 pub mod io;
+pub mod linalg;
 pub mod mesh;
 pub mod operators;
 pub mod s3;

@@ -115,6 +115,8 @@ pub struct PointContext {
     pub point_id: String,
     /// Position of the point in the expanded sweep.
     pub index: usize,
+    /// Directory of the experiment file: relative input paths (OBJ meshes) resolve against it.
+    pub base_dir: std::path::PathBuf,
 }
 
 /// A point's failure: the message is recorded and the rest of the sweep goes on.
@@ -145,6 +147,9 @@ pub struct ParamDoc {
 pub trait Params: DeserializeOwned + Serialize + std::fmt::Debug + Send + Sync {
     /// One entry per field, in declaration order.
     fn docs() -> Vec<ParamDoc>;
+    /// The first key of `table` whose value alone fails to deserialize (names the key of a type
+    /// error, which serde's message does not).
+    fn key_of_type_error(table: &toml::Table) -> Option<String>;
 }
 
 /// An experiment kind. Implement it, then register it in [`crate::kinds::registry`].
@@ -160,6 +165,10 @@ pub trait ExperimentKind: Send + Sync + 'static {
     /// Rejects impossible parameter combinations before anything runs: `Err((key, reason))`.
     fn validate(_params: &Self::Params) -> Result<(), (String, String)> {
         Ok(())
+    }
+    /// Input files (relative to the experiment file) whose contents are part of the cache key.
+    fn input_files(_params: &Self::Params) -> Vec<String> {
+        Vec::new()
     }
     /// Computes one point.
     fn run(params: &Self::Params, ctx: &PointContext) -> Result<PointOutput, KindError>;
@@ -215,6 +224,13 @@ macro_rules! params {
                             doc: [$($fdoc),*].iter().map(|s: &&str| s.trim()).collect::<Vec<_>>().join(" "),
                         },
                     )*]
+                }
+                fn key_of_type_error(table: &toml::Table) -> Option<String> {
+                    table.iter().find_map(|(k, v)| {
+                        let mut one = toml::Table::new();
+                        one.insert(k.clone(), v.clone());
+                        toml::Value::Table(one).try_into::<Raw>().err().map(|_| k.clone())
+                    })
                 }
             }
         };

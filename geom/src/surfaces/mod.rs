@@ -6,6 +6,7 @@ use glam::DVec3;
 use crate::error::Result;
 use crate::mesh::SurfaceMesh;
 
+mod discrete_catenoid;
 mod grid;
 pub mod pentagon;
 mod platonic;
@@ -14,6 +15,9 @@ mod revolution;
 mod sphere;
 mod voxel;
 
+pub use discrete_catenoid::{
+    discrete_catenoid, discrete_catenoid_from_rings, unit_catenoid_spacing, DiscreteCatenoidParams,
+};
 pub use grid::{rectangle_grid, DiagonalPattern};
 pub use pentagon::{pentagon_mesh, THESIS_PENTAGON_SIZES};
 pub use platonic::{icosahedron, octahedron, tetrahedron};

@@ -110,34 +110,6 @@ fn conjugating_a_flat_mesh_twice_gives_minus_m() {
     assert!(err < 1e-14, "M** + M not constant: {err}");
 }
 
-/// Half of a catenoid, φ ∈ [0, π], z ∈ [−0.8, 0.8], on an n × m grid: the circle arcs fixed, the
-/// two meridians (planar symmetry curves in y = 0) sliding in that plane (Def. 55).
-fn half_catenoid(n: usize, m: usize) -> (Surface, Vec<EuclideanConstraint>) {
-    let g = rectangle_grid(PI, 1.6, n, m, DiagonalPattern::Alternating).unwrap();
-    let positions: Vec<DVec3> = g
-        .positions
-        .iter()
-        .map(|p| {
-            let z = p.y - 0.8;
-            DVec3::new(z.cosh() * p.x.cos(), z.cosh() * p.x.sin(), z)
-        })
-        .collect();
-    let cons = g
-        .positions
-        .iter()
-        .map(|p| {
-            let on_circle = p.y.abs() < 1e-12 || (p.y - 1.6).abs() < 1e-12;
-            let on_meridian = p.x.abs() < 1e-12 || (p.x - PI).abs() < 1e-12;
-            match (on_circle, on_meridian) {
-                (true, _) => EuclideanConstraint::Fixed,
-                (false, true) => EuclideanConstraint::Plane(DVec3::Y),
-                _ => EuclideanConstraint::Free,
-            }
-        })
-        .collect();
-    (Surface { mesh: g.mesh, positions }, cons)
-}
-
 /// The discrete minimal half-catenoid (Pinkall–Polthier iteration in ℝ³, 600 steps: balancing
 /// residual ≈ 1e-9) conjugates to a non-conforming half-helicoid: closedness = balancing at every
 /// interior vertex, triangles congruent to and parallel with the catenoid's (Thm 103.4), M** = −M
@@ -146,7 +118,7 @@ fn half_catenoid(n: usize, m: usize) -> (Surface, Vec<EuclideanConstraint>) {
 /// multiple of the residual.
 #[test]
 fn discrete_catenoid_conjugates_to_a_helicoid() {
-    let (s, cons) = half_catenoid(12, 6);
+    let (s, cons) = crate::surfaces::half_catenoid(0.8, 12, 6).unwrap();
     let pp = pinkall_polthier_euclidean(&s.mesh, &cons, &s.positions, 600, HarmonicOptions::default()).unwrap();
     let m = &pp.image;
     let w = domain_weights(&s.mesh, m).unwrap();

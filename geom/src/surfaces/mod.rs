@@ -6,6 +6,7 @@ use glam::DVec3;
 use crate::error::Result;
 use crate::mesh::SurfaceMesh;
 
+mod catenoid_patch;
 mod discrete_catenoid;
 mod grid;
 pub mod pentagon;
@@ -15,6 +16,7 @@ mod revolution;
 mod sphere;
 mod voxel;
 
+pub use catenoid_patch::half_catenoid;
 pub use discrete_catenoid::{
     discrete_catenoid, discrete_catenoid_from_rings, unit_catenoid_spacing, DiscreteCatenoidParams,
 };

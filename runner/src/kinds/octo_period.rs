@@ -1,0 +1,182 @@
+//! `octo_period`: the period problem of the CMC companion of Schoen's O,C-TO (thesis §5.6,
+//! Alg. 144, tables 1 and 2, Figs. 5.9–5.11; contour, conjugation and period after
+//! notes/octo-contour.md). Every evaluation checks Thm 141 (planar conjugate arcs, conjugate
+//! corner angles = contour angles) and fails the point if either is violated.
+
+use geom::conjugation::{
+    evaluate_octo, octo_patch_mesh, octo_period_per_step, reflect_patch, reflection_group, solve_octo_root,
+    OctoEvaluation, OctoSetup,
+};
+use geom::s3::Branch;
+
+use crate::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use crate::params;
+
+params! {
+    /// Parameters of the `octo_period` kind.
+    pub struct OctoPeriodParams {
+        /// What to compute: "period" (one evaluation at τ; table 1), "steps" (the period after each
+        /// of 1..=steps harmonic-map steps; table 2) or "root" (Brent root of the period in τ; Fig. 5.11
+        /// when swept over l1 and branch).
+        mode: String = "period".to_string(),
+        /// Length l1 of arc 1 of the spherical contour (the size of the patch in S³).
+        l1: f64 = 0.3,
+        /// Side of the CMC family: "plus" or "minus" (Lie directions ±d_k, notes §2).
+        branch: String = "plus".to_string(),
+        /// Triangles of the pentagon mesh (thesis: 7, 31, 105, 291).
+        triangles: usize = 105,
+        /// Harmonic-map steps of the Pinkall–Polthier iteration in S³.
+        steps: usize = 10,
+        /// Family parameter ("time") τ ∈ [0, 1] for mode = "period": t = t0 + τ (t1 − t0).
+        tau: f64 = 0.0,
+        /// Handle ratio t = l2/l1 at τ = 0.
+        t0: f64 = 0.05,
+        /// Handle ratio t at τ = 1.
+        t1: f64 = 0.3,
+        /// Root tolerance in τ (mode = "root").
+        tolerance: f64 = 1e-10,
+        /// Also return the conjugate patch and its 48-fold reflection to a cube cell as meshes.
+        artefacts: bool = false,
+    }
+}
+
+/// The O,C-TO period kind.
+pub struct OctoPeriod;
+
+const MODES: [&str; 3] = ["period", "steps", "root"];
+
+impl ExperimentKind for OctoPeriod {
+    type Params = OctoPeriodParams;
+    const NAME: &'static str = "octo_period";
+    const DOC: &'static str = "Period of the discrete CMC O,C-TO patch by conjugating discrete harmonic maps in S³ \
+        (thesis §5.6, Alg. 144, tables 1–2, Fig. 5.11): period and normalised period per τ and mesh size, the \
+        period per harmonic-map step, and the Brent root τ* / t* with the cube half-size H·a";
+
+    fn validate(p: &OctoPeriodParams) -> Result<(), (String, String)> {
+        if !MODES.contains(&p.mode.as_str()) {
+            return Err(("mode".into(), format!("unknown mode `{}`; expected one of {}", p.mode, MODES.join(", "))));
+        }
+        Branch::parse(&p.branch).map_err(|e| ("branch".to_string(), e.to_string()))?;
+        if !(p.l1.is_finite() && p.l1 > 0.0 && p.l1 < 1.0) {
+            return Err(("l1".into(), "must lie in (0, 1)".into()));
+        }
+        if p.triangles < 7 {
+            return Err(("triangles".into(), "a pentagon needs at least 7 triangles".into()));
+        }
+        if p.steps == 0 {
+            return Err(("steps".into(), "at least one harmonic-map step".into()));
+        }
+        if !(p.tau >= 0.0 && p.tau <= 1.0) {
+            return Err(("tau".into(), "must lie in [0, 1]".into()));
+        }
+        for (k, v) in [("t0", p.t0), ("t1", p.t1)] {
+            if !(v > 0.0 && v < 1.0) {
+                return Err((k.into(), "the handle ratio must lie in (0, 1)".into()));
+            }
+        }
+        if !(p.tolerance > 0.0 && p.tolerance < 0.1) {
+            return Err(("tolerance".into(), "must lie in (0, 0.1)".into()));
+        }
+        Ok(())
+    }
+
+    fn run(p: &OctoPeriodParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
+        let branch = Branch::parse(&p.branch)?;
+        let setup = OctoSetup::new(p.l1, branch, p.triangles, p.steps)?;
+        let t_of = |tau: f64| p.t0 + tau * (p.t1 - p.t0);
+        let mut out = PointOutput::default();
+        match p.mode.as_str() {
+            "period" => {
+                let e = evaluate_octo(&setup, t_of(p.tau))?;
+                out.push("period", period_row(p, p.tau, &e));
+                if p.artefacts {
+                    mesh_artefacts(&mut out, &e)?;
+                }
+            }
+            "steps" => {
+                for (log, per) in octo_period_per_step(&setup, t_of(p.tau))? {
+                    out.push(
+                        "steps",
+                        Row::new()
+                            .int("step", log.step as i64)
+                            .float("t", t_of(p.tau))
+                            .float("domain_area", log.domain_area)
+                            .float("dirichlet_energy", log.dirichlet_energy)
+                            .float("image_area", log.image_area)
+                            .float("conformal_energy", log.conformal_energy)
+                            .float("max_balancing_residual", log.max_balancing_residual)
+                            .float("period", per.period)
+                            .float("half_size", per.half_size)
+                            .float("normalized_period", per.normalized_period)
+                            .float("max_plane_spread", per.max_plane_spread),
+                    );
+                }
+            }
+            _ => {
+                let root = solve_octo_root(&setup, p.t0, p.t1, p.tolerance)?;
+                let e = evaluate_octo(&setup, root.t)?;
+                out.push(
+                    "root",
+                    Row::new()
+                        .float("tau_star", root.tau)
+                        .float("t_star", root.t)
+                        .float("period_at_root", root.period)
+                        .float("half_size", root.half_size)
+                        .float("h_a", root.half_size)
+                        .float("signed_h_a", branch.sign() * root.half_size)
+                        .float("a_over_l1", root.half_size / p.l1)
+                        .int("evaluations", root.evaluations as i64)
+                        .float("max_plane_spread", e.period.max_plane_spread)
+                        .float("max_angle_error", e.max_angle_error()),
+                );
+                if p.artefacts {
+                    mesh_artefacts(&mut out, &e)?;
+                }
+            }
+        }
+        Ok(out)
+    }
+}
+
+fn period_row(p: &OctoPeriodParams, tau: f64, e: &OctoEvaluation) -> Row {
+    let l = e.contour.lengths();
+    let last = e.log.last().copied();
+    Row::new()
+        .float("t", e.t)
+        .float("tau", tau)
+        .float("l3", l[2])
+        .float("l4", l[3])
+        .float("l5", l[4])
+        .float("closing_residual", e.contour.closing_residual())
+        .float("period", e.period.period)
+        .float("half_size", e.period.half_size)
+        .float("h_a", e.period.half_size)
+        .float("normalized_period", e.period.normalized_period)
+        .float("a_over_l1", e.period.half_size / p.l1)
+        .float("max_plane_spread", e.period.max_plane_spread)
+        .float("max_angle_error", e.max_angle_error())
+        .float("closedness", e.conjugate.closedness.iter().cloned().fold(0.0, f64::max))
+        .float("max_balancing_residual", last.map_or(f64::NAN, |l| l.max_balancing_residual))
+        .float("area_s3", last.map_or(f64::NAN, |l| l.image_area))
+        .float("conformal_energy", last.map_or(f64::NAN, |l| l.conformal_energy))
+}
+
+/// The conjugate patch (dual cells triangulated) and its 48 copies under the reflections in the
+/// planes of arcs 1, 3, 5 about the cube centre O*.
+fn mesh_artefacts(out: &mut PointOutput, e: &OctoEvaluation) -> Result<(), KindError> {
+    let (pos, faces) = octo_patch_mesh(e);
+    let normals = [e.planes[0].normal, e.planes[2].normal, e.planes[4].normal];
+    let group = reflection_group(&normals, 48)?;
+    let (cell_p, cell_f) = reflect_patch(&pos, &faces, e.period.centre, &group);
+    out.artefact(Artefact::Mesh {
+        name: "conjugate_patch".into(),
+        positions: pos.iter().map(|p| p.to_array()).collect(),
+        faces,
+    });
+    out.artefact(Artefact::Mesh {
+        name: "cube_cell_48".into(),
+        positions: cell_p.iter().map(|p| p.to_array()).collect(),
+        faces: cell_f,
+    });
+    Ok(())
+}

@@ -71,10 +71,12 @@ impl ExperimentKind for Conjugation {
     }
 }
 
-fn row(out: &mut PointOutput, quantity: &str, measured: f64, exact: f64, reference: &str) {
+/// One measured quantity; h = 1/resolution (mesh size of the parameter domain) for plots.
+fn row(out: &mut PointOutput, h: f64, quantity: &str, measured: f64, exact: f64, reference: &str) {
     out.push(
         "conjugation",
         Row::new()
+            .float("h", h)
             .text("quantity", quantity)
             .float("measured", measured)
             .float("exact", exact)
@@ -84,6 +86,7 @@ fn row(out: &mut PointOutput, quantity: &str, measured: f64, exact: f64, referen
 }
 
 fn platonic(p: &ConjugationParams, out: &mut PointOutput) -> Result<(), KindError> {
+    let h = 1.0 / p.resolution as f64;
     let phi = (1.0 + 5f64.sqrt()) / 2.0;
     let (s, edge, radius) = match p.case.as_str() {
         "octahedron" => (octahedron()?, 1.0 / 3f64.sqrt(), 0.5),
@@ -107,11 +110,11 @@ fn platonic(p: &ConjugationParams, out: &mut PointOutput) -> Result<(), KindErro
     let rmax = c.face_points.iter().map(|q| (*q - centre).length()).fold(0.0, f64::max);
     let rmin = c.face_points.iter().map(|q| (*q - centre).length()).fold(f64::INFINITY, f64::min);
     let refr = "Cor. 139: dual Platonic solid";
-    row(out, "dual_edge_max", longest, edge, refr);
-    row(out, "dual_edge_min", shortest, edge, refr);
-    row(out, "circumradius_max", rmax, radius, refr);
-    row(out, "circumradius_min", rmin, radius, refr);
-    row(out, "max_closedness", c.closedness.iter().cloned().fold(0.0, f64::max), 0.0, "Thm 137");
+    row(out, h, "dual_edge_max", longest, edge, refr);
+    row(out, h, "dual_edge_min", shortest, edge, refr);
+    row(out, h, "circumradius_max", rmax, radius, refr);
+    row(out, h, "circumradius_min", rmin, radius, refr);
+    row(out, h, "max_closedness", c.closedness.iter().cloned().fold(0.0, f64::max), 0.0, "Thm 137");
     if p.artefacts {
         let (pos, faces) = c.triangulated_dual(&s.mesh, &|_, m| m);
         out.artefact(mesh("conjugate", &pos, faces));
@@ -124,6 +127,7 @@ fn mesh(name: &str, pos: &[DVec3], faces: Vec<[usize; 3]>) -> Artefact {
 }
 
 fn spherical_patch(p: &ConjugationParams, out: &mut PointOutput) -> Result<(), KindError> {
+    let h = 1.0 / p.resolution as f64;
     let n = p.resolution;
     let patch = match p.case.as_str() {
         "octant" => ContourPatch::place(&triangle_polygon_mesh(n)?, &octant_triangle()?)?,
@@ -136,16 +140,16 @@ fn spherical_patch(p: &ConjugationParams, out: &mut PointOutput) -> Result<(), K
     let c = conjugate_s3(&patch.mesh, &pp.weights, &pp.image)?;
     let pl = arc_planes(&patch, &c)?;
     let spread = pl.iter().map(|q| q.spread).fold(0.0, f64::max);
-    row(out, "max_plane_spread", spread, 0.0, "Thm 141 (3): conjugate arcs are planar");
+    row(out, h, "max_plane_spread", spread, 0.0, "Thm 141 (3): conjugate arcs are planar");
     let last = pp.log.last().copied();
-    row(out, "max_balancing_residual", last.map_or(f64::NAN, |l| l.max_balancing_residual), 0.0, "Thm 125");
+    row(out, h, "max_balancing_residual", last.map_or(f64::NAN, |l| l.max_balancing_residual), 0.0, "Thm 125");
     match p.case.as_str() {
         "octant" => {
             let o = meet(&pl[0], &pl[1], &pl[2]);
             let r: Vec<f64> = c.face_points.iter().map(|q| (*q - o).length()).collect();
             let mean = r.iter().sum::<f64>() / r.len() as f64;
-            row(out, "mean_radius", mean, 1.0, "the great S² conjugates to the unit sphere (H = 1)");
-            row(out, "max_radius_deviation", r.iter().map(|x| (x - 1.0).abs()).fold(0.0, f64::max), 0.0, "O(h²)");
+            row(out, h, "mean_radius", mean, 1.0, "the great S² conjugates to the unit sphere (H = 1)");
+            row(out, h, "max_radius_deviation", r.iter().map(|x| (x - 1.0).abs()).fold(0.0, f64::max), 0.0, "O(h²)");
         }
         "clifford" => {
             let axis = pl[1].normal.cross(pl[3].normal).normalize();
@@ -154,25 +158,27 @@ fn spherical_patch(p: &ConjugationParams, out: &mut PointOutput) -> Result<(), K
             let r: Vec<f64> = c.face_points.iter().map(|q| (*q - o - (*q - o).dot(axis) * axis).length()).collect();
             row(
                 out,
+                h,
                 "mean_cylinder_radius",
                 r.iter().sum::<f64>() / r.len() as f64,
                 0.5,
                 "Clifford torus ↔ cylinder, H = 1",
             );
-            row(out, "axis_misalignment", axis.cross(DVec3::X).length(), 0.0, "axis = Lie direction i of arcs 1, 3");
+            row(out, h, "axis_misalignment", axis.cross(DVec3::X).length(), 0.0, "axis = Lie direction i of arcs 1, 3");
         }
         _ => {
             for (a, b) in [(0, 1), (1, 2), (2, 0)] {
                 let ang = pl[a].normal.angle_between(pl[b].normal);
                 row(
                     out,
+                    h,
                     &format!("plane_angle_{}{}", a + 1, b + 1),
                     ang,
                     2.0 * PI / 3.0,
                     "Fig. 5.5: hexagonal mirror planes",
                 );
             }
-            row(out, "h2_minus_h4", pl[1].height - pl[3].height, 0.0, "arcs 2 and 4 coplanar");
+            row(out, h, "h2_minus_h4", pl[1].height - pl[3].height, 0.0, "arcs 2 and 4 coplanar");
         }
     }
     if p.artefacts {
@@ -187,6 +193,7 @@ fn meet(a: &ArcPlane, b: &ArcPlane, c: &ArcPlane) -> DVec3 {
 }
 
 fn catenoid(p: &ConjugationParams, out: &mut PointOutput) -> Result<(), KindError> {
+    let h = 1.0 / p.resolution as f64;
     let (s, cons) = half_catenoid(0.8, p.resolution, (p.resolution / 2).max(2))?;
     let pp = pinkall_polthier_euclidean(&s.mesh, &cons, &s.positions, p.steps, HarmonicOptions::default())?;
     let m = &pp.image;
@@ -199,13 +206,13 @@ fn catenoid(p: &ConjugationParams, out: &mut PointOutput) -> Result<(), KindErro
             _ => 0.0,
         })
         .fold(0.0, f64::max);
-    row(out, "balancing_residual_of_id", residual, 0.0, "Cor. 95: M discrete minimal (iteration limit)");
+    row(out, h, "balancing_residual_of_id", residual, 0.0, "Cor. 95: M discrete minimal (iteration limit)");
     let star = conjugate_conforming(&s.mesh, m)?;
     let closed_vs_bal = (0..m.len())
         .filter(|&v| !s.mesh.is_boundary_vertex(v))
         .map(|v| (star.closedness[v] - g[v].length()).abs())
         .fold(0.0, f64::max);
-    row(out, "closedness_minus_balancing", closed_vs_bal, 0.0, "Thm 103 proof: closedness ⇔ balancing");
+    row(out, h, "closedness_minus_balancing", closed_vs_bal, 0.0, "Thm 103 proof: closedness ⇔ balancing");
     let (mut congruence, mut parallel): (f64, f64) = (0.0, 0.0);
     for f in 0..s.mesh.face_count() {
         let a = s.mesh.face(f).map(|v| m[v]);
@@ -217,12 +224,12 @@ fn catenoid(p: &ConjugationParams, out: &mut PointOutput) -> Result<(), KindErro
         let nb = (b[1] - b[0]).cross(b[2] - b[0]).normalize();
         parallel = parallel.max((na - nb).length());
     }
-    row(out, "congruence_error", congruence, 0.0, "Thm 103.4");
-    row(out, "parallelism_error", parallel, 0.0, "Thm 103.4");
+    row(out, h, "congruence_error", congruence, 0.0, "Thm 103.4");
+    row(out, h, "parallelism_error", parallel, 0.0, "Thm 103.4");
     let star2 = conjugate_nonconforming(&s.mesh, &star.corners)?;
     let shift = star2.positions[0] + m[0];
     let twice = m.iter().zip(&star2.positions).map(|(a, b)| (*a + *b - shift).length()).fold(0.0, f64::max);
-    row(out, "double_conjugate_plus_m", twice, 0.0, "Thm 103.5: M** = −M");
+    row(out, h, "double_conjugate_plus_m", twice, 0.0, "Thm 103.5: M** = −M");
     let mut line_err: f64 = 0.0;
     for side in [1.0f64, -1.0] {
         let pts: Vec<DVec3> = (0..s.mesh.edge_count())
@@ -240,7 +247,14 @@ fn catenoid(p: &ConjugationParams, out: &mut PointOutput) -> Result<(), KindErro
             line_err = line_err.max((d - d.dot(DVec3::Y) * DVec3::Y).length());
         }
     }
-    row(out, "meridian_conjugate_line_error", line_err, 0.0, "Thm 100.4: planar meridian ↔ straight line ⊥ its plane");
+    row(
+        out,
+        h,
+        "meridian_conjugate_line_error",
+        line_err,
+        0.0,
+        "Thm 100.4: planar meridian ↔ straight line ⊥ its plane",
+    );
     if p.artefacts {
         let mut pos = Vec::new();
         let mut faces = Vec::new();

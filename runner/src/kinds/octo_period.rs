@@ -180,3 +180,57 @@ fn mesh_artefacts(out: &mut PointOutput, e: &OctoEvaluation) -> Result<(), KindE
     });
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params(l1: f64, t0: f64, mode: &str) -> OctoPeriodParams {
+        OctoPeriodParams {
+            mode: mode.into(),
+            l1,
+            branch: "plus".into(),
+            triangles: 7,
+            steps: 3,
+            tau: 0.0,
+            t0,
+            t1: 0.3,
+            tolerance: 1e-10,
+            artefacts: true,
+        }
+    }
+
+    fn ctx() -> PointContext {
+        PointContext { point_id: "test".into(), index: 0, base_dir: std::path::PathBuf::from(".") }
+    }
+
+    /// A contour that cannot close on the chosen branch (l4 < 0 at l1 = 0.6, t = 0.3) fails the
+    /// point with an error naming l1 and the reason, instead of returning a period.
+    #[test]
+    fn non_closing_contour_is_a_clear_point_error() {
+        let p = params(0.6, 0.3, "period");
+        assert!(OctoPeriod::validate(&p).is_ok());
+        let err = OctoPeriod::run(&p, &ctx()).unwrap_err().0;
+        assert!(err.contains("l1") && err.contains("arc length outside"), "{err}");
+        assert_eq!(OctoPeriod::validate(&params(-0.1, 0.3, "period")).unwrap_err().0, "l1");
+        assert_eq!(OctoPeriod::validate(&params(0.3, 1.3, "period")).unwrap_err().0, "t0");
+        assert_eq!(OctoPeriod::validate(&params(0.3, 0.1, "nonsense")).unwrap_err().0, "mode");
+    }
+
+    /// A period point returns one row whose Thm 141 diagnostics vanish and the 48-copy cube cell.
+    #[test]
+    fn period_point_checks_thm_141_and_returns_the_cube_cell() {
+        let out = OctoPeriod::run(&params(0.3, 0.05, "period"), &ctx()).unwrap();
+        let (_, rows) = &out.tables[0];
+        let get = |k: &str| match rows[0].0.iter().find(|(c, _)| c == k) {
+            Some((_, crate::kind::Value::Float(v))) => *v,
+            _ => f64::NAN,
+        };
+        assert!(get("max_plane_spread") < 1e-12 && get("max_angle_error") < 1e-12);
+        assert!(get("closing_residual") < 1e-14);
+        match (&out.artefacts[0], &out.artefacts[1]) {
+            (Artefact::Mesh { faces: a, .. }, Artefact::Mesh { faces: b, .. }) => assert_eq!(48 * a.len(), b.len()),
+            _ => panic!("expected two meshes"),
+        }
+    }
+}

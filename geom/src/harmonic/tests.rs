@@ -89,3 +89,35 @@ fn s3_harmonic_maps_and_pinkall_polthier_monotonicity() {
     }
     patch.check_boundary_order(&pp.image).unwrap();
 }
+
+/// Def. 124 (2): interior vertices restricted to the great sphere S³ ∩ {w = 0} give the same
+/// harmonic map as free interior vertices when the boundary lies in that sphere (the free
+/// minimizer is symmetric under w ↦ −w), and they stay exactly in it.
+#[test]
+fn great_sphere_constraint_matches_the_symmetric_free_solution() {
+    use crate::s3::octant_triangle;
+    use crate::surfaces::triangle_polygon_mesh;
+    let patch = ContourPatch::place(&triangle_polygon_mesh(6).unwrap(), &octant_triangle().unwrap()).unwrap();
+    let w = domain_weights(&patch.mesh, &patch.positions).unwrap();
+    // perturb the interior inside the great S² (w = 0)
+    let start: Vec<DVec4> = patch
+        .positions
+        .iter()
+        .zip(&patch.constraints)
+        .enumerate()
+        .map(|(v, (&p, c))| match c {
+            S3Constraint::Free => (p + 0.05 * DVec4::new((v as f64).sin(), (v as f64).cos(), 0.3, 0.0)).normalize(),
+            _ => p,
+        })
+        .collect();
+    let sphere: Vec<S3Constraint> = patch
+        .constraints
+        .iter()
+        .map(|c| if *c == S3Constraint::Free { S3Constraint::GreatSphere(DVec4::W) } else { *c })
+        .collect();
+    let a = harmonic_map_s3(&patch.mesh, &w, &sphere, &start, HarmonicOptions::default()).unwrap();
+    let b = harmonic_map_s3(&patch.mesh, &w, &patch.constraints, &start, HarmonicOptions::default()).unwrap();
+    let diff = a.image.iter().zip(&b.image).map(|(p, q)| (*p - *q).length()).fold(0.0, f64::max);
+    assert!(diff < 1e-12, "{diff}");
+    assert!(a.image.iter().all(|p| p.w.abs() < 1e-16));
+}

@@ -15,6 +15,8 @@ pub mod conjugation;
 pub mod error;
 pub mod geometry;
 pub mod harmonic;
+pub mod hierarchy;
+pub mod hodge;
 pub mod io;
 pub mod linalg;
 pub mod mesh;

@@ -5,6 +5,8 @@ use std::marker::PhantomData;
 use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
 
 pub mod conjugation;
+pub mod hierarchy;
+pub mod hodge;
 pub mod octo_period;
 pub mod sleep;
 pub mod topology;
@@ -12,10 +14,12 @@ pub mod topology;
 /// Every registered kind, in the order `polycmc list` shows them.
 pub fn registry() -> Vec<&'static dyn DynKind> {
     vec![
-        &Adapter::<topology::Topology>(PhantomData),
-        &Adapter::<sleep::Sleep>(PhantomData),
-        &Adapter::<conjugation::Conjugation>(PhantomData),
-        &Adapter::<octo_period::OctoPeriod>(PhantomData),
+        &Adapter::<topology::Topology>(PhantomData),       // ch. 1
+        &Adapter::<conjugation::Conjugation>(PhantomData), // ch. 4–5
+        &Adapter::<octo_period::OctoPeriod>(PhantomData),  // ch. 5.6
+        &Adapter::<hodge::Hodge>(PhantomData),             // ch. 7
+        &Adapter::<hierarchy::Hierarchy>(PhantomData),     // ch. 8
+        &Adapter::<sleep::Sleep>(PhantomData),             // runner tests
     ]
 }
 

@@ -11,14 +11,17 @@
 //! The library does no file I/O, no printing and no CLI; every fallible function returns
 //! [`GeomError`].
 
+pub mod conjugation;
 pub mod error;
 pub mod geometry;
+pub mod harmonic;
 pub mod hierarchy;
 pub mod hodge;
 pub mod io;
 pub mod linalg;
 pub mod mesh;
 pub mod operators;
+pub mod s3;
 pub mod surfaces;
 
 pub use error::{GeomError, Result};

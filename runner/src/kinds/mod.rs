@@ -4,9 +4,11 @@ use std::marker::PhantomData;
 
 use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
 
+pub mod conjugation;
 pub mod harmonic_conjugate;
 pub mod hierarchy;
 pub mod hodge;
+pub mod octo_period;
 pub mod sleep;
 pub mod topology;
 
@@ -15,6 +17,8 @@ pub fn registry() -> Vec<&'static dyn DynKind> {
     vec![
         &Adapter::<topology::Topology>(PhantomData),                    // ch. 1
         &Adapter::<harmonic_conjugate::HarmonicConjugate>(PhantomData), // ch. 3
+        &Adapter::<conjugation::Conjugation>(PhantomData),              // ch. 4–5
+        &Adapter::<octo_period::OctoPeriod>(PhantomData),               // ch. 5.6
         &Adapter::<hodge::Hodge>(PhantomData),                          // ch. 7
         &Adapter::<hierarchy::Hierarchy>(PhantomData),                  // ch. 8
         &Adapter::<sleep::Sleep>(PhantomData),                          // runner tests

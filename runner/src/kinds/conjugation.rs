@@ -17,6 +17,7 @@ use geom::surfaces::{
 };
 use glam::{DMat3, DVec3, DVec4};
 
+use super::check::{in_range, one_of};
 use crate::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
 use crate::params;
 
@@ -48,16 +49,9 @@ impl ExperimentKind for Conjugation {
         120° (Fig. 5.5), discrete catenoid → non-conforming helicoid (Thm 103); one row per measured quantity";
 
     fn validate(p: &ConjugationParams) -> Result<(), (String, String)> {
-        if !CASES.contains(&p.case.as_str()) {
-            return Err(("case".into(), format!("unknown case `{}`; expected one of {}", p.case, CASES.join(", "))));
-        }
-        if !(2..=256).contains(&p.resolution) {
-            return Err(("resolution".into(), "must lie in 2..=256".into()));
-        }
-        if p.steps == 0 || p.steps > 5000 {
-            return Err(("steps".into(), "must lie in 1..=5000".into()));
-        }
-        Ok(())
+        one_of("case", &p.case, &CASES)?;
+        in_range("resolution", p.resolution, 2..=256)?;
+        in_range("steps", p.steps, 1..=5000)
     }
 
     fn run(p: &ConjugationParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {

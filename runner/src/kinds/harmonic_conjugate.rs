@@ -7,6 +7,7 @@ use glam::DVec3;
 use geom::hodge::{conjugate_harmonic, dirichlet_energy, harmonic_extension, FunctionSpace};
 use geom::surfaces;
 
+use super::check::in_range;
 use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
 use crate::params;
 
@@ -32,13 +33,8 @@ impl ExperimentKind for HarmonicConjugate {
         errors against Re z^k at vertices and Im z^k at edge midpoints under refinement";
 
     fn validate(p: &HarmonicConjugateParams) -> Result<(), (String, String)> {
-        if !(1..=8).contains(&p.power) {
-            return Err(("power".into(), "must be in 1..=8".into()));
-        }
-        if !(6..=2000).contains(&p.sectors) {
-            return Err(("sectors".into(), "must be in 6..=2000".into()));
-        }
-        Ok(())
+        in_range("power", p.power, 1..=8)?;
+        in_range("sectors", p.sectors, 6..=2000)
     }
 
     fn run(p: &HarmonicConjugateParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {

@@ -8,6 +8,7 @@ use geom::hodge::{self, CoexactSpace, CriticalKind, FaceField};
 use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 
+use super::check::{in_range, one_of, require};
 use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
 use crate::params;
 
@@ -48,29 +49,16 @@ impl ExperimentKind for Hodge {
         critical points of the potentials u and w as detected sources/sinks and vortices (§7.5, Figs. 7.1–7.2)";
 
     fn validate(p: &HodgeParams) -> Result<(), (String, String)> {
-        let one_of = |key: &str, v: &str, allowed: &[&str]| {
-            if allowed.contains(&v) {
-                Ok(())
-            } else {
-                Err((key.to_string(), format!("unknown {key} `{v}`; expected one of {}", allowed.join(", "))))
-            }
-        };
         one_of("surface", &p.surface, &["square", "torus", "pretzel", "icosphere"])?;
         one_of("field", &p.field, &["test", "rotation", "random"])?;
         one_of("space", &p.space, &["nonconforming", "conforming"])?;
-        if p.field == "test" && p.surface != "square" {
-            return Err((
-                "field".into(),
-                "the test field (source + vortex in the plane) needs surface = \"square\"".into(),
-            ));
-        }
-        if !(p.width > 0.0) {
-            return Err(("width".into(), "must be > 0".into()));
-        }
-        if p.resolution < 2 || (p.surface == "icosphere" && p.resolution > 7) {
-            return Err(("resolution".into(), "must be ≥ 2 (and ≤ 7 for the icosphere level)".into()));
-        }
-        Ok(())
+        require(
+            p.field != "test" || p.surface == "square",
+            "field",
+            "the test field (source + vortex in the plane) needs surface = \"square\"",
+        )?;
+        require(p.width > 0.0, "width", "must be > 0")?;
+        in_range("resolution", p.resolution, 2..=if p.surface == "icosphere" { 7 } else { 4096 })
     }
 
     fn run(p: &HodgeParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {

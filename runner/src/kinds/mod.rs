@@ -4,6 +4,7 @@ use std::marker::PhantomData;
 
 use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
 
+pub mod check;
 pub mod conjugation;
 pub mod harmonic_conjugate;
 pub mod hierarchy;

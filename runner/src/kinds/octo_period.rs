@@ -9,6 +9,7 @@ use geom::conjugation::{
 };
 use geom::s3::Branch;
 
+use super::check::{in_range, one_of, require};
 use crate::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
 use crate::params;
 
@@ -53,31 +54,16 @@ impl ExperimentKind for OctoPeriod {
         period per harmonic-map step, and the Brent root τ* / t* with the cube half-size H·a";
 
     fn validate(p: &OctoPeriodParams) -> Result<(), (String, String)> {
-        if !MODES.contains(&p.mode.as_str()) {
-            return Err(("mode".into(), format!("unknown mode `{}`; expected one of {}", p.mode, MODES.join(", "))));
-        }
+        one_of("mode", &p.mode, &MODES)?;
         Branch::parse(&p.branch).map_err(|e| ("branch".to_string(), e.to_string()))?;
-        if !(p.l1.is_finite() && p.l1 > 0.0 && p.l1 < 1.0) {
-            return Err(("l1".into(), "must lie in (0, 1)".into()));
-        }
-        if p.triangles < 7 {
-            return Err(("triangles".into(), "a pentagon needs at least 7 triangles".into()));
-        }
-        if p.steps == 0 {
-            return Err(("steps".into(), "at least one harmonic-map step".into()));
-        }
-        if !(p.tau >= 0.0 && p.tau <= 1.0) {
-            return Err(("tau".into(), "must lie in [0, 1]".into()));
-        }
+        require(p.l1.is_finite() && p.l1 > 0.0 && p.l1 < 1.0, "l1", "must lie in (0, 1)")?;
+        require(p.triangles >= 7, "triangles", "a pentagon needs at least 7 triangles")?;
+        require(p.steps > 0, "steps", "at least one harmonic-map step")?;
+        in_range("tau", p.tau, 0.0..=1.0)?;
         for (k, v) in [("t0", p.t0), ("t1", p.t1)] {
-            if !(v > 0.0 && v < 1.0) {
-                return Err((k.into(), "the handle ratio must lie in (0, 1)".into()));
-            }
+            require(v > 0.0 && v < 1.0, k, "the handle ratio must lie in (0, 1)")?;
         }
-        if !(p.tolerance > 0.0 && p.tolerance < 0.1) {
-            return Err(("tolerance".into(), "must lie in (0, 0.1)".into()));
-        }
-        Ok(())
+        require(p.tolerance > 0.0 && p.tolerance < 0.1, "tolerance", "must lie in (0, 0.1)")
     }
 
     fn run(p: &OctoPeriodParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {

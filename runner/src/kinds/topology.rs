@@ -5,6 +5,7 @@ use geom::geometry::{GaussBonnet, IntrinsicGeometry};
 use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 
+use super::check::{one_of, require};
 use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
 use crate::params;
 
@@ -38,22 +39,10 @@ impl ExperimentKind for Topology {
         Σ_int K + Σ_∂(π − θ) − 2πχ of generated surfaces and OBJ meshes (thesis §1.2, §1.4, Thm 20, Thm 42)";
 
     fn validate(p: &TopologyParams) -> Result<(), (String, String)> {
-        if !SURFACES.contains(&p.surface.as_str()) {
-            return Err((
-                "surface".into(),
-                format!("unknown surface `{}`; expected one of {}", p.surface, SURFACES.join(", ")),
-            ));
-        }
-        if p.surface == "obj" && p.path.is_empty() {
-            return Err(("path".into(), "surface = \"obj\" needs `path` to an OBJ file".into()));
-        }
-        if p.surface != "obj" && p.resolution == 0 {
-            return Err(("resolution".into(), "must be at least 1".into()));
-        }
-        if !(p.jitter >= 0.0 && p.jitter < 0.25) {
-            return Err(("jitter".into(), "must be in [0, 0.25) so that no triangle flips".into()));
-        }
-        Ok(())
+        one_of("surface", &p.surface, &SURFACES)?;
+        require(p.surface != "obj" || !p.path.is_empty(), "path", "surface = \"obj\" needs `path` to an OBJ file")?;
+        require(p.surface == "obj" || p.resolution > 0, "resolution", "must be at least 1")?;
+        require(p.jitter >= 0.0 && p.jitter < 0.25, "jitter", "must be in [0, 0.25) so that no triangle flips")
     }
 
     fn input_files(p: &TopologyParams) -> Vec<String> {

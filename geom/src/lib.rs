@@ -12,11 +12,13 @@
 //! [`GeomError`].
 
 pub mod error;
+pub mod geodesics;
 pub mod geometry;
 pub mod io;
 pub mod mesh;
 pub mod operators;
 pub mod surfaces;
+pub mod waves;
 
 pub use error::{GeomError, Result};
 pub use mesh::SurfaceMesh;

@@ -1,0 +1,30 @@
+//! Discrete straightest geodesics and everything built on them (thesis ch. 2.2–2.4): surface
+//! points, polyhedral tangent vectors with normalized angles, the straightest-geodesic initial
+//! value problem, discrete geodesic curvature with partial Gauss curvature and Gauss–Bonnet,
+//! parallel translation, and the geodesic Euler / Runge–Kutta integrators.
+//!
+//! Everything is intrinsic: each face is laid out isometrically in its own 2D chart
+//! ([`FaceCharts`]); geodesics are traced by unfolding across edges and by the angle-bisecting
+//! rule θ_l = θ_r = θ/2 at vertices. Ambient positions are only used to report 3D points.
+
+mod face_charts;
+pub mod geodesic_curvature;
+pub mod geodesic_integrators;
+pub mod parallel_translation;
+pub mod straightest_geodesic;
+pub mod surface_point;
+pub mod tangent_vector;
+
+pub use face_charts::FaceCharts;
+pub use geodesic_curvature::{GeodesicPolygon, PolygonCorner, RegionCurvature};
+pub use geodesic_integrators::{geodesic_euler, geodesic_runge_kutta, IntegratorStep, ProjectedField, TangentField};
+pub use parallel_translation::{holonomy, translate_along_straightest, Holonomy};
+pub use straightest_geodesic::{
+    straightest_geodesic, straightest_segment_between, trace, GeodesicTrace, Segment, StopReason, TraceEvent,
+    TraceOptions,
+};
+pub use surface_point::SurfacePoint;
+pub use tangent_vector::{Direction, TangentVector};
+
+#[cfg(test)]
+mod tests;

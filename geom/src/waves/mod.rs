@@ -1,1 +1,11 @@
-//! Geodesic flow (thesis §2.5): distance circles and branched wave textures.
+//! Geodesic flow (thesis §2.5): discrete distance circles of point waves and branched wave
+//! textures with their animation.
+
+pub mod distance_circles;
+pub mod texture_atlas;
+
+pub use distance_circles::{DistanceCircles, FrontStats, Origin, Particle, PathPiece, WaveParams};
+pub use texture_atlas::{AbstractTexel, BranchedTexture, TextureAtlas};
+
+#[cfg(test)]
+mod tests;

@@ -14,7 +14,9 @@
 pub mod error;
 pub mod geodesics;
 pub mod geometry;
+pub mod hodge;
 pub mod io;
+pub mod linalg;
 pub mod mesh;
 pub mod operators;
 pub mod surfaces;

@@ -4,11 +4,12 @@ use std::marker::PhantomData;
 
 use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
 
+pub mod sleep;
 pub mod topology;
 
 /// Every registered kind, in the order `polycmc list` shows them.
 pub fn registry() -> Vec<&'static dyn DynKind> {
-    vec![&Adapter::<topology::Topology>(PhantomData), &Adapter::<topology::Sleep>(PhantomData)]
+    vec![&Adapter::<topology::Topology>(PhantomData), &Adapter::<sleep::Sleep>(PhantomData)]
 }
 
 /// Looks a kind up by name.
@@ -38,6 +39,8 @@ pub trait DynKind: Send + Sync {
     /// Parses and validates a point's parameters and returns them canonicalized (defaults filled
     /// in, typed values re-serialized) — the form that is hashed and recorded.
     fn canonicalize(&self, table: &toml::Table) -> Result<toml::Table, ParamError>;
+    /// Input files of a point (see [`ExperimentKind::input_files`]).
+    fn input_files(&self, canonical: &toml::Table) -> Vec<String>;
     /// Runs a point from canonical parameters.
     fn run(&self, canonical: &toml::Table, ctx: &PointContext) -> Result<PointOutput, KindError>;
 }
@@ -48,7 +51,9 @@ impl<K: ExperimentKind> Adapter<K> {
     fn parse(table: &toml::Table) -> Result<K::Params, ParamError> {
         let params: K::Params = toml::Value::Table(table.clone()).try_into().map_err(|e: toml::de::Error| {
             let message = e.message().trim().to_string();
-            ParamError { key: backticked(&message).or_else(|| first_key_in_path(&e)), message }
+            let named = ["unknown field", "missing field"].iter().any(|m| message.starts_with(m));
+            let key = if named { backticked(&message) } else { K::Params::key_of_type_error(table) };
+            ParamError { key, message }
         })?;
         K::validate(&params).map_err(|(key, message)| ParamError { key: Some(key), message })?;
         Ok(params)
@@ -59,10 +64,6 @@ fn backticked(message: &str) -> Option<String> {
     let start = message.find('`')? + 1;
     let len = message[start..].find('`')?;
     Some(message[start..start + len].to_string())
-}
-
-fn first_key_in_path(_e: &toml::de::Error) -> Option<String> {
-    None
 }
 
 impl<K: ExperimentKind> DynKind for Adapter<K> {
@@ -84,6 +85,9 @@ impl<K: ExperimentKind> DynKind for Adapter<K> {
             Ok(toml::Value::Table(t)) => Ok(t),
             Ok(_) | Err(_) => Err(ParamError { key: None, message: "parameters do not serialize to a table".into() }),
         }
+    }
+    fn input_files(&self, canonical: &toml::Table) -> Vec<String> {
+        Self::parse(canonical).map(|p| K::input_files(&p)).unwrap_or_default()
     }
     fn run(&self, canonical: &toml::Table, ctx: &PointContext) -> Result<PointOutput, KindError> {
         let params = Self::parse(canonical).map_err(|e| KindError(e.message))?;

@@ -10,5 +10,6 @@ pub mod exec;
 pub mod kind;
 pub mod kinds;
 pub mod output;
+pub mod render;
 pub mod slurm;
 pub mod sweep;

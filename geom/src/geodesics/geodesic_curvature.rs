@@ -133,6 +133,51 @@ impl GeodesicPolygon {
         Ok(poly)
     }
 
+    /// Corners of a geodesic "circle" polygon around vertex `centre`: the end points of the
+    /// straightest geodesics of length `radius` leaving `centre` at the normalized angles
+    /// 2π(j + 0.37)/m (Def. 43); with `snap` each is replaced by the nearest vertex of its face
+    /// (a polygon through vertices). Repeated consecutive corners are dropped.
+    pub fn ring_corners(
+        s: &FaceCharts,
+        centre: VertexId,
+        radius: f64,
+        m: usize,
+        snap: bool,
+    ) -> Result<Vec<SurfacePoint>> {
+        crate::error::require_positive("radius", radius)?;
+        crate::error::require_at_least("corners", m, 3)?;
+        if centre >= s.mesh.vertex_count() {
+            return Err(GeomError::InvalidParameter {
+                name: "centre",
+                value: centre.to_string(),
+                reason: "vertex index out of range".into(),
+            });
+        }
+        let opts = super::TraceOptions { record: false, ..Default::default() };
+        let mut out: Vec<SurfacePoint> = Vec::new();
+        for j in 0..m {
+            let t = TangentVector::at_vertex_normalized(s, centre, TAU * (j as f64 + 0.37) / m as f64);
+            let tr = super::trace(s, &t, radius, &opts)?;
+            let p = if snap {
+                let (f, _) = tr.end.point.in_some_face(s);
+                let q = tr.end.point.ambient(s);
+                let mut best = s.mesh.face(f)[0];
+                for v in s.mesh.face(f) {
+                    if s.positions[v].distance(q) < s.positions[best].distance(q) {
+                        best = v;
+                    }
+                }
+                SurfacePoint::Vertex(best)
+            } else {
+                tr.end.point
+            };
+            if out.last() != Some(&p) && out.first() != Some(&p) {
+                out.push(p);
+            }
+        }
+        Ok(out)
+    }
+
     /// Curve angles at corner i: incoming side i−1, outgoing side i.
     fn corner_angles(&self, s: &FaceCharts, i: usize, point: SurfacePoint) -> Result<PolygonCorner> {
         let n = self.sides.len();

@@ -4,12 +4,17 @@ use std::marker::PhantomData;
 
 use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
 
+pub mod geodesics;
 pub mod sleep;
 pub mod topology;
 
 /// Every registered kind, in the order `polycmc list` shows them.
 pub fn registry() -> Vec<&'static dyn DynKind> {
-    vec![&Adapter::<topology::Topology>(PhantomData), &Adapter::<sleep::Sleep>(PhantomData)]
+    vec![
+        &Adapter::<topology::Topology>(PhantomData),
+        &Adapter::<sleep::Sleep>(PhantomData),
+        &Adapter::<geodesics::Geodesics>(PhantomData),
+    ]
 }
 
 /// Looks a kind up by name.

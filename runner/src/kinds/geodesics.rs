@@ -1,0 +1,318 @@
+//! `geodesics`: straightest geodesics on polyhedral surfaces (thesis ch. 2.2–2.4) — the discrete
+//! Gauss–Bonnet theorem for geodesic polygons (Thm 42 with partial curvature, Def. 41), the
+//! holonomy of parallel translation (Lemma 47), straight lines on a flat patch (Def. 34), and the
+//! convergence of the geodesic Euler and Runge–Kutta integrators (Alg. 48, 49; Fig. 2.9).
+
+use std::f64::consts::TAU;
+
+use geom::geodesics::geodesic_integrators::{geodesic_euler, geodesic_runge_kutta, IntegratorStep, ProjectedField};
+use geom::geodesics::straightest_geodesic::chart_to_ambient;
+use geom::geodesics::{
+    holonomy, straightest_geodesic, Direction, FaceCharts, GeodesicPolygon, StopReason, SurfacePoint, TangentVector,
+};
+use geom::surfaces::{self, DiagonalPattern};
+use geom::Surface;
+use glam::{DVec2, DVec3};
+
+use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use crate::params;
+
+params! {
+    /// Parameters of the `geodesics` kind.
+    pub struct GeodesicsParams {
+        /// What to compute: gauss_bonnet (geodesic polygons: Thm 42 and Lemma 47), integrators
+        /// (Euler / Runge–Kutta error on the rotation field of the icosphere), flat_lines
+        /// (straightness on a flat patch).
+        study: String = "gauss_bonnet".to_string(),
+        /// Test surface: square (4×4 patch), icosphere (R = 1), torus (R = 3, r = 1), cube (edge 2),
+        /// pretzel (voxel genus 2, exact corners), pretzel_smooth (3 smoothing steps).
+        surface: String = "cube".to_string(),
+        /// Resolution: grid squares per side (square), subdivision level (icosphere), tube
+        /// segments (torus; 3× as many around the axis), squares per cube edge (cube, pretzel).
+        resolution: usize = 6,
+        /// gauss_bonnet: geodesic radius of the ring polygons around the centre vertices.
+        radius: f64 = 0.6,
+        /// gauss_bonnet: corners per polygon.
+        corners: usize = 10,
+        /// gauss_bonnet: snap corners to vertices (polygons through vertices).
+        snap: bool = false,
+        /// gauss_bonnet: number of polygons (centres drawn with a fixed seed).
+        polygons: usize = 8,
+        /// Seed of the deterministic centre / start choice.
+        seed: u64 = 1,
+        /// integrators: euler or rk4.
+        method: String = "rk4".to_string(),
+        /// integrators: steps per revolution n (h = 2π/n).
+        steps: usize = 12,
+        /// integrators: latitude of the start point in degrees.
+        latitude_deg: f64 = 30.0,
+        /// flat_lines: number of random geodesics.
+        lines: usize = 200,
+    }
+}
+
+/// The geodesics kind.
+pub struct Geodesics;
+
+const STUDIES: [&str; 3] = ["gauss_bonnet", "integrators", "flat_lines"];
+
+impl ExperimentKind for Geodesics {
+    type Params = GeodesicsParams;
+    const NAME: &'static str = "geodesics";
+    const DOC: &'static str = "Straightest geodesics (thesis ch. 2.2–2.4): Gauss–Bonnet for geodesic polygons with \
+        partial curvature (Thm 42), holonomy of parallel translation (Lemma 47), straight lines on a flat patch, and \
+        geodesic Euler / Runge–Kutta convergence on the rotation field of an icosphere (Alg. 48/49, Fig. 2.9)";
+
+    fn validate(p: &GeodesicsParams) -> Result<(), (String, String)> {
+        if !STUDIES.contains(&p.study.as_str()) {
+            return Err((
+                "study".into(),
+                format!("unknown study `{}`; expected one of {}", p.study, STUDIES.join(", ")),
+            ));
+        }
+        check_surface(&p.surface, p.resolution)?;
+        if !(p.radius.is_finite() && p.radius > 0.0) {
+            return Err(("radius".into(), "must be a finite number > 0".into()));
+        }
+        if p.corners < 3 {
+            return Err(("corners".into(), "a polygon needs at least 3 corners".into()));
+        }
+        if !["euler", "rk4"].contains(&p.method.as_str()) {
+            return Err(("method".into(), format!("unknown method `{}`; expected euler or rk4", p.method)));
+        }
+        if p.steps == 0 {
+            return Err(("steps".into(), "must be at least 1".into()));
+        }
+        if !(p.latitude_deg.abs() < 89.0) {
+            return Err(("latitude_deg".into(), "must lie in (−89°, 89°)".into()));
+        }
+        if p.study == "integrators" && p.surface != "icosphere" {
+            return Err(("surface".into(), "the integrators study uses the rotation field of the icosphere".into()));
+        }
+        if p.study == "flat_lines" && p.surface != "square" {
+            return Err(("surface".into(), "the flat_lines study needs the flat square".into()));
+        }
+        Ok(())
+    }
+
+    fn run(p: &GeodesicsParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
+        let surface = build_surface(&p.surface, p.resolution)?;
+        let s = FaceCharts::new(&surface)?;
+        let mut out = PointOutput::default();
+        match p.study.as_str() {
+            "gauss_bonnet" => gauss_bonnet(p, &s, &mut out)?,
+            "integrators" => integrators(p, &s, &mut out)?,
+            _ => flat_lines(p, &s, &mut out)?,
+        }
+        Ok(out)
+    }
+}
+
+/// The test surfaces shared by the geodesic and wave kinds.
+pub const SURFACES: [&str; 6] = ["square", "icosphere", "torus", "cube", "pretzel", "pretzel_smooth"];
+
+/// Rejects unknown surfaces and resolutions out of range.
+pub fn check_surface(surface: &str, resolution: usize) -> Result<(), (String, String)> {
+    if !SURFACES.contains(&surface) {
+        return Err((
+            "surface".into(),
+            format!("unknown surface `{surface}`; expected one of {}", SURFACES.join(", ")),
+        ));
+    }
+    let max = if surface == "icosphere" { 8 } else { 400 };
+    if resolution == 0 || resolution > max {
+        return Err(("resolution".into(), format!("must be in 1..={max} for {surface}")));
+    }
+    if surface == "torus" && resolution < 3 {
+        return Err(("resolution".into(), "the torus needs at least 3 tube segments".into()));
+    }
+    Ok(())
+}
+
+/// Builds a test surface (see [`GeodesicsParams::surface`]).
+pub fn build_surface(surface: &str, n: usize) -> Result<Surface, KindError> {
+    Ok(match surface {
+        "square" => surfaces::rectangle_grid(4.0, 4.0, n, n, DiagonalPattern::Alternating)?,
+        "icosphere" => surfaces::icosphere(1.0, n)?,
+        "torus" => surfaces::torus(3.0, 1.0, 3 * n, n)?,
+        "cube" => surfaces::cube(2.0, n)?,
+        "pretzel" => surfaces::pretzel(1.0, n, 0)?,
+        "pretzel_smooth" => surfaces::pretzel(1.0, n, 3)?,
+        other => return Err(KindError(format!("unknown surface `{other}`"))),
+    })
+}
+
+/// SplitMix64 numbers in [0, 1).
+pub struct Rng(pub u64);
+impl Rng {
+    /// Next number.
+    pub fn next_f64(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+fn gauss_bonnet(p: &GeodesicsParams, s: &FaceCharts, out: &mut PointOutput) -> Result<(), KindError> {
+    let chi_surface = s.mesh.euler_characteristic();
+    let mut rng = Rng(p.seed);
+    let (mut done, mut attempts) = (0usize, 0usize);
+    while done < p.polygons && attempts < 50 * p.polygons {
+        attempts += 1;
+        // The first ring surrounds the vertex of largest |K| (a cube or pretzel corner), the
+        // others random vertices.
+        let centre = if attempts == 1 {
+            (0..s.mesh.vertex_count())
+                .filter(|&v| !s.is_boundary_vertex(v))
+                .max_by(|&a, &b| s.angle_excess(a).abs().total_cmp(&s.angle_excess(b).abs()))
+                .unwrap_or(0)
+        } else {
+            ((rng.next_f64() * s.mesh.vertex_count() as f64) as usize).min(s.mesh.vertex_count() - 1)
+        };
+        // Keep the rings simple: no other cone point of large curvature inside (Fig. 2.13,
+        // Lemma 37.4); the centre itself may be one.
+        let c = s.positions[centre];
+        let crowded = (0..s.mesh.vertex_count())
+            .any(|v| v != centre && s.angle_excess(v).abs() > 0.3 && s.positions[v].distance(c) < 1.2 * p.radius);
+        if crowded || s.is_boundary_vertex(centre) {
+            continue;
+        }
+        let corners = GeodesicPolygon::ring_corners(s, centre, p.radius, p.corners, p.snap)?;
+        let reversed: Vec<SurfacePoint> = corners.iter().rev().copied().collect();
+        let (Ok(poly), Ok(back)) = (GeodesicPolygon::through(s, &corners), GeodesicPolygon::through(s, &reversed))
+        else {
+            continue; // a corner in the shadow of a hyperbolic vertex (Lemma 37.4)
+        };
+        let (Ok(region), Ok(complement)) = (poly.left_region(s), back.left_region(s)) else { continue };
+        let hol = holonomy(s, &poly, 0.3)?;
+        let expected = TAU - region.interior_curvature - region.partial_curvature;
+        let passages: usize = poly.sides.iter().map(|t| t.vertices_passed).sum();
+        let vertex_corners = corners.iter().filter(|c| matches!(c, SurfacePoint::Vertex(_))).count();
+        out.push(
+            "polygons",
+            Row::new()
+                .int("polygon", done as i64)
+                .int("centre", centre as i64)
+                .float("centre_curvature", s.angle_excess(centre))
+                .int("corners", corners.len() as i64)
+                .int("vertex_corners", vertex_corners as i64)
+                .int("side_vertex_passages", passages as i64)
+                .int("interior_vertices", region.interior_vertices.len() as i64)
+                .float("interior_curvature", region.interior_curvature)
+                .float("partial_curvature", region.partial_curvature)
+                .float("geodesic_curvature", region.geodesic_curvature)
+                .float("gauss_bonnet_residual", region.gauss_bonnet_residual(1))
+                .float("complement_residual", complement.gauss_bonnet_residual(chi_surface - 1))
+                .float("holonomy_defect", hol.defect())
+                .float("holonomy_error", hol.defect() - expected),
+        );
+        done += 1;
+    }
+    if done == 0 {
+        return Err(KindError(format!(
+            "no admissible polygon of radius {} found on {} after {attempts} attempts",
+            p.radius, p.surface
+        )));
+    }
+    Ok(())
+}
+
+fn integrators(p: &GeodesicsParams, s: &FaceCharts, out: &mut PointOutput) -> Result<(), KindError> {
+    let field = ProjectedField(|x: DVec3| DVec3::Z.cross(x));
+    let lat = p.latitude_deg.to_radians();
+    let p0 = DVec3::new(lat.cos(), 0.0, lat.sin());
+    let face = (0..s.mesh.face_count())
+        .min_by(|&a, &b| {
+            let ca = s.ambient(a, s.chart_point(a, [1.0 / 3.0; 3]));
+            let cb = s.ambient(b, s.chart_point(b, [1.0 / 3.0; 3]));
+            ca.distance(p0).total_cmp(&cb.distance(p0))
+        })
+        .unwrap_or(0);
+    let y0 = IntegratorStep { face, p: s.chart_point(face, [1.0 / 3.0; 3]) };
+    let h = TAU / p.steps as f64;
+    let ys = if p.method == "euler" {
+        geodesic_euler(s, &field, y0, h, p.steps)?
+    } else {
+        geodesic_runge_kutta(s, &field, y0, h, p.steps)?
+    };
+    let start = y0.ambient(s).normalize();
+    let end = ys.last().map(|y| y.ambient(s).normalize()).unwrap_or(start);
+    let mean_edge = s.geometry.edge_lengths.iter().sum::<f64>() / s.geometry.edge_lengths.len() as f64;
+    out.push(
+        "integrator",
+        Row::new()
+            .text("method", p.method.as_str())
+            .int("n", p.steps as i64)
+            .float("h", h)
+            .float("step_length", h * lat.cos())
+            .float("mean_edge", mean_edge)
+            .float("error", end.distance(start)),
+    );
+    Ok(())
+}
+
+fn flat_lines(p: &GeodesicsParams, s: &FaceCharts, out: &mut PointOutput) -> Result<(), KindError> {
+    let mut rng = Rng(p.seed);
+    let (mut worst_dev, mut worst_len, mut vertices) = (0.0f64, 0.0f64, 0usize);
+    for k in 0..p.lines {
+        // Every other line starts at a vertex, so that lines run through vertices.
+        let start = if k % 2 == 0 {
+            let v = ((rng.next_f64() * s.mesh.vertex_count() as f64) as usize).min(s.mesh.vertex_count() - 1);
+            let w = ((rng.next_f64() * s.mesh.vertex_count() as f64) as usize).min(s.mesh.vertex_count() - 1);
+            if s.is_boundary_vertex(v) || v == w {
+                continue;
+            }
+            if k % 4 == 0 {
+                // Aimed at another grid vertex: a line of rational slope through more vertices.
+                TangentVector::from_ambient(s, SurfacePoint::Vertex(v), s.positions[w] - s.positions[v])
+            } else {
+                TangentVector::at_vertex_normalized(s, v, TAU * rng.next_f64())
+            }
+        } else {
+            let f = ((rng.next_f64() * s.mesh.face_count() as f64) as usize).min(s.mesh.face_count() - 1);
+            let (a, b) = (rng.next_f64(), rng.next_f64());
+            let (a, b) = if a + b > 1.0 { (1.0 - a, 1.0 - b) } else { (a, b) };
+            TangentVector {
+                point: SurfacePoint::Face { face: f, bary: [1.0 - a - b, a, b] },
+                direction: Direction::Face { face: f, dir: DVec2::from_angle(TAU * rng.next_f64()) },
+            }
+        };
+        let tr = straightest_geodesic(s, &start, 100.0)?;
+        let first = tr.segments.first().map(|g| (g.face, g.b - g.a)).unwrap_or((0, DVec2::X));
+        let d = chart_to_ambient(s, first.0, first.1.normalize_or_zero());
+        let p0 = start.point.ambient(s);
+        for q in tr.ambient_points(s) {
+            worst_dev = worst_dev.max(((q - p0) - (q - p0).dot(d) * d).length());
+        }
+        let boundary = matches!(tr.stop, StopReason::BoundaryEdge { .. } | StopReason::BoundaryVertex { .. });
+        let exact = ray_to_square_boundary(p0, d, 4.0);
+        if boundary {
+            worst_len = worst_len.max((tr.length - exact).abs());
+        }
+        vertices += tr.vertices_passed;
+    }
+    out.push(
+        "flat_lines",
+        Row::new()
+            .int("lines", p.lines as i64)
+            .int("vertex_passages", vertices as i64)
+            .float("max_deviation", worst_dev)
+            .float("max_length_error", worst_len),
+    );
+    Ok(())
+}
+
+fn ray_to_square_boundary(p: DVec3, d: DVec3, size: f64) -> f64 {
+    let axis = |x: f64, dx: f64| {
+        if dx > 0.0 {
+            (size - x) / dx
+        } else if dx < 0.0 {
+            -x / dx
+        } else {
+            f64::INFINITY
+        }
+    };
+    axis(p.x, d.x).min(axis(p.y, d.y))
+}

@@ -575,42 +575,38 @@ impl DistanceCircles {
                 gaps.push(self.param_gap(a.origin, a.param, b.param).abs());
             }
         }
-        // Signed stretch over spans of 4 regular links (wide enough to average out the local
-        // crossing of two geodesics straddling a vertex): the chord projected on the front's
-        // tangent (left of the propagation direction) per unit of initial angle, relative to the
-        // flat value.
-        let mut sorted = gaps.clone();
-        sorted.sort_by(f64::total_cmp);
-        let median = sorted.get(sorted.len() / 2).copied().unwrap_or(0.0);
+        // Signed stretch over spans of initial angle ≥ 2π/32 (wide enough to average out the
+        // local crossing of geodesics straddling a vertex of sub-threshold curvature): the chord
+        // projected on the front's tangent (left of the propagation direction) per unit of initial
+        // angle, relative to the flat value. Negative after a conjugate point (a fold).
+        let _ = &gaps;
+        const SPAN: f64 = TAU / 32.0;
         let mut min_stretch = f64::INFINITY;
-        const SPAN: usize = 4;
-        for i in 0..n {
-            let ids: Vec<usize> = (0..=SPAN).map(|k| (i + k) % n).collect();
-            let a = self.front[ids[0]];
-            let b = self.front[ids[SPAN]];
-            let mid = self.front[ids[SPAN / 2]];
-            if n < 2 * SPAN
-                || (0..SPAN).any(|k| self.broken[ids[k]])
-                || ids.iter().any(|&k| self.front[k].origin != a.origin || self.front[k].stopped)
-            {
-                continue;
-            }
-            let gap: f64 = (0..SPAN)
-                .map(|k| self.param_gap(a.origin, self.front[ids[k]].param, self.front[ids[k + 1]].param))
-                .sum();
-            if gap.abs() < 0.25 * median * SPAN as f64 || gap == 0.0 {
-                continue;
-            }
+        let mut i = 0;
+        while i < n && n >= 8 {
+            let a = self.front[i];
             let origin = &self.origins[a.origin as usize];
             let flat = (self.t - origin.t0) * if a.origin == 0 { origin.theta / TAU } else { 1.0 };
-            if flat <= 0.0 {
-                continue;
+            let (mut k, mut gap, mut ok) = (i, 0.0f64, true);
+            while gap.abs() < SPAN {
+                let next = (k + 1) % n;
+                let b = self.front[next];
+                if self.broken[k] || b.origin != a.origin || b.stopped || next == i {
+                    ok = false;
+                    break;
+                }
+                gap += self.param_gap(a.origin, self.front[k].param, b.param);
+                k = next;
             }
-            let [x, y, z] = s.mesh.face(mid.face).map(|v| s.positions[v]);
-            let nrm = (y - x).cross(z - x).normalize_or_zero();
-            let tangent = nrm.cross(chart_to_ambient(s, mid.face, mid.d));
-            let signed = (b.x - a.x).dot(tangent) / gap;
-            min_stretch = min_stretch.min(signed / flat);
+            if ok && flat > 0.0 && !a.stopped {
+                let b = self.front[k];
+                let mid = self.front[(i + (k + n - i) % n / 2) % n];
+                let [x, y, z] = s.mesh.face(mid.face).map(|v| s.positions[v]);
+                let nrm = (y - x).cross(z - x).normalize_or_zero();
+                let tangent = nrm.cross(chart_to_ambient(s, mid.face, mid.d));
+                min_stretch = min_stretch.min((b.x - a.x).dot(tangent) / gap / flat);
+            }
+            i += 1;
         }
         FrontStats {
             t: self.t,

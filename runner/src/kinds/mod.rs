@@ -7,6 +7,7 @@ use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, Poi
 pub mod geodesics;
 pub mod sleep;
 pub mod topology;
+pub mod wave_textures;
 
 /// Every registered kind, in the order `polycmc list` shows them.
 pub fn registry() -> Vec<&'static dyn DynKind> {
@@ -14,6 +15,7 @@ pub fn registry() -> Vec<&'static dyn DynKind> {
         &Adapter::<topology::Topology>(PhantomData),
         &Adapter::<sleep::Sleep>(PhantomData),
         &Adapter::<geodesics::Geodesics>(PhantomData),
+        &Adapter::<wave_textures::WaveTextures>(PhantomData),
     ]
 }
 

@@ -1,0 +1,324 @@
+//! `wave_textures`: point waves on polyhedral surfaces as discrete distance circles and branched
+//! texture maps (thesis §2.5, Figs. 2.10, 2.11/2.14, 2.13, 2.17): per-front statistics, the
+//! injectivity radius (first self-hit) and the first conjugate point of the source, the
+//! stack-height atlas (EXR + PNG), animation frames w = Σ_sheets cos(2π(t̄ − τ)/λ) (EXR + PNG),
+//! and rendered views of the textured surface.
+
+use std::f64::consts::{PI, TAU};
+use std::time::Instant;
+
+use geom::geodesics::{FaceCharts, SurfacePoint};
+use geom::waves::texture_atlas::build_wave_texture;
+use geom::waves::{BranchedTexture, DistanceCircles, TextureAtlas, WaveParams};
+use glam::DVec3;
+
+use super::geodesics::{build_surface, check_surface};
+use crate::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use crate::params;
+use crate::render::{self, Camera, RenderOptions, Shading};
+
+params! {
+    /// Parameters of the `wave_textures` kind.
+    pub struct WaveTexturesParams {
+        /// Test surface: square (4×4), icosphere (R = 1), torus (R = 3, r = 1), cube (edge 2),
+        /// pretzel, pretzel_smooth (see the `geodesics` kind).
+        surface: String = "cube".to_string(),
+        /// Resolution (as in the `geodesics` kind).
+        resolution: usize = 8,
+        /// Source: the mesh vertex (source_on = "vertex") or face (source_on = "face", its
+        /// centroid) nearest to (source_x, source_y, source_z).
+        source_on: String = "vertex".to_string(),
+        /// Source point x.
+        source_x: f64 = 0.0,
+        /// Source point y.
+        source_y: f64 = 0.0,
+        /// Source point z.
+        source_z: f64 = 1.0,
+        /// Time step Δt between fronts.
+        dt: f64 = 0.05,
+        /// Final time (steps = ⌈t_max/Δt⌉).
+        t_max: f64 = 2.8,
+        /// Initial number of particles.
+        initial_particles: usize = 32,
+        /// Largest distance between neighbouring particles (0: half a texel, as the texture needs).
+        spacing: f64 = 0.0,
+        /// Vertex curvature K above which the front branches at a straddled vertex (§2.5.2).
+        branch_curvature: f64 = 0.5,
+        /// Self-hit distance (0: 2Δt).
+        hit_distance: f64 = 0.0,
+        /// Base texel size δ (world units).
+        texel: f64 = 0.025,
+        /// Atlas width in texels.
+        atlas_width: u32 = 1024,
+        /// Number of animation frames (phases τ = k λ / frames).
+        frames: usize = 4,
+        /// Wave length λ of the animation.
+        wavelength: f64 = 0.25,
+        /// Rendered image size in pixels (square); 0 disables rendering.
+        image_size: u32 = 512,
+        /// Camera azimuth around the z-axis in degrees.
+        view_azimuth_deg: f64 = 35.0,
+        /// Camera elevation in degrees.
+        view_elevation_deg: f64 = 30.0,
+        /// Camera distance in units of the bounding-sphere radius.
+        view_distance: f64 = 3.2,
+        /// Vertical field of view in degrees.
+        fov_deg: f64 = 40.0,
+    }
+}
+
+/// The wave_textures kind.
+pub struct WaveTextures;
+
+impl ExperimentKind for WaveTextures {
+    type Params = WaveTexturesParams;
+    const NAME: &'static str = "wave_textures";
+    const DOC: &'static str = "Point waves (thesis §2.5): discrete distance circles with exact refinement and \
+        branching at vertices, front statistics, injectivity radius and first conjugate point; branched texture map \
+        (stacks of (α, t) texels over an isometric atlas of texel size δ), animation frames and rendered views \
+        (Figs. 2.10, 2.11/2.14, 2.13, 2.17)";
+
+    fn validate(p: &WaveTexturesParams) -> Result<(), (String, String)> {
+        check_surface(&p.surface, p.resolution)?;
+        if !["vertex", "face"].contains(&p.source_on.as_str()) {
+            return Err(("source_on".into(), "must be \"vertex\" or \"face\"".into()));
+        }
+        for (k, v) in [("source_x", p.source_x), ("source_y", p.source_y), ("source_z", p.source_z)] {
+            if !v.is_finite() {
+                return Err((k.into(), "must be finite".into()));
+            }
+        }
+        let positive = [("dt", p.dt), ("t_max", p.t_max), ("texel", p.texel), ("wavelength", p.wavelength)];
+        for (k, v) in positive {
+            if !(v.is_finite() && v > 0.0) {
+                return Err((k.into(), "must be a finite number > 0".into()));
+            }
+        }
+        if p.t_max / p.dt > 100_000.0 {
+            return Err(("dt".into(), "more than 10⁵ steps".into()));
+        }
+        if !(p.spacing >= 0.0 && p.hit_distance >= 0.0) {
+            return Err(("spacing".into(), "spacing and hit_distance must be ≥ 0".into()));
+        }
+        if p.initial_particles < 3 {
+            return Err(("initial_particles".into(), "must be at least 3".into()));
+        }
+        if !(64..=16384).contains(&p.atlas_width) {
+            return Err(("atlas_width".into(), "must be in 64..=16384".into()));
+        }
+        if p.image_size > 4096 {
+            return Err(("image_size".into(), "must be at most 4096".into()));
+        }
+        if !(p.view_distance > 1.0 && p.fov_deg > 1.0 && p.fov_deg < 170.0) {
+            return Err(("view_distance".into(), "view_distance must be > 1 and fov_deg in (1, 170)".into()));
+        }
+        Ok(())
+    }
+
+    fn run(p: &WaveTexturesParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
+        let surface = build_surface(&p.surface, p.resolution)?;
+        let s = FaceCharts::new(&surface)?;
+        let source = locate_source(&s, p);
+        let spacing = if p.spacing > 0.0 { p.spacing } else { 0.5 * p.texel };
+        let steps = (p.t_max / p.dt).ceil() as usize;
+        let params = WaveParams {
+            dt: p.dt,
+            steps,
+            initial_particles: p.initial_particles,
+            max_spacing: spacing,
+            min_spacing: 0.2 * spacing,
+            min_angle: 1e-9,
+            branch_curvature: p.branch_curvature,
+            max_particles: 2_000_000,
+            hit_distance: if p.hit_distance > 0.0 { p.hit_distance } else { 2.0 * p.dt },
+        };
+        let clock = Instant::now();
+        let mut wave = DistanceCircles::new(&s, source, params)?;
+        let atlas = TextureAtlas::new(&s, p.texel, p.atlas_width)?;
+        let tex = build_wave_texture(&s, &mut wave, atlas)?;
+        let seconds = clock.elapsed().as_secs_f64();
+
+        let mut out = PointOutput::default();
+        front_rows(p, &wave, &mut out);
+        source_row(p, &s, source, &wave, &tex, seconds, &mut out);
+        atlas_artefacts(p, &tex, &mut out);
+        if p.image_size > 0 {
+            render_views(p, &surface, &s, &tex, &mut out);
+        }
+        Ok(out)
+    }
+}
+
+fn locate_source(s: &FaceCharts, p: &WaveTexturesParams) -> SurfacePoint {
+    let q = DVec3::new(p.source_x, p.source_y, p.source_z);
+    if p.source_on == "vertex" {
+        let v = (0..s.mesh.vertex_count())
+            .filter(|&v| !s.is_boundary_vertex(v))
+            .min_by(|&a, &b| s.positions[a].distance(q).total_cmp(&s.positions[b].distance(q)))
+            .unwrap_or(0);
+        SurfacePoint::Vertex(v)
+    } else {
+        let f = (0..s.mesh.face_count())
+            .min_by(|&a, &b| {
+                let ca = SurfacePoint::face_centroid(a).ambient(s);
+                let cb = SurfacePoint::face_centroid(b).ambient(s);
+                ca.distance(q).total_cmp(&cb.distance(q))
+            })
+            .unwrap_or(0);
+        SurfacePoint::face_centroid(f)
+    }
+}
+
+/// Exact reference front lengths where they are known: 2πt on the flat square, 2π sin t on the
+/// unit sphere (NaN elsewhere).
+fn reference_length(surface: &str, t: f64) -> f64 {
+    match surface {
+        "square" => TAU * t,
+        "icosphere" if t <= PI => TAU * t.sin(),
+        _ => f64::NAN,
+    }
+}
+
+fn front_rows(p: &WaveTexturesParams, wave: &DistanceCircles, out: &mut PointOutput) {
+    for (j, st) in wave.stats.iter().enumerate() {
+        out.push(
+            "fronts",
+            Row::new()
+                .int("front", j as i64)
+                .float("t", st.t)
+                .int("particles", st.particles as i64)
+                .float("length", st.length)
+                .float("reference_length", reference_length(&p.surface, st.t))
+                .int("branch_events", st.branch_events as i64)
+                .int("broken_links", st.broken_links as i64)
+                .float("min_stretch", st.min_stretch),
+        );
+    }
+}
+
+fn source_row(
+    p: &WaveTexturesParams,
+    s: &FaceCharts,
+    source: SurfacePoint,
+    wave: &DistanceCircles,
+    tex: &BranchedTexture,
+    seconds: f64,
+    out: &mut PointOutput,
+) {
+    let x = source.ambient(s);
+    let areas = tex.area_by_height();
+    let area = |h: usize| areas.get(h).copied().unwrap_or(0.0);
+    let hit = wave.first_self_hit_point.unwrap_or(DVec3::splat(f64::NAN));
+    let max_particles = wave.stats.iter().map(|st| st.particles).max().unwrap_or(0);
+    let (kind, id) = match source {
+        SurfacePoint::Vertex(v) => ("vertex", v),
+        SurfacePoint::Face { face, .. } => ("face", face),
+        SurfacePoint::Edge { halfedge, .. } => ("edge", halfedge),
+    };
+    out.push(
+        "source",
+        Row::new()
+            .text("source_kind", kind)
+            .int("source_id", id as i64)
+            .float("source_px", x.x)
+            .float("source_py", x.y)
+            .float("source_pz", x.z)
+            .int("fronts", wave.stats.len() as i64)
+            .int("max_particles", max_particles as i64)
+            .int("branch_events", wave.branch_vertices.len() as i64)
+            .float("first_branch_time", wave.branch_vertices.iter().map(|b| b.1).fold(f64::NAN, f64::min))
+            .float("injectivity_radius", wave.first_self_hit.unwrap_or(f64::NAN))
+            .float("self_hit_x", hit.x)
+            .float("self_hit_y", hit.y)
+            .float("self_hit_z", hit.z)
+            .float("first_conjugate", wave.first_conjugate.unwrap_or(f64::NAN))
+            .int("atlas_width", tex.atlas.width as i64)
+            .int("atlas_height", tex.atlas.height as i64)
+            .int("base_texels", tex.atlas.base_texel_count() as i64)
+            .float("area_h0", area(0))
+            .float("area_h1", area(1))
+            .float("area_h2", area(2))
+            .float("area_h3", area(3))
+            .float("area_h4_or_more", areas.iter().skip(4).fold(0.0, |a, b| a + b))
+            .int("max_height", areas.len().saturating_sub(1) as i64)
+            .float("wedge_area_cube", if p.surface == "cube" { PI * (p.t_max - 2f64.sqrt()).powi(2) } else { f64::NAN })
+            .float("seconds", seconds),
+    );
+}
+
+fn atlas_artefacts(p: &WaveTexturesParams, tex: &BranchedTexture, out: &mut PointOutput) {
+    let (w, h) = (tex.atlas.width, tex.atlas.height);
+    let heights = tex.stack_heights();
+    out.artefact(Artefact::Exr {
+        name: "stack_heights".into(),
+        width: w,
+        height: h,
+        channels: vec![("height".into(), heights.iter().map(|&x| x as f32).collect())],
+    });
+    let rgba = |c: [f32; 3], pad: bool| {
+        if pad {
+            [255, 255, 255, 255]
+        } else {
+            [c[0], c[1], c[2]]
+                .map(|v| (v * 255.0).round().clamp(0.0, 255.0) as u8)
+                .into_iter()
+                .chain([255])
+                .collect::<Vec<u8>>()
+                .try_into()
+                .unwrap()
+        }
+    };
+    let img: Vec<u8> =
+        heights.iter().zip(&tex.atlas.owner).flat_map(|(&k, &o)| rgba(render::categorical(k), o == u32::MAX)).collect();
+    out.artefact(render::png("stack_heights", w, h, img));
+    for k in 0..p.frames {
+        let tau = p.wavelength * k as f64 / p.frames as f64;
+        let frame = tex.wave_frame(tau, p.wavelength);
+        let name = format!("wave_{k:03}");
+        let img: Vec<u8> = frame
+            .iter()
+            .zip(&tex.atlas.owner)
+            .flat_map(|(&v, &o)| rgba(render::diverging(0.5 + v as f64 / 6.0), o == u32::MAX))
+            .collect();
+        out.artefact(Artefact::Exr { name: name.clone(), width: w, height: h, channels: vec![("wave".into(), frame)] });
+        out.artefact(render::png(&name, w, h, img));
+    }
+}
+
+fn render_views(
+    p: &WaveTexturesParams,
+    surface: &geom::Surface,
+    s: &FaceCharts,
+    tex: &BranchedTexture,
+    out: &mut PointOutput,
+) {
+    let lo = surface.positions.iter().fold(DVec3::splat(f64::INFINITY), |a, &b| a.min(b));
+    let hi = surface.positions.iter().fold(DVec3::splat(f64::NEG_INFINITY), |a, &b| a.max(b));
+    let centre = 0.5 * (lo + hi);
+    let radius = 0.5 * (hi - lo).length();
+    let (az, el) = (p.view_azimuth_deg.to_radians(), p.view_elevation_deg.to_radians());
+    let eye = centre + p.view_distance * radius * DVec3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin());
+    let camera = Camera { eye, target: centre, up: DVec3::Z, fov_deg: p.fov_deg };
+    let opts = RenderOptions {
+        width: p.image_size,
+        height: p.image_size,
+        shading: Shading::Lambert { ambient: 0.45 },
+        ..RenderOptions::default()
+    };
+    let faces = surface.mesh.faces();
+    let texel = |f: usize, b: [f64; 3]| tex.atlas.texel(f, s.chart_point(f, b));
+    let heights = tex.stack_heights();
+    let img =
+        render::render(&surface.positions, faces, &camera, &opts, |f, b| render::categorical(heights[texel(f, b)]));
+    out.artefact(render::png("view_stack_heights", p.image_size, p.image_size, img));
+    let frame = tex.wave_frame(0.0, p.wavelength);
+    let img = render::render(&surface.positions, faces, &camera, &opts, |f, b| {
+        let k = texel(f, b);
+        if heights[k] == 0 {
+            [0.8, 0.8, 0.8]
+        } else {
+            render::diverging(0.5 + frame[k] as f64 / 6.0)
+        }
+    });
+    out.artefact(render::png("view_wave_000", p.image_size, p.image_size, img));
+}

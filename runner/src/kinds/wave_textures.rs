@@ -321,4 +321,22 @@ fn render_views(
         }
     });
     out.artefact(render::png("view_wave_000", p.image_size, p.image_size, img));
+    // Fig. 2.13/2.15: the distance circles t̄ ∈ λℤ of every sheet, coloured by the sheet's branch
+    // level (source sheet blue, corner sheets orange, …), over the stack-height shading.
+    let img = render::render(&surface.positions, faces, &camera, &opts, |f, b| {
+        let k = texel(f, b);
+        let stack = &tex.stacks[k];
+        let on = stack.iter().find(|a| {
+            let r = (a.t / p.wavelength).fract();
+            r.min(1.0 - r) * p.wavelength < 0.75 * p.texel
+        });
+        match on {
+            Some(a) => render::categorical(1 + (a.origin > 0) as u32),
+            None => {
+                let c = render::categorical(heights[k]);
+                [0.55 + 0.45 * c[0], 0.55 + 0.45 * c[1], 0.55 + 0.45 * c[2]]
+            }
+        }
+    });
+    out.artefact(render::png("view_fronts", p.image_size, p.image_size, img));
 }

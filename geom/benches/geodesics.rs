@@ -64,9 +64,7 @@ fn bench_surface(name: &str, surface: &geom::Surface) {
         };
         let (r1, c1) = rate(n, || one(fast, &st));
         let (rr, _) = rate(n / 4, || one(full, &st[..n / 4]));
-        let (rp, cp) = rate(n, || {
-            st.par_chunks(4096).map(|c| one(fast, c)).collect::<Vec<f64>>().iter().sum::<f64>()
-        });
+        let (rp, cp) = rate(n, || st.par_chunks(4096).map(|c| one(fast, c)).collect::<Vec<f64>>().iter().sum::<f64>());
         assert!((c1 - cp).abs() <= 1e-9 * c1.abs().max(1.0), "parallel result differs");
         let threads = rayon::current_num_threads();
         println!(

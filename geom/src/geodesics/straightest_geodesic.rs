@@ -247,7 +247,7 @@ pub fn trace(s: &FaceCharts, start: &TangentVector, length: f64, opts: &TraceOpt
                 if opts.record {
                     // Chart → plane map of the new face: the new point/direction must land on the
                     // old ones (unfolding across an edge, straight continuation through a vertex).
-                    let old_p = rot.rotate(if corner.is_some() { chart[corner.unwrap()] } else { hit }) + shift;
+                    let old_p = rot.rotate(corner.map_or(hit, |c| chart[c])) + shift;
                     let old_d = rot.rotate(st.d);
                     rot = old_d.rotate(DVec2::new(n.d.x, -n.d.y));
                     shift = old_p - rot.rotate(n.p);

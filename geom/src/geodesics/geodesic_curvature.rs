@@ -344,8 +344,8 @@ fn flood(s: &FaceCharts, seeds: &[VertexId], blocked: &[bool], cut: &[bool]) -> 
     mark
 }
 
-/// Σ K over all vertices plus the normalized-angle sum check of Lemma 44 for a geodesic
-/// triangle: α₁ + α₂ + α₃ − π = ∫_Δ K, with αᵢ = π − κ_g at the corners (eq. 2.10).
+/// Normalized interior angles αᵢ = π − κ_g(pᵢ) of a geodesic polygon's corners (eq. 2.10); for a
+/// geodesic triangle Lemma 44 states α₁ + α₂ + α₃ − π = ∫_Δ K.
 pub fn normalized_corner_angles(poly: &GeodesicPolygon) -> Vec<f64> {
     poly.corners.iter().map(|c| PI - c.kappa_g).collect()
 }

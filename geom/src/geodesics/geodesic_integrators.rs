@@ -8,6 +8,13 @@
 //!   v_i = (v¹ + 2v² + 2v³ + v⁴)/6,
 //! where δ_j = δ(·, y_i, v^j) and π_δ is parallel translation back along δ to δ(0) (Lemma 46:
 //! keep the length and the angle to the geodesic's tangent).
+//!
+//! Observed orders (tests and `experiments/geodesics.toml`): Euler 1; Runge–Kutta 4.0 in the
+//! plane and ≈ 3.8–3.9 on the sphere near the pole, but ≈ 3 at latitude 30°. Translating the
+//! stage vectors back by parallel translation instead of by the inverse differential of the
+//! exponential map costs a relative O(K r²) per stage (Jacobi fields: sin(√K r)/(√K r) − 1), which
+//! is O(h³) in the stages and limits the global order to 3 on curved surfaces once that term
+//! dominates the classical O(h⁴) term. The thesis states the method without an order claim.
 
 use glam::{DVec2, DVec3};
 

@@ -9,7 +9,7 @@
 //!   α(ℓ) − α(0) = 2πχ(Ω) − Σ_{p ∈ Ω̄} K(p)           (Lemma 47),
 //! i.e. the vector turns by Σ K − 2πχ relative to its start.
 
-use std::f64::consts::{PI, TAU};
+use std::f64::consts::TAU;
 
 use glam::DVec2;
 
@@ -47,9 +47,8 @@ impl Holonomy {
     }
 }
 
-/// Translates the unit vector with normalized angle `alpha0` from γ'(0) … more precisely the vector
-/// v₀ with α(v₀, γ'(0)) = `alpha0` at corner 0, around the polygon (Def. 45) and returns the
-/// normalized angles at start and end. Along sides the vector is carried by Lemma 46, at face
+/// Translates the vector v₀ with normalized angle α(v₀, γ'(0)) = `alpha0` at corner 0 once around
+/// the polygon (Def. 45) and returns the normalized angles at start and end. Along sides the vector is carried by Lemma 46, at face
 /// corners it stays fixed in its chart (the defect is measured from the chart vectors, not from
 /// κ_g), at vertex corners its normalized angle to γ' grows by κ_g (eq. 2.11).
 pub fn holonomy(s: &FaceCharts, poly: &GeodesicPolygon, alpha0: f64) -> Result<Holonomy> {
@@ -80,7 +79,6 @@ pub fn holonomy(s: &FaceCharts, poly: &GeodesicPolygon, alpha0: f64) -> Result<H
             }
         }
     }
-    let _ = PI;
     Ok(Holonomy { alpha_start: alpha0, alpha_end: alpha })
 }
 

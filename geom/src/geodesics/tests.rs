@@ -369,3 +369,27 @@ fn runge_kutta_is_fourth_order_in_the_plane() {
     eprintln!("plane RK4: {a:?} {b:?} order {order}");
     assert!((order - 4.0).abs() < 0.15, "order {order}");
 }
+
+/// Bad input gives typed errors naming the parameter, never a panic.
+#[test]
+fn bad_input_is_rejected_with_typed_errors() {
+    let c = surfaces::cube(1.0, 2).unwrap();
+    let s = FaceCharts::new(&c).unwrap();
+    let good = TangentVector::in_face(0, [0.2, 0.3, 0.5], 0.4);
+    let nan_dir = TangentVector { direction: Direction::Face { face: 0, dir: DVec2::new(f64::NAN, 0.0) }, ..good };
+    let wrong_face = TangentVector { direction: Direction::Face { face: 5, dir: DVec2::X }, ..good };
+    let bad_bary = TangentVector { point: SurfacePoint::Face { face: 0, bary: [0.5, 0.5, 0.5] }, ..good };
+    let out_of_range = TangentVector::at_vertex_normalized(&s, 0, 1.0);
+    let out_of_range = TangentVector { point: SurfacePoint::Vertex(10_000), ..out_of_range };
+    for (t, name) in [(nan_dir, "direction"), (wrong_face, "direction"), (bad_bary, "bary"), (out_of_range, "vertex")] {
+        match straightest_geodesic(&s, &t, 1.0) {
+            Err(crate::GeomError::InvalidParameter { name: n, .. }) => assert_eq!(n, name),
+            other => panic!("expected an error for {name}, got {other:?}"),
+        }
+    }
+    assert!(matches!(
+        straightest_geodesic(&s, &good, f64::NAN),
+        Err(crate::GeomError::InvalidParameter { name: "length", .. })
+    ));
+    assert!(GeodesicPolygon::through(&s, &[SurfacePoint::face_centroid(0), SurfacePoint::face_centroid(1)]).is_err());
+}

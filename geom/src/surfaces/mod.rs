@@ -6,18 +6,26 @@ use glam::DVec3;
 use crate::error::Result;
 use crate::mesh::SurfaceMesh;
 
+mod catenoid_patch;
 mod discrete_catenoid;
 mod grid;
+pub mod pentagon;
 mod platonic;
+pub mod polygon_patch;
 mod revolution;
 mod sphere;
 mod voxel;
 
+pub use catenoid_patch::half_catenoid;
 pub use discrete_catenoid::{
     discrete_catenoid, discrete_catenoid_from_rings, unit_catenoid_spacing, DiscreteCatenoidParams,
 };
 pub use grid::{rectangle_grid, DiagonalPattern};
+pub use pentagon::{pentagon_mesh, THESIS_PENTAGON_SIZES};
 pub use platonic::{icosahedron, octahedron, tetrahedron};
+pub use polygon_patch::{
+    quadrilateral_polygon_mesh, triangle_polygon_mesh, BoundaryLabel, ContourPatch, PlanarPolygonMesh,
+};
 pub use revolution::{catenoid_annulus, cylinder, disk, torus};
 pub use sphere::icosphere;
 pub use voxel::{cube, pretzel, voxel_surface};

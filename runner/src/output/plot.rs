@@ -135,13 +135,16 @@ fn render<DB: DrawingBackend>(
     let (x0, x1) = bounds(series.iter().flat_map(|s| s.points.iter().map(|p| p.0)), spec.x_log);
     let (y0, y1) = bounds(series.iter().flat_map(|s| s.points.iter().map(|p| p.1)), spec.y_log);
     match (spec.x_log, spec.y_log) {
-        (false, false) => chart(root, title, spec, series, x0..x1, y0..y1),
-        (true, false) => chart(root, title, spec, series, (x0..x1).log_scale(), y0..y1),
-        (false, true) => chart(root, title, spec, series, x0..x1, (y0..y1).log_scale()),
-        (true, true) => chart(root, title, spec, series, (x0..x1).log_scale(), (y0..y1).log_scale()),
+        (false, false) => chart(root, title, spec, series, x0..x1, y0..y1, (x1 - x0, y1 - y0)),
+        (true, false) => chart(root, title, spec, series, (x0..x1).log_scale(), y0..y1, (0.0, y1 - y0)),
+        (false, true) => chart(root, title, spec, series, x0..x1, (y0..y1).log_scale(), (x1 - x0, 0.0)),
+        (true, true) => chart(root, title, spec, series, (x0..x1).log_scale(), (y0..y1).log_scale(), (0.0, 0.0)),
     }
 }
 
+/// `spans`: the extent of each linear axis (0 for log axes), to print ticks that are zero up to
+/// rounding (like −5.55e−17) as 0.
+#[allow(clippy::too_many_arguments)]
 fn chart<DB, X, Y>(
     root: &DrawingArea<DB, plotters::coord::Shift>,
     title: &str,
@@ -149,6 +152,7 @@ fn chart<DB, X, Y>(
     series: &[Series],
     xr: X,
     yr: Y,
+    spans: (f64, f64),
 ) -> std::result::Result<(), String>
 where
     DB: DrawingBackend,
@@ -166,6 +170,10 @@ where
         .build_cartesian_2d(xr, yr)
         .map_err(|x| e(&x))?;
     c.configure_mesh()
+        .x_labels(10)
+        .y_labels(10)
+        .x_label_formatter(&|v| tick(*v, spans.0))
+        .y_label_formatter(&|v| tick(*v, spans.1))
         .x_desc(spec.x_label.as_deref().unwrap_or(&spec.x))
         .y_desc(spec.y_label.as_deref().unwrap_or(&spec.y))
         .label_style(("sans-serif", 14))
@@ -206,6 +214,26 @@ where
             .map_err(|x| e(&x))?;
     }
     Ok(())
+}
+
+/// Compact tick text: plain decimals in [1e-3, 1e5), otherwise mantissa·exponent, trailing zeros
+/// dropped.
+fn tick(v: f64, span: f64) -> String {
+    let a = v.abs();
+    let s = if v == 0.0 || a < 1e-9 * span {
+        "0".to_string()
+    } else if (1e-3..1e5).contains(&a) {
+        format!("{v:.4}")
+    } else {
+        format!("{v:.2e}")
+    };
+    if let Some((m, e)) = s.split_once('e') {
+        format!("{}e{e}", m.trim_end_matches('0').trim_end_matches('.'))
+    } else if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
 }
 
 fn color_range(series: &[Series]) -> (f64, f64) {

@@ -13,6 +13,7 @@
 
 pub mod conjugation;
 pub mod error;
+pub mod geodesics;
 pub mod geometry;
 pub mod harmonic;
 pub mod hierarchy;
@@ -23,6 +24,7 @@ pub mod mesh;
 pub mod operators;
 pub mod s3;
 pub mod surfaces;
+pub mod waves;
 
 pub use error::{GeomError, Result};
 pub use mesh::SurfaceMesh;

@@ -6,12 +6,14 @@ use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, Poi
 
 pub mod check;
 pub mod conjugation;
+pub mod geodesics;
 pub mod harmonic_conjugate;
 pub mod hierarchy;
 pub mod hodge;
 pub mod octo_period;
 pub mod sleep;
 pub mod topology;
+pub mod wave_textures;
 
 /// Every registered kind, in the order `polycmc list` shows them.
 pub fn registry() -> Vec<&'static dyn DynKind> {
@@ -22,6 +24,8 @@ pub fn registry() -> Vec<&'static dyn DynKind> {
         &Adapter::<octo_period::OctoPeriod>(PhantomData),               // ch. 5.6
         &Adapter::<hodge::Hodge>(PhantomData),                          // ch. 7
         &Adapter::<hierarchy::Hierarchy>(PhantomData),                  // ch. 8
+        &Adapter::<geodesics::Geodesics>(PhantomData),                  // ch. 2.2–2.4
+        &Adapter::<wave_textures::WaveTextures>(PhantomData),           // ch. 2.5
         &Adapter::<sleep::Sleep>(PhantomData),                          // runner tests
     ]
 }

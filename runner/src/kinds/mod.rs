@@ -19,13 +19,13 @@ pub mod wave_textures;
 pub fn registry() -> Vec<&'static dyn DynKind> {
     vec![
         &Adapter::<topology::Topology>(PhantomData),                    // ch. 1
+        &Adapter::<geodesics::Geodesics>(PhantomData),                  // ch. 2.2–2.4
+        &Adapter::<wave_textures::WaveTextures>(PhantomData),           // ch. 2.5
         &Adapter::<harmonic_conjugate::HarmonicConjugate>(PhantomData), // ch. 3
         &Adapter::<conjugation::Conjugation>(PhantomData),              // ch. 4–5
         &Adapter::<octo_period::OctoPeriod>(PhantomData),               // ch. 5.6
         &Adapter::<hodge::Hodge>(PhantomData),                          // ch. 7
         &Adapter::<hierarchy::Hierarchy>(PhantomData),                  // ch. 8
-        &Adapter::<geodesics::Geodesics>(PhantomData),                  // ch. 2.2–2.4
-        &Adapter::<wave_textures::WaveTextures>(PhantomData),           // ch. 2.5
         &Adapter::<sleep::Sleep>(PhantomData),                          // runner tests
     ]
 }

@@ -9,6 +9,7 @@ use geom::surfaces;
 
 use crate::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
 use crate::params;
+use crate::render::{self, Camera, RenderOptions};
 
 params! {
     /// Parameters of the `hierarchy` kind.
@@ -25,7 +26,8 @@ params! {
         /// (1.5, 1, 0.6), superellipsoid |x|⁴+|y|⁴+|z|⁴ = 1, each refined only where it faces its
         /// own camera (+z, +x, +y).
         keys: usize = 2,
-        /// Attach the leaf mesh as an OBJ/PLY artefact.
+        /// Attach the leaf mesh as an OBJ/PLY artefact and a rendered view coloured by bisection
+        /// depth (Figs. 8.9/8.10).
         write_mesh: bool = false,
     }
 }
@@ -99,6 +101,14 @@ impl ExperimentKind for Hierarchy {
                 positions: s.positions.iter().map(|q| q.to_array()).collect(),
                 faces: s.mesh.faces().to_vec(),
             });
+            let depth: Vec<usize> = h.leaves().into_iter().map(|n| h.path(n).1.len()).collect();
+            let max_depth = depth.iter().copied().max().unwrap_or(1).max(1) as f64;
+            let camera = Camera::orbit(&s.positions, -45.0, 35.0, 2.8, 40.0);
+            let opts = RenderOptions { width: 480, height: 480, ..RenderOptions::default() };
+            let img = render::render(&s.positions, s.mesh.faces(), &camera, &opts, |f, _| {
+                render::viridis(depth[f] as f64 / max_depth)
+            });
+            out.artefact(render::png("view_depth", opts.width, opts.height, img));
         }
         Ok(out)
     }

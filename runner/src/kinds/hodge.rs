@@ -11,6 +11,7 @@ use geom::Surface;
 use super::check::{in_range, one_of, require};
 use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
 use crate::params;
+use crate::render::{self, Camera, RenderOptions};
 
 params! {
     /// Parameters of the `hodge` kind.
@@ -33,6 +34,8 @@ params! {
         width: f64 = 0.35,
         /// Seed of the random field.
         seed: u64 = 1,
+        /// Attach rendered views of u, w and |v| (Figs. 7.1/7.2) as PNG artefacts.
+        render: bool = false,
     }
 }
 
@@ -91,14 +94,31 @@ impl ExperimentKind for Hodge {
                 .float("max_rot_harmonic", interior(hodge::rotation(m, pos, &d.harmonic))),
         );
         push_critical_points(&mut out, p, &s, "u", &d.u);
-        if space == CoexactSpace::Conforming {
-            push_critical_points(&mut out, p, &s, "w", &d.w);
-        } else {
-            // Critical points are defined for vertex functions: average the midpoint values of w.
-            push_critical_points(&mut out, p, &s, "w", &vertex_average(&s, &d.w));
+        // Critical points are defined for vertex functions: average the midpoint values of w.
+        let w_vertex = if space == CoexactSpace::Conforming { d.w.clone() } else { vertex_average(&s, &d.w) };
+        push_critical_points(&mut out, p, &s, "w", &w_vertex);
+        if p.render {
+            render_views(&mut out, p, &s, &d.u, &w_vertex, &d.harmonic);
         }
         Ok(out)
     }
+}
+
+/// Potentials in a diverging colour map (symmetric about 0), |v| in viridis, Lambert shaded.
+fn render_views(out: &mut PointOutput, p: &HodgeParams, s: &Surface, u: &[f64], w: &[f64], harmonic: &[DVec3]) {
+    let (elevation, azimuth) = if p.surface == "square" { (90.0, 0.0) } else { (40.0, -60.0) };
+    let camera = Camera::orbit(&s.positions, azimuth, elevation, 2.6, 40.0);
+    let opts = RenderOptions { width: 480, height: 480, ..RenderOptions::default() };
+    let faces = s.mesh.faces();
+    for (name, f) in [("view_u", u), ("view_w", w)] {
+        let scale = f.iter().fold(0.0f64, |m, x| m.max(x.abs())).max(f64::MIN_POSITIVE);
+        let colours: Vec<[f32; 3]> = f.iter().map(|x| render::diverging(0.5 + 0.5 * x / scale)).collect();
+        let img = render::render(&s.positions, faces, &camera, &opts, render::vertex_colours(faces, &colours));
+        out.artefact(render::png(name, opts.width, opts.height, img));
+    }
+    let top = harmonic.iter().fold(0.0f64, |m, v| m.max(v.length())).max(f64::MIN_POSITIVE);
+    let img = render::render(&s.positions, faces, &camera, &opts, |f, _| render::viridis(harmonic[f].length() / top));
+    out.artefact(render::png("view_harmonic", opts.width, opts.height, img));
 }
 
 fn build_surface(p: &HodgeParams) -> Result<Surface, KindError> {

@@ -292,13 +292,8 @@ fn render_views(
     tex: &BranchedTexture,
     out: &mut PointOutput,
 ) {
-    let lo = surface.positions.iter().fold(DVec3::splat(f64::INFINITY), |a, &b| a.min(b));
-    let hi = surface.positions.iter().fold(DVec3::splat(f64::NEG_INFINITY), |a, &b| a.max(b));
-    let centre = 0.5 * (lo + hi);
-    let radius = 0.5 * (hi - lo).length();
-    let (az, el) = (p.view_azimuth_deg.to_radians(), p.view_elevation_deg.to_radians());
-    let eye = centre + p.view_distance * radius * DVec3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin());
-    let camera = Camera { eye, target: centre, up: DVec3::Z, fov_deg: p.fov_deg };
+    let camera =
+        Camera::orbit(&surface.positions, p.view_azimuth_deg, p.view_elevation_deg, p.view_distance, p.fov_deg);
     let opts = RenderOptions {
         width: p.image_size,
         height: p.image_size,

@@ -21,6 +21,22 @@ pub struct Camera {
     pub fov_deg: f64,
 }
 
+impl Camera {
+    /// Looks at the centre of the bounding box of `positions` from the direction given by azimuth
+    /// and elevation (degrees; z is up) at `distance` times the bounding radius.
+    pub fn orbit(positions: &[DVec3], azimuth_deg: f64, elevation_deg: f64, distance: f64, fov_deg: f64) -> Camera {
+        let lo = positions.iter().fold(DVec3::splat(f64::INFINITY), |a, &b| a.min(b));
+        let hi = positions.iter().fold(DVec3::splat(f64::NEG_INFINITY), |a, &b| a.max(b));
+        let centre = 0.5 * (lo + hi);
+        let radius = 0.5 * (hi - lo).length();
+        let (az, el) = (azimuth_deg.to_radians(), elevation_deg.to_radians());
+        let eye = centre + distance * radius * DVec3::new(el.cos() * az.cos(), el.cos() * az.sin(), el.sin());
+        // Looking straight down, z cannot be "up": use +y then.
+        let up = if el.cos().abs() < 1e-6 { DVec3::Y } else { DVec3::Z };
+        Camera { eye, target: centre, up, fov_deg }
+    }
+}
+
 /// How fragments are lit.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Shading {

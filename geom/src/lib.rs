@@ -17,6 +17,7 @@ pub mod io;
 pub mod linalg;
 pub mod mesh;
 pub mod operators;
+pub mod spectra;
 pub mod surfaces;
 
 pub use error::{GeomError, Result};

@@ -29,11 +29,13 @@ pub struct LanczosOptions {
     pub max_restarts: usize,
     /// Seed of the deterministic start vector.
     pub seed: u64,
+    /// Maximum number of locking passes (≥ 1; see [`shift_invert_eigen`]).
+    pub max_passes: usize,
 }
 
 impl Default for LanczosOptions {
     fn default() -> Self {
-        LanczosOptions { max_dim: 0, tolerance: 1e-12, max_restarts: 300, seed: 0x9E37_79B9_7F4A_7C15 }
+        LanczosOptions { max_dim: 0, tolerance: 1e-12, max_restarts: 300, seed: 0x9E37_79B9_7F4A_7C15, max_passes: 8 }
     }
 }
 
@@ -60,6 +62,16 @@ struct Basis {
     sv: Vec<Vec<f64>>,
 }
 
+/// Removes the S-components of `w` along the locked (converged, S-orthonormal) vectors, twice.
+fn deflate(w: &mut [f64], locked: &[(f64, Vec<f64>, Vec<f64>)]) {
+    for _pass in 0..2 {
+        for (_, v, sv) in locked {
+            let c = dot(w, sv);
+            w.iter_mut().zip(v).for_each(|(x, y)| *x -= c * y);
+        }
+    }
+}
+
 impl Basis {
     /// Orthogonalizes `w` against the basis twice (DGKS), returning the coefficients.
     fn orthogonalize(&self, w: &mut [f64]) -> Vec<f64> {
@@ -77,6 +89,12 @@ impl Basis {
 
 /// The `k` eigenpairs of Q x = λ S x nearest `sigma` (Q symmetric, S SPD, both n × n), sorted by
 /// increasing λ, with S-orthonormal vectors. σ must not be an eigenvalue.
+///
+/// A single Krylov sequence sees only one vector of each eigenspace, so a multiple eigenvalue can
+/// be missed. After the first run the converged vectors are locked (deflated in the S inner
+/// product) and the search is repeated from a new start vector in their S-complement; new pairs
+/// nearer σ than the current k-th are merged in, until a pass finds none (at most
+/// `options.max_passes` passes).
 pub fn shift_invert_eigen(
     q: &[Triplet],
     s: &[Triplet],
@@ -112,11 +130,57 @@ pub fn shift_invert_eigen(
         s_mat.mul_vec(x, &mut y);
         y
     };
-    let m = if options.max_dim == 0 { (2 * k + 20).max(3 * k) } else { options.max_dim.max(k + 2) }.min(n);
-    let keep = (k + (m - k) / 2).min(m - 1).max(k.min(m - 1));
+    // Locked pairs (θ, x, S x), θ = 1/(λ − σ).
+    let mut locked: Vec<(f64, Vec<f64>, Vec<f64>)> = Vec::new();
+    for pass in 0..options.max_passes.max(1) {
+        let free = n - locked.len();
+        let want = if pass == 0 { k } else { k.min(4) }.min(free);
+        if want == 0 {
+            break;
+        }
+        let found = krylov_schur(&apply, &s_mul, n, &locked, want, options, options.seed.wrapping_add(pass as u64))?;
+        // Current k-th largest |θ| among the locked ones (the acceptance radius).
+        let mut mags: Vec<f64> = locked.iter().map(|p| p.0.abs()).collect();
+        mags.sort_by(|a, b| b.total_cmp(a));
+        let radius = if mags.len() >= k { mags[k - 1] } else { 0.0 };
+        let mut added = false;
+        for (theta, x) in found {
+            if pass == 0 || theta.abs() > radius * (1.0 + 1e-12) {
+                let sx = s_mul(&x);
+                locked.push((theta, x, sx));
+                added = true;
+            }
+        }
+        if !added {
+            break;
+        }
+    }
+    locked.sort_by(|a, b| b.0.abs().total_cmp(&a.0.abs()));
+    locked.truncate(k);
+    let mut pairs: Vec<(f64, Vec<f64>)> = locked.into_iter().map(|(t, x, _)| (sigma + 1.0 / t, x)).collect();
+    pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Ok(EigenPairs { values: pairs.iter().map(|p| p.0).collect(), vectors: pairs.into_iter().map(|p| p.1).collect() })
+}
 
+/// One Krylov–Schur run in the S-complement of `locked`: the `k` Ritz pairs (θ, x) of largest |θ|.
+fn krylov_schur(
+    apply: &dyn Fn(&[f64]) -> Vec<f64>,
+    s_mul: &dyn Fn(&[f64]) -> Vec<f64>,
+    n: usize,
+    locked: &[(f64, Vec<f64>, Vec<f64>)],
+    k: usize,
+    options: &LanczosOptions,
+    seed: u64,
+) -> Result<Vec<(f64, Vec<f64>)>> {
+    let free = n - locked.len();
+    let m = if options.max_dim == 0 { (2 * k + 20).max(3 * k) } else { options.max_dim.max(k + 2) }.min(free);
+    let k = k.min(m);
+    if m < 2 {
+        return Ok(Vec::new());
+    }
+    let keep = (k + (m - k) / 2).min(m - 1).max(k.min(m - 1));
     // Deterministic start vector (xorshift), S-normalized.
-    let mut state = options.seed | 1;
+    let mut state = seed | 1;
     let mut v0: Vec<f64> = (0..n)
         .map(|_| {
             state ^= state << 13;
@@ -125,6 +189,7 @@ pub fn shift_invert_eigen(
             (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         })
         .collect();
+    deflate(&mut v0, locked);
     let sv0 = s_mul(&v0);
     let norm = dot(&v0, &sv0).sqrt();
     v0.iter_mut().for_each(|x| *x /= norm);
@@ -138,6 +203,7 @@ pub fn shift_invert_eigen(
         while basis.v.len() <= m {
             let j = basis.v.len() - 1;
             let mut w = apply(&basis.sv[j]);
+            deflate(&mut w, locked);
             let coef = basis.orthogonalize(&mut w);
             for (i, &c) in coef.iter().enumerate().take(m) {
                 if i <= j {
@@ -174,13 +240,7 @@ pub fn shift_invert_eigen(
         };
         let ritz: Vec<Vec<f64>> = chosen.iter().map(|&i| combine(&basis.v, i)).collect();
         if converged {
-            let mut pairs: Vec<(f64, Vec<f64>)> =
-                chosen.iter().zip(ritz).map(|(&i, x)| (sigma + 1.0 / theta[i], x)).collect();
-            pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
-            return Ok(EigenPairs {
-                values: pairs.iter().map(|p| p.0).collect(),
-                vectors: pairs.into_iter().map(|p| p.1).collect(),
-            });
+            return Ok(chosen.iter().zip(ritz).map(|(&i, x)| (theta[i], x)).collect());
         }
         let ritz_s: Vec<Vec<f64>> = chosen.iter().map(|&i| combine(&basis.sv, i)).collect();
         let last = basis.v.pop().expect("basis has m + 1 vectors");
@@ -198,10 +258,7 @@ pub fn shift_invert_eigen(
     }
     Err(GeomError::NotConverged {
         method: "shift-invert Lanczos",
-        detail: format!(
-            "{k} eigenpairs near σ = {sigma} after {} restarts (Krylov dimension {m})",
-            options.max_restarts
-        ),
+        detail: format!("{k} eigenpairs after {} restarts (Krylov dimension {m})", options.max_restarts),
     })
 }
 

@@ -1,0 +1,19 @@
+//! Spectra of the second variation (thesis §6.2–6.5): the discrete Jacobi operator S⁻¹Q
+//! (Def. 157/159), its restriction to normal variations, eigenvector diagnostics and the smooth
+//! reference spectra of the rectangle and the catenoid (Lemma 150).
+
+mod diagnostics;
+mod jacobi_operator;
+mod normal_operator;
+mod smooth_catenoid;
+mod smooth_rectangle;
+mod sturm_liouville;
+
+pub use diagnostics::{index_of, normal_fraction, NORMAL_THRESHOLD};
+pub use jacobi_operator::JacobiOperator;
+pub use normal_operator::NormalJacobiOperator;
+pub use smooth_catenoid::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode};
+pub use smooth_rectangle::{rectangle_eigenvalues, rectangle_eigenvalues_numeric, RectangleMode};
+pub use sturm_liouville::{chebyshev_eigenvalues, shooting_eigenvalues, SturmLiouville};
+#[cfg(test)]
+mod tests;

@@ -2,6 +2,7 @@
 //! (Def. 157/159), its restriction to normal variations, eigenvector diagnostics and the smooth
 //! reference spectra of the rectangle and the catenoid (Lemma 150).
 
+mod compute;
 mod diagnostics;
 mod jacobi_operator;
 mod normal_operator;
@@ -9,6 +10,7 @@ mod smooth_catenoid;
 mod smooth_rectangle;
 mod sturm_liouville;
 
+pub use compute::{compute_spectrum, ComputedSpectrum, OperatorChoice, SolverChoice};
 pub use diagnostics::{index_of, normal_fraction, NORMAL_THRESHOLD};
 pub use jacobi_operator::JacobiOperator;
 pub use normal_operator::NormalJacobiOperator;

@@ -4,12 +4,19 @@ use std::marker::PhantomData;
 
 use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
 
+pub mod catenoid_spectrum;
 pub mod sleep;
+pub mod square_spectrum;
 pub mod topology;
 
 /// Every registered kind, in the order `polycmc list` shows them.
 pub fn registry() -> Vec<&'static dyn DynKind> {
-    vec![&Adapter::<topology::Topology>(PhantomData), &Adapter::<sleep::Sleep>(PhantomData)]
+    vec![
+        &Adapter::<topology::Topology>(PhantomData),
+        &Adapter::<sleep::Sleep>(PhantomData),
+        &Adapter::<square_spectrum::SquareSpectrum>(PhantomData),
+        &Adapter::<catenoid_spectrum::CatenoidSpectrum>(PhantomData),
+    ]
 }
 
 /// Looks a kind up by name.

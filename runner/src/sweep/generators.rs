@@ -65,7 +65,13 @@ fn geomspace(args: &toml::Value) -> Result<Vec<toml::Value>, String> {
 fn spaced(a: f64, b: f64, n: usize, at: impl Fn(f64) -> f64) -> Result<Vec<toml::Value>, String> {
     Ok((0..n)
         .map(|i| {
-            let x = if i == 0 { a } else if i == n - 1 { b } else { at(i as f64 / (n - 1) as f64) };
+            let x = if i == 0 {
+                a
+            } else if i == n - 1 {
+                b
+            } else {
+                at(i as f64 / (n - 1) as f64)
+            };
             toml::Value::Float(x)
         })
         .collect())

@@ -1,0 +1,104 @@
+//! One entry point for the experiment kinds: the spectrum of the full Jacobi operator (3n × 3n,
+//! thesis Def. 159) or of its normal-only restriction (n × n), by the dense or the sparse path.
+
+use super::jacobi_operator::JacobiOperator;
+use super::normal_operator::NormalJacobiOperator;
+use crate::error::{GeomError, Result};
+use crate::linalg::{EigenPairs, LanczosOptions};
+use crate::surfaces::Surface;
+
+/// Which operator to diagonalize.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OperatorChoice {
+    /// S⁻¹Q on all variation fields v ∈ ℝ³ⁿ (the thesis' operator).
+    Full,
+    /// The restriction to normal fields v_p = φ_p N_p.
+    Normal,
+}
+
+impl OperatorChoice {
+    /// Parses "full" or "normal".
+    pub fn parse(s: &str) -> Result<Self> {
+        match s {
+            "full" => Ok(OperatorChoice::Full),
+            "normal" => Ok(OperatorChoice::Normal),
+            _ => Err(GeomError::InvalidParameter {
+                name: "operator",
+                value: s.into(),
+                reason: "must be \"full\" or \"normal\"".into(),
+            }),
+        }
+    }
+}
+
+/// Which eigensolver to use.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SolverChoice {
+    /// All eigenpairs by the dense generalized solver.
+    Dense,
+    /// The `count` eigenpairs nearest `sigma` by shift-invert Lanczos.
+    Sparse {
+        /// Shift σ.
+        sigma: f64,
+        /// Number of eigenpairs.
+        count: usize,
+    },
+}
+
+/// Eigenvalues (ascending) with the normal fraction of each eigenvector.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ComputedSpectrum {
+    /// Operator dimension (3n or n).
+    pub dim: usize,
+    /// Number of interior vertices n.
+    pub interior_vertices: usize,
+    /// Eigenvalues, ascending.
+    pub values: Vec<f64>,
+    /// Normal fraction of each eigenvector (1 for the normal-only operator).
+    pub normal_fractions: Vec<f64>,
+}
+
+/// Assembles the chosen operator of `surface` (mean curvature `h`) and solves it.
+pub fn compute_spectrum(
+    surface: &Surface,
+    h: f64,
+    operator: OperatorChoice,
+    solver: SolverChoice,
+) -> Result<ComputedSpectrum> {
+    let full = JacobiOperator::new(surface, h)?;
+    let n = full.interior.len();
+    let options = LanczosOptions::default();
+    match operator {
+        OperatorChoice::Full => {
+            let pairs = solve(full.dim(), solver, |s, c| full.spectrum_near(s, c, &options), || full.dense_spectrum())?;
+            let normal_fractions = full.normal_fractions(&pairs);
+            Ok(ComputedSpectrum { dim: full.dim(), interior_vertices: n, values: pairs.values, normal_fractions })
+        }
+        OperatorChoice::Normal => {
+            let normal = NormalJacobiOperator::from_full(&full);
+            drop(full);
+            let pairs =
+                solve(normal.dim(), solver, |s, c| normal.spectrum_near(s, c, &options), || normal.dense_spectrum())?;
+            let count = pairs.values.len();
+            Ok(ComputedSpectrum {
+                dim: normal.dim(),
+                interior_vertices: n,
+                values: pairs.values,
+                normal_fractions: vec![1.0; count],
+            })
+        }
+    }
+}
+
+/// Dispatches to the dense or the sparse path.
+fn solve(
+    dim: usize,
+    solver: SolverChoice,
+    sparse: impl Fn(f64, usize) -> Result<EigenPairs>,
+    dense: impl Fn() -> Result<EigenPairs>,
+) -> Result<EigenPairs> {
+    match solver {
+        SolverChoice::Dense => dense(),
+        SolverChoice::Sparse { sigma, count } => sparse(sigma, count.min(dim)),
+    }
+}

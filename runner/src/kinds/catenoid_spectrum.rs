@@ -1,0 +1,167 @@
+//! `catenoid_spectrum`: the spectrum of the discrete Jacobi operator on the discrete minimal
+//! catenoid of Thm 107 (k meridians, `rings` rings, boundary rings at z = ±height, waist r = 1),
+//! against the smooth catenoid portion y ∈ [−height, height] of Lemma 150 (thesis §6.2, §6.5): the
+//! index, the lowest normal eigenvalues with their (m, j) partners and multiplicities, errors and the
+//! observed order against the mesh with half as many meridians and ring intervals.
+
+use std::time::Instant;
+
+use geom::spectra::{
+    catenoid_eigenvalues, compute_spectrum, critical_catenoid_height, index_of, CatenoidMode, ComputedSpectrum,
+    OperatorChoice, SolverChoice, NORMAL_THRESHOLD,
+};
+use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
+
+use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use crate::params;
+
+params! {
+    /// Parameters of the `catenoid_spectrum` kind.
+    pub struct CatenoidSpectrumParams {
+        /// Meridians k ≥ 3 (θ = 2π/k).
+        meridians: usize = 14,
+        /// Rings including the two boundary rings (≥ 3).
+        rings: usize = 11,
+        /// Boundary rings at z = ±height.
+        height: f64 = 1.91,
+        /// Number of normal eigenvalues reported (with multiplicity).
+        modes: usize = 8,
+        /// Operator: full (3n × 3n, the thesis' S⁻¹Q) or normal (n × n normal variations).
+        operator: String = "full".to_string(),
+        /// Solver: dense, sparse (shift-invert at `sigma`) or auto (dense up to 2400 unknowns).
+        solver: String = "auto".to_string(),
+        /// Shift of the sparse path.
+        sigma: f64 = -1.0,
+        /// Eigenpairs requested from the sparse path (0: `modes` + 4).
+        count: usize = 0,
+        /// Also solve the mesh with k/2 meridians and (rings − 1)/2 intervals for observed orders.
+        observed_order: bool = false,
+        /// Study label, echoed for plot filters (e.g. convergence, critical).
+        study: String = "convergence".to_string(),
+    }
+}
+
+/// The catenoid spectrum kind.
+pub struct CatenoidSpectrum;
+
+/// Smooth eigenvalues expanded by multiplicity (m ≥ 1 twice), ascending.
+fn smooth_modes(height: f64, count: usize) -> Result<Vec<CatenoidMode>, KindError> {
+    let per_m = count.div_ceil(2) + 1;
+    let max_m = count.div_ceil(2) + 1;
+    let modes = catenoid_eigenvalues(-height, height, max_m, per_m)?;
+    let mut expanded: Vec<CatenoidMode> = modes.iter().flat_map(|m| std::iter::repeat_n(*m, m.multiplicity)).collect();
+    expanded.truncate(count);
+    Ok(expanded)
+}
+
+/// The spectrum of one mesh and its normal eigenvalues (normal fraction ≥ ½).
+fn solve(
+    p: &CatenoidSpectrumParams,
+    meridians: usize,
+    rings: usize,
+) -> Result<(ComputedSpectrum, Vec<(usize, f64, f64)>), KindError> {
+    let params = DiscreteCatenoidParams::symmetric(meridians, rings, p.height, 1.0)?;
+    let surface = discrete_catenoid(&params)?;
+    let operator = OperatorChoice::parse(&p.operator)?;
+    let unknowns = meridians * (rings - 2) * if operator == OperatorChoice::Full { 3 } else { 1 };
+    let dense = match p.solver.as_str() {
+        "dense" => true,
+        "sparse" => false,
+        _ => unknowns <= 2400,
+    };
+    let count = if p.count == 0 { p.modes + 4 } else { p.count };
+    let solver = if dense { SolverChoice::Dense } else { SolverChoice::Sparse { sigma: p.sigma, count } };
+    let spectrum = compute_spectrum(&surface, 0.0, operator, solver)?;
+    let normal = spectrum
+        .values
+        .iter()
+        .zip(&spectrum.normal_fractions)
+        .enumerate()
+        .filter(|(_, (_, &f))| f >= NORMAL_THRESHOLD)
+        .map(|(i, (&l, &f))| (i, l, f))
+        .collect();
+    Ok((spectrum, normal))
+}
+
+impl ExperimentKind for CatenoidSpectrum {
+    type Params = CatenoidSpectrumParams;
+    const NAME: &'static str = "catenoid_spectrum";
+    const DOC: &'static str = "Index and lowest normal eigenvalues of S⁻¹Q on the discrete minimal catenoid (Thm 107) \
+        against the smooth catenoid portion's Sturm–Liouville spectrum (Lemma 150), thesis §6.2, §6.5";
+
+    fn validate(p: &CatenoidSpectrumParams) -> Result<(), (String, String)> {
+        if p.meridians < 3 {
+            return Err(("meridians".into(), "must be ≥ 3".into()));
+        }
+        if p.rings < 3 {
+            return Err(("rings".into(), "must be ≥ 3 (at least one interior ring)".into()));
+        }
+        if p.observed_order && (p.meridians < 6 || p.rings < 5) {
+            return Err(("observed_order".into(), "needs meridians ≥ 6 and rings ≥ 5 for the coarse mesh".into()));
+        }
+        if !(p.height > 0.0 && p.height.is_finite()) {
+            return Err(("height".into(), "must be finite and > 0".into()));
+        }
+        if OperatorChoice::parse(&p.operator).is_err() {
+            return Err(("operator".into(), "must be full or normal".into()));
+        }
+        if !["auto", "dense", "sparse"].contains(&p.solver.as_str()) {
+            return Err(("solver".into(), "must be auto, dense or sparse".into()));
+        }
+        if p.modes == 0 || !p.sigma.is_finite() {
+            return Err(("modes".into(), "modes must be ≥ 1 and sigma finite".into()));
+        }
+        Ok(())
+    }
+
+    fn run(p: &CatenoidSpectrumParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
+        let start = Instant::now();
+        let (spectrum, normal) = solve(p, p.meridians, p.rings)?;
+        let seconds = start.elapsed().as_secs_f64();
+        let smooth = smooth_modes(p.height, p.modes)?;
+        let coarse = if p.observed_order { Some(solve(p, p.meridians / 2, (p.rings - 1) / 2 + 1)?.1) } else { None };
+        let ratio = p.meridians as f64 / (p.meridians / 2) as f64;
+        let mut out = PointOutput::default();
+        for (k, mode) in smooth.iter().enumerate() {
+            let Some(&(global, lambda, fraction)) = normal.get(k) else { break };
+            let error = lambda - mode.lambda;
+            let mut row = Row::new()
+                .int("mode", k as i64)
+                .float("h", std::f64::consts::TAU / p.meridians as f64)
+                .int("index", global as i64)
+                .int("m", mode.m as i64)
+                .int("j", mode.j as i64)
+                .int("multiplicity", mode.multiplicity as i64)
+                .float("lambda", lambda)
+                .float("smooth", mode.lambda)
+                .float("smooth_shooting", mode.lambda_shooting)
+                .float("abs_error", error)
+                .float("rel_error", error / mode.lambda.abs())
+                .float("normal_fraction", fraction);
+            if let Some(&(_, lc, _)) = coarse.as_ref().and_then(|c| c.get(k)) {
+                row = row.float("order", ((lc - mode.lambda).abs() / error.abs()).ln() / ratio.ln());
+            }
+            out.push("spectrum", row);
+        }
+        let lambda0 = normal.first().map(|n| n.1).unwrap_or(f64::NAN);
+        let smooth0 = smooth.first().map(|m| m.lambda).unwrap_or(f64::NAN);
+        out.push(
+            "summary",
+            Row::new()
+                .int("interior_vertices", spectrum.interior_vertices as i64)
+                .int("dim", spectrum.dim as i64)
+                .int("computed", spectrum.values.len() as i64)
+                .int("negative", spectrum.values.iter().filter(|&&v| v < -1e-9).count() as i64)
+                .int("index", index_of(&spectrum.values, &spectrum.normal_fractions, 1e-9) as i64)
+                .int("smooth_index", smooth.iter().filter(|m| m.lambda < 0.0).count() as i64)
+                .float("lambda0", lambda0)
+                .float("smooth_lambda0", smooth0)
+                .float("height_over_critical", p.height / critical_catenoid_height())
+                .float("seconds", seconds),
+        );
+        for (source, value) in [("discrete", lambda0), ("smooth", smooth0)] {
+            out.push("lambda0", Row::new().text("source", source).float("lambda0", value));
+        }
+        Ok(out)
+    }
+}

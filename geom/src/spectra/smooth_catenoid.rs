@@ -35,7 +35,9 @@ pub fn catenoid_eigenvalues(y0: f64, y1: f64, max_m: usize, per_m: usize) -> Res
         // Collocation: resolution grows with the interval and the weight's range.
         let points = (60.0 + 12.0 * (y1 - y0) * (1.0 + 0.5 * (y1 - y0))) as usize + 4 * per_m;
         let cheb = chebyshev_eigenvalues(&problem, per_m, points)?;
-        let steps = (1500.0 * (y1 - y0) * y1.abs().max(y0.abs()).cosh().max(1.0)) as usize + 500 * per_m;
+        // RK4 steps: ω·h ≲ 0.01 for the highest requested mode (ω² ≈ λ·max w); Richardson
+        // extrapolation then leaves ~(ωh)⁵ relative error.
+        let steps = (300.0 * (y1 - y0) * y1.abs().max(y0.abs()).cosh()) as usize + 200 * per_m + 100 * m;
         let shot = shooting_eigenvalues(&problem, per_m, steps)?;
         for j in 0..per_m {
             modes.push(CatenoidMode {
@@ -79,6 +81,17 @@ mod tests {
         assert_eq!((modes[0].m, modes[0].j), (0, 0));
         assert!((modes[0].lambda - (-0.5375)).abs() < 5e-5, "λ0 = {}", modes[0].lambda);
         assert!(modes[1].lambda > 0.0);
+    }
+
+    /// The two methods agree to 1e-9 over the ranges the experiments use (m ≤ 5, j ≤ 4, heights up
+    /// to 2.5, where the weight cosh² y reaches 38).
+    #[test]
+    fn methods_agree_on_experiment_ranges() {
+        for y in [0.6, 2.5] {
+            for m in catenoid_eigenvalues(-y, y, 5, 5).unwrap() {
+                assert!((m.lambda - m.lambda_shooting).abs() < 1e-9 * (1.0 + m.lambda.abs()), "Y = {y}: {m:?}");
+            }
+        }
     }
 
     /// At the critical height the m = 0 ground state is exactly 0 (Jacobi field 1 − y tanh y); the

@@ -96,7 +96,7 @@ pub fn chebyshev_eigenvalues(problem: &SturmLiouville<'_>, count: usize, points:
 }
 
 /// RK4 solution of f'' = (q − λw) f, f(a) = 0, f'(a) = 1, with `steps` steps: f(b) and the
-/// number of sign changes of f in (a, b).
+/// number of sign changes of f in (a, b] (so sign f(b) = (−1)^count).
 fn shoot(problem: &SturmLiouville<'_>, lambda: f64, steps: usize) -> (f64, usize) {
     let h = (problem.b - problem.a) / steps as f64;
     let rhs = |y: f64, f: f64| ((problem.potential)(y) - lambda * (problem.weight)(y)) * f;
@@ -110,7 +110,7 @@ fn shoot(problem: &SturmLiouville<'_>, lambda: f64, steps: usize) -> (f64, usize
         let (k4f, k4g) = (g + h * k3g, rhs(y + h, f + h * k3f));
         let f_new = f + h / 6.0 * (k1f + 2.0 * k2f + 2.0 * k3f + k4f);
         g += h / 6.0 * (k1g + 2.0 * k2g + 2.0 * k3g + k4g);
-        if s + 1 < steps && s > 0 && f_new.signum() != f.signum() {
+        if s > 0 && f_new.signum() != f.signum() {
             zeros += 1;
         }
         f = f_new;
@@ -132,36 +132,40 @@ impl CostFunction for Endpoint<'_, '_> {
 }
 
 /// The j-th eigenvalue (0-based) for a fixed step count: oscillation-count bracketing, then Brent.
-fn shooting_eigenvalue(problem: &SturmLiouville<'_>, j: usize, steps: usize) -> Result<f64> {
-    let count = |l: f64| shoot(problem, l, steps).1;
-    // Lower bound: λ ≤ min(q)/max(w)-type bound is not needed; expand downwards until ≤ j zeros.
-    let (mut lo, mut hi) = (-1.0, 1.0);
+fn shooting_eigenvalue(problem: &SturmLiouville<'_>, j: usize, steps: usize, guess: (f64, f64)) -> Result<f64> {
+    let eval = |l: f64| shoot(problem, l, steps);
+    let (mut lo, mut hi) = guess;
+    let (mut flo, mut clo) = eval(lo);
+    let (mut fhi, mut chi) = eval(hi);
     let mut guard = 0;
-    while count(lo) > j {
-        lo = 2.0 * lo - 1.0;
+    while clo > j {
+        lo = lo - 2.0 * (hi - lo).abs() - 1.0;
+        (flo, clo) = eval(lo);
+        guard += 1;
+        if guard > 100 {
+            return Err(GeomError::NotConverged { method: "shooting", detail: format!("no lower bracket for λ_{j}") });
+        }
+    }
+    while chi <= j {
+        hi = hi + 2.0 * (hi - lo).abs() + 1.0;
+        (fhi, chi) = eval(hi);
         guard += 1;
         if guard > 200 {
-            return Err(GeomError::NotConverged { method: "shooting", detail: "no lower bracket".into() });
+            return Err(GeomError::NotConverged { method: "shooting", detail: format!("no upper bracket for λ_{j}") });
         }
     }
-    while count(hi) <= j {
-        hi = 2.0 * hi + 1.0;
-        guard += 1;
-        if guard > 400 {
-            return Err(GeomError::NotConverged { method: "shooting", detail: "no upper bracket".into() });
-        }
-    }
-    // Bisect on the zero count until the bracket contains exactly one sign change of f(b; λ).
+    // Bisect on the zero count until [lo, hi] holds exactly the j-th eigenvalue: count(lo) = j,
+    // count(hi) = j + 1 and f(b; ·) changes sign once.
     for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if count(mid) <= j {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        let (flo, fhi) = (shoot(problem, lo, steps).0, shoot(problem, hi, steps).0);
-        if count(lo) == j && count(hi) == j + 1 && flo * fhi < 0.0 {
+        if clo == j && chi == j + 1 && flo * fhi < 0.0 {
             break;
+        }
+        let mid = 0.5 * (lo + hi);
+        let (fm, cm) = eval(mid);
+        if cm <= j {
+            (lo, flo, clo) = (mid, fm, cm);
+        } else {
+            (hi, fhi, chi) = (mid, fm, cm);
         }
     }
     let tol = 1e-15 * (1.0 + lo.abs().max(hi.abs()));
@@ -180,13 +184,23 @@ fn shooting_eigenvalue(problem: &SturmLiouville<'_>, j: usize, steps: usize) -> 
 /// extrapolation (16 λ_{2N} − λ_N)/15.
 pub fn shooting_eigenvalues(problem: &SturmLiouville<'_>, count: usize, steps: usize) -> Result<Vec<f64>> {
     problem.validate()?;
-    (0..count)
-        .map(|j| {
-            let coarse = shooting_eigenvalue(problem, j, steps)?;
-            let fine = shooting_eigenvalue(problem, j, 2 * steps)?;
-            Ok((16.0 * fine - coarse) / 15.0)
-        })
-        .collect()
+    let mut values: Vec<f64> = Vec::with_capacity(count);
+    for j in 0..count {
+        // Start the bracket search above the previous eigenvalue (the spectrum is increasing).
+        let guess = match values.last() {
+            Some(&prev) => (prev, prev + 1.0 + prev.abs()),
+            None => (-1.0, 1.0),
+        };
+        let coarse = shooting_eigenvalue(problem, j, steps, guess)?;
+        let fine = shooting_eigenvalue(
+            problem,
+            j,
+            2 * steps,
+            (coarse - 1e-3 * (1.0 + coarse.abs()), coarse + 1e-3 * (1.0 + coarse.abs())),
+        )?;
+        values.push((16.0 * fine - coarse) / 15.0);
+    }
+    Ok(values)
 }
 
 #[cfg(test)]

@@ -135,7 +135,8 @@ impl ExperimentKind for CatenoidSpectrum {
                 .float("lambda", lambda)
                 .float("smooth", mode.lambda)
                 .float("smooth_shooting", mode.lambda_shooting)
-                .float("abs_error", error)
+                .float("error", error)
+                .float("abs_error", error.abs())
                 .float("rel_error", error / mode.lambda.abs())
                 .float("normal_fraction", fraction);
             if let Some(&(_, lc, _)) = coarse.as_ref().and_then(|c| c.get(k)) {

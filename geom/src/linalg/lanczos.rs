@@ -94,7 +94,7 @@ impl Basis {
 /// be missed. After the first run the converged vectors are locked (deflated in the S inner
 /// product) and the search is repeated from a new start vector in their S-complement; new pairs
 /// nearer σ than the current k-th are merged in, until a pass finds none (at most
-/// `options.max_passes` passes).
+/// `options.max_passes` passes; a verification pass that does not converge ends the search).
 pub fn shift_invert_eigen(
     q: &[Triplet],
     s: &[Triplet],
@@ -134,11 +134,19 @@ pub fn shift_invert_eigen(
     let mut locked: Vec<(f64, Vec<f64>, Vec<f64>)> = Vec::new();
     for pass in 0..options.max_passes.max(1) {
         let free = n - locked.len();
-        let want = if pass == 0 { k } else { k.min(4) }.min(free);
+        let want = if pass == 0 { k } else { k.min(2) }.min(free);
         if want == 0 {
             break;
         }
-        let found = krylov_schur(&apply, &s_mul, n, &locked, want, options, options.seed.wrapping_add(pass as u64))?;
+        let dim = if options.max_dim == 0 { (2 * k + 20).max(3 * k) } else { options.max_dim.max(k + 2) };
+        let run = krylov_schur(&apply, &s_mul, n, &locked, want, dim, options, options.seed.wrapping_add(pass as u64));
+        // A later (verification) pass that cannot converge leaves the first pass' converged pairs
+        // as the answer; only the first pass must converge.
+        let found = match run {
+            Ok(found) => found,
+            Err(e) if pass == 0 => return Err(e),
+            Err(_) => break,
+        };
         // Current k-th largest |θ| among the locked ones (the acceptance radius).
         let mut mags: Vec<f64> = locked.iter().map(|p| p.0.abs()).collect();
         mags.sort_by(|a, b| b.total_cmp(a));
@@ -162,18 +170,20 @@ pub fn shift_invert_eigen(
     Ok(EigenPairs { values: pairs.iter().map(|p| p.0).collect(), vectors: pairs.into_iter().map(|p| p.1).collect() })
 }
 
-/// One Krylov–Schur run in the S-complement of `locked`: the `k` Ritz pairs (θ, x) of largest |θ|.
+/// One Krylov–Schur run (Krylov dimension `dim`) in the S-complement of `locked`: the `k` Ritz
+/// pairs (θ, x) of largest |θ|.
 fn krylov_schur(
     apply: &dyn Fn(&[f64]) -> Vec<f64>,
     s_mul: &dyn Fn(&[f64]) -> Vec<f64>,
     n: usize,
     locked: &[(f64, Vec<f64>, Vec<f64>)],
     k: usize,
+    dim: usize,
     options: &LanczosOptions,
     seed: u64,
 ) -> Result<Vec<(f64, Vec<f64>)>> {
     let free = n - locked.len();
-    let m = if options.max_dim == 0 { (2 * k + 20).max(3 * k) } else { options.max_dim.max(k + 2) }.min(free);
+    let m = dim.max(k + 2).min(free);
     let k = k.min(m);
     if m < 2 {
         return Ok(Vec::new());

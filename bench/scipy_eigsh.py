@@ -1,0 +1,28 @@
+#!/usr/bin/env python3
+"""Times scipy's shift-invert eigsh on the MatrixMarket matrices exported by `cargo bench -p geom --bench jacobi`.
+
+Usage: scipy_eigsh.py Q.mtx S.mtx SIGMA K
+Prints one line `scipy_eigsh seconds=<t> lambda=<comma-separated eigenvalues>`: eigsh(Q, k, M=S, sigma=SIGMA)
+in normal shift-invert mode (sparse LU of Q − σS via SuperLU, ARPACK Lanczos in the S inner product).
+"""
+import sys
+import time
+
+import numpy as np
+import scipy.io
+import scipy.sparse.linalg
+
+
+def main() -> None:
+    q = scipy.io.mmread(sys.argv[1]).tocsc()
+    s = scipy.io.mmread(sys.argv[2]).tocsc()
+    sigma = float(sys.argv[3])
+    k = int(sys.argv[4])
+    start = time.perf_counter()
+    values = scipy.sparse.linalg.eigsh(q, k=k, M=s, sigma=sigma, which="LM", return_eigenvectors=False, tol=1e-12)
+    seconds = time.perf_counter() - start
+    print(f"scipy_eigsh seconds={seconds:.6f} lambda={','.join(f'{v:.12e}' for v in np.sort(values))}")
+
+
+if __name__ == "__main__":
+    main()

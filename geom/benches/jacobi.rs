@@ -10,7 +10,7 @@
 use std::process::Command;
 use std::time::Instant;
 
-use geom::linalg::{shift_invert_eigen, LanczosOptions, SparseLu, SparseMatrix};
+use geom::linalg::{shift_invert_eigen, LanczosOptions, ShiftedFactor, SparseMatrix};
 use geom::operators::Triplet;
 use geom::spectra::{JacobiOperator, NormalJacobiOperator};
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
@@ -37,14 +37,15 @@ fn sparse_stage(label: &str, q: &[Triplet], s: &[Triplet], n: usize, sigma: f64,
     let a = SparseMatrix::from_triplets(n, &shifted).expect("matrix");
     let build = t.elapsed().as_secs_f64();
     let t = Instant::now();
-    let lu = SparseLu::factor(&a).expect("LU");
+    let lu = ShiftedFactor::factor(&a).expect("factor");
+    let how = lu.kind();
     let factor = t.elapsed().as_secs_f64();
     drop(lu);
     let t = Instant::now();
     let pairs = shift_invert_eigen(q, s, n, sigma, k, &LanczosOptions::default()).expect("eigenpairs");
     let total = t.elapsed().as_secs_f64();
     println!(
-        "{label}: n = {n}, nnz(Q − σS) = {}, build {build:.2} s, LU factor {factor:.2} s, {k} eigenpairs (incl. its own \
+        "{label}: n = {n}, nnz(Q − σS) = {}, build {build:.2} s, {how} factor {factor:.2} s, {k} eigenpairs (incl. its own \
          factorization) {total:.2} s, peak {:.0} MB",
         a.nnz(),
         peak_memory_mb()

@@ -7,14 +7,15 @@
 //! basis) with A V_m = V_m T_m + β v_{m+1} e_mᵀ; the Ritz pairs (θ, V y) of T_m have residual
 //! ‖A V y − θ V y‖_S = |β y_m|. On restart the `keep` best Ritz vectors and v_{m+1} become the new
 //! basis, T becoming diag(θ) bordered by β y_m (Stewart's Krylov–Schur), and the iteration
-//! continues from v_{m+1}. (Q − σS) is factored once by a sparse LU (it is indefinite in general).
+//! continues from v_{m+1}. (Q − σS) is factored once: by sparse Cholesky when it is positive definite
+//! (σ below the spectrum), else by sparse LU with partial pivoting.
 
 use faer::diag::Diag;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigenvectors};
 use faer::{Mat, Par};
 
-use super::{EigenPairs, SparseLu, SparseMatrix};
+use super::{EigenPairs, ShiftedFactor, SparseMatrix};
 use crate::error::{GeomError, Result};
 use crate::operators::Triplet;
 
@@ -119,7 +120,7 @@ pub fn shift_invert_eigen(
     }
     let s_mat = SparseMatrix::from_triplets(n, s)?;
     let shifted: Vec<Triplet> = q.iter().copied().chain(s.iter().map(|&(i, j, v)| (i, j, -sigma * v))).collect();
-    let lu = SparseLu::factor(&SparseMatrix::from_triplets(n, &shifted)?)?;
+    let lu = ShiftedFactor::factor(&SparseMatrix::from_triplets(n, &shifted)?)?;
     let apply = |sx: &[f64]| -> Vec<f64> {
         let mut y = sx.to_vec();
         lu.solve_in_place(&mut y);

@@ -2,8 +2,8 @@
 //!
 //! - [`SparseMatrix`]: compressed sparse columns built from (row, column, value) triplets with
 //!   duplicates summed, and a sequential (deterministic) matrix–vector product.
-//! - [`SparseLu`]: a sparse LU with partial pivoting of a general (here: symmetric indefinite
-//!   Q − σS) matrix.
+//! - [`SparseCholesky`] / [`SparseLu`]: sparse L Lᵀ of an SPD matrix and sparse LU with partial
+//!   pivoting of a general (here: symmetric indefinite Q − σS) one; [`ShiftedFactor`] picks one.
 //! - [`generalized_eigen_dense`]: all eigenpairs of Q x = λ S x for symmetric Q and SPD S
 //!   (Cholesky S = L Lᵀ, then the symmetric eigenproblem of L⁻¹ Q L⁻ᵀ).
 //! - [`shift_invert_eigen`]: the k eigenpairs nearest σ by a Krylov–Schur (thick-restart)
@@ -17,7 +17,7 @@ mod sparse;
 
 pub use dense_eigen::{dense_from_triplets, generalized_eigen_dense};
 pub use lanczos::{shift_invert_eigen, LanczosOptions};
-pub use sparse::{SparseLu, SparseMatrix};
+pub use sparse::{ShiftedFactor, SparseCholesky, SparseLu, SparseMatrix};
 
 /// Eigenpairs of Q x = λ S x, sorted by increasing λ; the vectors are S-orthonormal
 /// (xᵢᵀ S xⱼ = δᵢⱼ).

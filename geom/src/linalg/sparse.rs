@@ -1,9 +1,10 @@
 //! Sparse matrices from triplets and a sparse LU factorization, over faer.
 
 use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, LltRef, SymbolicCholesky};
 use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, NumericLu, SymbolicLu};
 use faer::sparse::{SparseColMat, Triplet as FaerTriplet};
-use faer::{Conj, MatMut, Par};
+use faer::{Conj, MatMut, Par, Side};
 
 use crate::error::{GeomError, Result};
 use crate::operators::Triplet;
@@ -109,5 +110,88 @@ impl SparseLu {
         let mut buf = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(1, par));
         let rhs = MatMut::from_column_major_slice_mut(b, self.n, 1);
         lu.solve_in_place_with_conj(Conj::No, rhs, par, MemStack::new(&mut buf));
+    }
+}
+
+/// Sparse Cholesky L Lᵀ with AMD ordering (faer, supernodal or simplicial, sequential) of a
+/// symmetric positive definite matrix given in full storage (only the lower triangle is read).
+#[derive(Debug)]
+pub struct SparseCholesky {
+    symbolic: SymbolicCholesky<usize>,
+    values: Vec<f64>,
+    n: usize,
+}
+
+impl SparseCholesky {
+    /// Factors `a`; a matrix that is not positive definite is a `LinearAlgebra` error.
+    pub fn factor(a: &SparseMatrix) -> Result<Self> {
+        let m = a.faer().as_ref();
+        let symbolic = factorize_symbolic_cholesky(m.symbolic(), Side::Lower, Default::default(), Default::default())
+            .map_err(|e| GeomError::LinearAlgebra(format!("symbolic Cholesky: {e:?}")))?;
+        let mut values = vec![0.0; symbolic.len_val()];
+        let par = Par::Seq;
+        let mut buf = MemBuffer::new(symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()));
+        symbolic
+            .factorize_numeric_llt(
+                &mut values,
+                m,
+                Side::Lower,
+                Default::default(),
+                par,
+                MemStack::new(&mut buf),
+                Default::default(),
+            )
+            .map_err(|e| GeomError::LinearAlgebra(format!("matrix is not positive definite: {e:?}")))?;
+        Ok(SparseCholesky { symbolic, values, n: a.dim() })
+    }
+
+    /// Number of stored entries of L.
+    pub fn factor_nnz(&self) -> usize {
+        self.values.len()
+    }
+
+    /// Solves A x = b in place.
+    pub fn solve_in_place(&self, b: &mut [f64]) {
+        let llt = LltRef::new(&self.symbolic, &self.values);
+        let par = Par::Seq;
+        let mut buf = MemBuffer::new(self.symbolic.solve_in_place_scratch::<f64>(1, par));
+        let rhs = MatMut::from_column_major_slice_mut(b, self.n, 1);
+        llt.solve_in_place_with_conj(Conj::No, rhs, par, MemStack::new(&mut buf));
+    }
+}
+
+/// A factorization of Q − σS for shift-invert: Cholesky when it is positive definite (σ below the
+/// spectrum), LU with partial pivoting otherwise.
+#[derive(Debug)]
+pub enum ShiftedFactor {
+    /// Q − σS is SPD.
+    Cholesky(SparseCholesky),
+    /// Q − σS is indefinite.
+    Lu(SparseLu),
+}
+
+impl ShiftedFactor {
+    /// Tries Cholesky first, then LU.
+    pub fn factor(a: &SparseMatrix) -> Result<Self> {
+        match SparseCholesky::factor(a) {
+            Ok(c) => Ok(ShiftedFactor::Cholesky(c)),
+            Err(_) => Ok(ShiftedFactor::Lu(SparseLu::factor(a)?)),
+        }
+    }
+
+    /// Solves A x = b in place.
+    pub fn solve_in_place(&self, b: &mut [f64]) {
+        match self {
+            ShiftedFactor::Cholesky(c) => c.solve_in_place(b),
+            ShiftedFactor::Lu(l) => l.solve_in_place(b),
+        }
+    }
+
+    /// "cholesky" or "lu".
+    pub fn kind(&self) -> &'static str {
+        match self {
+            ShiftedFactor::Cholesky(_) => "cholesky",
+            ShiftedFactor::Lu(_) => "lu",
+        }
     }
 }

@@ -13,7 +13,8 @@
 use faer::diag::Diag;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigenvectors};
-use faer::{Mat, Par};
+use faer::linalg::matmul::matmul;
+use faer::{Accum, Mat, MatMut, MatRef, Par};
 
 use super::{EigenPairs, ShiftedFactor, SparseMatrix};
 use crate::error::{GeomError, Result};
@@ -40,11 +41,6 @@ impl Default for LanczosOptions {
     }
 }
 
-/// Dot product in fixed summation order.
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
-
 /// All eigenpairs of a small symmetric matrix, ascending.
 fn small_symmetric_eigen(t: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>)> {
     let m = t.nrows();
@@ -57,34 +53,57 @@ fn small_symmetric_eigen(t: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>)> {
     Ok(((0..m).map(|i| s[i]).collect(), u))
 }
 
-/// The Krylov basis with the S-images of its vectors (so S inner products cost one dot).
-struct Basis {
-    v: Vec<Vec<f64>>,
-    sv: Vec<Vec<f64>>,
+/// S-orthonormal vectors stored as the first `len` columns of an n × capacity matrix, so that
+/// projections are matrix–vector products (faer, sequential).
+struct Columns {
+    mat: Mat<f64>,
+    len: usize,
 }
 
-/// Removes the S-components of `w` along the locked (converged, S-orthonormal) vectors, twice.
-fn deflate(w: &mut [f64], locked: &[(f64, Vec<f64>, Vec<f64>)]) {
-    for _pass in 0..2 {
-        for (_, v, sv) in locked {
-            let c = dot(w, sv);
-            w.iter_mut().zip(v).for_each(|(x, y)| *x -= c * y);
-        }
+impl Columns {
+    fn new(n: usize, capacity: usize) -> Self {
+        Columns { mat: Mat::zeros(n, capacity.max(1)), len: 0 }
     }
-}
-
-impl Basis {
-    /// Orthogonalizes `w` against the basis twice (DGKS), returning the coefficients.
-    fn orthogonalize(&self, w: &mut [f64]) -> Vec<f64> {
-        let mut coef = vec![0.0; self.v.len()];
+    fn push(&mut self, x: &[f64]) {
+        if self.len == self.mat.ncols() {
+            let mut grown = Mat::<f64>::zeros(self.mat.nrows(), 2 * self.mat.ncols());
+            grown.subcols_mut(0, self.len).copy_from(self.mat.subcols(0, self.len));
+            self.mat = grown;
+        }
+        for (i, &v) in x.iter().enumerate() {
+            self.mat[(i, self.len)] = v;
+        }
+        self.len += 1;
+    }
+    fn col(&self, j: usize) -> Vec<f64> {
+        (0..self.mat.nrows()).map(|i| self.mat[(i, j)]).collect()
+    }
+    /// Removes the S-components of `w` along the columns, twice (DGKS); `s_mul` gives S·w.
+    /// Returns the accumulated coefficients.
+    fn orthogonalize(&self, w: &mut [f64], s_mul: &dyn Fn(&[f64]) -> Vec<f64>) -> Vec<f64> {
+        let n = w.len();
+        let mut total = vec![0.0; self.len];
+        if self.len == 0 {
+            return total;
+        }
+        let basis = self.mat.subcols(0, self.len);
         for _pass in 0..2 {
-            for (i, (v, sv)) in self.v.iter().zip(&self.sv).enumerate() {
-                let c = dot(w, sv);
-                coef[i] += c;
-                w.iter_mut().zip(v).for_each(|(x, y)| *x -= c * y);
+            let sw = s_mul(w);
+            let mut c = Mat::<f64>::zeros(self.len, 1);
+            matmul(
+                c.as_mut(),
+                Accum::Replace,
+                basis.transpose(),
+                MatRef::from_column_major_slice(&sw, n, 1),
+                1.0,
+                Par::Seq,
+            );
+            matmul(MatMut::from_column_major_slice_mut(w, n, 1), Accum::Add, basis, c.as_ref(), -1.0, Par::Seq);
+            for (t, i) in total.iter_mut().zip(0..self.len) {
+                *t += c[(i, 0)];
             }
         }
-        coef
+        total
     }
 }
 
@@ -120,43 +139,41 @@ pub fn shift_invert_eigen(
     }
     let s_mat = SparseMatrix::from_triplets(n, s)?;
     let shifted: Vec<Triplet> = q.iter().copied().chain(s.iter().map(|&(i, j, v)| (i, j, -sigma * v))).collect();
-    let lu = ShiftedFactor::factor(&SparseMatrix::from_triplets(n, &shifted)?)?;
-    let apply = |sx: &[f64]| -> Vec<f64> {
-        let mut y = sx.to_vec();
-        lu.solve_in_place(&mut y);
-        y
-    };
+    let factor = ShiftedFactor::factor(&SparseMatrix::from_triplets(n, &shifted)?)?;
+    drop(shifted);
     let s_mul = |x: &[f64]| -> Vec<f64> {
         let mut y = vec![0.0; n];
         s_mat.mul_vec(x, &mut y);
         y
     };
-    // Locked pairs (θ, x, S x), θ = 1/(λ − σ).
-    let mut locked: Vec<(f64, Vec<f64>, Vec<f64>)> = Vec::new();
+    let apply = |x: &[f64]| -> Vec<f64> {
+        let mut y = s_mul(x);
+        factor.solve_in_place(&mut y);
+        y
+    };
+    let dim = if options.max_dim == 0 { (2 * k + 20).max(3 * k) } else { options.max_dim.max(k + 2) };
+    let mut locked = Columns::new(n, k + 8);
+    let mut locked_theta: Vec<f64> = Vec::new();
     for pass in 0..options.max_passes.max(1) {
-        let free = n - locked.len();
-        let want = if pass == 0 { k } else { k.min(2) }.min(free);
+        let want = if pass == 0 { k } else { k.min(2) }.min(n - locked.len);
         if want == 0 {
             break;
         }
-        let dim = if options.max_dim == 0 { (2 * k + 20).max(3 * k) } else { options.max_dim.max(k + 2) };
-        let run = krylov_schur(&apply, &s_mul, n, &locked, want, dim, options, options.seed.wrapping_add(pass as u64));
-        // A later (verification) pass that cannot converge leaves the first pass' converged pairs
-        // as the answer; only the first pass must converge.
-        let found = match run {
+        let seed = options.seed.wrapping_add(pass as u64);
+        let found = match krylov_schur(&apply, &s_mul, n, &locked, want, dim, options, seed) {
             Ok(found) => found,
+            // Only the first pass must converge; a verification pass that cannot leaves the answer.
             Err(e) if pass == 0 => return Err(e),
             Err(_) => break,
         };
-        // Current k-th largest |θ| among the locked ones (the acceptance radius).
-        let mut mags: Vec<f64> = locked.iter().map(|p| p.0.abs()).collect();
+        let mut mags: Vec<f64> = locked_theta.iter().map(|t| t.abs()).collect();
         mags.sort_by(|a, b| b.total_cmp(a));
         let radius = if mags.len() >= k { mags[k - 1] } else { 0.0 };
         let mut added = false;
         for (theta, x) in found {
             if pass == 0 || theta.abs() > radius * (1.0 + 1e-12) {
-                let sx = s_mul(&x);
-                locked.push((theta, x, sx));
+                locked.push(&x);
+                locked_theta.push(theta);
                 added = true;
             }
         }
@@ -164,33 +181,38 @@ pub fn shift_invert_eigen(
             break;
         }
     }
-    locked.sort_by(|a, b| b.0.abs().total_cmp(&a.0.abs()));
-    locked.truncate(k);
-    let mut pairs: Vec<(f64, Vec<f64>)> = locked.into_iter().map(|(t, x, _)| (sigma + 1.0 / t, x)).collect();
+    let mut order: Vec<usize> = (0..locked_theta.len()).collect();
+    order.sort_by(|&a, &b| locked_theta[b].abs().total_cmp(&locked_theta[a].abs()));
+    order.truncate(k);
+    let mut pairs: Vec<(f64, Vec<f64>)> =
+        order.iter().map(|&i| (sigma + 1.0 / locked_theta[i], locked.col(i))).collect();
     pairs.sort_by(|a, b| a.0.total_cmp(&b.0));
     Ok(EigenPairs { values: pairs.iter().map(|p| p.0).collect(), vectors: pairs.into_iter().map(|p| p.1).collect() })
 }
 
 /// One Krylov–Schur run (Krylov dimension `dim`) in the S-complement of `locked`: the `k` Ritz
 /// pairs (θ, x) of largest |θ|.
+#[allow(clippy::too_many_arguments)]
 fn krylov_schur(
     apply: &dyn Fn(&[f64]) -> Vec<f64>,
     s_mul: &dyn Fn(&[f64]) -> Vec<f64>,
     n: usize,
-    locked: &[(f64, Vec<f64>, Vec<f64>)],
+    locked: &Columns,
     k: usize,
     dim: usize,
     options: &LanczosOptions,
     seed: u64,
 ) -> Result<Vec<(f64, Vec<f64>)>> {
-    let free = n - locked.len();
+    let free = n - locked.len;
     let m = dim.max(k + 2).min(free);
     let k = k.min(m);
     if m < 2 {
         return Ok(Vec::new());
     }
     let keep = (k + (m - k) / 2).min(m - 1).max(k.min(m - 1));
-    // Deterministic start vector (xorshift), S-normalized.
+    let s_norm = |x: &[f64]| -> f64 { x.iter().zip(s_mul(x)).map(|(a, b)| a * b).sum::<f64>().max(0.0).sqrt() };
+
+    // Deterministic start vector (xorshift), deflated and S-normalized.
     let mut state = seed | 1;
     let mut v0: Vec<f64> = (0..n)
         .map(|_| {
@@ -200,67 +222,63 @@ fn krylov_schur(
             (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
         })
         .collect();
-    deflate(&mut v0, locked);
-    let sv0 = s_mul(&v0);
-    let norm = dot(&v0, &sv0).sqrt();
+    locked.orthogonalize(&mut v0, s_mul);
+    let norm = s_norm(&v0);
     v0.iter_mut().for_each(|x| *x /= norm);
-    let mut basis = Basis { v: vec![v0], sv: vec![sv0.iter().map(|x| x / norm).collect()] };
-    // Projected matrix T (symmetric), stored dense m × m.
+    let mut basis = Columns::new(n, m + 1);
+    basis.push(&v0);
+    // Projected matrix T (symmetric), dense m × m.
     let mut t = Mat::<f64>::zeros(m, m);
 
     for _restart in 0..=options.max_restarts {
-        // Extend the basis to m + 1 vectors; `basis.v.len() - 1` is the next column to compute.
         let mut beta = 0.0;
-        while basis.v.len() <= m {
-            let j = basis.v.len() - 1;
-            let mut w = apply(&basis.sv[j]);
-            deflate(&mut w, locked);
-            let coef = basis.orthogonalize(&mut w);
-            for (i, &c) in coef.iter().enumerate().take(m) {
-                if i <= j {
-                    t[(i, j)] = c;
-                    t[(j, i)] = c;
-                }
+        while basis.len <= m {
+            let j = basis.len - 1;
+            let mut w = apply(&basis.col(j));
+            locked.orthogonalize(&mut w, s_mul);
+            let coef = basis.orthogonalize(&mut w, s_mul);
+            for (i, &c) in coef.iter().enumerate().take(j + 1) {
+                t[(i, j)] = c;
+                t[(j, i)] = c;
             }
-            let sw = s_mul(&w);
-            beta = dot(&w, &sw).max(0.0).sqrt();
+            beta = s_norm(&w);
             if beta == 0.0 || !beta.is_finite() {
                 return Err(GeomError::NotConverged {
                     method: "shift-invert Lanczos",
                     detail: format!("Krylov space became invariant at dimension {} (β = {beta})", j + 1),
                 });
             }
-            basis.v.push(w.iter().map(|x| x / beta).collect());
-            basis.sv.push(sw.iter().map(|x| x / beta).collect());
+            w.iter_mut().for_each(|x| *x /= beta);
+            basis.push(&w);
         }
         let (theta, y) = small_symmetric_eigen(&t)?;
-        // Ritz values ordered by |θ| descending (nearest σ first).
         let mut order: Vec<usize> = (0..m).collect();
         order.sort_by(|&a, &b| theta[b].abs().total_cmp(&theta[a].abs()));
         let residual = |i: usize| (beta * y[(m - 1, i)]).abs();
         let converged = order[..k].iter().all(|&i| residual(i) <= options.tolerance * theta[i].abs());
         let chosen: Vec<usize> = if converged { order[..k].to_vec() } else { order[..keep].to_vec() };
-        // New basis vectors V y_i (and their S-images).
-        let combine = |vecs: &Vec<Vec<f64>>, i: usize| -> Vec<f64> {
-            let mut out = vec![0.0; n];
-            for (r, v) in vecs.iter().take(m).enumerate() {
-                let c = y[(r, i)];
-                out.iter_mut().zip(v).for_each(|(o, x)| *o += c * x);
+        // Ritz vectors V_m Y[:, chosen] in one matrix product.
+        let mut ys = Mat::<f64>::zeros(m, chosen.len());
+        for (c, &i) in chosen.iter().enumerate() {
+            for r in 0..m {
+                ys[(r, c)] = y[(r, i)];
             }
-            out
-        };
-        let ritz: Vec<Vec<f64>> = chosen.iter().map(|&i| combine(&basis.v, i)).collect();
-        if converged {
-            return Ok(chosen.iter().zip(ritz).map(|(&i, x)| (theta[i], x)).collect());
         }
-        let ritz_s: Vec<Vec<f64>> = chosen.iter().map(|&i| combine(&basis.sv, i)).collect();
-        let last = basis.v.pop().expect("basis has m + 1 vectors");
-        let last_s = basis.sv.pop().expect("basis has m + 1 vectors");
-        basis = Basis { v: ritz, sv: ritz_s };
-        basis.v.push(last);
-        basis.sv.push(last_s);
-        t = Mat::<f64>::zeros(m, m);
+        let mut ritz = Mat::<f64>::zeros(n, chosen.len());
+        matmul(ritz.as_mut(), Accum::Replace, basis.mat.subcols(0, m), ys.as_ref(), 1.0, Par::Seq);
+        if converged {
+            return Ok(chosen
+                .iter()
+                .enumerate()
+                .map(|(c, &i)| (theta[i], (0..n).map(|r| ritz[(r, c)]).collect()))
+                .collect());
+        }
         let p = chosen.len();
+        let last = basis.col(m);
+        basis.mat.subcols_mut(0, p).copy_from(ritz.as_ref());
+        basis.len = p;
+        basis.push(&last);
+        t = Mat::<f64>::zeros(m, m);
         for (a, &i) in chosen.iter().enumerate() {
             t[(a, a)] = theta[i];
             t[(a, p)] = beta * y[(m - 1, i)];

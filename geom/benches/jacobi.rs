@@ -106,8 +106,30 @@ fn main() {
 
     let (normal_secs, _) = sparse_stage("normal", &normal.q, &normal.s, normal.dim(), sigma, k);
     scipy_baseline("normal", &normal.q, &normal.s, normal.dim(), sigma, k, normal_secs);
-    let (full_secs, _) = sparse_stage("full", &full.q, &full.s, full.dim(), sigma, k);
-    scipy_baseline("full", &full.q, &full.s, full.dim(), sigma, k, full_secs);
+    if std::env::var("BENCH_FULL_EIGEN").is_ok() {
+        let (full_secs, _) = sparse_stage("full", &full.q, &full.s, full.dim(), sigma, k);
+        scipy_baseline("full", &full.q, &full.s, full.dim(), sigma, k, full_secs);
+    } else {
+        // The 20 eigenpairs nearest σ = −1 of the full operator are λ₀ and 19 members of the
+        // tangential cluster near 0 (spacing ~1e-5 at this size): slow for any Krylov method. Measured at
+        // 112 × 60 (19 488 unknowns): ours 116 s, scipy eigsh 641 s. Set BENCH_FULL_EIGEN=1 to run it here.
+        let t = Instant::now();
+        let shifted: Vec<Triplet> =
+            full.q.iter().copied().chain(full.s.iter().map(|&(i, j, v)| (i, j, -sigma * v))).collect();
+        let a = SparseMatrix::from_triplets(full.dim(), &shifted).expect("matrix");
+        drop(shifted);
+        let build = t.elapsed().as_secs_f64();
+        let t = Instant::now();
+        let f = ShiftedFactor::factor(&a).expect("factor");
+        println!(
+            "full: n = {}, nnz(Q − σS) = {}, build {build:.2} s, {} factor {:.2} s, peak {:.0} MB (eigenpairs: BENCH_FULL_EIGEN=1)",
+            full.dim(),
+            a.nnz(),
+            f.kind(),
+            t.elapsed().as_secs_f64(),
+            peak_memory_mb()
+        );
+    }
     drop(full);
 
     // Dense path: 40 meridians × 27 rings = 1000 interior vertices, 3000 × 3000.

@@ -3,7 +3,7 @@
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, LltRef, SymbolicCholesky};
 use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, NumericLu, SymbolicLu};
-use faer::sparse::{SparseColMat, Triplet as FaerTriplet};
+use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side};
 
 use crate::error::{GeomError, Result};
@@ -16,9 +16,9 @@ pub struct SparseMatrix {
 }
 
 impl SparseMatrix {
-    /// n × n matrix Σ over triplets (duplicates summed). Non-finite values or indices ≥ n are errors.
+    /// n × n matrix Σ over triplets (duplicates summed in input order after a stable sort by
+    /// (column, row), so the result is deterministic). Non-finite values or indices ≥ n are errors.
     pub fn from_triplets(n: usize, triplets: &[Triplet]) -> Result<Self> {
-        let mut entries = Vec::with_capacity(triplets.len());
         for (k, &(i, j, v)) in triplets.iter().enumerate() {
             if !v.is_finite() {
                 return Err(GeomError::NonFinite { what: "sparse matrix triplet", index: k });
@@ -26,11 +26,40 @@ impl SparseMatrix {
             if i >= n || j >= n {
                 return Err(GeomError::LinearAlgebra(format!("triplet {k} ({i}, {j}) outside a {n} × {n} matrix")));
             }
-            entries.push(FaerTriplet::new(i, j, v));
         }
-        let inner = SparseColMat::try_new_from_triplets(n, n, &entries)
-            .map_err(|e| GeomError::LinearAlgebra(format!("sparse matrix from triplets: {e:?}")))?;
-        Ok(SparseMatrix { inner })
+        // Counting sort by column, then a stable sort by row inside each column.
+        let mut col_ptr = vec![0usize; n + 1];
+        for &(_, j, _) in triplets {
+            col_ptr[j + 1] += 1;
+        }
+        for j in 0..n {
+            col_ptr[j + 1] += col_ptr[j];
+        }
+        let mut next = col_ptr.clone();
+        let mut by_col: Vec<(usize, f64)> = vec![(0, 0.0); triplets.len()];
+        for &(i, j, v) in triplets {
+            by_col[next[j]] = (i, v);
+            next[j] += 1;
+        }
+        let mut out_ptr = Vec::with_capacity(n + 1);
+        let mut row_idx = Vec::with_capacity(triplets.len());
+        let mut values = Vec::with_capacity(triplets.len());
+        out_ptr.push(0usize);
+        for j in 0..n {
+            let column = &mut by_col[col_ptr[j]..col_ptr[j + 1]];
+            column.sort_by_key(|&(i, _)| i);
+            for &(i, v) in column.iter() {
+                if row_idx.len() > out_ptr[j] && *row_idx.last().expect("nonempty") == i {
+                    *values.last_mut().expect("nonempty") += v;
+                } else {
+                    row_idx.push(i);
+                    values.push(v);
+                }
+            }
+            out_ptr.push(row_idx.len());
+        }
+        let symbolic = SymbolicSparseColMat::new_checked(n, n, out_ptr, None, row_idx);
+        Ok(SparseMatrix { inner: SparseColMat::new(symbolic, values) })
     }
 
     /// Dimension n.
@@ -193,5 +222,32 @@ impl ShiftedFactor {
             ShiftedFactor::Cholesky(_) => "cholesky",
             ShiftedFactor::Lu(_) => "lu",
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Duplicates are summed, y = A x is exact for small integers, and Cholesky/LU solve a 3 × 3
+    /// SPD system to rounding.
+    #[test]
+    fn triplets_products_and_solves() {
+        let t =
+            [(0, 0, 4.0), (1, 1, 3.0), (0, 1, 1.0), (1, 0, 1.0), (2, 2, 2.0), (0, 0, 1.0), (2, 1, -1.0), (1, 2, -1.0)];
+        let a = SparseMatrix::from_triplets(3, &t).unwrap();
+        assert_eq!(a.nnz(), 7);
+        let mut y = vec![0.0; 3];
+        a.mul_vec(&[1.0, 2.0, 3.0], &mut y);
+        assert_eq!(y, vec![7.0, 4.0, 4.0]);
+        for solver in [ShiftedFactor::factor(&a).unwrap(), ShiftedFactor::Lu(SparseLu::factor(&a).unwrap())] {
+            let mut b = y.clone();
+            solver.solve_in_place(&mut b);
+            for (x, e) in b.iter().zip([1.0, 2.0, 3.0]) {
+                assert!((x - e).abs() < 1e-14);
+            }
+        }
+        assert!(SparseMatrix::from_triplets(2, &[(0, 2, 1.0)]).is_err());
+        assert!(SparseMatrix::from_triplets(2, &[(0, 0, f64::NAN)]).is_err());
     }
 }

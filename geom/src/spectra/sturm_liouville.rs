@@ -44,7 +44,7 @@ impl SturmLiouville<'_> {
 /// in MATLAB*, ch. 6), with the diagonal from the negative row sums.
 fn chebyshev_matrix(n: usize) -> (Vec<f64>, Mat<f64>) {
     let x: Vec<f64> = (0..=n).map(|j| (std::f64::consts::PI * j as f64 / n as f64).cos()).collect();
-    let c = |j: usize| if j == 0 || j == n { 2.0 } else { 1.0 } * if j % 2 == 0 { 1.0 } else { -1.0 };
+    let c = |j: usize| if j == 0 || j == n { 2.0 } else { 1.0 } * if j.is_multiple_of(2) { 1.0 } else { -1.0 };
     let mut d = Mat::<f64>::zeros(n + 1, n + 1);
     for i in 0..=n {
         for j in 0..=n {

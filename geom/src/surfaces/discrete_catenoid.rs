@@ -84,7 +84,7 @@ impl DiscreteCatenoidParams {
         let delta_hat_sq = self.delta * self.delta / (1.0 + self.theta().cos());
         for (n, pair) in self.meridian().windows(2).enumerate() {
             let lhs = 2.0 * pair[0].0 * pair[1].0;
-            if !(lhs > delta_hat_sq) || !lhs.is_finite() {
+            if lhs.partial_cmp(&delta_hat_sq) != Some(std::cmp::Ordering::Greater) || !lhs.is_finite() {
                 return Err(GeomError::InvalidParameter {
                     name: "delta",
                     value: self.delta.to_string(),
@@ -105,7 +105,7 @@ impl DiscreteCatenoidParams {
 pub fn unit_catenoid_spacing(theta: f64) -> Result<f64> {
     require_positive("theta", theta)?;
     let c = 1.0 + theta.cos();
-    if !(theta < std::f64::consts::PI) {
+    if theta >= std::f64::consts::PI {
         return Err(GeomError::InvalidParameter {
             name: "theta",
             value: theta.to_string(),
@@ -158,7 +158,7 @@ pub fn discrete_catenoid_from_rings(
         let (xp, _) = meridian[meridian.len() - 2];
         let (xn, zn) = meridian[meridian.len() - 1];
         let denominator = 2.0 * xn * xp - delta_hat_sq;
-        if !(denominator > 0.0) {
+        if denominator.partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
             return Err(GeomError::InvalidParameter {
                 name: "x0",
                 value: first.0.to_string(),

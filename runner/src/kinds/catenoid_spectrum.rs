@@ -15,6 +15,9 @@ use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
 use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
 use crate::params;
 
+/// A normal eigenvalue: (index in the computed spectrum, λ, normal fraction).
+type NormalEigenvalue = (usize, f64, f64);
+
 params! {
     /// Parameters of the `catenoid_spectrum` kind.
     pub struct CatenoidSpectrumParams {
@@ -59,7 +62,7 @@ fn solve(
     p: &CatenoidSpectrumParams,
     meridians: usize,
     rings: usize,
-) -> Result<(ComputedSpectrum, Vec<(usize, f64, f64)>), KindError> {
+) -> Result<(ComputedSpectrum, Vec<NormalEigenvalue>), KindError> {
     let params = DiscreteCatenoidParams::symmetric(meridians, rings, p.height, 1.0)?;
     let surface = discrete_catenoid(&params)?;
     let operator = OperatorChoice::parse(&p.operator)?;

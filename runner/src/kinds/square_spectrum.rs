@@ -13,6 +13,9 @@ use geom::surfaces::{rectangle_grid, DiagonalPattern};
 use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
 use crate::params;
 
+/// A normal eigenvalue: (index in the computed spectrum, λ, normal fraction).
+type NormalEigenvalue = (usize, f64, f64);
+
 params! {
     /// Parameters of the `square_spectrum` kind.
     pub struct SquareSpectrumParams {
@@ -55,10 +58,7 @@ fn interior_vertices(n: usize, p: DiagonalPattern) -> usize {
 }
 
 /// Runs one grid: the computed spectrum and its normal eigenvalues (normal fraction ≥ ½, ascending).
-fn normal_spectrum(
-    p: &SquareSpectrumParams,
-    n: usize,
-) -> Result<(ComputedSpectrum, Vec<(usize, f64, f64)>), KindError> {
+fn normal_spectrum(p: &SquareSpectrumParams, n: usize) -> Result<(ComputedSpectrum, Vec<NormalEigenvalue>), KindError> {
     let pat = pattern(&p.pattern).ok_or_else(|| KindError(format!("unknown pattern {}", p.pattern)))?;
     let surface = rectangle_grid(p.x0, p.y0, n, n, pat)?;
     let operator = OperatorChoice::parse(&p.operator)?;

@@ -5,17 +5,32 @@ use std::marker::PhantomData;
 use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
 
 pub mod catenoid_spectrum;
+pub mod check;
+pub mod conjugation;
+pub mod geodesics;
+pub mod harmonic_conjugate;
+pub mod hierarchy;
+pub mod hodge;
+pub mod octo_period;
 pub mod sleep;
 pub mod square_spectrum;
 pub mod topology;
+pub mod wave_textures;
 
 /// Every registered kind, in the order `polycmc list` shows them.
 pub fn registry() -> Vec<&'static dyn DynKind> {
     vec![
-        &Adapter::<topology::Topology>(PhantomData),
-        &Adapter::<sleep::Sleep>(PhantomData),
-        &Adapter::<square_spectrum::SquareSpectrum>(PhantomData),
-        &Adapter::<catenoid_spectrum::CatenoidSpectrum>(PhantomData),
+        &Adapter::<topology::Topology>(PhantomData),                    // ch. 1
+        &Adapter::<geodesics::Geodesics>(PhantomData),                  // ch. 2.2–2.4
+        &Adapter::<wave_textures::WaveTextures>(PhantomData),           // ch. 2.5
+        &Adapter::<harmonic_conjugate::HarmonicConjugate>(PhantomData), // ch. 3
+        &Adapter::<conjugation::Conjugation>(PhantomData),              // ch. 4–5
+        &Adapter::<octo_period::OctoPeriod>(PhantomData),               // ch. 5.6
+        &Adapter::<square_spectrum::SquareSpectrum>(PhantomData),       // ch. 6.5
+        &Adapter::<catenoid_spectrum::CatenoidSpectrum>(PhantomData),   // ch. 6.5
+        &Adapter::<hodge::Hodge>(PhantomData),                          // ch. 7
+        &Adapter::<hierarchy::Hierarchy>(PhantomData),                  // ch. 8
+        &Adapter::<sleep::Sleep>(PhantomData),                          // runner tests
     ]
 }
 

@@ -1,0 +1,23 @@
+//! Discrete conjugation: the Euclidean id* of discrete minimal surfaces (Thm 103, non-conforming
+//! at edge midpoints) and the conjugation of discrete harmonic maps into S³ to discrete CMC
+//! surfaces in ℝ³ (Def. 135, Thm 137), with the O,C-TO period (notes §5) and the reflection group
+//! that extends a fundamental patch to a cube cell.
+
+mod euclidean;
+mod octo;
+mod period;
+mod reflection;
+mod root_bracket;
+mod spherical;
+
+pub use euclidean::{conjugate_conforming, conjugate_nonconforming, ConformingConjugate, NonConformingConjugate};
+pub use octo::{
+    evaluate_octo, octo_patch_mesh, octo_period_per_step, solve_octo_root, OctoEvaluation, OctoRoot, OctoSetup,
+};
+pub use period::{arc_planes, conjugate_corner_angles, octo_period, ArcPlane, OctoPeriod};
+pub use reflection::{reflect_patch, reflection_group};
+pub use root_bracket::{brent_root, BracketedRoot};
+pub use spherical::{conjugate_s3, SphericalConjugate};
+
+#[cfg(test)]
+mod tests;

@@ -6,6 +6,12 @@
 //! interpreter). Peak memory is the process high-water mark (VmHWM) after each stage.
 //!
 //! `cargo bench -p geom --bench jacobi` (BENCH_MERIDIANS / BENCH_RINGS override the mesh).
+//!
+//! Measured 2026-12-13 on the shared 2-core box (load ≈ 4, so absolute times are pessimistic):
+//! 448 × 226 catenoid, 100 352 interior vertices — assembly 0.8 s; normal-only (n = 100 352):
+//! Cholesky 0.4 s, 20 eigenpairs 11.8 s vs scipy eigsh 19.4 s (ratio 1.65); full (301 056
+//! unknowns): Cholesky of Q + S 4.5 s, peak 2.4 GB. Full-operator eigenpairs at 112 × 60 (19 488
+//! unknowns, tangential cluster): 116 s vs scipy 641 s (ratio 5.5). Dense 3000 × 3000: 26.5 s.
 
 use std::process::Command;
 use std::time::Instant;

@@ -23,6 +23,7 @@ pub mod linalg;
 pub mod mesh;
 pub mod operators;
 pub mod s3;
+pub mod spectra;
 pub mod surfaces;
 pub mod waves;
 

@@ -4,6 +4,7 @@ use std::marker::PhantomData;
 
 use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
 
+pub mod catenoid_spectrum;
 pub mod check;
 pub mod conjugation;
 pub mod geodesics;
@@ -12,6 +13,7 @@ pub mod hierarchy;
 pub mod hodge;
 pub mod octo_period;
 pub mod sleep;
+pub mod square_spectrum;
 pub mod topology;
 pub mod wave_textures;
 
@@ -24,6 +26,8 @@ pub fn registry() -> Vec<&'static dyn DynKind> {
         &Adapter::<harmonic_conjugate::HarmonicConjugate>(PhantomData), // ch. 3
         &Adapter::<conjugation::Conjugation>(PhantomData),              // ch. 4–5
         &Adapter::<octo_period::OctoPeriod>(PhantomData),               // ch. 5.6
+        &Adapter::<square_spectrum::SquareSpectrum>(PhantomData),       // ch. 6.5
+        &Adapter::<catenoid_spectrum::CatenoidSpectrum>(PhantomData),   // ch. 6.5
         &Adapter::<hodge::Hodge>(PhantomData),                          // ch. 7
         &Adapter::<hierarchy::Hierarchy>(PhantomData),                  // ch. 8
         &Adapter::<sleep::Sleep>(PhantomData),                          // runner tests

@@ -602,27 +602,27 @@ impl TangentVector {
     }
 }
 
+/// Orthonormal frame (e_x along the first edge, e_y) of face `f` in ℝ³ and the direction of the
+/// first edge in the face's chart.
+fn face_frames(s: &FaceCharts, f: FaceId) -> (DVec3, DVec3, DVec2) {
+    let [a, b, c] = s.mesh.face(f).map(|i| s.positions[i]);
+    let ex = (b - a).normalize();
+    let ey = (b - a).cross(c - a).cross(ex).normalize();
+    let chart = s.chart(f);
+    (ex, ey, (chart[1] - chart[0]).normalize())
+}
+
 /// Components of an ambient vector in the chart of face `f` (orthogonal projection onto the face
 /// plane, then the isometry of the plane onto the chart).
 pub fn ambient_to_chart(s: &FaceCharts, f: FaceId, v: DVec3) -> DVec2 {
-    let [a, b, c] = s.mesh.face(f).map(|i| s.positions[i]);
-    let ex = (b - a).normalize();
-    let n = (b - a).cross(c - a);
-    let ey = n.cross(ex).normalize();
-    let chart = s.chart(f);
-    let cx = (chart[1] - chart[0]).normalize();
+    let (ex, ey, cx) = face_frames(s, f);
     let local = DVec2::new(v.dot(ex), v.dot(ey));
     cx.rotate(local)
 }
 
 /// The ambient vector of a chart vector of face `f` (inverse of [`ambient_to_chart`] on the plane).
 pub fn chart_to_ambient(s: &FaceCharts, f: FaceId, d: DVec2) -> DVec3 {
-    let [a, b, c] = s.mesh.face(f).map(|i| s.positions[i]);
-    let ex = (b - a).normalize();
-    let n = (b - a).cross(c - a);
-    let ey = n.cross(ex).normalize();
-    let chart = s.chart(f);
-    let cx = (chart[1] - chart[0]).normalize();
+    let (ex, ey, cx) = face_frames(s, f);
     let local = DVec2::new(cx.x, -cx.y).rotate(d);
     local.x * ex + local.y * ey
 }

@@ -58,6 +58,20 @@ pub struct ComputedSpectrum {
     pub normal_fractions: Vec<f64>,
 }
 
+impl ComputedSpectrum {
+    /// The eigenvalues whose eigenvectors are normal (fraction ≥ [`super::NORMAL_THRESHOLD`]), as
+    /// (position in the spectrum, eigenvalue, normal fraction).
+    pub fn normal_modes(&self) -> Vec<(usize, f64, f64)> {
+        self.values
+            .iter()
+            .zip(&self.normal_fractions)
+            .enumerate()
+            .filter(|(_, (_, &f))| f >= super::NORMAL_THRESHOLD)
+            .map(|(i, (&l, &f))| (i, l, f))
+            .collect()
+    }
+}
+
 /// Assembles the chosen operator of `surface` (mean curvature `h`) and solves it.
 pub fn compute_spectrum(
     surface: &Surface,

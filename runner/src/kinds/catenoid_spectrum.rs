@@ -8,7 +8,7 @@ use std::time::Instant;
 
 use geom::spectra::{
     catenoid_eigenvalues, compute_spectrum, critical_catenoid_height, index_of, CatenoidMode, ComputedSpectrum,
-    OperatorChoice, SolverChoice, NORMAL_THRESHOLD,
+    OperatorChoice, SolverChoice,
 };
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
 
@@ -75,14 +75,7 @@ fn solve(
     let count = if p.count == 0 { p.modes + 4 } else { p.count };
     let solver = if dense { SolverChoice::Dense } else { SolverChoice::Sparse { sigma: p.sigma, count } };
     let spectrum = compute_spectrum(&surface, 0.0, operator, solver)?;
-    let normal = spectrum
-        .values
-        .iter()
-        .zip(&spectrum.normal_fractions)
-        .enumerate()
-        .filter(|(_, (_, &f))| f >= NORMAL_THRESHOLD)
-        .map(|(i, (&l, &f))| (i, l, f))
-        .collect();
+    let normal = spectrum.normal_modes();
     Ok((spectrum, normal))
 }
 

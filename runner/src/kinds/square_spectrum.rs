@@ -70,14 +70,7 @@ fn normal_spectrum(p: &SquareSpectrumParams, n: usize) -> Result<(ComputedSpectr
     };
     let solver = if dense { SolverChoice::Dense } else { SolverChoice::Sparse { sigma: 0.0, count: p.modes } };
     let spectrum = compute_spectrum(&surface, 0.0, operator, solver)?;
-    let normal: Vec<(usize, f64, f64)> = spectrum
-        .values
-        .iter()
-        .zip(&spectrum.normal_fractions)
-        .enumerate()
-        .filter(|(_, (_, &f))| f >= geom::spectra::NORMAL_THRESHOLD)
-        .map(|(i, (&l, &f))| (i, l, f))
-        .collect();
+    let normal = spectrum.normal_modes();
     Ok((spectrum, normal))
 }
 

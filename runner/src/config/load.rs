@@ -137,9 +137,10 @@ fn parse_raw(path: &Path, text: &str, spans: &SpanIndex, overrides: &[Override])
 /// A bare `n=…` fixes parameter `n` (and removes a plain sweep axis of that name); a dotted path
 /// sets exactly that key.
 fn apply_override(table: &mut toml::Table, o: &Override) {
-    const TOP: [&str; 9] = ["name", "kind", "description", "include", "params", "sweep", "derived", "plots", "checks"];
+    const TOP: [&str; 10] =
+        ["name", "kind", "description", "include", "params", "sweep", "derived", "plots", "checks", "expect"];
     let mut segments: Vec<&str> = o.path.split('.').collect();
-    if segments.len() == 1 && !TOP.contains(&segments[0]) && segments[0] != "expect" {
+    if segments.len() == 1 && !TOP.contains(&segments[0]) {
         if let Some(toml::Value::Table(s)) = table.get_mut("sweep") {
             s.remove(segments[0]);
         }

@@ -26,7 +26,7 @@ pub struct RunOptions {
     pub force: bool,
     /// Run only the points with `index % n == i`.
     pub shard: Option<(usize, usize)>,
-    /// Progress output: None = automatic (bar on a terminal, lines otherwise).
+    /// Suppress progress output (otherwise a bar on a terminal, periodic lines elsewhere).
     pub quiet: bool,
 }
 

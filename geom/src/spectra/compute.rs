@@ -45,6 +45,30 @@ pub enum SolverChoice {
     },
 }
 
+/// Largest problem the automatic choice solves densely (a dense 2400² generalized problem takes
+/// about a second here; beyond that shift-invert Lanczos is faster).
+pub const AUTO_DENSE_LIMIT: usize = 2400;
+
+impl SolverChoice {
+    /// `dense`, `sparse` (the `count` pairs nearest `sigma`) or `auto` (dense up to
+    /// [`AUTO_DENSE_LIMIT`] unknowns); other names are an error.
+    pub fn by_name(name: &str, unknowns: usize, sigma: f64, count: usize) -> Result<Self> {
+        let dense = match name {
+            "dense" => true,
+            "sparse" => false,
+            "auto" => unknowns <= AUTO_DENSE_LIMIT,
+            other => {
+                return Err(GeomError::InvalidParameter {
+                    name: "solver",
+                    value: other.to_string(),
+                    reason: "expected dense, sparse or auto".into(),
+                })
+            }
+        };
+        Ok(if dense { SolverChoice::Dense } else { SolverChoice::Sparse { sigma, count } })
+    }
+}
+
 /// Eigenvalues (ascending) with the normal fraction of each eigenvector.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ComputedSpectrum {

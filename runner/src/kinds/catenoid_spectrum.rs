@@ -67,13 +67,8 @@ fn solve(
     let surface = discrete_catenoid(&params)?;
     let operator = OperatorChoice::parse(&p.operator)?;
     let unknowns = meridians * (rings - 2) * if operator == OperatorChoice::Full { 3 } else { 1 };
-    let dense = match p.solver.as_str() {
-        "dense" => true,
-        "sparse" => false,
-        _ => unknowns <= 2400,
-    };
     let count = if p.count == 0 { p.modes + 4 } else { p.count };
-    let solver = if dense { SolverChoice::Dense } else { SolverChoice::Sparse { sigma: p.sigma, count } };
+    let solver = SolverChoice::by_name(&p.solver, unknowns, p.sigma, count)?;
     let spectrum = compute_spectrum(&surface, 0.0, operator, solver)?;
     let normal = spectrum.normal_modes();
     Ok((spectrum, normal))

@@ -63,12 +63,7 @@ fn normal_spectrum(p: &SquareSpectrumParams, n: usize) -> Result<(ComputedSpectr
     let surface = rectangle_grid(p.x0, p.y0, n, n, pat)?;
     let operator = OperatorChoice::parse(&p.operator)?;
     let unknowns = interior_vertices(n, pat) * if operator == OperatorChoice::Full { 3 } else { 1 };
-    let dense = match p.solver.as_str() {
-        "dense" => true,
-        "sparse" => false,
-        _ => unknowns <= 2400,
-    };
-    let solver = if dense { SolverChoice::Dense } else { SolverChoice::Sparse { sigma: 0.0, count: p.modes } };
+    let solver = SolverChoice::by_name(&p.solver, unknowns, 0.0, p.modes)?;
     let spectrum = compute_spectrum(&surface, 0.0, operator, solver)?;
     let normal = spectrum.normal_modes();
     Ok((spectrum, normal))

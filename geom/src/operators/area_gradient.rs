@@ -46,11 +46,9 @@ mod tests {
         let eps = 1e-5;
         for v in [0, 5, 17] {
             for c in 0..3 {
-                let mut plus = s.positions.clone();
-                let mut minus = s.positions.clone();
-                plus[v][c] += eps;
-                minus[v][c] -= eps;
-                let fd = (area(&s.mesh, &plus) - area(&s.mesh, &minus)) / (2.0 * eps);
+                let fd = crate::operators::test_support::central_difference_scalar(&s.positions, v, c, eps, |p| {
+                    area(&s.mesh, p)
+                });
                 assert!((fd - g[v][c]).abs() < 1e-8, "v {v} c {c}: fd {fd} vs {}", g[v][c]);
             }
         }

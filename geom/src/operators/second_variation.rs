@@ -133,7 +133,7 @@ pub fn second_variation_triplets(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::operators::test_support::{random_vec, triplets_to_dense};
+    use crate::operators::test_support::{central_difference_vectors, random_vec, triplets_to_dense};
     use crate::operators::{area_gradient, volume_gradient};
     use crate::surfaces::{rectangle_grid, DiagonalPattern};
 
@@ -161,15 +161,10 @@ mod tests {
         let eps = 1e-6;
         for (k, &v) in interior.vertices.iter().enumerate() {
             for c in 0..3 {
-                let mut plus = s.positions.clone();
-                let mut minus = s.positions.clone();
-                plus[v][c] += eps;
-                minus[v][c] -= eps;
-                let gp = area_gradient(&s.mesh, &plus);
-                let gm = area_gradient(&s.mesh, &minus);
+                let d = central_difference_vectors(&s.positions, v, c, eps, |p| area_gradient(&s.mesh, p));
                 for (l, &w) in interior.vertices.iter().enumerate() {
                     for r in 0..3 {
-                        let fd = (gp[w][r] - gm[w][r]) / (2.0 * eps);
+                        let fd = d[w][r];
                         let exact = q[(3 * l + r) * n + 3 * k + c];
                         assert!((fd - exact).abs() < 1e-7 * scale, "({l},{r}) vs ({k},{c}): {fd} {exact}");
                     }
@@ -222,15 +217,10 @@ mod tests {
         let eps = 1e-4;
         for (k, &v) in interior.vertices.iter().enumerate() {
             for c in 0..3 {
-                let mut plus = s.positions.clone();
-                let mut minus = s.positions.clone();
-                plus[v][c] += eps;
-                minus[v][c] -= eps;
-                let gp = volume_gradient(&s.mesh, &plus);
-                let gm = volume_gradient(&s.mesh, &minus);
+                let d = central_difference_vectors(&s.positions, v, c, eps, |p| volume_gradient(&s.mesh, p));
                 for (l, &w) in interior.vertices.iter().enumerate() {
                     for r in 0..3 {
-                        let fd = (gp[w][r] - gm[w][r]) / (2.0 * eps);
+                        let fd = d[w][r];
                         assert!((fd - q[(3 * l + r) * n + 3 * k + c]).abs() < 1e-11);
                     }
                 }

@@ -24,3 +24,42 @@ pub fn triplets_to_dense(n: usize, t: &[Triplet]) -> Vec<f64> {
     }
     m
 }
+
+/// Central difference (f(x + εe) − f(x − εe)) / 2ε of a function of all positions, for the
+/// coordinate `c` of vertex `v`; `diff` subtracts two values of f and divides by 2ε.
+pub fn central_difference<T>(
+    positions: &[DVec3],
+    v: usize,
+    c: usize,
+    eps: f64,
+    f: impl Fn(&[DVec3]) -> T,
+    diff: impl Fn(T, T, f64) -> T,
+) -> T {
+    let mut plus = positions.to_vec();
+    let mut minus = positions.to_vec();
+    plus[v][c] += eps;
+    minus[v][c] -= eps;
+    diff(f(&plus), f(&minus), 2.0 * eps)
+}
+
+/// Central difference of a vertex-vector-valued function (e.g. a gradient).
+pub fn central_difference_vectors(
+    positions: &[DVec3],
+    v: usize,
+    c: usize,
+    eps: f64,
+    f: impl Fn(&[DVec3]) -> Vec<DVec3>,
+) -> Vec<DVec3> {
+    central_difference(positions, v, c, eps, f, |a, b, h| a.iter().zip(&b).map(|(x, y)| (*x - *y) / h).collect())
+}
+
+/// Central difference of a scalar function (e.g. area or volume).
+pub fn central_difference_scalar(
+    positions: &[DVec3],
+    v: usize,
+    c: usize,
+    eps: f64,
+    f: impl Fn(&[DVec3]) -> f64,
+) -> f64 {
+    central_difference(positions, v, c, eps, f, |a, b, h| (a - b) / h)
+}

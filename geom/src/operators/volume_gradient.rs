@@ -46,11 +46,9 @@ mod tests {
         let eps = 1e-5;
         for vert in [0, 11, 40] {
             for c in 0..3 {
-                let mut plus = s.positions.clone();
-                let mut minus = s.positions.clone();
-                plus[vert][c] += eps;
-                minus[vert][c] -= eps;
-                let fd = (volume(&s.mesh, &plus) - volume(&s.mesh, &minus)) / (2.0 * eps);
+                let fd = crate::operators::test_support::central_difference_scalar(&s.positions, vert, c, eps, |p| {
+                    volume(&s.mesh, p)
+                });
                 assert!((fd - g[vert][c]).abs() < 1e-9);
             }
         }

@@ -81,7 +81,7 @@ fn flat_patch_geodesics_are_straight_lines() {
 fn flat_lines_through_vertices_stay_straight() {
     let sq = surfaces::rectangle_grid(1.0, 1.0, 12, 12, DiagonalPattern::Alternating).unwrap();
     let s = FaceCharts::new(&sq).unwrap();
-    let v0 = 1 * 13 + 1; // vertex (1, 1)
+    let v0 = 13 + 1; // vertex (1, 1): row 1 of the 13-wide grid, column 1
     for (dx, dy) in [(1.0, 1.0), (1.0, 2.0), (2.0, 1.0), (1.0, 0.0), (0.0, 1.0), (-1.0, 3.0)] {
         let d = DVec3::new(dx, dy, 0.0).normalize();
         let start = TangentVector::from_ambient(&s, SurfacePoint::Vertex(v0), d);

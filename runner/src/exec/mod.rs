@@ -48,6 +48,9 @@ pub struct PointStatus {
     pub seconds: f64,
 }
 
+/// A finished point's record with its sweep index.
+pub type IndexedRecord = (usize, PointRecord);
+
 /// Whether point `index` belongs to shard `(i, n)`: round-robin, so every shard gets a mix of
 /// cheap and expensive points of a sweep ordered by size.
 pub fn in_shard(index: usize, shard: Option<(usize, usize)>) -> bool {
@@ -56,11 +59,7 @@ pub fn in_shard(index: usize, shard: Option<(usize, usize)>) -> bool {
 
 /// Runs the selected points of `exp` into `out`; returns per-point statuses (in sweep order) and
 /// the records of the points that succeeded.
-pub fn run_points(
-    exp: &Experiment,
-    out: &Path,
-    opts: &RunOptions,
-) -> Result<(Vec<PointStatus>, Vec<(usize, PointRecord)>)> {
+pub fn run_points(exp: &Experiment, out: &Path, opts: &RunOptions) -> Result<(Vec<PointStatus>, Vec<IndexedRecord>)> {
     let selected: Vec<&ResolvedPoint> = exp.points.iter().filter(|p| in_shard(p.index, opts.shard)).collect();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(opts.jobs)

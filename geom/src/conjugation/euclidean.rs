@@ -82,17 +82,7 @@ pub fn conjugate_conforming(mesh: &SurfaceMesh, positions: &[DVec3]) -> Result<N
             }
         }
     }
-    let midpoints: Vec<DVec3> = m
-        .into_iter()
-        .enumerate()
-        .map(|(e, v)| {
-            v.ok_or(GeomError::InvalidParameter {
-                name: "mesh",
-                value: format!("edge {e}"),
-                reason: "the mesh is not connected".into(),
-            })
-        })
-        .collect::<Result<_>>()?;
+    let midpoints = super::all_reached(m, "edge")?;
     let mut mismatch: f64 = 0.0;
     let mut corners = Vec::with_capacity(mesh.face_count());
     for f in 0..mesh.face_count() {
@@ -151,17 +141,7 @@ pub fn conjugate_nonconforming(mesh: &SurfaceMesh, corners: &[[DVec3; 3]]) -> Re
             }
         }
     }
-    let positions: Vec<DVec3> = x
-        .into_iter()
-        .enumerate()
-        .map(|(v, p)| {
-            p.ok_or(GeomError::InvalidParameter {
-                name: "mesh",
-                value: format!("vertex {v}"),
-                reason: "the mesh is not connected".into(),
-            })
-        })
-        .collect::<Result<_>>()?;
+    let positions = super::all_reached(x, "vertex")?;
     let mismatch = (0..mesh.halfedge_count())
         .map(|h| (positions[mesh.head(h)] - positions[mesh.tail(h)] - increment(h)).length())
         .fold(0.0, f64::max);

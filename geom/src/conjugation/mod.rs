@@ -21,3 +21,19 @@ pub use spherical::{conjugate_s3, SphericalConjugate};
 
 #[cfg(test)]
 mod tests;
+
+/// The values reached by integrating along a spanning tree; an unreached element (vertex, edge or
+/// face `what` i) means the mesh is not connected.
+fn all_reached(values: Vec<Option<glam::DVec3>>, what: &str) -> crate::error::Result<Vec<glam::DVec3>> {
+    values
+        .into_iter()
+        .enumerate()
+        .map(|(i, v)| {
+            v.ok_or(crate::error::GeomError::InvalidParameter {
+                name: "mesh",
+                value: format!("{what} {i}"),
+                reason: "the mesh is not connected".into(),
+            })
+        })
+        .collect()
+}

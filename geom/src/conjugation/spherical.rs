@@ -66,17 +66,7 @@ pub fn conjugate_s3(mesh: &SurfaceMesh, weights: &[f64], image: &[DVec4]) -> Res
             }
         }
     }
-    let face_points: Vec<DVec3> = x
-        .into_iter()
-        .enumerate()
-        .map(|(f, p)| {
-            p.ok_or(GeomError::InvalidParameter {
-                name: "mesh",
-                value: format!("face {f}"),
-                reason: "the mesh is not connected".into(),
-            })
-        })
-        .collect::<Result<_>>()?;
+    let face_points = super::all_reached(x, "face")?;
     let mut mismatch: f64 = 0.0;
     let mut boundary_points = vec![None; mesh.edge_count()];
     for h in 0..mesh.halfedge_count() {

@@ -29,6 +29,16 @@ impl OperatorChoice {
             }),
         }
     }
+
+    /// Unknowns of the operator on a surface: 3 per interior vertex (Full) or 1 (Normal).
+    pub fn unknowns(self, surface: &Surface) -> usize {
+        let n = crate::operators::InteriorVertices::of(&surface.mesh).len();
+        if self == OperatorChoice::Full {
+            3 * n
+        } else {
+            n
+        }
+    }
 }
 
 /// Which eigensolver to use.

@@ -66,7 +66,7 @@ fn solve(
     let params = DiscreteCatenoidParams::symmetric(meridians, rings, p.height, 1.0)?;
     let surface = discrete_catenoid(&params)?;
     let operator = OperatorChoice::parse(&p.operator)?;
-    let unknowns = meridians * (rings - 2) * if operator == OperatorChoice::Full { 3 } else { 1 };
+    let unknowns = operator.unknowns(&surface);
     let count = if p.count == 0 { p.modes + 4 } else { p.count };
     let solver = SolverChoice::by_name(&p.solver, unknowns, p.sigma, count)?;
     let spectrum = compute_spectrum(&surface, 0.0, operator, solver)?;

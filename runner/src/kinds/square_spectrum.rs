@@ -52,17 +52,12 @@ fn pattern(name: &str) -> Option<DiagonalPattern> {
     }
 }
 
-/// Interior vertices of an n × n grid of the pattern (union_jack adds one centre per square).
-fn interior_vertices(n: usize, p: DiagonalPattern) -> usize {
-    (n - 1) * (n - 1) + if p == DiagonalPattern::UnionJack { n * n } else { 0 }
-}
-
 /// Runs one grid: the computed spectrum and its normal eigenvalues (normal fraction ≥ ½, ascending).
 fn normal_spectrum(p: &SquareSpectrumParams, n: usize) -> Result<(ComputedSpectrum, Vec<NormalEigenvalue>), KindError> {
     let pat = pattern(&p.pattern).ok_or_else(|| KindError(format!("unknown pattern {}", p.pattern)))?;
     let surface = rectangle_grid(p.x0, p.y0, n, n, pat)?;
     let operator = OperatorChoice::parse(&p.operator)?;
-    let unknowns = interior_vertices(n, pat) * if operator == OperatorChoice::Full { 3 } else { 1 };
+    let unknowns = operator.unknowns(&surface);
     let solver = SolverChoice::by_name(&p.solver, unknowns, 0.0, p.modes)?;
     let spectrum = compute_spectrum(&surface, 0.0, operator, solver)?;
     let normal = spectrum.normal_modes();

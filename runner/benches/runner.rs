@@ -6,10 +6,9 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use polycmc::app::{self, Dirs};
-use polycmc::config;
-use polycmc::exec::RunOptions;
-use polycmc::kinds;
+use polycmc_engine::app::{self, Dirs};
+use polycmc_engine::config;
+use polycmc_engine::exec::RunOptions;
 
 fn scratch(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("polycmc-bench-{name}-{}", std::process::id()));
@@ -22,7 +21,7 @@ fn run(text: &str, name: &str, jobs: usize) -> f64 {
     let dir = scratch(name);
     let file = dir.join("experiments/bench.toml");
     std::fs::write(&file, text).unwrap();
-    let exps = config::load(&file, &[]).unwrap();
+    let exps = config::load(&polycmc_kinds::catalogue(), &file, &[]).unwrap();
     let opts = RunOptions { jobs, force: true, shard: None, quiet: true };
     let dirs = Dirs { out: Some(dir.join("out")), baselines: None };
     let t = Instant::now();
@@ -39,13 +38,13 @@ fn main() {
     let n = 2000;
     let text = format!("name = \"overhead\"\nkind = \"sleep\"\n[sweep]\nx = {{ linspace = [0.0, 1.0, {n}] }}\n");
     let runner = run(&text, "overhead", 1);
-    let kind = kinds::find("sleep").unwrap();
+    let kind = polycmc_kinds::catalogue().find("sleep").unwrap();
     let t = Instant::now();
     for i in 0..n {
         let mut p = toml::Table::new();
         p.insert("x".into(), toml::Value::Float(i as f64 / n as f64));
         let c = kind.canonicalize(&p).unwrap();
-        let ctx = polycmc::kind::PointContext { point_id: String::new(), index: i, base_dir: PathBuf::new() };
+        let ctx = polycmc_engine::kind::PointContext { point_id: String::new(), index: i, base_dir: PathBuf::new() };
         std::hint::black_box(kind.run(&c, &ctx).unwrap());
     }
     let direct = t.elapsed().as_secs_f64();

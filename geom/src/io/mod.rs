@@ -1,3 +1,3 @@
-//! Mesh exchange formats parsed from and written to memory (the runner does the file I/O).
+//! Mesh exchange formats parsed from memory (the runner does the file I/O and the writing).
 
 pub mod obj;

@@ -45,15 +45,3 @@ pub fn parse_obj(text: &str) -> Result<Surface> {
     }
     Surface::new(positions, faces)
 }
-
-/// Serializes a surface as OBJ text (positions with shortest round-trip precision, 1-based faces).
-pub fn write_obj(positions: &[DVec3], faces: &[[usize; 3]]) -> String {
-    let mut out = String::with_capacity(40 * (positions.len() + faces.len()));
-    for p in positions {
-        out.push_str(&format!("v {} {} {}\n", p.x, p.y, p.z));
-    }
-    for f in faces {
-        out.push_str(&format!("f {} {} {}\n", f[0] + 1, f[1] + 1, f[2] + 1));
-    }
-    out
-}

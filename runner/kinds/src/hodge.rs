@@ -8,10 +8,10 @@ use geom::hodge::{self, CoexactSpace, CriticalKind, FaceField};
 use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 
-use super::check::{in_range, one_of, require};
-use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
-use crate::params;
-use crate::render::{self, Camera, RenderOptions};
+use crate::check::{in_range, one_of, require};
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::params;
+use polycmc_engine::render::{self, Camera, RenderOptions};
 
 params! {
     /// Parameters of the `hodge` kind.

@@ -1,7 +1,7 @@
 //! `sleep`: a trivial kind for runner tests and overhead/speedup benchmarks.
 
-use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
-use crate::params;
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::params;
 
 params! {
     /// Parameters of the `sleep` kind.

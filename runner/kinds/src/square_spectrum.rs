@@ -10,8 +10,8 @@ use geom::spectra::{
 };
 use geom::surfaces::{rectangle_grid, DiagonalPattern};
 
-use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
-use crate::params;
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::params;
 
 /// A normal eigenvalue: (index in the computed spectrum, λ, normal fraction).
 type NormalEigenvalue = (usize, f64, f64);

@@ -1,42 +1,34 @@
-//! The registry of experiment kinds: the one place a new kind is added.
+//! The catalogue seen from the engine: an object-safe view of every [`ExperimentKind`], and the
+//! list of them the binary hands to the engine. The engine never names a kind; the catalogue crate
+//! (`polycmc-kinds`) builds the [`Catalogue`] and `polycmc`'s `main` passes it in.
 
 use std::marker::PhantomData;
 
 use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
 
-pub mod catenoid_spectrum;
-pub mod check;
-pub mod conjugation;
-pub mod geodesics;
-pub mod harmonic_conjugate;
-pub mod hierarchy;
-pub mod hodge;
-pub mod octo_period;
-pub mod sleep;
-pub mod square_spectrum;
-pub mod topology;
-pub mod wave_textures;
-
-/// Every registered kind, in the order `polycmc list` shows them.
-pub fn registry() -> Vec<&'static dyn DynKind> {
-    vec![
-        &Adapter::<topology::Topology>(PhantomData),                    // ch. 1
-        &Adapter::<geodesics::Geodesics>(PhantomData),                  // ch. 2.2–2.4
-        &Adapter::<wave_textures::WaveTextures>(PhantomData),           // ch. 2.5
-        &Adapter::<harmonic_conjugate::HarmonicConjugate>(PhantomData), // ch. 3
-        &Adapter::<conjugation::Conjugation>(PhantomData),              // ch. 4–5
-        &Adapter::<octo_period::OctoPeriod>(PhantomData),               // ch. 5.6
-        &Adapter::<square_spectrum::SquareSpectrum>(PhantomData),       // ch. 6.5
-        &Adapter::<catenoid_spectrum::CatenoidSpectrum>(PhantomData),   // ch. 6.5
-        &Adapter::<hodge::Hodge>(PhantomData),                          // ch. 7
-        &Adapter::<hierarchy::Hierarchy>(PhantomData),                  // ch. 8
-        &Adapter::<sleep::Sleep>(PhantomData),                          // runner tests
-    ]
+/// Every kind the binary knows, in the order `polycmc list` shows them.
+pub struct Catalogue {
+    kinds: Vec<&'static dyn DynKind>,
 }
 
-/// Looks a kind up by name.
-pub fn find(name: &str) -> Option<&'static dyn DynKind> {
-    registry().into_iter().find(|k| k.name() == name)
+impl Catalogue {
+    /// A catalogue of the given kinds (see [`entry`]).
+    pub fn new(kinds: Vec<&'static dyn DynKind>) -> Self {
+        Catalogue { kinds }
+    }
+    /// Looks a kind up by its `kind = "…"` name.
+    pub fn find(&self, name: &str) -> Option<&'static dyn DynKind> {
+        self.kinds.iter().copied().find(|k| k.name() == name)
+    }
+    /// All kinds, in registration order.
+    pub fn iter(&self) -> impl Iterator<Item = &'static dyn DynKind> + '_ {
+        self.kinds.iter().copied()
+    }
+}
+
+/// The catalogue entry of kind `K`.
+pub fn entry<K: ExperimentKind>() -> &'static dyn DynKind {
+    &Adapter::<K>(PhantomData)
 }
 
 /// A parameter problem found before running: the offending key (if known) and why.

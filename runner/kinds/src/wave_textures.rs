@@ -12,10 +12,10 @@ use geom::waves::texture_atlas::build_wave_texture;
 use geom::waves::{BranchedTexture, DistanceCircles, TextureAtlas, WaveParams};
 use glam::DVec3;
 
-use super::geodesics::{build_surface, check_surface};
-use crate::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
-use crate::params;
-use crate::render::{self, Camera, RenderOptions, Shading};
+use crate::geodesics::{build_surface, check_surface};
+use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::params;
+use polycmc_engine::render::{self, Camera, RenderOptions, Shading};
 
 params! {
     /// Parameters of the `wave_textures` kind.

@@ -14,8 +14,8 @@ use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 use glam::{DVec2, DVec3};
 
-use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
-use crate::params;
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::params;
 
 params! {
     /// Parameters of the `geodesics` kind.

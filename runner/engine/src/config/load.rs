@@ -4,8 +4,8 @@ use std::path::{Path, PathBuf};
 
 use super::model::RawFile;
 use super::spans::SpanIndex;
+use crate::catalogue::{Catalogue, DynKind};
 use crate::error::{Error, Result};
-use crate::kinds::{self, DynKind};
 use crate::sweep;
 
 /// One `--set key=value`.
@@ -68,9 +68,9 @@ impl Experiment {
 }
 
 /// Loads `path` (following `include`s) into the experiments it defines, in order.
-pub fn load(path: &Path, overrides: &[Override]) -> Result<Vec<Experiment>> {
+pub fn load(catalogue: &Catalogue, path: &Path, overrides: &[Override]) -> Result<Vec<Experiment>> {
     let mut out = Vec::new();
-    load_into(path, overrides, &mut Vec::new(), &mut out)?;
+    load_into(catalogue, path, overrides, &mut Vec::new(), &mut out)?;
     let mut names = std::collections::HashSet::new();
     for e in &out {
         if !names.insert(e.name.clone()) {
@@ -85,7 +85,13 @@ pub fn load(path: &Path, overrides: &[Override]) -> Result<Vec<Experiment>> {
     Ok(out)
 }
 
-fn load_into(path: &Path, overrides: &[Override], stack: &mut Vec<PathBuf>, out: &mut Vec<Experiment>) -> Result<()> {
+fn load_into(
+    catalogue: &Catalogue,
+    path: &Path,
+    overrides: &[Override],
+    stack: &mut Vec<PathBuf>,
+    out: &mut Vec<Experiment>,
+) -> Result<()> {
     let canonical = path.canonicalize().map_err(|e| Error::io(path, e))?;
     if stack.contains(&canonical) {
         return Err(Error::config(path, None, Some("include".into()), "include cycle"));
@@ -105,12 +111,12 @@ fn load_into(path: &Path, overrides: &[Override], stack: &mut Vec<PathBuf>, out:
         stack.push(canonical);
         let dir = path.parent().unwrap_or(Path::new("."));
         for inc in includes {
-            load_into(&dir.join(inc), overrides, stack, out)?;
+            load_into(catalogue, &dir.join(inc), overrides, stack, out)?;
         }
         stack.pop();
         return Ok(());
     }
-    out.push(resolve(path, raw, &spans)?);
+    out.push(resolve(catalogue, path, raw, &spans)?);
     Ok(())
 }
 
@@ -158,12 +164,12 @@ fn apply_override(table: &mut toml::Table, o: &Override) {
     t.insert(last.to_string(), o.value.clone());
 }
 
-fn resolve(path: &Path, raw: RawFile, spans: &SpanIndex) -> Result<Experiment> {
+fn resolve(catalogue: &Catalogue, path: &Path, raw: RawFile, spans: &SpanIndex) -> Result<Experiment> {
     let err = |key: &str, msg: String| Error::config(path, spans.line_col(key), Some(key.to_string()), msg);
     let kind_name =
         raw.kind.clone().ok_or_else(|| err("kind", "missing `kind` (or `include` for an aggregate file)".into()))?;
-    let kind = kinds::find(&kind_name).ok_or_else(|| {
-        let names: Vec<_> = kinds::registry().iter().map(|k| k.name()).collect();
+    let kind = catalogue.find(&kind_name).ok_or_else(|| {
+        let names: Vec<_> = catalogue.iter().map(|k| k.name()).collect();
         err("kind", format!("unknown kind `{kind_name}`; known kinds: {}", names.join(", ")))
     })?;
     let name = raw.name.clone().ok_or_else(|| err("name", "missing `name`".into()))?;

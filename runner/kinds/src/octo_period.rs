@@ -9,9 +9,9 @@ use geom::conjugation::{
 };
 use geom::s3::Branch;
 
-use super::check::{in_range, one_of, require};
-use crate::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
-use crate::params;
+use crate::check::{in_range, one_of, require};
+use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::params;
 
 params! {
     /// Parameters of the `octo_period` kind.
@@ -209,7 +209,7 @@ mod tests {
         let out = OctoPeriod::run(&params(0.3, 0.05, "period"), &ctx()).unwrap();
         let (_, rows) = &out.tables[0];
         let get = |k: &str| match rows[0].0.iter().find(|(c, _)| c == k) {
-            Some((_, crate::kind::Value::Float(v))) => *v,
+            Some((_, polycmc_engine::kind::Value::Float(v))) => *v,
             _ => f64::NAN,
         };
         assert!(get("max_plane_spread") < 1e-12 && get("max_angle_error") < 1e-12);

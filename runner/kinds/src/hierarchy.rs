@@ -7,9 +7,9 @@ use geom::geometry::IntrinsicGeometry;
 use geom::hierarchy::{bernstein_weights, interpolate, TriangleHierarchy};
 use geom::surfaces;
 
-use crate::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
-use crate::params;
-use crate::render::{self, Camera, RenderOptions};
+use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::params;
+use polycmc_engine::render::{self, Camera, RenderOptions};
 
 params! {
     /// Parameters of the `hierarchy` kind.

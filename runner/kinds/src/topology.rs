@@ -5,9 +5,9 @@ use geom::geometry::{GaussBonnet, IntrinsicGeometry};
 use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 
-use super::check::{one_of, require};
-use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
-use crate::params;
+use crate::check::{one_of, require};
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::params;
 
 params! {
     /// Parameters of the `topology` kind.

@@ -26,8 +26,7 @@ pub fn write(dir: &Path, a: &Artefact) -> Result<Vec<String>> {
         }
         Artefact::Mesh { name, positions, faces } => {
             let (obj, ply) = (with_ext(name, "obj"), with_ext(name, "ply"));
-            let pts: Vec<glam::DVec3> = positions.iter().map(|p| glam::DVec3::from_array(*p)).collect();
-            write_atomic(&dir.join(&obj), geom::io::obj::write_obj(&pts, faces).as_bytes())?;
+            write_atomic(&dir.join(&obj), encode_obj(positions, faces).as_bytes())?;
             write_atomic(&dir.join(&ply), encode_ply(positions, faces).as_bytes())?;
             Ok(vec![obj, ply])
         }
@@ -85,6 +84,18 @@ fn encode_exr(width: u32, height: u32, channels: &[(String, Vec<f32>)]) -> std::
     let mut out = std::io::Cursor::new(Vec::new());
     Image::from_layer(layer).write().non_parallel().to_buffered(&mut out).map_err(|e| e.to_string())?;
     Ok(out.into_inner())
+}
+
+/// Wavefront OBJ: positions with shortest round-trip precision, 1-based faces.
+fn encode_obj(positions: &[[f64; 3]], faces: &[[usize; 3]]) -> String {
+    let mut s = String::with_capacity(40 * (positions.len() + faces.len()));
+    for p in positions {
+        s.push_str(&format!("v {} {} {}\n", p[0], p[1], p[2]));
+    }
+    for f in faces {
+        s.push_str(&format!("f {} {} {}\n", f[0] + 1, f[1] + 1, f[2] + 1));
+    }
+    s
 }
 
 fn encode_ply(positions: &[[f64; 3]], faces: &[[usize; 3]]) -> String {

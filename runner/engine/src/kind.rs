@@ -22,7 +22,7 @@
 //!     fn run(p: &TopologyParams, _ctx: &PointContext) -> Result<PointOutput, KindError> { … }
 //! }
 //! ```
-//! and one line in [`crate::kinds::registry`].
+//! and one line in [`polycmc_kinds::catalogue`].
 
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
@@ -119,13 +119,19 @@ pub struct PointContext {
     pub base_dir: std::path::PathBuf,
 }
 
-/// A point's failure: the message is recorded and the rest of the sweep goes on.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{0}")]
+/// A point's failure: the message is recorded and the rest of the sweep goes on. Any error type
+/// converts into it with `?` (its message is kept), so kinds use their library's typed errors.
+#[derive(Debug, Clone, PartialEq)]
 pub struct KindError(pub String);
 
-impl From<geom::GeomError> for KindError {
-    fn from(e: geom::GeomError) -> Self {
+impl std::fmt::Display for KindError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl<E: std::error::Error> From<E> for KindError {
+    fn from(e: E) -> Self {
         KindError(e.to_string())
     }
 }
@@ -152,7 +158,7 @@ pub trait Params: DeserializeOwned + Serialize + std::fmt::Debug + Send + Sync {
     fn key_of_type_error(table: &toml::Table) -> Option<String>;
 }
 
-/// An experiment kind. Implement it, then register it in [`crate::kinds::registry`].
+/// An experiment kind. Implement it, then register it in [`polycmc_kinds::catalogue`].
 pub trait ExperimentKind: Send + Sync + 'static {
     /// Typed parameters of one point.
     type Params: Params;

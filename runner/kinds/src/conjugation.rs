@@ -17,9 +17,9 @@ use geom::surfaces::{
 };
 use glam::{DMat3, DVec3, DVec4};
 
-use super::check::{in_range, one_of};
-use crate::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
-use crate::params;
+use crate::check::{in_range, one_of};
+use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::params;
 
 params! {
     /// Parameters of the `conjugation` kind.

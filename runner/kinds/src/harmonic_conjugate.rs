@@ -7,9 +7,9 @@ use glam::DVec3;
 use geom::hodge::{conjugate_harmonic, dirichlet_energy, harmonic_extension, FunctionSpace};
 use geom::surfaces;
 
-use super::check::in_range;
-use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
-use crate::params;
+use crate::check::in_range;
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::params;
 
 params! {
     /// Parameters of the `harmonic_conjugate` kind.

@@ -1,0 +1,35 @@
+//! The catalogue of experiment kinds: the only code that maps TOML parameters to `geom`. One file
+//! per kind (typed `params!` struct → geom calls → rows and artefacts); [`catalogue`] is the one
+//! place a new kind is registered.
+
+use polycmc_engine::catalogue::{entry, Catalogue};
+
+pub mod catenoid_spectrum;
+pub mod check;
+pub mod conjugation;
+pub mod geodesics;
+pub mod harmonic_conjugate;
+pub mod hierarchy;
+pub mod hodge;
+pub mod octo_period;
+pub mod sleep;
+pub mod square_spectrum;
+pub mod topology;
+pub mod wave_textures;
+
+/// Every registered kind, in the order `polycmc list` shows them.
+pub fn catalogue() -> Catalogue {
+    Catalogue::new(vec![
+        entry::<topology::Topology>(),                    // ch. 1
+        entry::<geodesics::Geodesics>(),                  // ch. 2.2–2.4
+        entry::<wave_textures::WaveTextures>(),           // ch. 2.5
+        entry::<harmonic_conjugate::HarmonicConjugate>(), // ch. 3
+        entry::<conjugation::Conjugation>(),              // ch. 4–5
+        entry::<octo_period::OctoPeriod>(),               // ch. 5.6
+        entry::<square_spectrum::SquareSpectrum>(),       // ch. 6.5
+        entry::<catenoid_spectrum::CatenoidSpectrum>(),   // ch. 6.5
+        entry::<hodge::Hodge>(),                          // ch. 7
+        entry::<hierarchy::Hierarchy>(),                  // ch. 8
+        entry::<sleep::Sleep>(),                          // runner tests
+    ])
+}

@@ -4,7 +4,7 @@
 
 use std::marker::PhantomData;
 
-use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput};
+use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput, Rejection};
 
 /// Every kind the binary knows, in the order `polycmc list` shows them.
 pub struct Catalogue {
@@ -31,15 +31,6 @@ pub fn entry<K: ExperimentKind>() -> &'static dyn DynKind {
     &Adapter::<K>(PhantomData)
 }
 
-/// A parameter problem found before running: the offending key (if known) and why.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ParamError {
-    /// The parameter key the problem is about, if it can be named.
-    pub key: Option<String>,
-    /// Human-readable reason.
-    pub message: String,
-}
-
 /// Object-safe view of an [`ExperimentKind`], working on TOML tables.
 pub trait DynKind: Send + Sync {
     /// `kind = "…"` name.
@@ -52,7 +43,7 @@ pub trait DynKind: Send + Sync {
     fn params(&self) -> Vec<ParamDoc>;
     /// Parses and validates a point's parameters and returns them canonicalized (defaults filled
     /// in, typed values re-serialized) — the form that is hashed and recorded.
-    fn canonicalize(&self, table: &toml::Table) -> Result<toml::Table, ParamError>;
+    fn canonicalize(&self, table: &toml::Table) -> Result<toml::Table, Rejection>;
     /// Input files of a point (see [`ExperimentKind::input_files`]).
     fn input_files(&self, canonical: &toml::Table) -> Vec<String>;
     /// Runs a point from canonical parameters.
@@ -62,14 +53,14 @@ pub trait DynKind: Send + Sync {
 struct Adapter<K>(PhantomData<K>);
 
 impl<K: ExperimentKind> Adapter<K> {
-    fn parse(table: &toml::Table) -> Result<K::Params, ParamError> {
+    fn parse(table: &toml::Table) -> Result<K::Params, Rejection> {
         let params: K::Params = toml::Value::Table(table.clone()).try_into().map_err(|e: toml::de::Error| {
             let message = e.message().trim().to_string();
             let named = ["unknown field", "missing field"].iter().any(|m| message.starts_with(m));
             let key = if named { backticked(&message) } else { K::Params::key_of_type_error(table) };
-            ParamError { key, message }
+            Rejection { key, reason: message }
         })?;
-        K::validate(&params).map_err(|(key, message)| ParamError { key: Some(key), message })?;
+        K::validate(&params)?;
         Ok(params)
     }
 }
@@ -93,18 +84,18 @@ impl<K: ExperimentKind> DynKind for Adapter<K> {
     fn params(&self) -> Vec<ParamDoc> {
         K::Params::docs()
     }
-    fn canonicalize(&self, table: &toml::Table) -> Result<toml::Table, ParamError> {
+    fn canonicalize(&self, table: &toml::Table) -> Result<toml::Table, Rejection> {
         let params = Self::parse(table)?;
         match toml::Value::try_from(&params) {
             Ok(toml::Value::Table(t)) => Ok(t),
-            Ok(_) | Err(_) => Err(ParamError { key: None, message: "parameters do not serialize to a table".into() }),
+            Ok(_) | Err(_) => Err(Rejection { key: None, reason: "parameters do not serialize to a table".into() }),
         }
     }
     fn input_files(&self, canonical: &toml::Table) -> Vec<String> {
         Self::parse(canonical).map(|p| K::input_files(&p)).unwrap_or_default()
     }
     fn run(&self, canonical: &toml::Table, ctx: &PointContext) -> Result<PointOutput, KindError> {
-        let params = Self::parse(canonical).map_err(|e| KindError(e.message))?;
+        let params = Self::parse(canonical).map_err(|e| KindError(e.reason))?;
         K::run(&params, ctx)
     }
 }

@@ -12,7 +12,7 @@ use geom::spectra::{
 };
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
 
-use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{Rejection, ExperimentKind, KindError, PointContext, PointOutput, Row};
 use polycmc_engine::params;
 
 /// A normal eigenvalue: (index in the computed spectrum, λ, normal fraction).
@@ -80,27 +80,27 @@ impl ExperimentKind for CatenoidSpectrum {
     const DOC: &'static str = "Index and lowest normal eigenvalues of S⁻¹Q on the discrete minimal catenoid (Thm 107) \
         against the smooth catenoid portion's Sturm–Liouville spectrum (Lemma 150), thesis §6.2, §6.5";
 
-    fn validate(p: &CatenoidSpectrumParams) -> Result<(), (String, String)> {
+    fn validate(p: &CatenoidSpectrumParams) -> Result<(), Rejection> {
         if p.meridians < 3 {
-            return Err(("meridians".into(), "must be ≥ 3".into()));
+            return Err(Rejection::new("meridians", "must be ≥ 3"));
         }
         if p.rings < 3 {
-            return Err(("rings".into(), "must be ≥ 3 (at least one interior ring)".into()));
+            return Err(Rejection::new("rings", "must be ≥ 3 (at least one interior ring)"));
         }
         if p.observed_order && (p.meridians < 6 || p.rings < 5) {
-            return Err(("observed_order".into(), "needs meridians ≥ 6 and rings ≥ 5 for the coarse mesh".into()));
+            return Err(Rejection::new("observed_order", "needs meridians ≥ 6 and rings ≥ 5 for the coarse mesh"));
         }
         if !(p.height > 0.0 && p.height.is_finite()) {
-            return Err(("height".into(), "must be finite and > 0".into()));
+            return Err(Rejection::new("height", "must be finite and > 0"));
         }
         if OperatorChoice::parse(&p.operator).is_err() {
-            return Err(("operator".into(), "must be full or normal".into()));
+            return Err(Rejection::new("operator", "must be full or normal"));
         }
         if !["auto", "dense", "sparse"].contains(&p.solver.as_str()) {
-            return Err(("solver".into(), "must be auto, dense or sparse".into()));
+            return Err(Rejection::new("solver", "must be auto, dense or sparse"));
         }
         if p.modes == 0 || !p.sigma.is_finite() {
-            return Err(("modes".into(), "modes must be ≥ 1 and sigma finite".into()));
+            return Err(Rejection::new("modes", "modes must be ≥ 1 and sigma finite"));
         }
         Ok(())
     }

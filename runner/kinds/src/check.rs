@@ -1,36 +1,15 @@
-//! Small validators for `ExperimentKind::validate`: each returns the `(key, reason)` rejection
-//! the runner turns into a `file:line:col: key …` error.
+//! The string-option validator kept until every option is a typed enum (issue 8); range and
+//! requirement checks are the engine's [`polycmc_engine::kind::in_range`] and
+//! [`polycmc_engine::kind::require`].
 
-use std::fmt::Display;
-use std::ops::RangeInclusive;
-
-/// A rejected parameter: its key and why.
-pub type Rejection = (String, String);
+pub use polycmc_engine::kind::{in_range, require, Rejection};
 
 /// `value` must be one of `allowed`.
 pub fn one_of(key: &str, value: &str, allowed: &[&str]) -> Result<(), Rejection> {
     if allowed.contains(&value) {
         Ok(())
     } else {
-        Err((key.to_string(), format!("unknown {key} `{value}`; expected one of {}", allowed.join(", "))))
-    }
-}
-
-/// `value` must lie in `range` (NaN never does).
-pub fn in_range<T: PartialOrd + Display>(key: &str, value: T, range: RangeInclusive<T>) -> Result<(), Rejection> {
-    if range.contains(&value) {
-        Ok(())
-    } else {
-        Err((key.to_string(), format!("{value} is outside {}..={}", range.start(), range.end())))
-    }
-}
-
-/// `ok` must hold; otherwise reject `key` with `reason`.
-pub fn require(ok: bool, key: &str, reason: &str) -> Result<(), Rejection> {
-    if ok {
-        Ok(())
-    } else {
-        Err((key.to_string(), reason.to_string()))
+        Err(Rejection::new(key, format!("unknown {key} `{value}`; expected one of {}", allowed.join(", "))))
     }
 }
 
@@ -40,9 +19,9 @@ mod tests {
 
     #[test]
     fn messages_name_the_key() {
-        assert_eq!(one_of("mode", "x", &["a", "b"]).unwrap_err().1, "unknown mode `x`; expected one of a, b");
+        assert_eq!(one_of("mode", "x", &["a", "b"]).unwrap_err().reason, "unknown mode `x`; expected one of a, b");
         assert!(in_range("t", f64::NAN, 0.0..=1.0).is_err());
-        assert_eq!(in_range("n", 9, 1..=8).unwrap_err(), ("n".to_string(), "9 is outside 1..=8".to_string()));
+        assert_eq!(in_range("n", 9, 1..=8).unwrap_err(), Rejection::new("n", "9 is outside 1..=8"));
         assert!(require(true, "k", "").is_ok());
     }
 }

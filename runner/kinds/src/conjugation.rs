@@ -18,7 +18,7 @@ use geom::surfaces::{
 use glam::{DMat3, DVec3, DVec4};
 
 use crate::check::{in_range, one_of};
-use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{Rejection, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
 use polycmc_engine::params;
 
 params! {
@@ -48,7 +48,7 @@ impl ExperimentKind for Conjugation {
         great-S² octant → unit-sphere octant, Clifford rectangle → cylinder of radius ½, Lawson ξ₂,₂ → planes at \
         120° (Fig. 5.5), discrete catenoid → non-conforming helicoid (Thm 103); one row per measured quantity";
 
-    fn validate(p: &ConjugationParams) -> Result<(), (String, String)> {
+    fn validate(p: &ConjugationParams) -> Result<(), Rejection> {
         one_of("case", &p.case, &CASES)?;
         in_range("resolution", p.resolution, 2..=256)?;
         in_range("steps", p.steps, 1..=5000)

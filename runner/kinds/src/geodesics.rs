@@ -14,7 +14,7 @@ use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 use glam::{DVec2, DVec3};
 
-use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{Rejection, ExperimentKind, KindError, PointContext, PointOutput, Row};
 use polycmc_engine::params;
 
 params! {
@@ -63,34 +63,32 @@ impl ExperimentKind for Geodesics {
         partial curvature (Thm 42), holonomy of parallel translation (Lemma 47), straight lines on a flat patch, and \
         geodesic Euler / Runge–Kutta convergence on the rotation field of an icosphere (Alg. 48/49, Fig. 2.9)";
 
-    fn validate(p: &GeodesicsParams) -> Result<(), (String, String)> {
+    fn validate(p: &GeodesicsParams) -> Result<(), Rejection> {
         if !STUDIES.contains(&p.study.as_str()) {
-            return Err((
-                "study".into(),
-                format!("unknown study `{}`; expected one of {}", p.study, STUDIES.join(", ")),
+            return Err(Rejection::new("study", format!("unknown study `{}`; expected one of {}", p.study, STUDIES.join(", ")),
             ));
         }
         check_surface(&p.surface, p.resolution)?;
         if !(p.radius.is_finite() && p.radius > 0.0) {
-            return Err(("radius".into(), "must be a finite number > 0".into()));
+            return Err(Rejection::new("radius", "must be a finite number > 0"));
         }
         if p.corners < 3 {
-            return Err(("corners".into(), "a polygon needs at least 3 corners".into()));
+            return Err(Rejection::new("corners", "a polygon needs at least 3 corners"));
         }
         if !["euler", "rk4"].contains(&p.method.as_str()) {
-            return Err(("method".into(), format!("unknown method `{}`; expected euler or rk4", p.method)));
+            return Err(Rejection::new("method", format!("unknown method `{}`; expected euler or rk4", p.method)));
         }
         if p.steps == 0 {
-            return Err(("steps".into(), "must be at least 1".into()));
+            return Err(Rejection::new("steps", "must be at least 1"));
         }
         if !(p.latitude_deg.abs() < 89.0) {
-            return Err(("latitude_deg".into(), "must lie in (−89°, 89°)".into()));
+            return Err(Rejection::new("latitude_deg", "must lie in (−89°, 89°)"));
         }
         if p.study == "integrators" && p.surface != "icosphere" {
-            return Err(("surface".into(), "the integrators study uses the rotation field of the icosphere".into()));
+            return Err(Rejection::new("surface", "the integrators study uses the rotation field of the icosphere"));
         }
         if p.study == "flat_lines" && p.surface != "square" {
-            return Err(("surface".into(), "the flat_lines study needs the flat square".into()));
+            return Err(Rejection::new("surface", "the flat_lines study needs the flat square"));
         }
         Ok(())
     }
@@ -112,19 +110,17 @@ impl ExperimentKind for Geodesics {
 pub const SURFACES: [&str; 6] = ["square", "icosphere", "torus", "cube", "pretzel", "pretzel_smooth"];
 
 /// Rejects unknown surfaces and resolutions out of range.
-pub fn check_surface(surface: &str, resolution: usize) -> Result<(), (String, String)> {
+pub fn check_surface(surface: &str, resolution: usize) -> Result<(), Rejection> {
     if !SURFACES.contains(&surface) {
-        return Err((
-            "surface".into(),
-            format!("unknown surface `{surface}`; expected one of {}", SURFACES.join(", ")),
+        return Err(Rejection::new("surface", format!("unknown surface `{surface}`; expected one of {}", SURFACES.join(", ")),
         ));
     }
     let max = if surface == "icosphere" { 8 } else { 400 };
     if resolution == 0 || resolution > max {
-        return Err(("resolution".into(), format!("must be in 1..={max} for {surface}")));
+        return Err(Rejection::new("resolution", format!("must be in 1..={max} for {surface}")));
     }
     if surface == "torus" && resolution < 3 {
-        return Err(("resolution".into(), "the torus needs at least 3 tube segments".into()));
+        return Err(Rejection::new("resolution", "the torus needs at least 3 tube segments"));
     }
     Ok(())
 }

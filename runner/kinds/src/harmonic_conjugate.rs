@@ -8,7 +8,7 @@ use geom::hodge::{conjugate_harmonic, dirichlet_energy, harmonic_extension, Func
 use geom::surfaces;
 
 use crate::check::in_range;
-use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{Rejection, ExperimentKind, KindError, PointContext, PointOutput, Row};
 use polycmc_engine::params;
 
 params! {
@@ -32,7 +32,7 @@ impl ExperimentKind for HarmonicConjugate {
         u* ∈ S*_h (thesis §3.4): closedness residual, equal Dirichlet energies (Cor. 72), u** = −u (Thm 71.3), and the \
         errors against Re z^k at vertices and Im z^k at edge midpoints under refinement";
 
-    fn validate(p: &HarmonicConjugateParams) -> Result<(), (String, String)> {
+    fn validate(p: &HarmonicConjugateParams) -> Result<(), Rejection> {
         in_range("power", p.power, 1..=8)?;
         in_range("sectors", p.sectors, 6..=2000)
     }

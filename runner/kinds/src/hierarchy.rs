@@ -7,7 +7,7 @@ use geom::geometry::IntrinsicGeometry;
 use geom::hierarchy::{bernstein_weights, interpolate, TriangleHierarchy};
 use geom::surfaces;
 
-use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{Rejection, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
 use polycmc_engine::params;
 use polycmc_engine::render::{self, Camera, RenderOptions};
 
@@ -41,21 +41,19 @@ impl ExperimentKind for Hierarchy {
     const DOC: &'static str = "Adaptive Rivara bisection hierarchies (Alg. 177) approximating smooth shapes, and \
         interpolation between view-dependent key hierarchies on the union of their trees (Thm 180, §8.4)";
 
-    fn validate(p: &HierarchyParams) -> Result<(), (String, String)> {
+    fn validate(p: &HierarchyParams) -> Result<(), Rejection> {
         if p.mode != "adaptive" && p.mode != "interpolation" {
-            return Err(("mode".into(), format!("unknown mode `{}`; expected adaptive or interpolation", p.mode)));
+            return Err(Rejection::new("mode", format!("unknown mode `{}`; expected adaptive or interpolation", p.mode)));
         }
         if !(p.tolerance >= 1e-6 && p.tolerance < 1.0) {
-            return Err((
-                "tolerance".into(),
-                "must be in [1e-6, 1) (smaller tolerances need millions of triangles)".into(),
+            return Err(Rejection::new("tolerance", "must be in [1e-6, 1) (smaller tolerances need millions of triangles)",
             ));
         }
         if !(0.0..=1.0).contains(&p.t) {
-            return Err(("t".into(), "must be in [0, 1]".into()));
+            return Err(Rejection::new("t", "must be in [0, 1]"));
         }
         if !(2..=3).contains(&p.keys) {
-            return Err(("keys".into(), "must be 2 or 3".into()));
+            return Err(Rejection::new("keys", "must be 2 or 3"));
         }
         Ok(())
     }

@@ -9,7 +9,7 @@ use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 
 use crate::check::{in_range, one_of, require};
-use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{Rejection, ExperimentKind, KindError, PointContext, PointOutput, Row};
 use polycmc_engine::params;
 use polycmc_engine::render::{self, Camera, RenderOptions};
 
@@ -51,7 +51,7 @@ impl ExperimentKind for Hodge {
         (thesis Thm 176): component energies, orthogonality, div/rot residuals of v, harmonic dimension check, and the \
         critical points of the potentials u and w as detected sources/sinks and vortices (§7.5, Figs. 7.1–7.2)";
 
-    fn validate(p: &HodgeParams) -> Result<(), (String, String)> {
+    fn validate(p: &HodgeParams) -> Result<(), Rejection> {
         one_of("surface", &p.surface, &["square", "torus", "pretzel", "icosphere"])?;
         one_of("field", &p.field, &["test", "rotation", "random"])?;
         one_of("space", &p.space, &["nonconforming", "conforming"])?;

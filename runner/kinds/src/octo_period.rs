@@ -10,7 +10,7 @@ use geom::conjugation::{
 use geom::s3::Branch;
 
 use crate::check::{in_range, one_of, require};
-use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{Rejection, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
 use polycmc_engine::params;
 
 params! {
@@ -53,9 +53,9 @@ impl ExperimentKind for OctoPeriod {
         (thesis §5.6, Alg. 144, tables 1–2, Fig. 5.11): period and normalised period per τ and mesh size, the \
         period per harmonic-map step, and the Brent root τ* / t* with the cube half-size H·a";
 
-    fn validate(p: &OctoPeriodParams) -> Result<(), (String, String)> {
+    fn validate(p: &OctoPeriodParams) -> Result<(), Rejection> {
         one_of("mode", &p.mode, &MODES)?;
-        Branch::parse(&p.branch).map_err(|e| ("branch".to_string(), e.to_string()))?;
+        Branch::parse(&p.branch).map_err(|e| Rejection::new("branch", e.to_string()))?;
         require(p.l1.is_finite() && p.l1 > 0.0 && p.l1 < 1.0, "l1", "must lie in (0, 1)")?;
         require(p.triangles >= 7, "triangles", "a pentagon needs at least 7 triangles")?;
         require(p.steps > 0, "steps", "at least one harmonic-map step")?;
@@ -198,9 +198,9 @@ mod tests {
         assert!(OctoPeriod::validate(&p).is_ok());
         let err = OctoPeriod::run(&p, &ctx()).unwrap_err().0;
         assert!(err.contains("l1") && err.contains("arc length outside"), "{err}");
-        assert_eq!(OctoPeriod::validate(&params(-0.1, 0.3, "period")).unwrap_err().0, "l1");
-        assert_eq!(OctoPeriod::validate(&params(0.3, 1.3, "period")).unwrap_err().0, "t0");
-        assert_eq!(OctoPeriod::validate(&params(0.3, 0.1, "nonsense")).unwrap_err().0, "mode");
+        assert_eq!(OctoPeriod::validate(&params(-0.1, 0.3, "period")).unwrap_err().key.as_deref(), Some("l1"));
+        assert_eq!(OctoPeriod::validate(&params(0.3, 1.3, "period")).unwrap_err().key.as_deref(), Some("t0"));
+        assert_eq!(OctoPeriod::validate(&params(0.3, 0.1, "nonsense")).unwrap_err().key.as_deref(), Some("mode"));
     }
 
     /// A period point returns one row whose Thm 141 diagnostics vanish and the 48-copy cube cell.

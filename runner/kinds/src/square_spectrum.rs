@@ -10,7 +10,7 @@ use geom::spectra::{
 };
 use geom::surfaces::{rectangle_grid, DiagonalPattern};
 
-use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{Rejection, ExperimentKind, KindError, PointContext, PointOutput, Row};
 use polycmc_engine::params;
 
 /// A normal eigenvalue: (index in the computed spectrum, λ, normal fraction).
@@ -70,27 +70,25 @@ impl ExperimentKind for SquareSpectrum {
     const DOC: &'static str = "Spectrum of the discrete Jacobi operator S⁻¹Q on the flat rectangle with a diagonal \
         pattern against m²π²/x0² + n²π²/y0², with normal fractions and observed orders (thesis §6.2, §6.5)";
 
-    fn validate(p: &SquareSpectrumParams) -> Result<(), (String, String)> {
+    fn validate(p: &SquareSpectrumParams) -> Result<(), Rejection> {
         if pattern(&p.pattern).is_none() {
-            return Err((
-                "pattern".into(),
-                format!("unknown `{}`; expected ll_ur, alternating or union_jack", p.pattern),
+            return Err(Rejection::new("pattern", format!("unknown `{}`; expected ll_ur, alternating or union_jack", p.pattern),
             ));
         }
         if OperatorChoice::parse(&p.operator).is_err() {
-            return Err(("operator".into(), "must be full or normal".into()));
+            return Err(Rejection::new("operator", "must be full or normal"));
         }
         if !["auto", "dense", "sparse"].contains(&p.solver.as_str()) {
-            return Err(("solver".into(), "must be auto, dense or sparse".into()));
+            return Err(Rejection::new("solver", "must be auto, dense or sparse"));
         }
         if p.n < 2 || (p.observed_order && p.n < 4) {
-            return Err(("n".into(), "needs ≥ 2 squares per side (≥ 4 with observed_order)".into()));
+            return Err(Rejection::new("n", "needs ≥ 2 squares per side (≥ 4 with observed_order)"));
         }
         if !(p.x0 > 0.0 && p.y0 > 0.0 && p.x0.is_finite() && p.y0.is_finite()) {
-            return Err(("x0".into(), "x0 and y0 must be finite and > 0".into()));
+            return Err(Rejection::new("x0", "x0 and y0 must be finite and > 0"));
         }
         if p.modes == 0 {
-            return Err(("modes".into(), "must be ≥ 1".into()));
+            return Err(Rejection::new("modes", "must be ≥ 1"));
         }
         Ok(())
     }

@@ -6,7 +6,7 @@ use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 
 use crate::check::{one_of, require};
-use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{Rejection, ExperimentKind, KindError, PointContext, PointOutput, Row};
 use polycmc_engine::params;
 
 params! {
@@ -38,7 +38,7 @@ impl ExperimentKind for Topology {
         "v, e, f, Euler characteristic, genus, boundary components and the Gauss–Bonnet residual \
         Σ_int K + Σ_∂(π − θ) − 2πχ of generated surfaces and OBJ meshes (thesis §1.2, §1.4, Thm 20, Thm 42)";
 
-    fn validate(p: &TopologyParams) -> Result<(), (String, String)> {
+    fn validate(p: &TopologyParams) -> Result<(), Rejection> {
         one_of("surface", &p.surface, &SURFACES)?;
         require(p.surface != "obj" || !p.path.is_empty(), "path", "surface = \"obj\" needs `path` to an OBJ file")?;
         require(p.surface == "obj" || p.resolution > 0, "resolution", "must be at least 1")?;

@@ -13,7 +13,7 @@ use geom::waves::{BranchedTexture, DistanceCircles, TextureAtlas, WaveParams};
 use glam::DVec3;
 
 use crate::geodesics::{build_surface, check_surface};
-use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{Rejection, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
 use polycmc_engine::params;
 use polycmc_engine::render::{self, Camera, RenderOptions, Shading};
 
@@ -78,39 +78,39 @@ impl ExperimentKind for WaveTextures {
         (stacks of (α, t) texels over an isometric atlas of texel size δ), animation frames and rendered views \
         (Figs. 2.10, 2.11/2.14, 2.13, 2.17)";
 
-    fn validate(p: &WaveTexturesParams) -> Result<(), (String, String)> {
+    fn validate(p: &WaveTexturesParams) -> Result<(), Rejection> {
         check_surface(&p.surface, p.resolution)?;
         if !["vertex", "face"].contains(&p.source_on.as_str()) {
-            return Err(("source_on".into(), "must be \"vertex\" or \"face\"".into()));
+            return Err(Rejection::new("source_on", "must be \"vertex\" or \"face\""));
         }
         for (k, v) in [("source_x", p.source_x), ("source_y", p.source_y), ("source_z", p.source_z)] {
             if !v.is_finite() {
-                return Err((k.into(), "must be finite".into()));
+                return Err(Rejection::new(k, "must be finite"));
             }
         }
         let positive = [("dt", p.dt), ("t_max", p.t_max), ("texel", p.texel), ("wavelength", p.wavelength)];
         for (k, v) in positive {
             if !(v.is_finite() && v > 0.0) {
-                return Err((k.into(), "must be a finite number > 0".into()));
+                return Err(Rejection::new(k, "must be a finite number > 0"));
             }
         }
         if p.t_max / p.dt > 100_000.0 {
-            return Err(("dt".into(), "more than 10⁵ steps".into()));
+            return Err(Rejection::new("dt", "more than 10⁵ steps"));
         }
         if !(p.spacing >= 0.0 && p.hit_distance >= 0.0) {
-            return Err(("spacing".into(), "spacing and hit_distance must be ≥ 0".into()));
+            return Err(Rejection::new("spacing", "spacing and hit_distance must be ≥ 0"));
         }
         if p.initial_particles < 3 {
-            return Err(("initial_particles".into(), "must be at least 3".into()));
+            return Err(Rejection::new("initial_particles", "must be at least 3"));
         }
         if !(64..=16384).contains(&p.atlas_width) {
-            return Err(("atlas_width".into(), "must be in 64..=16384".into()));
+            return Err(Rejection::new("atlas_width", "must be in 64..=16384"));
         }
         if p.image_size > 4096 {
-            return Err(("image_size".into(), "must be at most 4096".into()));
+            return Err(Rejection::new("image_size", "must be at most 4096"));
         }
         if !(p.view_distance > 1.0 && p.fov_deg > 1.0 && p.fov_deg < 170.0) {
-            return Err(("view_distance".into(), "view_distance must be > 1 and fov_deg in (1, 170)".into()));
+            return Err(Rejection::new("view_distance", "view_distance must be > 1 and fov_deg in (1, 170)"));
         }
         Ok(())
     }

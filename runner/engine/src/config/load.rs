@@ -184,7 +184,7 @@ fn resolve(catalogue: &Catalogue, path: &Path, raw: RawFile, spans: &SpanIndex) 
         let canonical = kind.canonicalize(&p.params).map_err(|e| {
             let key = e.key.as_deref().map(|k| param_location(spans, k)).unwrap_or_else(|| "params".to_string());
             let at = if p.varying.is_empty() { String::new() } else { format!(" (at sweep point {})", p.index) };
-            Error::config(path, spans.line_col(&key), Some(key.clone()), format!("{}{at}", e.message))
+            Error::config(path, spans.line_col(&key), Some(key.clone()), format!("{}{at}", e.reason))
         })?;
         let id = point_id(kind.name(), &canonical);
         resolved.push(ResolvedPoint { index: p.index, id, canonical, varying: p.varying });

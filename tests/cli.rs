@@ -178,7 +178,8 @@ fn obj_errors_name_the_offending_element() {
     for (obj, msg) in [
         ("bad_nonmanifold.obj", "non-manifold edge (0, 1): it belongs to 3 faces"),
         ("bad_quad.obj", "face 0 has 4 corners"),
-        ("missing.obj", "cannot read OBJ"),
+        ("missing.obj", "missing.obj`: No such file or directory"),
+        (".", "is not a regular file"),
     ] {
         let text = format!(
             "name = \"o\"\nkind = \"topology\"\n[params]\nsurface = \"obj\"\npath = {:?}\n",

@@ -44,7 +44,7 @@ fn main() {
         let mut p = toml::Table::new();
         p.insert("x".into(), toml::Value::Float(i as f64 / n as f64));
         let c = kind.canonicalize(&p).unwrap();
-        let ctx = polycmc_engine::kind::PointContext { point_id: String::new(), index: i, base_dir: PathBuf::new() };
+        let ctx = polycmc_engine::kind::PointContext { index: i, ..Default::default() };
         std::hint::black_box(kind.run(&c, &ctx).unwrap());
     }
     let direct = t.elapsed().as_secs_f64();

@@ -1,7 +1,8 @@
 //! The contract between the runner and an experiment kind.
 //!
 //! A kind turns one sweep point's typed parameters into rows and artefacts. It never touches the
-//! file system, never prints and never decides where output goes; the runner caches, writes,
+//! file system (the engine reads the input files a kind declares and hands their bytes over in the
+//! [`PointContext`]), never prints and never decides where output goes; the runner caches, writes,
 //! plots and checks what it returns. Data flows one way: TOML → `Params` → geom → [`PointOutput`].
 //!
 //! ```ignore
@@ -109,14 +110,30 @@ impl PointOutput {
 }
 
 /// What the runner tells a kind about the point it runs.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Default)]
 pub struct PointContext {
     /// Stable id of the point (hash of kind and canonical parameters).
     pub point_id: String,
     /// Position of the point in the expanded sweep.
     pub index: usize,
-    /// Directory of the experiment file: relative input paths (OBJ meshes) resolve against it.
-    pub base_dir: std::path::PathBuf,
+    /// The point's input files ([`ExperimentKind::input_files`]) as the engine read them: the
+    /// name as the parameters give it, and its bytes or why it could not be read.
+    pub inputs: Vec<(String, Result<Vec<u8>, String>)>,
+}
+
+impl PointContext {
+    /// The bytes of input file `name` (one the kind declared in `input_files`).
+    pub fn input(&self, name: &str) -> Result<&[u8], KindError> {
+        match self.inputs.iter().find(|(n, _)| n == name) {
+            Some((_, Ok(bytes))) => Ok(bytes),
+            Some((_, Err(why))) => Err(KindError(format!("input file `{name}`: {why}"))),
+            None => Err(KindError(format!("input file `{name}` was not declared by the kind"))),
+        }
+    }
+    /// Input file `name` as UTF-8 text.
+    pub fn input_text(&self, name: &str) -> Result<&str, KindError> {
+        std::str::from_utf8(self.input(name)?).map_err(|e| KindError(format!("input file `{name}` is not UTF-8: {e}")))
+    }
 }
 
 /// A point's failure: the message is recorded and the rest of the sweep goes on. Any error type

@@ -11,6 +11,7 @@ pub mod cli;
 pub mod config;
 pub mod error;
 pub mod exec;
+pub mod input;
 pub mod kind;
 pub mod output;
 pub mod render;

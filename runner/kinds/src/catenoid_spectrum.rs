@@ -12,7 +12,7 @@ use geom::spectra::{
 };
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
 
-use polycmc_engine::kind::{Rejection, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::params;
 
 /// A normal eigenvalue: (index in the computed spectrum, λ, normal fraction).

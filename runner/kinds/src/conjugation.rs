@@ -18,7 +18,7 @@ use geom::surfaces::{
 use glam::{DMat3, DVec3, DVec4};
 
 use crate::check::{in_range, one_of};
-use polycmc_engine::kind::{Rejection, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::params;
 
 params! {

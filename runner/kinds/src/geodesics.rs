@@ -14,7 +14,7 @@ use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 use glam::{DVec2, DVec3};
 
-use polycmc_engine::kind::{Rejection, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::params;
 
 params! {
@@ -65,7 +65,9 @@ impl ExperimentKind for Geodesics {
 
     fn validate(p: &GeodesicsParams) -> Result<(), Rejection> {
         if !STUDIES.contains(&p.study.as_str()) {
-            return Err(Rejection::new("study", format!("unknown study `{}`; expected one of {}", p.study, STUDIES.join(", ")),
+            return Err(Rejection::new(
+                "study",
+                format!("unknown study `{}`; expected one of {}", p.study, STUDIES.join(", ")),
             ));
         }
         check_surface(&p.surface, p.resolution)?;
@@ -112,7 +114,9 @@ pub const SURFACES: [&str; 6] = ["square", "icosphere", "torus", "cube", "pretze
 /// Rejects unknown surfaces and resolutions out of range.
 pub fn check_surface(surface: &str, resolution: usize) -> Result<(), Rejection> {
     if !SURFACES.contains(&surface) {
-        return Err(Rejection::new("surface", format!("unknown surface `{surface}`; expected one of {}", SURFACES.join(", ")),
+        return Err(Rejection::new(
+            "surface",
+            format!("unknown surface `{surface}`; expected one of {}", SURFACES.join(", ")),
         ));
     }
     let max = if surface == "icosphere" { 8 } else { 400 };

@@ -8,7 +8,7 @@ use geom::hodge::{conjugate_harmonic, dirichlet_energy, harmonic_extension, Func
 use geom::surfaces;
 
 use crate::check::in_range;
-use polycmc_engine::kind::{Rejection, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::params;
 
 params! {

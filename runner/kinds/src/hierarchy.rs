@@ -7,7 +7,7 @@ use geom::geometry::IntrinsicGeometry;
 use geom::hierarchy::{bernstein_weights, interpolate, TriangleHierarchy};
 use geom::surfaces;
 
-use polycmc_engine::kind::{Rejection, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::params;
 use polycmc_engine::render::{self, Camera, RenderOptions};
 
@@ -43,10 +43,15 @@ impl ExperimentKind for Hierarchy {
 
     fn validate(p: &HierarchyParams) -> Result<(), Rejection> {
         if p.mode != "adaptive" && p.mode != "interpolation" {
-            return Err(Rejection::new("mode", format!("unknown mode `{}`; expected adaptive or interpolation", p.mode)));
+            return Err(Rejection::new(
+                "mode",
+                format!("unknown mode `{}`; expected adaptive or interpolation", p.mode),
+            ));
         }
         if !(p.tolerance >= 1e-6 && p.tolerance < 1.0) {
-            return Err(Rejection::new("tolerance", "must be in [1e-6, 1) (smaller tolerances need millions of triangles)",
+            return Err(Rejection::new(
+                "tolerance",
+                "must be in [1e-6, 1) (smaller tolerances need millions of triangles)",
             ));
         }
         if !(0.0..=1.0).contains(&p.t) {

@@ -9,7 +9,7 @@ use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 
 use crate::check::{in_range, one_of, require};
-use polycmc_engine::kind::{Rejection, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::params;
 use polycmc_engine::render::{self, Camera, RenderOptions};
 

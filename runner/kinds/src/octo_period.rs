@@ -10,7 +10,7 @@ use geom::conjugation::{
 use geom::s3::Branch;
 
 use crate::check::{in_range, one_of, require};
-use polycmc_engine::kind::{Rejection, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::params;
 
 params! {
@@ -187,7 +187,7 @@ mod tests {
     }
 
     fn ctx() -> PointContext {
-        PointContext { point_id: "test".into(), index: 0, base_dir: std::path::PathBuf::from(".") }
+        PointContext { point_id: "test".into(), ..Default::default() }
     }
 
     /// A contour that cannot close on the chosen branch (l4 < 0 at l1 = 0.6, t = 0.3) fails the

@@ -10,7 +10,7 @@ use geom::spectra::{
 };
 use geom::surfaces::{rectangle_grid, DiagonalPattern};
 
-use polycmc_engine::kind::{Rejection, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::params;
 
 /// A normal eigenvalue: (index in the computed spectrum, λ, normal fraction).
@@ -72,7 +72,9 @@ impl ExperimentKind for SquareSpectrum {
 
     fn validate(p: &SquareSpectrumParams) -> Result<(), Rejection> {
         if pattern(&p.pattern).is_none() {
-            return Err(Rejection::new("pattern", format!("unknown `{}`; expected ll_ur, alternating or union_jack", p.pattern),
+            return Err(Rejection::new(
+                "pattern",
+                format!("unknown `{}`; expected ll_ur, alternating or union_jack", p.pattern),
             ));
         }
         if OperatorChoice::parse(&p.operator).is_err() {

@@ -6,7 +6,7 @@ use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 
 use crate::check::{one_of, require};
-use polycmc_engine::kind::{Rejection, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::params;
 
 params! {
@@ -92,10 +92,8 @@ fn build_surface(p: &TopologyParams, ctx: &PointContext) -> Result<Surface, Kind
         "cube" => surfaces::cube(1.0, n)?,
         "pretzel" => surfaces::pretzel(1.0, n, 0)?,
         "obj" => {
-            let path = ctx.base_dir.join(&p.path);
-            let text = std::fs::read_to_string(&path)
-                .map_err(|e| KindError(format!("cannot read OBJ `{}`: {e}", path.display())))?;
-            geom::io::obj::parse_obj(&text).map_err(|e| KindError(format!("OBJ `{}`: {e}", path.display())))?
+            let text = ctx.input_text(&p.path)?;
+            geom::io::obj::parse_obj(text).map_err(|e| KindError(format!("OBJ `{}`: {e}", p.path)))?
         }
         other => return Err(KindError(format!("unknown surface `{other}`"))),
     };

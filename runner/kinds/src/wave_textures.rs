@@ -13,7 +13,7 @@ use geom::waves::{BranchedTexture, DistanceCircles, TextureAtlas, WaveParams};
 use glam::DVec3;
 
 use crate::geodesics::{build_surface, check_surface};
-use polycmc_engine::kind::{Rejection, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::params;
 use polycmc_engine::render::{self, Camera, RenderOptions, Shading};
 

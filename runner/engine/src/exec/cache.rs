@@ -55,8 +55,8 @@ pub fn point_key(exp: &Experiment, p: &ResolvedPoint) -> String {
         h.update(part.as_bytes());
         h.update(b"\0");
     }
-    for f in exp.kind.input_files(&p.canonical) {
-        match std::fs::read(exp.base_dir().join(&f)) {
+    for (_, bytes) in crate::input::read_inputs(exp, p) {
+        match bytes {
             Ok(bytes) => h.update(blake3::hash(&bytes).as_bytes()),
             Err(_) => h.update(b"missing"),
         };

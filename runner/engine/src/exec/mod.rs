@@ -103,7 +103,7 @@ fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, force: bool) -> (P
             return (status("cached", None, rec.seconds), Some(rec));
         }
     }
-    let ctx = PointContext { point_id: p.id.clone(), index: p.index, base_dir: exp.base_dir() };
+    let ctx = PointContext { point_id: p.id.clone(), index: p.index, inputs: crate::input::read_inputs(exp, p) };
     let start = Instant::now();
     let outcome = catch_unwind(AssertUnwindSafe(|| exp.kind.run(&p.canonical, &ctx)));
     let seconds = start.elapsed().as_secs_f64();

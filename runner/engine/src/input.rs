@@ -1,0 +1,36 @@
+//! Reading a point's input files (meshes a kind declares in `input_files`): regular files only,
+//! relative to the experiment file, with a size limit, so that `/dev/zero`, a FIFO or a directory
+//! is a clear error instead of a hang or an unbounded read.
+
+use std::io::Read;
+use std::path::Path;
+
+use crate::config::{Experiment, ResolvedPoint};
+
+/// Largest input file read (bytes): 1 GiB, far above any mesh the kinds can process in memory.
+pub const MAX_INPUT_BYTES: u64 = 1 << 30;
+
+/// The declared input files of point `p`, each with its bytes or the reason it could not be read.
+pub fn read_inputs(exp: &Experiment, p: &ResolvedPoint) -> Vec<(String, Result<Vec<u8>, String>)> {
+    let base = exp.base_dir();
+    exp.kind.input_files(&p.canonical).into_iter().map(|f| (f.clone(), read_regular(&base.join(&f)))).collect()
+}
+
+/// Reads `path` if it is a regular file of at most [`MAX_INPUT_BYTES`].
+pub fn read_regular(path: &Path) -> Result<Vec<u8>, String> {
+    let shown = path.display();
+    let meta = std::fs::metadata(path).map_err(|e| format!("cannot read `{shown}`: {e}"))?;
+    if !meta.is_file() {
+        return Err(format!("`{shown}` is not a regular file"));
+    }
+    if meta.len() > MAX_INPUT_BYTES {
+        return Err(format!("`{shown}` has {} bytes, more than the limit of {MAX_INPUT_BYTES}", meta.len()));
+    }
+    let file = std::fs::File::open(path).map_err(|e| format!("cannot open `{shown}`: {e}"))?;
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    file.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes).map_err(|e| format!("cannot read `{shown}`: {e}"))?;
+    if bytes.len() as u64 > MAX_INPUT_BYTES {
+        return Err(format!("`{shown}` grew past the limit of {MAX_INPUT_BYTES} bytes while being read"));
+    }
+    Ok(bytes)
+}

@@ -1,6 +1,7 @@
 //! End-to-end test of `polycmc slurm` against a real single-node SLURM (slurmctld + slurmd on
-//! localhost, started by .ci/start-slurm). Without SLURM the test prints that it is skipped —
-//! and fails instead if POLYCMC_REQUIRE_SLURM is set (as .ci/run does once SLURM is up).
+//! localhost, started by .ci/start-slurm). The test is `#[ignore]`d so that a machine without
+//! SLURM reports it as ignored in the test summary (not as passed); `.ci/run` starts SLURM and
+//! runs it with `-- --ignored`, where a missing SLURM is a failure.
 
 mod common;
 
@@ -15,15 +16,9 @@ fn slurm_available() -> bool {
 }
 
 #[test]
+#[ignore = "needs a running SLURM: .ci/run starts one (.ci/start-slurm) and runs this test with -- --ignored"]
 fn array_job_and_dependent_merge_reproduce_the_unsharded_run() {
-    if !slurm_available() {
-        assert!(
-            std::env::var_os("POLYCMC_REQUIRE_SLURM").is_none(),
-            "POLYCMC_REQUIRE_SLURM is set but SLURM is not available"
-        );
-        eprintln!("SKIPPED: SLURM (sinfo) not available on this machine; run .ci/start-slurm to enable this test");
-        return;
-    }
+    assert!(slurm_available(), "SLURM (sinfo) is not available: start it with .ci/start-slurm");
     let sb = Sandbox::new("slurm");
     let text =
         "name = \"arr\"\nkind = \"sleep\"\n[params]\nwork = 1000\nfail_at = 7.0\n[sweep]\nx = { range = [0, 7, 1] }\n";

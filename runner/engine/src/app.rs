@@ -41,7 +41,7 @@ pub struct Outcome {
     pub tables: Vec<Table>,
     /// Expectation results.
     pub expectations: Vec<ExpectOutcome>,
-    /// Problems drawing plots.
+    /// Problems drawing plots, and columns the kind wrote without declaring them.
     pub plot_errors: Vec<String>,
 }
 
@@ -86,9 +86,26 @@ pub fn finalize(exp: &Experiment, out: &Path, outputs: &[(usize, PointOutput)]) 
         table::write_csv(out, t)?;
     }
     let mut plot_errors = Vec::new();
+    let mut undeclared: Vec<String> = Vec::new();
+    for (_, o) in outputs {
+        for c in crate::config::columns::undeclared(exp.kind, &o.tables) {
+            if !undeclared.contains(&c) {
+                undeclared.push(c);
+            }
+        }
+    }
+    if !undeclared.is_empty() {
+        let e = format!(
+            "kind `{}` wrote what its tables() do not declare: {} (update the declaration)",
+            exp.kind.name(),
+            undeclared.join(", ")
+        );
+        eprintln!("{}: {e}", exp.name);
+        plot_errors.push(e);
+    }
     for spec in &exp.raw.plots {
         let result = match tables.iter().find(|t| t.name == spec.table) {
-            Some(t) => plot::draw(out, &exp.name, spec, t),
+            Some(t) => plot::draw(out, spec, t),
             None => Err(Error::Other(format!("plot `{}`: no table `{}` was produced", spec.name, spec.table))),
         };
         if let Err(e) = result {
@@ -104,12 +121,26 @@ pub fn finalize(exp: &Experiment, out: &Path, outputs: &[(usize, PointOutput)]) 
     Ok(Outcome { statuses: Vec::new(), tables, expectations, plot_errors })
 }
 
+/// `expectations.csv`: one line per expectation and matched row — which `[[expect]]`, the
+/// row's `point`, the row in the table, pass/fail and the comparison.
 fn write_expectations(out: &Path, list: &[ExpectOutcome]) -> Result<()> {
-    let mut s = String::from("expect,ok,detail\n");
-    for e in list {
-        s.push_str(&format!("{},{},\"{}\"\n", e.index, e.ok, e.message.replace('"', "'")));
+    let mut w = csv::WriterBuilder::new().terminator(csv::Terminator::Any(b'\n')).from_writer(Vec::new());
+    let rows =
+        std::iter::once(["expect", "point", "row", "ok", "detail"].map(String::from)).chain(list.iter().map(|e| {
+            let opt = |v: Option<String>| v.unwrap_or_default();
+            [
+                e.index.to_string(),
+                opt(e.point.clone()),
+                opt(e.row.map(|r| r.to_string())),
+                e.ok.to_string(),
+                e.message.clone(),
+            ]
+        }));
+    for r in rows {
+        w.write_record(&r).map_err(|e| Error::io(&out.join("expectations.csv"), e))?;
     }
-    write_atomic(&out.join("expectations.csv"), s.as_bytes())
+    let bytes = w.into_inner().map_err(|e| Error::io(&out.join("expectations.csv"), e))?;
+    write_atomic(&out.join("expectations.csv"), &bytes)
 }
 
 fn write_manifest(
@@ -134,7 +165,8 @@ fn write_manifest(
         git_dirty,
         polycmc_version: env!("CARGO_PKG_VERSION"),
         rustc_version: env!("POLYCMC_RUSTC_VERSION"),
-        code_version: cache::code_version().to_string(),
+        code_version: cache::code_version(exp).to_string(),
+        executable_hash: cache::executable_hash().to_string(),
         threads: opts.jobs,
         shard: opts.shard.map(|(i, n)| [i, n]),
         started: started.to_string(),

@@ -4,17 +4,29 @@
 
 use std::marker::PhantomData;
 
-use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput, Rejection};
+use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput, Rejection, TableDoc};
 
 /// Every kind the binary knows, in the order `polycmc list` shows them.
 pub struct Catalogue {
     kinds: Vec<&'static dyn DynKind>,
+    source_hash: Option<&'static str>,
 }
 
 impl Catalogue {
     /// A catalogue of the given kinds (see [`entry`]).
     pub fn new(kinds: Vec<&'static dyn DynKind>) -> Self {
-        Catalogue { kinds }
+        Catalogue { kinds, source_hash: None }
+    }
+    /// The hash of the source that computes the kinds' results (hashed at build time by the
+    /// binary's build script): the code version of every cache key. Without it the engine falls
+    /// back to the hash of the running executable, so any rebuild recomputes.
+    pub fn with_source_hash(mut self, hash: &'static str) -> Self {
+        self.source_hash = Some(hash);
+        self
+    }
+    /// The source hash given by [`Catalogue::with_source_hash`].
+    pub fn source_hash(&self) -> Option<&'static str> {
+        self.source_hash
     }
     /// Looks a kind up by its `kind = "…"` name.
     pub fn find(&self, name: &str) -> Option<&'static dyn DynKind> {
@@ -39,8 +51,12 @@ pub trait DynKind: Send + Sync {
     fn doc(&self) -> &'static str;
     /// Output version (part of the cache key).
     fn version(&self) -> u32;
+    /// Hidden from `polycmc list` (see [`ExperimentKind::HIDDEN`]).
+    fn hidden(&self) -> bool;
     /// Parameter documentation.
     fn params(&self) -> Vec<ParamDoc>;
+    /// The tables the kind writes; empty if undeclared (see [`ExperimentKind::tables`]).
+    fn tables(&self) -> Vec<TableDoc>;
     /// Parses and validates a point's parameters and returns them canonicalized (defaults filled
     /// in, typed values re-serialized) — the form that is hashed and recorded.
     fn canonicalize(&self, table: &toml::Table) -> Result<toml::Table, Rejection>;
@@ -81,8 +97,14 @@ impl<K: ExperimentKind> DynKind for Adapter<K> {
     fn version(&self) -> u32 {
         K::VERSION
     }
+    fn hidden(&self) -> bool {
+        K::HIDDEN
+    }
     fn params(&self) -> Vec<ParamDoc> {
         K::Params::docs()
+    }
+    fn tables(&self) -> Vec<TableDoc> {
+        K::tables()
     }
     fn canonicalize(&self, table: &toml::Table) -> Result<toml::Table, Rejection> {
         let params = Self::parse(table)?;

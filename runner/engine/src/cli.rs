@@ -7,10 +7,29 @@ use std::process::ExitCode;
 use clap::{Args, Parser, Subcommand};
 
 use crate::app::{self, Dirs, Outcome};
-use crate::catalogue::Catalogue;
+use crate::catalogue::{Catalogue, DynKind};
 use crate::config::{self, Experiment, Override};
 use crate::error::{Error, Result};
 use crate::exec::RunOptions;
+
+/// `println!` that ends the process quietly when stdout is closed (`polycmc show FILE | head`).
+macro_rules! say {
+    ($($arg:tt)*) => {
+        write_stdout(format_args!($($arg)*))
+    };
+}
+
+fn write_stdout(args: std::fmt::Arguments) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_fmt(args).and_then(|_| out.write_all(b"\n")) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: writing to stdout: {e}");
+        std::process::exit(1);
+    }
+}
 
 #[derive(Parser)]
 #[command(
@@ -29,14 +48,17 @@ enum Command {
     Run(RunArgs),
     /// Run (using the cache) and compare the tables with results/baselines/<name>/.
     Check(CheckArgs),
-    /// Run (using the cache) and write the tables as the new baselines.
-    Bless(CheckArgs),
+    /// Run (using the cache) and write the tables as the new baselines (refused while an [[expect]] fails).
+    Bless(BlessArgs),
     /// Parse and validate only; print the number of points.
     Validate(FileArgs),
     /// Print the expanded points with their ids and canonical parameters.
     Show(FileArgs),
-    /// List every experiment kind with its parameters.
-    List,
+    /// List the experiment kinds: parameters (TOML types, defaults), tables and columns.
+    List {
+        /// Show only this kind.
+        kind: Option<String>,
+    },
     /// Assemble the tables of a sharded run from the point records.
     Merge(MergeArgs),
     /// Write (not submit) a SLURM array job running the shards plus a dependent merge job.
@@ -80,6 +102,15 @@ struct CheckArgs {
     /// Baseline parent directory (default: <project>/results/baselines).
     #[arg(long)]
     baselines: Option<PathBuf>,
+}
+
+#[derive(Args)]
+struct BlessArgs {
+    #[command(flatten)]
+    check: CheckArgs,
+    /// Write the baselines even though an [[expect]] reference fails.
+    #[arg(long)]
+    force_bless: bool,
 }
 
 #[derive(Args)]
@@ -131,38 +162,34 @@ fn dispatch(cat: &Catalogue, cmd: Command) -> Result<u8> {
     match cmd {
         Command::Run(a) => run(cat, &a, None),
         Command::Check(a) => run(cat, &a.run, Some((Mode::Check, a.baselines.clone()))),
-        Command::Bless(a) => run(cat, &a.run, Some((Mode::Bless, a.baselines.clone()))),
+        Command::Bless(a) => {
+            let mode = if a.force_bless { Mode::ForceBless } else { Mode::Bless };
+            run(cat, &a.check.run, Some((mode, a.check.baselines.clone())))
+        }
         Command::Validate(a) => {
             let exps = load(cat, &a)?;
             for e in &exps {
-                println!("{}: kind {}, {} points", e.name, e.kind.name(), e.points.len());
+                say!("{}: kind {}, {} points", e.name, e.kind.name(), e.points.len());
             }
-            println!(
-                "ok: {} points in {} experiment(s)",
-                exps.iter().map(|e| e.points.len()).sum::<usize>(),
-                exps.len()
-            );
+            say!("ok: {} points in {} experiment(s)", exps.iter().map(|e| e.points.len()).sum::<usize>(), exps.len());
             Ok(0)
         }
         Command::Show(a) => {
             for e in load(cat, &a)? {
-                println!("# {} ({}), {} points", e.name, e.kind.name(), e.points.len());
+                say!("# {} ({}), {} points", e.name, e.kind.name(), e.points.len());
                 for p in &e.points {
-                    println!("{} {} {}", p.index, p.id, crate::canonical::canonical_string(&p.canonical));
+                    say!("{} {} {}", p.index, p.id, crate::canonical::canonical_string(&p.canonical));
                 }
             }
             Ok(0)
         }
-        Command::List => {
-            list(cat);
-            Ok(0)
-        }
+        Command::List { kind } => list(cat, kind.as_deref()),
         Command::Merge(a) => {
             let dirs = Dirs { out: a.out.clone(), baselines: None };
             let mut code = 0;
             for e in load(cat, &a.file)? {
                 let outcome = app::merge(&e, &dirs, &a.from)?;
-                println!("{}: merged {} points into {}", e.name, e.points.len(), dirs.out_dir(&e).display());
+                say!("{}: merged {} points into {}", e.name, e.points.len(), dirs.out_dir(&e).display());
                 code = code.max(expectation_code(&outcome));
             }
             Ok(code)
@@ -175,6 +202,7 @@ fn dispatch(cat: &Catalogue, cmd: Command) -> Result<u8> {
 enum Mode {
     Check,
     Bless,
+    ForceBless,
 }
 
 fn load(cat: &Catalogue, a: &FileArgs) -> Result<Vec<Experiment>> {
@@ -216,15 +244,20 @@ fn run(cat: &Catalogue, a: &RunArgs, mode: Option<(Mode, Option<PathBuf>)>) -> R
         code = code.max(expectation_code(&outcome));
         match mode.as_ref().map(|m| m.0) {
             Some(Mode::Check) if outcome.failed() == 0 => code = code.max(report_check(e, &dirs, &outcome)),
-            Some(Mode::Bless) if outcome.failed() == 0 => {
+            Some(Mode::Bless) if outcome.failed() == 0 && outcome.failed_expectations() > 0 => eprintln!(
+                "{}: not blessed: {} [[expect]] reference(s) fail (see above); fix them, or pass --force-bless",
+                e.name,
+                outcome.failed_expectations()
+            ),
+            Some(Mode::Bless | Mode::ForceBless) if outcome.failed() == 0 => {
                 let dir = app::bless(e, &dirs, &outcome)?;
-                println!("{}: blessed {} table(s) into {}", e.name, outcome.tables.len(), dir.display());
+                say!("{}: blessed {} table(s) into {}", e.name, outcome.tables.len(), dir.display());
             }
             Some(_) => eprintln!("{}: not compared: {} point(s) failed", e.name, outcome.failed()),
             None if shard.is_none() => {
-                println!("{}: {} table(s) in {}", e.name, outcome.tables.len(), dirs.out_dir(e).display())
+                say!("{}: {} table(s) in {}", e.name, outcome.tables.len(), dirs.out_dir(e).display())
             }
-            None => println!(
+            None => say!(
                 "{}: shard {}/{} done; run `polycmc merge` when all shards are",
                 e.name,
                 shard.unwrap().0,
@@ -246,7 +279,7 @@ fn expectation_code(o: &Outcome) -> u8 {
 fn report_check(e: &Experiment, dirs: &Dirs, outcome: &Outcome) -> u8 {
     let diffs = app::check(e, dirs, outcome);
     if diffs.is_empty() {
-        println!(
+        say!(
             "{}: {} table(s) match the baselines; {} expectation(s) hold",
             e.name,
             outcome.tables.len(),
@@ -264,15 +297,43 @@ fn report_check(e: &Experiment, dirs: &Dirs, outcome: &Outcome) -> u8 {
     3
 }
 
-fn list(cat: &Catalogue) {
-    for k in cat.iter() {
-        println!("{}\n    {}", k.name(), k.doc());
-        for p in k.params() {
-            let default = p.default.map(|d| format!(" = {d}")).unwrap_or_else(|| " (required)".into());
-            println!("    {:<20} {:<16}{default}\n        {}", p.name, p.ty, p.doc);
-        }
-        println!();
+/// `polycmc list [KIND]`: hidden (test-only) kinds only when named.
+fn list(cat: &Catalogue, only: Option<&str>) -> Result<u8> {
+    let kinds: Vec<&dyn DynKind> = match only {
+        Some(name) => vec![cat.find(name).ok_or_else(|| {
+            let names: Vec<_> = cat.iter().filter(|k| !k.hidden()).map(|k| k.name()).collect();
+            Error::Usage(format!("unknown kind `{name}`; known kinds: {}", names.join(", ")))
+        })?],
+        None => cat.iter().filter(|k| !k.hidden()).collect(),
+    };
+    for k in kinds {
+        say!("{}", describe_kind(k));
     }
+    Ok(0)
+}
+
+/// One kind as `list` shows it: doc, parameters with TOML types and defaults, tables.
+pub fn describe_kind(k: &dyn DynKind) -> String {
+    let mut s = format!("{}\n    {}\n\n    parameters:\n", k.name(), k.doc());
+    for p in k.params() {
+        let default = p.default.as_ref().map(|d| format!("default {d}")).unwrap_or_else(|| "required".into());
+        s.push_str(&format!("      {} = {}  ({default})\n          {}\n", p.name, p.toml_type(), p.doc));
+    }
+    let tables = k.tables();
+    if tables.is_empty() {
+        s.push_str("\n    tables: not declared (column names are checked after the run)\n");
+    }
+    for t in tables {
+        s.push_str(&format!(
+            "\n    table `{}` (`{}.csv`): point, the swept and derived parameters, then\n",
+            t.name, t.name
+        ));
+        for c in t.columns {
+            let unit = if c.unit.is_empty() { String::new() } else { format!(" [{}]", c.unit) };
+            s.push_str(&format!("      {}{unit}: {}\n", c.name, c.doc));
+        }
+    }
+    s
 }
 
 fn slurm(cat: &Catalogue, a: &SlurmArgs) -> Result<u8> {
@@ -296,7 +357,7 @@ fn slurm(cat: &Catalogue, a: &SlurmArgs) -> Result<u8> {
             sets: a.file.sets.clone(),
         };
         let submit = crate::slurm::write_scripts(&spec, &out_parent.join(&e.name).join("slurm"))?;
-        println!("{}", submit.display());
+        say!("{}", submit.display());
     }
     Ok(0)
 }

@@ -23,7 +23,8 @@
 //!     fn run(p: &TopologyParams, _ctx: &PointContext) -> Result<PointOutput, KindError> { … }
 //! }
 //! ```
-//! and one line in [`polycmc_kinds::catalogue`].
+//! and one line in [`polycmc_kinds::catalogue`]. A kind declares the tables and columns it writes
+//! in [`ExperimentKind::tables`], so that `validate` checks column names before any work.
 
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
@@ -201,10 +202,92 @@ pub struct ParamDoc {
     pub name: &'static str,
     /// Rust type as written in the struct.
     pub ty: &'static str,
-    /// Default as a Rust expression, `None` if the parameter is required.
-    pub default: Option<&'static str>,
+    /// Default as a TOML literal (`"full"`, `8`, `3.141592653589793`, `[1, 2]`), `unset` for an
+    /// optional parameter without a value, `None` if the parameter is required.
+    pub default: Option<String>,
+    /// The accepted values of an enum-typed parameter (as serde names them), empty otherwise.
+    pub choices: Vec<String>,
     /// Doc comment.
     pub doc: String,
+}
+
+impl ParamDoc {
+    /// The type in TOML terms: `integer ≥ 0`, `float`, `string`, `boolean`, `one of "a" | "b"`,
+    /// `array of float`, `float, optional`.
+    pub fn toml_type(&self) -> String {
+        if !self.choices.is_empty() {
+            let quoted: Vec<String> = self.choices.iter().map(|c| format!("{c:?}")).collect();
+            return format!("one of {}", quoted.join(" | "));
+        }
+        toml_type_of(self.ty)
+    }
+}
+
+/// The TOML reading of a Rust type as `stringify!` writes it.
+fn toml_type_of(ty: &str) -> String {
+    let ty = ty.replace(' ', "");
+    let inner = |prefix: &str| ty.strip_prefix(prefix).and_then(|t| t.strip_suffix('>')).map(toml_type_of);
+    if let Some(t) = inner("Option<") {
+        return format!("{t}, optional");
+    }
+    if let Some(t) = inner("Vec<") {
+        return format!("array of {t}");
+    }
+    if let Some((t, n)) = ty.strip_prefix('[').and_then(|t| t.strip_suffix(']')).and_then(|t| t.rsplit_once(';')) {
+        return format!("array of {n} {}", toml_type_of(t));
+    }
+    match ty.as_str() {
+        "usize" | "u8" | "u16" | "u32" | "u64" => "integer ≥ 0".into(),
+        "isize" | "i8" | "i16" | "i32" | "i64" => "integer".into(),
+        "f32" | "f64" => "float".into(),
+        "bool" => "boolean".into(),
+        "String" | "&str" => "string".into(),
+        other => other.to_string(),
+    }
+}
+
+/// A default value as a TOML literal (`unset` for `None`).
+pub fn toml_literal<T: Serialize>(value: &T) -> String {
+    match toml::Value::try_from(value) {
+        Ok(v) => v.to_string(),
+        Err(_) => "unset".into(),
+    }
+}
+
+/// The variants serde accepts for `key`, read from the "expected one of" of its error on a value
+/// no enum accepts (empty when `key` is not enum-typed).
+pub fn choices_from_error(message: &str) -> Vec<String> {
+    let Some(list) = message.split("expected one of ").nth(1) else { return Vec::new() };
+    list.split(',').filter_map(|c| c.trim().strip_prefix('`')?.split('`').next().map(String::from)).collect()
+}
+
+/// One column of a table a kind writes: name, unit (`""` if dimensionless or a count) and
+/// meaning.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ColumnDoc {
+    /// Column name.
+    pub name: &'static str,
+    /// Unit, `""` for counts, ratios and text.
+    pub unit: &'static str,
+    /// What the column holds.
+    pub doc: &'static str,
+}
+
+/// A table a kind writes and its columns (besides the engine's `point` and the swept and derived
+/// parameters, which every table gets).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TableDoc {
+    /// Table name (the CSV's file stem).
+    pub name: &'static str,
+    /// Its columns, in the order the kind writes them.
+    pub columns: Vec<ColumnDoc>,
+}
+
+impl TableDoc {
+    /// A table from `(name, unit, doc)` triples.
+    pub fn new(name: &'static str, columns: &[(&'static str, &'static str, &'static str)]) -> Self {
+        TableDoc { name, columns: columns.iter().map(|&(name, unit, doc)| ColumnDoc { name, unit, doc }).collect() }
+    }
 }
 
 /// Typed parameters of a kind: deserializable with unknown keys rejected, and self-documenting.
@@ -226,6 +309,13 @@ pub trait ExperimentKind: Send + Sync + 'static {
     const DOC: &'static str;
     /// Bump when the meaning of the output changes without a code change visible to the cache.
     const VERSION: u32 = 1;
+    /// Hidden from `polycmc list` (test-only kinds); `polycmc list NAME` still shows it.
+    const HIDDEN: bool = false;
+    /// The tables and columns the kind writes. Empty (the default) means undeclared: column
+    /// names in plots, `[[expect]]` and `[checks]` are then checked only after the run.
+    fn tables() -> Vec<TableDoc> {
+        Vec::new()
+    }
     /// Rejects impossible parameter combinations before anything runs.
     fn validate(_params: &Self::Params) -> Result<(), Rejection> {
         Ok(())
@@ -284,7 +374,15 @@ macro_rules! params {
                         $crate::kind::ParamDoc {
                             name: stringify!($field),
                             ty: stringify!($ty),
-                            default: $crate::__default_doc!($($default)?),
+                            default: $crate::__default_doc!($ty $(, $default)?),
+                            choices: {
+                                let mut probe = toml::Table::new();
+                                probe.insert(stringify!($field).into(), toml::Value::String("\u{1}".into()));
+                                match toml::Value::Table(probe).try_into::<Raw>() {
+                                    Ok(_) => Vec::new(),
+                                    Err(e) => $crate::kind::choices_from_error(e.message()),
+                                }
+                            },
                             doc: [$($fdoc),*].iter().map(|s: &&str| s.trim()).collect::<Vec<_>>().join(" "),
                         },
                     )*]
@@ -315,10 +413,57 @@ macro_rules! __default_or_missing {
 #[doc(hidden)]
 #[macro_export]
 macro_rules! __default_doc {
-    ($default:expr) => {
-        Some(stringify!($default))
-    };
-    () => {
+    ($ty:ty, $default:expr) => {{
+        let value: $ty = $default;
+        Some($crate::kind::toml_literal(&value))
+    }};
+    ($ty:ty) => {
         None
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn types_read_as_toml() {
+        for (ty, toml) in [
+            ("usize", "integer ≥ 0"),
+            ("i64", "integer"),
+            ("f64", "float"),
+            ("bool", "boolean"),
+            ("String", "string"),
+            ("Option<f64>", "float, optional"),
+            ("Vec<usize>", "array of integer ≥ 0"),
+            ("[f64; 3]", "array of 3 float"),
+        ] {
+            assert_eq!(toml_type_of(ty), toml, "{ty}");
+        }
+        assert_eq!(toml_literal(&"full".to_string()), "\"full\"");
+        assert_eq!(toml_literal(&String::new()), "\"\"");
+        assert_eq!(toml_literal(&std::f64::consts::PI), "3.141592653589793");
+        assert_eq!(toml_literal(&2.0f64), "2.0");
+        assert_eq!(toml_literal(&Option::<f64>::None), "unset");
+        assert_eq!(toml_literal(&vec![1, 2]), "[1, 2]");
+    }
+
+    #[test]
+    fn enum_choices_come_from_serde() {
+        #[derive(Debug, Deserialize)]
+        #[serde(rename_all = "lowercase")]
+        #[allow(dead_code)]
+        enum Mode {
+            Full,
+            Normal,
+        }
+        #[derive(Debug, Deserialize)]
+        #[allow(dead_code)]
+        struct P {
+            mode: Mode,
+        }
+        let e = toml::from_str::<P>("mode = \"\\u0001\"").unwrap_err();
+        assert_eq!(choices_from_error(e.message()), ["full", "normal"]);
+        assert!(choices_from_error("invalid type: string, expected f64").is_empty());
+    }
 }

@@ -1,6 +1,6 @@
 //! `sleep`: a trivial kind for runner tests and overhead/speedup benchmarks.
 
-use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row};
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Row, TableDoc};
 use polycmc_engine::params;
 
 params! {
@@ -26,6 +26,17 @@ impl ExperimentKind for Sleep {
     type Params = SleepParams;
     const NAME: &'static str = "sleep";
     const DOC: &'static str = "Trivial kind for runner tests and benchmarks: echoes x and x², burns `work` iterations";
+    const HIDDEN: bool = true;
+    fn tables() -> Vec<TableDoc> {
+        vec![TableDoc::new(
+            "values",
+            &[
+                ("x", "", "the parameter x, echoed"),
+                ("x2", "", "x·x"),
+                ("work_result", "", "result of the busy-work loop (x_{i+1} = √(x_i + i))"),
+            ],
+        )]
+    }
     fn run(p: &SleepParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
         if p.fail_at == Some(p.x) {
             return Err(KindError(format!("failing on purpose at x = {}", p.x)));

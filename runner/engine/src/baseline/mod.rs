@@ -109,6 +109,10 @@ pub fn bless(tables: &[Table], dir: &Path) -> Result<()> {
 pub struct ExpectOutcome {
     /// Which expectation.
     pub index: usize,
+    /// The matched row (0-based, in the table's CSV order), `None` if none matched.
+    pub row: Option<usize>,
+    /// That row's `point` (sweep index), if the table has one.
+    pub point: Option<String>,
     /// Passed?
     pub ok: bool,
     /// Readable line.
@@ -119,7 +123,7 @@ pub struct ExpectOutcome {
 pub fn evaluate_expectations(tables: &[Table], expects: &[ExpectSpec]) -> Vec<ExpectOutcome> {
     let mut out = Vec::new();
     for (i, e) in expects.iter().enumerate() {
-        let fail = |m: String| ExpectOutcome { index: i, ok: false, message: m };
+        let fail = |m: String| ExpectOutcome { index: i, row: None, point: None, ok: false, message: m };
         let Some(t) = tables.iter().find(|t| t.name == e.table) else {
             out.push(fail(format!("expect[{i}]: no table `{}`", e.table)));
             continue;
@@ -140,7 +144,10 @@ pub fn evaluate_expectations(tables: &[Table], expects: &[ExpectSpec]) -> Vec<Ex
             out.push(fail(format!("expect[{i}]: no row of `{}` matches {:?}", e.table, e.filter)));
         }
         for r in rows {
-            out.push(check_expect(i, e, &t.rows[r][c]));
+            let mut outcome = check_expect(i, e, &t.rows[r][c]);
+            outcome.row = Some(r);
+            outcome.point = t.column("point").map(|p| t.rows[r][p].clone());
+            out.push(outcome);
         }
     }
     out
@@ -160,7 +167,7 @@ fn check_expect(i: usize, e: &ExpectSpec, cell: &str) -> ExpectOutcome {
     };
     let message =
         format!("{what}: {cell} vs reference {} (abs {:e}, rel {:e}){reason}", cell_text(&e.value), e.abs, e.rel);
-    ExpectOutcome { index: i, ok, message }
+    ExpectOutcome { index: i, row: None, point: None, ok, message }
 }
 
 #[cfg(test)]

@@ -58,6 +58,8 @@ pub struct Experiment {
     pub raw: RawFile,
     /// Expanded, validated points.
     pub points: Vec<ResolvedPoint>,
+    /// The catalogue's source hash (the cache's code version; see [`Catalogue::with_source_hash`]).
+    pub source_hash: Option<&'static str>,
 }
 
 impl Experiment {
@@ -191,7 +193,16 @@ fn resolve(catalogue: &Catalogue, path: &Path, raw: RawFile, spans: &SpanIndex) 
     }
     let root = project_root(path);
     validate_outputs(path, &raw, spans)?;
-    Ok(Experiment { file: path.to_path_buf(), root, name, kind, raw, points: resolved })
+    super::columns::check(path, &raw, spans, kind, &resolved)?;
+    Ok(Experiment {
+        file: path.to_path_buf(),
+        root,
+        name,
+        kind,
+        raw,
+        points: resolved,
+        source_hash: catalogue.source_hash(),
+    })
 }
 
 /// Where a parameter key is written in the file: params, a sweep axis, a zip group or derived.

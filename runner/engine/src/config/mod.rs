@@ -2,6 +2,7 @@
 //! `include` of other files, sweep expansion and kind-side validation of every point — all before
 //! anything runs.
 
+pub mod columns;
 mod load;
 pub mod model;
 pub mod spans;

@@ -58,8 +58,9 @@ pub struct PlotSpec {
     pub x: String,
     /// Column on the y axis.
     pub y: String,
-    /// One series per distinct value of this column.
-    pub series: Option<String>,
+    /// One series per distinct value of this column, or per distinct combination of these
+    /// columns (`series = ["surface", "source_on"]`).
+    pub series: Option<Columns>,
     /// Logarithmic x axis.
     #[serde(default)]
     pub x_log: bool,
@@ -76,13 +77,70 @@ pub struct PlotSpec {
     pub x_label: Option<String>,
     /// Axis label (defaults to the column name).
     pub y_label: Option<String>,
-    /// Title (defaults to the experiment name).
+    /// Title (defaults to "y vs x", with the `where` filter).
     pub title: Option<String>,
+    /// Fixed x range `[min, max]` (defaults to the data, padded).
+    pub x_range: Option<[f64; 2]>,
+    /// Fixed y range `[min, max]` (defaults to the data, padded).
+    pub y_range: Option<[f64; 2]>,
+    /// Reference lines: `{ y = 0.0 }`, `{ x = 1.0 }`, `{ column = "smooth" }` (that column
+    /// against x, per series), `{ slope = 2.0 }` (a slope triangle, log–log plots).
+    #[serde(default)]
+    pub reference: Vec<ReferenceSpec>,
     /// Exact-match row filter.
     #[serde(default, rename = "where")]
     pub filter: toml::Table,
     /// Colour scatter points by this numeric column (viridis-like ramp).
     pub color: Option<String>,
+}
+
+impl PlotSpec {
+    /// The series columns (empty: one series).
+    pub fn series_columns(&self) -> Vec<&str> {
+        match &self.series {
+            None => Vec::new(),
+            Some(Columns::One(c)) => vec![c.as_str()],
+            Some(Columns::Many(cs)) => cs.iter().map(String::as_str).collect(),
+        }
+    }
+    /// Whether `series` was written as a list.
+    pub fn series_is_list(&self) -> bool {
+        matches!(self.series, Some(Columns::Many(_)))
+    }
+}
+
+/// One column name or a list of them.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[serde(untagged)]
+pub enum Columns {
+    /// `series = "surface"`.
+    One(String),
+    /// `series = ["surface", "source_on"]`.
+    Many(Vec<String>),
+}
+
+/// A reference line of a plot: exactly one of `y`, `x`, `column`, `slope`.
+#[derive(Debug, Clone, Deserialize, Serialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct ReferenceSpec {
+    /// Horizontal line at this y.
+    pub y: Option<f64>,
+    /// Vertical line at this x.
+    pub x: Option<f64>,
+    /// This column against the plot's x, drawn as a thin black line per series (e.g. the smooth
+    /// limit).
+    pub column: Option<String>,
+    /// Slope triangle of this log–log slope (e.g. 2 for O(h²)).
+    pub slope: Option<f64>,
+    /// Legend text (defaults to `y = …`, the column name, or `slope …`).
+    pub label: Option<String>,
+}
+
+impl ReferenceSpec {
+    /// How many of `y`, `x`, `column`, `slope` are given (must be 1).
+    pub fn kinds_given(&self) -> usize {
+        [self.y.is_some(), self.x.is_some(), self.column.is_some(), self.slope.is_some()].iter().filter(|b| **b).count()
+    }
 }
 
 /// Absolute and relative tolerance: |a − b| ≤ abs + rel·|b|.

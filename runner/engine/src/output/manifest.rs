@@ -29,8 +29,11 @@ pub struct Manifest {
     pub polycmc_version: &'static str,
     /// rustc that built the binary.
     pub rustc_version: &'static str,
-    /// Hash of the executable (the cache's code version).
+    /// The cache's code version: the hash of the result-determining source (see
+    /// [`crate::exec::cache`]), or of the executable when the catalogue has no source hash.
     pub code_version: String,
+    /// Hash of the executable that ran (provenance only, not part of any cache key).
+    pub executable_hash: String,
     /// Worker threads.
     pub threads: usize,
     /// Shard `[i, n]`, if sharded.

@@ -1,0 +1,110 @@
+//! Golden-image tests of plots: structure and pixel statistics (not byte equality), and the SVG's
+//! text for tick labels.
+
+use super::*;
+
+fn spec(toml_text: &str) -> PlotSpec {
+    toml::from_str(&format!("name = \"p\"\ntable = \"t\"\n{toml_text}")).unwrap()
+}
+
+fn table(columns: &[&str], rows: &[Vec<String>]) -> Table {
+    Table { name: "t".into(), columns: columns.iter().map(|c| c.to_string()).collect(), rows: rows.to_vec() }
+}
+
+fn decode_png(png: &[u8]) -> image::RgbaImage {
+    image::load_from_memory(png).unwrap().to_rgba8()
+}
+
+/// Pixels of exactly colour `c` in columns `x0..x1`.
+fn count(img: &image::RgbaImage, c: RGBColor, x0: u32, x1: u32) -> usize {
+    img.enumerate_pixels().filter(|(x, _, p)| (x0..x1).contains(x) && p.0[..3] == [c.0, c.1, c.2]).count()
+}
+
+/// The text of every `<text>` element of an SVG.
+fn svg_texts(svg: &str) -> Vec<String> {
+    svg.split("<text").skip(1).filter_map(|t| Some(t.split_once('>')?.1.split_once("</text>")?.0.to_string())).collect()
+}
+
+#[test]
+fn coincident_series_stay_visible_and_the_legend_sits_beside_the_data() {
+    // Two series with identical points (a double eigenvalue).
+    let rows: Vec<Vec<String>> =
+        (1..=6).flat_map(|i| ["a", "b"].map(|s| vec![s.to_string(), i.to_string(), (i * i).to_string()])).collect();
+    let t = table(&["mode", "h", "err"], &rows);
+    let (png, svg) = render_both(&spec("x = \"h\"\ny = \"err\"\nseries = \"mode\""), &t).unwrap();
+    let img = decode_png(&png);
+    let data_right = SIZE.0 - LEGEND_WIDTH;
+    let (c0, c1) = (style_of(0).0, style_of(1).0);
+    // Series 0 (solid line, discs) is drawn first and series 1 (dashed, open squares) over it:
+    // both colours must keep a substantial number of pixels in the data area (a hidden series
+    // would leave series 0 only a few pixels at dash gaps). 300 px ≈ a 2-px line over a sixth of
+    // the plot width, far above the ~0 of a fully covered series.
+    let (n0, n1) = (count(&img, c0, 0, data_right), count(&img, c1, 0, data_right));
+    assert!(n0 > 300 && n1 > 300, "visible pixels: series 0 {n0}, series 1 {n1}");
+    // Legend: outside the data area, titled with the series column, both entries.
+    assert!(count(&img, c0, data_right, SIZE.0) > 0 && count(&img, c1, data_right, SIZE.0) > 0);
+    let texts = svg_texts(&svg);
+    assert!(texts.iter().any(|t| t == "mode"), "legend title: {texts:?}");
+    assert!(texts.iter().any(|t| t == "a") && texts.iter().any(|t| t == "b"));
+    assert!(texts.iter().any(|t| t == "err vs h"), "default title from the plot, not the experiment");
+    assert_ne!(style_of(0).1, style_of(1).1, "markers differ");
+    assert_ne!(style_of(0).2, style_of(1).2, "dash patterns differ");
+}
+
+#[test]
+fn log_axes_label_every_decade_and_labels_are_distinct() {
+    // y spans 1e-7 … 1e-1 (the lower decades used to go unlabelled).
+    let rows: Vec<Vec<String>> =
+        (0..7).map(|k| vec![format!("{}", 2f64.powi(k)), format!("{:e}", 10f64.powi(-k - 1))]).collect();
+    let t = table(&["n", "err"], &rows);
+    let (_, svg) = render_both(&spec("x = \"n\"\ny = \"err\"\nx_log = true\ny_log = true"), &t).unwrap();
+    let texts = svg_texts(&svg);
+    for label in ["0.1", "0.01", "10⁻³", "10⁻⁴", "10⁻⁵", "10⁻⁶", "10⁻⁷", "1", "10"] {
+        assert!(texts.iter().any(|t| t == label), "missing tick label {label}: {texts:?}");
+    }
+    // A linear axis over 0.1 … 100 and a narrow one (1 ± 1e-6): no label printed twice.
+    for (lo, hi) in [(0.1, 100.0), (1.0 - 1e-6, 1.0 + 1e-6), (0.1, 0.35)] {
+        for log in [false, true] {
+            let ticks = if log { log_ticks(lo, hi) } else { linear_ticks(lo, hi) };
+            let labels = tick_labels(&ticks.major, log);
+            let mut uniq = labels.clone();
+            uniq.dedup();
+            assert_eq!(uniq.len(), labels.len(), "{lo}..{hi} log={log}: {labels:?}");
+            assert!(labels.len() >= 2, "{lo}..{hi} log={log}: {labels:?}");
+        }
+    }
+    assert_eq!(log_ticks(0.1, 100.0).major, vec![0.1, 1.0, 10.0, 100.0]);
+}
+
+#[test]
+fn series_by_several_columns_and_reference_lines() {
+    // Two surfaces × two source types: four series, legend titled "surface, source_on".
+    let mut rows = Vec::new();
+    for (s, o) in [("torus", "vertex"), ("torus", "face"), ("cube", "vertex"), ("cube", "face")] {
+        for i in 1..=4 {
+            let h = 1.0 / f64::from(i);
+            rows.push(vec![s.into(), o.into(), format_float(h), format_float(h * h), format_float(h * h * 1.1)]);
+        }
+    }
+    let t = table(&["surface", "source_on", "h", "err", "smooth"], &rows);
+    let s = spec(
+        "x = \"h\"\ny = \"err\"\nx_log = true\ny_log = true\nseries = [\"surface\", \"source_on\"]\n\
+         title = \"Errors\"\nreference = [{ y = 0.5 }, { column = \"smooth\" }, { slope = 2.0 }]",
+    );
+    let (png, svg) = render_both(&s, &t).unwrap();
+    let texts = svg_texts(&svg);
+    assert!(texts.iter().any(|t| t == "surface, source_on"), "{texts:?}");
+    for l in ["torus, vertex", "torus, face", "cube, vertex", "cube, face", "y = 0.5", "smooth", "slope 2.0", "Errors"]
+    {
+        assert!(texts.iter().any(|t| t == l), "missing `{l}`: {texts:?}");
+    }
+    // The reference column is drawn in black inside the data area.
+    let img = decode_png(&png);
+    assert!(count(&img, RGBColor(0, 0, 0), 100, SIZE.0 - LEGEND_WIDTH - 20) > 200);
+}
+
+#[test]
+fn default_title_names_the_filter() {
+    let s = spec("x = \"h\"\ny = \"rel_error\"\nwhere = { pattern = \"ll_ur\" }");
+    assert_eq!(default_title(&s), "rel_error vs h (pattern = ll_ur)");
+}

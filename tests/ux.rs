@@ -1,0 +1,333 @@
+//! Integration tests of the runner as a user meets it (issue 9): a cache that survives rebuilds
+//! and round-trips every float, errors before any work, `list` in TOML terms, bless guarded by
+//! the expectations, and the README's examples.
+
+mod common;
+
+#[path = "../runner/source_hash.rs"]
+mod source_hash;
+
+use std::fs;
+use std::path::Path;
+
+use common::{polycmc, project_root, OutputText, Sandbox};
+
+fn manifest(path: &Path) -> serde_json::Value {
+    serde_json::from_str(&fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn statuses(m: &serde_json::Value) -> Vec<String> {
+    m["points"].as_array().unwrap().iter().map(|p| p["status"].as_str().unwrap().to_string()).collect()
+}
+
+/// The source hash ignores modification times and sees every change of content, name or set of
+/// files.
+#[test]
+fn source_hash_follows_content_not_builds() {
+    let sb = Sandbox::new("srchash");
+    sb.write("a/src/x.rs", "fn x() {}\n");
+    sb.write("a/src/sub/y.rs", "fn y() {}\n");
+    sb.write("a/Cargo.toml", "[package]\n");
+    let root = sb.path("");
+    let entries = ["a/Cargo.toml", "a/src"];
+    let h0 = source_hash::hash_sources(&root, &entries).unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(20));
+    sb.write("a/src/x.rs", "fn x() {}\n"); // rewritten, same bytes: a touch
+    sb.write("a/src/.x.rs.swp", "editor junk"); // hidden files are not source
+    assert_eq!(source_hash::hash_sources(&root, &entries).unwrap(), h0, "a touch keeps the hash");
+    sb.write("a/src/x.rs", "fn x() { }\n");
+    let h1 = source_hash::hash_sources(&root, &entries).unwrap();
+    assert_ne!(h1, h0, "a content change changes it");
+    sb.write("a/src/z.rs", "");
+    assert_ne!(source_hash::hash_sources(&root, &entries).unwrap(), h1, "a new file changes it");
+}
+
+/// Run, then run a differently linked executable of the same source (a copy with extra bytes
+/// appended: another inode, path and sha256, as after `cargo test` relinks the binary): nothing
+/// is recomputed, and the manifest records both the (equal) code version and the (different)
+/// executable hashes. The code version is the hash of the current result sources.
+#[test]
+fn cache_survives_a_relinked_binary_of_the_same_source() {
+    let sb = Sandbox::new("relink");
+    let file =
+        sb.write("experiments/r.toml", "name = \"r\"\nkind = \"sleep\"\n[sweep]\nx = { linspace = [0.0, 1.0, 5] }\n");
+    let (f, out) = (file.to_str().unwrap(), sb.path("out"));
+    let first = polycmc(&["run", f, "--out", out.to_str().unwrap(), "-q"]);
+    assert!(first.status.success(), "{}", first.stderr_text());
+    let m1 = manifest(&out.join("r/manifest.json"));
+    assert!(statuses(&m1).iter().all(|s| s == "ok"));
+
+    let copy = sb.path("bin/polycmc-relinked");
+    fs::create_dir_all(copy.parent().unwrap()).unwrap();
+    let mut bytes = fs::read(common::BIN).unwrap();
+    bytes.extend_from_slice(b"\0another link of the same source\0");
+    fs::write(&copy, &bytes).unwrap();
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        fs::set_permissions(&copy, fs::Permissions::from_mode(0o755)).unwrap();
+    }
+    let second = std::process::Command::new(&copy).args(["run", f, "--out", out.to_str().unwrap(), "-q"]).output();
+    let second = second.unwrap();
+    assert!(second.status.success(), "{}", second.stderr_text());
+    let m2 = manifest(&out.join("r/manifest.json"));
+    assert_eq!(statuses(&m2), vec!["cached"; 5], "nothing recomputed");
+    assert_ne!(m1["executable_hash"], m2["executable_hash"], "the executables differ");
+    assert_eq!(m1["code_version"], m2["code_version"]);
+    let expected = source_hash::hash_sources(&project_root(), source_hash::RESULT_SOURCES).unwrap();
+    assert_eq!(m1["code_version"].as_str().unwrap(), expected, "code version = hash of the result sources");
+}
+
+const FLOATS: &str = "name = \"fl\"\nkind = \"sleep\"\n[sweep]\nx = [nan, inf, -inf, -0.0, 5e-324, 1e308, 0.1]\n";
+
+/// NaN, ±∞, −0.0, subnormals and 1e308 survive the record: a second run recomputes nothing and
+/// writes the same CSV, the CSV spells them one fixed way, and a 2-shard run merges to the same
+/// table.
+#[test]
+fn non_finite_and_extreme_floats_are_cached_and_merge() {
+    let sb = Sandbox::new("floats");
+    let file = sb.write("experiments/fl.toml", FLOATS);
+    let f = file.to_str().unwrap();
+    let out = sb.path("out");
+    assert!(polycmc(&["run", f, "--out", out.to_str().unwrap(), "-q"]).status.success());
+    let csv = fs::read_to_string(out.join("fl/values.csv")).unwrap();
+    let again = polycmc(&["run", f, "--out", out.to_str().unwrap(), "-q"]);
+    assert!(again.status.success(), "{}", again.stderr_text());
+    assert!(!again.stderr_text().contains("warning"), "{}", again.stderr_text());
+    assert_eq!(statuses(&manifest(&out.join("fl/manifest.json"))), vec!["cached"; 7]);
+    assert_eq!(fs::read_to_string(out.join("fl/values.csv")).unwrap(), csv);
+    // x, x² per row (x² of NaN is NaN, of −0 is 0, of 5e-324 underflows to 0, of 1e308 is ∞).
+    let cols: Vec<(String, String)> = csv
+        .lines()
+        .skip(1)
+        .map(|l| {
+            let c: Vec<&str> = l.split(',').collect();
+            (c[1].to_string(), c[3].to_string())
+        })
+        .collect();
+    let want = [
+        ("NaN", "NaN"),
+        ("inf", "inf"),
+        ("-inf", "inf"),
+        ("-0.0", "0.0"),
+        ("5e-324", "0.0"),
+        ("1e308", "inf"),
+        ("0.1", "0.010000000000000002"),
+    ];
+    assert_eq!(cols, want.map(|(a, b)| (a.to_string(), b.to_string())));
+
+    let mut args = vec!["merge".to_string(), f.to_string(), "--out".into(), sb.path("merged").to_str().unwrap().into()];
+    for i in 0..2 {
+        let dir = sb.path(&format!("shard{i}"));
+        let r = polycmc(&["run", f, "--out", dir.to_str().unwrap(), "--shard", &format!("{i}/2"), "-q"]);
+        assert!(r.status.success(), "{}", r.stderr_text());
+        args.extend(["--from".into(), dir.to_str().unwrap().into()]);
+    }
+    let merged = polycmc(&args.iter().map(String::as_str).collect::<Vec<_>>());
+    assert!(merged.status.success(), "{}", merged.stderr_text());
+    assert_eq!(fs::read_to_string(sb.path("merged/fl/values.csv")).unwrap(), csv);
+}
+
+/// A record edited by hand is not trusted: the run names the file, recomputes that point and
+/// keeps the others.
+#[test]
+fn an_edited_record_is_recomputed_with_a_warning() {
+    let sb = Sandbox::new("edited");
+    let file = sb.write("experiments/e.toml", "name = \"e\"\nkind = \"sleep\"\n[sweep]\nx = [2.5, 3.5]\n");
+    let (f, out) = (file.to_str().unwrap(), sb.path("out"));
+    assert!(polycmc(&["run", f, "--out", out.to_str().unwrap(), "-q"]).status.success());
+    let csv = fs::read_to_string(out.join("e/values.csv")).unwrap();
+    let record = fs::read_dir(out.join("e/.cache"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| fs::read_to_string(p).unwrap().contains("\"6.25\""))
+        .expect("the record of x = 2.5");
+    let text = fs::read_to_string(&record).unwrap();
+    fs::write(&record, text.replace("\"6.25\"", "\"7.25\"")).unwrap();
+    let again = polycmc(&["run", f, "--out", out.to_str().unwrap(), "-q"]);
+    let err = again.stderr_text();
+    assert!(err.contains("warning") && err.contains(record.file_name().unwrap().to_str().unwrap()), "{err}");
+    assert!(err.contains("checksum"), "{err}");
+    assert_eq!(statuses(&manifest(&out.join("e/manifest.json"))), ["ok", "cached"]);
+    assert_eq!(fs::read_to_string(out.join("e/values.csv")).unwrap(), csv, "the edit never reaches the table");
+}
+
+/// Fenced code blocks of a Markdown text: (info string, body).
+fn code_blocks(md: &str) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    let mut lines = md.lines();
+    while let Some(l) = lines.next() {
+        if let Some(info) = l.strip_prefix("```") {
+            let body: Vec<&str> = lines.by_ref().take_while(|l| !l.starts_with("```")).collect();
+            out.push((info.trim().to_string(), body.join("\n")));
+        }
+    }
+    out
+}
+
+/// Every example in the README is tested: each TOML block validates with `polycmc validate`;
+/// each `cargo run --release -- …` line parses and validates its file (`run` is replaced by
+/// `validate`: the full run is the main job, not a test); `cargo install --path runner` installs
+/// a binary named `polycmc`; every subcommand and flag of the command synopsis is one that
+/// `polycmc SUB --help` documents.
+#[test]
+fn readme_examples_are_tested() {
+    let root = project_root();
+    let readme = fs::read_to_string(root.join("README.md")).unwrap();
+    let blocks = code_blocks(&readme);
+    let sb = Sandbox::new("readme");
+    let mut tested = (0, 0, 0);
+    for (n, (info, body)) in blocks.iter().enumerate() {
+        match info.as_str() {
+            "toml" => {
+                let file = sb.write(&format!("experiments/readme_{n}.toml"), body);
+                let v = polycmc(&["validate", file.to_str().unwrap()]);
+                assert!(v.status.success(), "README TOML block {n} does not validate:\n{}", v.stderr_text());
+                tested.0 += 1;
+            }
+            "sh" => {
+                for line in body.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with('#')) {
+                    if let Some(args) = line.strip_prefix("cargo run --release -- ") {
+                        let mut args: Vec<String> = args.split_whitespace().map(String::from).collect();
+                        if args[0] == "run" {
+                            args[0] = "validate".into();
+                        }
+                        args[1] = root.join(&args[1]).to_str().unwrap().to_string();
+                        let v = polycmc(&args.iter().map(String::as_str).collect::<Vec<_>>());
+                        assert!(v.status.success(), "`{line}`: {}", v.stderr_text());
+                    } else if line == "cargo install --path runner" {
+                        let manifest = fs::read_to_string(root.join("runner/Cargo.toml")).unwrap();
+                        assert!(manifest.contains("[[bin]]\nname = \"polycmc\""));
+                    } else {
+                        assert_eq!(line, "cargo test --release --workspace", "untested README command `{line}`");
+                    }
+                    tested.1 += 1;
+                }
+            }
+            "" => {
+                for line in body.lines().filter(|l| l.starts_with("polycmc ")) {
+                    let synopsis = line.split('#').next().unwrap();
+                    let sub = synopsis.split_whitespace().nth(1).unwrap();
+                    let help = polycmc(&[sub, "--help"]);
+                    assert!(help.status.success(), "`polycmc {sub}` is not a subcommand");
+                    let text = help.stdout_text();
+                    for flag in synopsis.split(|c: char| c.is_whitespace() || "[]".contains(c)) {
+                        if flag.starts_with("--") && !flag.starts_with("--set") || flag == "--set" {
+                            assert!(text.contains(flag), "`polycmc {sub} --help` does not document {flag}");
+                        }
+                    }
+                    tested.2 += 1;
+                }
+            }
+            other => panic!("README code block {n} has an untested language `{other}`"),
+        }
+    }
+    assert!(tested.0 >= 1 && tested.1 >= 2 && tested.2 >= 8, "examples found: {tested:?}");
+}
+
+/// `validate` rejects a plot column the kind does not write, with file:line:col, before any work.
+#[test]
+fn validate_checks_column_names_against_the_declared_tables() {
+    let sb = Sandbox::new("columns");
+    let base = "name = \"c\"\nkind = \"sleep\"\n[sweep]\nx = [1.0, 2.0]\n";
+    let cases = [
+        (
+            "[[plots]]\nname = \"p\"\ntable = \"values\"\nx = \"hh\"\ny = \"x2\"\n",
+            "7:1",
+            "key `plots[0].x`",
+            "no column `hh`",
+        ),
+        (
+            "[[plots]]\nname = \"p\"\ntable = \"valuez\"\nx = \"x\"\ny = \"x2\"\n",
+            "7:1",
+            "plots[0].table",
+            "no table `valuez`",
+        ),
+        (
+            "[[plots]]\nname = \"p\"\ntable = \"values\"\nx = \"x\"\ny = \"x2\"\nseries = [\"x\", \"colour\"]\n",
+            "10:",
+            "plots[0].series[1]",
+            "no column `colour`",
+        ),
+        ("[[expect]]\ntable = \"values\"\ncolumn = \"x3\"\nvalue = 1.0\n", "7:1", "expect[0].column", "no column `x3`"),
+        ("[checks]\nignore = [\"secs\"]\n", "6:", "checks.ignore[0]", "`secs`"),
+        ("[checks]\ncolumns.x4 = { abs = 1.0 }\n", "6:1", "checks.columns.x4", "`x4`"),
+    ];
+    for (i, (extra, at, key, msg)) in cases.iter().enumerate() {
+        let file = sb.write(&format!("experiments/c{i}.toml"), &format!("{base}{extra}"));
+        let out = polycmc(&["validate", file.to_str().unwrap()]);
+        let err = out.stderr_text();
+        assert_eq!(out.status.code(), Some(1), "case {i}: {err}");
+        assert!(err.contains(&format!("c{i}.toml:{at}")), "case {i}: position missing in: {err}");
+        assert!(err.contains(key) && err.contains(msg), "case {i}: {err}");
+    }
+    // Swept parameters and `point` are columns of every table.
+    let ok = sb.write(
+        "experiments/ok.toml",
+        &format!(
+            "{base}[[plots]]\nname = \"p\"\ntable = \"values\"\nx = \"point\"\ny = \"x\"\nwhere = {{ x = 1.0 }}\n"
+        ),
+    );
+    let v = polycmc(&["validate", ok.to_str().unwrap()]);
+    assert!(v.status.success(), "{}", v.stderr_text());
+}
+
+/// `list` speaks TOML: types, defaults as literals, tables and columns; `sleep` is hidden unless
+/// named.
+#[test]
+fn list_prints_toml_types_defaults_and_tables() {
+    let all = polycmc(&["list"]).stdout_text();
+    assert!(!all.lines().any(|l| l == "sleep"), "the test-only kind is hidden");
+    assert!(!all.contains(".to_string()") && !all.contains("String::new()") && !all.contains("consts::PI"), "{all}");
+    let sq = polycmc(&["list", "square_spectrum"]);
+    assert!(sq.status.success());
+    let text = sq.stdout_text();
+    assert!(text.contains("x0 = float  (default 3.141592653589793)"), "{text}");
+    assert!(text.contains("n = integer ≥ 0  (default 15)"), "{text}");
+    assert!(text.contains("observed_order = boolean  (default true)"), "{text}");
+    let sleep = polycmc(&["list", "sleep"]).stdout_text();
+    assert!(sleep.contains("fail_at = float, optional  (default unset)"), "{sleep}");
+    assert!(sleep.contains("table `values`") && sleep.contains("x2"), "{sleep}");
+    let bad = polycmc(&["list", "nope"]);
+    assert_eq!(bad.status.code(), Some(1));
+    assert!(bad.stderr_text().contains("unknown kind `nope`"));
+}
+
+/// `bless` refuses while an `[[expect]]` fails; `--force-bless` writes anyway. Every line of
+/// `expectations.csv` names its point and row.
+#[test]
+fn bless_is_refused_while_an_expectation_fails() {
+    let sb = Sandbox::new("blessguard");
+    let text = "name = \"g\"\nkind = \"sleep\"\n[sweep]\nx = [2.0, 3.0]\n[[expect]]\ntable = \"values\"\nwhere = { x = 3.0 }\ncolumn = \"x2\"\nvalue = 9.5\nabs = 0.1\n";
+    let file = sb.write("experiments/g.toml", text);
+    let f = file.to_str().unwrap();
+    let refused = polycmc(&["bless", f, "-q"]);
+    assert_eq!(refused.status.code(), Some(3));
+    assert!(refused.stderr_text().contains("not blessed"), "{}", refused.stderr_text());
+    assert!(!sb.path("results/baselines/g").exists(), "no baseline written");
+    let csv = fs::read_to_string(sb.path("results/out/g/expectations.csv")).unwrap();
+    assert_eq!(csv.lines().next().unwrap(), "expect,point,row,ok,detail");
+    assert!(csv.lines().nth(1).unwrap().starts_with("0,1,1,false,"), "{csv}");
+    let forced = polycmc(&["bless", f, "-q", "--force-bless"]);
+    assert_eq!(forced.status.code(), Some(3), "the failing expectation still fails the command");
+    assert!(sb.path("results/baselines/g/values.csv").is_file());
+}
+
+/// `polycmc show FILE | head -1` ends quietly on the closed pipe.
+#[test]
+fn show_into_a_closed_pipe_exits_quietly() {
+    let sb = Sandbox::new("pipe");
+    let file = sb
+        .write("experiments/p.toml", "name = \"p\"\nkind = \"sleep\"\n[sweep]\nx = { linspace = [0.0, 1.0, 20000] }\n");
+    let out = std::process::Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "'{}' show '{}' | head -1 >/dev/null; echo \"status ${{PIPESTATUS[0]:-?}}\"",
+            common::BIN,
+            file.display()
+        ))
+        .output()
+        .unwrap();
+    let err = out.stderr_text();
+    assert!(!err.contains("panicked") && !err.contains("Broken pipe"), "{err}");
+}

@@ -278,7 +278,7 @@ fn expectations_fail_the_run_with_the_reference() {
 fn list_documents_every_kind_from_its_parameter_struct() {
     let out = polycmc(&["list"]);
     let text = out.stdout_text();
-    assert!(text.contains("topology") && text.contains("resolution") && text.contains("usize"));
+    assert!(text.contains("topology") && text.contains("resolution") && text.contains("integer ≥ 0"));
     assert!(text.contains("Random perturbation amplitude"), "field docs come from the params! struct");
 }
 

@@ -254,11 +254,13 @@ pub fn toml_literal<T: Serialize>(value: &T) -> String {
     }
 }
 
-/// The variants serde accepts for `key`, read from the "expected one of" of its error on a value
-/// no enum accepts (empty when `key` is not enum-typed).
+/// The variants serde accepts for a parameter, read from its error on a value no enum accepts
+/// ("unknown variant `…`, expected `a` or `b`" / "expected one of `a`, `b`, `c`"); empty when the
+/// error is not an unknown-variant error (the parameter is not enum-typed).
 pub fn choices_from_error(message: &str) -> Vec<String> {
-    let Some(list) = message.split("expected one of ").nth(1) else { return Vec::new() };
-    list.split(',').filter_map(|c| c.trim().strip_prefix('`')?.split('`').next().map(String::from)).collect()
+    let Some(rest) = message.split("unknown variant").nth(1) else { return Vec::new() };
+    let Some(list) = rest.split_once("expected").map(|(_, l)| l) else { return Vec::new() };
+    list.split('`').skip(1).step_by(2).map(String::from).collect()
 }
 
 /// One column of a table a kind writes: name, unit (`""` if dimensionless or a count) and
@@ -465,5 +467,7 @@ mod tests {
         let e = toml::from_str::<P>("mode = \"\\u0001\"").unwrap_err();
         assert_eq!(choices_from_error(e.message()), ["full", "normal"]);
         assert!(choices_from_error("invalid type: string, expected f64").is_empty());
+        let three = "unknown variant `x`, expected one of `dense`, `sparse`, `auto`";
+        assert_eq!(choices_from_error(three), ["dense", "sparse", "auto"]);
     }
 }

@@ -209,7 +209,7 @@ pub struct Ticks {
     pub minor: Vec<f64>,
 }
 
-/// Ticks of a log axis on `[lo, hi]`: every decade inside, plus 2· and 5· when fewer than two
+/// Ticks of a log axis on `[lo, hi]`: every decade inside, plus 2· and 5· when fewer than three
 /// decades fall inside; minor grid at 2..9 per decade.
 pub fn log_ticks(lo: f64, hi: f64) -> Ticks {
     let (k0, k1) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
@@ -219,7 +219,7 @@ pub fn log_ticks(lo: f64, hi: f64) -> Ticks {
     for k in k0..=k1 {
         minor.extend((2..10).map(|m| f64::from(m) * 10f64.powi(k)).filter(|&v| inside(v)));
     }
-    if decades.len() >= 2 {
+    if decades.len() >= 3 {
         return Ticks { major: decades, minor };
     }
     let mut major: Vec<f64> =
@@ -417,6 +417,8 @@ where
         .draw()
         .map_err(|x| e(&x))?;
     let mut entries = Vec::new();
+    let base = area.get_base_pixel();
+    let to_area = |(x, y): (i32, i32)| (x - base.0, y - base.1);
     let inside = |p: &(f64, f64)| p.0 >= frame.x.0 && p.0 <= frame.x.1 && p.1 >= frame.y.0 && p.1 <= frame.y.1;
     // Reference constants and columns first, so the data is drawn over them.
     let grey = RGBColor(90, 90, 90);
@@ -456,7 +458,8 @@ where
         if line {
             let mut pts = s.points.clone();
             pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let style = color.stroke_width(2);
+            // Earlier series are drawn wider, so a later series on top of them leaves them visible.
+            let style = color.stroke_width(if series.len() == 1 { 2 } else { 4u32.saturating_sub(i as u32).max(1) });
             match dash {
                 None => c.draw_series(LineSeries::new(pts, style)).map(|_| ()),
                 Some((d, g)) => c.draw_series(DashedLineSeries::new(pts, d, g, style)).map(|_| ()),
@@ -465,12 +468,12 @@ where
         }
         for (p, v) in s.points.iter().zip(&s.colors).filter(|(p, _)| inside(p)) {
             let fill = if spec.color.is_some() { ramp((v - cmin) / (cmax - cmin).max(1e-300)) } else { color };
-            draw_marker(area, c.backend_coord(p), marker, fill).map_err(|x| e(&x))?;
+            draw_marker(area, to_area(c.backend_coord(p)), marker, fill).map_err(|x| e(&x))?;
         }
         entries.push(Entry { label, color, marker: Some(marker), dash: if line { dash } else { None }, line });
     }
     for r in spec.reference.iter().filter(|r| r.slope.is_some()) {
-        slope_triangle(area, |p| c.backend_coord(&p), frame, r).map_err(|x| e(&x))?;
+        slope_triangle(area, |p| to_area(c.backend_coord(&p)), frame, r).map_err(|x| e(&x))?;
     }
     Ok(entries)
 }

@@ -11,6 +11,15 @@ fn table(columns: &[&str], rows: &[Vec<String>]) -> Table {
     Table { name: "t".into(), columns: columns.iter().map(|c| c.to_string()).collect(), rows: rows.to_vec() }
 }
 
+/// Renders and, when `POLYCMC_PLOT_TEST_OUT` names a directory, keeps the PNG there to look at.
+fn render_kept(name: &str, s: &PlotSpec, t: &Table) -> (Vec<u8>, String) {
+    let (png, svg) = render_both(s, t).unwrap();
+    if let Some(dir) = std::env::var_os("POLYCMC_PLOT_TEST_OUT") {
+        std::fs::write(Path::new(&dir).join(format!("{name}.png")), &png).unwrap();
+    }
+    (png, svg)
+}
+
 fn decode_png(png: &[u8]) -> image::RgbaImage {
     image::load_from_memory(png).unwrap().to_rgba8()
 }
@@ -22,7 +31,10 @@ fn count(img: &image::RgbaImage, c: RGBColor, x0: u32, x1: u32) -> usize {
 
 /// The text of every `<text>` element of an SVG.
 fn svg_texts(svg: &str) -> Vec<String> {
-    svg.split("<text").skip(1).filter_map(|t| Some(t.split_once('>')?.1.split_once("</text>")?.0.to_string())).collect()
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| Some(t.split_once('>')?.1.split_once("</text>")?.0.trim().to_string()))
+        .collect()
 }
 
 #[test]
@@ -31,7 +43,7 @@ fn coincident_series_stay_visible_and_the_legend_sits_beside_the_data() {
     let rows: Vec<Vec<String>> =
         (1..=6).flat_map(|i| ["a", "b"].map(|s| vec![s.to_string(), i.to_string(), (i * i).to_string()])).collect();
     let t = table(&["mode", "h", "err"], &rows);
-    let (png, svg) = render_both(&spec("x = \"h\"\ny = \"err\"\nseries = \"mode\""), &t).unwrap();
+    let (png, svg) = render_kept("coincident", &spec("x = \"h\"\ny = \"err\"\nseries = \"mode\""), &t);
     let img = decode_png(&png);
     let data_right = SIZE.0 - LEGEND_WIDTH;
     let (c0, c1) = (style_of(0).0, style_of(1).0);
@@ -57,7 +69,7 @@ fn log_axes_label_every_decade_and_labels_are_distinct() {
     let rows: Vec<Vec<String>> =
         (0..7).map(|k| vec![format!("{}", 2f64.powi(k)), format!("{:e}", 10f64.powi(-k - 1))]).collect();
     let t = table(&["n", "err"], &rows);
-    let (_, svg) = render_both(&spec("x = \"n\"\ny = \"err\"\nx_log = true\ny_log = true"), &t).unwrap();
+    let (_, svg) = render_kept("decades", &spec("x = \"n\"\ny = \"err\"\nx_log = true\ny_log = true"), &t);
     let texts = svg_texts(&svg);
     for label in ["0.1", "0.01", "10⁻³", "10⁻⁴", "10⁻⁵", "10⁻⁶", "10⁻⁷", "1", "10"] {
         assert!(texts.iter().any(|t| t == label), "missing tick label {label}: {texts:?}");
@@ -91,7 +103,7 @@ fn series_by_several_columns_and_reference_lines() {
         "x = \"h\"\ny = \"err\"\nx_log = true\ny_log = true\nseries = [\"surface\", \"source_on\"]\n\
          title = \"Errors\"\nreference = [{ y = 0.5 }, { column = \"smooth\" }, { slope = 2.0 }]",
     );
-    let (png, svg) = render_both(&s, &t).unwrap();
+    let (png, svg) = render_kept("references", &s, &t);
     let texts = svg_texts(&svg);
     assert!(texts.iter().any(|t| t == "surface, source_on"), "{texts:?}");
     for l in ["torus, vertex", "torus, face", "cube, vertex", "cube, face", "y = 0.5", "smooth", "slope 2.0", "Errors"]

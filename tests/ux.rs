@@ -102,7 +102,7 @@ fn non_finite_and_extreme_floats_are_cached_and_merge() {
         .skip(1)
         .map(|l| {
             let c: Vec<&str> = l.split(',').collect();
-            (c[1].to_string(), c[3].to_string())
+            (c[1].to_string(), c[2].to_string())
         })
         .collect();
     let want = [
@@ -233,7 +233,7 @@ fn validate_checks_column_names_against_the_declared_tables() {
     let cases = [
         (
             "[[plots]]\nname = \"p\"\ntable = \"values\"\nx = \"hh\"\ny = \"x2\"\n",
-            "7:1",
+            "8:1",
             "key `plots[0].x`",
             "no column `hh`",
         ),
@@ -251,7 +251,7 @@ fn validate_checks_column_names_against_the_declared_tables() {
         ),
         ("[[expect]]\ntable = \"values\"\ncolumn = \"x3\"\nvalue = 1.0\n", "7:1", "expect[0].column", "no column `x3`"),
         ("[checks]\nignore = [\"secs\"]\n", "6:", "checks.ignore[0]", "`secs`"),
-        ("[checks]\ncolumns.x4 = { abs = 1.0 }\n", "6:1", "checks.columns.x4", "`x4`"),
+        ("[checks]\ncolumns.x4 = { abs = 1.0 }\n", "6:9", "checks.columns.x4", "`x4`"),
     ];
     for (i, (extra, at, key, msg)) in cases.iter().enumerate() {
         let file = sb.write(&format!("experiments/c{i}.toml"), &format!("{base}{extra}"));

@@ -34,7 +34,7 @@ impl Known {
             return Ok(());
         }
         let mut all: Vec<&str> = self.common.iter().map(String::as_str).collect();
-        all.extend(t.columns.iter().map(|c| c.name));
+        all.extend(t.columns.iter().map(|c| c.name).filter(|c| !self.common.iter().any(|k| k == c)));
         Err(format!("table `{}` has no column `{column}` (columns: {})", t.name, all.join(", ")))
     }
     fn in_any_table(&self, column: &str) -> std::result::Result<(), String> {

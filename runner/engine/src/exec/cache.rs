@@ -126,11 +126,14 @@ struct Stored {
     key: String,
     point_id: String,
     seconds: String,
-    tables: Vec<(String, Vec<Vec<(String, Cell)>>)>,
+    tables: Vec<(String, Vec<StoredRow>)>,
     artefact_files: Vec<String>,
     /// blake3 of this record serialized with an empty checksum.
     checksum: String,
 }
+
+/// A row as stored: named cells.
+type StoredRow = Vec<(String, Cell)>;
 
 /// One cell, tagged so that text never reads back as a number.
 #[derive(Serialize, Deserialize)]

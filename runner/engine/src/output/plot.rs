@@ -224,7 +224,7 @@ pub fn log_ticks(lo: f64, hi: f64) -> Ticks {
     }
     let mut major: Vec<f64> =
         (k0..=k1).flat_map(|k| [1.0, 2.0, 5.0].map(|m| m * 10f64.powi(k))).filter(|&v| inside(v)).collect();
-    if major.len() < 2 {
+    if major.len() < 3 {
         major = linear_ticks(lo, hi).major.into_iter().filter(|v| *v > 0.0).collect();
     }
     Ticks { major, minor }
@@ -281,7 +281,7 @@ fn linear_labels(ticks: &[f64], extra: usize) -> Vec<String> {
     let step = ticks.windows(2).map(|w| w[1] - w[0]).fold(f64::INFINITY, f64::min);
     let max_abs = ticks.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let step = if step.is_finite() && step > 0.0 { step } else { max_abs.max(1.0) };
-    let fixed = max_abs < 1e5 && max_abs >= 1e-3;
+    let fixed = (1e-3..1e5).contains(&max_abs);
     ticks
         .iter()
         .map(|&v| {

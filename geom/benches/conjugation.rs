@@ -6,7 +6,7 @@
 
 use std::time::{Duration, Instant};
 
-use geom::conjugation::{evaluate_octo, solve_octo_root, OctoSetup};
+use geom::conjugation::{evaluate_octo, solve_octo_root, OctoFamily, OctoSetup};
 use geom::harmonic::{domain_weights, euclidean_gradient, harmonic_map_s3, HarmonicOptions, S3Constraint};
 use geom::s3::{clifford_quadrilateral, close_octo_contour, Branch};
 use geom::surfaces::{quadrilateral_polygon_mesh, ContourPatch};
@@ -79,14 +79,14 @@ fn main() {
         eval.as_secs_f64() / grad.as_secs_f64()
     );
     let t = Instant::now();
-    let root = solve_octo_root(&setup, 0.05, 0.3, 1e-10).expect("root");
+    let root = solve_octo_root(&setup, OctoFamily { t0: 0.05, t1: 0.3 }, 1e-10).expect("root");
     let rt = t.elapsed();
     println!(
-        "O,C-TO root solve to 1e-10 in τ: {:.2} ms, {} period evaluations (+1 at the root) = {:.1} evaluation times, t* = {:.10}",
+        "O,C-TO root solve to 1e-10 in τ: {:.2} ms, {} period evaluations = {:.1} evaluation times, t* = {:.10}",
         rt.as_secs_f64() * 1e3,
         root.evaluations,
         rt.as_secs_f64() / eval.as_secs_f64(),
-        root.t
+        root.evaluation.t
     );
     for n in [71, 224] {
         harmonic_solve_bench(n);

@@ -22,6 +22,7 @@ pub mod io;
 pub mod linalg;
 pub mod mesh;
 pub mod operators;
+pub mod random;
 pub mod s3;
 pub mod spectra;
 pub mod surfaces;

@@ -12,7 +12,8 @@ mod spherical;
 
 pub use euclidean::{conjugate_conforming, conjugate_nonconforming, ConformingConjugate, NonConformingConjugate};
 pub use octo::{
-    evaluate_octo, octo_patch_mesh, octo_period_per_step, solve_octo_root, OctoEvaluation, OctoRoot, OctoSetup,
+    evaluate_octo, octo_patch_mesh, octo_period_per_step, solve_octo_root, OctoEvaluation, OctoFamily, OctoRoot,
+    OctoSetup,
 };
 pub use period::{arc_planes, conjugate_corner_angles, octo_period, ArcPlane, OctoPeriod};
 pub use reflection::{reflect_patch, reflection_group};

@@ -1,7 +1,7 @@
 //! The O,C-TO period problem (thesis §5.6, Alg. 144): contour (notes §2) → Pinkall–Polthier
 //! iteration in S³ (§5.3) → conjugation of the last harmonic map (Thm 137) → arc planes and period
 //! (notes §5), with the checks of Thm 141 on every evaluation, and the root of the period along
-//! a one-parameter family t(τ) = t0 + τ(t1 − t0) of contours at fixed l1.
+//! a one-parameter family t(τ) = t0 + τ(t1 − t0) of contours at fixed l1 ([`OctoFamily`]).
 
 use glam::DVec3;
 
@@ -150,33 +150,62 @@ pub fn octo_period_per_step(setup: &OctoSetup, t: f64) -> Result<Vec<(StepLog, O
     Ok(out)
 }
 
-/// The period root along t(τ) = t0 + τ(t1 − t0), τ ∈ [0, 1].
+/// The one-parameter family of contours at fixed l1 (thesis §5.6, Alg. 144): handle ratio
+/// t(τ) = t0 + τ(t1 − t0), τ ∈ [0, 1].
 #[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OctoFamily {
+    /// Handle ratio t at τ = 0.
+    pub t0: f64,
+    /// Handle ratio t at τ = 1.
+    pub t1: f64,
+}
+
+impl OctoFamily {
+    /// The handle ratio t(τ).
+    pub fn t(&self, tau: f64) -> f64 {
+        self.t0 + tau * (self.t1 - self.t0)
+    }
+
+    /// Period of the contour at τ.
+    pub fn evaluate(&self, setup: &OctoSetup, tau: f64) -> Result<OctoEvaluation> {
+        evaluate_octo(setup, self.t(tau))
+    }
+}
+
+/// The period root τ* of a family, with the evaluation at τ* (t* = `evaluation.t`, the period and
+/// the cube half-size a = H·a in `evaluation.period`).
+#[derive(Debug, Clone)]
 pub struct OctoRoot {
     /// τ* with the bracket narrower than the tolerance.
     pub tau: f64,
-    /// t* = t(τ*).
-    pub t: f64,
-    /// Period at τ*.
-    pub period: f64,
-    /// Cube half-size a at τ* (= H·a).
-    pub half_size: f64,
-    /// Period evaluations.
+    /// The evaluation at τ* (one of the evaluations of the search, not repeated).
+    pub evaluation: OctoEvaluation,
+    /// Period evaluations of the search.
     pub evaluations: usize,
 }
 
-/// Brent's method in τ to `tolerance` (e.g. 1e-10).
-pub fn solve_octo_root(setup: &OctoSetup, t0: f64, t1: f64, tolerance: f64) -> Result<OctoRoot> {
-    let t_of = |tau: f64| t0 + tau * (t1 - t0);
-    let root = brent_root(|tau| Ok(evaluate_octo(setup, t_of(tau))?.period.period), 0.0, 1.0, tolerance, 100)?;
-    let at = evaluate_octo(setup, t_of(root.x))?;
-    Ok(OctoRoot {
-        tau: root.x,
-        t: t_of(root.x),
-        period: at.period.period,
-        half_size: at.period.half_size,
-        evaluations: root.evaluations,
-    })
+/// Brent's method in τ to `tolerance` (e.g. 1e-10). Brent's method returns a point it evaluated,
+/// so the evaluation at τ* is kept from the search (every evaluation is kept until the search
+/// ends: at most 100 patches).
+pub fn solve_octo_root(setup: &OctoSetup, family: OctoFamily, tolerance: f64) -> Result<OctoRoot> {
+    let mut seen: Vec<(f64, OctoEvaluation)> = Vec::new();
+    let root = brent_root(
+        |tau| {
+            let e = family.evaluate(setup, tau)?;
+            let period = e.period.period;
+            seen.push((tau, e));
+            Ok(period)
+        },
+        0.0,
+        1.0,
+        tolerance,
+        100,
+    )?;
+    let evaluation = match seen.into_iter().rev().find(|(tau, _)| *tau == root.x) {
+        Some((_, e)) => e,
+        None => family.evaluate(setup, root.x)?,
+    };
+    Ok(OctoRoot { tau: root.x, evaluation, evaluations: root.evaluations })
 }
 
 /// The conjugate patch as a triangle mesh (dual cells with centres, Remark 138), boundary cell

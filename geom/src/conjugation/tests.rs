@@ -256,11 +256,14 @@ fn small_octo_contours_approach_the_minimal_handle_ratio() {
     let mut ts = Vec::new();
     for branch in [Branch::Plus, Branch::Minus] {
         let setup = OctoSetup::new(0.03, branch, 105, 10).unwrap();
-        let root = solve_octo_root(&setup, 0.05, 0.45, 1e-10).unwrap();
-        assert!(root.period.abs() < 1e-9, "{root:?}");
-        assert!((root.t - 0.208).abs() < 0.015, "{branch:?}: t* = {}", root.t);
-        assert!((root.half_size / 0.03 - 1.634).abs() < 0.04, "{branch:?}: a/l1 = {}", root.half_size / 0.03);
-        ts.push(root.t);
+        let family = OctoFamily { t0: 0.05, t1: 0.45 };
+        let root = solve_octo_root(&setup, family, 1e-10).unwrap();
+        let (t, period) = (root.evaluation.t, root.evaluation.period);
+        assert!(period.period.abs() < 1e-9, "τ* = {}: period {}", root.tau, period.period);
+        assert_eq!(t, family.t(root.tau), "the evaluation is the one at τ*");
+        assert!((t - 0.208).abs() < 0.015, "{branch:?}: t* = {t}");
+        assert!((period.half_size / 0.03 - 1.634).abs() < 0.04, "{branch:?}: a/l1 = {}", period.half_size / 0.03);
+        ts.push(t);
     }
     // the branches lie on either side of the minimal value
     assert!(ts[0] < 0.208 && ts[1] > 0.208, "{ts:?}");

@@ -6,17 +6,14 @@ use super::geodesic_curvature::GeodesicPolygon;
 use super::geodesic_integrators::{geodesic_euler, geodesic_runge_kutta, IntegratorStep, ProjectedField};
 use super::straightest_geodesic::{straightest_geodesic, trace, TraceOptions};
 use super::*;
+use crate::random::SplitMix64;
 use crate::surfaces::{self, DiagonalPattern};
 
-/// Deterministic uniform numbers in [0, 1) (SplitMix64).
-pub(crate) struct Rng(u64);
+/// Deterministic uniform numbers in [0, 1).
+pub(crate) struct Rng(SplitMix64);
 impl Rng {
     pub(crate) fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        self.0.next_f64()
     }
 }
 
@@ -53,7 +50,7 @@ fn flat_patch_geodesics_are_straight_lines() {
     for pattern in [DiagonalPattern::Alternating, DiagonalPattern::UnionJack] {
         let sq = surfaces::rectangle_grid(1.0, 1.0, 17, 13, pattern).unwrap();
         let s = FaceCharts::new(&sq).unwrap();
-        let mut rng = Rng(7);
+        let mut rng = Rng(SplitMix64::new(7));
         let mut worst = 0.0f64;
         for _ in 0..300 {
             let p = random_face_point(&s, &mut rng);
@@ -133,7 +130,7 @@ fn geodesics_are_reversible_through_vertices() {
     ];
     for surf in list {
         let s = FaceCharts::new(&surf).unwrap();
-        let mut rng = Rng(11);
+        let mut rng = Rng(SplitMix64::new(11));
         let mut passed = 0;
         let mut hyperbolic = 0;
         for k in 0..60 {
@@ -249,7 +246,7 @@ fn gauss_bonnet_and_holonomy_of_geodesic_polygons() {
     for (surf, chi, radius) in cases {
         let s = FaceCharts::new(&surf).unwrap();
         assert_eq!(s.mesh.euler_characteristic(), chi);
-        let mut rng = Rng(3);
+        let mut rng = Rng(SplitMix64::new(3));
         let mut done = 0;
         while done < 8 {
             let centre = (rng.next() * s.mesh.vertex_count() as f64) as usize;

@@ -120,18 +120,6 @@ impl Branch {
             Branch::Minus => -1.0,
         }
     }
-    /// Parses "plus"/"+"/"+1" or "minus"/"-"/"-1".
-    pub fn parse(s: &str) -> Result<Self> {
-        match s {
-            "plus" | "+" | "+1" | "1" => Ok(Branch::Plus),
-            "minus" | "-" | "-1" => Ok(Branch::Minus),
-            _ => Err(GeomError::InvalidParameter {
-                name: "branch",
-                value: s.into(),
-                reason: "must be \"plus\" or \"minus\"".into(),
-            }),
-        }
-    }
 }
 
 /// The mirror normals d1 = i, d2 = j, d3 = −(i+k)/√2, d4 = j, d5 = (−j+k)/√2 of the planes

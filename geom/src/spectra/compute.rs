@@ -17,19 +17,6 @@ pub enum OperatorChoice {
 }
 
 impl OperatorChoice {
-    /// Parses "full" or "normal".
-    pub fn parse(s: &str) -> Result<Self> {
-        match s {
-            "full" => Ok(OperatorChoice::Full),
-            "normal" => Ok(OperatorChoice::Normal),
-            _ => Err(GeomError::InvalidParameter {
-                name: "operator",
-                value: s.into(),
-                reason: "must be \"full\" or \"normal\"".into(),
-            }),
-        }
-    }
-
     /// Unknowns of the operator on a surface: 3 per interior vertex (Full) or 1 (Normal).
     pub fn unknowns(self, surface: &Surface) -> usize {
         let n = crate::operators::InteriorVertices::of(&surface.mesh).len();
@@ -60,22 +47,13 @@ pub enum SolverChoice {
 pub const AUTO_DENSE_LIMIT: usize = 2400;
 
 impl SolverChoice {
-    /// `dense`, `sparse` (the `count` pairs nearest `sigma`) or `auto` (dense up to
-    /// [`AUTO_DENSE_LIMIT`] unknowns); other names are an error.
-    pub fn by_name(name: &str, unknowns: usize, sigma: f64, count: usize) -> Result<Self> {
-        let dense = match name {
-            "dense" => true,
-            "sparse" => false,
-            "auto" => unknowns <= AUTO_DENSE_LIMIT,
-            other => {
-                return Err(GeomError::InvalidParameter {
-                    name: "solver",
-                    value: other.to_string(),
-                    reason: "expected dense, sparse or auto".into(),
-                })
-            }
-        };
-        Ok(if dense { SolverChoice::Dense } else { SolverChoice::Sparse { sigma, count } })
+    /// Dense up to [`AUTO_DENSE_LIMIT`] unknowns, otherwise the `count` pairs nearest `sigma`.
+    pub fn auto(unknowns: usize, sigma: f64, count: usize) -> Self {
+        if unknowns <= AUTO_DENSE_LIMIT {
+            SolverChoice::Dense
+        } else {
+            SolverChoice::Sparse { sigma, count }
+        }
     }
 }
 

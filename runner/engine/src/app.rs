@@ -48,7 +48,7 @@ pub struct Outcome {
 impl Outcome {
     /// Number of failed points.
     pub fn failed(&self) -> usize {
-        self.statuses.iter().filter(|s| s.status == "failed").count()
+        self.statuses.iter().filter(|s| s.status == exec::PointOutcome::Failed).count()
     }
     /// Number of failed expectations.
     pub fn failed_expectations(&self) -> usize {
@@ -61,7 +61,7 @@ pub fn run(exp: &Experiment, dirs: &Dirs, opts: &RunOptions) -> Result<Outcome> 
     let out = dirs.out_dir(exp);
     let started = manifest::now_rfc3339();
     let (statuses, records) = exec::run_points(exp, &out, opts)?;
-    for s in statuses.iter().filter(|s| s.status == "failed") {
+    for s in statuses.iter().filter(|s| s.status == exec::PointOutcome::Failed) {
         eprintln!("{}: point {} ({}) failed: {}", exp.name, s.index, s.id, s.message.as_deref().unwrap_or(""));
     }
     let manifest_name = match opts.shard {

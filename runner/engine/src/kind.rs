@@ -52,8 +52,16 @@ impl Row {
         Row(Vec::new())
     }
     /// Appends an integer cell.
-    pub fn int(mut self, column: &str, v: impl TryInto<i64>) -> Self {
-        self.0.push((column.to_string(), Value::Int(v.try_into().unwrap_or(i64::MAX))));
+    pub fn int(mut self, column: &str, v: i64) -> Self {
+        self.0.push((column.to_string(), Value::Int(v)));
+        self
+    }
+    /// Appends a count (a `usize`) as an integer cell. A count beyond `i64::MAX` (not reachable by
+    /// an in-memory count on a 64-bit target, whose sizes stay below 2⁶³) is written exactly as
+    /// text instead of being clipped or wrapped.
+    pub fn count(mut self, column: &str, n: usize) -> Self {
+        let v = i64::try_from(n).map_or_else(|_| Value::Text(n.to_string()), Value::Int);
+        self.0.push((column.to_string(), v));
         self
     }
     /// Appends a float cell.
@@ -321,4 +329,19 @@ macro_rules! __default_doc {
     () => {
         None
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Counts keep their value: exact integers up to i64::MAX, exact text beyond (no clipping).
+    #[test]
+    fn counts_are_never_clipped() {
+        let row = Row::new().count("a", 7).count("b", i64::MAX as usize).count("c", usize::MAX).int("d", -3);
+        assert_eq!(row.0[0].1, Value::Int(7));
+        assert_eq!(row.0[1].1, Value::Int(i64::MAX));
+        assert_eq!(row.0[2].1, Value::Text(usize::MAX.to_string()));
+        assert_eq!(row.0[3].1, Value::Int(-3));
+    }
 }

@@ -7,6 +7,7 @@ pub mod app;
 pub mod baseline;
 pub mod canonical;
 pub mod catalogue;
+pub mod choice;
 pub mod cli;
 pub mod config;
 pub mod error;

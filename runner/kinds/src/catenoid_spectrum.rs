@@ -6,17 +6,24 @@
 
 use std::time::Instant;
 
-use geom::spectra::{
-    catenoid_eigenvalues, compute_spectrum, critical_catenoid_height, index_of, CatenoidMode, ComputedSpectrum,
-    OperatorChoice, SolverChoice,
-};
+use geom::spectra::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode, ComputedSpectrum};
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
 
+use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver};
 use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
-use polycmc_engine::params;
+use polycmc_engine::{choice, params};
 
-/// A normal eigenvalue: (index in the computed spectrum, λ, normal fraction).
-type NormalEigenvalue = (usize, f64, f64);
+choice! {
+    /// Study label of a catenoid spectrum point, echoed for plot filters.
+    pub enum Study {
+        /// The thesis' mesh sizes.
+        Thesis = "thesis",
+        /// A refinement sequence at fixed height.
+        Convergence = "convergence",
+        /// Heights around the critical height of the index jump.
+        Critical = "critical",
+    }
+}
 
 params! {
     /// Parameters of the `catenoid_spectrum` kind.
@@ -30,9 +37,9 @@ params! {
         /// Number of normal eigenvalues reported (with multiplicity).
         modes: usize = 8,
         /// Operator: full (3n × 3n, the thesis' S⁻¹Q) or normal (n × n normal variations).
-        operator: String = "full".to_string(),
+        operator: Operator = Operator::Full,
         /// Solver: dense, sparse (shift-invert at `sigma`) or auto (dense up to 2400 unknowns).
-        solver: String = "auto".to_string(),
+        solver: Solver = Solver::Auto,
         /// Shift of the sparse path.
         sigma: f64 = -1.0,
         /// Eigenpairs requested from the sparse path (0: `modes` + 4).
@@ -40,7 +47,7 @@ params! {
         /// Also solve the mesh with k/2 meridians and (rings − 1)/2 intervals for observed orders.
         observed_order: bool = false,
         /// Study label, echoed for plot filters (e.g. convergence, critical).
-        study: String = "convergence".to_string(),
+        study: Study = Study::Convergence,
     }
 }
 
@@ -65,13 +72,8 @@ fn solve(
 ) -> Result<(ComputedSpectrum, Vec<NormalEigenvalue>), KindError> {
     let params = DiscreteCatenoidParams::symmetric(meridians, rings, p.height, 1.0)?;
     let surface = discrete_catenoid(&params)?;
-    let operator = OperatorChoice::parse(&p.operator)?;
-    let unknowns = operator.unknowns(&surface);
     let count = if p.count == 0 { p.modes + 4 } else { p.count };
-    let solver = SolverChoice::by_name(&p.solver, unknowns, p.sigma, count)?;
-    let spectrum = compute_spectrum(&surface, 0.0, operator, solver)?;
-    let normal = spectrum.normal_modes();
-    Ok((spectrum, normal))
+    spectrum_options::normal_spectrum(&surface, p.operator, p.solver, p.sigma, count)
 }
 
 impl ExperimentKind for CatenoidSpectrum {
@@ -93,12 +95,6 @@ impl ExperimentKind for CatenoidSpectrum {
         if !(p.height > 0.0 && p.height.is_finite()) {
             return Err(Rejection::new("height", "must be finite and > 0"));
         }
-        if OperatorChoice::parse(&p.operator).is_err() {
-            return Err(Rejection::new("operator", "must be full or normal"));
-        }
-        if !["auto", "dense", "sparse"].contains(&p.solver.as_str()) {
-            return Err(Rejection::new("solver", "must be auto, dense or sparse"));
-        }
         if p.modes == 0 || !p.sigma.is_finite() {
             return Err(Rejection::new("modes", "modes must be ≥ 1 and sigma finite"));
         }
@@ -117,12 +113,12 @@ impl ExperimentKind for CatenoidSpectrum {
             let Some(&(global, lambda, fraction)) = normal.get(k) else { break };
             let error = lambda - mode.lambda;
             let mut row = Row::new()
-                .int("mode", k as i64)
+                .count("mode", k)
                 .float("h", std::f64::consts::TAU / p.meridians as f64)
-                .int("index", global as i64)
-                .int("m", mode.m as i64)
-                .int("j", mode.j as i64)
-                .int("multiplicity", mode.multiplicity as i64)
+                .count("index", global)
+                .count("m", mode.m)
+                .count("j", mode.j)
+                .count("multiplicity", mode.multiplicity)
                 .float("lambda", lambda)
                 .float("smooth", mode.lambda)
                 .float("smooth_shooting", mode.lambda_shooting)
@@ -137,20 +133,13 @@ impl ExperimentKind for CatenoidSpectrum {
         }
         let lambda0 = normal.first().map(|n| n.1).unwrap_or(f64::NAN);
         let smooth0 = smooth.first().map(|m| m.lambda).unwrap_or(f64::NAN);
-        out.push(
-            "summary",
-            Row::new()
-                .int("interior_vertices", spectrum.interior_vertices as i64)
-                .int("dim", spectrum.dim as i64)
-                .int("computed", spectrum.values.len() as i64)
-                .int("negative", spectrum.values.iter().filter(|&&v| v < -1e-9).count() as i64)
-                .int("index", index_of(&spectrum.values, &spectrum.normal_fractions, 1e-9) as i64)
-                .int("smooth_index", smooth.iter().filter(|m| m.lambda < 0.0).count() as i64)
-                .float("lambda0", lambda0)
-                .float("smooth_lambda0", smooth0)
-                .float("height_over_critical", p.height / critical_catenoid_height())
-                .float("seconds", seconds),
-        );
+        let summary = spectrum_options::summary_row(&spectrum, |r| r)
+            .count("smooth_index", smooth.iter().filter(|m| m.lambda < 0.0).count())
+            .float("lambda0", lambda0)
+            .float("smooth_lambda0", smooth0)
+            .float("height_over_critical", p.height / critical_catenoid_height())
+            .float("seconds", seconds);
+        out.push("summary", summary);
         for (source, value) in [("discrete", lambda0), ("smooth", smooth0)] {
             out.push("lambda0", Row::new().text("source", source).float("lambda0", value));
         }

@@ -17,15 +17,34 @@ use geom::surfaces::{
 };
 use glam::{DMat3, DVec3, DVec4};
 
-use crate::check::{in_range, one_of};
-use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
-use polycmc_engine::params;
+use polycmc_engine::kind::{in_range, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::{choice, params};
+
+choice! {
+    /// The surface conjugated and the exact answer it is compared with.
+    pub enum Case {
+        /// Octahedron on the great S² → cube (Cor. 139).
+        Octahedron = "octahedron",
+        /// Tetrahedron → tetrahedron (Cor. 139).
+        Tetrahedron = "tetrahedron",
+        /// Icosahedron → dodecahedron (Cor. 139).
+        Icosahedron = "icosahedron",
+        /// Great-S² octant → unit-sphere octant.
+        Octant = "octant",
+        /// Clifford rectangle → cylinder of radius ½.
+        Clifford = "clifford",
+        /// Lawson's ξ₂,₂ quadrilateral → mirror planes at 120° (Fig. 5.5).
+        Lawson = "lawson",
+        /// Euclidean half-catenoid → non-conforming helicoid (Thm 103).
+        Catenoid = "catenoid",
+    }
+}
 
 params! {
     /// Parameters of the `conjugation` kind.
     pub struct ConjugationParams {
         /// octahedron, tetrahedron, icosahedron, octant, clifford, lawson or catenoid.
-        case: String = "octahedron".to_string(),
+        case: Case = Case::Octahedron,
         /// Segments per side (octant, clifford, lawson) or sectors of the half catenoid (rings =
         /// resolution / 2); ignored for the Platonic solids.
         resolution: usize = 8,
@@ -39,8 +58,6 @@ params! {
 /// The conjugation kind.
 pub struct Conjugation;
 
-const CASES: [&str; 7] = ["octahedron", "tetrahedron", "icosahedron", "octant", "clifford", "lawson", "catenoid"];
-
 impl ExperimentKind for Conjugation {
     type Params = ConjugationParams;
     const NAME: &'static str = "conjugation";
@@ -49,16 +66,15 @@ impl ExperimentKind for Conjugation {
         120° (Fig. 5.5), discrete catenoid → non-conforming helicoid (Thm 103); one row per measured quantity";
 
     fn validate(p: &ConjugationParams) -> Result<(), Rejection> {
-        one_of("case", &p.case, &CASES)?;
         in_range("resolution", p.resolution, 2..=256)?;
         in_range("steps", p.steps, 1..=5000)
     }
 
     fn run(p: &ConjugationParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
         let mut out = PointOutput::default();
-        match p.case.as_str() {
-            "octahedron" | "tetrahedron" | "icosahedron" => platonic(p, &mut out)?,
-            "catenoid" => catenoid(p, &mut out)?,
+        match p.case {
+            Case::Octahedron | Case::Tetrahedron | Case::Icosahedron => platonic(p, &mut out)?,
+            Case::Catenoid => catenoid(p, &mut out)?,
             _ => spherical_patch(p, &mut out)?,
         }
         Ok(out)
@@ -82,9 +98,9 @@ fn row(out: &mut PointOutput, h: f64, quantity: &str, measured: f64, exact: f64,
 fn platonic(p: &ConjugationParams, out: &mut PointOutput) -> Result<(), KindError> {
     let h = 1.0 / p.resolution as f64;
     let phi = (1.0 + 5f64.sqrt()) / 2.0;
-    let (s, edge, radius) = match p.case.as_str() {
-        "octahedron" => (octahedron()?, 1.0 / 3f64.sqrt(), 0.5),
-        "tetrahedron" => (tetrahedron()?, 2.0 * 6f64.sqrt() / 9.0, 1.0 / 3.0),
+    let (s, edge, radius) = match p.case {
+        Case::Octahedron => (octahedron()?, 1.0 / 3f64.sqrt(), 0.5),
+        Case::Tetrahedron => (tetrahedron()?, 2.0 * 6f64.sqrt() / 9.0, 1.0 / 3.0),
         _ => (icosahedron()?, 2.0 / 15f64.sqrt(), phi / 5f64.sqrt()),
     };
     let x: Vec<DVec4> = s.positions.iter().map(|v| v.extend(0.0)).collect();
@@ -123,9 +139,9 @@ fn mesh(name: &str, pos: &[DVec3], faces: Vec<[usize; 3]>) -> Artefact {
 fn spherical_patch(p: &ConjugationParams, out: &mut PointOutput) -> Result<(), KindError> {
     let h = 1.0 / p.resolution as f64;
     let n = p.resolution;
-    let patch = match p.case.as_str() {
-        "octant" => ContourPatch::place(&triangle_polygon_mesh(n)?, &octant_triangle()?)?,
-        "clifford" => ContourPatch::place(&quadrilateral_polygon_mesh(n)?, &clifford_quadrilateral(0.6, 0.6)?)?,
+    let patch = match p.case {
+        Case::Octant => ContourPatch::place(&triangle_polygon_mesh(n)?, &octant_triangle()?)?,
+        Case::Clifford => ContourPatch::place(&quadrilateral_polygon_mesh(n)?, &clifford_quadrilateral(0.6, 0.6)?)?,
         _ => ContourPatch::place(&quadrilateral_polygon_mesh(n)?, &lawson_quadrilateral()?)?,
     };
     let pp =
@@ -137,15 +153,15 @@ fn spherical_patch(p: &ConjugationParams, out: &mut PointOutput) -> Result<(), K
     row(out, h, "max_plane_spread", spread, 0.0, "Thm 141 (3): conjugate arcs are planar");
     let last = pp.log.last().copied();
     row(out, h, "max_balancing_residual", last.map_or(f64::NAN, |l| l.max_balancing_residual), 0.0, "Thm 125");
-    match p.case.as_str() {
-        "octant" => {
+    match p.case {
+        Case::Octant => {
             let o = meet(&pl[0], &pl[1], &pl[2]);
             let r: Vec<f64> = c.face_points.iter().map(|q| (*q - o).length()).collect();
             let mean = r.iter().sum::<f64>() / r.len() as f64;
             row(out, h, "mean_radius", mean, 1.0, "the great S² conjugates to the unit sphere (H = 1)");
             row(out, h, "max_radius_deviation", r.iter().map(|x| (x - 1.0).abs()).fold(0.0, f64::max), 0.0, "O(h²)");
         }
-        "clifford" => {
+        Case::Clifford => {
             let axis = pl[1].normal.cross(pl[3].normal).normalize();
             let m = DMat3::from_cols(pl[1].normal, pl[3].normal, axis).transpose();
             let o = m.inverse() * DVec3::new(pl[1].height, pl[3].height, 0.0);

@@ -10,12 +10,53 @@ use geom::geodesics::straightest_geodesic::chart_to_ambient;
 use geom::geodesics::{
     holonomy, straightest_geodesic, Direction, FaceCharts, GeodesicPolygon, StopReason, SurfacePoint, TangentVector,
 };
+use geom::random::SplitMix64;
 use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 use glam::{DVec2, DVec3};
 
 use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
-use polycmc_engine::params;
+use polycmc_engine::{choice, params};
+
+choice! {
+    /// What a `geodesics` point computes.
+    pub enum Study {
+        /// Geodesic polygons: Gauss–Bonnet (Thm 42) and holonomy (Lemma 47).
+        GaussBonnet = "gauss_bonnet",
+        /// Euler / Runge–Kutta error on the rotation field of the icosphere (Alg. 48, 49).
+        Integrators = "integrators",
+        /// Straightness on a flat patch (Def. 34).
+        FlatLines = "flat_lines",
+    }
+}
+
+choice! {
+    /// Geodesic integrator.
+    pub enum Method {
+        /// Geodesic Euler method (Alg. 48).
+        Euler = "euler",
+        /// Geodesic Runge–Kutta method of order 4 (Alg. 49).
+        Rk4 = "rk4",
+    }
+}
+
+choice! {
+    /// The test surfaces of the geodesic and wave kinds.
+    pub enum TestSurface {
+        /// [0, 4]² with `resolution` alternating-diagonal squares per side.
+        Square = "square",
+        /// Icosphere of radius 1, subdivision level `resolution`.
+        Icosphere = "icosphere",
+        /// Torus R = 3, r = 1 with `resolution` tube and 3·`resolution` axial segments.
+        Torus = "torus",
+        /// Cube of edge 2 with `resolution` squares per edge.
+        Cube = "cube",
+        /// Voxel genus-2 pretzel (exact corners), `resolution` squares per unit edge.
+        Pretzel = "pretzel",
+        /// The pretzel after 3 smoothing steps.
+        PretzelSmooth = "pretzel_smooth",
+    }
+}
 
 params! {
     /// Parameters of the `geodesics` kind.
@@ -23,10 +64,10 @@ params! {
         /// What to compute: gauss_bonnet (geodesic polygons: Thm 42 and Lemma 47), integrators
         /// (Euler / Runge–Kutta error on the rotation field of the icosphere), flat_lines
         /// (straightness on a flat patch).
-        study: String = "gauss_bonnet".to_string(),
+        study: Study = Study::GaussBonnet,
         /// Test surface: square (4×4 patch), icosphere (R = 1), torus (R = 3, r = 1), cube (edge 2),
         /// pretzel (voxel genus 2, exact corners), pretzel_smooth (3 smoothing steps).
-        surface: String = "cube".to_string(),
+        surface: TestSurface = TestSurface::Cube,
         /// Resolution: grid squares per side (square), subdivision level (icosphere), tube
         /// segments (torus; 3× as many around the axis), squares per cube edge (cube, pretzel).
         resolution: usize = 6,
@@ -41,7 +82,7 @@ params! {
         /// Seed of the deterministic centre / start choice.
         seed: u64 = 1,
         /// integrators: euler or rk4.
-        method: String = "rk4".to_string(),
+        method: Method = Method::Rk4,
         /// integrators: steps per revolution n (h = 2π/n).
         steps: usize = 12,
         /// integrators: latitude of the start point in degrees.
@@ -54,8 +95,6 @@ params! {
 /// The geodesics kind.
 pub struct Geodesics;
 
-const STUDIES: [&str; 3] = ["gauss_bonnet", "integrators", "flat_lines"];
-
 impl ExperimentKind for Geodesics {
     type Params = GeodesicsParams;
     const NAME: &'static str = "geodesics";
@@ -64,21 +103,12 @@ impl ExperimentKind for Geodesics {
         geodesic Euler / Runge–Kutta convergence on the rotation field of an icosphere (Alg. 48/49, Fig. 2.9)";
 
     fn validate(p: &GeodesicsParams) -> Result<(), Rejection> {
-        if !STUDIES.contains(&p.study.as_str()) {
-            return Err(Rejection::new(
-                "study",
-                format!("unknown study `{}`; expected one of {}", p.study, STUDIES.join(", ")),
-            ));
-        }
-        check_surface(&p.surface, p.resolution)?;
+        check_surface(p.surface, p.resolution)?;
         if !(p.radius.is_finite() && p.radius > 0.0) {
             return Err(Rejection::new("radius", "must be a finite number > 0"));
         }
         if p.corners < 3 {
             return Err(Rejection::new("corners", "a polygon needs at least 3 corners"));
-        }
-        if !["euler", "rk4"].contains(&p.method.as_str()) {
-            return Err(Rejection::new("method", format!("unknown method `{}`; expected euler or rk4", p.method)));
         }
         if p.steps == 0 {
             return Err(Rejection::new("steps", "must be at least 1"));
@@ -86,78 +116,55 @@ impl ExperimentKind for Geodesics {
         if !(p.latitude_deg.abs() < 89.0) {
             return Err(Rejection::new("latitude_deg", "must lie in (−89°, 89°)"));
         }
-        if p.study == "integrators" && p.surface != "icosphere" {
+        if p.study == Study::Integrators && p.surface != TestSurface::Icosphere {
             return Err(Rejection::new("surface", "the integrators study uses the rotation field of the icosphere"));
         }
-        if p.study == "flat_lines" && p.surface != "square" {
+        if p.study == Study::FlatLines && p.surface != TestSurface::Square {
             return Err(Rejection::new("surface", "the flat_lines study needs the flat square"));
         }
         Ok(())
     }
 
     fn run(p: &GeodesicsParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
-        let surface = build_surface(&p.surface, p.resolution)?;
+        let surface = build_surface(p.surface, p.resolution)?;
         let s = FaceCharts::new(&surface)?;
         let mut out = PointOutput::default();
-        match p.study.as_str() {
-            "gauss_bonnet" => gauss_bonnet(p, &s, &mut out)?,
-            "integrators" => integrators(p, &s, &mut out)?,
-            _ => flat_lines(p, &s, &mut out)?,
+        match p.study {
+            Study::GaussBonnet => gauss_bonnet(p, &s, &mut out)?,
+            Study::Integrators => integrators(p, &s, &mut out)?,
+            Study::FlatLines => flat_lines(p, &s, &mut out)?,
         }
         Ok(out)
     }
 }
 
-/// The test surfaces shared by the geodesic and wave kinds.
-pub const SURFACES: [&str; 6] = ["square", "icosphere", "torus", "cube", "pretzel", "pretzel_smooth"];
-
-/// Rejects unknown surfaces and resolutions out of range.
-pub fn check_surface(surface: &str, resolution: usize) -> Result<(), Rejection> {
-    if !SURFACES.contains(&surface) {
-        return Err(Rejection::new(
-            "surface",
-            format!("unknown surface `{surface}`; expected one of {}", SURFACES.join(", ")),
-        ));
-    }
-    let max = if surface == "icosphere" { 8 } else { 400 };
+/// Rejects resolutions out of range for `surface`.
+pub fn check_surface(surface: TestSurface, resolution: usize) -> Result<(), Rejection> {
+    let max = if surface == TestSurface::Icosphere { 8 } else { 400 };
     if resolution == 0 || resolution > max {
         return Err(Rejection::new("resolution", format!("must be in 1..={max} for {surface}")));
     }
-    if surface == "torus" && resolution < 3 {
+    if surface == TestSurface::Torus && resolution < 3 {
         return Err(Rejection::new("resolution", "the torus needs at least 3 tube segments"));
     }
     Ok(())
 }
 
 /// Builds a test surface (see [`GeodesicsParams::surface`]).
-pub fn build_surface(surface: &str, n: usize) -> Result<Surface, KindError> {
+pub fn build_surface(surface: TestSurface, n: usize) -> Result<Surface, KindError> {
     Ok(match surface {
-        "square" => surfaces::rectangle_grid(4.0, 4.0, n, n, DiagonalPattern::Alternating)?,
-        "icosphere" => surfaces::icosphere(1.0, n)?,
-        "torus" => surfaces::torus(3.0, 1.0, 3 * n, n)?,
-        "cube" => surfaces::cube(2.0, n)?,
-        "pretzel" => surfaces::pretzel(1.0, n, 0)?,
-        "pretzel_smooth" => surfaces::pretzel(1.0, n, 3)?,
-        other => return Err(KindError(format!("unknown surface `{other}`"))),
+        TestSurface::Square => surfaces::rectangle_grid(4.0, 4.0, n, n, DiagonalPattern::Alternating)?,
+        TestSurface::Icosphere => surfaces::icosphere(1.0, n)?,
+        TestSurface::Torus => surfaces::torus(3.0, 1.0, 3 * n, n)?,
+        TestSurface::Cube => surfaces::cube(2.0, n)?,
+        TestSurface::Pretzel => surfaces::pretzel(1.0, n, 0)?,
+        TestSurface::PretzelSmooth => surfaces::pretzel(1.0, n, 3)?,
     })
-}
-
-/// SplitMix64 numbers in [0, 1).
-pub struct Rng(pub u64);
-impl Rng {
-    /// Next number.
-    pub fn next_f64(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
 }
 
 fn gauss_bonnet(p: &GeodesicsParams, s: &FaceCharts, out: &mut PointOutput) -> Result<(), KindError> {
     let chi_surface = s.mesh.euler_characteristic();
-    let mut rng = Rng(p.seed);
+    let mut rng = SplitMix64::new(p.seed);
     let (mut done, mut attempts) = (0usize, 0usize);
     while done < p.polygons && attempts < 50 * p.polygons {
         attempts += 1;
@@ -193,13 +200,13 @@ fn gauss_bonnet(p: &GeodesicsParams, s: &FaceCharts, out: &mut PointOutput) -> R
         out.push(
             "polygons",
             Row::new()
-                .int("polygon", done as i64)
-                .int("centre", centre as i64)
+                .count("polygon", done)
+                .count("centre", centre)
                 .float("centre_curvature", s.angle_excess(centre))
-                .int("corners", corners.len() as i64)
-                .int("vertex_corners", vertex_corners as i64)
-                .int("side_vertex_passages", passages as i64)
-                .int("interior_vertices", region.interior_vertices.len() as i64)
+                .count("corners", corners.len())
+                .count("vertex_corners", vertex_corners)
+                .count("side_vertex_passages", passages)
+                .count("interior_vertices", region.interior_vertices.len())
                 .float("interior_curvature", region.interior_curvature)
                 .float("partial_curvature", region.partial_curvature)
                 .float("geodesic_curvature", region.geodesic_curvature)
@@ -232,7 +239,7 @@ fn integrators(p: &GeodesicsParams, s: &FaceCharts, out: &mut PointOutput) -> Re
         .unwrap_or(0);
     let y0 = IntegratorStep { face, p: s.chart_point(face, [1.0 / 3.0; 3]) };
     let h = TAU / p.steps as f64;
-    let ys = if p.method == "euler" {
+    let ys = if p.method == Method::Euler {
         geodesic_euler(s, &field, y0, h, p.steps)?
     } else {
         geodesic_runge_kutta(s, &field, y0, h, p.steps)?
@@ -244,7 +251,7 @@ fn integrators(p: &GeodesicsParams, s: &FaceCharts, out: &mut PointOutput) -> Re
         "integrator",
         Row::new()
             .text("method", p.method.as_str())
-            .int("n", p.steps as i64)
+            .count("n", p.steps)
             .float("h", h)
             .float("step_length", h * lat.cos())
             .float("mean_edge", mean_edge)
@@ -254,7 +261,7 @@ fn integrators(p: &GeodesicsParams, s: &FaceCharts, out: &mut PointOutput) -> Re
 }
 
 fn flat_lines(p: &GeodesicsParams, s: &FaceCharts, out: &mut PointOutput) -> Result<(), KindError> {
-    let mut rng = Rng(p.seed);
+    let mut rng = SplitMix64::new(p.seed);
     let (mut worst_dev, mut worst_len, mut vertices) = (0.0f64, 0.0f64, 0usize);
     for k in 0..p.lines {
         // Every other line starts at a vertex, so that lines run through vertices.
@@ -296,8 +303,8 @@ fn flat_lines(p: &GeodesicsParams, s: &FaceCharts, out: &mut PointOutput) -> Res
     out.push(
         "flat_lines",
         Row::new()
-            .int("lines", p.lines as i64)
-            .int("vertex_passages", vertices as i64)
+            .count("lines", p.lines)
+            .count("vertex_passages", vertices)
             .float("max_deviation", worst_dev)
             .float("max_length_error", worst_len),
     );

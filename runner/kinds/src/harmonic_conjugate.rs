@@ -64,7 +64,7 @@ impl ExperimentKind for HarmonicConjugate {
         out.push(
             "conjugate",
             Row::new()
-                .int("vertices", m.vertex_count() as i64)
+                .count("vertices", m.vertex_count())
                 .float("h", h)
                 .float("energy", energy)
                 // ½∫_disk |∇ Re z^k|² = ½∫ k² r^{2k−2} = kπ/2.

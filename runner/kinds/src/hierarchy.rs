@@ -8,7 +8,17 @@ use geom::hierarchy::{bernstein_weights, interpolate, TriangleHierarchy};
 use geom::surfaces;
 
 use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
-use polycmc_engine::params;
+use polycmc_engine::{choice, params};
+
+choice! {
+    /// What a `hierarchy` point computes.
+    pub enum Mode {
+        /// Refine an icosahedron towards the unit sphere (Alg. 177).
+        Adaptive = "adaptive",
+        /// Interpolate view-dependent key hierarchies (Thm 180, §8.4).
+        Interpolation = "interpolation",
+    }
+}
 use polycmc_engine::render::{self, Camera, RenderOptions};
 
 params! {
@@ -17,7 +27,7 @@ params! {
         /// `adaptive`: refine an icosahedron towards the unit sphere until every leaf's centroid is
         /// within `tolerance` of it; `interpolation`: build view-dependent key hierarchies of
         /// `keys` shapes and interpolate them at time `t`.
-        mode: String = "adaptive".to_string(),
+        mode: Mode = Mode::Adaptive,
         /// Refinement threshold on the radial distance of a leaf's centroid from its surface.
         tolerance: f64 = 1e-3,
         /// Interpolation time in [0, 1] (mode = interpolation).
@@ -42,12 +52,6 @@ impl ExperimentKind for Hierarchy {
         interpolation between view-dependent key hierarchies on the union of their trees (Thm 180, §8.4)";
 
     fn validate(p: &HierarchyParams) -> Result<(), Rejection> {
-        if p.mode != "adaptive" && p.mode != "interpolation" {
-            return Err(Rejection::new(
-                "mode",
-                format!("unknown mode `{}`; expected adaptive or interpolation", p.mode),
-            ));
-        }
         if !(p.tolerance >= 1e-6 && p.tolerance < 1.0) {
             return Err(Rejection::new(
                 "tolerance",
@@ -65,7 +69,7 @@ impl ExperimentKind for Hierarchy {
 
     fn run(p: &HierarchyParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
         let mut out = PointOutput::default();
-        let h = if p.mode == "adaptive" {
+        let h = if p.mode == Mode::Adaptive {
             let h = key_hierarchy(Shape::Sphere, None, p.tolerance)?;
             out.push("adaptive", surface_row(&h, Shape::Sphere)?);
             h
@@ -78,7 +82,7 @@ impl ExperimentKind for Hierarchy {
             let refs: Vec<&TriangleHierarchy> = keys.iter().collect();
             let h = interpolate(&refs, &bernstein_weights(p.keys - 1, p.t))?;
             let mut row = Row::new()
-                .int("union_triangles", h.leaves().len() as i64)
+                .count("union_triangles", h.leaves().len())
                 .bool("conforming", h.is_conforming())
                 .float("area", area(&h)?);
             // Thm 180 at the end points: the union at weight eᵢ has exactly the shape of key i.
@@ -91,7 +95,7 @@ impl ExperimentKind for Hierarchy {
             row = row.float("endpoint_area_defect", defect);
             for (i, k) in keys.iter().enumerate() {
                 row = row
-                    .int(&format!("key{i}_triangles", i = i), k.leaves().len() as i64)
+                    .count(&format!("key{i}_triangles", i = i), k.leaves().len())
                     .float(&format!("key{i}_area"), area(k)?);
             }
             out.push("interpolation", row);
@@ -182,9 +186,9 @@ fn surface_row(h: &TriangleHierarchy, shape: Shape) -> Result<Row, KindError> {
     let max_dev = h.leaves().into_iter().map(|n| deviation(h, n, shape)).fold(0.0, f64::max);
     let min_angle = g.corner_angles.iter().flatten().cloned().fold(f64::INFINITY, f64::min);
     Ok(Row::new()
-        .int("triangles", s.mesh.face_count() as i64)
-        .int("vertices", s.mesh.vertex_count() as i64)
-        .int("depth", h.leaves().into_iter().map(|n| h.path(n).1.len()).max().unwrap_or(0) as i64)
+        .count("triangles", s.mesh.face_count())
+        .count("vertices", s.mesh.vertex_count())
+        .count("depth", h.leaves().into_iter().map(|n| h.path(n).1.len()).max().unwrap_or(0))
         .bool("conforming", h.is_conforming())
         .int("chi", s.mesh.euler_characteristic())
         .float("max_deviation", max_dev)

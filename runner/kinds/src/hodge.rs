@@ -5,27 +5,72 @@ use glam::DVec3;
 
 use geom::geometry::embedded::face_points;
 use geom::hodge::{self, CoexactSpace, CriticalKind, FaceField};
+use geom::random::mix64;
 use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 
-use crate::check::{in_range, one_of, require};
-use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
-use polycmc_engine::params;
+use polycmc_engine::kind::{in_range, require, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::{choice, params};
+
+choice! {
+    /// The surfaces of the `hodge` kind.
+    pub enum HodgeSurface {
+        /// [-1, 1]² with `resolution` alternating-diagonal squares per side.
+        Square = "square",
+        /// Torus R = 3, r = 1 with `resolution` axial and max(resolution/2, 3) tube segments.
+        Torus = "torus",
+        /// Genus-2 pretzel, `resolution` squares per unit edge, 2·`resolution` smoothing steps.
+        Pretzel = "pretzel",
+        /// Icosphere of radius 1, subdivision level `resolution`.
+        Icosphere = "icosphere",
+    }
+}
+
+choice! {
+    /// The decomposed vector field.
+    pub enum Field {
+        /// A source plus a vortex in the plane (Fig. 7.2).
+        Test = "test",
+        /// Tangential part of the rotation field e_z × x of space (Fig. 7.1).
+        Rotation = "rotation",
+        /// Random vectors per face (seeded).
+        Random = "random",
+    }
+}
+
+choice! {
+    /// Space of the co-exact potential (geom's [`CoexactSpace`]).
+    pub enum Space {
+        /// S*_h: the complete decomposition.
+        Nonconforming = "nonconforming",
+        /// S_h: Thm 176 as stated.
+        Conforming = "conforming",
+    }
+}
+
+impl From<Space> for CoexactSpace {
+    fn from(s: Space) -> Self {
+        match s {
+            Space::Nonconforming => CoexactSpace::NonConforming,
+            Space::Conforming => CoexactSpace::Conforming,
+        }
+    }
+}
 use polycmc_engine::render::{self, Camera, RenderOptions};
 
 params! {
     /// Parameters of the `hodge` kind.
     pub struct HodgeParams {
         /// Surface: square ([-1,1]², alternating diagonals), torus (R = 3, r = 1), pretzel (genus 2), icosphere.
-        surface: String = "square".to_string(),
+        surface: HodgeSurface = HodgeSurface::Square,
         /// Grid squares per side (square), segments around the axis (torus, tube: half of it),
         /// squares per unit cube edge (pretzel), subdivision level (icosphere).
         resolution: usize = 32,
         /// Field: `test` (a source at `source` plus a vortex at `vortex`, Fig. 7.2; planar surfaces),
         /// `rotation` (tangential part of the rotation field e_z × x of space, Fig. 7.1), or `random`.
-        field: String = "test".to_string(),
+        field: Field = Field::Test,
         /// Space of the co-exact potential: `nonconforming` (S*_h, complete decomposition) or `conforming` (S_h, Thm 176 as stated).
-        space: String = "nonconforming".to_string(),
+        space: Space = Space::Nonconforming,
         /// Centre of the source of the test field (x, y).
         source: [f64; 2] = [-0.4, -0.2],
         /// Centre of the vortex of the test field (x, y).
@@ -52,23 +97,20 @@ impl ExperimentKind for Hodge {
         critical points of the potentials u and w as detected sources/sinks and vortices (§7.5, Figs. 7.1–7.2)";
 
     fn validate(p: &HodgeParams) -> Result<(), Rejection> {
-        one_of("surface", &p.surface, &["square", "torus", "pretzel", "icosphere"])?;
-        one_of("field", &p.field, &["test", "rotation", "random"])?;
-        one_of("space", &p.space, &["nonconforming", "conforming"])?;
         require(
-            p.field != "test" || p.surface == "square",
+            p.field != Field::Test || p.surface == HodgeSurface::Square,
             "field",
             "the test field (source + vortex in the plane) needs surface = \"square\"",
         )?;
         require(p.width > 0.0, "width", "must be > 0")?;
-        in_range("resolution", p.resolution, 2..=if p.surface == "icosphere" { 7 } else { 4096 })
+        in_range("resolution", p.resolution, 2..=if p.surface == HodgeSurface::Icosphere { 7 } else { 4096 })
     }
 
     fn run(p: &HodgeParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
         let s = build_surface(p)?;
         let (m, pos) = (&s.mesh, &s.positions);
         let xi = build_field(p, &s);
-        let space = if p.space == "conforming" { CoexactSpace::Conforming } else { CoexactSpace::NonConforming };
+        let space = CoexactSpace::from(p.space);
         let d = hodge::hodge_decomposition(m, pos, &xi, space)?;
         let ip = |a: &[DVec3], b: &[DVec3]| hodge::face_inner_product(m, pos, a, b);
         let total = ip(&xi, &xi);
@@ -79,8 +121,8 @@ impl ExperimentKind for Hodge {
         out.push(
             "decomposition",
             Row::new()
-                .int("vertices", m.vertex_count() as i64)
-                .int("faces", m.face_count() as i64)
+                .count("vertices", m.vertex_count())
+                .count("faces", m.face_count())
                 .int("genus", m.genus())
                 .float("h", mean_edge_length(&s))
                 .float("energy_field", total)
@@ -106,7 +148,7 @@ impl ExperimentKind for Hodge {
 
 /// Potentials in a diverging colour map (symmetric about 0), |v| in viridis, Lambert shaded.
 fn render_views(out: &mut PointOutput, p: &HodgeParams, s: &Surface, u: &[f64], w: &[f64], harmonic: &[DVec3]) {
-    let (elevation, azimuth) = if p.surface == "square" { (90.0, 0.0) } else { (40.0, -60.0) };
+    let (elevation, azimuth) = if p.surface == HodgeSurface::Square { (90.0, 0.0) } else { (40.0, -60.0) };
     let camera = Camera::orbit(&s.positions, azimuth, elevation, 2.6, 40.0);
     let opts = RenderOptions { width: 480, height: 480, ..RenderOptions::default() };
     let faces = s.mesh.faces();
@@ -123,13 +165,13 @@ fn render_views(out: &mut PointOutput, p: &HodgeParams, s: &Surface, u: &[f64], 
 
 fn build_surface(p: &HodgeParams) -> Result<Surface, KindError> {
     let n = p.resolution;
-    let mut s = match p.surface.as_str() {
-        "square" => surfaces::rectangle_grid(2.0, 2.0, n, n, DiagonalPattern::Alternating)?,
-        "torus" => surfaces::torus(3.0, 1.0, n, (n / 2).max(3))?,
-        "pretzel" => surfaces::pretzel(1.0, n, 2 * n)?,
-        _ => surfaces::icosphere(1.0, n)?,
+    let mut s = match p.surface {
+        HodgeSurface::Square => surfaces::rectangle_grid(2.0, 2.0, n, n, DiagonalPattern::Alternating)?,
+        HodgeSurface::Torus => surfaces::torus(3.0, 1.0, n, (n / 2).max(3))?,
+        HodgeSurface::Pretzel => surfaces::pretzel(1.0, n, 2 * n)?,
+        HodgeSurface::Icosphere => surfaces::icosphere(1.0, n)?,
     };
-    if p.surface == "square" {
+    if p.surface == HodgeSurface::Square {
         for q in &mut s.positions {
             *q -= DVec3::new(1.0, 1.0, 0.0);
         }
@@ -146,10 +188,10 @@ fn build_field(p: &HodgeParams, s: &Surface) -> FaceField {
     let raw: Vec<DVec3> = (0..s.mesh.face_count())
         .map(|f| {
             let x = centroid(s, f);
-            match p.field.as_str() {
-                "test" => test_field(p, x),
-                "rotation" => DVec3::Z.cross(x),
-                _ => random_vector(p.seed, f),
+            match p.field {
+                Field::Test => test_field(p, x),
+                Field::Rotation => DVec3::Z.cross(x),
+                Field::Random => random_vector(p.seed, f),
             }
         })
         .collect();
@@ -166,12 +208,11 @@ fn test_field(p: &HodgeParams, x: DVec3) -> DVec3 {
     -gauss_grad(p.source) + DVec3::Z.cross(gauss_grad(p.vortex))
 }
 
+/// A vector in [−½, ½)³ per face: the SplitMix64 output function of an LCG step of the seed.
 fn random_vector(seed: u64, f: usize) -> DVec3 {
     let h = |k: u64| {
-        let mut z = (seed ^ 0x5851_F42D_4C95_7F2D).wrapping_mul(6364136223846793005).wrapping_add(3 * f as u64 + k);
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        (z ^ (z >> 31)) as f64 / u64::MAX as f64 - 0.5
+        let z = (seed ^ 0x5851_F42D_4C95_7F2D).wrapping_mul(6364136223846793005).wrapping_add(3 * f as u64 + k);
+        mix64(z) as f64 / u64::MAX as f64 - 0.5
     };
     DVec3::new(h(0), h(1), h(2))
 }
@@ -210,9 +251,9 @@ fn push_critical_points(out: &mut PointOutput, p: &HodgeParams, s: &Surface, nam
             "critical_points",
             Row::new()
                 .text("potential", name)
-                .int("vertex", c.vertex as i64)
+                .count("vertex", c.vertex)
                 .text("type", kind)
-                .int("index", c.index as i64)
+                .count("index", c.index)
                 .float("x", x.x)
                 .float("y", x.y)
                 .float("z", x.z)
@@ -220,8 +261,8 @@ fn push_critical_points(out: &mut PointOutput, p: &HodgeParams, s: &Surface, nam
         );
     }
     let mut row =
-        Row::new().text("potential", name).int("critical_points", cps.len() as i64).int("index_sum", index_sum as i64);
-    if p.field == "test" {
+        Row::new().text("potential", name).count("critical_points", cps.len()).count("index_sum", index_sum);
+    if p.field == Field::Test {
         let (target, extreme) =
             if name == "u" { (p.source, CriticalKind::Minimum) } else { (p.vortex, CriticalKind::Maximum) };
         let best = cps.iter().filter(|c| c.kind == extreme).max_by(|a, b| {

@@ -5,7 +5,6 @@
 use polycmc_engine::catalogue::{entry, Catalogue};
 
 pub mod catenoid_spectrum;
-pub mod check;
 pub mod conjugation;
 pub mod geodesics;
 pub mod harmonic_conjugate;
@@ -13,6 +12,7 @@ pub mod hierarchy;
 pub mod hodge;
 pub mod octo_period;
 pub mod sleep;
+pub mod spectrum_options;
 pub mod square_spectrum;
 pub mod topology;
 pub mod wave_textures;

@@ -4,14 +4,44 @@
 //! corner angles = contour angles) and fails the point if either is violated.
 
 use geom::conjugation::{
-    evaluate_octo, octo_patch_mesh, octo_period_per_step, reflect_patch, reflection_group, solve_octo_root,
-    OctoEvaluation, OctoSetup,
+    octo_patch_mesh, octo_period_per_step, reflect_patch, reflection_group, solve_octo_root, OctoEvaluation,
+    OctoFamily, OctoSetup,
 };
 use geom::s3::Branch;
 
-use crate::check::{in_range, one_of, require};
-use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
-use polycmc_engine::params;
+use polycmc_engine::kind::{in_range, require, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::{choice, params};
+
+choice! {
+    /// What an `octo_period` point computes.
+    pub enum Mode {
+        /// One evaluation at τ (table 1).
+        Period = "period",
+        /// The period after each of 1..=steps harmonic-map steps (table 2).
+        Steps = "steps",
+        /// Brent root of the period in τ (Fig. 5.11).
+        Root = "root",
+    }
+}
+
+choice! {
+    /// Side of the CMC family (geom's [`Branch`]).
+    pub enum Side {
+        /// σ = +1.
+        Plus = "plus",
+        /// σ = −1.
+        Minus = "minus",
+    }
+}
+
+impl From<Side> for Branch {
+    fn from(s: Side) -> Self {
+        match s {
+            Side::Plus => Branch::Plus,
+            Side::Minus => Branch::Minus,
+        }
+    }
+}
 
 params! {
     /// Parameters of the `octo_period` kind.
@@ -19,11 +49,11 @@ params! {
         /// What to compute: "period" (one evaluation at τ; table 1), "steps" (the period after each
         /// of 1..=steps harmonic-map steps; table 2) or "root" (Brent root of the period in τ; Fig. 5.11
         /// when swept over l1 and branch).
-        mode: String = "period".to_string(),
+        mode: Mode = Mode::Period,
         /// Length l1 of arc 1 of the spherical contour (the size of the patch in S³).
         l1: f64 = 0.3,
         /// Side of the CMC family: "plus" or "minus" (Lie directions ±d_k, notes §2).
-        branch: String = "plus".to_string(),
+        branch: Side = Side::Plus,
         /// Triangles of the pentagon mesh (thesis: 7, 31, 105, 291).
         triangles: usize = 105,
         /// Harmonic-map steps of the Pinkall–Polthier iteration in S³.
@@ -44,18 +74,14 @@ params! {
 /// The O,C-TO period kind.
 pub struct OctoPeriod;
 
-const MODES: [&str; 3] = ["period", "steps", "root"];
-
 impl ExperimentKind for OctoPeriod {
     type Params = OctoPeriodParams;
     const NAME: &'static str = "octo_period";
     const DOC: &'static str = "Period of the discrete CMC O,C-TO patch by conjugating discrete harmonic maps in S³ \
         (thesis §5.6, Alg. 144, tables 1–2, Fig. 5.11): period and normalised period per τ and mesh size, the \
-        period per harmonic-map step, and the Brent root τ* / t* with the cube half-size H·a";
+        period per harmonic-map step, and the Brent root τ* / t* with the cube half-size a = H·a (H = 1)";
 
     fn validate(p: &OctoPeriodParams) -> Result<(), Rejection> {
-        one_of("mode", &p.mode, &MODES)?;
-        Branch::parse(&p.branch).map_err(|e| Rejection::new("branch", e.to_string()))?;
         require(p.l1.is_finite() && p.l1 > 0.0 && p.l1 < 1.0, "l1", "must lie in (0, 1)")?;
         require(p.triangles >= 7, "triangles", "a pentagon needs at least 7 triangles")?;
         require(p.steps > 0, "steps", "at least one harmonic-map step")?;
@@ -67,25 +93,25 @@ impl ExperimentKind for OctoPeriod {
     }
 
     fn run(p: &OctoPeriodParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
-        let branch = Branch::parse(&p.branch)?;
+        let branch = Branch::from(p.branch);
         let setup = OctoSetup::new(p.l1, branch, p.triangles, p.steps)?;
-        let t_of = |tau: f64| p.t0 + tau * (p.t1 - p.t0);
+        let family = OctoFamily { t0: p.t0, t1: p.t1 };
         let mut out = PointOutput::default();
-        match p.mode.as_str() {
-            "period" => {
-                let e = evaluate_octo(&setup, t_of(p.tau))?;
+        match p.mode {
+            Mode::Period => {
+                let e = family.evaluate(&setup, p.tau)?;
                 out.push("period", period_row(p, p.tau, &e));
                 if p.artefacts {
                     mesh_artefacts(&mut out, &e)?;
                 }
             }
-            "steps" => {
-                for (log, per) in octo_period_per_step(&setup, t_of(p.tau))? {
+            Mode::Steps => {
+                for (log, per) in octo_period_per_step(&setup, family.t(p.tau))? {
                     out.push(
                         "steps",
                         Row::new()
-                            .int("step", log.step as i64)
-                            .float("t", t_of(p.tau))
+                            .count("step", log.step)
+                            .float("t", family.t(p.tau))
                             .float("domain_area", log.domain_area)
                             .float("dirichlet_energy", log.dirichlet_energy)
                             .float("image_area", log.image_area)
@@ -98,25 +124,25 @@ impl ExperimentKind for OctoPeriod {
                     );
                 }
             }
-            _ => {
-                let root = solve_octo_root(&setup, p.t0, p.t1, p.tolerance)?;
-                let e = evaluate_octo(&setup, root.t)?;
+            Mode::Root => {
+                let root = solve_octo_root(&setup, family, p.tolerance)?;
+                let e = &root.evaluation;
+                let a = e.period.half_size;
                 out.push(
                     "root",
                     Row::new()
                         .float("tau_star", root.tau)
-                        .float("t_star", root.t)
-                        .float("period_at_root", root.period)
-                        .float("half_size", root.half_size)
-                        .float("h_a", root.half_size)
-                        .float("signed_h_a", branch.sign() * root.half_size)
-                        .float("a_over_l1", root.half_size / p.l1)
-                        .int("evaluations", root.evaluations as i64)
+                        .float("t_star", e.t)
+                        .float("period_at_root", e.period.period)
+                        .float("half_size", a)
+                        .float("signed_h_a", branch.sign() * a)
+                        .float("a_over_l1", a / p.l1)
+                        .count("evaluations", root.evaluations)
                         .float("max_plane_spread", e.period.max_plane_spread)
                         .float("max_angle_error", e.max_angle_error()),
                 );
                 if p.artefacts {
-                    mesh_artefacts(&mut out, &e)?;
+                    mesh_artefacts(&mut out, e)?;
                 }
             }
         }
@@ -136,7 +162,6 @@ fn period_row(p: &OctoPeriodParams, tau: f64, e: &OctoEvaluation) -> Row {
         .float("closing_residual", e.contour.closing_residual())
         .float("period", e.period.period)
         .float("half_size", e.period.half_size)
-        .float("h_a", e.period.half_size)
         .float("normalized_period", e.period.normalized_period)
         .float("a_over_l1", e.period.half_size / p.l1)
         .float("max_plane_spread", e.period.max_plane_spread)
@@ -171,11 +196,11 @@ fn mesh_artefacts(out: &mut PointOutput, e: &OctoEvaluation) -> Result<(), KindE
 mod tests {
     use super::*;
 
-    fn params(l1: f64, t0: f64, mode: &str) -> OctoPeriodParams {
+    fn params(l1: f64, t0: f64, mode: Mode) -> OctoPeriodParams {
         OctoPeriodParams {
-            mode: mode.into(),
+            mode,
             l1,
-            branch: "plus".into(),
+            branch: Side::Plus,
             triangles: 7,
             steps: 3,
             tau: 0.0,
@@ -194,19 +219,18 @@ mod tests {
     /// point with an error naming l1 and the reason, instead of returning a period.
     #[test]
     fn non_closing_contour_is_a_clear_point_error() {
-        let p = params(0.6, 0.3, "period");
+        let p = params(0.6, 0.3, Mode::Period);
         assert!(OctoPeriod::validate(&p).is_ok());
         let err = OctoPeriod::run(&p, &ctx()).unwrap_err().0;
         assert!(err.contains("l1") && err.contains("arc length outside"), "{err}");
-        assert_eq!(OctoPeriod::validate(&params(-0.1, 0.3, "period")).unwrap_err().key.as_deref(), Some("l1"));
-        assert_eq!(OctoPeriod::validate(&params(0.3, 1.3, "period")).unwrap_err().key.as_deref(), Some("t0"));
-        assert_eq!(OctoPeriod::validate(&params(0.3, 0.1, "nonsense")).unwrap_err().key.as_deref(), Some("mode"));
+        assert_eq!(OctoPeriod::validate(&params(-0.1, 0.3, Mode::Period)).unwrap_err().key.as_deref(), Some("l1"));
+        assert_eq!(OctoPeriod::validate(&params(0.3, 1.3, Mode::Period)).unwrap_err().key.as_deref(), Some("t0"));
     }
 
     /// A period point returns one row whose Thm 141 diagnostics vanish and the 48-copy cube cell.
     #[test]
     fn period_point_checks_thm_141_and_returns_the_cube_cell() {
-        let out = OctoPeriod::run(&params(0.3, 0.05, "period"), &ctx()).unwrap();
+        let out = OctoPeriod::run(&params(0.3, 0.05, Mode::Period), &ctx()).unwrap();
         let (_, rows) = &out.tables[0];
         let get = |k: &str| match rows[0].0.iter().find(|(c, _)| c == k) {
             Some((_, polycmc_engine::kind::Value::Float(v))) => *v,

@@ -5,16 +5,34 @@
 
 use std::time::Instant;
 
-use geom::spectra::{
-    compute_spectrum, index_of, rectangle_eigenvalues, ComputedSpectrum, OperatorChoice, RectangleMode, SolverChoice,
-};
+use geom::spectra::{rectangle_eigenvalues, ComputedSpectrum, RectangleMode};
 use geom::surfaces::{rectangle_grid, DiagonalPattern};
 
+use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
 use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
-use polycmc_engine::params;
+use polycmc_engine::{choice, params};
 
-/// A normal eigenvalue: (index in the computed spectrum, λ, normal fraction).
-type NormalEigenvalue = (usize, f64, f64);
+choice! {
+    /// How each grid square is cut into triangles (geom's [`DiagonalPattern`]).
+    pub enum Pattern {
+        /// Every square cut from lower left to upper right (the thesis' choice).
+        LlUr = "ll_ur",
+        /// Diagonals alternate in a checkerboard pattern.
+        Alternating = "alternating",
+        /// Four triangles around a centre vertex per square.
+        UnionJack = "union_jack",
+    }
+}
+
+impl From<Pattern> for DiagonalPattern {
+    fn from(p: Pattern) -> Self {
+        match p {
+            Pattern::LlUr => DiagonalPattern::LowerLeftUpperRight,
+            Pattern::Alternating => DiagonalPattern::Alternating,
+            Pattern::UnionJack => DiagonalPattern::UnionJack,
+        }
+    }
+}
 
 params! {
     /// Parameters of the `square_spectrum` kind.
@@ -26,13 +44,13 @@ params! {
         /// Grid squares along each side.
         n: usize = 15,
         /// Diagonal pattern: ll_ur (thesis), alternating, union_jack.
-        pattern: String = "ll_ur".to_string(),
+        pattern: Pattern = Pattern::LlUr,
         /// Number of normal eigenvalues reported (and compared with the smooth ones).
         modes: usize = 10,
         /// Operator: full (3n × 3n, the thesis' S⁻¹Q) or normal (n × n normal variations).
-        operator: String = "full".to_string(),
+        operator: Operator = Operator::Full,
         /// Solver: dense (all eigenpairs), sparse (shift-invert, σ = 0) or auto (dense up to 2400 unknowns).
-        solver: String = "auto".to_string(),
+        solver: Solver = Solver::Auto,
         /// Also compute the grid with ⌊n/2⌋ squares per side for the observed order of each mode.
         observed_order: bool = true,
         /// Emit the whole spectrum (table `full_spectrum`), dense path only.
@@ -43,25 +61,10 @@ params! {
 /// The square spectrum kind.
 pub struct SquareSpectrum;
 
-fn pattern(name: &str) -> Option<DiagonalPattern> {
-    match name {
-        "ll_ur" => Some(DiagonalPattern::LowerLeftUpperRight),
-        "alternating" => Some(DiagonalPattern::Alternating),
-        "union_jack" => Some(DiagonalPattern::UnionJack),
-        _ => None,
-    }
-}
-
 /// Runs one grid: the computed spectrum and its normal eigenvalues (normal fraction ≥ ½, ascending).
 fn normal_spectrum(p: &SquareSpectrumParams, n: usize) -> Result<(ComputedSpectrum, Vec<NormalEigenvalue>), KindError> {
-    let pat = pattern(&p.pattern).ok_or_else(|| KindError(format!("unknown pattern {}", p.pattern)))?;
-    let surface = rectangle_grid(p.x0, p.y0, n, n, pat)?;
-    let operator = OperatorChoice::parse(&p.operator)?;
-    let unknowns = operator.unknowns(&surface);
-    let solver = SolverChoice::by_name(&p.solver, unknowns, 0.0, p.modes)?;
-    let spectrum = compute_spectrum(&surface, 0.0, operator, solver)?;
-    let normal = spectrum.normal_modes();
-    Ok((spectrum, normal))
+    let surface = rectangle_grid(p.x0, p.y0, n, n, p.pattern.into())?;
+    spectrum_options::normal_spectrum(&surface, p.operator, p.solver, 0.0, p.modes)
 }
 
 impl ExperimentKind for SquareSpectrum {
@@ -71,18 +74,6 @@ impl ExperimentKind for SquareSpectrum {
         pattern against m²π²/x0² + n²π²/y0², with normal fractions and observed orders (thesis §6.2, §6.5)";
 
     fn validate(p: &SquareSpectrumParams) -> Result<(), Rejection> {
-        if pattern(&p.pattern).is_none() {
-            return Err(Rejection::new(
-                "pattern",
-                format!("unknown `{}`; expected ll_ur, alternating or union_jack", p.pattern),
-            ));
-        }
-        if OperatorChoice::parse(&p.operator).is_err() {
-            return Err(Rejection::new("operator", "must be full or normal"));
-        }
-        if !["auto", "dense", "sparse"].contains(&p.solver.as_str()) {
-            return Err(Rejection::new("solver", "must be auto, dense or sparse"));
-        }
         if p.n < 2 || (p.observed_order && p.n < 4) {
             return Err(Rejection::new("n", "needs ≥ 2 squares per side (≥ 4 with observed_order)"));
         }
@@ -111,11 +102,11 @@ impl ExperimentKind for SquareSpectrum {
                 (ec / error.abs()).ln() / (p.n as f64 / coarse_n as f64).ln()
             });
             let mut row = Row::new()
-                .int("mode", k as i64)
+                .count("mode", k)
                 .float("h", p.x0 / p.n as f64)
-                .int("index", global as i64)
-                .int("mx", mode.m as i64)
-                .int("my", mode.n as i64)
+                .count("index", global)
+                .count("mx", mode.m)
+                .count("my", mode.n)
                 .float("lambda", lambda)
                 .float("smooth", mode.lambda)
                 .float("rel_error", error)
@@ -125,26 +116,18 @@ impl ExperimentKind for SquareSpectrum {
             }
             out.push("spectrum", row);
         }
-        let zero = spectrum.values.iter().filter(|v| v.abs() < 1e-9).count();
+        let zero = spectrum.values.iter().filter(|v| v.abs() < ZERO).count();
         let zero_tangential =
-            spectrum.values.iter().zip(&spectrum.normal_fractions).filter(|(v, &f)| v.abs() < 1e-9 && f < 1e-9).count();
-        out.push(
-            "summary",
-            Row::new()
-                .int("interior_vertices", spectrum.interior_vertices as i64)
-                .int("dim", spectrum.dim as i64)
-                .int("computed", spectrum.values.len() as i64)
-                .int("zero", zero as i64)
-                .int("zero_tangential", zero_tangential as i64)
-                .int("negative", spectrum.values.iter().filter(|&&v| v < -1e-9).count() as i64)
-                .int("index", index_of(&spectrum.values, &spectrum.normal_fractions, 1e-9) as i64)
-                .float("seconds", seconds),
-        );
+            spectrum.values.iter().zip(&spectrum.normal_fractions).filter(|(v, &f)| v.abs() < ZERO && f < ZERO).count();
+        let summary = spectrum_options::summary_row(&spectrum, |r| {
+            r.count("zero", zero).count("zero_tangential", zero_tangential)
+        });
+        out.push("summary", summary.float("seconds", seconds));
         if p.full_spectrum {
             for (i, (&l, &f)) in spectrum.values.iter().zip(&spectrum.normal_fractions).enumerate() {
                 out.push(
                     "full_spectrum",
-                    Row::new().int("index", i as i64).float("lambda", l).float("normal_fraction", f),
+                    Row::new().count("index", i).float("lambda", l).float("normal_fraction", f),
                 );
             }
         }

@@ -2,18 +2,42 @@
 //! (thesis §1.2 eqs. 1.1–1.4, Def. 19, Thm 20, and Thm 42 with the boundary as the curve).
 
 use geom::geometry::{GaussBonnet, IntrinsicGeometry};
+use geom::random::SplitMix64;
 use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 
-use crate::check::{one_of, require};
-use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
-use polycmc_engine::params;
+use polycmc_engine::kind::{require, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::{choice, params};
+
+choice! {
+    /// The surfaces of the `topology` kind (n = `resolution`).
+    pub enum TopologySurface {
+        /// [0, 1]², n × n squares cut lower left to upper right.
+        Square = "square",
+        /// Unit disk, max(n, 3) sectors, ⌈n/2⌉ rings.
+        Disk = "disk",
+        /// Cylinder r = 1, height 2, max(n, 3) sectors, n rings.
+        Cylinder = "cylinder",
+        /// Catenoid annulus (waist 1, height 1.2), max(n, 3) sectors, n rings.
+        Catenoid = "catenoid",
+        /// Unit icosphere, subdivision level ⌊log₂ n⌋.
+        Icosphere = "icosphere",
+        /// Torus R = 3, r = 1, 2·max(n, 2) × max(n, 3) segments.
+        Torus = "torus",
+        /// Unit cube, n squares per edge.
+        Cube = "cube",
+        /// Voxel genus-2 pretzel, n squares per unit edge.
+        Pretzel = "pretzel",
+        /// The OBJ file at `path`.
+        Obj = "obj",
+    }
+}
 
 params! {
     /// Parameters of the `topology` kind.
     pub struct TopologyParams {
         /// Surface: square, disk, cylinder, catenoid, icosphere, torus, cube, pretzel, or obj.
-        surface: String = "torus".to_string(),
+        surface: TopologySurface = TopologySurface::Torus,
         /// Resolution: grid squares per side (square), sectors (disk, cylinder, catenoid, torus:
         /// rings/tube segments are derived from it), segments per icosahedron edge rounded down to a
         /// power of two (icosphere), or squares per cube face edge (cube, pretzel). Ignored for obj.
@@ -29,8 +53,6 @@ params! {
 /// The topology kind.
 pub struct Topology;
 
-const SURFACES: [&str; 9] = ["square", "disk", "cylinder", "catenoid", "icosphere", "torus", "cube", "pretzel", "obj"];
-
 impl ExperimentKind for Topology {
     type Params = TopologyParams;
     const NAME: &'static str = "topology";
@@ -39,14 +61,13 @@ impl ExperimentKind for Topology {
         Σ_int K + Σ_∂(π − θ) − 2πχ of generated surfaces and OBJ meshes (thesis §1.2, §1.4, Thm 20, Thm 42)";
 
     fn validate(p: &TopologyParams) -> Result<(), Rejection> {
-        one_of("surface", &p.surface, &SURFACES)?;
-        require(p.surface != "obj" || !p.path.is_empty(), "path", "surface = \"obj\" needs `path` to an OBJ file")?;
-        require(p.surface == "obj" || p.resolution > 0, "resolution", "must be at least 1")?;
+        require(p.surface != TopologySurface::Obj || !p.path.is_empty(), "path", "surface = \"obj\" needs `path` to an OBJ file")?;
+        require(p.surface == TopologySurface::Obj || p.resolution > 0, "resolution", "must be at least 1")?;
         require(p.jitter >= 0.0 && p.jitter < 0.25, "jitter", "must be in [0, 0.25) so that no triangle flips")
     }
 
     fn input_files(p: &TopologyParams) -> Vec<String> {
-        if p.surface == "obj" {
+        if p.surface == TopologySurface::Obj {
             vec![p.path.clone()]
         } else {
             Vec::new()
@@ -59,16 +80,16 @@ impl ExperimentKind for Topology {
         let m = &s.mesh;
         let g = IntrinsicGeometry::from_positions(m, &s.positions)?;
         let gb = GaussBonnet::evaluate(m, &g);
-        let (chi, b) = (m.euler_characteristic(), m.boundary_component_count() as i64);
+        let (chi, b) = (m.euler_characteristic(), m.boundary_component_count());
         let row = Row::new()
             .text("surface", p.surface.as_str())
-            .int("v", m.vertex_count() as i64)
-            .int("e", m.edge_count() as i64)
-            .int("f", m.face_count() as i64)
+            .count("v", m.vertex_count())
+            .count("e", m.edge_count())
+            .count("f", m.face_count())
             .int("chi", chi)
             .int("genus", m.genus())
-            .int("boundary_components", b)
-            .int("components", m.connected_component_count() as i64)
+            .count("boundary_components", b)
+            .count("components", m.connected_component_count())
             .float("total_gauss_curvature", gb.total_curvature)
             .float("boundary_turning", gb.boundary_turning)
             .float("two_pi_chi", gb.two_pi_chi)
@@ -82,26 +103,25 @@ impl ExperimentKind for Topology {
 
 fn build_surface(p: &TopologyParams, ctx: &PointContext) -> Result<Surface, KindError> {
     let n = p.resolution;
-    let s = match p.surface.as_str() {
-        "square" => surfaces::rectangle_grid(1.0, 1.0, n, n, DiagonalPattern::LowerLeftUpperRight)?,
-        "disk" => surfaces::disk(1.0, n.max(3), n.div_ceil(2))?,
-        "cylinder" => surfaces::cylinder(1.0, 2.0, n.max(3), n)?,
-        "catenoid" => surfaces::catenoid_annulus(1.0, 1.2, n.max(3), n)?,
-        "icosphere" => surfaces::icosphere(1.0, n.ilog2() as usize)?,
-        "torus" => surfaces::torus(3.0, 1.0, 2 * n.max(2), n.max(3))?,
-        "cube" => surfaces::cube(1.0, n)?,
-        "pretzel" => surfaces::pretzel(1.0, n, 0)?,
-        "obj" => {
+    let s = match p.surface {
+        TopologySurface::Square => surfaces::rectangle_grid(1.0, 1.0, n, n, DiagonalPattern::LowerLeftUpperRight)?,
+        TopologySurface::Disk => surfaces::disk(1.0, n.max(3), n.div_ceil(2))?,
+        TopologySurface::Cylinder => surfaces::cylinder(1.0, 2.0, n.max(3), n)?,
+        TopologySurface::Catenoid => surfaces::catenoid_annulus(1.0, 1.2, n.max(3), n)?,
+        TopologySurface::Icosphere => surfaces::icosphere(1.0, n.ilog2() as usize)?,
+        TopologySurface::Torus => surfaces::torus(3.0, 1.0, 2 * n.max(2), n.max(3))?,
+        TopologySurface::Cube => surfaces::cube(1.0, n)?,
+        TopologySurface::Pretzel => surfaces::pretzel(1.0, n, 0)?,
+        TopologySurface::Obj => {
             let text = ctx.input_text(&p.path)?;
             geom::io::obj::parse_obj(text).map_err(|e| KindError(format!("OBJ `{}`: {e}", p.path)))?
         }
-        other => return Err(KindError(format!("unknown surface `{other}`"))),
     };
     Ok(s)
 }
 
 /// Moves every vertex by up to `amount` mean edge lengths in a direction fixed by its index
-/// (a splitmix64 hash), so the result is reproducible.
+/// (a SplitMix64 hash), so the result is reproducible.
 fn jitter(s: &mut Surface, amount: f64) {
     if amount == 0.0 {
         return;
@@ -120,9 +140,7 @@ fn jitter(s: &mut Surface, amount: f64) {
     }
 }
 
+/// The first SplitMix64 output seeded with `x`, scaled to [0, 1].
 fn unit_hash(x: u64) -> f64 {
-    let mut z = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    (z ^ (z >> 31)) as f64 / u64::MAX as f64
+    SplitMix64::new(x).next_u64() as f64 / u64::MAX as f64
 }

@@ -12,9 +12,19 @@ use geom::waves::texture_atlas::build_wave_texture;
 use geom::waves::{BranchedTexture, DistanceCircles, TextureAtlas, WaveParams};
 use glam::DVec3;
 
-use crate::geodesics::{build_surface, check_surface};
+use crate::geodesics::{build_surface, check_surface, TestSurface};
 use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
-use polycmc_engine::params;
+use polycmc_engine::{choice, params};
+
+choice! {
+    /// Where the source of the wave sits.
+    pub enum SourceOn {
+        /// The interior mesh vertex nearest the source point.
+        Vertex = "vertex",
+        /// The centroid of the face nearest the source point.
+        Face = "face",
+    }
+}
 use polycmc_engine::render::{self, Camera, RenderOptions, Shading};
 
 params! {
@@ -22,12 +32,12 @@ params! {
     pub struct WaveTexturesParams {
         /// Test surface: square (4×4), icosphere (R = 1), torus (R = 3, r = 1), cube (edge 2),
         /// pretzel, pretzel_smooth (see the `geodesics` kind).
-        surface: String = "cube".to_string(),
+        surface: TestSurface = TestSurface::Cube,
         /// Resolution (as in the `geodesics` kind).
         resolution: usize = 8,
         /// Source: the mesh vertex (source_on = "vertex") or face (source_on = "face", its
         /// centroid) nearest to (source_x, source_y, source_z).
-        source_on: String = "vertex".to_string(),
+        source_on: SourceOn = SourceOn::Vertex,
         /// Source point x.
         source_x: f64 = 0.0,
         /// Source point y.
@@ -79,10 +89,7 @@ impl ExperimentKind for WaveTextures {
         (Figs. 2.10, 2.11/2.14, 2.13, 2.17)";
 
     fn validate(p: &WaveTexturesParams) -> Result<(), Rejection> {
-        check_surface(&p.surface, p.resolution)?;
-        if !["vertex", "face"].contains(&p.source_on.as_str()) {
-            return Err(Rejection::new("source_on", "must be \"vertex\" or \"face\""));
-        }
+        check_surface(p.surface, p.resolution)?;
         for (k, v) in [("source_x", p.source_x), ("source_y", p.source_y), ("source_z", p.source_z)] {
             if !v.is_finite() {
                 return Err(Rejection::new(k, "must be finite"));
@@ -116,7 +123,7 @@ impl ExperimentKind for WaveTextures {
     }
 
     fn run(p: &WaveTexturesParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
-        let surface = build_surface(&p.surface, p.resolution)?;
+        let surface = build_surface(p.surface, p.resolution)?;
         let s = FaceCharts::new(&surface)?;
         let source = locate_source(&s, p);
         let spacing = if p.spacing > 0.0 { p.spacing } else { 0.5 * p.texel };
@@ -151,7 +158,7 @@ impl ExperimentKind for WaveTextures {
 
 fn locate_source(s: &FaceCharts, p: &WaveTexturesParams) -> SurfacePoint {
     let q = DVec3::new(p.source_x, p.source_y, p.source_z);
-    if p.source_on == "vertex" {
+    if p.source_on == SourceOn::Vertex {
         let v = (0..s.mesh.vertex_count())
             .filter(|&v| !s.is_boundary_vertex(v))
             .min_by(|&a, &b| s.positions[a].distance(q).total_cmp(&s.positions[b].distance(q)))
@@ -171,10 +178,10 @@ fn locate_source(s: &FaceCharts, p: &WaveTexturesParams) -> SurfacePoint {
 
 /// Exact reference front lengths where they are known: 2πt on the flat square, 2π sin t on the
 /// unit sphere (NaN elsewhere).
-fn reference_length(surface: &str, t: f64) -> f64 {
+fn reference_length(surface: TestSurface, t: f64) -> f64 {
     match surface {
-        "square" => TAU * t,
-        "icosphere" if t <= PI => TAU * t.sin(),
+        TestSurface::Square => TAU * t,
+        TestSurface::Icosphere if t <= PI => TAU * t.sin(),
         _ => f64::NAN,
     }
 }
@@ -184,13 +191,13 @@ fn front_rows(p: &WaveTexturesParams, wave: &DistanceCircles, out: &mut PointOut
         out.push(
             "fronts",
             Row::new()
-                .int("front", j as i64)
+                .count("front", j)
                 .float("t", st.t)
-                .int("particles", st.particles as i64)
+                .count("particles", st.particles)
                 .float("length", st.length)
-                .float("reference_length", reference_length(&p.surface, st.t))
-                .int("branch_events", st.branch_events as i64)
-                .int("broken_links", st.broken_links as i64)
+                .float("reference_length", reference_length(p.surface, st.t))
+                .count("branch_events", st.branch_events)
+                .count("broken_links", st.broken_links)
                 .float("min_stretch", st.min_stretch),
         );
     }
@@ -219,29 +226,29 @@ fn source_row(
         "source",
         Row::new()
             .text("source_kind", kind)
-            .int("source_id", id as i64)
+            .count("source_id", id)
             .float("source_px", x.x)
             .float("source_py", x.y)
             .float("source_pz", x.z)
-            .int("fronts", wave.stats.len() as i64)
-            .int("max_particles", max_particles as i64)
-            .int("branch_events", wave.branch_vertices.len() as i64)
+            .count("fronts", wave.stats.len())
+            .count("max_particles", max_particles)
+            .count("branch_events", wave.branch_vertices.len())
             .float("first_branch_time", wave.branch_vertices.iter().map(|b| b.1).fold(f64::NAN, f64::min))
             .float("injectivity_radius", wave.first_self_hit.unwrap_or(f64::NAN))
             .float("self_hit_x", hit.x)
             .float("self_hit_y", hit.y)
             .float("self_hit_z", hit.z)
             .float("first_conjugate", wave.first_conjugate.unwrap_or(f64::NAN))
-            .int("atlas_width", tex.atlas.width as i64)
-            .int("atlas_height", tex.atlas.height as i64)
-            .int("base_texels", tex.atlas.base_texel_count() as i64)
+            .count("atlas_width", tex.atlas.width)
+            .count("atlas_height", tex.atlas.height)
+            .count("base_texels", tex.atlas.base_texel_count())
             .float("area_h0", area(0))
             .float("area_h1", area(1))
             .float("area_h2", area(2))
             .float("area_h3", area(3))
             .float("area_h4_or_more", areas.iter().skip(4).fold(0.0, |a, b| a + b))
-            .int("max_height", areas.len().saturating_sub(1) as i64)
-            .float("wedge_area_cube", if p.surface == "cube" { PI * (p.t_max - 2f64.sqrt()).powi(2) } else { f64::NAN })
+            .count("max_height", areas.len().saturating_sub(1))
+            .float("wedge_area_cube", if p.surface == TestSurface::Cube { PI * (p.t_max - 2f64.sqrt()).powi(2) } else { f64::NAN })
             .float("seconds", seconds),
     );
 }

@@ -30,6 +30,18 @@ pub struct RunOptions {
     pub quiet: bool,
 }
 
+/// How a point ended, written as `ok`, `cached` or `failed` in manifest.json.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum PointOutcome {
+    /// Computed in this run.
+    Ok,
+    /// Loaded from the cache.
+    Cached,
+    /// The kind returned an error or panicked, or its results could not be written.
+    Failed,
+}
+
 /// Status of one point after a run.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct PointStatus {
@@ -39,8 +51,8 @@ pub struct PointStatus {
     pub id: String,
     /// Cache key.
     pub key: String,
-    /// `ok`, `cached` or `failed`.
-    pub status: String,
+    /// How the point ended.
+    pub status: PointOutcome,
     /// Failure message.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub message: Option<String>,
@@ -71,7 +83,7 @@ pub fn run_points(exp: &Experiment, out: &Path, opts: &RunOptions) -> Result<(Ve
             .par_iter()
             .map(|p| {
                 let r = run_point(exp, out, p, opts.force);
-                progress.tick(r.0.status == "failed");
+                progress.tick(r.0.status == PointOutcome::Failed);
                 r
             })
             .collect()
@@ -90,17 +102,17 @@ pub fn run_points(exp: &Experiment, out: &Path, opts: &RunOptions) -> Result<(Ve
 
 fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, force: bool) -> (PointStatus, Option<PointRecord>) {
     let key = cache::point_key(exp, p);
-    let status = |s: &str, message: Option<String>, seconds: f64| PointStatus {
+    let status = |s: PointOutcome, message: Option<String>, seconds: f64| PointStatus {
         index: p.index,
         id: p.id.clone(),
         key: key.clone(),
-        status: s.into(),
+        status: s,
         message,
         seconds,
     };
     if !force {
         if let Some(rec) = cache::load(out, &key) {
-            return (status("cached", None, rec.seconds), Some(rec));
+            return (status(PointOutcome::Cached, None, rec.seconds), Some(rec));
         }
     }
     let ctx = PointContext { point_id: p.id.clone(), index: p.index, inputs: crate::input::read_inputs(exp, p) };
@@ -109,12 +121,12 @@ fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, force: bool) -> (P
     let seconds = start.elapsed().as_secs_f64();
     let output = match outcome {
         Ok(Ok(o)) => o,
-        Ok(Err(e)) => return (status("failed", Some(e.0), seconds), None),
-        Err(panic) => return (status("failed", Some(format!("panic: {}", panic_message(&panic))), seconds), None),
+        Ok(Err(e)) => return (status(PointOutcome::Failed, Some(e.0), seconds), None),
+        Err(panic) => return (status(PointOutcome::Failed, Some(format!("panic: {}", panic_message(&panic))), seconds), None),
     };
     match persist(out, p, &key, seconds, output) {
-        Ok(rec) => (status("ok", None, seconds), Some(rec)),
-        Err(e) => (status("failed", Some(format!("writing results: {e}")), seconds), None),
+        Ok(rec) => (status(PointOutcome::Ok, None, seconds), Some(rec)),
+        Err(e) => (status(PointOutcome::Failed, Some(format!("writing results: {e}")), seconds), None),
     }
 }
 

@@ -3,7 +3,7 @@
 
 use super::jacobi_operator::JacobiOperator;
 use super::normal_operator::NormalJacobiOperator;
-use crate::error::{GeomError, Result};
+use crate::error::Result;
 use crate::linalg::{EigenPairs, LanczosOptions};
 use crate::surfaces::Surface;
 

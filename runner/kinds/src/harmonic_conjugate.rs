@@ -7,7 +7,7 @@ use glam::DVec3;
 use geom::hodge::{conjugate_harmonic, dirichlet_energy, harmonic_extension, FunctionSpace};
 use geom::surfaces;
 
-use crate::check::in_range;
+use polycmc_engine::kind::in_range;
 use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::params;
 

@@ -253,7 +253,7 @@ fn push_critical_points(out: &mut PointOutput, p: &HodgeParams, s: &Surface, nam
                 .text("potential", name)
                 .count("vertex", c.vertex)
                 .text("type", kind)
-                .count("index", c.index)
+                .int("index", i64::from(c.index))
                 .float("x", x.x)
                 .float("y", x.y)
                 .float("z", x.z)
@@ -261,7 +261,7 @@ fn push_critical_points(out: &mut PointOutput, p: &HodgeParams, s: &Surface, nam
         );
     }
     let mut row =
-        Row::new().text("potential", name).count("critical_points", cps.len()).count("index_sum", index_sum);
+        Row::new().text("potential", name).count("critical_points", cps.len()).int("index_sum", i64::from(index_sum));
     if p.field == Field::Test {
         let (target, extreme) =
             if name == "u" { (p.source, CriticalKind::Minimum) } else { (p.vortex, CriticalKind::Maximum) };

@@ -9,7 +9,9 @@ use geom::conjugation::{
 };
 use geom::s3::Branch;
 
-use polycmc_engine::kind::{in_range, require, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::kind::{
+    in_range, require, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row,
+};
 use polycmc_engine::{choice, params};
 
 choice! {

@@ -125,10 +125,7 @@ impl ExperimentKind for SquareSpectrum {
         out.push("summary", summary.float("seconds", seconds));
         if p.full_spectrum {
             for (i, (&l, &f)) in spectrum.values.iter().zip(&spectrum.normal_fractions).enumerate() {
-                out.push(
-                    "full_spectrum",
-                    Row::new().count("index", i).float("lambda", l).float("normal_fraction", f),
-                );
+                out.push("full_spectrum", Row::new().count("index", i).float("lambda", l).float("normal_fraction", f));
             }
         }
         Ok(out)

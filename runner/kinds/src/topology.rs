@@ -61,7 +61,11 @@ impl ExperimentKind for Topology {
         Σ_int K + Σ_∂(π − θ) − 2πχ of generated surfaces and OBJ meshes (thesis §1.2, §1.4, Thm 20, Thm 42)";
 
     fn validate(p: &TopologyParams) -> Result<(), Rejection> {
-        require(p.surface != TopologySurface::Obj || !p.path.is_empty(), "path", "surface = \"obj\" needs `path` to an OBJ file")?;
+        require(
+            p.surface != TopologySurface::Obj || !p.path.is_empty(),
+            "path",
+            "surface = \"obj\" needs `path` to an OBJ file",
+        )?;
         require(p.surface == TopologySurface::Obj || p.resolution > 0, "resolution", "must be at least 1")?;
         require(p.jitter >= 0.0 && p.jitter < 0.25, "jitter", "must be in [0, 0.25) so that no triangle flips")
     }

@@ -239,8 +239,8 @@ fn source_row(
             .float("self_hit_y", hit.y)
             .float("self_hit_z", hit.z)
             .float("first_conjugate", wave.first_conjugate.unwrap_or(f64::NAN))
-            .count("atlas_width", tex.atlas.width)
-            .count("atlas_height", tex.atlas.height)
+            .int("atlas_width", i64::from(tex.atlas.width))
+            .int("atlas_height", i64::from(tex.atlas.height))
             .count("base_texels", tex.atlas.base_texel_count())
             .float("area_h0", area(0))
             .float("area_h1", area(1))
@@ -248,7 +248,10 @@ fn source_row(
             .float("area_h3", area(3))
             .float("area_h4_or_more", areas.iter().skip(4).fold(0.0, |a, b| a + b))
             .count("max_height", areas.len().saturating_sub(1))
-            .float("wedge_area_cube", if p.surface == TestSurface::Cube { PI * (p.t_max - 2f64.sqrt()).powi(2) } else { f64::NAN })
+            .float(
+                "wedge_area_cube",
+                if p.surface == TestSurface::Cube { PI * (p.t_max - 2f64.sqrt()).powi(2) } else { f64::NAN },
+            )
             .float("seconds", seconds),
     );
 }

@@ -122,7 +122,9 @@ fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, force: bool) -> (P
     let output = match outcome {
         Ok(Ok(o)) => o,
         Ok(Err(e)) => return (status(PointOutcome::Failed, Some(e.0), seconds), None),
-        Err(panic) => return (status(PointOutcome::Failed, Some(format!("panic: {}", panic_message(&panic))), seconds), None),
+        Err(panic) => {
+            return (status(PointOutcome::Failed, Some(format!("panic: {}", panic_message(&panic))), seconds), None)
+        }
     };
     match persist(out, p, &key, seconds, output) {
         Ok(rec) => (status(PointOutcome::Ok, None, seconds), Some(rec)),

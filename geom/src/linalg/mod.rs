@@ -8,16 +8,27 @@
 //!   (Cholesky S = L Lᵀ, then the symmetric eigenproblem of L⁻¹ Q L⁻ᵀ).
 //! - [`shift_invert_eigen`]: the k eigenpairs nearest σ by a Krylov–Schur (thick-restart)
 //!   Lanczos on (Q − σS)⁻¹ S in the S inner product.
+//! - [`SymmetricPencil`]: (Q, S) on one pattern with one symbolic LBLᵀ analysis; its
+//!   [`SymmetricPencil::count_below`] counts the eigenvalues below σ by Sylvester's law of inertia
+//!   (checked, see the `inertia` module doc), without an eigensolve.
+//! - [`eigenpairs_in_window`] / [`lowest_eigenpairs_above`]: certified eigenpairs by spectrum
+//!   slicing (two counts) and block Krylov–Schur on (Q − lo·S)⁻¹ S.
 //!
 //! Every faer call runs with `Par::Seq`, so results do not depend on the thread count.
 
+mod block_krylov_schur;
 mod dense_eigen;
+mod inertia;
 mod lanczos;
 mod sparse;
+mod spectrum_slicing;
 
+pub use block_krylov_schur::BlockKrylovOptions;
 pub use dense_eigen::{dense_from_triplets, generalized_eigen_dense};
+pub use inertia::{EigenvalueCount, Inertia, ShiftedLblt, SymmetricPencil};
 pub use lanczos::{shift_invert_eigen, LanczosOptions};
 pub use sparse::{ShiftedFactor, SparseCholesky, SparseLu, SparseMatrix};
+pub use spectrum_slicing::{eigenpairs_in_window, lowest_eigenpairs_above, CertifiedEigenPairs, SliceOptions};
 
 /// Eigenpairs of Q x = λ S x, sorted by increasing λ; the vectors are S-orthonormal
 /// (xᵢᵀ S xⱼ = δᵢⱼ).

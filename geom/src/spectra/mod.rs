@@ -18,4 +18,6 @@ pub use smooth_catenoid::{catenoid_eigenvalues, critical_catenoid_height, Cateno
 pub use smooth_rectangle::{rectangle_eigenvalues, rectangle_eigenvalues_numeric, RectangleMode};
 pub use sturm_liouville::{chebyshev_eigenvalues, shooting_eigenvalues, SturmLiouville};
 #[cfg(test)]
+mod certified_tests;
+#[cfg(test)]
 mod tests;

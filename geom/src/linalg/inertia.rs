@@ -1,0 +1,415 @@
+//! Eigenvalue counts of a symmetric pencil (Q, S), S SPD, by Sylvester's law of inertia (used for
+//! the certified counts of thesis Def. 159's spectrum, §6.4–6.5).
+//!
+//! Q − σS = P L B Lᵀ Pᵀ with L unit lower triangular and B block diagonal (1 × 1 and 2 × 2 blocks)
+//! is congruent to B, so by Sylvester the number of negative eigenvalues of Q − σS — which is the
+//! number of eigenvalues λ < σ of Q x = λ S x, since S^{-1/2}(Q − σS)S^{-1/2} = S^{-1/2}QS^{-1/2} − σI
+//! is congruent to Q − σS — is the number of negative eigenvalues of B: one per 1 × 1 block d < 0,
+//! one per 2 × 2 block of negative determinant, two per 2 × 2 block of positive determinant and
+//! negative trace.
+//!
+//! **Factorization.** faer 0.24's sparse `factorize_numeric_intranode_lblt` is used with a
+//! *forced supernodal* symbolic structure (AMD ordering). Two facts from its source decide this:
+//! (1) on a *simplicial* symbolic structure it silently falls back to LDLᵀ *without pivoting* and
+//! discards the zero-pivot error, so a zero or tiny pivot gives inf/NaN or a wrong sign with no
+//! report — never usable for inertia; (2) on a supernodal structure it runs Bunch–Kaufman
+//! (partial + diagonal pivoting) *inside* each supernode but cannot delay a pivot to a later
+//! supernode, so a tiny pivot at the end of a supernode is accepted and the element growth is not
+//! bounded as in dense Bunch–Kaufman. The computed factors are therefore those of a nearby matrix
+//! Â = A + E, with ‖E‖ small only when growth was modest, and the count is *checked*, not assumed.
+//!
+//! **Check (Weyl).** inertia(A) = inertia(Â) whenever ‖E‖₂ < min |μᵢ(Â)|, the smallest eigenvalue
+//! modulus of the (standard) matrix Â. Both sides are estimated from a few Lanczos steps on Â⁻¹ in
+//! the Euclidean inner product: every step computes x = Â⁻¹v for a unit v, and
+//! ‖v − A x‖/‖x‖ = ‖E x‖/‖x‖ + O(u‖A‖) probes E in the directions Â⁻¹ amplifies, i.e. along the
+//! eigenvectors of small |μ| that decide the count; the largest Ritz value θ of Â⁻¹ gives the
+//! estimate 1/θ ≥ min|μ| (exact for the converged extreme Ritz value). The count is reported
+//! *certified* when 1/θ > [`SAFETY`] · max(max probe, √n·u·‖A‖₁). This is an a-posteriori test
+//! in floating point with estimated norms, not interval arithmetic: it turns a shift at (or within
+//! rounding of) an eigenvalue, or a factorization with large growth, into an *uncertain* count,
+//! and it does not claim more.
+
+use faer::diag::Diag;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigenvectors};
+use faer::perm::PermRef;
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, CholeskySymbolicParams, IntranodeLbltRef, SymbolicCholesky, SymbolicCholeskyRaw,
+    SymmetricOrdering,
+};
+use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
+use faer::{Conj, Mat, MatMut, Par, Side};
+
+use super::SparseMatrix;
+use crate::error::{GeomError, Result};
+use crate::operators::Triplet;
+
+/// Margin between the estimated gap min|μ(Â)| and the estimated backward error ‖E‖ required for a
+/// certified count (covers the estimates being estimates: a probe underestimates ‖E‖ by at most the
+/// factor by which its direction misses E's dominant singular vector, which rounding makes random).
+pub const SAFETY: f64 = 100.0;
+
+/// Lanczos steps on Â⁻¹ used by the check (each one triangular solve and one product with A).
+pub const CHECK_STEPS: usize = 8;
+
+/// Numbers of negative, zero and positive eigenvalues of a symmetric matrix.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Inertia {
+    /// Negative eigenvalues.
+    pub negative: usize,
+    /// Exactly zero pivots (a singular factor).
+    pub zero: usize,
+    /// Positive eigenvalues.
+    pub positive: usize,
+}
+
+/// The number of eigenvalues of Q x = λ S x below a shift σ, with the evidence for it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EigenvalueCount {
+    /// The shift σ.
+    pub shift: f64,
+    /// #{λ < σ} = negative eigenvalues of the computed factor of Q − σS.
+    pub below: usize,
+    /// True when the check of the module doc passed (and no pivot was zero).
+    pub certified: bool,
+    /// Estimated backward error ‖E‖ of the factorization (largest probe, floor included).
+    pub backward_error: f64,
+    /// Estimated smallest |μ| of Q − σS (standard eigenvalue; 0 when singular).
+    pub gap: f64,
+}
+
+/// The pencil (Q, S) on the union of their sparsity patterns, with one symbolic LBLᵀ analysis
+/// (AMD ordering, supernodal) shared by every shift.
+#[derive(Debug)]
+pub struct SymmetricPencil {
+    n: usize,
+    pattern: SymbolicSparseColMat<usize>,
+    q: Vec<f64>,
+    s: Vec<f64>,
+    symbolic: SymbolicCholesky<usize>,
+}
+
+impl SymmetricPencil {
+    /// Q and S (n × n, symmetric, full storage) from triplets; S must be SPD for the counts to
+    /// mean eigenvalues of S⁻¹Q (not checked here; the Cholesky of S in the dense solver is).
+    pub fn from_triplets(n: usize, q: &[Triplet], s: &[Triplet]) -> Result<Self> {
+        if n == 0 {
+            return Err(GeomError::InvalidParameter {
+                name: "n",
+                value: "0".into(),
+                reason: "the pencil needs at least one unknown".into(),
+            });
+        }
+        let (q, s) = (SparseMatrix::from_triplets(n, q)?, SparseMatrix::from_triplets(n, s)?);
+        let (col_ptr, row_idx, qv, sv) = merge_patterns(&q, &s);
+        let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+        let params = CholeskySymbolicParams {
+            supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
+            ..Default::default()
+        };
+        let symbolic = factorize_symbolic_cholesky(pattern.as_ref(), Side::Lower, SymmetricOrdering::Amd, params)
+            .map_err(|e| GeomError::LinearAlgebra(format!("symbolic LBLᵀ: {e:?}")))?;
+        Ok(SymmetricPencil { n, pattern, q: qv, s: sv, symbolic })
+    }
+
+    /// Dimension n.
+    pub fn dim(&self) -> usize {
+        self.n
+    }
+
+    /// Stored entries of the (union) pattern.
+    pub fn nnz(&self) -> usize {
+        self.q.len()
+    }
+
+    /// Stored entries of one LBLᵀ factor.
+    pub fn factor_nnz(&self) -> usize {
+        self.symbolic.len_val()
+    }
+
+    fn pattern(&self) -> SymbolicSparseColMatRef<'_, usize> {
+        self.pattern.as_ref()
+    }
+
+    /// Values of Q − σS on the pattern.
+    fn shifted_values(&self, sigma: f64) -> Vec<f64> {
+        self.q.iter().zip(&self.s).map(|(q, s)| q - sigma * s).collect()
+    }
+
+    /// Y = M X for M with values `vals` on the pattern, X with columns of length n (column-major).
+    fn mul(&self, vals: &[f64], x: &[f64], y: &mut [f64]) {
+        let n = self.n;
+        let (col_ptr, row_idx) = (self.pattern.col_ptr(), self.pattern.row_idx());
+        y.iter_mut().for_each(|v| *v = 0.0);
+        for (xc, yc) in x.chunks_exact(n).zip(y.chunks_exact_mut(n)) {
+            for j in 0..n {
+                let xj = xc[j];
+                if xj != 0.0 {
+                    for k in col_ptr[j]..col_ptr[j + 1] {
+                        yc[row_idx[k]] += vals[k] * xj;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Y = S X for a block X of columns (column-major, length n each); sequential, deterministic.
+    pub fn s_mul(&self, x: &[f64], y: &mut [f64]) {
+        self.mul(&self.s, x, y);
+    }
+
+    /// Y = Q X likewise.
+    pub fn q_mul(&self, x: &[f64], y: &mut [f64]) {
+        self.mul(&self.q, x, y);
+    }
+
+    /// LBLᵀ of Q − σS (no check; see [`SymmetricPencil::count_below`]).
+    pub fn factor_at(&self, sigma: f64) -> Result<ShiftedLblt<'_>> {
+        if !sigma.is_finite() {
+            return Err(GeomError::InvalidParameter {
+                name: "sigma",
+                value: sigma.to_string(),
+                reason: "must be finite".into(),
+            });
+        }
+        let n = self.n;
+        let vals = self.shifted_values(sigma);
+        let a = SparseColMatRef::new(self.pattern(), &vals);
+        let mut values = vec![0.0; self.symbolic.len_val()];
+        let mut subdiag = vec![0.0; n];
+        let mut fwd = vec![0usize; n];
+        let mut inv = vec![0usize; n];
+        let par = Par::Seq;
+        let params = Default::default();
+        let mut buf = MemBuffer::new(self.symbolic.factorize_numeric_intranode_lblt_scratch::<f64>(par, params));
+        self.symbolic.factorize_numeric_intranode_lblt(
+            &mut values,
+            &mut subdiag,
+            &mut fwd,
+            &mut inv,
+            a,
+            Side::Lower,
+            par,
+            MemStack::new(&mut buf),
+            params,
+        );
+        drop(vals);
+        let factor = ShiftedLblt { pencil: self, sigma, values, subdiag, fwd, inv };
+        Ok(factor)
+    }
+
+    /// #{λ < σ} with the check of the module doc; also returns the factor (for shift-invert at σ).
+    pub fn count_below(&self, sigma: f64) -> Result<(EigenvalueCount, ShiftedLblt<'_>)> {
+        let factor = self.factor_at(sigma)?;
+        let count = factor.checked_count()?;
+        Ok((count, factor))
+    }
+}
+
+/// Union of the patterns of two CSC matrices (rows sorted in each column), with both value arrays
+/// on it (0 where a matrix has no entry).
+fn merge_patterns(q: &SparseMatrix, s: &SparseMatrix) -> (Vec<usize>, Vec<usize>, Vec<f64>, Vec<f64>) {
+    let (a, b) = (q.faer().as_ref(), s.faer().as_ref());
+    let n = q.dim();
+    let mut col_ptr = Vec::with_capacity(n + 1);
+    let cap = a.compute_nnz().max(b.compute_nnz());
+    let (mut rows, mut qv, mut sv) = (Vec::with_capacity(cap), Vec::with_capacity(cap), Vec::with_capacity(cap));
+    col_ptr.push(0);
+    for j in 0..n {
+        let (ra, va) = (a.row_idx_of_col_raw(j), a.val_of_col(j));
+        let (rb, vb) = (b.row_idx_of_col_raw(j), b.val_of_col(j));
+        let (mut x, mut y) = (0, 0);
+        while x < ra.len() || y < rb.len() {
+            let ia = ra.get(x).copied().unwrap_or(usize::MAX);
+            let ib = rb.get(y).copied().unwrap_or(usize::MAX);
+            let i = ia.min(ib);
+            rows.push(i);
+            qv.push(if ia == i { va[x] } else { 0.0 });
+            sv.push(if ib == i { vb[y] } else { 0.0 });
+            x += usize::from(ia == i);
+            y += usize::from(ib == i);
+        }
+        col_ptr.push(rows.len());
+    }
+    (col_ptr, rows, qv, sv)
+}
+
+/// P L B Lᵀ Pᵀ of Q − σS (faer intranodal Bunch–Kaufman, supernodal).
+#[derive(Debug)]
+pub struct ShiftedLblt<'p> {
+    pencil: &'p SymmetricPencil,
+    sigma: f64,
+    values: Vec<f64>,
+    subdiag: Vec<f64>,
+    fwd: Vec<usize>,
+    inv: Vec<usize>,
+}
+
+impl ShiftedLblt<'_> {
+    /// The shift σ.
+    pub fn shift(&self) -> f64 {
+        self.sigma
+    }
+
+    /// Inertia of B (= of the factored matrix P L B Lᵀ Pᵀ), or an error when a pivot is not finite.
+    pub fn inertia(&self) -> Result<Inertia> {
+        let SymbolicCholeskyRaw::Supernodal(sym) = self.pencil.symbolic.raw() else {
+            return Err(GeomError::LinearAlgebra("LBLᵀ needs a supernodal structure".into()));
+        };
+        let mut out = Inertia { negative: 0, zero: 0, positive: 0 };
+        let mut add = |v: f64| match v.partial_cmp(&0.0) {
+            Some(std::cmp::Ordering::Less) => out.negative += 1,
+            Some(std::cmp::Ordering::Greater) => out.positive += 1,
+            _ => out.zero += 1,
+        };
+        for s in 0..sym.n_supernodes() {
+            let start = sym.supernode_begin()[s];
+            let ncols = sym.supernode_end()[s] - start;
+            let nrows = sym.nnz_per_super()[s] + ncols;
+            let offset = sym.col_ptr_for_val()[s];
+            let d = |j: usize| self.values[offset + j * nrows + j];
+            let mut j = 0;
+            while j < ncols {
+                let e = self.subdiag[start + j];
+                if !(d(j).is_finite() && e.is_finite()) {
+                    return Err(GeomError::LinearAlgebra(format!(
+                        "LBLᵀ of Q − σS (σ = {}) produced a non-finite pivot",
+                        self.sigma
+                    )));
+                }
+                if e == 0.0 {
+                    add(d(j));
+                    j += 1;
+                } else {
+                    // [a e; e c]: eigenvalues of the signs of the roots of t² − (a + c)t + (ac − e²).
+                    let (a, c) = (d(j), d(j + 1));
+                    let det = a * c - e * e;
+                    if det < 0.0 {
+                        add(-1.0);
+                        add(1.0);
+                    } else {
+                        add(a + c);
+                        add(if det > 0.0 { a + c } else { 0.0 });
+                    }
+                    j += 2;
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// Solves (Q − σS) X = B in place for a block of columns (column-major, length n each).
+    pub fn solve_in_place(&self, b: &mut [f64]) {
+        let n = self.pencil.n;
+        let k = b.len() / n;
+        let symbolic = &self.pencil.symbolic;
+        let perm = PermRef::new_checked(&self.fwd, &self.inv, n);
+        let lblt = IntranodeLbltRef::new(symbolic, &self.values, &self.subdiag, perm);
+        let par = Par::Seq;
+        let mut buf = MemBuffer::new(symbolic.solve_in_place_scratch::<f64>(k, par));
+        lblt.solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(b, n, k),
+            par,
+            MemStack::new(&mut buf),
+        );
+    }
+
+    /// The count #{λ < σ} with the Weyl check of the module doc.
+    pub fn checked_count(&self) -> Result<EigenvalueCount> {
+        let inertia = self.inertia()?;
+        let (backward_error, gap) = self.probe()?;
+        let certified = inertia.zero == 0 && gap.is_finite() && gap > SAFETY * backward_error;
+        Ok(EigenvalueCount { shift: self.sigma, below: inertia.negative, certified, backward_error, gap })
+    }
+
+    /// (estimated ‖E‖, estimated min|μ(Â)|) from [`CHECK_STEPS`] Lanczos steps on Â⁻¹.
+    fn probe(&self) -> Result<(f64, f64)> {
+        let p = self.pencil;
+        let n = p.n;
+        let vals = p.shifted_values(self.sigma);
+        let norm1 = (0..n)
+            .map(|j| vals[p.pattern.col_ptr()[j]..p.pattern.col_ptr()[j + 1]].iter().map(|v| v.abs()).sum::<f64>())
+            .fold(0.0, f64::max);
+        let mut eta = (n as f64).sqrt() * f64::EPSILON * norm1;
+        let steps = CHECK_STEPS.min(n);
+        let mut basis: Vec<Vec<f64>> = Vec::with_capacity(steps + 1);
+        let mut v = deterministic_vector(n, 0x5DEE_CE66_D1CE_4E5B);
+        normalize(&mut v);
+        let mut t = Mat::<f64>::zeros(steps, steps);
+        let mut ax = vec![0.0; n];
+        let mut used = 0;
+        for j in 0..steps {
+            let mut x = v.clone();
+            self.solve_in_place(&mut x);
+            let xnorm = dot(&x, &x).sqrt();
+            if !xnorm.is_finite() {
+                return Ok((f64::INFINITY, 0.0));
+            }
+            p.mul(&vals, &x, &mut ax);
+            let r = v.iter().zip(&ax).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt();
+            eta = eta.max(r / xnorm);
+            basis.push(std::mem::take(&mut v));
+            // x ⟂ basis (twice), the coefficients fill T.
+            for _ in 0..2 {
+                for (i, b) in basis.iter().enumerate() {
+                    let c = dot(b, &x);
+                    t[(i, j)] += c;
+                    x.iter_mut().zip(b).for_each(|(xv, bv)| *xv -= c * bv);
+                }
+            }
+            used = j + 1;
+            let beta = dot(&x, &x).sqrt();
+            if j + 1 < steps {
+                if beta <= 1e-14 * xnorm {
+                    break; // invariant subspace: T is exact on it
+                }
+                t[(j + 1, j)] = beta;
+                x.iter_mut().for_each(|xv| *xv /= beta);
+                v = x;
+            }
+        }
+        let mut ts = Mat::<f64>::zeros(used, used);
+        for i in 0..used {
+            for j in 0..used {
+                ts[(i, j)] = 0.5 * (t[(i, j)] + t[(j, i)]);
+            }
+        }
+        let theta = symmetric_eigenvalues(&ts)?.into_iter().map(f64::abs).fold(0.0, f64::max);
+        Ok((eta, if theta > 0.0 { 1.0 / theta } else { f64::INFINITY }))
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+fn normalize(v: &mut [f64]) {
+    let norm = dot(v, v).sqrt();
+    v.iter_mut().for_each(|x| *x /= norm);
+}
+
+/// Eigenvalues of a small symmetric matrix (faer, sequential).
+pub(crate) fn symmetric_eigenvalues(t: &Mat<f64>) -> Result<Vec<f64>> {
+    let m = t.nrows();
+    let par = Par::Seq;
+    let mut s = Diag::<f64>::zeros(m);
+    let mut buf = MemBuffer::new(self_adjoint_evd_scratch::<f64>(m, ComputeEigenvectors::No, par, Default::default()));
+    self_adjoint_evd(t.as_ref(), s.as_mut(), None, par, MemStack::new(&mut buf), Default::default())
+        .map_err(|e| GeomError::LinearAlgebra(format!("projected eigenproblem: {e:?}")))?;
+    Ok((0..m).map(|i| s[i]).collect())
+}
+
+/// Deterministic pseudo-random vector in [−½, ½)ⁿ (xorshift64).
+pub(crate) fn deterministic_vector(n: usize, seed: u64) -> Vec<f64> {
+    let mut state = seed | 1;
+    (0..n)
+        .map(|_| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        })
+        .collect()
+}

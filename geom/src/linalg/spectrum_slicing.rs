@@ -1,0 +1,227 @@
+//! Certified eigenpairs of Q x = λ S x in a window [lo, hi) by spectrum slicing (thesis Def. 159;
+//! used for §6.5's spectra at sizes where the dense solver is out of reach).
+//!
+//! Two LBLᵀ factorizations give the counts #{λ < lo} and #{λ < hi} (Sylvester, [`super::inertia`]),
+//! so the window holds exactly `want` = difference eigenvalues. The Krylov search runs on
+//! B = (Q − lo·S)⁻¹ S — the shift is placed just below the targets, so the wanted eigenvalues are
+//! the `want` algebraically largest ν = 1/(λ − lo) and everything below `lo` (e.g. the tangential
+//! cluster of the full operator, with large *negative* ν) is never wanted — by block Krylov–Schur
+//! ([`super::block_krylov_schur`]), and it stops when exactly `want` Ritz pairs have converged
+//! inside the window: no verification passes. The result is *certified* when both counts are
+//! certified and the converged pairs inside the window are exactly `want`.
+//!
+//! Error bound: a converged Ritz pair (θ, x) with residual ρ = ‖Bx − θx‖_S < θ has an eigenvalue
+//! ν ∈ [θ − ρ, θ + ρ], i.e. an eigenvalue λ ∈ [lo + 1/(θ + ρ), lo + 1/(θ − ρ)]; the bound reported
+//! is the larger distance of λ = lo + 1/θ to these ends, 1/(θ − ρ) − 1/θ.
+
+use super::block_krylov_schur::{largest_eigenpairs, BlockKrylovOptions, SelfAdjointOperator};
+use super::inertia::{EigenvalueCount, ShiftedLblt, SymmetricPencil};
+use super::EigenPairs;
+use crate::error::{GeomError, Result};
+
+/// Controls of the sliced solvers.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SliceOptions {
+    /// The block Krylov–Schur controls (block size, tolerance, …).
+    pub krylov: BlockKrylovOptions,
+    /// Largest number of eigenvalues one window may hold (larger windows are an error: slice them).
+    pub max_window: usize,
+    /// Relative separation below which neighbouring Ritz values count as one cluster when the
+    /// upper end of a window is placed (`hi` never splits a cluster).
+    pub cluster_tolerance: f64,
+}
+
+impl Default for SliceOptions {
+    fn default() -> Self {
+        SliceOptions { krylov: BlockKrylovOptions::default(), max_window: 200, cluster_tolerance: 1e-6 }
+    }
+}
+
+/// Eigenpairs in [lo, hi) with the two counts that certify their number.
+#[derive(Debug, Clone)]
+pub struct CertifiedEigenPairs {
+    /// Eigenvalues ascending, S-orthonormal vectors.
+    pub pairs: EigenPairs,
+    /// A posteriori bound on |λᵢ − (nearest true eigenvalue)| from the Ritz residual.
+    pub error_bounds: Vec<f64>,
+    /// #{λ < lo}.
+    pub lower: EigenvalueCount,
+    /// #{λ < hi}.
+    pub upper: EigenvalueCount,
+    /// Both counts certified and `pairs` holds exactly upper.below − lower.below eigenpairs.
+    pub certified: bool,
+}
+
+impl CertifiedEigenPairs {
+    /// The window [lo, hi).
+    pub fn window(&self) -> (f64, f64) {
+        (self.lower.shift, self.upper.shift)
+    }
+}
+
+/// All eigenpairs with lo ≤ λ < hi (at most `options.max_window` of them).
+pub fn eigenpairs_in_window(
+    pencil: &SymmetricPencil,
+    lo: f64,
+    hi: f64,
+    options: &SliceOptions,
+) -> Result<CertifiedEigenPairs> {
+    if !(lo.is_finite() && hi.is_finite() && lo < hi) {
+        return Err(GeomError::InvalidParameter {
+            name: "window",
+            value: format!("[{lo}, {hi})"),
+            reason: "needs finite lo < hi".into(),
+        });
+    }
+    let (upper, factor) = pencil.count_below(hi)?;
+    drop(factor);
+    let (lower, factor) = reliable_lower_count(pencil, lo)?;
+    solve_counted_window(pencil, &factor, lower, upper, options)
+}
+
+/// The lowest eigenpairs with λ ≥ lo: at least `k` of them, more when the k-th belongs to a cluster
+/// (the upper end of the certified window is placed in the first gap after the k-th Ritz value).
+pub fn lowest_eigenpairs_above(
+    pencil: &SymmetricPencil,
+    lo: f64,
+    k: usize,
+    options: &SliceOptions,
+) -> Result<CertifiedEigenPairs> {
+    if k == 0 || k > options.max_window {
+        return Err(GeomError::InvalidParameter {
+            name: "k",
+            value: k.to_string(),
+            reason: format!("must be in 1..={} (SliceOptions::max_window)", options.max_window),
+        });
+    }
+    let (lower, factor) = reliable_lower_count(pencil, lo)?;
+    let extra = options.krylov.block.max(1) + 2;
+    let found = shift_invert(pencil, &factor, k + extra, &options.krylov)?;
+    let values = &found.pairs.values;
+    // First gap after the k-th value; hi at its midpoint.
+    let gap_after = (k..values.len()).find(|&j| {
+        let (a, b) = (values[j - 1], values[j]);
+        b - a > options.cluster_tolerance * (b.abs().max(b - lo))
+    });
+    let Some(j) = gap_after else {
+        let hi = values.last().copied().unwrap_or(lo) * (1.0 + 1e-9) + 1e-12;
+        drop(factor);
+        return eigenpairs_in_window(pencil, lo, hi, options);
+    };
+    let hi = 0.5 * (values[j - 1] + values[j]);
+    let (upper, f_hi) = pencil.count_below(hi)?;
+    drop(f_hi);
+    if upper.below >= lower.below && upper.below - lower.below == j {
+        let certified = lower.certified && upper.certified;
+        let (pairs, error_bounds) = truncate(found.pairs, found.error_bounds, j);
+        return Ok(CertifiedEigenPairs { pairs, error_bounds, lower, upper, certified });
+    }
+    // The first search missed part of a multiple eigenvalue: search the counted window again.
+    solve_counted_window(pencil, &factor, lower, upper, options)
+}
+
+/// The count and factor at the shift-invert shift lo; an uncertain count there means lo is within
+/// rounding of an eigenvalue (or the factorization lost accuracy), so shift-invert at lo is
+/// meaningless: an error that asks to move lo.
+fn reliable_lower_count(pencil: &SymmetricPencil, lo: f64) -> Result<(EigenvalueCount, ShiftedLblt<'_>)> {
+    let (lower, factor) = pencil.count_below(lo)?;
+    if !lower.certified {
+        return Err(GeomError::LinearAlgebra(format!(
+            "the count below lo = {lo} is not certified (estimated gap {:.1e} vs backward error {:.1e}): lo is \
+             (numerically) an eigenvalue or Q − lo·S factors unstably; move lo",
+            lower.gap, lower.backward_error
+        )));
+    }
+    Ok((lower, factor))
+}
+
+fn truncate(mut pairs: EigenPairs, mut bounds: Vec<f64>, len: usize) -> (EigenPairs, Vec<f64>) {
+    pairs.values.truncate(len);
+    pairs.vectors.truncate(len);
+    bounds.truncate(len);
+    (pairs, bounds)
+}
+
+/// The `want` = upper − lower eigenpairs above lo with the factor at lo; retries with a doubled block
+/// (and a new start block) when a search returns pairs outside the window.
+fn solve_counted_window(
+    pencil: &SymmetricPencil,
+    factor: &ShiftedLblt,
+    lower: EigenvalueCount,
+    upper: EigenvalueCount,
+    options: &SliceOptions,
+) -> Result<CertifiedEigenPairs> {
+    let hi = upper.shift;
+    let counts_ok = lower.certified && upper.certified && upper.below >= lower.below;
+    let want = upper.below.saturating_sub(lower.below);
+    if want > options.max_window {
+        return Err(GeomError::InvalidParameter {
+            name: "window",
+            value: format!("[{}, {hi})", lower.shift),
+            reason: format!("holds {want} eigenvalues, more than max_window = {}; slice it", options.max_window),
+        });
+    }
+    if want == 0 {
+        let empty = EigenPairs { values: Vec::new(), vectors: Vec::new() };
+        return Ok(CertifiedEigenPairs { pairs: empty, error_bounds: Vec::new(), lower, upper, certified: counts_ok });
+    }
+    let mut krylov = options.krylov;
+    let mut last = None;
+    for _attempt in 0..3 {
+        let found = shift_invert(pencil, factor, want, &krylov)?;
+        let inside = found.pairs.values.iter().filter(|&&v| v < hi).count();
+        if inside == want {
+            return Ok(CertifiedEigenPairs {
+                pairs: found.pairs,
+                error_bounds: found.error_bounds,
+                lower,
+                upper,
+                certified: counts_ok,
+            });
+        }
+        last = Some(found);
+        krylov.block = 2 * krylov.block.max(1);
+        krylov.seed = krylov.seed.wrapping_mul(6364136223846793005).wrapping_add(1);
+    }
+    let found = last.expect("three attempts ran");
+    let inside = found.pairs.values.iter().filter(|&&v| v < hi).count();
+    let (pairs, error_bounds) = truncate(found.pairs, found.error_bounds, inside);
+    Ok(CertifiedEigenPairs { pairs, error_bounds, lower, upper, certified: false })
+}
+
+struct Found {
+    pairs: EigenPairs,
+    error_bounds: Vec<f64>,
+}
+
+/// The `want` eigenpairs just above the factor's shift (largest ν of (Q − σS)⁻¹S), ascending λ.
+fn shift_invert(
+    pencil: &SymmetricPencil,
+    factor: &ShiftedLblt,
+    want: usize,
+    options: &BlockKrylovOptions,
+) -> Result<Found> {
+    let n = pencil.dim();
+    let apply = |x: &[f64], y: &mut [f64]| {
+        pencil.s_mul(x, y);
+        factor.solve_in_place(y);
+    };
+    let s_mul = |x: &[f64], y: &mut [f64]| pencil.s_mul(x, y);
+    let op = SelfAdjointOperator { n, apply: &apply, s_mul: &s_mul };
+    let ritz = largest_eigenpairs(&op, want, options)?;
+    let sigma = factor.shift();
+    let mut out: Vec<(f64, f64, Vec<f64>)> = Vec::with_capacity(want);
+    for (c, (&theta, &rho)) in ritz.nu.iter().zip(&ritz.residual).enumerate() {
+        if theta <= 0.0 {
+            // ν ≤ 0 means λ ≤ σ: fewer than `want` eigenvalues above σ were reachable.
+            continue;
+        }
+        let bound = if theta > rho { 1.0 / (theta - rho) - 1.0 / theta } else { f64::INFINITY };
+        out.push((sigma + 1.0 / theta, bound, ritz.vectors[n * c..n * (c + 1)].to_vec()));
+    }
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let error_bounds = out.iter().map(|o| o.1).collect();
+    let values = out.iter().map(|o| o.0).collect();
+    let vectors = out.into_iter().map(|o| o.2).collect();
+    Ok(Found { pairs: EigenPairs { values, vectors }, error_bounds })
+}

@@ -1,0 +1,174 @@
+//! Certified counts and sliced eigenpairs against the dense generalized solver on the thesis'
+//! small meshes (§6.5): the 15 × 15 square (588 unknowns, a 392-fold zero eigenvalue) and the
+//! 14 × 11 catenoid (378 unknowns, double eigenvalues for every angular number m ≥ 1).
+
+use std::f64::consts::PI;
+
+use super::*;
+use crate::error::GeomError;
+use crate::linalg::{
+    eigenpairs_in_window, lowest_eigenpairs_above, BlockKrylovOptions, EigenPairs, SliceOptions, SymmetricPencil,
+};
+use crate::surfaces::{discrete_catenoid, rectangle_grid, DiagonalPattern, DiscreteCatenoidParams};
+
+fn square() -> JacobiOperator {
+    let s = rectangle_grid(PI, PI, 15, 15, DiagonalPattern::LowerLeftUpperRight).unwrap();
+    JacobiOperator::new(&s, 0.0).unwrap()
+}
+
+fn catenoid() -> JacobiOperator {
+    let c = discrete_catenoid(&DiscreteCatenoidParams::symmetric(14, 11, 1.91, 1.0).unwrap()).unwrap();
+    JacobiOperator::new(&c, 0.0).unwrap()
+}
+
+/// (pencil, dense spectrum) of the full operator and of its normal restriction.
+fn cases() -> Vec<(&'static str, SymmetricPencil, EigenPairs)> {
+    let mut out = Vec::new();
+    for (name, op) in [("square", square()), ("catenoid", catenoid())] {
+        let normal = NormalJacobiOperator::from_full(&op);
+        out.push((name, SymmetricPencil::from_triplets(op.dim(), &op.q, &op.s).unwrap(), op.dense_spectrum().unwrap()));
+        out.push((
+            name,
+            SymmetricPencil::from_triplets(normal.dim(), &normal.q, &normal.s).unwrap(),
+            normal.dense_spectrum().unwrap(),
+        ));
+    }
+    out
+}
+
+fn dense_count(values: &[f64], sigma: f64) -> usize {
+    values.iter().filter(|&&v| v < sigma).count()
+}
+
+/// Sylvester counts equal the dense counts at the midpoints of gaps between consecutive distinct
+/// eigenvalues (relative gap > 1e-6, far above the 1e-13 rounding of either computation), at ~40
+/// shifts spread over each spectrum, below it and above it; every such count is certified.
+#[test]
+fn inertia_counts_match_dense_solver() {
+    for (name, pencil, dense) in cases() {
+        let v = &dense.values;
+        let mut shifts = vec![v[0] - 1.0, v[v.len() - 1] + 1.0];
+        let stride = (v.len() / 40).max(1);
+        for i in (1..v.len()).step_by(stride) {
+            if v[i] - v[i - 1] > 1e-6 * (1.0 + v[i].abs()) {
+                shifts.push(0.5 * (v[i - 1] + v[i]));
+            }
+        }
+        if name == "square" && pencil.dim() == 588 {
+            shifts.push(1e-3); // just above the 392-fold zero eigenvalue
+        }
+        for sigma in shifts {
+            let (count, _) = pencil.count_below(sigma).unwrap();
+            assert!(count.certified, "{name} n = {}: σ = {sigma} not certified: {count:?}", pencil.dim());
+            assert_eq!(count.below, dense_count(v, sigma), "{name} n = {}: σ = {sigma}", pencil.dim());
+        }
+    }
+}
+
+/// A shift at an eigenvalue (to the dense solver's rounding) — simple (catenoid λ₀), double
+/// (the first catenoid pair) or 392-fold (the square's 0) — never gives a certified count: either
+/// an error (a pivot overflowed) or a count flagged uncertain.
+#[test]
+fn inertia_at_an_eigenvalue_is_not_certified() {
+    for (name, pencil, dense) in cases() {
+        let v = &dense.values;
+        let double = (1..v.len()).find(|&i| (v[i] - v[i - 1]).abs() < 1e-10 * (1.0 + v[i].abs()));
+        let mut shifts = vec![v[0], v[v.len() / 2]];
+        if let Some(i) = double {
+            shifts.push(v[i]);
+        }
+        if name == "square" && pencil.dim() == 588 {
+            shifts.push(0.0);
+        }
+        for sigma in shifts {
+            if let Ok((count, _)) = pencil.count_below(sigma) {
+                assert!(
+                    !count.certified,
+                    "{name} n = {}: σ = {sigma} at an eigenvalue certified: {count:?}",
+                    pencil.dim()
+                );
+            }
+        }
+    }
+}
+
+/// Nearest dense eigenvalue to `x`.
+fn nearest(values: &[f64], x: f64) -> f64 {
+    values.iter().copied().min_by(|a, b| (a - x).abs().total_cmp(&(b - x).abs())).unwrap()
+}
+
+/// The sliced solver returns exactly the dense eigenvalues of a window (1e-9 relative: Krylov
+/// tolerance 1e-11 on ν, amplified by |λ − lo|·(1 + |λ|)), every copy of the catenoid's double
+/// eigenvalues, S-orthonormal vectors (1e-10), and residual bounds that hold.
+#[test]
+fn window_matches_dense_including_double_eigenvalues() {
+    let op = catenoid();
+    let dense = op.dense_spectrum().unwrap();
+    let pencil = SymmetricPencil::from_triplets(op.dim(), &op.q, &op.s).unwrap();
+    let (lo, hi) = (3.0, 7.0);
+    let w = eigenpairs_in_window(&pencil, lo, hi, &SliceOptions::default()).unwrap();
+    let expected: Vec<f64> = dense.values.iter().copied().filter(|&v| v >= lo && v < hi).collect();
+    assert!(w.certified);
+    assert_eq!(w.pairs.values.len(), expected.len());
+    let doubles = expected.windows(2).filter(|p| p[1] - p[0] < 1e-9).count();
+    assert!(doubles >= 10, "the window holds double eigenvalues ({doubles})");
+    for ((a, b), bound) in w.pairs.values.iter().zip(&expected).zip(&w.error_bounds) {
+        assert!((a - b).abs() < 1e-9 * (1.0 + b.abs()), "{a} vs {b}");
+        assert!((a - nearest(&dense.values, *a)).abs() <= bound + 1e-12, "bound {bound} violated at {a}");
+    }
+    let s = crate::linalg::SparseMatrix::from_triplets(op.dim(), &op.s).unwrap();
+    let mut sx = vec![0.0; op.dim()];
+    for (i, x) in w.pairs.vectors.iter().enumerate() {
+        s.mul_vec(x, &mut sx);
+        for (j, y) in w.pairs.vectors.iter().enumerate() {
+            let g: f64 = y.iter().zip(&sx).map(|(a, b)| a * b).sum();
+            assert!((g - f64::from(u8::from(i == j))).abs() < 1e-10, "⟨x{i}, x{j}⟩_S = {g}");
+        }
+    }
+}
+
+/// Lowest eigenpairs above a shift: the normal-only catenoid from below its spectrum (λ₀ < 0 and
+/// the double m = 1, 2 modes), the full square just above its 392-fold zero (the thesis' 2.022,
+/// 5.094, 5.148, …), and the full catenoid above −1 (λ₀ and the lowest tangential ones); with block
+/// size 1 too, where a single Krylov sequence misses copies of double eigenvalues and the count at
+/// `hi` forces the re-search. Each against the dense values to 1e-9 relative, certified.
+#[test]
+fn lowest_above_matches_dense() {
+    let cat = catenoid();
+    let sq = square();
+    let normal = NormalJacobiOperator::from_full(&cat);
+    let runs: Vec<(&str, &[crate::operators::Triplet], &[crate::operators::Triplet], usize, EigenPairs, f64, usize)> = vec![
+        ("catenoid normal", &normal.q, &normal.s, normal.dim(), normal.dense_spectrum().unwrap(), -1.0, 8),
+        ("square full", &sq.q, &sq.s, sq.dim(), sq.dense_spectrum().unwrap(), 1e-3, 6),
+        ("catenoid full", &cat.q, &cat.s, cat.dim(), cat.dense_spectrum().unwrap(), -1.0, 5),
+    ];
+    for (name, q, s, n, dense, lo, k) in runs {
+        let pencil = SymmetricPencil::from_triplets(n, q, s).unwrap();
+        for block in [1, 2, 4] {
+            let options =
+                SliceOptions { krylov: BlockKrylovOptions { block, ..Default::default() }, ..Default::default() };
+            let r = lowest_eigenpairs_above(&pencil, lo, k, &options).unwrap();
+            let expected: Vec<f64> = dense.values.iter().copied().filter(|&v| v >= lo).collect();
+            assert!(r.certified, "{name} block {block}");
+            assert!(r.pairs.values.len() >= k, "{name} block {block}");
+            for (a, b) in r.pairs.values.iter().zip(&expected) {
+                assert!((a - b).abs() < 1e-9 * (1.0 + b.abs()), "{name} block {block}: {a} vs {b}");
+            }
+            // The window ends in a gap: the next dense eigenvalue is above hi.
+            assert!(expected[r.pairs.values.len()] > r.upper.shift, "{name} block {block}");
+        }
+    }
+}
+
+/// A window whose lower end is an eigenvalue is an error (shift-invert at a singular shift), never
+/// a certified set.
+#[test]
+fn window_at_an_eigenvalue_is_not_certified() {
+    let op = catenoid();
+    let dense = op.dense_spectrum().unwrap();
+    let pencil = SymmetricPencil::from_triplets(op.dim(), &op.q, &op.s).unwrap();
+    let v = &dense.values;
+    let i = (1..v.len()).find(|&i| v[i] > 3.0 && (v[i] - v[i - 1]).abs() < 1e-10).unwrap();
+    let w = eigenpairs_in_window(&pencil, v[i], v[i] + 1.0, &SliceOptions::default());
+    assert!(matches!(w, Err(GeomError::LinearAlgebra(_))), "{w:?}");
+}

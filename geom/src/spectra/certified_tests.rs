@@ -172,3 +172,43 @@ fn window_at_an_eigenvalue_is_not_certified() {
     let w = eigenpairs_in_window(&pencil, v[i], v[i] + 1.0, &SliceOptions::default());
     assert!(matches!(w, Err(GeomError::LinearAlgebra(_))), "{w:?}");
 }
+
+/// The face-by-face normal assembly equals the projection of the full operator (entrywise, to
+/// 1e-14 relative: the same sums in a different order), for H = 0 and H ≠ 0.
+#[test]
+fn direct_normal_assembly_equals_projection() {
+    let c = discrete_catenoid(&DiscreteCatenoidParams::symmetric(14, 11, 1.91, 1.0).unwrap()).unwrap();
+    for h in [0.0, 0.7] {
+        let projected = NormalJacobiOperator::from_full(&JacobiOperator::new(&c, h).unwrap());
+        let direct = assemble_normal_operator(&c, h).unwrap();
+        let n = direct.dim();
+        assert_eq!(n, projected.dim());
+        for (a, b) in [(&direct.q, &projected.q), (&direct.s, &projected.s)] {
+            let (a, b) = (crate::linalg::dense_from_triplets(n, a), crate::linalg::dense_from_triplets(n, b));
+            let scale = (0..n).map(|i| b[(i, i)].abs()).fold(0.0, f64::max);
+            for j in 0..n {
+                for i in 0..n {
+                    assert!((a[(i, j)] - b[(i, j)]).abs() < 1e-14 * scale, "H = {h} ({i}, {j})");
+                }
+            }
+        }
+    }
+}
+
+/// The index from one factorization: 1 for the thesis catenoid (its single negative eigenvalue,
+/// dense check), 0 for the square, on both operators; certified. ε = 1e-6 lies far above the
+/// square's zero eigenvalues (|λ| < 1e-9) and below the catenoid's smallest |λ| ≈ 1e-3.
+#[test]
+fn index_from_one_factorization() {
+    let sq = rectangle_grid(PI, PI, 15, 15, DiagonalPattern::LowerLeftUpperRight).unwrap();
+    let cat = discrete_catenoid(&DiscreteCatenoidParams::symmetric(14, 11, 1.91, 1.0).unwrap()).unwrap();
+    for (surface, expected) in [(&sq, 0), (&cat, 1)] {
+        for operator in [OperatorChoice::Full, OperatorChoice::Normal] {
+            let count = certified_index(surface, 0.0, operator, 1e-6).unwrap();
+            assert!(count.certified && count.below == expected, "{operator:?}: {count:?}");
+        }
+    }
+    let dense = JacobiOperator::new(&cat, 0.0).unwrap().dense_spectrum().unwrap();
+    assert_eq!(dense.values.iter().filter(|&&v| v < -1e-6).count(), 1);
+    assert!(certified_index(&cat, 0.0, OperatorChoice::Full, -1.0).is_err());
+}

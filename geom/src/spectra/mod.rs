@@ -2,17 +2,21 @@
 //! (Def. 157/159), its restriction to normal variations, eigenvector diagnostics and the smooth
 //! reference spectra of the rectangle and the catenoid (Lemma 150).
 
+mod certified;
 mod compute;
 mod diagnostics;
 mod jacobi_operator;
+mod normal_assembly;
 mod normal_operator;
 mod smooth_catenoid;
 mod smooth_rectangle;
 mod sturm_liouville;
 
+pub use certified::{certified_index, CertifiedSpectrum, JacobiPencil};
 pub use compute::{compute_spectrum, ComputedSpectrum, OperatorChoice, SolverChoice};
 pub use diagnostics::{index_of, normal_fraction, NORMAL_THRESHOLD};
 pub use jacobi_operator::JacobiOperator;
+pub use normal_assembly::assemble_normal_operator;
 pub use normal_operator::NormalJacobiOperator;
 pub use smooth_catenoid::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode};
 pub use smooth_rectangle::{rectangle_eigenvalues, rectangle_eigenvalues_numeric, RectangleMode};

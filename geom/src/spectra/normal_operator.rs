@@ -28,9 +28,10 @@ pub struct NormalJacobiOperator {
 }
 
 impl NormalJacobiOperator {
-    /// Projects the full operator of `surface` (mean curvature `mean_curvature`) onto normal fields.
+    /// The normal operator of `surface` (mean curvature `mean_curvature`), assembled face by face
+    /// without the 3n × 3n operator (equal to [`Self::from_full`]; see `normal_assembly`).
     pub fn new(surface: &Surface, mean_curvature: f64) -> Result<Self> {
-        Ok(Self::from_full(&JacobiOperator::new(surface, mean_curvature)?))
+        super::normal_assembly::assemble_normal_operator(surface, mean_curvature)
     }
 
     /// Nᵀ Q N and Nᵀ S N from the 3n × 3n triplets (entry (3p+r, 3q+c) contributes N_p[r]·w·N_q[c]).

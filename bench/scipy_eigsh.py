@@ -2,9 +2,10 @@
 """Times scipy's shift-invert eigsh on the MatrixMarket matrices exported by `cargo bench -p geom --bench jacobi`.
 
 Usage: scipy_eigsh.py Q.mtx S.mtx SIGMA K
-Prints one line `scipy_eigsh seconds=<t> lambda=<comma-separated eigenvalues>`: eigsh(Q, k, M=S, sigma=SIGMA)
+Prints one line `RESULT seconds=<t> lambda=<comma-separated eigenvalues> peak_mb=<VmHWM>`: eigsh(Q, k, M=S, sigma=SIGMA)
 in normal shift-invert mode (sparse LU of Q − σS via SuperLU, ARPACK Lanczos in the S inner product).
 """
+import resource
 import sys
 import time
 
@@ -21,7 +22,8 @@ def main() -> None:
     start = time.perf_counter()
     values = scipy.sparse.linalg.eigsh(q, k=k, M=s, sigma=sigma, which="LM", return_eigenvectors=False, tol=1e-12)
     seconds = time.perf_counter() - start
-    print(f"scipy_eigsh seconds={seconds:.6f} lambda={','.join(f'{v:.12e}' for v in np.sort(values))}")
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
+    print(f"RESULT seconds={seconds:.6f} lambda={','.join(f'{v:.12e}' for v in np.sort(values))} peak_mb={peak:.0f}")
 
 
 if __name__ == "__main__":

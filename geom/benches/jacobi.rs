@@ -1,25 +1,34 @@
-//! Benchmark of the Jacobi spectra (issue 3): a discrete catenoid (Thm 107) with ≥ 10⁵ interior
-//! vertices — assembly, factorization of Q − σS and the 20 eigenpairs nearest σ, for the full
-//! 3n × 3n operator and the normal-only n × n one — and the dense path on a 3000 × 3000 problem.
-//! Baseline in the same run: scipy's `eigsh(Q, 20, M=S, sigma=σ)` on the same matrices (exported as
-//! MatrixMarket to target/bench-jacobi/), if `python3` with scipy is available (set PYTHON to pick an
-//! interpreter). Peak memory is the process high-water mark (VmHWM) after each stage.
+//! Benchmark of the Jacobi spectra (issues 3 and 10) on a discrete catenoid (Thm 107) with ≥ 10⁵
+//! interior vertices, every ratio measured in the same run on the same matrices:
 //!
-//! `cargo bench -p geom --bench jacobi` (BENCH_MERIDIANS / BENCH_RINGS override the mesh).
+//! 1. full operator (3n unknowns): λ₀ + certified index (window [−1, −ε) by two LBLᵀ counts and
+//!    block Krylov–Schur) vs one sparse Cholesky of Q + S, and vs scipy `eigsh(k=1, sigma=-1)`
+//!    (SuperLU with COLAMD) on the exported matrices;
+//! 2. normal-only (n unknowns): the 20 lowest eigenpairs (certified) vs one Cholesky + 40 solves,
+//!    and vs scipy `eigsh(k=20, sigma=-1)`;
+//! 3. full operator: λ₀ and the lowest eigenpairs above the tangential cluster, certified counts,
+//!    with their normal fractions;
+//! 4. peak memory: every stage runs in its own process (this binary re-executed with
+//!    BENCH_STAGE=…), so each VmHWM is that stage's alone (assembly included);
+//! 5. dense 3000 × 3000 generalized problem vs LAPACK (`scipy.linalg.eigh(Q, S)`, dsygvd via numpy's
+//!    LAPACK) on the same matrices.
 //!
-//! Measured 2026-12-13 on the shared 2-core box (load ≈ 4, so absolute times are pessimistic):
-//! 448 × 226 catenoid, 100 352 interior vertices — assembly 0.8 s; normal-only (n = 100 352):
-//! Cholesky 0.4 s, 20 eigenpairs 11.8 s vs scipy eigsh 19.4 s (ratio 1.65); full (301 056
-//! unknowns): Cholesky of Q + S 4.5 s, peak 2.4 GB. Full-operator eigenpairs at 112 × 60 (19 488
-//! unknowns, tangential cluster): 116 s vs scipy 641 s (ratio 5.5). Dense 3000 × 3000: 26.5 s.
+//! `cargo bench -p geom --bench jacobi` (BENCH_MERIDIANS / BENCH_RINGS override the mesh; PYTHON
+//! picks the interpreter with numpy/scipy; the scipy columns are skipped with a message without it).
 
 use std::process::Command;
 use std::time::Instant;
 
-use geom::linalg::{shift_invert_eigen, LanczosOptions, ShiftedFactor, SparseMatrix};
+use geom::linalg::{
+    dense_from_triplets, eigenpairs_in_window, generalized_eigen_dense, lowest_eigenpairs_above, SliceOptions,
+    SparseCholesky, SparseMatrix, SymmetricPencil,
+};
 use geom::operators::Triplet;
-use geom::spectra::{JacobiOperator, NormalJacobiOperator};
-use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
+use geom::spectra::{assemble_normal_operator, JacobiOperator, JacobiPencil, OperatorChoice};
+use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams, Surface};
+
+/// ε of the index #{λ < −ε}: far below the tangential cluster's width, far above rounding.
+const INDEX_EPSILON: f64 = 1e-3;
 
 fn peak_memory_mb() -> f64 {
     let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
@@ -36,129 +45,290 @@ fn env_usize(name: &str, default: usize) -> usize {
     std::env::var(name).ok().and_then(|v| v.parse().ok()).unwrap_or(default)
 }
 
-/// Factor + 20 eigenpairs; prints the stage times and returns (total seconds, eigenvalues).
-fn sparse_stage(label: &str, q: &[Triplet], s: &[Triplet], n: usize, sigma: f64, k: usize) -> (f64, Vec<f64>) {
-    let t = Instant::now();
-    let shifted: Vec<Triplet> = q.iter().copied().chain(s.iter().map(|&(i, j, v)| (i, j, -sigma * v))).collect();
-    let a = SparseMatrix::from_triplets(n, &shifted).expect("matrix");
-    let build = t.elapsed().as_secs_f64();
-    let t = Instant::now();
-    let lu = ShiftedFactor::factor(&a).expect("factor");
-    let how = lu.kind();
-    let factor = t.elapsed().as_secs_f64();
-    drop(lu);
-    let t = Instant::now();
-    let pairs = shift_invert_eigen(q, s, n, sigma, k, &LanczosOptions::default()).expect("eigenpairs");
-    let total = t.elapsed().as_secs_f64();
-    println!(
-        "{label}: n = {n}, nnz(Q − σS) = {}, build {build:.2} s, {how} factor {factor:.2} s, {k} eigenpairs (incl. its own \
-         factorization) {total:.2} s, peak {:.0} MB",
-        a.nnz(),
-        peak_memory_mb()
-    );
-    println!("{label}: λ = {:?}", &pairs.values[..pairs.values.len().min(8)]);
-    (total, pairs.values)
-}
-
-fn scipy_baseline(label: &str, q: &[Triplet], s: &[Triplet], n: usize, sigma: f64, k: usize, ours: f64) {
+fn out_dir() -> std::path::PathBuf {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/bench-jacobi");
     std::fs::create_dir_all(&dir).expect("bench dir");
-    let qp = dir.join(format!("{label}_Q.mtx"));
-    let sp = dir.join(format!("{label}_S.mtx"));
-    std::fs::write(&qp, SparseMatrix::from_triplets(n, q).expect("Q").to_matrix_market()).expect("write Q");
-    std::fs::write(&sp, SparseMatrix::from_triplets(n, s).expect("S").to_matrix_market()).expect("write S");
-    let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
-    let script = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../bench/scipy_eigsh.py");
-    let out = Command::new(&python).arg(&script).arg(&qp).arg(&sp).arg(sigma.to_string()).arg(k.to_string()).output();
-    match out {
-        Ok(o) if o.status.success() => {
-            let text = String::from_utf8_lossy(&o.stdout);
-            let secs = text
-                .split_whitespace()
-                .find_map(|w| w.strip_prefix("seconds="))
-                .and_then(|v| v.parse::<f64>().ok())
-                .unwrap_or(f64::NAN);
-            println!("{label}: scipy eigsh {secs:.2} s → ratio scipy/ours = {:.2}", secs / ours);
-        }
-        Ok(o) => println!(
-            "{label}: scipy baseline unavailable ({})",
-            String::from_utf8_lossy(&o.stderr).lines().last().unwrap_or("")
-        ),
-        Err(e) => println!("{label}: scipy baseline unavailable ({python}: {e})"),
+    dir
+}
+
+fn catenoid(meridians: usize, rings: usize) -> Surface {
+    discrete_catenoid(&DiscreteCatenoidParams::symmetric(meridians, rings, 1.91, 1.0).expect("params")).expect("mesh")
+}
+
+fn big() -> Surface {
+    // 448 meridians × 226 rings: 448 × 224 = 100 352 interior vertices, 301 056 unknowns.
+    catenoid(env_usize("BENCH_MERIDIANS", 448), env_usize("BENCH_RINGS", 226))
+}
+
+/// One result line for the parent: `RESULT key=value …`.
+fn emit(stage: &str, fields: &[(&str, String)]) {
+    let mut line = format!("RESULT stage={stage}");
+    for (k, v) in fields {
+        line.push_str(&format!(" {k}={v}"));
     }
+    line.push_str(&format!(" peak_mb={:.0}", peak_memory_mb()));
+    println!("{line}");
+}
+
+fn shifted(q: &[Triplet], s: &[Triplet], sigma: f64) -> Vec<Triplet> {
+    q.iter().copied().chain(s.iter().map(|&(i, j, v)| (i, j, -sigma * v))).collect()
+}
+
+fn cholesky_seconds(q: &[Triplet], s: &[Triplet], n: usize, solves: usize) -> (f64, f64, usize) {
+    let t = Instant::now();
+    let a = SparseMatrix::from_triplets(n, &shifted(q, s, -1.0)).expect("matrix");
+    let f = SparseCholesky::factor(&a).expect("Cholesky");
+    let factor = t.elapsed().as_secs_f64();
+    let mut b = vec![1.0; n];
+    let t = Instant::now();
+    for _ in 0..solves {
+        f.solve_in_place(&mut b);
+    }
+    (factor, t.elapsed().as_secs_f64(), f.factor_nnz())
+}
+
+fn write_mtx(name: &str, n: usize, t: &[Triplet]) -> std::path::PathBuf {
+    let path = out_dir().join(name);
+    std::fs::write(&path, SparseMatrix::from_triplets(n, t).expect("matrix").to_matrix_market()).expect("write");
+    path
+}
+
+fn run_stage(stage: &str) {
+    let options = SliceOptions::default();
+    match stage {
+        "export" => {
+            let surface = big();
+            let full = JacobiOperator::new(&surface, 0.0).expect("full");
+            write_mtx("full_Q.mtx", full.dim(), &full.q);
+            write_mtx("full_S.mtx", full.dim(), &full.s);
+            let normal = assemble_normal_operator(&surface, 0.0).expect("normal");
+            write_mtx("normal_Q.mtx", normal.dim(), &normal.q);
+            write_mtx("normal_S.mtx", normal.dim(), &normal.s);
+            let small = JacobiOperator::new(&catenoid(40, 27), 0.0).expect("dense case");
+            write_mtx("dense_Q.mtx", small.dim(), &small.q);
+            write_mtx("dense_S.mtx", small.dim(), &small.s);
+            emit(stage, &[("interior", full.interior.len().to_string()), ("full_dim", full.dim().to_string())]);
+        }
+        "full-cholesky" => {
+            let full = JacobiOperator::new(&big(), 0.0).expect("full");
+            let (factor, _, nnz) = cholesky_seconds(&full.q, &full.s, full.dim(), 0);
+            emit(stage, &[("seconds", format!("{factor:.3}")), ("factor_nnz", nnz.to_string())]);
+        }
+        "full-l0-index" => {
+            let full = JacobiOperator::new(&big(), 0.0).expect("full");
+            let t = Instant::now();
+            let pencil = SymmetricPencil::from_triplets(full.dim(), &full.q, &full.s).expect("pencil");
+            drop(full);
+            let w = eigenpairs_in_window(&pencil, -1.0, -INDEX_EPSILON, &options).expect("λ₀");
+            let secs = t.elapsed().as_secs_f64();
+            emit(
+                stage,
+                &[
+                    ("seconds", format!("{secs:.3}")),
+                    ("lambda0", format!("{:.10}", w.pairs.values.first().copied().unwrap_or(f64::NAN))),
+                    ("index", w.upper.below.to_string()),
+                    ("certified", w.certified.to_string()),
+                    ("factor_nnz", pencil.factor_nnz().to_string()),
+                ],
+            );
+        }
+        "normal-cholesky40" => {
+            let normal = assemble_normal_operator(&big(), 0.0).expect("normal");
+            let (factor, solves, nnz) = cholesky_seconds(&normal.q, &normal.s, normal.dim(), 40);
+            emit(stage, &[("seconds", format!("{:.3}", factor + solves)), ("factor_nnz", nnz.to_string())]);
+        }
+        "normal-20" => {
+            let normal = assemble_normal_operator(&big(), 0.0).expect("normal");
+            let t = Instant::now();
+            let pencil = SymmetricPencil::from_triplets(normal.dim(), &normal.q, &normal.s).expect("pencil");
+            drop(normal);
+            let r = lowest_eigenpairs_above(&pencil, -1.0, 20, &options).expect("20 lowest");
+            let secs = t.elapsed().as_secs_f64();
+            let v = &r.pairs.values;
+            emit(
+                stage,
+                &[
+                    ("seconds", format!("{secs:.3}")),
+                    ("count", v.len().to_string()),
+                    ("certified", r.certified.to_string()),
+                    ("lambda0", format!("{:.10}", v[0])),
+                    ("lambda19", format!("{:.10}", v[19.min(v.len() - 1)])),
+                    ("factor_nnz", pencil.factor_nnz().to_string()),
+                ],
+            );
+        }
+        "full-normal20" => {
+            let t = Instant::now();
+            let pencil = JacobiPencil::new(&big(), 0.0, OperatorChoice::Full).expect("pencil");
+            let assembly = t.elapsed().as_secs_f64();
+            let t = Instant::now();
+            let below = pencil.window(-1.0, -INDEX_EPSILON, &options).expect("λ₀");
+            // The tangential spectrum is not a cluster at 0 on these meshes: it fills [0, ∞) densely
+            // (7 399 of the 2n tangential eigenvalues lie in [0, 0.5) at 112 × 60), so the normal
+            // eigenpairs above λ₀ are embedded in it. Certified counts by inertia show how many
+            // full-operator eigenvalues lie below each shift (one LBLᵀ each, no eigensolve).
+            let mut counts = Vec::new();
+            for sigma in [0.5, 1.0, 2.0, 3.5] {
+                let c = pencil.pencil.count_below(sigma).expect("count").0;
+                counts.push(format!("{sigma}:{}{}", c.below, if c.certified { "" } else { "?" }));
+            }
+            let secs = t.elapsed().as_secs_f64();
+            emit(
+                stage,
+                &[
+                    ("seconds", format!("{secs:.3}")),
+                    ("assembly", format!("{assembly:.3}")),
+                    ("lambda0", format!("{:.10}", below.values.first().copied().unwrap_or(f64::NAN))),
+                    (
+                        "lambda0_normal_fraction",
+                        format!("{:.4}", below.normal_fractions.first().copied().unwrap_or(f64::NAN)),
+                    ),
+                    ("certified", below.certified.to_string()),
+                    ("counts", counts.join(",")),
+                ],
+            );
+        }
+        "dense" => {
+            let small = JacobiOperator::new(&catenoid(40, 27), 0.0).expect("dense case");
+            let n = small.dim();
+            let (q, s) = (dense_from_triplets(n, &small.q), dense_from_triplets(n, &small.s));
+            let t = Instant::now();
+            let e = generalized_eigen_dense(&q, &s).expect("dense");
+            emit(
+                stage,
+                &[
+                    ("seconds", format!("{:.3}", t.elapsed().as_secs_f64())),
+                    ("dim", n.to_string()),
+                    ("lambda0", format!("{:.12}", e.values[0])),
+                ],
+            );
+        }
+        other => panic!("unknown BENCH_STAGE {other}"),
+    }
+}
+
+/// Runs one stage in a fresh process; returns its RESULT fields.
+fn spawn(stage: &str) -> std::collections::BTreeMap<String, String> {
+    let exe = std::env::current_exe().expect("bench executable");
+    let out = Command::new(exe).env("BENCH_STAGE", stage).output().expect("stage process");
+    let text = String::from_utf8_lossy(&out.stdout);
+    if !out.status.success() {
+        panic!("stage {stage} failed: {}\n{}", text, String::from_utf8_lossy(&out.stderr));
+    }
+    parse_result(&text)
+}
+
+fn parse_result(text: &str) -> std::collections::BTreeMap<String, String> {
+    text.lines()
+        .filter(|l| l.starts_with("RESULT"))
+        .flat_map(|l| l.split_whitespace().skip(1))
+        .filter_map(|kv| kv.split_once('=').map(|(k, v)| (k.to_string(), v.to_string())))
+        .collect()
+}
+
+/// Runs a Python peer script; `None` (with a message) when Python/scipy is missing. The OpenBLAS
+/// tuning variables of this machine are unset for the peer only.
+fn python(script: &str, args: &[String]) -> Option<std::collections::BTreeMap<String, String>> {
+    let python = std::env::var("PYTHON").unwrap_or_else(|_| "python3".into());
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../bench").join(script);
+    let out = Command::new(&python)
+        .arg(&path)
+        .args(args)
+        .env_remove("OPENBLAS_CORETYPE")
+        .env_remove("OPENBLAS_L2_SIZE")
+        .output();
+    match out {
+        Ok(o) if o.status.success() => Some(parse_result(&String::from_utf8_lossy(&o.stdout))),
+        Ok(o) => {
+            println!("  ({script} unavailable: {})", String::from_utf8_lossy(&o.stderr).lines().last().unwrap_or(""));
+            None
+        }
+        Err(e) => {
+            println!("  ({script} unavailable: {python}: {e})");
+            None
+        }
+    }
+}
+
+fn num(m: &std::collections::BTreeMap<String, String>, k: &str) -> f64 {
+    m.get(k).and_then(|v| v.parse().ok()).unwrap_or(f64::NAN)
 }
 
 fn main() {
-    let k = 20;
-    let sigma = -1.0;
-    // 448 meridians × 226 rings: 448 × 224 = 100 352 interior vertices, 301 056 unknowns.
-    let meridians = env_usize("BENCH_MERIDIANS", 448);
-    let rings = env_usize("BENCH_RINGS", 226);
-    let surface = discrete_catenoid(&DiscreteCatenoidParams::symmetric(meridians, rings, 1.91, 1.0).expect("params"))
-        .expect("catenoid");
-
-    let t = Instant::now();
-    let full = JacobiOperator::new(&surface, 0.0).expect("assembly");
+    if let Ok(stage) = std::env::var("BENCH_STAGE") {
+        run_stage(&stage);
+        return;
+    }
+    let dir = out_dir();
+    let p = |name: &str| dir.join(name).display().to_string();
+    let export = spawn("export");
     println!(
-        "assembly (Q^a + S, {} interior vertices, {} unknowns): {:.2} s, peak {:.0} MB",
-        full.interior.len(),
-        full.dim(),
-        t.elapsed().as_secs_f64(),
-        peak_memory_mb()
+        "catenoid: {} interior vertices, full operator {} unknowns (matrices in {})",
+        export["interior"],
+        export["full_dim"],
+        dir.display()
     );
-    let t = Instant::now();
-    let normal = NormalJacobiOperator::from_full(&full);
-    println!("normal-only projection: {:.2} s", t.elapsed().as_secs_f64());
+    let chol = spawn("full-cholesky");
+    let ours = spawn("full-l0-index");
+    let scipy1 = python("scipy_eigsh.py", &[p("full_Q.mtx"), p("full_S.mtx"), "-1".into(), "1".into()]);
+    let nchol = spawn("normal-cholesky40");
+    let n20 = spawn("normal-20");
+    let scipy20 = python("scipy_eigsh.py", &[p("normal_Q.mtx"), p("normal_S.mtx"), "-1".into(), "20".into()]);
+    let fnormal = spawn("full-normal20");
+    let dense = spawn("dense");
+    let lapack = python("scipy_dense_eigh.py", &[p("dense_Q.mtx"), p("dense_S.mtx")]);
 
-    let (normal_secs, _) = sparse_stage("normal", &normal.q, &normal.s, normal.dim(), sigma, k);
-    scipy_baseline("normal", &normal.q, &normal.s, normal.dim(), sigma, k, normal_secs);
-    if std::env::var("BENCH_FULL_EIGEN").is_ok() {
-        let (full_secs, _) = sparse_stage("full", &full.q, &full.s, full.dim(), sigma, k);
-        scipy_baseline("full", &full.q, &full.s, full.dim(), sigma, k, full_secs);
-    } else {
-        // The 20 eigenpairs nearest σ = −1 of the full operator are λ₀ and 19 members of the
-        // tangential cluster near 0 (spacing ~1e-5 at this size): slow for any Krylov method. Measured at
-        // 112 × 60 (19 488 unknowns): ours 116 s, scipy eigsh 641 s. Set BENCH_FULL_EIGEN=1 to run it here.
-        let t = Instant::now();
-        let shifted: Vec<Triplet> =
-            full.q.iter().copied().chain(full.s.iter().map(|&(i, j, v)| (i, j, -sigma * v))).collect();
-        let a = SparseMatrix::from_triplets(full.dim(), &shifted).expect("matrix");
-        drop(shifted);
-        let build = t.elapsed().as_secs_f64();
-        let t = Instant::now();
-        let f = ShiftedFactor::factor(&a).expect("factor");
+    let row = |what: &str, ours: &std::collections::BTreeMap<String, String>, base: f64, base_name: &str| {
+        let t = num(ours, "seconds");
         println!(
-            "full: n = {}, nnz(Q − σS) = {}, build {build:.2} s, {} factor {:.2} s, peak {:.0} MB (eigenpairs: BENCH_FULL_EIGEN=1)",
-            full.dim(),
-            a.nnz(),
-            f.kind(),
-            t.elapsed().as_secs_f64(),
-            peak_memory_mb()
+            "| {what} | {t:.2} s | {base_name} {base:.2} s | ratio ours/base {:.2} | peak {} MB |",
+            t / base,
+            ours.get("peak_mb").map(String::as_str).unwrap_or("?")
+        );
+    };
+    println!("| stage | polycmc | baseline (same run) | ratio | peak memory |");
+    println!("|---|---|---|---|---|");
+    row("1. full λ₀ + certified index", &ours, num(&chol, "seconds"), "one Cholesky of Q + S");
+    if let Some(s) = &scipy1 {
+        println!(
+            "|   vs scipy eigsh(k=1, σ=−1) | | scipy {:.2} s | scipy/ours {:.1} | |",
+            num(s, "seconds"),
+            num(s, "seconds") / num(&ours, "seconds")
         );
     }
-    drop(full);
-
-    // Dense path: 40 meridians × 27 rings = 1000 interior vertices, 3000 × 3000.
-    let small =
-        discrete_catenoid(&DiscreteCatenoidParams::symmetric(40, 27, 1.91, 1.0).expect("params")).expect("mesh");
-    let op = JacobiOperator::new(&small, 0.0).expect("assembly");
-    let t = Instant::now();
-    let dense = op.dense_spectrum().expect("dense");
-    let dense_secs = t.elapsed().as_secs_f64();
-    let t = Instant::now();
-    let sparse = op.spectrum_near(sigma, k, &LanczosOptions::default()).expect("sparse");
-    let sparse_secs = t.elapsed().as_secs_f64();
-    let max_diff = sparse
-        .values
-        .iter()
-        .map(|v| dense.values.iter().map(|d| (d - v).abs()).fold(f64::INFINITY, f64::min))
-        .fold(0.0, f64::max);
     println!(
-        "dense {}×{}: all eigenpairs {dense_secs:.2} s; sparse 20 nearest σ {sparse_secs:.3} s (ratio dense/sparse {:.1}); \
-         max |λ_sparse − λ_dense| = {max_diff:.1e}; peak {:.0} MB",
-        op.dim(),
-        op.dim(),
-        dense_secs / sparse_secs,
-        peak_memory_mb()
+        "|   λ₀ = {}, index = {} (certified {}), factor nnz {} vs Cholesky {} | | | | Cholesky peak {} MB |",
+        ours["lambda0"], ours["index"], ours["certified"], ours["factor_nnz"], chol["factor_nnz"], chol["peak_mb"]
     );
+    row("2. normal-only 20 lowest (certified)", &n20, num(&nchol, "seconds"), "Cholesky + 40 solves");
+    if let Some(s) = &scipy20 {
+        println!(
+            "|   vs scipy eigsh(k=20, σ=−1) | | scipy {:.2} s | scipy/ours {:.1} | |",
+            num(s, "seconds"),
+            num(s, "seconds") / num(&n20, "seconds")
+        );
+    }
+    println!(
+        "|   {} pairs, certified {}, λ₀ = {}, λ₁₉ = {} | | | | Cholesky+40 peak {} MB |",
+        n20["count"], n20["certified"], n20["lambda0"], n20["lambda19"], nchol["peak_mb"]
+    );
+    println!(
+        "| 3. full: λ₀ (window) + 4 certified counts | {:.2} s (+ assembly {} s) | | | peak {} MB |",
+        num(&fnormal, "seconds"),
+        fnormal["assembly"],
+        fnormal["peak_mb"]
+    );
+    println!(
+        "|   λ₀ = {} (normal fraction {}, certified {}); #{{λ < σ}} (σ:count, ? = uncertain): {} | | | | |",
+        fnormal["lambda0"], fnormal["lambda0_normal_fraction"], fnormal["certified"], fnormal["counts"]
+    );
+    match &lapack {
+        Some(l) => row(
+            &format!("5. dense {0}×{0} all eigenpairs", dense["dim"]),
+            &dense,
+            num(l, "seconds"),
+            "LAPACK dsygvd (scipy.linalg.eigh)",
+        ),
+        None => println!("| 5. dense {} | {} s | (LAPACK peer missing) | | |", dense["dim"], dense["seconds"]),
+    }
 }

@@ -127,19 +127,15 @@ pub(crate) fn largest_eigenpairs(
                     e[(i, last + j)] = r[(i, j)];
                 }
             }
+            // Early exit: a Rayleigh–Ritz check after every block (len × len, cheap next to a solve).
+            if basis.len >= want + p && rayleigh_ritz(&h, &e, basis.len, want, options.tolerance)?.converged {
+                break;
+            }
         }
         let len = basis.len;
-        let (theta, y) = symmetric_eigen(h.as_ref().submatrix(0, 0, len, len))?;
-        // Descending θ (ties by index, deterministic).
-        let mut order: Vec<usize> = (0..len).collect();
-        order.sort_by(|&a, &b| theta[b].total_cmp(&theta[a]).then(a.cmp(&b)));
-        let ey = {
-            let mut ey = Mat::<f64>::zeros(p, len);
-            matmul(ey.as_mut(), Accum::Replace, e.as_ref().subcols(0, len), y.as_ref(), 1.0, Par::Seq);
-            ey
-        };
-        let residual = |i: usize| (0..p).map(|r| ey[(r, i)] * ey[(r, i)]).sum::<f64>().sqrt();
-        let converged = order[..want].iter().all(|&i| residual(i) <= options.tolerance * theta[i].abs());
+        let RayleighRitz { theta, y, order, residuals, ey, converged } =
+            rayleigh_ritz(&h, &e, len, want, options.tolerance)?;
+        let residual = |i: usize| residuals[i];
         let keep = if converged { want } else { (want + (m - want) / 2).min(len - 1).max(want) };
         let chosen = &order[..keep];
         let mut ys = Mat::<f64>::zeros(len, keep);
@@ -170,6 +166,30 @@ pub(crate) fn largest_eigenpairs(
         method: "block Krylov–Schur",
         detail: format!("{want} eigenpairs after {} restarts (basis {m}, block {p})", options.max_restarts),
     })
+}
+
+/// Ritz pairs of the first `len` columns: θ, Y, the order by descending θ, residuals ‖E y‖.
+struct RayleighRitz {
+    theta: Vec<f64>,
+    y: Mat<f64>,
+    order: Vec<usize>,
+    residuals: Vec<f64>,
+    /// E Y: the coupling of the Ritz vectors to the next block.
+    ey: Mat<f64>,
+    converged: bool,
+}
+
+fn rayleigh_ritz(h: &Mat<f64>, e: &Mat<f64>, len: usize, want: usize, tolerance: f64) -> Result<RayleighRitz> {
+    let p = e.nrows();
+    let (theta, y) = symmetric_eigen(h.as_ref().submatrix(0, 0, len, len))?;
+    // Descending θ (ties by index, deterministic).
+    let mut order: Vec<usize> = (0..len).collect();
+    order.sort_by(|&a, &b| theta[b].total_cmp(&theta[a]).then(a.cmp(&b)));
+    let mut ey = Mat::<f64>::zeros(p, len);
+    matmul(ey.as_mut(), Accum::Replace, e.as_ref().subcols(0, len), y.as_ref(), 1.0, Par::Seq);
+    let residuals: Vec<f64> = (0..len).map(|i| (0..p).map(|r| ey[(r, i)] * ey[(r, i)]).sum::<f64>().sqrt()).collect();
+    let converged = order[..want.min(len)].iter().all(|&i| residuals[i] <= tolerance * theta[i].abs());
+    Ok(RayleighRitz { theta, y, order, residuals, ey, converged })
 }
 
 /// The first `len` columns of `v` (n × capacity, column-major) are S-orthonormal.

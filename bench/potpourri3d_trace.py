@@ -3,7 +3,9 @@
 
 Same setup as geom/benches/geodesics.rs: a torus R = 3, r = 1 with 384 x 130 quads split along
 the (i, j)-(i+1, j+1) diagonal (99 840 faces), traces of 3 and 20 mean edge lengths from random
-face points in random tangent directions, one core. Prints traces per second.
+face points in random tangent directions, one core. Prints, per length, the time per call, the
+per-call overhead of the binding (the same calls with a zero-length trace) and their difference,
+the core time: `RESULT edges=<e> per_call_us=<t> overhead_us=<o> core_us=<t - o>`.
 
     pip install potpourri3d numpy && python3 bench/potpourri3d_trace.py
 """
@@ -42,19 +44,30 @@ def main():
     for edges, n in [(3, 30000), (20, 10000)]:
         faces = rng.integers(0, len(F), n)
         bary = rng.dirichlet([1, 1, 1], n)
-        t0 = time.perf_counter()
-        for f, b in zip(faces, bary):
+        # Inputs prepared outside the timed loops (unit tangent directions in each face's plane).
+        dirs = []
+        for f in faces:
             p = V[F[f]]
             e1, e2 = p[1] - p[0], p[2] - p[0]
-            nrm = np.cross(e1, e2)
             x = e1 / np.linalg.norm(e1)
-            y = np.cross(nrm, x)
+            y = np.cross(np.cross(e1, e2), x)
             y /= np.linalg.norm(y)
             phi = rng.uniform(0, 2 * math.pi)
-            d = (math.cos(phi) * x + math.sin(phi) * y) * edges * mean_edge
-            tracer.trace_geodesic_from_face(int(f), b, d)
-        dt = time.perf_counter() - t0
-        print(f"{edges:>3} edge lengths: {n / dt:10.0f} traces/s (potpourri3d / geometry-central)")
+            dirs.append(math.cos(phi) * x + math.sin(phi) * y)
+        calls = [(int(f), b, d) for f, b, d in zip(faces, bary, dirs)]
+        zero = np.zeros(3)
+        # Per-call overhead of the Python binding: the same calls with a zero-length trace.
+        t0 = time.perf_counter()
+        for f, b, _ in calls:
+            tracer.trace_geodesic_from_face(f, b, zero)
+        overhead = (time.perf_counter() - t0) / n
+        scale = edges * mean_edge
+        t0 = time.perf_counter()
+        for f, b, d in calls:
+            tracer.trace_geodesic_from_face(f, b, d * scale)
+        per_call = (time.perf_counter() - t0) / n
+        core = per_call - overhead
+        print(f"RESULT edges={edges} per_call_us={per_call * 1e6:.3f} overhead_us={overhead * 1e6:.3f} core_us={core * 1e6:.3f}")
 
 
 if __name__ == "__main__":

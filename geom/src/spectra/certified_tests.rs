@@ -127,6 +127,10 @@ fn window_matches_dense_including_double_eigenvalues() {
     }
 }
 
+/// (name, Q, S, n, dense spectrum, lo, k).
+type Run<'a> =
+    (&'a str, &'a [crate::operators::Triplet], &'a [crate::operators::Triplet], usize, EigenPairs, f64, usize);
+
 /// Lowest eigenpairs above a shift: the normal-only catenoid from below its spectrum (λ₀ < 0 and
 /// the double m = 1, 2 modes), the full square just above its 392-fold zero (the thesis' 2.022,
 /// 5.094, 5.148, …), and the full catenoid above −1 (λ₀ and the lowest tangential ones); with block
@@ -137,7 +141,7 @@ fn lowest_above_matches_dense() {
     let cat = catenoid();
     let sq = square();
     let normal = NormalJacobiOperator::from_full(&cat);
-    let runs: Vec<(&str, &[crate::operators::Triplet], &[crate::operators::Triplet], usize, EigenPairs, f64, usize)> = vec![
+    let runs: Vec<Run> = vec![
         ("catenoid normal", &normal.q, &normal.s, normal.dim(), normal.dense_spectrum().unwrap(), -1.0, 8),
         ("square full", &sq.q, &sq.s, sq.dim(), sq.dense_spectrum().unwrap(), 1e-3, 6),
         ("catenoid full", &cat.q, &cat.s, cat.dim(), cat.dense_spectrum().unwrap(), -1.0, 5),

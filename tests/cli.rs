@@ -83,7 +83,7 @@ fn strict_parsing_names_file_line_column_and_key() {
             "rejected",
             "name = \"a\"\nkind = \"topology\"\n[params]\nsurface = \"klein\"\n",
             "4:1",
-            "unknown surface `klein`",
+            "unknown variant `klein`, expected one of `square`",
         ),
         (
             "zip_lengths",

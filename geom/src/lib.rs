@@ -21,6 +21,7 @@ pub mod hodge;
 pub mod io;
 pub mod linalg;
 pub mod mesh;
+pub mod minimal;
 pub mod operators;
 pub mod s3;
 pub mod spectra;

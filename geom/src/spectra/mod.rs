@@ -7,6 +7,7 @@ mod diagnostics;
 mod jacobi_operator;
 mod normal_operator;
 mod smooth_catenoid;
+mod smooth_cylinder;
 mod smooth_rectangle;
 mod sturm_liouville;
 
@@ -15,7 +16,10 @@ pub use diagnostics::{index_of, normal_fraction, NORMAL_THRESHOLD};
 pub use jacobi_operator::JacobiOperator;
 pub use normal_operator::NormalJacobiOperator;
 pub use smooth_catenoid::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode};
+pub use smooth_cylinder::{cylinder_eigenvalue_list, cylinder_eigenvalues, CylinderMode};
 pub use smooth_rectangle::{rectangle_eigenvalues, rectangle_eigenvalues_numeric, RectangleMode};
 pub use sturm_liouville::{chebyshev_eigenvalues, shooting_eigenvalues, SturmLiouville};
+#[cfg(test)]
+mod cylinder_tests;
 #[cfg(test)]
 mod tests;

@@ -6,6 +6,7 @@ mod compute;
 mod diagnostics;
 mod jacobi_operator;
 mod normal_operator;
+mod planar_reference;
 mod smooth_catenoid;
 mod smooth_cylinder;
 mod smooth_rectangle;
@@ -15,11 +16,14 @@ pub use compute::{compute_spectrum, ComputedSpectrum, OperatorChoice, SolverChoi
 pub use diagnostics::{index_of, normal_fraction, NORMAL_THRESHOLD};
 pub use jacobi_operator::JacobiOperator;
 pub use normal_operator::NormalJacobiOperator;
+pub use planar_reference::planar_jacobi_spectrum;
 pub use smooth_catenoid::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode};
 pub use smooth_cylinder::{cylinder_eigenvalue_list, cylinder_eigenvalues, CylinderMode};
 pub use smooth_rectangle::{rectangle_eigenvalues, rectangle_eigenvalues_numeric, RectangleMode};
 pub use sturm_liouville::{chebyshev_eigenvalues, shooting_eigenvalues, SturmLiouville};
 #[cfg(test)]
 mod cylinder_tests;
+#[cfg(test)]
+mod enneper_tests;
 #[cfg(test)]
 mod tests;

@@ -1,0 +1,69 @@
+//! Smooth reference spectra for minimal surfaces given by Weierstrass data (not in the thesis): in
+//! the conformal parameter w the Jacobi operator is L = Λ⁻²(−Δ₀ − V) with V = 8|g′|²/(1 + |g|²)²
+//! and Λ² the conformal factor (derivation in [`crate::surfaces::WeierstrassData`]), so the
+//! Dirichlet eigenvalues of L on X(Ω) are those of the planar weighted problem
+//!
+//! ```text
+//! −Δ₀ φ − V φ = μ Λ² φ  in Ω,   φ = 0 on ∂Ω,
+//! ```
+//!
+//! solved here by P1 finite elements on a triangulation of Ω: (K − M_V) φ = μ M_Λ φ with the flat
+//! cotan stiffness K (eq. 3.6 on the planar mesh) and the weighted mass matrices
+//! ∫ V φ_i φ_j, ∫ Λ² φ_i φ_j by the edge-midpoint rule (exact for quadratics, so the quadrature
+//! error is O(h²) like the P1 error). Eigenvalues converge at O(h²) from the planar mesh alone —
+//! independent of any discrete surface in ℝ³.
+
+use crate::error::{GeomError, Result};
+use crate::geometry::IntrinsicGeometry;
+use crate::linalg::{shift_invert_eigen, LanczosOptions};
+use crate::operators::{cotan_stiffness_triplets, InteriorVertices, Triplet};
+use crate::surfaces::{ParameterDomain, WeierstrassData};
+
+/// The lowest `count` Dirichlet eigenvalues μ of −Δ₀ − V = μ Λ² on `domain`, ascending.
+pub fn planar_jacobi_spectrum(data: WeierstrassData, domain: &ParameterDomain, count: usize) -> Result<Vec<f64>> {
+    data.validate()?;
+    crate::error::require_at_least("count", count, 1)?;
+    let flat = domain.flat_surface()?;
+    let interior = InteriorVertices::of(&flat.mesh);
+    if interior.len() < count {
+        return Err(GeomError::InvalidParameter {
+            name: "count",
+            value: count.to_string(),
+            reason: format!("the domain mesh has only {} interior vertices", interior.len()),
+        });
+    }
+    let geometry = IntrinsicGeometry::from_positions(&flat.mesh, &flat.positions)?;
+    let restrict = |(i, j, w): Triplet| Some((interior.index[i]?, interior.index[j]?, w));
+    let mut q: Vec<Triplet> =
+        cotan_stiffness_triplets(&flat.mesh, &geometry).into_iter().filter_map(restrict).collect();
+    let mut s = Vec::new();
+    let (mut max_v, mut min_weight) = (0.0f64, f64::INFINITY);
+    for face in &domain.faces {
+        let w = face.map(|v| domain.points[v]);
+        let area = 0.5 * ((w[1] - w[0]).conj() * (w[2] - w[0])).im.abs();
+        for e in 0..3 {
+            // Midpoint of the edge opposite corner e: basis values ½ at the edge's ends, 0 at e.
+            let (a, b) = ((e + 1) % 3, (e + 2) % 3);
+            let m = 0.5 * (w[a] + w[b]);
+            let (v, weight) = (data.jacobi_potential(m), data.conformal_factor(m));
+            if !(v.is_finite() && weight.is_finite() && weight > 0.0) {
+                return Err(GeomError::NonFinite {
+                    what: "Weierstrass data on the domain (an end inside?)",
+                    index: face[a],
+                });
+            }
+            max_v = max_v.max(v);
+            min_weight = min_weight.min(weight);
+            for (i, j) in [(a, a), (a, b), (b, a), (b, b)] {
+                let (Some(ri), Some(rj)) = (interior.index[face[i]], interior.index[face[j]]) else { continue };
+                let basis = 0.25 * area / 3.0;
+                q.push((ri, rj, -v * basis));
+                s.push((ri, rj, weight * basis));
+            }
+        }
+    }
+    // σ below the spectrum (K ≥ 0 and V ≤ max V·Λ²/min Λ²), so Q − σS is positive definite.
+    let sigma = -max_v / min_weight - 1.0;
+    let pairs = shift_invert_eigen(&q, &s, interior.len(), sigma, count, &LanczosOptions::default())?;
+    Ok(pairs.values)
+}

@@ -34,14 +34,7 @@ pub struct CmcFit {
 impl CmcFit {
     /// Fits H to the interior vertices of `surface`.
     pub fn of(surface: &Surface) -> Result<Self> {
-        let interior = InteriorVertices::of(&surface.mesh);
-        if interior.is_empty() {
-            return Err(GeomError::InvalidParameter {
-                name: "surface",
-                value: format!("{} vertices", surface.mesh.vertex_count()),
-                reason: "has no interior vertex".into(),
-            });
-        }
+        let interior = free_vertices(surface)?;
         if let Some(i) = surface.positions.iter().position(|p| !p.is_finite()) {
             return Err(GeomError::NonFinite { what: "positions", index: i });
         }
@@ -66,6 +59,19 @@ impl CmcFit {
         let v = volume_gradient(&surface.mesh, &surface.positions);
         interior.vertices.iter().map(|&p| (a[p] - h * v[p]).length()).fold(0.0, f64::max)
     }
+}
+
+/// The interior vertices of `surface`, an error if there is none (nothing to vary or fit).
+pub(crate) fn free_vertices(surface: &Surface) -> Result<InteriorVertices> {
+    let interior = InteriorVertices::of(&surface.mesh);
+    if interior.is_empty() {
+        return Err(GeomError::InvalidParameter {
+            name: "surface",
+            value: format!("{} vertices", surface.mesh.vertex_count()),
+            reason: "has no interior vertex".into(),
+        });
+    }
+    Ok(interior)
 }
 
 /// Diameter of the axis-aligned bounding box of `points` (0 for an empty set).

@@ -29,7 +29,7 @@
 
 use glam::DVec3;
 
-use super::cmc_fit::bounding_diameter;
+use super::cmc_fit::{bounding_diameter, free_vertices};
 use crate::error::{GeomError, Result};
 use crate::geometry::embedded::vertex_normals_angle_weighted;
 use crate::linalg::{ShiftedFactor, SparseMatrix};
@@ -83,14 +83,7 @@ pub fn normal_gauge_critical_point(
         });
     }
     crate::error::require_positive("tolerance", options.tolerance)?;
-    let interior = InteriorVertices::of(&start.mesh);
-    if interior.is_empty() {
-        return Err(GeomError::InvalidParameter {
-            name: "surface",
-            value: format!("{} vertices", start.mesh.vertex_count()),
-            reason: "has no interior vertex to move".into(),
-        });
-    }
+    let interior = free_vertices(start)?;
     let all_normals = vertex_normals_angle_weighted(&start.mesh, &start.positions);
     let gauge = Gauge {
         start,

@@ -85,3 +85,19 @@ fn discrete_enneper_converges_to_planar_reference() {
         assert!(e16 < bound, "μ{i}: {} vs {}", d16[i], reference[i]);
     }
 }
+
+/// Bad input is a typed error: non-finite H, a surface without interior vertex, an n-noid with
+/// n < 2, an end (w = 1 for the trinoid) on the domain, more eigenvalues than unknowns.
+#[test]
+fn gallery_inputs_are_validated() {
+    let s = weierstrass_surface(WeierstrassData::Enneper, &ParameterDomain::disk(0.5, 2, 6).unwrap()).unwrap();
+    assert!(normal_gauge_critical_point(&s, f64::NAN, &NewtonOptions::default()).is_err());
+    let single = crate::surfaces::Surface::new(s.positions[..3].to_vec(), vec![[0, 1, 2]]).unwrap();
+    assert!(normal_gauge_critical_point(&single, 0.0, &NewtonOptions::default()).is_err());
+    assert!(CmcFit::of(&single).is_err());
+    let unit = ParameterDomain::disk(1.0, 2, 6).unwrap();
+    assert!(weierstrass_surface(WeierstrassData::JorgeMeeks { ends: 1 }, &unit).is_err());
+    assert!(weierstrass_surface(WeierstrassData::JorgeMeeks { ends: 3 }, &unit).is_err());
+    assert!(planar_jacobi_spectrum(WeierstrassData::JorgeMeeks { ends: 3 }, &unit, 1).is_err());
+    assert!(planar_jacobi_spectrum(WeierstrassData::Enneper, &unit, 100).is_err());
+}

@@ -157,6 +157,11 @@ const GAUSS_LEGENDRE_8: [(f64, f64); 8] = [
 /// has a pole (end) at a vertex or a vertex maps to a non-finite point.
 pub fn weierstrass_surface(data: WeierstrassData, domain: &ParameterDomain) -> Result<Surface> {
     data.validate()?;
+    if let Some(i) =
+        domain.points.iter().position(|&w| data.form(w).iter().any(|c| !(c.re.is_finite() && c.im.is_finite())))
+    {
+        return Err(GeomError::NonFinite { what: "Weierstrass form (vertex at an end)", index: i });
+    }
     let positions: Vec<DVec3> = domain.points.iter().map(|&w| data.point(w)).collect();
     if let Some(i) = positions.iter().position(|p| !p.is_finite()) {
         return Err(GeomError::NonFinite { what: "Weierstrass point (vertex at an end?)", index: i });

@@ -23,6 +23,9 @@ use crate::surfaces::{ParameterDomain, WeierstrassData};
 pub fn planar_jacobi_spectrum(data: WeierstrassData, domain: &ParameterDomain, count: usize) -> Result<Vec<f64>> {
     data.validate()?;
     crate::error::require_at_least("count", count, 1)?;
+    if let Some(i) = domain.points.iter().position(|&w| !data.conformal_factor(w).is_finite()) {
+        return Err(GeomError::NonFinite { what: "Weierstrass data at a domain vertex (an end?)", index: i });
+    }
     let flat = domain.flat_surface()?;
     let interior = InteriorVertices::of(&flat.mesh);
     if interior.len() < count {

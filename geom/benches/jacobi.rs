@@ -16,8 +16,8 @@
 use std::process::Command;
 use std::time::Instant;
 
+use geom::linalg::Triplet;
 use geom::linalg::{shift_invert_eigen, LanczosOptions, ShiftedFactor, SparseMatrix};
-use geom::operators::Triplet;
 use geom::spectra::{JacobiOperator, NormalJacobiOperator};
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
 

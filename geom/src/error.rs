@@ -6,7 +6,7 @@ use thiserror::Error;
 /// Errors raised by mesh construction, validation, surface generators and solvers.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum GeomError {
-    /// A typed parameter is outside its admissible range.
+    /// A caller-supplied typed parameter is outside its admissible range.
     #[error("invalid parameter `{name}` = {value}: {reason}")]
     InvalidParameter { name: &'static str, value: String, reason: String },
 
@@ -57,6 +57,19 @@ pub enum GeomError {
     /// An iterative method stopped before reaching its tolerance.
     #[error("{method} did not converge: {detail}")]
     NotConverged { method: &'static str, detail: String },
+
+    /// A spanning-tree integration did not reach every element: the mesh has several components.
+    #[error("the mesh is not connected: {element} {index} is not reached from the root")]
+    NotConnected { element: &'static str, index: usize },
+
+    /// A computed configuration degenerates (an internal failure of a construction, not an
+    /// out-of-range input value), e.g. symmetry planes that do not meet.
+    #[error("degenerate {what}: {reason}")]
+    Degenerate { what: &'static str, reason: String },
+
+    /// A root search was started on an interval whose end values have the same sign.
+    #[error("no sign change on [{a}, {b}]: f(a) = {fa:e}, f(b) = {fb:e}")]
+    NoSignChange { a: f64, b: f64, fa: f64, fb: f64 },
 
     /// A linear-algebra operation failed (e.g. a matrix that should be positive definite is not).
     #[error("linear algebra: {0}")]

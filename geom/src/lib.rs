@@ -28,5 +28,5 @@ pub mod surfaces;
 pub mod waves;
 
 pub use error::{GeomError, Result};
+pub use mesh::Surface;
 pub use mesh::SurfaceMesh;
-pub use surfaces::Surface;

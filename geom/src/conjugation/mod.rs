@@ -1,20 +1,28 @@
 //! Discrete conjugation: the Euclidean id* of discrete minimal surfaces (Thm 103, non-conforming
 //! at edge midpoints) and the conjugation of discrete harmonic maps into S³ to discrete CMC
-//! surfaces in ℝ³ (Def. 135, Thm 137), with the O,C-TO period (notes §5) and the reflection group
+//! surfaces in ℝ³ (Def. 135, Thm 137), with the O,C-TO period (§5.6) and the reflection group
 //! that extends a fundamental patch to a cube cell.
 
+mod catenoid_patch;
 mod euclidean;
 mod octo;
+mod pentagon;
 mod period;
+mod polygon_patch;
 mod reflection;
 mod root_bracket;
 mod spherical;
 
+pub use catenoid_patch::half_catenoid;
 pub use euclidean::{conjugate_conforming, conjugate_nonconforming, ConformingConjugate, NonConformingConjugate};
 pub use octo::{
     evaluate_octo, octo_patch_mesh, octo_period_per_step, solve_octo_root, OctoEvaluation, OctoRoot, OctoSetup,
 };
+pub use pentagon::{pentagon_mesh, THESIS_PENTAGON_SIZES};
 pub use period::{arc_planes, conjugate_corner_angles, octo_period, ArcPlane, OctoPeriod};
+pub use polygon_patch::{
+    quadrilateral_polygon_mesh, triangle_polygon_mesh, BoundaryLabel, ContourPatch, PlanarPolygonMesh,
+};
 pub use reflection::{reflect_patch, reflection_group};
 pub use root_bracket::{brent_root, BracketedRoot};
 pub use spherical::{conjugate_s3, SphericalConjugate};
@@ -24,16 +32,10 @@ mod tests;
 
 /// The values reached by integrating along a spanning tree; an unreached element (vertex, edge or
 /// face `what` i) means the mesh is not connected.
-fn all_reached(values: Vec<Option<glam::DVec3>>, what: &str) -> crate::error::Result<Vec<glam::DVec3>> {
+fn all_reached(values: Vec<Option<glam::DVec3>>, what: &'static str) -> crate::error::Result<Vec<glam::DVec3>> {
     values
         .into_iter()
         .enumerate()
-        .map(|(i, v)| {
-            v.ok_or(crate::error::GeomError::InvalidParameter {
-                name: "mesh",
-                value: format!("{what} {i}"),
-                reason: "the mesh is not connected".into(),
-            })
-        })
+        .map(|(i, v)| v.ok_or(crate::error::GeomError::NotConnected { element: what, index: i }))
         .collect()
 }

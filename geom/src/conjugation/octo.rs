@@ -8,10 +8,10 @@ use glam::DVec3;
 use super::period::{arc_planes, conjugate_corner_angles, octo_period, ArcPlane, OctoPeriod};
 use super::root_bracket::brent_root;
 use super::spherical::{conjugate_s3, SphericalConjugate};
+use super::{pentagon_mesh, BoundaryLabel, ContourPatch, PlanarPolygonMesh};
 use crate::error::{GeomError, Result};
 use crate::harmonic::{pinkall_polthier_s3, HarmonicOptions, StepLog};
 use crate::s3::{close_octo_contour, Branch, SphericalContour};
-use crate::surfaces::{pentagon_mesh, ContourPatch, PlanarPolygonMesh};
 
 /// Fixed data of an O,C-TO computation.
 #[derive(Debug, Clone)]
@@ -188,9 +188,9 @@ pub fn octo_patch_mesh(eval: &OctoEvaluation) -> (Vec<DVec3>, Vec<[usize; 3]>) {
     let project = |x: DVec3, p: &ArcPlane| x - (x.dot(p.normal) - p.height) * p.normal;
     let centre = |v: usize, mean: DVec3| -> DVec3 {
         match patch.labels[v] {
-            crate::surfaces::BoundaryLabel::Interior => mean,
-            crate::surfaces::BoundaryLabel::Side(k, _) => project(mean, &planes[k]),
-            crate::surfaces::BoundaryLabel::Corner(k) => {
+            BoundaryLabel::Interior => mean,
+            BoundaryLabel::Side(k, _) => project(mean, &planes[k]),
+            BoundaryLabel::Corner(k) => {
                 let (a, b) = (&planes[(k + n - 1) % n], &planes[k]);
                 // alternate projections converge to the intersection line; 60 rounds suffice for
                 // the angles ≥ π/4 here (contraction cos²(π/4) = ½ per round).

@@ -1,16 +1,18 @@
-//! Symmetry planes of a conjugate patch (Thm 141 (3)) and the O,C-TO period (notes §5).
+//! Symmetry planes of a conjugate patch (Thm 141 (3)) and the O,C-TO period (thesis §5.6).
 //!
 //! Boundary arc k of the contour has Lie direction v_k; its conjugate boundary points lie in a
 //! plane ⟨X, v_k⟩ = h_k. For the O,C-TO pentagon the planes of arcs 1, 3, 5 meet in the cube
 //! centre O*; δ2 = h2 − ⟨O*, v2⟩ is the height of the handle top, δ4 = h4 − ⟨O*, v4⟩ that of the
 //! outer plane (v2 = v4); period := sign(δ4)(δ2 − δ4), cube half-size a := |δ4|. The period is
-//! invariant under X* ↦ −X* (global sign of the conjugation) and under translations.
+//! invariant under X* ↦ −X* (global sign of the conjugation) and under translations. Its sign is
+//! the thesis' (§5.6): negative when the top of the handle is below the outer symmetry plane, zero
+//! when it lies in it. Since H = 1, a is the dimensionless mean curvature H·a.
 
 use glam::{DMat3, DVec3};
 
 use super::spherical::SphericalConjugate;
+use super::{BoundaryLabel, ContourPatch};
 use crate::error::{GeomError, Result};
-use crate::surfaces::ContourPatch;
 
 /// The fitted symmetry plane of the conjugate of one contour arc.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -34,10 +36,9 @@ pub fn arc_planes(patch: &ContourPatch, conjugate: &SphericalConjugate) -> Resul
     for (e, p) in conjugate.boundary_points.iter().enumerate() {
         if let Some(p) = p {
             let [a, b] = patch.mesh.edge_vertices(e);
-            let k = patch.boundary_edge_arc(a, b).ok_or(GeomError::InvalidParameter {
-                name: "patch",
-                value: format!("edge {e} = ({a}, {b})"),
-                reason: "boundary edge does not lie on one contour arc".into(),
+            let k = patch.boundary_edge_arc(a, b).ok_or(GeomError::Degenerate {
+                what: "patch",
+                reason: format!("edge {e} = ({a}, {b}): boundary edge does not lie on one contour arc"),
             })?;
             values[k].push(p.dot(patch.contour.arcs[k].direction));
         }
@@ -46,10 +47,9 @@ pub fn arc_planes(patch: &ContourPatch, conjugate: &SphericalConjugate) -> Resul
         .map(|k| {
             let v = &values[k];
             if v.is_empty() {
-                return Err(GeomError::InvalidParameter {
-                    name: "patch",
-                    value: format!("arc {}", k + 1),
-                    reason: "no boundary edge on this arc".into(),
+                return Err(GeomError::Degenerate {
+                    what: "patch",
+                    reason: format!("arc {}: no boundary edge on this arc", k + 1),
                 });
             }
             let height = v.iter().sum::<f64>() / v.len() as f64;
@@ -59,7 +59,7 @@ pub fn arc_planes(patch: &ContourPatch, conjugate: &SphericalConjugate) -> Resul
         .collect()
 }
 
-/// The O,C-TO period quantities (notes §5).
+/// The O,C-TO period quantities (module doc).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OctoPeriod {
     /// Cube centre O*: ⟨O*, v_k⟩ = h_k for k = 1, 3, 5.
@@ -90,10 +90,9 @@ pub fn octo_period(planes: &[ArcPlane]) -> Result<OctoPeriod> {
     let m = DMat3::from_cols(planes[0].normal, planes[2].normal, planes[4].normal).transpose();
     let det = m.determinant();
     if !(det.abs() > 1e-12) {
-        return Err(GeomError::InvalidParameter {
-            name: "planes",
-            value: format!("det = {det}"),
-            reason: "the planes of arcs 1, 3, 5 do not meet in one point".into(),
+        return Err(GeomError::Degenerate {
+            what: "symmetry planes",
+            reason: format!("det = {det}: the planes of arcs 1, 3, 5 do not meet in one point"),
         });
     }
     let centre = m.inverse() * DVec3::new(planes[0].height, planes[2].height, planes[4].height);
@@ -127,23 +126,20 @@ pub fn conjugate_corner_angles(
     let mesh = &patch.mesh;
     (0..n)
         .map(|k| {
-            let corner = patch.labels.iter().position(|l| *l == crate::surfaces::BoundaryLabel::Corner(k)).ok_or(
-                GeomError::InvalidParameter {
-                    name: "patch",
-                    value: format!("corner {k}"),
-                    reason: "missing corner vertex".into(),
-                },
-            )?;
+            let corner = patch
+                .labels
+                .iter()
+                .position(|l| *l == BoundaryLabel::Corner(k))
+                .ok_or(GeomError::Degenerate { what: "patch", reason: format!("corner {k}: missing corner vertex") })?;
             let out_edge = mesh.he_edge(mesh.vertex_halfedge(corner)); // boundary edge leaving the corner: arc k
             let last = mesh.outgoing(corner).last().unwrap_or(mesh.vertex_halfedge(corner));
             let in_edge = mesh.he_edge(mesh.prev(last)); // boundary edge arriving: arc k−1
             let (mk, mk1) = match (conjugate.boundary_points[out_edge], conjugate.boundary_points[in_edge]) {
                 (Some(a), Some(b)) => (a, b),
                 _ => {
-                    return Err(GeomError::InvalidParameter {
-                        name: "patch",
-                        value: format!("corner {k}"),
-                        reason: "corner edges are not boundary edges".into(),
+                    return Err(GeomError::Degenerate {
+                        what: "patch",
+                        reason: format!("corner {k}: corner edges are not boundary edges"),
                     })
                 }
             };
@@ -151,10 +147,9 @@ pub fn conjugate_corner_angles(
             let line = pa.normal.cross(pb.normal);
             let l = line.length();
             if !(l > 1e-12) {
-                return Err(GeomError::InvalidParameter {
-                    name: "planes",
-                    value: format!("corner {k}"),
-                    reason: "adjacent symmetry planes are parallel".into(),
+                return Err(GeomError::Degenerate {
+                    what: "symmetry planes",
+                    reason: format!("corner {k}: adjacent symmetry planes are parallel"),
                 });
             }
             let line = line / l;

@@ -35,11 +35,7 @@ pub fn brent_root(
         return Ok(BracketedRoot { x: b, value: fb, evaluations });
     }
     if fa.signum() == fb.signum() {
-        return Err(GeomError::InvalidParameter {
-            name: "bracket",
-            value: format!("[{a}, {b}]"),
-            reason: format!("no sign change: f({a}) = {fa:e}, f({b}) = {fb:e}"),
-        });
+        return Err(GeomError::NoSignChange { a, b, fa, fb });
     }
     let (mut c, mut fc) = (a, fa);
     let mut d = b - a;

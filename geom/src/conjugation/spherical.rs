@@ -5,7 +5,8 @@
 //! *dF(w₁) = −P⁻¹ cot α π_P(Q − P) on the mid-perpendiculars and Im(P⁻¹Q) = P⁻¹ π_P(Q − P)
 //! (Lemma 134). Going around an interior vertex p the differences sum to P⁻¹ Σ w π_P(Q − P),
 //! so the dual 1-form is closed exactly where the balancing condition (5.7) holds.
-//! Boundary edges get conjugate points X*(m_pq) = X*(T) − ½ cot α_T Im(P⁻¹Q) (notes §4).
+//! Boundary edges get conjugate points X*(m_pq) = X*(T) − ½ cot α_T Im(P⁻¹Q) (the
+//! edge formula above closed off at the boundary edge's midpoint with the one triangle T it has).
 
 use std::collections::VecDeque;
 

@@ -7,11 +7,9 @@ use crate::harmonic::{
     balancing_residuals_s3, domain_weights, euclidean_gradient, pinkall_polthier_euclidean, pinkall_polthier_s3,
     EuclideanConstraint, HarmonicOptions,
 };
+use crate::mesh::Surface;
 use crate::s3::{clifford_quadrilateral, lawson_quadrilateral, octant_triangle, Branch};
-use crate::surfaces::{
-    catenoid_annulus, icosahedron, octahedron, quadrilateral_polygon_mesh, rectangle_grid, tetrahedron,
-    triangle_polygon_mesh, ContourPatch, DiagonalPattern, Surface,
-};
+use crate::surfaces::{catenoid_annulus, icosahedron, octahedron, rectangle_grid, tetrahedron, DiagonalPattern};
 
 fn on_s3(s: &Surface) -> Vec<DVec4> {
     s.positions.iter().map(|p| p.extend(0.0)).collect()
@@ -118,7 +116,7 @@ fn conjugating_a_flat_mesh_twice_gives_minus_m() {
 /// multiple of the residual.
 #[test]
 fn discrete_catenoid_conjugates_to_a_helicoid() {
-    let (s, cons) = crate::surfaces::half_catenoid(0.8, 12, 6).unwrap();
+    let (s, cons) = super::half_catenoid(0.8, 12, 6).unwrap();
     let pp = pinkall_polthier_euclidean(&s.mesh, &cons, &s.positions, 600, HarmonicOptions::default()).unwrap();
     let m = &pp.image;
     let w = domain_weights(&s.mesh, m).unwrap();
@@ -248,7 +246,8 @@ fn lawson_quadrilateral_conjugates_to_hexagonal_planes() {
 }
 
 /// Small O,C-TO contours (l1 = 0.03, 105 triangles, 10 steps): the period-free handle ratio t* of
-/// both branches is near the minimal surface's ≈ 0.208 (notes §1; measured 0.2015 and 0.2172, the
+/// both branches is near the minimal surface's ≈ 0.208 (public data on Schoen's minimal O,C-TO,
+/// K. Brakke's `octoadj`: t ≈ 0.208, a ≈ 1.634·l1 at the period-free point; measured 0.2015 and 0.2172, the
 /// O(l1) splitting of the two branches), and a/l1 near 1.634 (measured 1.639, 1.658). Every
 /// evaluation also passes the Thm 141 plane and corner-angle checks inside `evaluate_octo`.
 #[test]

@@ -16,8 +16,8 @@ use glam::{DVec2, DVec3};
 
 use crate::error::{GeomError, Result};
 use crate::geometry::IntrinsicGeometry;
+use crate::mesh::Surface;
 use crate::mesh::{FaceId, HalfedgeId, SurfaceMesh, VertexId};
-use crate::surfaces::Surface;
 
 /// A polyhedral surface prepared for intrinsic tracing: connectivity, metric, face charts and
 /// vertex angle coordinates. Positions are kept only to report ambient points.
@@ -107,7 +107,7 @@ impl FaceCharts {
     /// Unit vector of half-edge `h` in the chart of its face.
     #[inline]
     pub fn halfedge_direction(&self, h: HalfedgeId) -> DVec2 {
-        let (f, i) = (h / 3, h % 3);
+        let (f, i) = (self.mesh.he_face(h), self.mesh.he_corner(h));
         (self.layout[f][(i + 1) % 3] - self.layout[f][i]).normalize()
     }
 
@@ -189,8 +189,8 @@ impl FaceCharts {
 }
 
 fn face_layout(mesh: &SurfaceMesh, geometry: &IntrinsicGeometry, f: FaceId) -> [DVec2; 3] {
-    let l0 = geometry.length(mesh.he_edge(3 * f));
-    let l2 = geometry.length(mesh.he_edge(3 * f + 2));
+    let l0 = geometry.length(mesh.he_edge(mesh.face_halfedge(f, 0)));
+    let l2 = geometry.length(mesh.he_edge(mesh.face_halfedge(f, 2)));
     let a0 = geometry.corner_angles[f][0];
     let (s, c) = a0.sin_cos();
     [DVec2::ZERO, DVec2::new(l0, 0.0), DVec2::new(l2 * c, l2 * s)]

@@ -304,9 +304,9 @@ pub(crate) fn chart_direction_in(s: &FaceCharts, from: usize, d: DVec2, to: usiz
         return Ok(d);
     }
     for i in 0..3 {
-        let h = 3 * from + i;
+        let h = s.mesh.face_halfedge(from, i);
         if let Some(t) = s.mesh.twin(h) {
-            if t / 3 == to {
+            if s.mesh.he_face(t) == to {
                 return Ok(s.unfold_direction(h, t, d));
             }
         }

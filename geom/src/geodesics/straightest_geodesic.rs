@@ -285,12 +285,16 @@ fn initial_state(s: &FaceCharts, start: &TangentVector) -> std::result::Result<S
     match (start.point, start.direction) {
         (SurfacePoint::Vertex(v), Direction::Vertex { angle }) => {
             let (h, psi) = s.sector(v, angle);
-            let (face, c) = (h / 3, h % 3);
+            let (face, c) = (s.mesh.he_face(h), s.mesh.he_corner(h));
             Ok(State { face, p: s.chart(face)[c], d: s.direction_in_sector(h, psi), loc: Loc::Corner(c) })
         }
         (SurfacePoint::Edge { halfedge, t }, Direction::Face { face, dir }) => {
-            let (h, t) = if halfedge / 3 == face { (halfedge, t) } else { (s.mesh.twin(halfedge).unwrap(), 1.0 - t) };
-            let (i, chart) = (h % 3, s.chart(face));
+            let (h, t) = if s.mesh.he_face(halfedge) == face {
+                (halfedge, t)
+            } else {
+                (s.mesh.twin(halfedge).unwrap(), 1.0 - t)
+            };
+            let (i, chart) = (s.mesh.he_corner(h), s.chart(face));
             let p = chart[i].lerp(chart[(i + 1) % 3], t);
             let d = dir.normalize();
             let e = chart[(i + 1) % 3] - chart[i];
@@ -299,7 +303,7 @@ fn initial_state(s: &FaceCharts, start: &TangentVector) -> std::result::Result<S
             }
             // Pointing out of `face`: continue in the neighbour (unfolded), or stop on the boundary.
             let twin = s.mesh.twin(h).ok_or(StopReason::BoundaryEdge { halfedge: h })?;
-            let (g, j) = (twin / 3, twin % 3);
+            let (g, j) = (s.mesh.he_face(twin), s.mesh.he_corner(twin));
             let cg = s.chart(g);
             Ok(State {
                 face: g,
@@ -369,7 +373,7 @@ fn across_edge(
     opts: &TraceOptions,
     out: &mut GeodesicTrace,
 ) -> std::result::Result<State, StopReason> {
-    let h = 3 * st.face + k;
+    let h = s.mesh.face_halfedge(st.face, k);
     let Some(twin) = s.mesh.twin(h) else {
         out.end_chart = (st.face, hit, st.d);
         out.end = TangentVector {
@@ -385,7 +389,7 @@ fn across_edge(
         out.events.push(TraceEvent::CrossEdge { halfedge: h, t: u, s: travelled });
         out.points.push(SurfacePoint::Edge { halfedge: h, t: u });
     }
-    let (g, j) = (twin / 3, twin % 3);
+    let (g, j) = (s.mesh.he_face(twin), s.mesh.he_corner(twin));
     let cg = s.chart(g);
     Ok(State {
         face: g,
@@ -405,7 +409,7 @@ fn through_vertex(
     out: &mut GeodesicTrace,
 ) -> std::result::Result<State, StopReason> {
     let v = s.mesh.face(st.face)[c];
-    let h = 3 * st.face + c;
+    let h = s.mesh.face_halfedge(st.face, c);
     let back = s.angle_of_direction(h, -st.d);
     let theta = s.total_angle(v);
     if opts.record {
@@ -433,7 +437,7 @@ fn through_vertex(
         out.events.push(TraceEvent::ThroughVertex { vertex: v, back_angle: back, out_angle, s: travelled });
     }
     let (h2, psi) = s.sector(v, out_angle);
-    let (g, c2) = (h2 / 3, h2 % 3);
+    let (g, c2) = (s.mesh.he_face(h2), s.mesh.he_corner(h2));
     Ok(State { face: g, p: s.chart(g)[c2], d: s.direction_in_sector(h2, psi), loc: Loc::Corner(c2) })
 }
 
@@ -551,14 +555,14 @@ fn develop_target(s: &FaceCharts, tr: &GeodesicTrace, to: SurfacePoint) -> Optio
             }
             SurfacePoint::Face { face, bary } if face == seg.face => Some(s.chart_point(face, bary)),
             SurfacePoint::Edge { halfedge, t } => {
-                let h = if halfedge / 3 == seg.face {
+                let h = if s.mesh.he_face(halfedge) == seg.face {
                     Some((halfedge, t))
                 } else {
-                    s.mesh.twin(halfedge).filter(|tw| tw / 3 == seg.face).map(|tw| (tw, 1.0 - t))
+                    s.mesh.twin(halfedge).filter(|&tw| s.mesh.he_face(tw) == seg.face).map(|tw| (tw, 1.0 - t))
                 };
                 h.map(|(h, t)| {
                     let c = s.chart(seg.face);
-                    c[h % 3].lerp(c[(h % 3 + 1) % 3], t)
+                    c[s.mesh.he_corner(h)].lerp(c[(s.mesh.he_corner(h) + 1) % 3], t)
                 })
             }
             _ => None,
@@ -579,7 +583,7 @@ impl TangentVector {
             SurfacePoint::Vertex(v) => {
                 let mut best = (f64::NEG_INFINITY, 0.0);
                 for h in s.fan(v) {
-                    let d = ambient_to_chart(s, h / 3, dir);
+                    let d = ambient_to_chart(s, s.mesh.he_face(h), dir);
                     let e = s.halfedge_direction(h);
                     let psi = e.perp_dot(d).atan2(e.dot(d));
                     let a = s.geometry.tail_angle(h);

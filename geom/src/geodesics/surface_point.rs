@@ -92,10 +92,10 @@ impl SurfacePoint {
         match *self {
             SurfacePoint::Vertex(v) => {
                 let h = s.mesh.vertex_halfedge(v);
-                (h / 3, s.chart(h / 3)[h % 3])
+                (s.mesh.he_face(h), s.chart(s.mesh.he_face(h))[s.mesh.he_corner(h)])
             }
             SurfacePoint::Edge { halfedge, t } => {
-                let (f, i) = (halfedge / 3, halfedge % 3);
+                let (f, i) = (s.mesh.he_face(halfedge), s.mesh.he_corner(halfedge));
                 let c = s.chart(f);
                 (f, c[i].lerp(c[(i + 1) % 3], t))
             }

@@ -88,7 +88,7 @@ impl TangentVector {
         match self.point {
             SurfacePoint::Face { face: f, .. } => f == face,
             SurfacePoint::Edge { halfedge, .. } => {
-                halfedge / 3 == face || s.mesh.twin(halfedge).is_some_and(|t| t / 3 == face)
+                s.mesh.he_face(halfedge) == face || s.mesh.twin(halfedge).is_some_and(|t| s.mesh.he_face(t) == face)
             }
             SurfacePoint::Vertex(v) => s.mesh.face(face).contains(&v),
         }

@@ -1,8 +1,9 @@
 use glam::{DVec3, DVec4};
 
 use super::*;
+use crate::conjugation::{quadrilateral_polygon_mesh, ContourPatch};
 use crate::s3::clifford_quadrilateral;
-use crate::surfaces::{quadrilateral_polygon_mesh, rectangle_grid, ContourPatch, DiagonalPattern};
+use crate::surfaces::{rectangle_grid, DiagonalPattern};
 
 /// Example 60: on a planar domain linear maps are discrete harmonic, so the Dirichlet solution
 /// with linear boundary values is that linear map (to the CG tolerance); E_D = ½∫|∇u|² exactly.
@@ -95,8 +96,8 @@ fn s3_harmonic_maps_and_pinkall_polthier_monotonicity() {
 /// minimizer is symmetric under w ↦ −w), and they stay exactly in it.
 #[test]
 fn great_sphere_constraint_matches_the_symmetric_free_solution() {
+    use crate::conjugation::triangle_polygon_mesh;
     use crate::s3::octant_triangle;
-    use crate::surfaces::triangle_polygon_mesh;
     let patch = ContourPatch::place(&triangle_polygon_mesh(6).unwrap(), &octant_triangle().unwrap()).unwrap();
     let w = domain_weights(&patch.mesh, &patch.positions).unwrap();
     // perturb the interior inside the great S² (w = 0)

@@ -10,8 +10,8 @@ use std::collections::HashMap;
 use glam::DVec3;
 
 use crate::error::{GeomError, Result};
+use crate::mesh::Surface;
 use crate::mesh::VertexId;
-use crate::surfaces::Surface;
 
 /// Index of a triangle (root or descendant) of a hierarchy.
 pub type NodeId = usize;

@@ -22,9 +22,10 @@ use super::face_field::{cogradient, gradient, FaceField};
 use crate::error::{GeomError, Result};
 use crate::geometry::embedded::face_area_vector;
 use crate::geometry::IntrinsicGeometry;
+use crate::linalg::Triplet;
 use crate::linalg::{SparseLu, SparseMatrix};
 use crate::mesh::SurfaceMesh;
-use crate::operators::{cotan_stiffness_triplets, Triplet};
+use crate::operators::cotan_stiffness_triplets;
 
 /// Function space of the divergence-free potential w.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]

@@ -6,8 +6,9 @@ use glam::DVec3;
 
 use super::*;
 use crate::geometry::IntrinsicGeometry;
+use crate::mesh::Surface;
 use crate::operators::cotan_stiffness_triplets;
-use crate::surfaces::{self, DiagonalPattern, Surface};
+use crate::surfaces::{self, DiagonalPattern};
 
 fn lcg(seed: &mut u64) -> f64 {
     *seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);

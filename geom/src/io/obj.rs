@@ -5,7 +5,7 @@ use std::io::BufReader;
 use glam::DVec3;
 
 use crate::error::{GeomError, Result};
-use crate::surfaces::Surface;
+use crate::mesh::Surface;
 
 /// Parses OBJ text into one triangle surface (all objects merged). Faces must be triangles; the
 /// connectivity is validated like any other mesh (manifold, oriented, no degenerate faces).

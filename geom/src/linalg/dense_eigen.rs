@@ -11,8 +11,8 @@ use faer::linalg::triangular_solve::{solve_lower_triangular_in_place, solve_uppe
 use faer::{Mat, Par};
 
 use super::EigenPairs;
+use super::Triplet;
 use crate::error::{GeomError, Result};
-use crate::operators::Triplet;
 
 /// Dense n × n matrix from triplets (duplicates summed).
 pub fn dense_from_triplets(n: usize, triplets: &[Triplet]) -> Mat<f64> {

@@ -16,9 +16,9 @@ use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigen
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 
+use super::Triplet;
 use super::{EigenPairs, ShiftedFactor, SparseMatrix};
 use crate::error::{GeomError, Result};
-use crate::operators::Triplet;
 
 /// Controls of [`shift_invert_eigen`].
 #[derive(Debug, Clone, Copy, PartialEq)]

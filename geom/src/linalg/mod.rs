@@ -19,6 +19,9 @@ pub use dense_eigen::{dense_from_triplets, generalized_eigen_dense};
 pub use lanczos::{shift_invert_eigen, LanczosOptions};
 pub use sparse::{ShiftedFactor, SparseCholesky, SparseLu, SparseMatrix};
 
+/// A sparse matrix entry (row, column, value); duplicates are to be summed.
+pub type Triplet = (usize, usize, f64);
+
 /// Eigenpairs of Q x = λ S x, sorted by increasing λ; the vectors are S-orthonormal
 /// (xᵢᵀ S xⱼ = δᵢⱼ).
 #[derive(Debug, Clone, PartialEq)]

@@ -6,8 +6,8 @@ use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, NumericLu, Symbolic
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side};
 
+use super::Triplet;
 use crate::error::{GeomError, Result};
-use crate::operators::Triplet;
 
 /// A square sparse matrix in compressed sparse column form.
 #[derive(Debug, Clone)]

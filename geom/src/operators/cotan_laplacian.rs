@@ -3,10 +3,8 @@
 //! L_pq = −½(cot α + cot β) and L_pp = −Σ_q L_pq.
 
 use crate::geometry::IntrinsicGeometry;
+use crate::linalg::Triplet;
 use crate::mesh::SurfaceMesh;
-
-/// A sparse matrix entry (row, column, value); duplicates are to be summed.
-pub type Triplet = (usize, usize, f64);
 
 /// Cotan stiffness L over all vertices as triplets, one diagonal entry per vertex first (in vertex
 /// order) and then two symmetric off-diagonal entries per edge (in edge order).

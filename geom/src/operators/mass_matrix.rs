@@ -2,9 +2,9 @@
 //! ∫_T ψ_p² = area T/6 and ∫_T ψ_p ψ_q = area T/12, so S_jj = Σ_{T∋p_j} area T/6 · I₃ and
 //! S_ij = Σ_{T∋p_i,p_j} area T/12 · I₃, restricted to interior vertices.
 
-use super::interior_dofs::InteriorVertices;
-use super::Triplet;
+use super::interior_vertices::InteriorVertices;
 use crate::geometry::IntrinsicGeometry;
+use crate::linalg::Triplet;
 use crate::mesh::SurfaceMesh;
 
 /// Scalar n × n mass matrix M over the interior vertices (the S of Lemma 156 is M ⊗ I₃).

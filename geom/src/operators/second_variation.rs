@@ -18,9 +18,9 @@
 
 use glam::{DMat3, DVec3};
 
-use super::interior_dofs::InteriorVertices;
-use super::Triplet;
+use super::interior_vertices::InteriorVertices;
 use crate::geometry::embedded::face_points;
+use crate::linalg::Triplet;
 use crate::mesh::SurfaceMesh;
 
 /// The cross-product matrix [a]ₓ with [a]ₓ b = a × b.
@@ -138,7 +138,7 @@ mod tests {
     use crate::surfaces::{rectangle_grid, DiagonalPattern};
 
     /// A randomly perturbed, non-planar grid with interior vertices of several valences.
-    fn perturbed_grid() -> crate::surfaces::Surface {
+    fn perturbed_grid() -> crate::mesh::Surface {
         let mut s = rectangle_grid(1.0, 1.0, 4, 4, DiagonalPattern::Alternating).unwrap();
         let mut seed = 12345u64;
         for p in s.positions.iter_mut() {

@@ -2,7 +2,7 @@
 
 use glam::DVec3;
 
-use super::Triplet;
+use crate::linalg::Triplet;
 
 /// xorshift64* in [−1, 1]³ — deterministic, no dependency.
 pub fn random_vec(seed: &mut u64) -> DVec3 {

@@ -1,9 +1,22 @@
 //! Geodesic polygons in S³ from Lie-algebra directions and lengths, and the closing solve of the
-//! O,C-TO pentagon (notes octo-contour.md §2; thesis §5.5, Remark 115).
+//! O,C-TO pentagon (thesis §5.5–5.6, Remark 115, Fig. 5.8–5.9).
 //!
 //! Arc k is γ_k(s) = p_k·exp(s v_k), p_{k+1} = γ_k(l_k). The left-translated tangent is v_k all
 //! along the arc, so the interior angle at the corner between arcs k and k+1 is π − ∠(v_k, v_{k+1})
 //! (left multiplication is an isometry of ℝ⁴). The contour closes iff ∏_k exp(l_k v_k) = 1.
+//!
+//! The O,C-TO pentagon (derived here; the thesis defers its data to its reference [86]): the
+//! fundamental patch lies in the 1/48 orthoscheme of the cube [−1,1]³ with corners O = 0 (cube
+//! centre), F = (0,−1,0), E = (0,−1,−1), V = (1,−1,−1); its five arcs lie in the mirror planes
+//! a1: x = 0, a2: y = −1 (handle top), a3: x + z = 0, a4: y = −1 (outer arc), a5: y = z. By
+//! Remark 115 the contour angles are the dihedral angles of adjacent planes (π/2 except π/4 at
+//! (a4,a5)), and since the conjugate of an arc with left-translated velocity v is a symmetry line
+//! in a plane with normal v (Thm 141), the Lie direction of arc k is the normal d_k of its mirror
+//! plane, up to one sign σ = ±1 for the whole contour (the two sides of the CMC family, Fig. 5.11).
+//! Gauss–Bonnet: a geodesic pentagon with these angles has ∫K = −3π/4, and 48 copies give
+//! −36π = 4π(1 − g), genus 10. With l1 and the handle ratio t = l2/l1 fixed, closing is 3 real
+//! equations in (l3, l4, l5), solved by Newton from the Euclidean-limit polygon
+//! (√2 l1, (1 − t) l1, √2 l1).
 
 use std::f64::consts::{FRAC_1_SQRT_2, PI};
 
@@ -100,10 +113,10 @@ impl SphericalContour {
 }
 
 /// Interior angles of the O,C-TO pentagon at corners 1..5 (corner k starts arc k): (a5,a1) π/2,
-/// (a1,a2) π/2, (a2,a3) π/2, (a3,a4) π/2, (a4,a5) π/4 (notes §1).
+/// (a1,a2) π/2, (a2,a3) π/2, (a3,a4) π/2, (a4,a5) π/4 (Remark 115: the dihedral angles of the mirror planes).
 pub const OCTO_ANGLES: [f64; 5] = [PI / 2.0, PI / 2.0, PI / 2.0, PI / 2.0, PI / 4.0];
 
-/// Side of the CMC family: the Lie directions are v_k = σ d_k with σ = +1 or −1 (notes §2).
+/// Side of the CMC family (Fig. 5.11): the Lie directions are v_k = σ d_k with σ = +1 or −1.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Branch {
     /// σ = +1.
@@ -135,7 +148,7 @@ impl Branch {
 }
 
 /// The mirror normals d1 = i, d2 = j, d3 = −(i+k)/√2, d4 = j, d5 = (−j+k)/√2 of the planes
-/// x = 0, y = −1, x + z = 0, y = −1, y = z times σ (notes §1–2).
+/// x = 0, y = −1, x + z = 0, y = −1, y = z times σ (see the module doc).
 pub fn octo_directions(branch: Branch) -> [DVec3; 5] {
     let s = branch.sign();
     [

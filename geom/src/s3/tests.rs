@@ -17,7 +17,7 @@ fn hamilton_product_identities() {
     assert!((qmul(e, qconj(e)) - ONE).length() < 1e-15);
 }
 
-/// The O,C-TO contour closes to < 1e-14 on both branches, with the notes' corner angles, and
+/// The O,C-TO contour closes to < 1e-14 on both branches, with the corner angles of Remark 115 (module doc of `contour`), and
 /// tends to the Euclidean polygon (√2 l1, (1−t) l1, √2 l1) as l1 → 0 (relative deviation O(l1)).
 #[test]
 fn octo_contour_closes_on_both_branches() {
@@ -51,7 +51,7 @@ fn bad_octo_parameters_are_rejected() {
 
 /// The test contours are closed, have the stated angles, and the Clifford one lies on the torus.
 #[test]
-fn test_contours_have_their_angles() {
+fn known_contours_have_their_angles() {
     let o = octant_triangle().unwrap();
     assert!(o.closing_residual() < 1e-15);
     assert!(o.corner_angles().iter().all(|a| (a - FRAC_PI_2).abs() < 1e-15));

@@ -5,7 +5,7 @@ use super::jacobi_operator::JacobiOperator;
 use super::normal_operator::NormalJacobiOperator;
 use crate::error::{GeomError, Result};
 use crate::linalg::{EigenPairs, LanczosOptions};
-use crate::surfaces::Surface;
+use crate::mesh::Surface;
 
 /// Which operator to diagonalize.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -8,9 +8,10 @@ use super::diagnostics::normal_fraction;
 use crate::error::{GeomError, Result};
 use crate::geometry::embedded::vertex_normals_angle_weighted;
 use crate::geometry::IntrinsicGeometry;
+use crate::linalg::Triplet;
 use crate::linalg::{dense_from_triplets, generalized_eigen_dense, shift_invert_eigen, EigenPairs, LanczosOptions};
-use crate::operators::{mass_matrix_triplets, second_variation_triplets, InteriorVertices, Triplet};
-use crate::surfaces::Surface;
+use crate::mesh::Surface;
+use crate::operators::{mass_matrix_triplets, second_variation_triplets, InteriorVertices};
 
 /// Q and S of a surface over its interior vertices, with the vertex normals used by diagnostics.
 #[derive(Debug, Clone)]

@@ -10,9 +10,10 @@ use glam::DVec3;
 
 use super::jacobi_operator::JacobiOperator;
 use crate::error::Result;
+use crate::linalg::Triplet;
 use crate::linalg::{dense_from_triplets, generalized_eigen_dense, shift_invert_eigen, EigenPairs, LanczosOptions};
-use crate::operators::{InteriorVertices, Triplet};
-use crate::surfaces::Surface;
+use crate::mesh::Surface;
+use crate::operators::InteriorVertices;
 
 /// The n × n normal-variation pencil over the interior vertices.
 #[derive(Debug, Clone)]

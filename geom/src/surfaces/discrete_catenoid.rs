@@ -11,8 +11,8 @@ use std::f64::consts::TAU;
 
 use glam::DVec3;
 
-use super::Surface;
 use crate::error::{require_at_least, require_positive, GeomError, Result};
+use crate::mesh::Surface;
 
 /// Parameters of Thm 107's catenoid portion with `rings` horizontal vertex rings.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -2,8 +2,8 @@
 
 use glam::DVec3;
 
-use super::Surface;
 use crate::error::{require_at_least, require_positive, Result};
+use crate::mesh::Surface;
 
 /// How each grid square is cut into triangles.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -2,8 +2,8 @@
 
 use glam::DVec3;
 
-use super::Surface;
 use crate::error::Result;
+use crate::mesh::Surface;
 
 /// Regular tetrahedron with vertices on the unit sphere.
 pub fn tetrahedron() -> Result<Surface> {

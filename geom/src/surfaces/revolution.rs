@@ -4,8 +4,8 @@ use std::f64::consts::TAU;
 
 use glam::DVec3;
 
-use super::Surface;
 use crate::error::{require_at_least, require_positive, GeomError, Result};
+use crate::mesh::Surface;
 
 /// Triangulated (u, v) grid with `nu` columns around a closed u-loop and `nv` rows; `wrap_v`
 /// closes the v direction too (torus). Vertex (i, j) has index `j·nu + i`. Each quad

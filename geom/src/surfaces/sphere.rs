@@ -5,8 +5,9 @@ use std::collections::HashMap;
 
 use glam::DVec3;
 
-use super::{icosahedron, Surface};
+use super::icosahedron;
 use crate::error::{require_positive, GeomError, Result};
+use crate::mesh::Surface;
 
 /// Icosphere of the given `radius` after `level` midpoint subdivisions (20·4^level faces).
 pub fn icosphere(radius: f64, level: usize) -> Result<Surface> {

@@ -166,12 +166,21 @@ pub struct DistanceCircles {
     pub first_self_hit_point: Option<DVec3>,
     /// First time the signed front stretch of a regular link crossed zero (a conjugate point).
     pub first_conjugate: Option<f64>,
-    /// Branch vertices with their branch times.
-    pub branch_vertices: Vec<(VertexId, f64)>,
-    /// Origin index of each branch vertex.
-    pub branch_origin: Vec<u32>,
-    /// Back angle (direction towards the parent sheet's origin) at each branch vertex.
-    pub branch_back: Vec<f64>,
+    /// Branch vertices in order of creation.
+    pub branches: Vec<BranchVertex>,
+}
+
+/// A vertex of positive curvature where the front branched: a new sheet of geodesics starts there.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BranchVertex {
+    /// The vertex.
+    pub vertex: VertexId,
+    /// Branch time (distance from the source along the parent sheet).
+    pub time: f64,
+    /// Index of the origin of the new sheet.
+    pub origin: u32,
+    /// Back angle (direction towards the parent sheet's origin) at the vertex.
+    pub back: f64,
 }
 
 /// A straight piece of a particle's path during one step, for texture sampling.
@@ -217,9 +226,7 @@ impl DistanceCircles {
             first_self_hit: None,
             first_self_hit_point: None,
             first_conjugate: None,
-            branch_vertices: Vec::new(),
-            branch_origin: Vec::new(),
-            branch_back: Vec::new(),
+            branches: Vec::new(),
         };
         let n = params.initial_particles;
         for i in 0..n {
@@ -408,27 +415,30 @@ impl DistanceCircles {
             let bisector_of = |q: &Particle| self.branch_index_of_bisector(q);
             match (bisector_of(&a), bisector_of(&b)) {
                 (Some(k), _) | (_, Some(k)) => {
-                    Some((self.branch_vertices[k].0, self.branch_vertices[k].1, self.branch_back[k]))
+                    Some((self.branches[k].vertex, self.branches[k].time, self.branches[k].back))
                 }
                 _ => None,
             }
         };
         let Some((v, t_v, back)) = found else { return Ok(0) };
         let theta = s.total_angle(v);
-        let k = match self.branch_vertices.iter().position(|&(w, _)| w == v) {
+        let k = match self.branches.iter().position(|b| b.vertex == v) {
             Some(k) => k,
             None => {
                 let parent = self.origins[a.origin.min(b.origin) as usize].level;
                 let new_origin = Origin { point: SurfacePoint::Vertex(v), t0: t_v, theta, face: 0, level: parent + 1 };
                 self.origins.push(new_origin);
-                self.branch_vertices.push((v, t_v));
-                self.branch_origin.push((self.origins.len() - 1) as u32);
-                self.branch_back.push(back);
-                self.branch_vertices.len() - 1
+                self.branches.push(BranchVertex {
+                    vertex: v,
+                    time: t_v,
+                    origin: (self.origins.len() - 1) as u32,
+                    back,
+                });
+                self.branches.len() - 1
             }
         };
-        let o = self.branch_origin[k];
-        let back = self.branch_back[k];
+        let o = self.branches[k].origin;
+        let back = self.branches[k].back;
         let t0 = self.origins[o as usize].t0;
         let (e0, e1, mid) = (back + PI, back + theta - PI, back + 0.5 * theta);
         let x0 = self.retrace(s, o, e0, self.t)?.x;
@@ -480,11 +490,9 @@ impl DistanceCircles {
 
     /// The branch whose bisector particle `q` is.
     fn branch_index_of_bisector(&self, q: &Particle) -> Option<usize> {
-        let k = self.branch_origin.iter().position(|&o| o == q.origin)?;
-        let (v, _) = self.branch_vertices[k];
-        let _ = v;
+        let k = self.branches.iter().position(|b| b.origin == q.origin)?;
         let theta = self.origins[q.origin as usize].theta;
-        let mid = self.branch_back[k] + 0.5 * theta;
+        let mid = self.branches[k].back + 0.5 * theta;
         (q.param == mid).then_some(k)
     }
 
@@ -612,7 +620,7 @@ impl DistanceCircles {
             t: self.t,
             particles: n,
             length,
-            branch_events: self.branch_vertices.len(),
+            branch_events: self.branches.len(),
             broken_links: broken,
             min_stretch: if min_stretch.is_finite() { min_stretch } else { 1.0 },
         }
@@ -656,7 +664,7 @@ fn straddled_vertex(s: &FaceCharts, tr: &GeodesicTrace, threshold: f64, tol: f64
             let dist = dir.perp_dot(corner - seg.a).abs();
             // Only the piece approaching the vertex: seen from the corner, −dir must point into
             // this face (the piece leaving the vertex has −dir pointing into the previous face).
-            let h = 3 * seg.face + c;
+            let h = s.mesh.face_halfedge(seg.face, c);
             let e = s.halfedge_direction(h);
             let psi = e.perp_dot(-dir).atan2(e.dot(-dir));
             let inside = psi > -1e-6 && psi < s.geometry.tail_angle(h) + 1e-6;

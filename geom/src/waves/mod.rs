@@ -4,7 +4,7 @@
 pub mod distance_circles;
 pub mod texture_atlas;
 
-pub use distance_circles::{DistanceCircles, FrontStats, Origin, Particle, PathPiece, WaveParams};
+pub use distance_circles::{BranchVertex, DistanceCircles, FrontStats, Origin, Particle, PathPiece, WaveParams};
 pub use texture_atlas::{AbstractTexel, BranchedTexture, TextureAtlas};
 
 #[cfg(test)]

@@ -162,8 +162,8 @@ fn cube_stack_heights_match_unfolding() {
     let mut w = DistanceCircles::new(&s, SurfacePoint::Vertex(src), p).unwrap();
     let atlas = TextureAtlas::new(&s, delta, 1024).unwrap();
     let tex = build_wave_texture(&s, &mut w, atlas).unwrap();
-    assert_eq!(w.branch_vertices.len(), 4, "branches at {:?}", w.branch_vertices);
-    for &(_, tv) in &w.branch_vertices {
+    assert_eq!(w.branches.len(), 4, "branches at {:?}", w.branches);
+    for tv in w.branches.iter().map(|b| b.time) {
         assert!((tv - SQRT_2).abs() < 1e-9, "corner reached at {tv}");
     }
     let d2 = delta * delta;

@@ -5,16 +5,16 @@
 
 use std::f64::consts::PI;
 
-use geom::conjugation::{arc_planes, conjugate_conforming, conjugate_nonconforming, conjugate_s3, ArcPlane};
+use geom::conjugation::{
+    arc_planes, conjugate_conforming, conjugate_nonconforming, conjugate_s3, half_catenoid, quadrilateral_polygon_mesh,
+    triangle_polygon_mesh, ArcPlane, ContourPatch,
+};
 use geom::harmonic::{
     domain_weights, euclidean_gradient, pinkall_polthier_euclidean, pinkall_polthier_s3, EuclideanConstraint,
     HarmonicOptions,
 };
 use geom::s3::{clifford_quadrilateral, lawson_quadrilateral, octant_triangle};
-use geom::surfaces::{
-    half_catenoid, icosahedron, octahedron, quadrilateral_polygon_mesh, tetrahedron, triangle_polygon_mesh,
-    ContourPatch,
-};
+use geom::surfaces::{icosahedron, octahedron, tetrahedron};
 use glam::{DMat3, DVec3, DVec4};
 
 use crate::check::{in_range, one_of};

@@ -1,5 +1,7 @@
-//! Spherical test contours with known conjugates (notes §6): the great-S² octant, a Clifford-torus
-//! rectangle and the Lawson ξ₂,₂ quadrilateral (thesis Fig. 5.5).
+//! Spherical contours with known conjugates, the reference cases of the conjugation: the great-S²
+//! octant (conjugate: an octant of the unit sphere, Cor. 139), a Clifford-torus rectangle
+//! (conjugate: a rectangle on a cylinder of radius ½) and the Lawson ξ₂,₂ quadrilateral
+//! (thesis Fig. 5.5).
 
 use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_3};
 

@@ -134,10 +134,11 @@ impl ContourPatch {
             let p = xyz[v].extend(w[v].x);
             let n = p.length();
             if !(n > 1e-8) {
-                return Err(GeomError::InvalidParameter {
-                    name: "contour",
-                    value: format!("vertex {v}"),
-                    reason: "the harmonic extension passes through the origin of ℝ⁴; the contour is too large".into(),
+                return Err(GeomError::Degenerate {
+                    what: "harmonic extension",
+                    reason: format!(
+                        "vertex {v}: the harmonic extension passes through the origin of ℝ⁴; the contour is too large"
+                    ),
                 });
             }
             positions.push(boundary_point(&reference.labels[v]).unwrap_or(p / n));
@@ -178,14 +179,11 @@ impl ContourPatch {
             let mut last = 0.0;
             for &(_, v, s) in &on_side {
                 if !(s > last && s < arc.length) {
-                    return Err(GeomError::InvalidParameter {
-                        name: "contour",
-                        value: format!("arc {}", k + 1),
-                        reason: format!(
-                            "boundary vertex {v} slid to arc parameter {s} (previous {last}, arc length {}): the harmonic map folds the boundary",
+                    return Err(GeomError::Degenerate { what: "harmonic map", reason: format!(
+                            "arc {}: boundary vertex {v} slid to arc parameter {s} (previous {last}, arc length {}): the harmonic map folds the boundary",
+                            k + 1,
                             arc.length
-                        ),
-                    });
+                        ) });
                 }
                 last = s;
             }

@@ -8,9 +8,10 @@ use std::f64::consts::PI;
 
 use glam::DVec3;
 
-use super::{rectangle_grid, DiagonalPattern, Surface};
 use crate::error::{require_positive, Result};
 use crate::harmonic::EuclideanConstraint;
+use crate::mesh::Surface;
+use crate::surfaces::{rectangle_grid, DiagonalPattern};
 
 /// The half catenoid on an n × m grid (alternating diagonals) and its boundary constraints.
 pub fn half_catenoid(height: f64, n: usize, m: usize) -> Result<(Surface, Vec<EuclideanConstraint>)> {

@@ -5,7 +5,8 @@
 //! 1. The reference pentagon is the planar cyclic pentagon whose sides are proportional to given
 //!    reference arc lengths (so that vertex density along the boundary follows arc length).
 //! 2. The base mesh has two interior vertices u, w and the 7 triangles (C0,C1,u), (C1,C2,u),
-//!    (u,C2,w), (C2,C3,w), (C3,C4,w), (C4,C0,w), (C0,u,w) of notes §6 (Ck starts side k).
+//!    (u,C2,w), (C2,C3,w), (C3,C4,w), (C4,C0,w), (C0,u,w) (Ck starts side k); a disk has
+//!    T = V_b + 2 V_int − 2 triangles, so 5 corners and 2 interior vertices give the 7 of Fig. 5.10.
 //! 3. Larger meshes: global longest-edge bisection (Rivara, thesis §8.1, in its simplest form:
 //!    the globally longest edge is the longest edge of both its triangles, so bisecting it keeps
 //!    the mesh conforming). Bisecting an interior edge adds 2 triangles, a boundary edge 1; when
@@ -170,10 +171,9 @@ pub fn pentagon_mesh(triangles: usize, side_weights: [f64; 5]) -> Result<PlanarP
                 }
             },
         );
-        let ((a, b), count, _) = pick.ok_or_else(|| GeomError::InvalidParameter {
-            name: "triangles",
-            value: triangles.to_string(),
-            reason: "no edge to bisect".into(),
+        let ((a, b), count, _) = pick.ok_or_else(|| GeomError::Degenerate {
+            what: "pentagon bisection",
+            reason: format!("no edge to bisect (target {triangles} triangles)"),
         })?;
         bisect(&mut m, a, b, count == 1);
     }

@@ -80,7 +80,7 @@ pub enum GeomError {
 pub type Result<T> = std::result::Result<T, GeomError>;
 
 /// Checks that `value` is finite and `> 0`, naming the parameter in the error.
-pub fn require_positive(name: &'static str, value: f64) -> Result<()> {
+pub(crate) fn require_positive(name: &'static str, value: f64) -> Result<()> {
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
@@ -93,7 +93,7 @@ pub fn require_positive(name: &'static str, value: f64) -> Result<()> {
 }
 
 /// Checks that an integer parameter is at least `min`.
-pub fn require_at_least(name: &'static str, value: usize, min: usize) -> Result<()> {
+pub(crate) fn require_at_least(name: &'static str, value: usize, min: usize) -> Result<()> {
     if value >= min {
         Ok(())
     } else {

@@ -1,3 +1,5 @@
 //! Mesh exchange formats parsed from memory (the runner does the file I/O and the writing).
 
-pub mod obj;
+mod obj;
+
+pub use obj::parse_obj;

@@ -93,7 +93,7 @@ fn build_surface(p: &TopologyParams, ctx: &PointContext) -> Result<Surface, Kind
         "pretzel" => surfaces::pretzel(1.0, n, 0)?,
         "obj" => {
             let text = ctx.input_text(&p.path)?;
-            geom::io::obj::parse_obj(text).map_err(|e| KindError(format!("OBJ `{}`: {e}", p.path)))?
+            geom::io::parse_obj(text).map_err(|e| KindError(format!("OBJ `{}`: {e}", p.path)))?
         }
         other => return Err(KindError(format!("unknown surface `{other}`"))),
     };

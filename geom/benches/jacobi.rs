@@ -23,9 +23,10 @@ use geom::linalg::{
     dense_from_triplets, eigenpairs_in_window, generalized_eigen_dense, lowest_eigenpairs_above, SliceOptions,
     SparseCholesky, SparseMatrix, SymmetricPencil,
 };
-use geom::operators::Triplet;
+use geom::linalg::Triplet;
 use geom::spectra::{assemble_normal_operator, JacobiOperator, JacobiPencil, OperatorChoice};
-use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams, Surface};
+use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
+use geom::Surface;
 
 /// ε of the index #{λ < −ε}: far below the tangential cluster's width, far above rounding.
 const INDEX_EPSILON: f64 = 1e-3;

@@ -43,7 +43,7 @@ use faer::{Conj, Mat, MatMut, Par, Side};
 
 use super::SparseMatrix;
 use crate::error::{GeomError, Result};
-use crate::operators::Triplet;
+use crate::linalg::Triplet;
 
 /// Margin between the estimated gap min|μ(Â)| and the estimated backward error ‖E‖ required for a
 /// certified count (covers the estimates being estimates: a probe underestimates ‖E‖ by at most the

@@ -30,6 +30,9 @@ pub use lanczos::{shift_invert_eigen, LanczosOptions};
 pub use sparse::{ShiftedFactor, SparseCholesky, SparseLu, SparseMatrix};
 pub use spectrum_slicing::{eigenpairs_in_window, lowest_eigenpairs_above, CertifiedEigenPairs, SliceOptions};
 
+/// A sparse matrix entry (row, column, value); duplicates are to be summed.
+pub type Triplet = (usize, usize, f64);
+
 /// Eigenpairs of Q x = λ S x, sorted by increasing λ; the vectors are S-orthonormal
 /// (xᵢᵀ S xⱼ = δᵢⱼ).
 #[derive(Debug, Clone, PartialEq)]

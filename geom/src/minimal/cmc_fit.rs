@@ -15,7 +15,7 @@ use glam::DVec3;
 
 use crate::error::{GeomError, Result};
 use crate::operators::{area_gradient, volume_gradient, InteriorVertices};
-use crate::surfaces::Surface;
+use crate::mesh::Surface;
 
 /// The fitted constant of Def. 113 and the residuals.
 #[derive(Debug, Clone, Copy, PartialEq)]

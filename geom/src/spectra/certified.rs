@@ -18,7 +18,7 @@ use crate::error::{GeomError, Result};
 use crate::linalg::{
     eigenpairs_in_window, lowest_eigenpairs_above, CertifiedEigenPairs, EigenvalueCount, SliceOptions, SymmetricPencil,
 };
-use crate::surfaces::Surface;
+use crate::mesh::Surface;
 
 /// The pencil (Q, S) of the chosen operator with the data the diagnostics need.
 #[derive(Debug)]

@@ -26,7 +26,8 @@ use std::f64::consts::PI;
 
 use super::*;
 use crate::minimal::CmcFit;
-use crate::surfaces::{cylinder, Surface};
+use crate::mesh::Surface;
+use crate::surfaces::cylinder;
 
 const LENGTH: f64 = 5.0 * PI / 4.0;
 

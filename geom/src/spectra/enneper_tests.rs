@@ -92,7 +92,7 @@ fn discrete_enneper_converges_to_planar_reference() {
 fn gallery_inputs_are_validated() {
     let s = weierstrass_surface(WeierstrassData::Enneper, &ParameterDomain::disk(0.5, 2, 6).unwrap()).unwrap();
     assert!(normal_gauge_critical_point(&s, f64::NAN, &NewtonOptions::default()).is_err());
-    let single = crate::surfaces::Surface::new(s.positions[..3].to_vec(), vec![[0, 1, 2]]).unwrap();
+    let single = crate::mesh::Surface::new(s.positions[..3].to_vec(), vec![[0, 1, 2]]).unwrap();
     assert!(normal_gauge_critical_point(&single, 0.0, &NewtonOptions::default()).is_err());
     assert!(CmcFit::of(&single).is_err());
     let unit = ParameterDomain::disk(1.0, 2, 6).unwrap();

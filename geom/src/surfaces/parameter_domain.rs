@@ -6,7 +6,7 @@ use std::f64::consts::TAU;
 use glam::DVec3;
 use nalgebra::Complex;
 
-use super::Surface;
+use crate::mesh::Surface;
 use crate::error::{require_at_least, require_positive, Result};
 
 /// A triangulated planar domain.

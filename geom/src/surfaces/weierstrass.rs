@@ -30,7 +30,7 @@ use glam::DVec3;
 use nalgebra::Complex;
 
 use super::parameter_domain::ParameterDomain;
-use super::Surface;
+use crate::mesh::Surface;
 use crate::error::{GeomError, Result};
 
 type C = Complex<f64>;

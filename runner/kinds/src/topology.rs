@@ -118,7 +118,7 @@ fn build_surface(p: &TopologyParams, ctx: &PointContext) -> Result<Surface, Kind
         TopologySurface::Pretzel => surfaces::pretzel(1.0, n, 0)?,
         TopologySurface::Obj => {
             let text = ctx.input_text(&p.path)?;
-            geom::io::obj::parse_obj(text).map_err(|e| KindError(format!("OBJ `{}`: {e}", p.path)))?
+            geom::io::parse_obj(text).map_err(|e| KindError(format!("OBJ `{}`: {e}", p.path)))?
         }
     };
     Ok(s)

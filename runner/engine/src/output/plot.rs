@@ -16,7 +16,7 @@ use crate::output::write_atomic;
 
 const SIZE: (u32, u32) = (960, 640);
 
-fn register_font() {
+pub(crate) fn register_font() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());

@@ -5,8 +5,16 @@
 //! coordinates (W/2 + F x/z, H/2 − F y/z) with focal length F = (H/2)/tan(fov/2). Triangles with a
 //! vertex behind the near plane are skipped. Barycentrics are interpolated as bᵢ/zᵢ and
 //! renormalized (perspective correct); the nearest fragment (smallest z) wins, ties by face order.
+//!
+//! Line segments (wireframes, arrow glyphs) are drawn into the same supersampled buffers after the
+//! triangles: a sample at distance ≤ w/2 from the projected segment takes the line colour if the
+//! segment's depth there (1/z interpolated linearly in screen space, exact for a straight segment)
+//! is at most `(1 + bias)` times the surface depth, so lines on the surface are not hidden by it
+//! while lines behind it are.
 
 use glam::DVec3;
+
+use super::image::Image;
 
 /// A pinhole camera.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -85,101 +93,194 @@ pub fn render(
     opts: &RenderOptions,
     colour: impl Fn(usize, [f64; 3]) -> [f32; 3],
 ) -> Vec<u8> {
-    let ss = opts.supersample.max(1);
-    let (w, h) = ((opts.width * ss) as usize, (opts.height * ss) as usize);
-    let f = (camera.target - camera.eye).normalize_or_zero();
-    let r = f.cross(camera.up).normalize_or_zero();
-    let u = r.cross(f);
-    let focal = 0.5 * h as f64 / (0.5 * camera.fov_deg.to_radians()).tan();
-    let light = (-f + 0.4 * u + 0.25 * r).normalize();
-    let near = 1e-6 * (camera.target - camera.eye).length().max(1e-12);
-    let project = |p: DVec3| {
-        let d = p - camera.eye;
+    let mut c = Canvas::new(camera, opts);
+    c.triangles(positions, faces, colour);
+    c.finish().rgba
+}
+
+/// Supersampled colour, depth and coverage buffers seen through one camera.
+pub struct Canvas {
+    eye: DVec3,
+    frame: [DVec3; 3],
+    focal: f64,
+    near: f64,
+    light: DVec3,
+    w: usize,
+    h: usize,
+    opts: RenderOptions,
+    rgb: Vec<[f32; 3]>,
+    depth: Vec<f64>,
+    covered: Vec<bool>,
+}
+
+impl Canvas {
+    /// An empty canvas (background colour, infinite depth).
+    pub fn new(camera: &Camera, opts: &RenderOptions) -> Canvas {
+        let ss = opts.supersample.max(1);
+        let (w, h) = ((opts.width * ss) as usize, (opts.height * ss) as usize);
+        let f = (camera.target - camera.eye).normalize_or_zero();
+        let r = f.cross(camera.up).normalize_or_zero();
+        let u = r.cross(f);
+        let bg = [0, 1, 2].map(|c| opts.background[c] as f32 / 255.0);
+        Canvas {
+            eye: camera.eye,
+            frame: [r, u, f],
+            focal: 0.5 * h as f64 / (0.5 * camera.fov_deg.to_radians()).tan(),
+            near: 1e-6 * (camera.target - camera.eye).length().max(1e-12),
+            light: (-f + 0.4 * u + 0.25 * r).normalize(),
+            w,
+            h,
+            opts: *opts,
+            rgb: vec![bg; w * h],
+            depth: vec![f64::INFINITY; w * h],
+            covered: vec![false; w * h],
+        }
+    }
+
+    /// Supersampled pixel coordinates and depth of `p`; `None` behind the near plane.
+    pub fn project(&self, p: DVec3) -> Option<(f64, f64, f64)> {
+        let d = p - self.eye;
+        let [r, u, f] = self.frame;
         let z = d.dot(f);
-        (0.5 * w as f64 + focal * d.dot(r) / z, 0.5 * h as f64 - focal * d.dot(u) / z, z)
-    };
-    let mut depth = vec![f64::INFINITY; w * h];
-    let mut rgb =
-        vec![
-            [opts.background[0] as f32 / 255.0, opts.background[1] as f32 / 255.0, opts.background[2] as f32 / 255.0];
-            w * h
-        ];
-    let mut covered = vec![false; w * h];
-    for (fi, tri) in faces.iter().enumerate() {
-        let pts = tri.map(|v| positions[v]);
-        let pr = pts.map(project);
-        if pr.iter().any(|p| !(p.2 > near) || !p.0.is_finite() || !p.1.is_finite()) {
-            continue;
-        }
-        let n = (pts[1] - pts[0]).cross(pts[2] - pts[0]).normalize_or_zero();
-        let lit = match opts.shading {
-            Shading::Flat => 1.0f32,
-            Shading::Lambert { ambient } => ambient + (1.0 - ambient) * n.dot(light).abs() as f32,
-        };
-        let area = edge(pr[0], pr[1], pr[2].0, pr[2].1);
-        if area.abs() < 1e-12 {
-            continue;
-        }
-        let xmin = pr.iter().map(|p| p.0).fold(f64::INFINITY, f64::min).floor().max(0.0) as usize;
-        let xmax = (pr.iter().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max).ceil() as i64).min(w as i64 - 1);
-        let ymin = pr.iter().map(|p| p.1).fold(f64::INFINITY, f64::min).floor().max(0.0) as usize;
-        let ymax = (pr.iter().map(|p| p.1).fold(f64::NEG_INFINITY, f64::max).ceil() as i64).min(h as i64 - 1);
-        if xmax < 0 || ymax < 0 {
-            continue;
-        }
-        for y in ymin..=ymax as usize {
-            for x in xmin..=xmax as usize {
-                let (px, py) = (x as f64 + 0.5, y as f64 + 0.5);
-                let b0 = edge(pr[1], pr[2], px, py) / area;
-                let b1 = edge(pr[2], pr[0], px, py) / area;
-                let b2 = 1.0 - b0 - b1;
-                if b0 < 0.0 || b1 < 0.0 || b2 < 0.0 {
-                    continue;
-                }
-                // Perspective-correct barycentrics and depth.
-                let q = [b0 / pr[0].2, b1 / pr[1].2, b2 / pr[2].2];
-                let s = q[0] + q[1] + q[2];
-                let z = 1.0 / s;
-                let k = y * w + x;
-                if z < depth[k] {
-                    depth[k] = z;
-                    let c = colour(fi, [q[0] / s, q[1] / s, q[2] / s]);
-                    rgb[k] = c.map(|v| v * lit);
-                    covered[k] = true;
+        let q = (0.5 * self.w as f64 + self.focal * d.dot(r) / z, 0.5 * self.h as f64 - self.focal * d.dot(u) / z, z);
+        (z > self.near && q.0.is_finite() && q.1.is_finite()).then_some(q)
+    }
+
+    /// Output pixel coordinates of `p` (supersampling undone).
+    pub fn pixel_of(&self, p: DVec3) -> Option<(f64, f64)> {
+        let ss = self.opts.supersample.max(1) as f64;
+        self.project(p).map(|q| (q.0 / ss, q.1 / ss))
+    }
+
+    /// Unit vector from the camera towards `p`.
+    pub fn view_dir(&self, p: DVec3) -> DVec3 {
+        (p - self.eye).normalize_or_zero()
+    }
+
+    /// Rasterizes triangles with the z-buffer; see [`render`].
+    pub fn triangles(
+        &mut self,
+        positions: &[DVec3],
+        faces: &[[usize; 3]],
+        colour: impl Fn(usize, [f64; 3]) -> [f32; 3],
+    ) {
+        for (fi, tri) in faces.iter().enumerate() {
+            let pts = tri.map(|v| positions[v]);
+            let [Some(a), Some(b), Some(c)] = pts.map(|p| self.project(p)) else { continue };
+            let pr = [a, b, c];
+            let n = (pts[1] - pts[0]).cross(pts[2] - pts[0]).normalize_or_zero();
+            let lit = match self.opts.shading {
+                Shading::Flat => 1.0f32,
+                Shading::Lambert { ambient } => ambient + (1.0 - ambient) * n.dot(self.light).abs() as f32,
+            };
+            let area = edge(pr[0], pr[1], pr[2].0, pr[2].1);
+            if area.abs() < 1e-12 {
+                continue;
+            }
+            let Some((xs, ys)) = self.bbox(pr.iter().map(|p| (p.0, p.1)), 0.0) else { continue };
+            for y in ys.clone() {
+                for x in xs.clone() {
+                    let (px, py) = (x as f64 + 0.5, y as f64 + 0.5);
+                    let b0 = edge(pr[1], pr[2], px, py) / area;
+                    let b1 = edge(pr[2], pr[0], px, py) / area;
+                    let b2 = 1.0 - b0 - b1;
+                    if b0 < 0.0 || b1 < 0.0 || b2 < 0.0 {
+                        continue;
+                    }
+                    // Perspective-correct barycentrics and depth.
+                    let q = [b0 / pr[0].2, b1 / pr[1].2, b2 / pr[2].2];
+                    let s = q[0] + q[1] + q[2];
+                    let z = 1.0 / s;
+                    let k = y * self.w + x;
+                    if z < self.depth[k] {
+                        self.depth[k] = z;
+                        let c = colour(fi, [q[0] / s, q[1] / s, q[2] / s]);
+                        self.rgb[k] = c.map(|v| v * lit);
+                        self.covered[k] = true;
+                    }
                 }
             }
         }
     }
-    downsample(&rgb, &covered, w, opts, ss)
+
+    /// Draws the segment a–b, `width` output pixels wide, in `colour`, depth-tested with
+    /// relative tolerance `bias` against what is drawn (see the module doc).
+    pub fn segment(&mut self, a: DVec3, b: DVec3, colour: [f32; 3], width: f64, bias: f64) {
+        let (Some(pa), Some(pb)) = (self.project(a), self.project(b)) else { return };
+        let hw = 0.5 * width * self.opts.supersample.max(1) as f64;
+        let Some((xs, ys)) = self.bbox([(pa.0, pa.1), (pb.0, pb.1)].into_iter(), hw + 1.0) else { return };
+        let (dx, dy) = (pb.0 - pa.0, pb.1 - pa.1);
+        let len2 = dx * dx + dy * dy;
+        for y in ys {
+            for x in xs.clone() {
+                let (px, py) = (x as f64 + 0.5, y as f64 + 0.5);
+                let t = if len2 > 0.0 { (((px - pa.0) * dx + (py - pa.1) * dy) / len2).clamp(0.0, 1.0) } else { 0.0 };
+                let (cx, cy) = (pa.0 + t * dx - px, pa.1 + t * dy - py);
+                if cx * cx + cy * cy > hw * hw {
+                    continue;
+                }
+                let z = 1.0 / ((1.0 - t) / pa.2 + t / pb.2);
+                let k = y * self.w + x;
+                if z <= self.depth[k] * (1.0 + bias) {
+                    self.rgb[k] = colour;
+                    self.covered[k] = true;
+                }
+            }
+        }
+    }
+
+    /// Pixel ranges of the bounding box of `pts` grown by `pad`, clipped to the canvas.
+    fn bbox(
+        &self,
+        pts: impl Iterator<Item = (f64, f64)> + Clone,
+        pad: f64,
+    ) -> Option<(std::ops::RangeInclusive<usize>, std::ops::RangeInclusive<usize>)> {
+        let lo = |v: f64| (v - pad).floor().max(0.0) as usize;
+        let xmin = lo(pts.clone().map(|p| p.0).fold(f64::INFINITY, f64::min));
+        let ymin = lo(pts.clone().map(|p| p.1).fold(f64::INFINITY, f64::min));
+        let xmax =
+            ((pts.clone().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max) + pad).ceil() as i64).min(self.w as i64 - 1);
+        let ymax = ((pts.map(|p| p.1).fold(f64::NEG_INFINITY, f64::max) + pad).ceil() as i64).min(self.h as i64 - 1);
+        (xmax >= 0 && ymax >= 0 && xmin <= xmax as usize && ymin <= ymax as usize)
+            .then(|| (xmin..=xmax as usize, ymin..=ymax as usize))
+    }
+
+    /// Averages the k × k samples of each pixel. A pixel's alpha is the background alpha where no
+    /// sample is covered, otherwise the covered fraction composited over it.
+    pub fn finish(self) -> Image {
+        let (ow, oh) = (self.opts.width as usize, self.opts.height as usize);
+        let ss = self.opts.supersample.max(1) as usize;
+        let n = (ss * ss) as f32;
+        let bg_a = self.opts.background[3] as f32;
+        let mut out = Vec::with_capacity(4 * ow * oh);
+        for y in 0..oh {
+            for x in 0..ow {
+                // Covered samples weigh 1, background samples the background's opacity (so a
+                // transparent background does not tint the edges).
+                let (mut acc, mut weight, mut cov) = ([0.0f32; 3], 0.0f32, 0usize);
+                for dy in 0..ss {
+                    for dx in 0..ss {
+                        let k = (y * ss + dy) * self.w + x * ss + dx;
+                        let wgt = if self.covered[k] { 1.0 } else { bg_a / 255.0 };
+                        for c in 0..3 {
+                            acc[c] += wgt * self.rgb[k][c];
+                        }
+                        weight += wgt;
+                        cov += self.covered[k] as usize;
+                    }
+                }
+                for c in 0..3 {
+                    let v = if weight > 0.0 { acc[c] / weight } else { self.opts.background[c] as f32 / 255.0 };
+                    out.push((v * 255.0).round().clamp(0.0, 255.0) as u8);
+                }
+                let frac = cov as f32 / n;
+                out.push((bg_a + (255.0 - bg_a) * frac).round() as u8);
+            }
+        }
+        Image { width: self.opts.width, height: self.opts.height, rgba: out }
+    }
 }
 
 fn edge(a: (f64, f64, f64), b: (f64, f64, f64), x: f64, y: f64) -> f64 {
     (b.0 - a.0) * (y - a.1) - (b.1 - a.1) * (x - a.0)
-}
-
-fn downsample(rgb: &[[f32; 3]], covered: &[bool], w: usize, opts: &RenderOptions, ss: u32) -> Vec<u8> {
-    let (ow, oh) = (opts.width as usize, opts.height as usize);
-    let ss = ss as usize;
-    let mut out = Vec::with_capacity(4 * ow * oh);
-    for y in 0..oh {
-        for x in 0..ow {
-            let mut acc = [0.0f32; 3];
-            let mut cov = 0usize;
-            for dy in 0..ss {
-                for dx in 0..ss {
-                    let k = (y * ss + dy) * w + x * ss + dx;
-                    for c in 0..3 {
-                        acc[c] += rgb[k][c];
-                    }
-                    cov += covered[k] as usize;
-                }
-            }
-            let n = (ss * ss) as f32;
-            for c in acc {
-                out.push((c / n * 255.0).round().clamp(0.0, 255.0) as u8);
-            }
-            out.push(if cov == 0 { opts.background[3] } else { 255 });
-        }
-    }
-    out
 }

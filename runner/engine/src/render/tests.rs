@@ -66,3 +66,189 @@ fn z_buffer_keeps_the_nearest_face() {
 fn f_is_front(faces: &[[usize; 3]], f: usize) -> bool {
     faces[f][0] >= 4
 }
+
+fn flat(w: u32, h: u32) -> RenderOptions {
+    RenderOptions { width: w, height: h, shading: Shading::Flat, supersample: 1, ..Default::default() }
+}
+
+fn square_mesh() -> Mesh {
+    let (p, f) = quad();
+    Mesh::new(p, f)
+}
+
+fn is(px: [u8; 4], c: [f32; 3]) -> bool {
+    let e = rgba8(c);
+    (0..3).all(|k| px[k].abs_diff(e[k]) <= 2)
+}
+
+/// A tangential arrow +x at the centre of a fronto-parallel square: tangent-coloured pixels lie
+/// on the centre row right of the centre (up to the arrow length, 8 % of the diagonal 2√2 ≈ 0.226
+/// world units ≈ 14.5 px at focal 64 px and distance 1), none left of it and none in the normal
+/// colour.
+#[test]
+fn tangent_arrow_points_where_the_field_points() {
+    let m = square_mesh();
+    let a = Arrows::new(vec![DVec3::ZERO], vec![DVec3::X], vec![DVec3::Z], m.diameter());
+    let cam = Camera { eye: DVec3::new(0.0, 0.0, 1.0), target: DVec3::ZERO, up: DVec3::Y, fov_deg: 90.0 };
+    let img = draw_scene(&Scene::new(&m).arrows(&a), &cam, &flat(128, 128));
+    let row = |x: u32| img.pixel(x, 64);
+    assert!((66..76).all(|x| is(row(x), TANGENT_COLOUR)), "shaft right of the centre");
+    assert!((40..62).all(|x| !is(row(x), TANGENT_COLOUR)), "nothing left of the centre");
+    assert!(!is(row(84), TANGENT_COLOUR), "the arrow ends at 0.226·64 ≈ 14.5 px");
+    assert_eq!(img.count_colour([217, 13, 64], 2), 0, "no normal part");
+}
+
+/// A normal arrow seen obliquely appears above the base point on screen in the normal colour only;
+/// a mixed vector (1, 0, 1)/√2 shows both parts.
+#[test]
+fn normal_and_tangent_parts_are_distinguishable() {
+    let m = square_mesh();
+    let cam = Camera { eye: DVec3::new(0.0, -2.0, 2.0), target: DVec3::ZERO, up: DVec3::Z, fov_deg: 60.0 };
+    let opts = flat(128, 128);
+    let normal = Arrows::new(vec![DVec3::ZERO], vec![DVec3::Z], vec![DVec3::Z], m.diameter());
+    let img = draw_scene(&Scene::new(&m).arrows(&normal), &cam, &opts);
+    let n = rgba8(NORMAL_COLOUR);
+    let t = rgba8(TANGENT_COLOUR);
+    assert!(img.count_colour([n[0], n[1], n[2]], 2) > 10);
+    assert_eq!(img.count_colour([t[0], t[1], t[2]], 2), 0);
+    assert!((50..62).any(|y| is(img.pixel(64, y), NORMAL_COLOUR)), "normal arrow rises above the base on screen");
+    assert!((66..80).all(|y| !is(img.pixel(64, y), NORMAL_COLOUR)), "not below it");
+    assert!((normal.normal_fraction() - 1.0).abs() < 1e-15);
+    let mixed = Arrows::new(vec![DVec3::ZERO], vec![DVec3::new(1.0, 0.0, 1.0)], vec![DVec3::Z], m.diameter());
+    assert!((mixed.normal_fraction() - 0.5).abs() < 1e-15);
+    let img = draw_scene(&Scene::new(&m).arrows(&mixed), &cam, &opts);
+    assert!(img.count_colour([n[0], n[1], n[2]], 2) > 5 && img.count_colour([t[0], t[1], t[2]], 2) > 5);
+}
+
+/// A segment behind an opaque square is hidden; one on it is drawn.
+#[test]
+fn lines_are_depth_tested() {
+    let m = square_mesh();
+    let cam = Camera { eye: DVec3::new(0.0, 0.0, 2.0), target: DVec3::ZERO, up: DVec3::Y, fov_deg: 60.0 };
+    let mut c = Canvas::new(&cam, &flat(64, 64));
+    c.triangles(&m.positions, &m.faces, |_, _| [1.0, 1.0, 1.0]);
+    c.segment(DVec3::new(-0.5, 0.2, -0.3), DVec3::new(0.5, 0.2, -0.3), [1.0, 0.0, 0.0], 3.0, 2e-3);
+    c.segment(DVec3::new(-0.5, -0.2, 0.0), DVec3::new(0.5, -0.2, 0.0), [0.0, 0.0, 1.0], 3.0, 2e-3);
+    let img = c.finish();
+    assert_eq!(img.count_colour([255, 0, 0], 0), 0);
+    assert!(img.count_colour([0, 0, 255], 0) > 20);
+}
+
+/// Wireframe: the square's diagonal (x = y) is drawn in the line colour, a point away from every
+/// edge keeps the surface colour.
+#[test]
+fn wireframe_draws_the_edges() {
+    let m = square_mesh();
+    let cam = Camera { eye: DVec3::new(0.0, 0.0, 1.0), target: DVec3::ZERO, up: DVec3::Y, fov_deg: 90.0 };
+    let w = Wireframe { colour: [0.0, 0.0, 1.0], width: 2.0 };
+    let img = draw_scene(&Scene::new(&m).wireframe(w), &cam, &flat(64, 64));
+    assert!(is(img.pixel(40, 23), [0.0, 0.0, 1.0]), "on the diagonal");
+    assert!(is(img.pixel(45, 32), Scene::new(&m).colour), "off the edges");
+}
+
+#[test]
+fn range_labels_are_compact() {
+    assert_eq!(range_label(3.5), "3.5");
+    assert_eq!(range_label(-1.25), "-1.25");
+    assert_eq!(range_label(0.0), "0");
+    assert_eq!(range_label(1234.5678), "1235");
+    assert_eq!(range_label(0.012345), "0.01235");
+    assert_eq!(range_label(1.2345e-5), "1.234e-5");
+    assert_eq!(range_label(-2.5e7), "-2.5e7");
+}
+
+/// The colour bar runs from the map's top colour (upper range end) to its bottom colour, and its
+/// labels are the range ends and midpoint, drawn as text (dark pixels) where the layout says.
+#[test]
+fn colour_bar_shows_the_range() {
+    let f = ScalarField::new(Values::Vertex(vec![-1.25, 0.0, 3.5]), ColourMap::Viridis, "u");
+    assert_eq!(f.range, (-1.25, 3.5));
+    let b = colour_bar(&f, 300, [255, 255, 255, 255]);
+    let (x0, y0, _, y1) = b.bar;
+    assert!(is(b.image.pixel(x0 + 2, y0), viridis(1.0)) && is(b.image.pixel(x0 + 2, y1 - 1), viridis(0.0)));
+    let texts: Vec<&str> = b.labels.iter().map(|l| l.0.as_str()).collect();
+    assert_eq!(texts, ["u", "3.5", "1.125", "-1.25"]);
+    for (s, x, y) in &b.labels[1..] {
+        let m = text_mask(s, 14);
+        let dark = (0..m.height)
+            .flat_map(|dy| (0..m.width).map(move |dx| (dx, dy)))
+            .filter(|&(dx, dy)| b.image.pixel((*x + dx as i64) as u32, (*y + dy as i64) as u32)[0] < 128)
+            .count();
+        // Coverage > 155 of ink 20 over white gives at most 255 − 155·235/255 ≈ 112 < 128.
+        let ink = m.coverage.iter().filter(|&&c| c > 155).count();
+        assert!(ink > 5 && dark >= ink, "label {s}: {dark} dark pixels, mask has {ink}");
+    }
+    let d = ScalarField::new(Values::Face(vec![-0.5, 2.0]), ColourMap::Diverging, "φ");
+    assert_eq!(d.range, (-2.0, 2.0), "diverging maps are symmetric about 0");
+}
+
+/// Same input, same bytes; a transparent background stays transparent outside the surface.
+#[test]
+fn figures_are_deterministic_and_can_be_transparent() {
+    let m = square_mesh();
+    let s = ScalarField::new(Values::Vertex(vec![0.0, 1.0, 2.0, 3.0]), ColourMap::Viridis, "x");
+    let a = Arrows::at_vertices(&m, &[DVec3::X, DVec3::Y, DVec3::Z, DVec3::ONE]);
+    let opts = RenderOptions { width: 96, height: 96, background: [0, 0, 0, 0], ..Default::default() };
+    let views = [View::new(30.0, 40.0, "front"), View::new(120.0, 20.0, "side")];
+    let scene = Scene::new(&m).scalar(&s).arrows(&a).wireframe(Wireframe::default());
+    let one = multi_view(&scene, &views, &opts, Some("title"));
+    let two = multi_view(&scene, &views, &opts, Some("title"));
+    assert_eq!(one, two);
+    assert_eq!(one.width, 8 + 2 * (96 + 8) + BAR_WIDTH + 8);
+    assert_eq!(one.pixel(0, 0)[3], 0, "transparent corner");
+    let panel = draw_scene(&scene, &views[0].camera(&m.positions), &opts);
+    assert_eq!(panel.pixel(48, 48)[3], 255, "opaque surface");
+}
+
+/// Three reflections in the planes x = y, y = z and x = 0 generate the 48-element symmetry group
+/// of the cube; the coordinate reflections generate 8 elements. Copies of the triangle
+/// (e₁, e₂, e₃) under those 8 form the octahedron, every face oriented outward.
+#[test]
+fn symmetry_groups_and_copies() {
+    let cube = generate_group(
+        &[reflection(DVec3::new(1.0, -1.0, 0.0)), reflection(DVec3::new(0.0, 1.0, -1.0)), reflection(DVec3::X)],
+        100,
+    )
+    .unwrap();
+    assert_eq!(cube.len(), 48);
+    let octants = generate_group(&[reflection(DVec3::X), reflection(DVec3::Y), reflection(DVec3::Z)], 100).unwrap();
+    assert_eq!(octants.len(), 8);
+    let t = Mesh::new(vec![DVec3::X, DVec3::Y, DVec3::Z], vec![[0, 1, 2]]);
+    let oct = t.replicate(&octants);
+    assert_eq!(oct.faces.len(), 8);
+    for (n, c) in oct.face_normals().iter().zip(oct.centroids()) {
+        assert!((n.dot(c.normalize()) - 1.0).abs() < 1e-12, "outward unit normal {n}");
+    }
+    let v = replicate_vectors(&[DVec3::new(1.0, 2.0, 3.0)], &octants);
+    assert!(v.iter().zip(&octants).all(|(v, g)| *v == *g * DVec3::new(1.0, 2.0, 3.0)));
+    assert!(matches!(generate_group(&[glam::DMat3::from_rotation_z(1.0)], 50), Err(SymmetryError::TooLarge(50))));
+    assert!(matches!(
+        generate_group(&[glam::DMat3::from_diagonal(DVec3::splat(2.0))], 50),
+        Err(SymmetryError::NotOrthogonal(0))
+    ));
+}
+
+/// A Crouzeix–Raviart surface from edge-midpoint images: the midpoints of a triangle give back its
+/// corners exactly; two triangles sharing a midpoint (one twisted about it) touch only there.
+#[test]
+fn non_conforming_triangles_meet_at_midpoints() {
+    let v = [DVec3::new(0.0, 0.0, 0.0), DVec3::new(2.0, 0.0, 0.0), DVec3::new(0.0, 2.0, 0.0)];
+    let mid = |a: DVec3, b: DVec3| 0.5 * (a + b);
+    let m0 = [mid(v[1], v[2]), mid(v[2], v[0]), mid(v[0], v[1])];
+    let cr = Mesh::crouzeix_raviart(&[m0]);
+    assert_eq!(cr.positions, v.to_vec());
+    let twist = glam::DMat3::from_rotation_x(0.7);
+    let shared = m0[0];
+    let m1 = [
+        shared,
+        shared + twist * (DVec3::new(2.0, 2.0, 0.0) - shared),
+        shared + twist * (DVec3::new(1.0, 2.0, 0.0) - shared),
+    ];
+    let cr = Mesh::crouzeix_raviart(&[m0, m1]);
+    assert_eq!(cr.positions.len(), 6);
+    let on_edge = |t: usize| {
+        let p = &cr.positions[3 * t..3 * t + 3];
+        (0..3).any(|i| (mid(p[(i + 1) % 3], p[(i + 2) % 3]) - shared).length() < 1e-12)
+    };
+    assert!(on_edge(0) && on_edge(1));
+}

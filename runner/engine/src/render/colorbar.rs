@@ -1,0 +1,75 @@
+//! The colour key of a scalar field: a vertical gradient with the range's ends and middle
+//! written beside it and the field's name above.
+
+use super::field::ScalarField;
+use super::image::{rgba8, Image};
+use super::text::{draw_text, text_mask};
+
+/// Width of a colour-bar image.
+pub const BAR_WIDTH: u32 = 120;
+const LABEL_SIZE: u32 = 14;
+
+/// A rendered colour bar and where its parts are.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ColourBar {
+    /// The image (`BAR_WIDTH` × the requested height).
+    pub image: Image,
+    /// Gradient rectangle (x0, y0, x1, y1), inclusive–exclusive; the top row is the range's
+    /// upper end.
+    pub bar: (u32, u32, u32, u32),
+    /// Each label's text and top-left corner.
+    pub labels: Vec<(String, i64, i64)>,
+}
+
+/// Compact text of a range end: four significant digits, trailing zeros dropped, exponent form
+/// outside [10⁻³, 10⁴) — e.g. `0`, `-1.25`, `3.5`, `1.235e-5`.
+pub fn range_label(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return if v.is_nan() {
+            "NaN".into()
+        } else if v.is_infinite() {
+            format!("{v}")
+        } else {
+            "0".into()
+        };
+    }
+    let a = v.abs();
+    if (1e-3..1e4).contains(&a) {
+        let decimals = (3 - a.log10().floor() as i32).max(0) as usize;
+        let s = format!("{v:.decimals$}");
+        if s.contains('.') {
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            s
+        }
+    } else {
+        let s = format!("{v:.3e}");
+        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+        let m = if m.contains('.') { m.trim_end_matches('0').trim_end_matches('.') } else { m };
+        format!("{m}e{e}")
+    }
+}
+
+/// A colour bar of `height` pixels for `field`, on `background`.
+pub fn colour_bar(field: &ScalarField, height: u32, background: [u8; 4]) -> ColourBar {
+    let mut img = Image::new(BAR_WIDTH, height, background);
+    let ink = [20, 20, 20, 255];
+    let name_h = text_mask(&field.label, LABEL_SIZE).height as i64;
+    let (x0, x1) = (12u32, 32u32);
+    let y0 = (name_h + 16).min(height as i64 / 3) as u32;
+    let y1 = height.saturating_sub(16).max(y0 + 2);
+    for y in y0..y1 {
+        let t = 1.0 - (y - y0) as f64 / (y1 - 1 - y0).max(1) as f64;
+        img.fill_rect(x0 as i64, y as i64, x1 - x0, 1, rgba8(field.map.at(t)));
+    }
+    let (lo, hi) = field.range;
+    let mut labels = vec![(field.label.clone(), 4, 2)];
+    let half = LABEL_SIZE as i64 / 2 + 1;
+    for (v, y) in [(hi, y0 as i64), (0.5 * (lo + hi), (y0 + y1) as i64 / 2), (lo, y1 as i64 - 1)] {
+        labels.push((range_label(v), x1 as i64 + 6, y - half));
+    }
+    for (s, x, y) in &labels {
+        draw_text(&mut img, *x, *y, s, LABEL_SIZE, ink);
+    }
+    ColourBar { image: img, bar: (x0, y0, x1, y1), labels }
+}

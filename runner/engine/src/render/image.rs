@@ -1,0 +1,83 @@
+//! An RGBA8 image with alpha-over compositing (Porter–Duff "over", straight alpha), the canvas
+//! figures are assembled on.
+
+use crate::kind::Artefact;
+
+/// RGBA8 pixels, rows top to bottom.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Image {
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// `4·width·height` bytes.
+    pub rgba: Vec<u8>,
+}
+
+impl Image {
+    /// A `width × height` image filled with `background`.
+    pub fn new(width: u32, height: u32, background: [u8; 4]) -> Image {
+        Image { width, height, rgba: background.repeat(width as usize * height as usize) }
+    }
+
+    /// The pixel at (x, y).
+    pub fn pixel(&self, x: u32, y: u32) -> [u8; 4] {
+        let k = 4 * (y as usize * self.width as usize + x as usize);
+        [self.rgba[k], self.rgba[k + 1], self.rgba[k + 2], self.rgba[k + 3]]
+    }
+
+    /// Composites `colour` with coverage `alpha` ∈ [0, 1] over the pixel at (x, y) (ignored
+    /// outside the image).
+    pub fn blend(&mut self, x: i64, y: i64, colour: [u8; 4], alpha: f32) {
+        if x < 0 || y < 0 || x >= self.width as i64 || y >= self.height as i64 {
+            return;
+        }
+        let k = 4 * (y as usize * self.width as usize + x as usize);
+        let a = alpha.clamp(0.0, 1.0) * colour[3] as f32 / 255.0;
+        if a <= 0.0 {
+            return;
+        }
+        let da = self.rgba[k + 3] as f32 / 255.0;
+        let oa = a + da * (1.0 - a);
+        for c in 0..3 {
+            let v = (colour[c] as f32 * a + self.rgba[k + c] as f32 * da * (1.0 - a)) / oa;
+            self.rgba[k + c] = v.round().clamp(0.0, 255.0) as u8;
+        }
+        self.rgba[k + 3] = (oa * 255.0).round().clamp(0.0, 255.0) as u8;
+    }
+
+    /// Composites `src` over this image with its top-left corner at (x, y).
+    pub fn draw(&mut self, src: &Image, x: i64, y: i64) {
+        for sy in 0..src.height {
+            for sx in 0..src.width {
+                let p = src.pixel(sx, sy);
+                self.blend(x + sx as i64, y + sy as i64, [p[0], p[1], p[2], 255], p[3] as f32 / 255.0);
+            }
+        }
+    }
+
+    /// Fills the rectangle [x, x + w) × [y, y + h) with `colour` (composited).
+    pub fn fill_rect(&mut self, x: i64, y: i64, w: u32, h: u32, colour: [u8; 4]) {
+        for yy in y..y + h as i64 {
+            for xx in x..x + w as i64 {
+                self.blend(xx, yy, colour, 1.0);
+            }
+        }
+    }
+
+    /// Number of pixels whose RGB is within `tol` (per channel) of `rgb` and that are opaque.
+    pub fn count_colour(&self, rgb: [u8; 3], tol: u8) -> usize {
+        self.rgba.chunks_exact(4).filter(|p| p[3] == 255 && (0..3).all(|c| p[c].abs_diff(rgb[c]) <= tol)).count()
+    }
+
+    /// As a PNG artefact named `name`.
+    pub fn into_png(self, name: &str) -> Artefact {
+        Artefact::Png { name: name.to_string(), width: self.width, height: self.height, rgba: self.rgba }
+    }
+}
+
+/// An RGB colour in [0, 1] as opaque RGBA8.
+pub fn rgba8(c: [f32; 3]) -> [u8; 4] {
+    let q = |v: f32| (v * 255.0).round().clamp(0.0, 255.0) as u8;
+    [q(c[0]), q(c[1]), q(c[2]), 255]
+}

@@ -69,6 +69,9 @@ pub fn run(exp: &Experiment, dirs: &Dirs, opts: &RunOptions) -> Result<Outcome> 
         None => "manifest.json".to_string(),
     };
     write_manifest(exp, &out.join(manifest_name), &statuses, opts, &started)?;
+    if opts.shard.is_none() {
+        crate::output::points::write_points_csv(exp, &out, &statuses)?;
+    }
     if opts.shard.is_some() {
         return Ok(Outcome { statuses, ..Default::default() });
     }

@@ -82,8 +82,23 @@ pub enum Artefact {
     Exr { name: String, width: u32, height: u32, channels: Vec<(String, Vec<f32>)> },
     /// Triangle mesh written as OBJ (and PLY).
     Mesh { name: String, positions: Vec<[f64; 3]>, faces: Vec<[usize; 3]> },
-    /// Free text (e.g. a MatrixMarket export).
+    /// Free text.
     Text { name: String, contents: String },
+    /// Triangle mesh with per-vertex fields, written as binary PLY: scalar `s` as property `s`,
+    /// vector `v` as properties `v_x v_y v_z` (ParaView, MeshLab and Blender read them).
+    FieldMesh {
+        name: String,
+        positions: Vec<[f64; 3]>,
+        faces: Vec<[usize; 3]>,
+        scalars: Vec<(String, Vec<f64>)>,
+        vectors: Vec<(String, Vec<[f64; 3]>)>,
+    },
+    /// Dense f64 array in C (row-major) order, written as NumPy `.npy`; `shape` multiplies to
+    /// `data.len()`.
+    Array { name: String, shape: Vec<usize>, data: Vec<f64> },
+    /// Sparse `rows × cols` matrix, written as MatrixMarket coordinate `.mtx` (0-based entries
+    /// here, 1-based in the file; `symmetric` keeps only the lower triangle i ≥ j).
+    Sparse { name: String, rows: usize, cols: usize, entries: Vec<(usize, usize, f64)>, symmetric: bool },
 }
 
 /// Everything one sweep point produced.

@@ -112,7 +112,7 @@ fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, force: bool) -> (P
         Ok(Err(e)) => return (status("failed", Some(e.0), seconds), None),
         Err(panic) => return (status("failed", Some(format!("panic: {}", panic_message(&panic))), seconds), None),
     };
-    match persist(out, p, &key, seconds, output) {
+    match persist(out, p, exp.points.len(), &key, seconds, output) {
         Ok(rec) => (status("ok", None, seconds), Some(rec)),
         Err(e) => (status("failed", Some(format!("writing results: {e}")), seconds), None),
     }
@@ -121,14 +121,16 @@ fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, force: bool) -> (P
 fn persist(
     out: &Path,
     p: &ResolvedPoint,
+    total: usize,
     key: &str,
     seconds: f64,
     output: crate::kind::PointOutput,
 ) -> Result<PointRecord> {
     let mut files = Vec::new();
+    let folder = crate::output::points::point_folder(p, total);
     for a in &output.artefacts {
-        for f in artefacts::write(&out.join(&p.id), a)? {
-            files.push(format!("{}/{f}", p.id));
+        for f in artefacts::write(&out.join(&folder), a)? {
+            files.push(format!("{folder}/{f}"));
         }
     }
     let rec = PointRecord {

@@ -1,10 +1,14 @@
 //! Writing a point's artefacts: PNG (image crate), OpenEXR (exr crate, f32 channels), meshes as
-//! OBJ and PLY, and text.
+//! OBJ and PLY, meshes with fields as binary PLY, dense arrays as NumPy `.npy`, sparse matrices
+//! as MatrixMarket, and text.
 
 use std::path::{Path, PathBuf};
 
 use crate::error::{Error, Result};
 use crate::kind::Artefact;
+use crate::output::mtx::encode_mtx;
+use crate::output::npy::encode_npy;
+use crate::output::ply::encode_ply_fields;
 use crate::output::write_atomic;
 
 /// Writes one artefact under `dir`; returns the file names written (relative to `dir`).
@@ -33,6 +37,25 @@ pub fn write(dir: &Path, a: &Artefact) -> Result<Vec<String>> {
         Artefact::Text { name, contents } => {
             write_atomic(&dir.join(name), contents.as_bytes())?;
             Ok(vec![name.clone()])
+        }
+        Artefact::FieldMesh { name, positions, faces, scalars, vectors } => {
+            let file = with_ext(name, "ply");
+            let bytes =
+                encode_ply_fields(positions, faces, scalars, vectors).map_err(|m| Error::io(&dir.join(&file), m))?;
+            write_atomic(&dir.join(&file), &bytes)?;
+            Ok(vec![file])
+        }
+        Artefact::Array { name, shape, data } => {
+            let file = with_ext(name, "npy");
+            let bytes = encode_npy(shape, data).map_err(|m| Error::io(&dir.join(&file), m))?;
+            write_atomic(&dir.join(&file), &bytes)?;
+            Ok(vec![file])
+        }
+        Artefact::Sparse { name, rows, cols, entries, symmetric } => {
+            let file = with_ext(name, "mtx");
+            let text = encode_mtx(*rows, *cols, entries, *symmetric).map_err(|m| Error::io(&dir.join(&file), m))?;
+            write_atomic(&dir.join(&file), text.as_bytes())?;
+            Ok(vec![file])
         }
     }
 }

@@ -3,7 +3,11 @@
 
 pub mod artefacts;
 pub mod manifest;
+pub mod mtx;
+pub mod npy;
 pub mod plot;
+pub mod ply;
+pub mod points;
 pub mod table;
 
 use std::path::Path;

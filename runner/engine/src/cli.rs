@@ -41,6 +41,20 @@ enum Command {
     Merge(MergeArgs),
     /// Write (not submit) a SLURM array job running the shards plus a dependent merge job.
     Slurm(SlurmArgs),
+    /// Write the HTML report of a finished run: results/out/<name>/index.html (and an index page for a file with `include`).
+    Report(ReportArgs),
+}
+
+#[derive(Args)]
+struct ReportArgs {
+    #[command(flatten)]
+    file: FileArgs,
+    /// Output parent directory of the run (default: <project>/results/out).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Baseline parent directory (default: <project>/results/baselines).
+    #[arg(long)]
+    baselines: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -71,6 +85,9 @@ struct RunArgs {
     /// No progress output.
     #[arg(long, short)]
     quiet: bool,
+    /// Also write the HTML report (as `polycmc report`).
+    #[arg(long)]
+    report: bool,
 }
 
 #[derive(Args)]
@@ -168,6 +185,12 @@ fn dispatch(cat: &Catalogue, cmd: Command) -> Result<u8> {
             Ok(code)
         }
         Command::Slurm(a) => slurm(cat, &a),
+        Command::Report(a) => {
+            let exps = load(cat, &a.file)?;
+            let dirs = Dirs { out: a.out.clone(), baselines: a.baselines.clone() };
+            println!("{}", crate::report::write(&a.file.file, &exps, &dirs)?.display());
+            Ok(0)
+        }
     }
 }
 
@@ -231,6 +254,9 @@ fn run(cat: &Catalogue, a: &RunArgs, mode: Option<(Mode, Option<PathBuf>)>) -> R
                 shard.unwrap().1
             ),
         }
+    }
+    if a.report && shard.is_none() {
+        println!("report: {}", crate::report::write(&a.file.file, &exps, &dirs)?.display());
     }
     Ok(code)
 }

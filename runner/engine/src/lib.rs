@@ -15,5 +15,6 @@ pub mod input;
 pub mod kind;
 pub mod output;
 pub mod render;
+pub mod report;
 pub mod slurm;
 pub mod sweep;

@@ -1,7 +1,7 @@
 //! Human-readable point folders and the `points.csv` index that maps them to point ids.
 //!
 //! A point's artefacts go to `<out>/<folder>/` with folder = zero-padded sweep index followed by
-//! `-key=value` for each swept (varying) parameter, e.g. `003-surface=cube-source_on=vertex`.
+//! `-key=value` for each swept (varying) parameter that has a value at this point, e.g. `003-surface=cube-source_on=vertex`.
 //! Characters other than ASCII letters, digits and `._+-=` become `_`; the name is cut at
 //! [`MAX_FOLDER_LEN`] bytes. The index prefix alone makes folders unique within a sweep.
 
@@ -21,7 +21,7 @@ pub const MAX_FOLDER_LEN: usize = 96;
 pub fn point_folder(p: &ResolvedPoint, total: usize) -> String {
     let width = total.saturating_sub(1).to_string().len().max(3);
     let mut s = format!("{:0width$}", p.index);
-    for (k, v) in &p.varying {
+    for (k, v) in p.varying.iter().filter(|(_, v)| !cell_text(v).is_empty()) {
         s.push('-');
         s.push_str(&sanitize(k));
         s.push('=');

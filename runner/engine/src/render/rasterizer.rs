@@ -242,7 +242,7 @@ impl Canvas {
             ((pts.clone().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max) + pad).ceil() as i64).min(self.w as i64 - 1);
         let ymax = ((pts.map(|p| p.1).fold(f64::NEG_INFINITY, f64::max) + pad).ceil() as i64).min(self.h as i64 - 1);
         (xmax >= 0 && ymax >= 0 && xmin <= xmax as usize && ymin <= ymax as usize)
-            .then(|| (xmin..=xmax as usize, ymin..=ymax as usize))
+            .then_some((xmin..=xmax as usize, ymin..=ymax as usize))
     }
 
     /// Averages the k × k samples of each pixel. A pixel's alpha is the background alpha where no

@@ -16,5 +16,6 @@ pub mod input;
 pub mod kind;
 pub mod output;
 pub mod render;
+pub mod report;
 pub mod slurm;
 pub mod sweep;

@@ -42,6 +42,17 @@ pub enum PointOutcome {
     Failed,
 }
 
+impl PointOutcome {
+    /// The spelling used in manifest.json and points.csv.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            PointOutcome::Ok => "ok",
+            PointOutcome::Cached => "cached",
+            PointOutcome::Failed => "failed",
+        }
+    }
+}
+
 /// Status of one point after a run.
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct PointStatus {
@@ -126,7 +137,7 @@ fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, force: bool) -> (P
             return (status(PointOutcome::Failed, Some(format!("panic: {}", panic_message(&panic))), seconds), None)
         }
     };
-    match persist(out, p, &key, seconds, output) {
+    match persist(out, p, exp.points.len(), &key, seconds, output) {
         Ok(rec) => (status(PointOutcome::Ok, None, seconds), Some(rec)),
         Err(e) => (status(PointOutcome::Failed, Some(format!("writing results: {e}")), seconds), None),
     }
@@ -135,14 +146,16 @@ fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, force: bool) -> (P
 fn persist(
     out: &Path,
     p: &ResolvedPoint,
+    total: usize,
     key: &str,
     seconds: f64,
     output: crate::kind::PointOutput,
 ) -> Result<PointRecord> {
     let mut files = Vec::new();
+    let folder = crate::output::points::point_folder(p, total);
     for a in &output.artefacts {
-        for f in artefacts::write(&out.join(&p.id), a)? {
-            files.push(format!("{}/{f}", p.id));
+        for f in artefacts::write(&out.join(&folder), a)? {
+            files.push(format!("{folder}/{f}"));
         }
     }
     let rec = PointRecord {

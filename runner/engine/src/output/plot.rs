@@ -28,7 +28,7 @@ pub const SIZE: (u32, u32) = (1100, 640);
 /// Width of the legend panel right of the data.
 const LEGEND_WIDTH: u32 = 250;
 
-fn register_font() {
+pub(crate) fn register_font() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());

@@ -331,3 +331,21 @@ fn show_into_a_closed_pipe_exits_quietly() {
     let err = out.stderr_text();
     assert!(!err.contains("panicked") && !err.contains("Broken pipe"), "{err}");
 }
+
+/// Every kind declares its tables, `list` shows enum choices in TOML terms, and a real
+/// experiment with a mistyped plot column fails `validate` at the column's line and column.
+#[test]
+fn every_kind_declares_its_tables_and_validate_rejects_a_typo() {
+    let all = polycmc(&["list"]).stdout_text();
+    assert!(!all.contains("not declared"), "a kind without tables(): {all}");
+    let sq = polycmc(&["list", "square_spectrum"]).stdout_text();
+    assert!(sq.contains("operator = one of \"full\" | \"normal\"  (default \"full\")"), "{sq}");
+    assert!(sq.contains("rel_error: |lambda − smooth| / smooth"), "{sq}");
+    let sb = Sandbox::new("typo");
+    let text = "name = \"x\"\nkind = \"square_spectrum\"\n[[plots]]\nname = \"p\"\ntable = \"spectrum\"\nx = \"hh\"\ny = \"lambda\"\n";
+    let file = sb.write("experiments/x.toml", text);
+    let out = polycmc(&["validate", file.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = out.stderr_text();
+    assert!(err.contains("x.toml:6:1: key `plots[0].x`: table `spectrum` has no column `hh`"), "{err}");
+}

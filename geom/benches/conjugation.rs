@@ -6,7 +6,9 @@
 
 use std::time::{Duration, Instant};
 
-use geom::conjugation::{evaluate_octo, quadrilateral_polygon_mesh, solve_octo_root, ContourPatch, OctoFamily, OctoSetup};
+use geom::conjugation::{
+    evaluate_octo, quadrilateral_polygon_mesh, solve_octo_root, ContourPatch, OctoFamily, OctoSetup,
+};
 use geom::harmonic::{domain_weights, euclidean_gradient, harmonic_map_s3, HarmonicOptions, S3Constraint};
 use geom::s3::{clifford_quadrilateral, close_octo_contour, Branch};
 use glam::DVec4;

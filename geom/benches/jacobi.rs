@@ -19,11 +19,11 @@
 use std::process::Command;
 use std::time::Instant;
 
+use geom::linalg::Triplet;
 use geom::linalg::{
     dense_from_triplets, eigenpairs_in_window, generalized_eigen_dense, lowest_eigenpairs_above, SliceOptions,
     SparseCholesky, SparseMatrix, SymmetricPencil,
 };
-use geom::linalg::Triplet;
 use geom::spectra::{assemble_normal_operator, JacobiOperator, JacobiPencil, OperatorChoice};
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
 use geom::Surface;

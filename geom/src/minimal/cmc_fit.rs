@@ -14,8 +14,8 @@
 use glam::DVec3;
 
 use crate::error::{GeomError, Result};
-use crate::operators::{area_gradient, volume_gradient, InteriorVertices};
 use crate::mesh::Surface;
+use crate::operators::{area_gradient, volume_gradient, InteriorVertices};
 
 /// The fitted constant of Def. 113 and the residuals.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -128,8 +128,7 @@ fn window_matches_dense_including_double_eigenvalues() {
 }
 
 /// (name, Q, S, n, dense spectrum, lo, k).
-type Run<'a> =
-    (&'a str, &'a [crate::linalg::Triplet], &'a [crate::linalg::Triplet], usize, EigenPairs, f64, usize);
+type Run<'a> = (&'a str, &'a [crate::linalg::Triplet], &'a [crate::linalg::Triplet], usize, EigenPairs, f64, usize);
 
 /// Lowest eigenpairs above a shift: the normal-only catenoid from below its spectrum (λ₀ < 0 and
 /// the double m = 1, 2 modes), the full square just above its 392-fold zero (the thesis' 2.022,

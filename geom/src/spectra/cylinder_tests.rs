@@ -25,8 +25,8 @@
 use std::f64::consts::PI;
 
 use super::*;
-use crate::minimal::CmcFit;
 use crate::mesh::Surface;
+use crate::minimal::CmcFit;
 use crate::surfaces::cylinder;
 
 const LENGTH: f64 = 5.0 * PI / 4.0;

@@ -15,9 +15,9 @@
 
 use crate::error::{GeomError, Result};
 use crate::geometry::IntrinsicGeometry;
+use crate::linalg::Triplet;
 use crate::linalg::{shift_invert_eigen, LanczosOptions};
 use crate::operators::{cotan_stiffness_triplets, InteriorVertices};
-use crate::linalg::Triplet;
 use crate::surfaces::{ParameterDomain, WeierstrassData};
 
 /// The lowest `count` Dirichlet eigenvalues μ of −Δ₀ − V = μ Λ² on `domain`, ascending.

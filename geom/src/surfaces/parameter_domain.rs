@@ -6,8 +6,8 @@ use std::f64::consts::TAU;
 use glam::DVec3;
 use nalgebra::Complex;
 
-use crate::mesh::Surface;
 use crate::error::{require_at_least, require_positive, Result};
+use crate::mesh::Surface;
 
 /// A triangulated planar domain.
 #[derive(Debug, Clone, PartialEq)]

@@ -30,8 +30,8 @@ use glam::DVec3;
 use nalgebra::Complex;
 
 use super::parameter_domain::ParameterDomain;
-use crate::mesh::Surface;
 use crate::error::{GeomError, Result};
+use crate::mesh::Surface;
 
 type C = Complex<f64>;
 

@@ -10,7 +10,7 @@ use geom::spectra::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
 
 use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver};
-use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc};
 use polycmc_engine::{choice, params};
 
 choice! {
@@ -81,6 +81,51 @@ impl ExperimentKind for CatenoidSpectrum {
     const NAME: &'static str = "catenoid_spectrum";
     const DOC: &'static str = "Index and lowest normal eigenvalues of S⁻¹Q on the discrete minimal catenoid (Thm 107) \
         against the smooth catenoid portion's Sturm–Liouville spectrum (Lemma 150), thesis §6.2, §6.5";
+    fn tables() -> Vec<TableDoc> {
+        vec![
+            TableDoc::new(
+                "spectrum",
+                &[
+                    ("mode", "", "rank among the normal eigenvalues, from 0"),
+                    ("h", "", "angular mesh size 2π / meridians"),
+                    ("index", "", "position in the whole computed spectrum"),
+                    ("m", "", "angular wave number of the smooth mode"),
+                    ("j", "", "radial mode number of the smooth mode"),
+                    ("multiplicity", "", "multiplicity of the smooth eigenvalue (2 for m > 0)"),
+                    ("lambda", "", "discrete eigenvalue of the Jacobi operator"),
+                    ("smooth", "", "smooth Sturm–Liouville eigenvalue (Chebyshev collocation)"),
+                    ("smooth_shooting", "", "the same eigenvalue by shooting (independent check)"),
+                    ("error", "", "lambda − smooth"),
+                    ("abs_error", "", "|lambda − smooth|"),
+                    ("rel_error", "", "(lambda − smooth) / |smooth|"),
+                    ("normal_fraction", "", "normal share of the eigenvector"),
+                    ("order", "", "observed convergence order against the coarser mesh (if computed)"),
+                ],
+            ),
+            TableDoc::new(
+                "summary",
+                &[
+                    ("interior_vertices", "", "interior vertices"),
+                    ("dim", "", "dimension of the operator"),
+                    ("computed", "", "eigenpairs computed"),
+                    ("negative", "", "negative eigenvalues"),
+                    ("index", "", "negative normal eigenvalues (the index, Thm 107)"),
+                    ("smooth_index", "", "negative smooth eigenvalues"),
+                    ("lambda0", "", "lowest normal eigenvalue"),
+                    ("smooth_lambda0", "", "lowest smooth eigenvalue"),
+                    ("height_over_critical", "", "height / height of the critical catenoid (Y·tanh Y = 1)"),
+                    ("seconds", "s", "wall time of the point"),
+                ],
+            ),
+            TableDoc::new(
+                "lambda0",
+                &[
+                    ("source", "", "where the value comes from (discrete, smooth, thesis)"),
+                    ("lambda0", "", "lowest eigenvalue"),
+                ],
+            ),
+        ]
+    }
 
     fn validate(p: &CatenoidSpectrumParams) -> Result<(), Rejection> {
         if p.meridians < 3 {

@@ -17,7 +17,9 @@ use geom::s3::{clifford_quadrilateral, lawson_quadrilateral, octant_triangle};
 use geom::surfaces::{icosahedron, octahedron, tetrahedron};
 use glam::{DMat3, DVec3, DVec4};
 
-use polycmc_engine::kind::{in_range, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::kind::{
+    in_range, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc,
+};
 use polycmc_engine::{choice, params};
 
 choice! {
@@ -64,6 +66,19 @@ impl ExperimentKind for Conjugation {
     const DOC: &'static str = "Discrete conjugation against exact answers: Platonic solids → dual solids (Cor. 139), \
         great-S² octant → unit-sphere octant, Clifford rectangle → cylinder of radius ½, Lawson ξ₂,₂ → planes at \
         120° (Fig. 5.5), discrete catenoid → non-conforming helicoid (Thm 103); one row per measured quantity";
+    fn tables() -> Vec<TableDoc> {
+        vec![TableDoc::new(
+            "conjugation",
+            &[
+                ("h", "length", "mesh size"),
+                ("quantity", "", "what is measured (e.g. mean_radius, edge_length)"),
+                ("measured", "", "value on the conjugate surface"),
+                ("exact", "", "exact value of the smooth or polar-dual answer"),
+                ("error", "", "|measured − exact|"),
+                ("reference", "", "thesis statement the exact value comes from"),
+            ],
+        )]
+    }
 
     fn validate(p: &ConjugationParams) -> Result<(), Rejection> {
         in_range("resolution", p.resolution, 2..=256)?;

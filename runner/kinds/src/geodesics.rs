@@ -15,7 +15,7 @@ use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 use glam::{DVec2, DVec3};
 
-use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc};
 use polycmc_engine::{choice, params};
 
 choice! {
@@ -101,6 +101,49 @@ impl ExperimentKind for Geodesics {
     const DOC: &'static str = "Straightest geodesics (thesis ch. 2.2–2.4): Gauss–Bonnet for geodesic polygons with \
         partial curvature (Thm 42), holonomy of parallel translation (Lemma 47), straight lines on a flat patch, and \
         geodesic Euler / Runge–Kutta convergence on the rotation field of an icosphere (Alg. 48/49, Fig. 2.9)";
+    fn tables() -> Vec<TableDoc> {
+        vec![
+            TableDoc::new(
+                "polygons",
+                &[
+                    ("polygon", "", "polygon number"),
+                    ("centre", "", "vertex the polygon surrounds"),
+                    ("centre_curvature", "rad", "Gauss curvature (angle defect) of that vertex"),
+                    ("corners", "", "corners of the geodesic polygon"),
+                    ("vertex_corners", "", "corners lying on vertices"),
+                    ("side_vertex_passages", "", "vertices passed through by the sides (θ/2 rule)"),
+                    ("interior_vertices", "", "vertices inside the polygon"),
+                    ("interior_curvature", "rad", "Σ K over interior vertices"),
+                    ("partial_curvature", "rad", "partial curvature of the vertices on the sides (Def. 41)"),
+                    ("geodesic_curvature", "rad", "Σ of the turning angles at the corners"),
+                    ("gauss_bonnet_residual", "rad", "Gauss–Bonnet residual of the polygon (Thm 42)"),
+                    ("complement_residual", "rad", "the same for the complement region"),
+                    ("holonomy_defect", "rad", "rotation of a parallel-transported vector around the polygon"),
+                    ("holonomy_error", "rad", "holonomy defect − enclosed curvature"),
+                ],
+            ),
+            TableDoc::new(
+                "integrator",
+                &[
+                    ("method", "", "integrator (geodesic Euler or Runge–Kutta)"),
+                    ("n", "", "steps"),
+                    ("h", "length", "step size"),
+                    ("step_length", "length", "length of one step"),
+                    ("mean_edge", "length", "mean edge length of the mesh"),
+                    ("error", "length", "distance of the end point from the smooth geodesic's"),
+                ],
+            ),
+            TableDoc::new(
+                "flat_lines",
+                &[
+                    ("lines", "", "straightest geodesics traced"),
+                    ("vertex_passages", "", "vertices they passed through"),
+                    ("max_deviation", "length", "max distance from the straight line"),
+                    ("max_length_error", "length", "max length error"),
+                ],
+            ),
+        ]
+    }
 
     fn validate(p: &GeodesicsParams) -> Result<(), Rejection> {
         check_surface(p.surface, p.resolution)?;

@@ -8,7 +8,7 @@ use geom::hodge::{conjugate_harmonic, dirichlet_energy, harmonic_extension, Func
 use geom::surfaces;
 
 use polycmc_engine::kind::in_range;
-use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc};
 use polycmc_engine::params;
 
 params! {
@@ -31,6 +31,23 @@ impl ExperimentKind for HarmonicConjugate {
         "Discrete harmonic u ∈ S_h with boundary values Re z^k on the unit disk and its conjugate \
         u* ∈ S*_h (thesis §3.4): closedness residual, equal Dirichlet energies (Cor. 72), u** = −u (Thm 71.3), and the \
         errors against Re z^k at vertices and Im z^k at edge midpoints under refinement";
+    fn tables() -> Vec<TableDoc> {
+        vec![TableDoc::new(
+            "conjugate",
+            &[
+                ("vertices", "", "vertices of the disk mesh"),
+                ("h", "length", "longest edge"),
+                ("energy", "", "Dirichlet energy of the discrete harmonic u"),
+                ("energy_error", "", "|energy − kπ/2| (smooth energy of Re z^k on the unit disk)"),
+                ("energy_conjugate", "", "Dirichlet energy of the conjugate u* (Prop. 69: equal)"),
+                ("energy_defect", "", "|energy_conjugate − energy| / energy"),
+                ("closedness_residual", "", "closedness residual of the conjugate differential / energy"),
+                ("error_u", "", "max over vertices of |u − Re z^k|"),
+                ("error_conjugate", "", "max over edge midpoints of |u* − Im z^k|"),
+                ("double_conjugate_defect", "", "max |u** + u| (Cor. 72: zero to rounding)"),
+            ],
+        )]
+    }
 
     fn validate(p: &HarmonicConjugateParams) -> Result<(), Rejection> {
         in_range("power", p.power, 1..=8)?;

@@ -7,7 +7,7 @@ use geom::geometry::IntrinsicGeometry;
 use geom::hierarchy::{bernstein_weights, interpolate, TriangleHierarchy};
 use geom::surfaces;
 
-use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc};
 use polycmc_engine::{choice, params};
 
 choice! {
@@ -50,6 +50,38 @@ impl ExperimentKind for Hierarchy {
     const NAME: &'static str = "hierarchy";
     const DOC: &'static str = "Adaptive Rivara bisection hierarchies (Alg. 177) approximating smooth shapes, and \
         interpolation between view-dependent key hierarchies on the union of their trees (Thm 180, §8.4)";
+    fn tables() -> Vec<TableDoc> {
+        vec![
+            TableDoc::new(
+                "adaptive",
+                &[
+                    ("triangles", "", "leaf triangles"),
+                    ("vertices", "", "vertices"),
+                    ("depth", "", "bisection depth"),
+                    ("conforming", "", "no hanging vertices"),
+                    ("chi", "", "Euler characteristic"),
+                    ("max_deviation", "length", "max distance of the mesh from the sphere"),
+                    ("area_error", "", "relative area error"),
+                    ("min_angle_degrees", "°", "smallest triangle angle"),
+                ],
+            ),
+            TableDoc::new(
+                "interpolation",
+                &[
+                    ("union_triangles", "", "leaf triangles of the union of the key trees"),
+                    ("conforming", "", "no hanging vertices"),
+                    ("area", "length²", "area of the interpolated surface"),
+                    ("endpoint_area_defect", "", "max relative area defect at the end points (Thm 180: 0)"),
+                    ("key0_triangles", "", "leaf triangles of key 0"),
+                    ("key0_area", "length²", "area of key 0"),
+                    ("key1_triangles", "", "leaf triangles of key 1"),
+                    ("key1_area", "length²", "area of key 1"),
+                    ("key2_triangles", "", "leaf triangles of key 2 (keys = 3)"),
+                    ("key2_area", "length²", "area of key 2 (keys = 3)"),
+                ],
+            ),
+        ]
+    }
 
     fn validate(p: &HierarchyParams) -> Result<(), Rejection> {
         if !(p.tolerance >= 1e-6 && p.tolerance < 1.0) {

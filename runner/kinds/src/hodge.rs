@@ -9,7 +9,9 @@ use geom::random::mix64;
 use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 
-use polycmc_engine::kind::{in_range, require, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::kind::{
+    in_range, require, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc,
+};
 use polycmc_engine::{choice, params};
 
 choice! {
@@ -95,6 +97,50 @@ impl ExperimentKind for Hodge {
     const DOC: &'static str = "Hodge–Helmholtz decomposition ξ = du + δ(wω) + v of a piecewise constant tangent field \
         (thesis Thm 176): component energies, orthogonality, div/rot residuals of v, harmonic dimension check, and the \
         critical points of the potentials u and w as detected sources/sinks and vortices (§7.5, Figs. 7.1–7.2)";
+    fn tables() -> Vec<TableDoc> {
+        vec![
+            TableDoc::new(
+                "decomposition",
+                &[
+                    ("vertices", "", "vertices"),
+                    ("faces", "", "faces"),
+                    ("genus", "", "genus"),
+                    ("h", "length", "mean edge length"),
+                    ("energy_field", "", "L² energy of the field"),
+                    ("energy_exact", "", "energy of the exact (gradient) part"),
+                    ("energy_coexact", "", "energy of the coexact (co-gradient) part"),
+                    ("energy_harmonic", "", "energy of the harmonic part"),
+                    ("orthogonality_exact_coexact", "", "|⟨exact, coexact⟩| / energy"),
+                    ("orthogonality_exact_harmonic", "", "|⟨exact, harmonic⟩| / energy"),
+                    ("orthogonality_coexact_harmonic", "", "|⟨coexact, harmonic⟩| / energy"),
+                    ("max_div_harmonic", "", "max discrete divergence of the harmonic part"),
+                    ("max_rot_harmonic", "", "max discrete rotation of the harmonic part"),
+                ],
+            ),
+            TableDoc::new(
+                "critical_points",
+                &[
+                    ("potential", "", "u (of the exact part) or v (of the coexact part)"),
+                    ("vertex", "", "vertex"),
+                    ("type", "", "minimum, maximum or saddle"),
+                    ("index", "", "index of the critical point"),
+                    ("x", "length", "position"),
+                    ("y", "length", "position"),
+                    ("z", "length", "position"),
+                    ("value", "", "potential at the vertex"),
+                ],
+            ),
+            TableDoc::new(
+                "singularities",
+                &[
+                    ("potential", "", "u or v"),
+                    ("critical_points", "", "critical points found"),
+                    ("index_sum", "", "sum of their indices (Poincaré–Hopf: χ)"),
+                    ("centre_error", "length", "distance of the detected source/vortex from the true one (test field)"),
+                ],
+            ),
+        ]
+    }
 
     fn validate(p: &HodgeParams) -> Result<(), Rejection> {
         require(

@@ -10,7 +10,7 @@ use geom::conjugation::{
 use geom::s3::Branch;
 
 use polycmc_engine::kind::{
-    in_range, require, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row,
+    in_range, require, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc,
 };
 use polycmc_engine::{choice, params};
 
@@ -82,6 +82,61 @@ impl ExperimentKind for OctoPeriod {
     const DOC: &'static str = "Period of the discrete CMC O,C-TO patch by conjugating discrete harmonic maps in S³ \
         (thesis §5.6, Alg. 144, tables 1–2, Fig. 5.11): period and normalised period per τ and mesh size, the \
         period per harmonic-map step, and the Brent root τ* / t* with the cube half-size a = H·a (H = 1)";
+    fn tables() -> Vec<TableDoc> {
+        vec![
+            TableDoc::new(
+                "period",
+                &[
+                    ("t", "", "family parameter"),
+                    ("tau", "", "normalized family parameter τ"),
+                    ("l3", "length", "edge length l₃ of the contour"),
+                    ("l4", "length", "edge length l₄"),
+                    ("l5", "length", "edge length l₅"),
+                    ("closing_residual", "length", "closing residual of the contour"),
+                    ("period", "length", "period of the conjugate surface (Alg. 144)"),
+                    ("half_size", "length", "half size a of the cell"),
+                    ("normalized_period", "", "period / a"),
+                    ("a_over_l1", "", "a / l₁"),
+                    ("max_plane_spread", "length", "max distance of the boundary from its symmetry planes"),
+                    ("max_angle_error", "rad", "max error of the contour angles"),
+                    ("closedness", "", "closedness of the conjugate differential"),
+                    ("max_balancing_residual", "", "max balancing residual of the discrete minimal surface"),
+                    ("area_s3", "length²", "area of the minimal patch in S³"),
+                    ("conformal_energy", "", "conformal energy"),
+                ],
+            ),
+            TableDoc::new(
+                "steps",
+                &[
+                    ("step", "", "harmonic-map step"),
+                    ("t", "", "family parameter"),
+                    ("domain_area", "length²", "area of the domain"),
+                    ("dirichlet_energy", "", "Dirichlet energy"),
+                    ("image_area", "length²", "area of the image"),
+                    ("conformal_energy", "", "Dirichlet energy − image area"),
+                    ("max_balancing_residual", "", "max balancing residual"),
+                    ("period", "length", "period after this step"),
+                    ("half_size", "length", "half size a"),
+                    ("normalized_period", "", "period / a"),
+                    ("max_plane_spread", "length", "max distance from the symmetry planes"),
+                ],
+            ),
+            TableDoc::new(
+                "root",
+                &[
+                    ("tau_star", "", "period-free τ* (Brent)"),
+                    ("t_star", "", "family parameter at τ*"),
+                    ("period_at_root", "length", "period at τ* (zero to the tolerance)"),
+                    ("half_size", "length", "half size a"),
+                    ("signed_h_a", "length", "a with the sign of the branch (mean curvature side)"),
+                    ("a_over_l1", "", "a / l₁"),
+                    ("evaluations", "", "period evaluations of the root solve"),
+                    ("max_plane_spread", "length", "max distance from the symmetry planes"),
+                    ("max_angle_error", "rad", "max error of the contour angles"),
+                ],
+            ),
+        ]
+    }
 
     fn validate(p: &OctoPeriodParams) -> Result<(), Rejection> {
         require(p.l1.is_finite() && p.l1 > 0.0 && p.l1 < 1.0, "l1", "must lie in (0, 1)")?;

@@ -9,7 +9,7 @@ use geom::spectra::{rectangle_eigenvalues, ComputedSpectrum, RectangleMode};
 use geom::surfaces::{rectangle_grid, DiagonalPattern};
 
 use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
-use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc};
 use polycmc_engine::{choice, params};
 
 choice! {
@@ -72,6 +72,46 @@ impl ExperimentKind for SquareSpectrum {
     const NAME: &'static str = "square_spectrum";
     const DOC: &'static str = "Spectrum of the discrete Jacobi operator S⁻¹Q on the flat rectangle with a diagonal \
         pattern against m²π²/x0² + n²π²/y0², with normal fractions and observed orders (thesis §6.2, §6.5)";
+    fn tables() -> Vec<TableDoc> {
+        vec![
+            TableDoc::new(
+                "spectrum",
+                &[
+                    ("mode", "", "rank among the normal eigenvalues, from 0"),
+                    ("h", "length", "mesh size x0 / n"),
+                    ("index", "", "position in the whole computed spectrum"),
+                    ("mx", "", "smooth mode number along x"),
+                    ("my", "", "smooth mode number along y"),
+                    ("lambda", "1/length²", "discrete eigenvalue of S⁻¹Q"),
+                    ("smooth", "1/length²", "smooth Dirichlet eigenvalue m²π²/x0² + n²π²/y0² (§6.2)"),
+                    ("rel_error", "", "|lambda − smooth| / smooth"),
+                    ("normal_fraction", "", "share of the eigenvector's S-norm in the normal direction"),
+                    ("order", "", "observed convergence order against the grid with ⌊n/2⌋ (if computed)"),
+                ],
+            ),
+            TableDoc::new(
+                "summary",
+                &[
+                    ("interior_vertices", "", "interior vertices of the grid"),
+                    ("dim", "", "dimension of the operator"),
+                    ("computed", "", "eigenpairs computed"),
+                    ("zero", "", "eigenvalues |λ| below the zero threshold"),
+                    ("zero_tangential", "", "zero eigenvalues with tangential eigenvectors"),
+                    ("negative", "", "negative eigenvalues"),
+                    ("index", "", "negative normal eigenvalues (the index)"),
+                    ("seconds", "s", "wall time of the point"),
+                ],
+            ),
+            TableDoc::new(
+                "full_spectrum",
+                &[
+                    ("index", "", "position in the spectrum"),
+                    ("lambda", "1/length²", "eigenvalue"),
+                    ("normal_fraction", "", "normal share of the eigenvector"),
+                ],
+            ),
+        ]
+    }
 
     fn validate(p: &SquareSpectrumParams) -> Result<(), Rejection> {
         if p.n < 2 || (p.observed_order && p.n < 4) {

@@ -6,7 +6,7 @@ use geom::random::SplitMix64;
 use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 
-use polycmc_engine::kind::{require, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::kind::{require, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc};
 use polycmc_engine::{choice, params};
 
 choice! {
@@ -59,6 +59,26 @@ impl ExperimentKind for Topology {
     const DOC: &'static str =
         "v, e, f, Euler characteristic, genus, boundary components and the Gauss–Bonnet residual \
         Σ_int K + Σ_∂(π − θ) − 2πχ of generated surfaces and OBJ meshes (thesis §1.2, §1.4, Thm 20, Thm 42)";
+    fn tables() -> Vec<TableDoc> {
+        vec![TableDoc::new(
+            "topology",
+            &[
+                ("surface", "", "surface family (or obj)"),
+                ("v", "", "vertices"),
+                ("e", "", "edges"),
+                ("f", "", "faces"),
+                ("chi", "", "Euler characteristic v − e + f (eq. 1.1)"),
+                ("genus", "", "genus of the closed surface (boundary components capped)"),
+                ("boundary_components", "", "boundary components"),
+                ("components", "", "connected components"),
+                ("total_gauss_curvature", "rad", "Σ over interior vertices of the angle defect K (Def. 19)"),
+                ("boundary_turning", "rad", "Σ over boundary vertices of π − θ"),
+                ("two_pi_chi", "rad", "2πχ"),
+                ("gauss_bonnet_residual", "rad", "Σ K + Σ (π − θ) − 2πχ (Thm 20, Thm 42): zero to rounding"),
+                ("area", "length²", "total area"),
+            ],
+        )]
+    }
 
     fn validate(p: &TopologyParams) -> Result<(), Rejection> {
         require(

@@ -13,7 +13,7 @@ use geom::waves::{BranchedTexture, DistanceCircles, TextureAtlas, WaveParams};
 use glam::DVec3;
 
 use crate::geodesics::{build_surface, check_surface, TestSurface};
-use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc};
 use polycmc_engine::{choice, params};
 
 choice! {
@@ -87,6 +87,57 @@ impl ExperimentKind for WaveTextures {
         branching at vertices, front statistics, injectivity radius and first conjugate point; branched texture map \
         (stacks of (α, t) texels over an isometric atlas of texel size δ), animation frames and rendered views \
         (Figs. 2.10, 2.11/2.14, 2.13, 2.17)";
+    fn tables() -> Vec<TableDoc> {
+        vec![
+            TableDoc::new(
+                "fronts",
+                &[
+                    ("front", "", "front number"),
+                    ("t", "length", "geodesic distance of the front from the source"),
+                    ("particles", "", "particles on the front"),
+                    ("length", "length", "front length"),
+                    ("reference_length", "length", "smooth length (2πt, 2πR sin(t/R)); NaN where unknown"),
+                    ("branch_events", "", "branchings so far"),
+                    ("broken_links", "", "broken neighbour links"),
+                    ("min_stretch", "", "smallest front stretch (sign change: conjugate point)"),
+                ],
+            ),
+            TableDoc::new(
+                "source",
+                &[
+                    ("source_kind", "", "vertex or face"),
+                    ("source_id", "", "index of the source vertex or face"),
+                    ("source_px", "length", "source position"),
+                    ("source_py", "length", "source position"),
+                    ("source_pz", "length", "source position"),
+                    ("fronts", "", "fronts traced"),
+                    ("max_particles", "", "most particles on one front"),
+                    ("branch_events", "", "branchings behind cone points"),
+                    ("first_branch_time", "length", "distance of the first branching"),
+                    ("injectivity_radius", "length", "distance of the first self-hit of the front"),
+                    ("self_hit_x", "length", "position of the first self-hit"),
+                    ("self_hit_y", "length", "position of the first self-hit"),
+                    ("self_hit_z", "length", "position of the first self-hit"),
+                    ("first_conjugate", "length", "distance of the first conjugate point"),
+                    ("atlas_width", "texel", "texture atlas width"),
+                    ("atlas_height", "texel", "texture atlas height"),
+                    ("base_texels", "", "texels of the surface in the atlas"),
+                    ("area_h0", "length²", "area covered by no sheet"),
+                    ("area_h1", "length²", "area covered by one sheet"),
+                    ("area_h2", "length²", "area covered by two sheets"),
+                    ("area_h3", "length²", "area covered by three sheets"),
+                    ("area_h4_or_more", "length²", "area covered by four or more sheets"),
+                    ("max_height", "", "most sheets over one texel"),
+                    (
+                        "wedge_area_cube",
+                        "length²",
+                        "π(T − √2)²: three-sheet area behind the cube corners (§2.5.3); NaN otherwise",
+                    ),
+                    ("seconds", "s", "wall time of the point"),
+                ],
+            ),
+        ]
+    }
 
     fn validate(p: &WaveTexturesParams) -> Result<(), Rejection> {
         check_surface(p.surface, p.resolution)?;

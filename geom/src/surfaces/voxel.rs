@@ -16,7 +16,17 @@ use crate::geometry::embedded::one_ring_centroid;
 pub fn voxel_surface(cells: &[IVec3], subdivision: usize) -> Result<Surface> {
     require_at_least("subdivision", subdivision, 1)?;
     let set: BTreeSet<(i32, i32, i32)> = cells.iter().map(|c| (c.x, c.y, c.z)).collect();
-    let s = subdivision as i32;
+    // Lattice coordinates are (c + 1)·s in i32: a subdivision that overflows them is an error,
+    // not a wrapped (e.g. zero) subdivision.
+    let extent = cells.iter().flat_map(|c| [c.x, c.y, c.z]).map(|x| (x as i64).abs() + 1).max().unwrap_or(1);
+    let s = i32::try_from(subdivision)
+        .ok()
+        .filter(|&s| extent.checked_mul(s as i64).is_some_and(|m| m <= i32::MAX as i64))
+        .ok_or_else(|| GeomError::InvalidParameter {
+            name: "subdivision",
+            value: subdivision.to_string(),
+            reason: format!("lattice coordinates must fit in i32 (at most {} here)", i32::MAX as i64 / extent),
+        })?;
     let mut index: HashMap<IVec3, usize> = HashMap::new();
     let mut positions = Vec::new();
     let mut vertex = |p: IVec3, positions: &mut Vec<DVec3>| {
@@ -103,4 +113,18 @@ pub fn pretzel(size: f64, subdivision: usize, smoothing: usize) -> Result<Surfac
         *p = (*p - DVec3::new(2.5, 1.5, 0.5)) * size;
     }
     Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn huge_subdivision_is_an_error_not_an_empty_surface() {
+        // 2³² as i32 is 0: it used to give v = e = f = 0.
+        for n in [1usize << 32, 1 << 31] {
+            let e = cube(1.0, n).err().expect("rejected").to_string();
+            assert!(e.contains("subdivision") && e.contains("i32"), "{n}: {e}");
+        }
+    }
 }

@@ -59,6 +59,7 @@ impl Outcome {
 /// Runs an experiment; unsharded runs are finalized, sharded ones only record their points.
 pub fn run(exp: &Experiment, dirs: &Dirs, opts: &RunOptions) -> Result<Outcome> {
     let out = dirs.out_dir(exp);
+    let _lock = exec::lock::acquire(&out, opts.shard.is_some())?;
     let started = manifest::now_rfc3339();
     let (statuses, records) = exec::run_points(exp, &out, opts)?;
     for s in statuses.iter().filter(|s| s.status == "failed") {
@@ -81,8 +82,8 @@ pub fn run(exp: &Experiment, dirs: &Dirs, opts: &RunOptions) -> Result<Outcome> 
 /// Writes tables, plots and the expectation report from the points' outputs.
 pub fn finalize(exp: &Experiment, out: &Path, outputs: &[(usize, PointOutput)]) -> Result<Outcome> {
     let pairs: Vec<(&ResolvedPoint, &PointOutput)> = outputs.iter().map(|(i, o)| (&exp.points[*i], o)).collect();
-    let tables = table::assemble(&pairs);
-    for t in &tables {
+    let (tables, timings) = split_timings(table::assemble(&pairs));
+    for t in tables.iter().chain(&timings) {
         table::write_csv(out, t)?;
     }
     let mut plot_errors = Vec::new();
@@ -102,6 +103,36 @@ pub fn finalize(exp: &Experiment, out: &Path, outputs: &[(usize, PointOutput)]) 
         eprintln!("{}: expectation failed: {}", exp.name, e.message);
     }
     Ok(Outcome { statuses: Vec::new(), tables, expectations, plot_errors })
+}
+
+/// Columns that time the computation instead of describing its result.
+pub const TIMING_COLUMNS: [&str; 1] = ["seconds"];
+
+/// Moves the timing columns out of the result tables (which must be byte-identical for any
+/// thread count and run) into one `timings` table: `table, point, <column>` per timed row.
+pub fn split_timings(mut tables: Vec<Table>) -> (Vec<Table>, Option<Table>) {
+    let mut timings = Table { name: "timings".into(), columns: vec!["table".into(), "point".into()], rows: Vec::new() };
+    for t in &mut tables {
+        for name in TIMING_COLUMNS {
+            let Some(c) = t.column(name) else { continue };
+            if !timings.columns.iter().any(|x| x == name) {
+                timings.columns.push(name.to_string());
+                timings.rows.iter_mut().for_each(|r| r.push(String::new()));
+            }
+            let at = timings.column(name).expect("just added");
+            let point = t.column("point");
+            for row in &mut t.rows {
+                let mut cells = vec![String::new(); timings.columns.len()];
+                cells[0] = t.name.clone();
+                cells[1] = point.map(|p| row[p].clone()).unwrap_or_default();
+                cells[at] = row.remove(c);
+                timings.rows.push(cells);
+            }
+            t.columns.remove(c);
+        }
+    }
+    let any = !timings.rows.is_empty();
+    (tables, any.then_some(timings))
 }
 
 fn write_expectations(out: &Path, list: &[ExpectOutcome]) -> Result<()> {
@@ -167,6 +198,7 @@ pub fn bless(exp: &Experiment, dirs: &Dirs, outcome: &Outcome) -> Result<PathBuf
 /// any extra shard output directories (`from`, each the `--out` of a shard run).
 pub fn merge(exp: &Experiment, dirs: &Dirs, from: &[PathBuf]) -> Result<Outcome> {
     let out = dirs.out_dir(exp);
+    let _lock = exec::lock::acquire(&out, false)?;
     let mut outputs = Vec::new();
     let mut missing = Vec::new();
     for p in &exp.points {

@@ -47,7 +47,9 @@ enum Command {
 struct FileArgs {
     /// Experiment file (TOML).
     file: PathBuf,
-    /// Override a value: `params.n=30`, `sweep.n=[15,30]`, or a bare parameter `n=30` (fixes it).
+    /// Override a value: `params.n=30`, `sweep.n=[15,30]`, `sweep.zip[0].k=[1,2]`, a bare parameter
+    /// `n=30` (fixes it, also inside a zip group or point sets), or `NAME.n=30` for one experiment
+    /// of an aggregate file (otherwise an override applies to every included file).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     sets: Vec<String>,
 }
@@ -145,8 +147,14 @@ fn dispatch(cat: &Catalogue, cmd: Command) -> Result<u8> {
             Ok(0)
         }
         Command::Show(a) => {
-            for e in load(cat, &a)? {
+            let exps = load(cat, &a)?;
+            for e in &exps {
                 println!("# {} ({}), {} points", e.name, e.kind.name(), e.points.len());
+                if !e.overrides.is_empty() {
+                    let scope =
+                        if exps.len() > 1 { " (an override without NAME. applies to every included file)" } else { "" };
+                    println!("# --set {}{scope}", e.overrides.join(" --set "));
+                }
                 for p in &e.points {
                     println!("{} {} {}", p.index, p.id, crate::canonical::canonical_string(&p.canonical));
                 }

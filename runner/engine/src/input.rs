@@ -18,19 +18,24 @@ pub fn read_inputs(exp: &Experiment, p: &ResolvedPoint) -> Vec<(String, Result<V
 
 /// Reads `path` if it is a regular file of at most [`MAX_INPUT_BYTES`].
 pub fn read_regular(path: &Path) -> Result<Vec<u8>, String> {
+    read_regular_limited(path, MAX_INPUT_BYTES)
+}
+
+/// Reads `path` if it is a regular file of at most `limit` bytes.
+pub fn read_regular_limited(path: &Path, limit: u64) -> Result<Vec<u8>, String> {
     let shown = path.display();
     let meta = std::fs::metadata(path).map_err(|e| format!("cannot read `{shown}`: {e}"))?;
     if !meta.is_file() {
         return Err(format!("`{shown}` is not a regular file"));
     }
-    if meta.len() > MAX_INPUT_BYTES {
-        return Err(format!("`{shown}` has {} bytes, more than the limit of {MAX_INPUT_BYTES}", meta.len()));
+    if meta.len() > limit {
+        return Err(format!("`{shown}` has {} bytes, more than the limit of {limit}", meta.len()));
     }
     let file = std::fs::File::open(path).map_err(|e| format!("cannot open `{shown}`: {e}"))?;
     let mut bytes = Vec::with_capacity(meta.len() as usize);
-    file.take(MAX_INPUT_BYTES + 1).read_to_end(&mut bytes).map_err(|e| format!("cannot read `{shown}`: {e}"))?;
-    if bytes.len() as u64 > MAX_INPUT_BYTES {
-        return Err(format!("`{shown}` grew past the limit of {MAX_INPUT_BYTES} bytes while being read"));
+    file.take(limit + 1).read_to_end(&mut bytes).map_err(|e| format!("cannot read `{shown}`: {e}"))?;
+    if bytes.len() as u64 > limit {
+        return Err(format!("`{shown}` grew past the limit of {limit} bytes while being read"));
     }
     Ok(bytes)
 }

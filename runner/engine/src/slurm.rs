@@ -36,6 +36,7 @@ pub fn write_scripts(spec: &SlurmSpec, dir: &Path) -> Result<PathBuf> {
     if spec.array == 0 {
         return Err(Error::Usage("--array must be at least 1".into()));
     }
+    validate(spec, dir)?;
     let q = |p: &Path| shell_quote(&p.display().to_string());
     let sets: String = spec.sets.iter().map(|s| format!(" --set {}", shell_quote(s))).collect();
     let mut header = format!("#!/bin/bash\n#SBATCH --job-name=polycmc-{}\n", spec.name);
@@ -74,6 +75,68 @@ pub fn write_scripts(spec: &SlurmSpec, dir: &Path) -> Result<PathBuf> {
     Ok(dir.join("submit.sh"))
 }
 
+/// Every value written into a script is checked: no control characters anywhere (a newline in
+/// a path would start a line of its own in the script, which bash runs — quoting does not help),
+/// and the `#SBATCH` values, which are not quoted, have SLURM's own formats.
+fn validate(spec: &SlurmSpec, dir: &Path) -> Result<()> {
+    let paths = [
+        ("the executable path", &spec.exe),
+        ("the experiment file path", &spec.file),
+        ("--out", &spec.out),
+        ("the script directory", &dir.to_path_buf()),
+    ];
+    for (what, p) in paths {
+        no_control(what, &p.display().to_string())?;
+    }
+    no_control("the experiment name", &spec.name)?;
+    for s in &spec.sets {
+        no_control("--set", s)?;
+    }
+    if let Some(p) = &spec.partition {
+        no_control("--partition", p)?;
+        let word = |w: &str| !w.is_empty() && w.chars().all(|c| c.is_ascii_alphanumeric() || "_.-".contains(c));
+        if !p.split(',').all(word) {
+            return Err(Error::Usage(format!(
+                "--partition `{p}`: expected partition names (letters, digits, _ . -), separated by commas"
+            )));
+        }
+    }
+    if let Some(t) = &spec.time {
+        no_control("--time", t)?;
+        if !valid_time(t) {
+            return Err(Error::Usage(format!(
+                "--time `{t}`: expected MM, MM:SS, HH:MM:SS, D-HH, D-HH:MM, D-HH:MM:SS or UNLIMITED"
+            )));
+        }
+    }
+    Ok(())
+}
+
+fn no_control(what: &str, value: &str) -> Result<()> {
+    match value.chars().find(|c| c.is_control()) {
+        Some(c) => Err(Error::Usage(format!(
+            "{what} `{}` contains the control character {c:?}, which cannot be written into a job script",
+            value.escape_debug()
+        ))),
+        None => Ok(()),
+    }
+}
+
+/// SLURM's `--time` formats (sbatch(1)): `M`, `M:S`, `H:M:S`, `D-H`, `D-H:M`, `D-H:M:S`, with
+/// decimal fields, or `UNLIMITED` / `INFINITE`.
+fn valid_time(t: &str) -> bool {
+    if matches!(t, "UNLIMITED" | "INFINITE") {
+        return true;
+    }
+    let digits = |f: &str| !f.is_empty() && f.len() <= 9 && f.bytes().all(|b| b.is_ascii_digit());
+    let (days, clock) = match t.split_once('-') {
+        Some((d, c)) => (Some(d), c),
+        None => (None, t),
+    };
+    let fields: Vec<&str> = clock.split(':').collect();
+    days.is_none_or(digits) && !fields.is_empty() && fields.len() <= 3 && fields.iter().all(|f| digits(f))
+}
+
 fn set_executable(path: &Path) -> Result<()> {
     use std::os::unix::fs::PermissionsExt;
     std::fs::set_permissions(path, std::fs::Permissions::from_mode(0o755)).map_err(|e| Error::io(path, e))
@@ -85,5 +148,20 @@ pub fn shell_quote(s: &str) -> String {
         s.to_string()
     } else {
         format!("'{}'", s.replace('\'', "'\\''"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn time_formats() {
+        for ok in ["30", "30:00", "1:00:00", "2-0", "2-12:30", "2-12:30:00", "UNLIMITED"] {
+            assert!(valid_time(ok), "{ok}");
+        }
+        for bad in ["", "1:2:3:4", "1h", "-1", "1-", "1:00\nrm -rf ~", "1 2"] {
+            assert!(!valid_time(bad), "{bad:?}");
+        }
     }
 }

@@ -11,6 +11,8 @@ use crate::sweep;
 /// One `--set key=value`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Override {
+    /// The argument as given (`n=25`), for error messages.
+    pub arg: String,
     /// Dotted path (`params.n`, `sweep.n`, `name`) or a bare parameter name (`n`).
     pub path: String,
     /// Parsed TOML value (a bare word is a string).
@@ -28,7 +30,7 @@ pub fn parse_override(s: &str) -> Result<Override> {
         .ok()
         .and_then(|mut t| t.remove("v"))
         .unwrap_or_else(|| toml::Value::String(v.trim().to_string()));
-    Ok(Override { path: key.to_string(), value })
+    Ok(Override { arg: s.to_string(), path: key.to_string(), value })
 }
 
 /// A point after the kind has validated and canonicalized it.
@@ -58,6 +60,9 @@ pub struct Experiment {
     pub raw: RawFile,
     /// Expanded, validated points.
     pub points: Vec<ResolvedPoint>,
+    /// The `--set` arguments applied to this experiment, as given (a `NAME.` target prefix
+    /// included).
+    pub overrides: Vec<String>,
 }
 
 impl Experiment {
@@ -68,6 +73,10 @@ impl Experiment {
 }
 
 /// Loads `path` (following `include`s) into the experiments it defines, in order.
+///
+/// An override `NAME.KEY=VALUE` whose first segment is not a top-level key applies only to the
+/// experiment named `NAME` (`square.n=25`, `square.sweep.n=[15, 30]`); every other override
+/// applies to every experiment of the run.
 pub fn load(catalogue: &Catalogue, path: &Path, overrides: &[Override]) -> Result<Vec<Experiment>> {
     let mut out = Vec::new();
     load_into(catalogue, path, overrides, &mut Vec::new(), &mut out)?;
@@ -82,7 +91,43 @@ pub fn load(catalogue: &Catalogue, path: &Path, overrides: &[Override]) -> Resul
             ));
         }
     }
+    for o in overrides.iter().filter(|o| targets_one(o)) {
+        if !out.iter().any(|e| e.overrides.contains(&o.arg)) {
+            let known: Vec<&str> = out.iter().map(|e| e.name.as_str()).collect();
+            return Err(Error::Usage(format!(
+                "--set `{}`: `{}` is neither a top-level key nor an experiment of this run (experiments: {}); \
+                 use params.KEY=…, sweep.KEY=…, a bare parameter KEY=…, or NAME.KEY=… for one experiment",
+                o.arg,
+                o.path.split('.').next().unwrap_or(""),
+                known.join(", ")
+            )));
+        }
+    }
     Ok(out)
+}
+
+/// The top-level keys of an experiment file.
+const TOP: [&str; 10] =
+    ["name", "kind", "description", "include", "params", "sweep", "derived", "plots", "checks", "expect"];
+
+/// Whether an override names one experiment (`NAME.KEY=…`).
+fn targets_one(o: &Override) -> bool {
+    let first = o.path.split(['.', '[']).next().unwrap_or("");
+    o.path.contains('.') && !TOP.contains(&first)
+}
+
+/// The overrides that apply to the experiment named `name`, with a `name.` prefix removed.
+fn overrides_for(name: Option<&str>, overrides: &[Override]) -> Vec<Override> {
+    overrides
+        .iter()
+        .filter_map(|o| {
+            if !targets_one(o) {
+                return Some(o.clone());
+            }
+            let rest = o.path.strip_prefix(name?)?.strip_prefix('.')?;
+            Some(Override { path: rest.to_string(), ..o.clone() })
+        })
+        .collect()
 }
 
 fn load_into(
@@ -93,12 +138,11 @@ fn load_into(
     out: &mut Vec<Experiment>,
 ) -> Result<()> {
     let canonical = path.canonicalize().map_err(|e| Error::io(path, e))?;
-    if stack.contains(&canonical) {
-        return Err(Error::config(path, None, Some("include".into()), "include cycle"));
-    }
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+    let text = read_text(path)?;
     let spans = SpanIndex::new(&text);
-    let raw = parse_raw(path, &text, &spans, overrides)?;
+    let name = toml::from_str::<toml::Table>(&text).ok().and_then(|t| t.get("name")?.as_str().map(String::from));
+    let mine = overrides_for(name.as_deref(), overrides);
+    let raw = parse_raw(path, &text, &spans, &mine)?;
     if let Some(includes) = &raw.include {
         if raw.kind.is_some() || !raw.params.is_empty() || !raw.sweep.is_empty() {
             return Err(Error::config(
@@ -110,22 +154,55 @@ fn load_into(
         }
         stack.push(canonical);
         let dir = path.parent().unwrap_or(Path::new("."));
-        for inc in includes {
-            load_into(catalogue, &dir.join(inc), overrides, stack, out)?;
+        for (i, inc) in includes.iter().enumerate() {
+            let key = format!("include[{i}]");
+            let at = |message: String| Error::config(path, spans.locate(&key, "include"), Some(key.clone()), message);
+            let target = dir.join(inc);
+            let resolved = target
+                .canonicalize()
+                .map_err(|e| at(format!("cannot read included file `{}`: {e}", target.display())))?;
+            if let Some(first) = stack.iter().position(|p| *p == resolved) {
+                let chain: Vec<String> = stack[first..].iter().map(|p| p.display().to_string()).collect();
+                return Err(at(format!("include cycle: {} → {}", chain.join(" → "), resolved.display())));
+            }
+            if !resolved.is_file() {
+                return Err(at(format!("included `{}` is not a regular file", target.display())));
+            }
+            load_into(catalogue, &target, overrides, stack, out)?;
         }
         stack.pop();
         return Ok(());
     }
-    out.push(resolve(catalogue, path, raw, &spans)?);
+    let mut exp = resolve(catalogue, path, raw, &spans, &mine)?;
+    exp.overrides = mine.iter().map(|o| o.arg.clone()).collect();
+    out.push(exp);
     Ok(())
 }
 
-/// Strict typed parse; with overrides the typed parse runs on the overridden table and errors
-/// that the file alone does not have are attributed to `--set`.
+/// Largest experiment file read (bytes): far above any hand-written file.
+pub const MAX_FILE_BYTES: u64 = 16 << 20;
+
+/// Reads an experiment file: a regular file of at most [`MAX_FILE_BYTES`], valid UTF-8 (an
+/// invalid byte is reported with its line and column).
+fn read_text(path: &Path) -> Result<String> {
+    let bytes = crate::input::read_regular_limited(path, MAX_FILE_BYTES)
+        .map_err(|m| Error::Io { path: path.to_path_buf(), message: m })?;
+    String::from_utf8(bytes).map_err(|e| {
+        let good = e.utf8_error().valid_up_to();
+        let text = String::from_utf8_lossy(&e.as_bytes()[..good]).into_owned();
+        let lc = SpanIndex::new(&text).offset_to_line_col(good);
+        Error::config(path, Some(lc), None, format!("invalid UTF-8 (byte 0x{:02x})", e.as_bytes()[good]))
+    })
+}
+
+/// Strict typed parse; with overrides the typed parse runs on the overridden table and an error
+/// that the file alone does not have names the `--set` argument that caused it.
 fn parse_raw(path: &Path, text: &str, spans: &SpanIndex, overrides: &[Override]) -> Result<RawFile> {
     let spanned_error = |e: toml::de::Error| {
-        let lc = e.span().map(|s| spans.offset_to_line_col(s.start));
-        Error::config(path, lc, None, e.message().trim().to_string())
+        let offset = e.span().map(|s| s.start);
+        let lc = offset.map(|o| spans.offset_to_line_col(o));
+        let key = offset.and_then(|o| spans.path_at(o)).map(String::from);
+        Error::config(path, lc, key, e.message().trim().to_string())
     };
     let from_file: RawFile = toml::from_str(text).map_err(spanned_error)?;
     if overrides.is_empty() {
@@ -133,39 +210,147 @@ fn parse_raw(path: &Path, text: &str, spans: &SpanIndex, overrides: &[Override])
     }
     let mut table: toml::Table = toml::from_str(text).map_err(spanned_error)?;
     for o in overrides {
-        apply_override(&mut table, o);
+        apply_override(&mut table, o).map_err(|m| override_error(path, o, m))?;
+        let typed: std::result::Result<RawFile, _> = toml::Value::Table(table.clone()).try_into();
+        if let Err(e) = typed {
+            return Err(override_error(path, o, e.message().trim().to_string()));
+        }
     }
-    toml::Value::Table(table).try_into().map_err(|e: toml::de::Error| {
-        Error::config(path, None, None, format!("after --set overrides: {}", e.message().trim()))
-    })
+    Ok(toml::Value::Table(table).try_into().expect("checked after the last override"))
 }
 
-/// A bare `n=…` fixes parameter `n` (and removes a plain sweep axis of that name); a dotted path
-/// sets exactly that key.
-fn apply_override(table: &mut toml::Table, o: &Override) {
-    const TOP: [&str; 10] =
-        ["name", "kind", "description", "include", "params", "sweep", "derived", "plots", "checks", "expect"];
-    let mut segments: Vec<&str> = o.path.split('.').collect();
-    if segments.len() == 1 && !TOP.contains(&segments[0]) {
-        if let Some(toml::Value::Table(s)) = table.get_mut("sweep") {
-            s.remove(segments[0]);
+fn override_error(path: &Path, o: &Override, message: String) -> Error {
+    Error::config(path, None, Some(o.path.clone()), format!("--set `{}`: {message}", o.arg))
+}
+
+/// Applies one override to the file's table.
+///
+/// - `KEY=V` (a bare parameter) fixes `params.KEY`, and removes `KEY` from wherever it is swept
+///   or derived: a plain axis, its column of a `[[sweep.zip]]` group (the group's other keys still
+///   vary together), or every `[[sweep.points]]` set.
+/// - `sweep.KEY=VALUES` sweeps `KEY` (removing a fixed `params.KEY`); if `KEY` is in a zip group
+///   it replaces that column (same length as the group's other columns).
+/// - Any other dotted path sets exactly that key; `[i]` selects an array element:
+///   `sweep.zip[0].k=[1, 2]`, `sweep.points[1].n=30`, `sweep.zip[0]={ n = [1], k = [2] }`.
+fn apply_override(table: &mut toml::Table, o: &Override) -> std::result::Result<(), String> {
+    let segments: Vec<&str> = o.path.split('.').collect();
+    if let [key] = segments.as_slice() {
+        if !TOP.contains(key) {
+            unsweep(table, key);
+            if let Some(toml::Value::Table(d)) = table.get_mut("derived") {
+                d.remove(*key);
+            }
+            return set_path(table, &["params", key], o.value.clone());
         }
-        segments.insert(0, "params");
     }
+    if let ["sweep", key] = segments.as_slice() {
+        if !["zip", "points"].contains(key) {
+            if let Some(toml::Value::Table(p)) = table.get_mut("params") {
+                p.remove(*key);
+            }
+            if let Some(g) = zip_group_of(table, key) {
+                return replace_zip_column(table, g, key, o);
+            }
+            if points_mention(table, key) {
+                return Err(format!(
+                    "`{key}` is set by [[sweep.points]]; replace the list: --set 'sweep.points=[{{ {key} = …, … }}, …]', \
+                     one set: --set 'sweep.points[0].{key}=…', or fix it everywhere: --set '{key}=…'"
+                ));
+            }
+        }
+    }
+    set_path(table, &segments, o.value.clone())
+}
+
+/// Removes `key` from every sweep axis (plain, zip column, point sets); empty groups go too.
+fn unsweep(table: &mut toml::Table, key: &str) {
+    let Some(toml::Value::Table(sweep)) = table.get_mut("sweep") else { return };
+    sweep.remove(key);
+    for list in ["zip", "points"] {
+        if let Some(toml::Value::Array(groups)) = sweep.get_mut(list) {
+            for g in groups.iter_mut().filter_map(toml::Value::as_table_mut) {
+                g.remove(key);
+            }
+            groups.retain(|g| g.as_table().is_none_or(|t| !t.is_empty()));
+            if groups.is_empty() {
+                sweep.remove(list);
+            }
+        }
+    }
+}
+
+fn zip_group_of(table: &toml::Table, key: &str) -> Option<usize> {
+    table.get("sweep")?.get("zip")?.as_array()?.iter().position(|g| g.get(key).is_some())
+}
+
+fn points_mention(table: &toml::Table, key: &str) -> bool {
+    let points = table.get("sweep").and_then(|s| s.get("points")).and_then(toml::Value::as_array);
+    points.is_some_and(|p| p.iter().any(|t| t.get(key).is_some()))
+}
+
+/// `sweep.KEY=VALUES` for a zipped key: replaces its column if the lengths agree.
+fn replace_zip_column(table: &mut toml::Table, g: usize, key: &str, o: &Override) -> std::result::Result<(), String> {
+    let group = table["sweep"]["zip"][g].as_table().expect("zip group is a table").clone();
+    let new_len = sweep::axis_values(&o.value)?.len();
+    let others: Vec<(String, usize)> = group
+        .iter()
+        .filter(|(k, _)| k.as_str() != key)
+        .filter_map(|(k, v)| Some((k.clone(), sweep::axis_values(v).ok()?.len())))
+        .collect();
+    if let Some((other, len)) = others.iter().find(|(_, len)| *len != new_len) {
+        let keys: Vec<String> = group.keys().map(|k| format!("{k} = […]")).collect();
+        return Err(format!(
+            "`{key}` is zipped with `{other}` ({len} values) in [[sweep.zip]] group {g}, and {new_len} values were given; \
+             give {len} values, replace the whole group: --set 'sweep.zip[{g}]={{ {} }}', \
+             or fix it: --set '{key}=…'",
+            keys.join(", ")
+        ));
+    }
+    set_path(table, &["sweep", &format!("zip[{g}]"), key], o.value.clone())
+}
+
+/// Sets the value at a dotted path; `name[i]` steps into element `i` of an existing array.
+fn set_path(table: &mut toml::Table, segments: &[&str], value: toml::Value) -> std::result::Result<(), String> {
     let (last, parents) = segments.split_last().expect("non-empty path");
     let mut t = table;
     for seg in parents {
-        let entry = t.entry(seg.to_string()).or_insert_with(|| toml::Value::Table(Default::default()));
-        if !entry.is_table() {
-            *entry = toml::Value::Table(Default::default());
+        let slot = step(t, seg)?;
+        if !slot.is_table() {
+            *slot = toml::Value::Table(Default::default());
         }
-        t = entry.as_table_mut().expect("just made a table");
+        t = slot.as_table_mut().expect("just made a table");
     }
-    t.insert(last.to_string(), o.value.clone());
+    match last.split_once('[') {
+        None => {
+            t.insert(last.to_string(), value);
+        }
+        Some(_) => *step(t, last)? = value,
+    }
+    Ok(())
 }
 
-fn resolve(catalogue: &Catalogue, path: &Path, raw: RawFile, spans: &SpanIndex) -> Result<Experiment> {
-    let err = |key: &str, msg: String| Error::config(path, spans.line_col(key), Some(key.to_string()), msg);
+/// The slot `seg` (`key` or `key[i]`) of a table, creating a missing plain key.
+fn step<'t>(t: &'t mut toml::Table, seg: &str) -> std::result::Result<&'t mut toml::Value, String> {
+    let Some((name, index)) = seg.split_once('[') else {
+        return Ok(t.entry(seg.to_string()).or_insert_with(|| toml::Value::Table(Default::default())));
+    };
+    let i: usize = index.strip_suffix(']').and_then(|i| i.parse().ok()).ok_or(format!("bad index in `{seg}`"))?;
+    let array = t.get_mut(name).and_then(toml::Value::as_array_mut).ok_or(format!("`{name}` is not an array"))?;
+    let len = array.len();
+    array.get_mut(i).ok_or(format!("`{name}` has {len} element(s); there is no [{i}]"))
+}
+
+fn resolve(
+    catalogue: &Catalogue,
+    path: &Path,
+    raw: RawFile,
+    spans: &SpanIndex,
+    overrides: &[Override],
+) -> Result<Experiment> {
+    let err = |key: &str, msg: String| match overridden(overrides, key) {
+        Some(o) => override_error(path, o, msg),
+        None => Error::config(path, spans.locate(key, "kind"), Some(key.to_string()), msg),
+    };
     let kind_name =
         raw.kind.clone().ok_or_else(|| err("kind", "missing `kind` (or `include` for an aggregate file)".into()))?;
     let kind = catalogue.find(&kind_name).ok_or_else(|| {
@@ -178,27 +363,57 @@ fn resolve(catalogue: &Catalogue, path: &Path, raw: RawFile, spans: &SpanIndex) 
         return Err(err("name", format!("`{name}` is not a valid directory name (use letters, digits, _ - .)")));
     }
     let spec = sweep::parse(&raw.sweep, &raw.derived).map_err(|(k, m)| err(&k, m))?;
-    let points = sweep::expand(&spec, &raw.params).map_err(|(k, m)| err(&k, m))?;
-    let mut resolved = Vec::with_capacity(points.len());
-    for p in points {
+    let param_names: Vec<&'static str> = kind.params().iter().map(|p| p.name).collect();
+    let is_param = |k: &str| param_names.contains(&k);
+    let mut resolved = Vec::with_capacity(sweep::count(&spec).map_err(|(k, m)| err(&k, m))?);
+    for p in sweep::points(&spec, &raw.params, &is_param).map_err(|(k, m)| err(&k, m))? {
+        let p = p.map_err(|(k, m)| err(&k, m))?;
         let canonical = kind.canonicalize(&p.params).map_err(|e| {
-            let key = e.key.as_deref().map(|k| param_location(spans, k)).unwrap_or_else(|| "params".to_string());
+            let key = e.key.as_deref().map(|k| param_location(&spec, spans, k, p.index)).unwrap_or("params".into());
             let at = if p.varying.is_empty() { String::new() } else { format!(" (at sweep point {})", p.index) };
-            Error::config(path, spans.line_col(&key), Some(key.clone()), format!("{}{at}", e.reason))
+            err(&key, format!("{}{at}", e.reason))
         })?;
         let id = point_id(kind.name(), &canonical);
         resolved.push(ResolvedPoint { index: p.index, id, canonical, varying: p.varying });
     }
     let root = project_root(path);
     validate_outputs(path, &raw, spans)?;
-    Ok(Experiment { file: path.to_path_buf(), root, name, kind, raw, points: resolved })
+    Ok(Experiment { file: path.to_path_buf(), root, name, kind, raw, points: resolved, overrides: Vec::new() })
 }
 
-/// Where a parameter key is written in the file: params, a sweep axis, a zip group or derived.
-fn param_location(spans: &SpanIndex, key: &str) -> String {
-    let mut candidates = vec![format!("params.{key}"), format!("sweep.{key}"), format!("derived.{key}")];
-    candidates.extend((0..64).map(|i| format!("sweep.zip[{i}].{key}")));
-    candidates.into_iter().find(|c| spans.line_col(c).is_some()).unwrap_or_else(|| format!("params.{key}"))
+/// The override that set `key` (a dotted path of the overridden file), if any.
+fn overridden<'o>(overrides: &'o [Override], key: &str) -> Option<&'o Override> {
+    let bare = |o: &Override| (!o.path.contains('.')).then(|| format!("params.{}", o.path));
+    overrides.iter().rev().find(|o| {
+        let p = bare(o).unwrap_or_else(|| o.path.clone());
+        key == p
+            || key.starts_with(&format!("{p}."))
+            || key.starts_with(&format!("{p}["))
+            || (!o.path.contains('.') && key.rsplit('.').next() == Some(o.path.as_str()))
+    })
+}
+
+/// Where a parameter key is written in the file: the sweep axis that sets it at point `index`,
+/// `derived`, or `params`.
+fn param_location(spec: &sweep::SweepSpec, spans: &SpanIndex, key: &str, index: usize) -> String {
+    if let Some(axis) = spec.axes.iter().find(|a| a.keys.iter().any(|k| k == key)) {
+        if let sweep::AxisSource::Points(sets) = &axis.values {
+            // The point set this point took: index → pick of this axis (last axis fastest).
+            let after: usize =
+                spec.axes.iter().skip_while(|a| !std::ptr::eq(*a, axis)).skip(1).map(|a| a.len()).product();
+            let pick = (index / after.max(1)) % sets.len();
+            let written = format!("sweep.points[{pick}].{key}");
+            if spans.line_col(&written).is_some() {
+                return written;
+            }
+            return format!("sweep.points[{pick}]");
+        }
+        return sweep::key_path(axis, key);
+    }
+    if spec.derived.iter().any(|(k, _)| k == key) {
+        return format!("derived.{key}");
+    }
+    format!("params.{key}")
 }
 
 /// Stable point id from the kind name and the canonical parameters (keys sorted).

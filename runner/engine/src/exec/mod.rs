@@ -2,6 +2,7 @@
 //! panics become per-point failures), and progress reporting.
 
 pub mod cache;
+pub mod lock;
 mod progress;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};

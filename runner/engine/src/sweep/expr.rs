@@ -1,14 +1,19 @@
 //! Arithmetic expressions for `[derived]` values: numbers, parameter names, + − * / % ^,
 //! parentheses, and the functions sqrt exp ln log10 sin cos tan atan abs floor ceil round min max,
 //! plus the constant `pi`. `^` is right-associative and binds tighter than unary minus
-//! (`-2^2 = -4`).
+//! (`-2^2 = -4`). Nesting (parentheses, unary signs, function calls, `^` chains) is limited to
+//! [`MAX_DEPTH`] levels, so a hostile expression is an error instead of a stack overflow.
 
 use std::collections::HashMap;
+
+/// Deepest nesting of an expression: far beyond anything written by hand, far below what the
+/// recursive-descent parser's stack can hold.
+pub const MAX_DEPTH: usize = 200;
 
 /// Evaluates `src` with the given variables; errors name the offending token.
 pub fn evaluate(src: &str, vars: &HashMap<String, f64>) -> Result<f64, String> {
     let tokens = tokenize(src)?;
-    let mut p = Parser { tokens, pos: 0, vars };
+    let mut p = Parser { tokens, pos: 0, vars, depth: 0 };
     let v = p.expr()?;
     if p.pos != p.tokens.len() {
         return Err(format!("unexpected `{}` in expression `{src}`", p.tokens[p.pos]));
@@ -73,6 +78,7 @@ struct Parser<'a> {
     tokens: Vec<Tok>,
     pos: usize,
     vars: &'a HashMap<String, f64>,
+    depth: usize,
 }
 
 impl Parser<'_> {
@@ -113,6 +119,15 @@ impl Parser<'_> {
         Ok(v)
     }
     fn unary(&mut self) -> Result<f64, String> {
+        self.depth += 1;
+        if self.depth > MAX_DEPTH {
+            return Err(format!("expression nested more than {MAX_DEPTH} levels deep"));
+        }
+        let v = self.unary_inner();
+        self.depth -= 1;
+        v
+    }
+    fn unary_inner(&mut self) -> Result<f64, String> {
         if self.peek_op() == Some('-') {
             self.pos += 1;
             return Ok(-self.unary()?);
@@ -208,5 +223,16 @@ mod tests {
         assert!(evaluate("n +", &vars).is_err());
         assert!(evaluate("m * 2", &vars).unwrap_err().contains("`m`"));
         assert!(evaluate("foo(1)", &vars).unwrap_err().contains("unknown function"));
+    }
+
+    #[test]
+    fn nesting_is_bounded() {
+        let vars = HashMap::new();
+        let deep = |open: &str, close: &str, n: usize| format!("{}1{}", open.repeat(n), close.repeat(n));
+        assert_eq!(evaluate(&deep("(", ")", 150), &vars), Ok(1.0));
+        assert_eq!(evaluate(&deep("-", "", 150), &vars), Ok(1.0));
+        for e in [deep("(", ")", 50_000), deep("-", "", 50_000), deep("abs(", ")", 50_000), "2^".repeat(50_000) + "1"] {
+            assert!(evaluate(&e, &vars).unwrap_err().contains("nested more than"), "{}", &e[..20]);
+        }
     }
 }

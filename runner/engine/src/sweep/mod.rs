@@ -12,21 +12,54 @@ mod generators;
 
 use std::collections::HashMap;
 
-pub use generators::axis_values;
+pub use generators::{axis_values, AxisValues};
 
-/// Upper bound on the number of points of one file (a typo guard, not a performance limit).
-pub const MAX_POINTS: usize = 10_000_000;
+/// Upper bound on the number of points of one file (a typo guard, and a memory bound: a
+/// validated point costs about 1 KB, so the cap keeps `validate` of any file under ~1 GB).
+pub const MAX_POINTS: usize = 1_000_000;
 
 /// A sweep problem: the dotted key it concerns and why.
 pub type SweepError = (String, String);
 
-/// One axis: a list of assignment sets.
+/// One axis: keys that vary together, and their values.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Axis {
+    /// Where it is written: `sweep.n`, `sweep.zip[0]` or `sweep.points`.
+    pub origin: String,
     /// Keys this axis assigns (column order of the output).
     pub keys: Vec<String>,
-    /// One entry per value of the axis: the assignments.
-    pub values: Vec<Vec<(String, toml::Value)>>,
+    /// The values.
+    pub values: AxisSource,
+}
+
+/// Values of an axis.
+#[derive(Debug, Clone, PartialEq)]
+pub enum AxisSource {
+    /// One column per key, all of the same length (a plain axis or a zip group).
+    Columns(Vec<AxisValues>),
+    /// `[[sweep.points]]`: explicit parameter sets; a set may omit keys.
+    Points(Vec<toml::Table>),
+}
+
+impl Axis {
+    /// Number of values.
+    pub fn len(&self) -> usize {
+        match &self.values {
+            AxisSource::Columns(c) => c[0].len(),
+            AxisSource::Points(p) => p.len(),
+        }
+    }
+    /// Whether the axis has no values (never, once parsed).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// Value of key `k` (index into `keys`) at position `i`; `None` where a point set omits it.
+    fn value(&self, k: usize, i: usize) -> Option<toml::Value> {
+        match &self.values {
+            AxisSource::Columns(c) => Some(c[k].get(i)),
+            AxisSource::Points(p) => p[i].get(&self.keys[k]).cloned(),
+        }
+    }
 }
 
 /// The parsed sweep: axes plus derived expressions.
@@ -43,7 +76,7 @@ pub struct SweepSpec {
 pub struct Point {
     /// Position in the expansion order.
     pub index: usize,
-    /// Fixed, swept and derived parameters merged.
+    /// Fixed, swept and derived parameters merged (derived values only if they are parameters).
     pub params: toml::Table,
     /// Swept and derived keys with their values, in column order.
     pub varying: Vec<(String, toml::Value)>,
@@ -57,19 +90,20 @@ pub fn parse(sweep: &toml::Table, derived: &toml::Table) -> Result<SweepSpec, Sw
             "zip" => axes.extend(parse_zip(value)?),
             "points" => axes.push(parse_points(value)?),
             _ => {
-                let values = axis_values(value).map_err(|m| (format!("sweep.{key}"), m))?;
-                axes.push(Axis {
-                    keys: vec![key.clone()],
-                    values: values.into_iter().map(|v| vec![(key.clone(), v)]).collect(),
-                });
+                let origin = format!("sweep.{key}");
+                let values = axis_values(value).map_err(|m| (origin.clone(), m))?;
+                axes.push(Axis { origin, keys: vec![key.clone()], values: AxisSource::Columns(vec![values]) });
             }
         }
     }
-    let mut seen = std::collections::HashSet::new();
+    let mut seen = HashMap::new();
     for axis in &axes {
         for k in &axis.keys {
-            if !seen.insert(k.clone()) {
-                return Err((format!("sweep.{k}"), format!("`{k}` is swept by more than one axis")));
+            if let Some(first) = seen.insert(k.clone(), axis.origin.clone()) {
+                return Err((
+                    key_path(axis, k),
+                    format!("`{k}` is swept by more than one axis (`{first}` and `{}`)", axis.origin),
+                ));
             }
         }
     }
@@ -83,6 +117,18 @@ pub fn parse(sweep: &toml::Table, derived: &toml::Table) -> Result<SweepSpec, Sw
         })
         .collect::<Result<Vec<_>, _>>()?;
     Ok(SweepSpec { axes, derived })
+}
+
+/// Dotted path of key `k` of an axis as written in the file.
+pub fn key_path(axis: &Axis, k: &str) -> String {
+    match &axis.values {
+        AxisSource::Columns(c) if c.len() == 1 && axis.origin == format!("sweep.{k}") => axis.origin.clone(),
+        AxisSource::Columns(_) => format!("{}.{k}", axis.origin),
+        AxisSource::Points(p) => {
+            let i = p.iter().position(|t| t.contains_key(k)).unwrap_or(0);
+            format!("sweep.points[{i}].{k}")
+        }
+    }
 }
 
 fn parse_zip(value: &toml::Value) -> Result<Vec<Axis>, SweepError> {
@@ -112,8 +158,8 @@ fn parse_zip(value: &toml::Value) -> Result<Vec<Axis>, SweepError> {
                     ),
                 ));
             }
-            let values = (0..len).map(|i| columns.iter().map(|(k, c)| (k.clone(), c[i].clone())).collect()).collect();
-            Ok(Axis { keys: columns.iter().map(|(k, _)| k.clone()).collect(), values })
+            let (keys, values) = columns.into_iter().unzip();
+            Ok(Axis { origin: path, keys, values: AxisSource::Columns(values) })
         })
         .collect()
 }
@@ -124,7 +170,7 @@ fn parse_points(value: &toml::Value) -> Result<Axis, SweepError> {
         .filter(|a| !a.is_empty())
         .ok_or(("sweep.points".to_string(), "expected a non-empty array of tables `[[sweep.points]]`".to_string()))?;
     let mut keys: Vec<String> = Vec::new();
-    let mut values = Vec::new();
+    let mut sets = Vec::new();
     for (i, p) in list.iter().enumerate() {
         let t = p.as_table().ok_or((format!("sweep.points[{i}]"), "expected a table".to_string()))?;
         for k in t.keys() {
@@ -132,71 +178,100 @@ fn parse_points(value: &toml::Value) -> Result<Axis, SweepError> {
                 keys.push(k.clone());
             }
         }
-        values.push(t.iter().map(|(k, v)| (k.clone(), v.clone())).collect());
+        sets.push(t.clone());
     }
-    Ok(Axis { keys, values })
+    Ok(Axis { origin: "sweep.points".into(), keys, values: AxisSource::Points(sets) })
 }
 
-/// Expands the sweep over the fixed parameters. Errors: a key both fixed and swept, too many
-/// points, a derived expression that fails or shadows a parameter.
-pub fn expand(spec: &SweepSpec, fixed: &toml::Table) -> Result<Vec<Point>, SweepError> {
-    for axis in &spec.axes {
-        if let Some(k) = axis.keys.iter().find(|k| fixed.contains_key(*k)) {
-            return Err((format!("sweep.{k}"), format!("`{k}` is both fixed in [params] and swept")));
+/// Number of points, from the axis lengths alone (nothing is expanded). Errors above
+/// [`MAX_POINTS`], with the exact count and the axes' lengths.
+pub fn count(spec: &SweepSpec) -> Result<usize, SweepError> {
+    let total = spec.axes.iter().try_fold(1u128, |acc, a| acc.checked_mul(a.len() as u128));
+    match total {
+        Some(n) if n <= MAX_POINTS as u128 => Ok(n as usize),
+        _ => {
+            let shown = total.map(|n| n.to_string()).unwrap_or_else(|| "more than 2^128".into());
+            let axes: Vec<String> = spec.axes.iter().map(|a| format!("{} ({})", a.origin, a.len())).collect();
+            Err((
+                "sweep".to_string(),
+                format!("the sweep has {shown} points ({}); the limit is {MAX_POINTS}", axes.join(" × ")),
+            ))
         }
     }
-    let total =
-        spec.axes.iter().try_fold(1usize, |acc, a| acc.checked_mul(a.values.len()).filter(|&n| n <= MAX_POINTS));
-    let total = total.ok_or(("sweep".to_string(), format!("the sweep has more than {MAX_POINTS} points")))?;
-    let mut points = Vec::with_capacity(total);
-    for index in 0..total {
-        points.push(point_at(spec, fixed, index)?);
+}
+
+/// Expands the sweep over the fixed parameters, one point at a time (a caller that stops at
+/// the first bad point never builds the others). `is_param` says which derived names are kind
+/// parameters; the other derived values are table columns only. Errors before the first point:
+/// a key both fixed and swept, too many points.
+pub fn points<'a>(
+    spec: &'a SweepSpec,
+    fixed: &'a toml::Table,
+    is_param: &'a dyn Fn(&str) -> bool,
+) -> Result<impl Iterator<Item = Result<Point, SweepError>> + 'a, SweepError> {
+    for axis in &spec.axes {
+        if let Some(k) = axis.keys.iter().find(|k| fixed.contains_key(*k)) {
+            return Err((key_path(axis, k), format!("`{k}` is both fixed in [params] and swept")));
+        }
     }
-    Ok(points)
+    let total = count(spec)?;
+    Ok((0..total).map(move |index| point_at(spec, fixed, is_param, index)))
+}
+
+/// All points, every derived value a parameter (tests and small sweeps).
+pub fn expand(spec: &SweepSpec, fixed: &toml::Table) -> Result<Vec<Point>, SweepError> {
+    points(spec, fixed, &|_| true)?.collect()
 }
 
 /// The point at `index` of the product (last axis fastest).
-fn point_at(spec: &SweepSpec, fixed: &toml::Table, index: usize) -> Result<Point, SweepError> {
+fn point_at(
+    spec: &SweepSpec,
+    fixed: &toml::Table,
+    is_param: &dyn Fn(&str) -> bool,
+    index: usize,
+) -> Result<Point, SweepError> {
     let mut picks = vec![0; spec.axes.len()];
     let mut rest = index;
     for (a, axis) in spec.axes.iter().enumerate().rev() {
-        picks[a] = rest % axis.values.len();
-        rest /= axis.values.len();
+        picks[a] = rest % axis.len();
+        rest /= axis.len();
     }
     let mut params = fixed.clone();
     let mut varying = Vec::new();
     for (axis, &pick) in spec.axes.iter().zip(&picks) {
-        let assigned = &axis.values[pick];
-        for key in &axis.keys {
+        for (k, key) in axis.keys.iter().enumerate() {
             // Explicit point sets may omit a key: it then takes its fixed value or the default.
-            if let Some((_, v)) = assigned.iter().find(|(k, _)| k == key) {
-                params.insert(key.clone(), v.clone());
-                varying.push((key.clone(), v.clone()));
-            } else {
-                varying.push((key.clone(), toml::Value::String(String::new())));
+            match axis.value(k, pick) {
+                Some(v) => {
+                    params.insert(key.clone(), v.clone());
+                    varying.push((key.clone(), v));
+                }
+                None => varying.push((key.clone(), toml::Value::String(String::new()))),
             }
         }
     }
+    let mut vars: HashMap<String, f64> =
+        params.iter().filter_map(|(k, v)| numeric(v).map(|x| (k.clone(), x))).collect();
     for (name, src) in &spec.derived {
-        if params.contains_key(name) {
+        if params.contains_key(name) || varying.iter().any(|(k, _)| k == name) {
             return Err((
                 format!("derived.{name}"),
                 format!("`{name}` is already a parameter; derived values must have new names"),
             ));
         }
-        let vars: HashMap<String, f64> =
-            params.iter().filter_map(|(k, v)| numeric(v).map(|x| (k.clone(), x))).collect();
         let x = expr::evaluate(src, &vars).map_err(|m| (format!("derived.{name}"), m))?;
         if !x.is_finite() {
             return Err((format!("derived.{name}"), format!("`{src}` evaluates to {x} at point {index}")));
         }
         let v = integral(x).map(toml::Value::Integer).unwrap_or(toml::Value::Float(x));
-        params.insert(name.clone(), v.clone());
+        vars.insert(name.clone(), x);
+        if is_param(name) {
+            params.insert(name.clone(), v.clone());
+        }
         varying.push((name.clone(), v));
     }
     Ok(Point { index, params, varying })
 }
-
 /// Numeric value of a TOML integer or float.
 pub fn numeric(v: &toml::Value) -> Option<f64> {
     match v {

@@ -27,7 +27,7 @@ fn product_zip_and_derived() {
 
 #[test]
 fn generators() {
-    let g = |s: &str| axis_values(&table(&format!("x = {s}"))["x"].clone());
+    let g = |s: &str| axis_values(&table(&format!("x = {s}"))["x"].clone()).map(|a| a.to_vec());
     assert_eq!(g("{ range = [0, 10, 3] }").unwrap(), [0, 3, 6, 9].map(toml::Value::Integer).to_vec());
     assert_eq!(g("{ range = [5, 0, -2] }").unwrap(), [5, 3, 1].map(toml::Value::Integer).to_vec());
     let f = g("{ geomspace = [1.0, 1000.0, 4] }").unwrap();
@@ -56,4 +56,37 @@ fn no_sweep_is_one_point() {
     let pts = expand(&SweepSpec::default(), &table("n = 3")).unwrap();
     assert_eq!(pts.len(), 1);
     assert!(pts[0].varying.is_empty());
+}
+
+#[test]
+fn integer_ranges_count_exactly_without_overflow() {
+    let g = |s: &str| axis_values(&table(&format!("x = {s}"))["x"].clone()).map(|a| a.to_vec());
+    // span 2⁶⁴ − 1, step 2⁶² → ⌈(2⁶⁴ − 1)/2⁶²⌉ = 4 values.
+    let v = g("{ range = [-9223372036854775808, 9223372036854775807, 4611686018427387904] }").unwrap();
+    let ints: Vec<i64> = v.iter().map(|x| x.as_integer().unwrap()).collect();
+    assert_eq!(ints, [i64::MIN, -(1 << 62), 0, 1 << 62]);
+    let v = g("{ range = [9223372036854775807, -9223372036854775808, -9223372036854775807] }").unwrap();
+    assert_eq!(v.len(), 3, "⌈(2⁶⁴ − 1)/(2⁶³ − 1)⌉ = 3");
+    assert!(g("{ range = [0, 9223372036854775807, 1] }").unwrap_err().contains("9223372036854775807 values"));
+}
+
+#[test]
+fn points_are_counted_before_expansion() {
+    let spec =
+        parse(&table("a = { range = [0, 1000000, 1] }\nb = { linspace = [0.0, 1.0, 1000000] }"), &toml::Table::new())
+            .unwrap();
+    let e = count(&spec).unwrap_err();
+    assert!(e.1.contains("1000000000000 points"), "{}", e.1);
+    let spec = parse(&table("a = [1, 2]\n[[zip]]\nb = [1, 2, 3]\nc = [4, 5, 6]"), &toml::Table::new()).unwrap();
+    assert_eq!(count(&spec), Ok(6));
+}
+
+#[test]
+fn derived_columns_need_not_be_parameters() {
+    let spec = parse(&table("n = [2, 4]"), &table("h = 'x0 / n'\nhh = 'h * h'")).unwrap();
+    let fixed = table("x0 = 1.0");
+    let pts: Vec<Point> = points(&spec, &fixed, &|k| k != "h" && k != "hh").unwrap().collect::<Result<_, _>>().unwrap();
+    assert!(!pts[1].params.contains_key("h") && !pts[1].params.contains_key("hh"));
+    assert_eq!(pts[1].varying[1], ("h".to_string(), toml::Value::Float(0.25)));
+    assert_eq!(pts[1].varying[2], ("hh".to_string(), toml::Value::Float(0.0625)));
 }

@@ -1,0 +1,389 @@
+//! Hostile input, faults and concurrency (issue 11) and the override/derived rules of issue 9,
+//! through the release binary: every reproducer of the issue is a test here.
+
+mod common;
+
+use std::fs;
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+use common::{polycmc, OutputText, Sandbox};
+
+const ZIPPED: &str = r#"
+name = "demo"
+kind = "sleep"
+
+[params]
+work = 10
+
+[sweep]
+x = [1.0, 2.0, 3.0]
+
+[[sweep.zip]]
+fail_at = [-1.0, -2.0]
+millis = [0, 1]
+"#;
+
+fn lines_of(out: &std::process::Output) -> Vec<String> {
+    out.stdout_text().lines().filter(|l| !l.starts_with('#')).map(String::from).collect()
+}
+
+#[test]
+fn integer_range_across_the_whole_i64_line_has_exactly_four_points() {
+    let sb = Sandbox::new("hostile-range");
+    let f = sb.write(
+        "experiments/r.toml",
+        "name = \"r\"\nkind = \"sleep\"\n[sweep]\nx = { range = [-9223372036854775808, 9223372036854775807, 4611686018427387904] }\n",
+    );
+    let out = polycmc(&["show", f.to_str().unwrap()]);
+    assert!(out.status.success(), "{}", out.stderr_text());
+    // ⌈(2⁶⁴ − 1) / 2⁶²⌉ = 4 values: −2⁶³, −2⁶², 0, 2⁶² (as f64 for the float parameter x).
+    let lines = lines_of(&out);
+    assert_eq!(lines.len(), 4, "{lines:?}");
+    assert!(lines[0].contains("\"x\"=-9.223372036854776e18") && lines[3].contains("\"x\"=4.611686018427388e18"));
+}
+
+#[test]
+fn huge_sweeps_are_counted_not_expanded() {
+    let sb = Sandbox::new("hostile-count");
+    let f = sb.write(
+        "experiments/big.toml",
+        "name = \"big\"\nkind = \"sleep\"\n[sweep]\nx = { linspace = [0.0, 1.0, 1000000] }\nwork = { range = [0, 1000000, 1] }\n",
+    );
+    let start = Instant::now();
+    let out = polycmc(&["validate", f.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = out.stderr_text();
+    assert!(err.contains("1000000000000 points") && err.contains("limit is 1000000"), "{err}");
+    assert!(err.contains("big.toml:3:1"), "the error has a position: {err}");
+    // Counting 10¹² points from two axes is instant; expanding them was not.
+    assert!(start.elapsed() < Duration::from_secs(5), "{:?}", start.elapsed());
+    // A typo at the first point of a 10⁶-point sweep is reported without building the others.
+    let typo = sb.write(
+        "experiments/typo.toml",
+        "name = \"typo\"\nkind = \"sleep\"\n[params]\nwrok = 1\n[sweep]\nx = { linspace = [0.0, 1.0, 1000000] }\n",
+    );
+    let start = Instant::now();
+    let out = polycmc(&["validate", typo.to_str().unwrap()]);
+    assert!(out.stderr_text().contains("typo.toml:4:1: key `params.wrok`"), "{}", out.stderr_text());
+    assert!(start.elapsed() < Duration::from_secs(2), "{:?}", start.elapsed());
+}
+
+#[test]
+fn deeply_nested_derived_expression_is_an_error_not_a_stack_overflow() {
+    let sb = Sandbox::new("hostile-nest");
+    for expr in ["(".repeat(50_000) + "x" + &")".repeat(50_000), "-".repeat(50_000) + "x"] {
+        let f = sb.write(
+            "experiments/n.toml",
+            &format!("name = \"n\"\nkind = \"sleep\"\n[derived]\npanic_at = \"{expr}\"\n"),
+        );
+        let out = polycmc(&["validate", f.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(1), "{}", out.stderr_text());
+        assert!(out.stderr_text().contains("n.toml:4:1: key `derived.panic_at`: expression nested more than 200"));
+    }
+}
+
+#[test]
+fn flat_shaded_obj_keeps_its_vertices_and_short_faces_are_errors() {
+    let sb = Sandbox::new("hostile-obj");
+    let mut obj = String::from("v 1 0 0\nv -1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n");
+    let faces = [[1, 3, 5], [3, 2, 5], [2, 4, 5], [4, 1, 5], [3, 1, 6], [2, 3, 6], [4, 2, 6], [1, 4, 6]];
+    for (i, f) in faces.iter().enumerate() {
+        obj.push_str(&format!("vn 0 0 1\nf {}//{i1} {}//{i1} {}//{i1}\n", f[0], f[1], f[2], i1 = i + 1));
+    }
+    sb.write("experiments/flat.obj", &obj);
+    sb.write("experiments/short.obj", &format!("{obj}f 1 4\n"));
+    let f = sb.write(
+        "experiments/t.toml",
+        "name = \"t\"\nkind = \"topology\"\n[params]\nsurface = \"obj\"\n[sweep]\npath = [\"flat.obj\", \"short.obj\"]\n",
+    );
+    let out_dir = sb.path("out");
+    let out = polycmc(&["run", f.to_str().unwrap(), "--out", out_dir.to_str().unwrap(), "-q"]);
+    assert_eq!(out.status.code(), Some(2), "the short-face point fails alone: {}", out.stderr_text());
+    assert!(out.stderr_text().contains("face 8 has 2 corner(s)"), "{}", out.stderr_text());
+    let csv = fs::read_to_string(out_dir.join("t/topology.csv")).unwrap();
+    let (header, row) = (csv.lines().next().unwrap(), csv.lines().nth(1).unwrap());
+    let cell = |name: &str| {
+        let i = header.split(',').position(|c| c == name).unwrap();
+        row.split(',').nth(i).unwrap().to_string()
+    };
+    // Octahedron: v = 6, e = 12, f = 8, χ = 2 (sphere), whatever normals the corners carry.
+    assert_eq!([cell("v"), cell("e"), cell("f"), cell("euler")], ["6", "12", "8", "2"], "{csv}");
+}
+
+#[test]
+fn cube_resolution_that_overflows_is_rejected() {
+    let sb = Sandbox::new("hostile-cube");
+    let f = sb.write(
+        "experiments/c.toml",
+        "name = \"c\"\nkind = \"topology\"\n[params]\nsurface = \"cube\"\nresolution = 4294967296\n",
+    );
+    let out = polycmc(&["run", f.to_str().unwrap(), "--out", sb.path("out").to_str().unwrap(), "-q"]);
+    assert_ne!(out.status.code(), Some(0), "v = e = f = 0 with exit 0 before");
+    assert!(out.stderr_text().contains("subdivision"), "{}", out.stderr_text());
+}
+
+#[test]
+fn a_second_run_on_the_same_output_is_refused_with_the_holder() {
+    let sb = Sandbox::new("hostile-lock");
+    let f = sb.write("experiments/l.toml", "name = \"l\"\nkind = \"sleep\"\n[params]\nmillis = 1500\n");
+    let out = sb.path("out");
+    let args = ["run", f.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"];
+    let mut first = Command::new(common::BIN).args(args).spawn().unwrap();
+    let lock = out.join("l/.lock");
+    let deadline = Instant::now() + Duration::from_secs(10);
+    while !fs::read_to_string(&lock).is_ok_and(|s| s.contains("pid")) {
+        assert!(Instant::now() < deadline, "first run never took the lock");
+        std::thread::sleep(Duration::from_millis(20));
+    }
+    let second = polycmc(&args);
+    assert_eq!(second.status.code(), Some(1));
+    let err = second.stderr_text();
+    assert!(err.contains("in use by another polycmc run") && err.contains(&format!("pid {}", first.id())), "{err}");
+    assert!(first.wait().unwrap().success());
+    // The lock dies with its holder: a lock file left behind (here by the finished run, as by a
+    // killed one) does not block the next run, which finds the point cached.
+    assert!(lock.exists());
+    let third = polycmc(&args);
+    assert!(third.status.success(), "{}", third.stderr_text());
+}
+
+#[test]
+fn unusable_output_directories_fail_before_the_first_point() {
+    let sb = Sandbox::new("hostile-out");
+    let f = sb.write("experiments/u.toml", "name = \"u\"\nkind = \"sleep\"\n[sweep]\nx = [1.0, 2.0, 3.0]\n");
+    let file = sb.write("a_file", "");
+    let out = polycmc(&["run", f.to_str().unwrap(), "--out", file.to_str().unwrap(), "-q"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(out.stderr_text().contains("cannot create the output directory"), "{}", out.stderr_text());
+    assert!(!out.stderr_text().contains("writing results"), "reported before any point: {}", out.stderr_text());
+    let out_dir = sb.path("out");
+    sb.write("out/u/.cache", "not a directory");
+    let out = polycmc(&["run", f.to_str().unwrap(), "--out", out_dir.to_str().unwrap(), "-q"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(out.stderr_text().contains(".cache: exists but is not a directory"), "{}", out.stderr_text());
+}
+
+#[test]
+fn temporary_files_of_a_failed_run_are_removed_at_the_next_start() {
+    let sb = Sandbox::new("hostile-tmp");
+    let f = sb.write("experiments/p.toml", "name = \"p\"\nkind = \"sleep\"\n");
+    let left = [
+        sb.write("out/p/.values.csv.4242.0.tmp", "partial"),
+        sb.write("out/p/.cache/.abc.json.4242.1.tmp", "{"),
+        sb.write("out/p/plots/.x.png.4242.2.tmp", "\u{89}PNG partial"),
+    ];
+    let out = polycmc(&["run", f.to_str().unwrap(), "--out", sb.path("out").to_str().unwrap(), "-q"]);
+    assert!(out.status.success(), "{}", out.stderr_text());
+    for l in &left {
+        assert!(!l.exists(), "{} survived", l.display());
+    }
+    assert!(sb.path("out/p/values.csv").is_file());
+}
+
+#[test]
+fn timings_leave_the_tables_so_csv_is_identical_across_runs_and_threads() {
+    let sb = Sandbox::new("hostile-timings");
+    let f = sb.write(
+        "experiments/s.toml",
+        "name = \"s\"\nkind = \"square_spectrum\"\n[params]\nx0 = 3.141592653589793\ny0 = 3.141592653589793\nmodes = 3\n[sweep]\nn = [4, 6, 8]\n",
+    );
+    let run = |jobs: &str, out: &str| {
+        let o = polycmc(&["run", f.to_str().unwrap(), "--out", sb.path(out).to_str().unwrap(), "-q", "--jobs", jobs]);
+        assert!(o.status.success(), "{}", o.stderr_text());
+        sb.path(out).join("s")
+    };
+    let (a, b) = (run("1", "a"), run("2", "b"));
+    let timings = fs::read_to_string(a.join("timings.csv")).unwrap();
+    assert!(timings.starts_with("table,point,seconds\n") && timings.lines().count() > 3, "{timings}");
+    for entry in fs::read_dir(&a).unwrap().flatten() {
+        let name = entry.file_name().to_string_lossy().into_owned();
+        if name.ends_with(".csv") && name != "timings.csv" {
+            let text = fs::read_to_string(entry.path()).unwrap();
+            assert!(!text.lines().next().unwrap().split(',').any(|c| c == "seconds"), "{name}: {text}");
+            assert_eq!(text, fs::read_to_string(b.join(&name)).unwrap(), "{name} differs between --jobs 1 and 2");
+        }
+    }
+}
+
+#[test]
+fn slurm_scripts_refuse_control_characters_and_malformed_sbatch_values() {
+    let sb = Sandbox::new("hostile-slurm");
+    let f = sb.write("experiments/a.toml", "name = \"a\"\nkind = \"sleep\"\n[sweep]\nx = [1.0, 2.0]\n");
+    let fs_ = f.to_str().unwrap();
+    let evil_out = sb.path("out\ntouch /tmp/pwned");
+    let cases: [(&[&str], &str); 5] = [
+        (&["--out", evil_out.to_str().unwrap()], "--out"),
+        (&["--partition", "debug\ntouch /tmp/pwned"], "--partition"),
+        (&["--partition", "debug --wrap=x"], "--partition"),
+        (&["--time", "1:00:00\ntouch /tmp/pwned"], "--time"),
+        (&["--time", "1 hour"], "--time"),
+    ];
+    for (extra, what) in cases {
+        let mut args = vec!["slurm", fs_, "--array", "2"];
+        args.extend_from_slice(extra);
+        let out = polycmc(&args);
+        assert_eq!(out.status.code(), Some(1), "{extra:?}: {}", out.stdout_text());
+        assert!(out.stderr_text().contains(what), "{extra:?}: {}", out.stderr_text());
+    }
+    assert!(!sb.path("out\ntouch /tmp/pwned/a/slurm/task.sh").exists());
+    // A project directory whose name holds a newline (no flag involved).
+    let g = sb.write("evil\nproject/experiments/a.toml", "name = \"a\"\nkind = \"sleep\"\n");
+    let out = polycmc(&["slurm", g.to_str().unwrap(), "--array", "2"]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(out.stderr_text().contains("control character"), "{}", out.stderr_text());
+    // Legal but awkward values give scripts that bash parses, one statement per line as written.
+    let odd = sb.path("out dir $(x) 'q`");
+    let out = polycmc(&[
+        "slurm",
+        fs_,
+        "--array",
+        "2",
+        "--out",
+        odd.to_str().unwrap(),
+        "--partition",
+        "a,b-1",
+        "--time",
+        "2-12:30",
+    ]);
+    assert!(out.status.success(), "{}", out.stderr_text());
+    for s in ["task.sh", "merge.sh", "submit.sh"] {
+        let path = odd.join("a/slurm").join(s);
+        let check = Command::new("bash").arg("-n").arg(&path).output().unwrap();
+        assert!(check.status.success(), "{s}: {}", String::from_utf8_lossy(&check.stderr));
+        let text = fs::read_to_string(&path).unwrap();
+        assert_eq!(text.lines().filter(|l| l.starts_with("exec ")).count(), usize::from(s != "submit.sh"), "{text}");
+    }
+}
+
+#[test]
+fn every_rejection_names_file_position_and_key() {
+    let sb = Sandbox::new("hostile-errors");
+    let cases = [
+        // A type error inside a table: the key, not only the position.
+        (
+            "type",
+            "name = \"a\"\nkind = \"sleep\"\n[[plots]]\nname = \"p\"\ntable = \"values\"\nx = 7\ny = \"x\"\n",
+            "type.toml:6:5: key `plots[0].x`",
+        ),
+        // A parameter inside [[sweep.points]] is reported where it is written.
+        (
+            "points",
+            "name = \"a\"\nkind = \"sleep\"\n[[sweep.points]]\nx = 1.0\n[[sweep.points]]\nx = 2.0\nwork = -3\n",
+            "points.toml:7:1: key `sweep.points[1].work`",
+        ),
+        // A required key the file omits is reported at its table or at `kind`.
+        ("nokind", "name = \"a\"\n[params]\nx = 1.0\n", "nokind.toml:1:1: key `kind`"),
+        (
+            "include",
+            "include = [\"ok.toml\", \"missing.toml\"]\n",
+            "include.toml:1:23: key `include[1]`: cannot read included file",
+        ),
+        ("cycle", "include = [\"cycle.toml\"]\n", "cycle.toml:1:12: key `include[0]`: include cycle"),
+    ];
+    sb.write("experiments/ok.toml", "name = \"ok\"\nkind = \"sleep\"\n");
+    for (name, text, expected) in cases {
+        let f = sb.write(&format!("experiments/{name}.toml"), text);
+        let out = polycmc(&["validate", f.to_str().unwrap()]);
+        assert_eq!(out.status.code(), Some(1), "{name}");
+        assert!(out.stderr_text().contains(expected), "{name}: {}", out.stderr_text());
+    }
+    let f = sb.path("experiments/utf8.toml");
+    fs::write(&f, b"name = \"a\"\nkind = \"sleep\"\n# caf\xe9\n").unwrap();
+    let out = polycmc(&["validate", f.to_str().unwrap()]);
+    assert!(out.stderr_text().contains("utf8.toml:3:6: invalid UTF-8 (byte 0xe9)"), "{}", out.stderr_text());
+}
+
+#[test]
+fn overrides_fix_or_replace_zipped_keys_and_point_sets() {
+    let sb = Sandbox::new("hostile-zip");
+    let f = sb.write("experiments/demo.toml", ZIPPED);
+    let f = f.to_str().unwrap();
+    let show = |sets: &[&str]| {
+        let mut args = vec!["show", f];
+        for s in sets {
+            args.extend(["--set", s]);
+        }
+        polycmc(&args)
+    };
+    // Fixing one key of a zip group: the group's other key still varies (3 × 2 points).
+    let fixed = show(&["millis=7"]);
+    assert!(fixed.status.success(), "{}", fixed.stderr_text());
+    let lines = lines_of(&fixed);
+    assert_eq!(lines.len(), 6);
+    assert!(lines.iter().all(|l| l.contains("\"millis\"=7")) && lines[1].contains("\"fail_at\"=-2.0"));
+    // Replacing a zipped column with as many values.
+    let col = lines_of(&show(&["sweep.millis=[5, 6]"]));
+    assert!(col[0].contains("\"millis\"=5") && col[1].contains("\"millis\"=6"), "{col:?}");
+    // A different length: the error names the argument and shows the working syntax.
+    let bad = show(&["sweep.millis=[1, 2, 3]"]);
+    assert_eq!(bad.status.code(), Some(1));
+    let err = bad.stderr_text();
+    assert!(
+        err.contains("--set `sweep.millis=[1, 2, 3]`")
+            && err.contains("--set 'sweep.zip[0]={ fail_at = […], millis = […] }'"),
+        "{err}"
+    );
+    assert!(!err.contains(".toml:"), "no file position for an override's error: {err}");
+    // Replacing the whole group.
+    let group = show(&["sweep.zip[0]={ fail_at = [-5.0], millis = [2] }"]);
+    assert_eq!(lines_of(&group).len(), 3, "{}", group.stderr_text());
+    // A bad value names its --set argument.
+    let typed = show(&["millis=\"slow\""]);
+    assert!(typed.stderr_text().contains("--set `millis=\"slow\"`"), "{}", typed.stderr_text());
+    // [[sweep.points]]: fix a key everywhere, change one set, or be told how.
+    let pts = sb.write(
+        "experiments/pts.toml",
+        "name = \"pts\"\nkind = \"sleep\"\n[[sweep.points]]\nx = 1.0\nwork = 1\n[[sweep.points]]\nx = 2.0\nwork = 2\n",
+    );
+    let p = pts.to_str().unwrap();
+    let one = polycmc(&["show", p, "--set", "sweep.points[1].work=9"]);
+    assert!(lines_of(&one)[1].contains("\"work\"=9"), "{}", one.stderr_text());
+    let all = polycmc(&["show", p, "--set", "work=4"]);
+    assert!(lines_of(&all).iter().all(|l| l.contains("\"work\"=4")), "{}", all.stderr_text());
+    let how = polycmc(&["show", p, "--set", "sweep.work=[1, 2]"]);
+    assert!(how.stderr_text().contains("--set 'sweep.points[0].work=…'"), "{}", how.stderr_text());
+}
+
+#[test]
+fn derived_columns_need_not_be_kind_parameters() {
+    let sb = Sandbox::new("hostile-derived");
+    // The README's example: h = x0 / n is a column for plots, not a square_spectrum parameter.
+    let f = sb.write(
+        "experiments/sq.toml",
+        "name = \"sq\"\nkind = \"square_spectrum\"\n[params]\nx0 = 3.141592653589793\ny0 = 3.141592653589793\nmodes = 2\n[sweep]\nn = [4, 8]\n[derived]\nh = \"x0 / n\"\n",
+    );
+    let out = polycmc(&["run", f.to_str().unwrap(), "--out", sb.path("out").to_str().unwrap(), "-q"]);
+    assert!(out.status.success(), "{}", out.stderr_text());
+    let csv = fs::read_dir(sb.path("out/sq"))
+        .unwrap()
+        .flatten()
+        .find(|e| e.file_name() == "summary.csv" || e.file_name() == "spectrum.csv");
+    let text = fs::read_to_string(csv.expect("a table").path()).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let (hi, ni) = (header.iter().position(|c| *c == "h").unwrap(), header.iter().position(|c| *c == "n").unwrap());
+    for row in text.lines().skip(1) {
+        let cells: Vec<&str> = row.split(',').collect();
+        let (h, n): (f64, f64) = (cells[hi].parse().unwrap(), cells[ni].parse().unwrap());
+        assert_eq!(h, std::f64::consts::PI / n, "h = x0 / n exactly (one IEEE division)");
+    }
+}
+
+#[test]
+fn overrides_can_target_one_experiment_of_an_aggregate() {
+    let sb = Sandbox::new("hostile-aggregate");
+    sb.write("experiments/a.toml", "name = \"a\"\nkind = \"sleep\"\n[params]\nwork = 1\n");
+    sb.write("experiments/b.toml", "name = \"b\"\nkind = \"sleep\"\n[params]\nwork = 1\n");
+    let all = sb.write("experiments/all.toml", "include = [\"a.toml\", \"b.toml\"]\n");
+    let f = all.to_str().unwrap();
+    let one = polycmc(&["show", f, "--set", "a.work=5"]);
+    let text = one.stdout_text();
+    assert!(one.status.success(), "{}", one.stderr_text());
+    let (a, b) = text.split_once("# b ").unwrap();
+    assert!(a.contains("\"work\"=5") && b.contains("\"work\"=1"), "{text}");
+    let every = polycmc(&["show", f, "--set", "work=3"]).stdout_text();
+    assert!(every.contains("applies to every included file") && every.matches("\"work\"=3").count() == 2, "{every}");
+    let unknown = polycmc(&["show", f, "--set", "c.work=5"]);
+    assert_eq!(unknown.status.code(), Some(1));
+    assert!(unknown.stderr_text().contains("experiments: a, b"), "{}", unknown.stderr_text());
+}

@@ -105,9 +105,15 @@ fn mutate(rng: &mut Rng, seed: &[u8]) -> Vec<u8> {
     s
 }
 
-/// Runs `exec` until the time budget or the execution count is reached; fails on any panic or an
-/// execution slower than `slow`.
-fn fuzz(name: &str, seed: u64, slow: Duration, mut exec: impl FnMut(&mut Rng) -> String) {
+/// Runs `generate` then `exec` on its input until the time budget or the execution count is
+/// reached; fails on any panic or an execution slower than `slow`, printing the input.
+fn fuzz<T: std::fmt::Debug>(
+    name: &str,
+    seed: u64,
+    slow: Duration,
+    mut generate: impl FnMut(&mut Rng) -> T,
+    exec: impl Fn(&T),
+) {
     let execs: Option<u64> = std::env::var("POLYCMC_FUZZ_EXECS").ok().and_then(|v| v.parse().ok());
     let seconds: f64 = std::env::var("POLYCMC_FUZZ_SECONDS").ok().and_then(|v| v.parse().ok()).unwrap_or(2.0);
     let mut rng = Rng(seed);
@@ -115,21 +121,19 @@ fn fuzz(name: &str, seed: u64, slow: Duration, mut exec: impl FnMut(&mut Rng) ->
     let (mut n, mut slowest) = (0u64, Duration::ZERO);
     while execs.map_or(start.elapsed().as_secs_f64() < seconds, |e| n < e) {
         let state = rng.0;
+        let input = generate(&mut rng);
         let t = Instant::now();
-        let mut described = String::new();
-        let outcome = catch_unwind(AssertUnwindSafe(|| described = exec(&mut rng)));
+        let outcome = catch_unwind(AssertUnwindSafe(|| exec(&input)));
         let dt = t.elapsed();
-        assert!(outcome.is_ok(), "{name}: crash at execution {n} (rng state {state:#x}) on input:\n{described}");
-        assert!(dt < slow, "{name}: execution {n} (rng state {state:#x}) took {dt:?} on input:\n{described}");
+        assert!(outcome.is_ok(), "{name}: crash at execution {n} (rng state {state:#x}) on input:\n{input:?}");
+        assert!(dt < slow, "{name}: execution {n} (rng state {state:#x}) took {dt:?} on input:\n{input:?}");
         slowest = slowest.max(dt);
         n += 1;
     }
     let rate = n as f64 / start.elapsed().as_secs_f64();
-    eprintln!(
-        "fuzz {name}: {n} executions, 0 crashes, {rate:.0}/s, slowest {slowest:?}, peak RSS {} MiB",
-        peak_rss_mib()
-    );
-    assert!(peak_rss_mib() < 4096, "memory stays bounded");
+    let rss = peak_rss_mib();
+    eprintln!("fuzz {name}: {n} executions, 0 crashes, {rate:.0}/s, slowest {slowest:?}, peak RSS {rss} MiB");
+    assert!(rss < 4096, "memory stays bounded");
 }
 
 fn peak_rss_mib() -> u64 {
@@ -162,17 +166,22 @@ fn config_loader_survives_mutated_experiment_files() {
     let path = sb.path("experiments/f.toml");
     std::fs::create_dir_all(path.parent().unwrap()).unwrap();
     let overrides = ["n=25", "sweep.n=[1, 2]", "sweep.zip[0].n=[3]", "x.y=1", "sweep.points[9].x=1", "params=3"];
-    fuzz("config", 0x5eed_c0f1, Duration::from_secs(20), |rng| {
-        let seed = rng.pick(&seeds).clone();
-        let text = mutate(rng, &seed);
-        std::fs::write(&path, &text).unwrap();
-        let sets: Vec<config::Override> =
-            (0..rng.below(3)).filter_map(|_| config::parse_override(rng.pick(&overrides)).ok()).collect();
-        let described =
-            format!("{}\n--set {:?}", String::from_utf8_lossy(&text), sets.iter().map(|o| &o.arg).collect::<Vec<_>>());
-        let _ = config::load(&catalogue, &path, &sets).map(|exps| exps.len());
-        described
-    });
+    fuzz(
+        "config",
+        0x5eed_c0f1,
+        Duration::from_secs(20),
+        |rng| {
+            let seed = rng.pick(&seeds).clone();
+            let text = String::from_utf8_lossy(&mutate(rng, &seed)).into_owned();
+            let sets: Vec<&str> = (0..rng.below(3)).map(|_| *rng.pick(&overrides)).collect();
+            (text, sets)
+        },
+        |(text, sets)| {
+            std::fs::write(&path, text).unwrap();
+            let sets: Vec<config::Override> = sets.iter().filter_map(|s| config::parse_override(s).ok()).collect();
+            let _ = config::load(&catalogue, &path, &sets).map(|exps| exps.len());
+        },
+    );
 }
 
 /// A random sweep table: plain axes and zip groups with extreme generators, and a derived
@@ -197,7 +206,7 @@ fn random_sweep(rng: &mut Rng) -> (toml::Table, toml::Table) {
             }
             2 => {
                 let args = vec![f(rng), f(rng), i(rng)];
-                generator(rng.pick(&["linspace", "geomspace"]), args)
+                generator(*rng.pick(&["linspace", "geomspace"]), args)
             }
             _ => {
                 let args = (0..rng.below(4)).map(|_| f(rng)).collect();
@@ -236,10 +245,8 @@ fn random_sweep(rng: &mut Rng) -> (toml::Table, toml::Table) {
 
 #[test]
 fn sweep_expansion_counts_exactly_and_never_panics() {
-    fuzz("sweep", 0x5eed_5eed, Duration::from_secs(2), |rng| {
-        let (sweep, derived) = random_sweep(rng);
-        let described = format!("{sweep}\n{derived}");
-        if let Ok(spec) = sweep::parse(&sweep, &derived) {
+    fuzz("sweep", 0x5eed_5eed, Duration::from_secs(2), random_sweep, |(sweep, derived)| {
+        if let Ok(spec) = sweep::parse(sweep, derived) {
             if let Ok(n) = sweep::count(&spec) {
                 let fixed = toml::Table::new();
                 let points = sweep::points(&spec, &fixed, &|_| true).expect("count succeeded");
@@ -248,45 +255,53 @@ fn sweep_expansion_counts_exactly_and_never_panics() {
                 assert!(got == n.min(200), "count {n} but {got} points");
             }
         }
-        described
     });
 }
 
 #[test]
 fn integer_ranges_match_brute_force_enumeration() {
     // Independent reference: walk start, start + step, … while strictly before stop.
-    fuzz("range", 0x5eed_0a0a, Duration::from_secs(1), |rng| {
-        let (s, e) = (rng.below(200) as i64 - 100, rng.below(200) as i64 - 100);
-        let st = rng.below(41) as i64 - 20;
-        let text = format!("x = {{ range = [{s}, {e}, {st}] }}");
-        let table: toml::Table = toml::from_str(&text).unwrap();
-        let got = sweep::axis_values(&table["x"]).map(|a| a.to_vec());
-        let mut expected = Vec::new();
-        let mut v = s;
-        while st != 0 && ((st > 0 && v < e) || (st < 0 && v > e)) {
-            expected.push(toml::Value::Integer(v));
-            v += st;
-        }
-        match got {
-            Ok(values) => assert_eq!(values, expected, "{text}"),
-            Err(_) => assert!(expected.is_empty(), "{text}: rejected a range of {} values", expected.len()),
-        }
-        text
-    });
+    fuzz(
+        "range",
+        0x5eed_0a0a,
+        Duration::from_secs(1),
+        |rng| (rng.below(200) as i64 - 100, rng.below(200) as i64 - 100, rng.below(41) as i64 - 20),
+        |&(s, e, st)| {
+            let text = format!("x = {{ range = [{s}, {e}, {st}] }}");
+            let table: toml::Table = toml::from_str(&text).unwrap();
+            let got = sweep::axis_values(&table["x"]).map(|a| a.to_vec());
+            let mut expected = Vec::new();
+            let mut v = s;
+            while st != 0 && ((st > 0 && v < e) || (st < 0 && v > e)) {
+                expected.push(toml::Value::Integer(v));
+                v += st;
+            }
+            match got {
+                Ok(values) => assert_eq!(values, expected, "{text}"),
+                Err(_) => assert!(expected.is_empty(), "{text}: rejected a range of {} values", expected.len()),
+            }
+        },
+    );
 }
 
 #[test]
 fn obj_reader_survives_mutated_meshes() {
     let mut seeds = seeds(&common::project_root().join("experiments/data"), "obj");
     seeds.push(b"v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\nf 1/1/1 2/1/1 3/1/1\nf 1//1 3//1 2//1\n".to_vec());
-    fuzz("obj", 0x5eed_0b1e, Duration::from_secs(2), |rng| {
-        let text = mutate(rng, rng.pick(&seeds).clone().as_slice());
-        let text = String::from_utf8_lossy(&text).into_owned();
-        if let Ok(s) = geom::io::obj::parse_obj(&text) {
-            // Vertices are positions: never more than the `v` statements.
-            let v_lines = text.lines().filter(|l| l.split_whitespace().next() == Some("v")).count();
-            assert!(s.positions.len() <= v_lines);
-        }
-        text
-    });
+    fuzz(
+        "obj",
+        0x5eed_0b1e,
+        Duration::from_secs(2),
+        |rng| {
+            let seed = rng.pick(&seeds).clone();
+            String::from_utf8_lossy(&mutate(rng, &seed)).into_owned()
+        },
+        |text| {
+            if let Ok(s) = geom::io::obj::parse_obj(text) {
+                // Vertices are positions: never more than the `v` statements.
+                let v_lines = text.lines().filter(|l| l.split_whitespace().next() == Some("v")).count();
+                assert!(s.positions.len() <= v_lines, "{} vertices from {v_lines} `v` lines", s.positions.len());
+            }
+        },
+    );
 }

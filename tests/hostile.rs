@@ -55,7 +55,7 @@ fn huge_sweeps_are_counted_not_expanded() {
     assert_eq!(out.status.code(), Some(1));
     let err = out.stderr_text();
     assert!(err.contains("1000000000000 points") && err.contains("limit is 1000000"), "{err}");
-    assert!(err.contains("big.toml:3:1"), "the error has a position: {err}");
+    assert!(err.contains("big.toml:3:2: key `sweep`"), "the error has a position: {err}");
     // Counting 10¹² points from two axes is instant; expanding them was not.
     assert!(start.elapsed() < Duration::from_secs(5), "{:?}", start.elapsed());
     // A typo at the first point of a 10⁶-point sweep is reported without building the others.
@@ -108,7 +108,7 @@ fn flat_shaded_obj_keeps_its_vertices_and_short_faces_are_errors() {
         row.split(',').nth(i).unwrap().to_string()
     };
     // Octahedron: v = 6, e = 12, f = 8, χ = 2 (sphere), whatever normals the corners carry.
-    assert_eq!([cell("v"), cell("e"), cell("f"), cell("euler")], ["6", "12", "8", "2"], "{csv}");
+    assert_eq!([cell("v"), cell("e"), cell("f"), cell("chi")], ["6", "12", "8", "2"], "{csv}");
 }
 
 #[test]
@@ -324,7 +324,7 @@ fn overrides_fix_or_replace_zipped_keys_and_point_sets() {
             && err.contains("--set 'sweep.zip[0]={ fail_at = […], millis = […] }'"),
         "{err}"
     );
-    assert!(!err.contains(".toml:"), "no file position for an override's error: {err}");
+    assert!(err.contains("demo.toml: key `sweep.millis`: --set"), "no file position for an override's error: {err}");
     // Replacing the whole group.
     let group = show(&["sweep.zip[0]={ fail_at = [-5.0], millis = [2] }"]);
     assert_eq!(lines_of(&group).len(), 3, "{}", group.stderr_text());
@@ -382,7 +382,10 @@ fn overrides_can_target_one_experiment_of_an_aggregate() {
     let (a, b) = text.split_once("# b ").unwrap();
     assert!(a.contains("\"work\"=5") && b.contains("\"work\"=1"), "{text}");
     let every = polycmc(&["show", f, "--set", "work=3"]).stdout_text();
-    assert!(every.contains("applies to every included file") && every.matches("\"work\"=3").count() == 2, "{every}");
+    assert!(
+        every.contains("# --set work=3 (applies to every included file") && every.matches("\"work\"=3").count() == 2,
+        "{every}"
+    );
     let unknown = polycmc(&["show", f, "--set", "c.work=5"]);
     assert_eq!(unknown.status.code(), Some(1));
     assert!(unknown.stderr_text().contains("experiments: a, b"), "{}", unknown.stderr_text());

@@ -4,7 +4,10 @@
 //! describe the same triangle, whatever normals or texture coordinates the corners carry (a
 //! flat-shaded mesh repeats every position with one normal per face; splitting by the
 //! (position, normal) pair would cut the surface into separate triangles). A face with fewer than
-//! three corners is an error naming its line, never silently dropped.
+//! three corners is an error naming its line, never silently dropped. Indices are global across
+//! objects and groups (OBJ's own rule), so `o`/`g`/`usemtl` statements — after which `tobj` would
+//! start a new model with its own vertex numbering, duplicating shared vertices — are dropped
+//! before parsing: all objects form one surface.
 
 use std::io::BufReader;
 
@@ -21,7 +24,12 @@ pub fn parse_obj(text: &str) -> Result<Surface> {
     // have their own index arrays, which this reader ignores.
     let options =
         tobj::LoadOptions { single_index: false, triangulate: false, ignore_points: true, ignore_lines: true };
-    let mut reader = BufReader::new(text.as_bytes());
+    let single: String = text
+        .lines()
+        .filter(|l| !matches!(l.split_whitespace().next(), Some("o" | "g" | "usemtl" | "mtllib" | "s")))
+        .flat_map(|l| [l, "\n"])
+        .collect();
+    let mut reader = BufReader::new(single.as_bytes());
     let (models, _) = tobj::load_obj_buf(&mut reader, &options, |_| Ok(Default::default()))
         .map_err(|e| GeomError::Parse(format!("OBJ: {e}")))?;
     let mut positions = Vec::new();
@@ -110,6 +118,16 @@ mod tests {
             assert_eq!((s.positions.len(), s.mesh.face_count()), (6, 8), "flat-shaded octahedron keeps 6 vertices");
             assert_eq!(s.mesh.euler_characteristic(), 2);
         }
+    }
+
+    #[test]
+    fn objects_and_groups_share_the_global_vertex_numbering() {
+        let mut text = POSITIONS.to_string();
+        for (f, face) in FACES.iter().enumerate() {
+            text.push_str(&format!("o part{f}\ng g{f}\nusemtl m{f}\nf {} {} {}\n", face[0], face[1], face[2]));
+        }
+        let s = parse_obj(&text).unwrap();
+        assert_eq!((s.positions.len(), s.mesh.euler_characteristic()), (6, 2));
     }
 
     #[test]

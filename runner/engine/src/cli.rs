@@ -150,10 +150,15 @@ fn dispatch(cat: &Catalogue, cmd: Command) -> Result<u8> {
             let exps = load(cat, &a)?;
             for e in &exps {
                 println!("# {} ({}), {} points", e.name, e.kind.name(), e.points.len());
-                if !e.overrides.is_empty() {
+                let (mine, every): (Vec<&String>, Vec<&String>) =
+                    e.overrides.iter().partition(|o| o.starts_with(&format!("{}.", e.name)));
+                for o in mine {
+                    println!("# --set {o} (this experiment only)");
+                }
+                for o in every {
                     let scope =
-                        if exps.len() > 1 { " (an override without NAME. applies to every included file)" } else { "" };
-                    println!("# --set {}{scope}", e.overrides.join(" --set "));
+                        if exps.len() > 1 { " (applies to every included file; NAME.KEY=… targets one)" } else { "" };
+                    println!("# --set {o}{scope}");
                 }
                 for p in &e.points {
                     println!("{} {} {}", p.index, p.id, crate::canonical::canonical_string(&p.canonical));

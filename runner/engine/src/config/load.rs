@@ -140,8 +140,11 @@ fn load_into(
     let canonical = path.canonicalize().map_err(|e| Error::io(path, e))?;
     let text = read_text(path)?;
     let spans = SpanIndex::new(&text);
-    let name = toml::from_str::<toml::Table>(&text).ok().and_then(|t| t.get("name")?.as_str().map(String::from));
-    let mine = overrides_for(name.as_deref(), overrides);
+    let plain = toml::from_str::<toml::Table>(&text).ok();
+    let name = plain.as_ref().and_then(|t| t.get("name")?.as_str().map(String::from));
+    // An aggregate file passes the overrides on to the files it includes.
+    let aggregate = plain.as_ref().is_some_and(|t| t.contains_key("include"));
+    let mine = if aggregate { Vec::new() } else { overrides_for(name.as_deref(), overrides) };
     let raw = parse_raw(path, &text, &spans, &mine)?;
     if let Some(includes) = &raw.include {
         if raw.kind.is_some() || !raw.params.is_empty() || !raw.sweep.is_empty() {

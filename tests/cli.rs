@@ -62,7 +62,7 @@ fn overrides_replace_fixed_and_swept_values() {
     assert!(bare.stdout_text().contains("ok: 2 points"), "a bare key fixes a swept parameter: {}", bare.stdout_text());
     let sweep = polycmc(&["show", f, "--set", "sweep.x=[4.0, 5.0, 6.0, 7.0]", "--set", "params.work=3"]);
     let text = sweep.stdout_text();
-    assert_eq!(text.lines().count(), 1 + 8);
+    assert_eq!(text.lines().filter(|l| !l.starts_with("# --set")).count(), 1 + 8);
     assert!(text.contains("\"work\"=3") && text.contains("\"x\"=7.0"));
     let bad = polycmc(&["validate", f, "--set", "nonsense"]);
     assert_eq!(bad.status.code(), Some(1));

@@ -297,7 +297,7 @@ fn obj_reader_survives_mutated_meshes() {
             String::from_utf8_lossy(&mutate(rng, &seed)).into_owned()
         },
         |text| {
-            if let Ok(s) = geom::io::obj::parse_obj(text) {
+            if let Ok(s) = geom::io::parse_obj(text) {
                 // Vertices are positions: never more than the `v` statements.
                 let v_lines = text.lines().filter(|l| l.split_whitespace().next() == Some("v")).count();
                 assert!(s.positions.len() <= v_lines, "{} vertices from {v_lines} `v` lines", s.positions.len());

@@ -10,9 +10,10 @@ use glam::DVec3;
 
 use super::jacobi_operator::JacobiOperator;
 use crate::error::Result;
+use crate::linalg::Triplet;
 use crate::linalg::{dense_from_triplets, generalized_eigen_dense, shift_invert_eigen, EigenPairs, LanczosOptions};
-use crate::operators::{InteriorVertices, Triplet};
-use crate::surfaces::Surface;
+use crate::mesh::Surface;
+use crate::operators::InteriorVertices;
 
 /// The n × n normal-variation pencil over the interior vertices.
 #[derive(Debug, Clone)]
@@ -28,9 +29,10 @@ pub struct NormalJacobiOperator {
 }
 
 impl NormalJacobiOperator {
-    /// Projects the full operator of `surface` (mean curvature `mean_curvature`) onto normal fields.
+    /// The normal operator of `surface` (mean curvature `mean_curvature`), assembled face by face
+    /// without the 3n × 3n operator (equal to [`Self::from_full`]; see `normal_assembly`).
     pub fn new(surface: &Surface, mean_curvature: f64) -> Result<Self> {
-        Ok(Self::from_full(&JacobiOperator::new(surface, mean_curvature)?))
+        super::normal_assembly::assemble_normal_operator(surface, mean_curvature)
     }
 
     /// Nᵀ Q N and Nᵀ S N from the 3n × 3n triplets (entry (3p+r, 3q+c) contributes N_p[r]·w·N_q[c]).

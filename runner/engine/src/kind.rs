@@ -52,8 +52,16 @@ impl Row {
         Row(Vec::new())
     }
     /// Appends an integer cell.
-    pub fn int(mut self, column: &str, v: impl TryInto<i64>) -> Self {
-        self.0.push((column.to_string(), Value::Int(v.try_into().unwrap_or(i64::MAX))));
+    pub fn int(mut self, column: &str, v: i64) -> Self {
+        self.0.push((column.to_string(), Value::Int(v)));
+        self
+    }
+    /// Appends a count (a `usize`) as an integer cell. A count beyond `i64::MAX` (not reachable by
+    /// an in-memory count on a 64-bit target, whose sizes stay below 2⁶³) is written exactly as
+    /// text instead of being clipped or wrapped.
+    pub fn count(mut self, column: &str, n: usize) -> Self {
+        let v = i64::try_from(n).map_or_else(|_| Value::Text(n.to_string()), Value::Int);
+        self.0.push((column.to_string(), v));
         self
     }
     /// Appends a float cell.
@@ -82,8 +90,23 @@ pub enum Artefact {
     Exr { name: String, width: u32, height: u32, channels: Vec<(String, Vec<f32>)> },
     /// Triangle mesh written as OBJ (and PLY).
     Mesh { name: String, positions: Vec<[f64; 3]>, faces: Vec<[usize; 3]> },
-    /// Free text (e.g. a MatrixMarket export).
+    /// Free text.
     Text { name: String, contents: String },
+    /// Triangle mesh with per-vertex fields, written as binary PLY: scalar `s` as property `s`,
+    /// vector `v` as properties `v_x v_y v_z` (ParaView, MeshLab and Blender read them).
+    FieldMesh {
+        name: String,
+        positions: Vec<[f64; 3]>,
+        faces: Vec<[usize; 3]>,
+        scalars: Vec<(String, Vec<f64>)>,
+        vectors: Vec<(String, Vec<[f64; 3]>)>,
+    },
+    /// Dense f64 array in C (row-major) order, written as NumPy `.npy`; `shape` multiplies to
+    /// `data.len()`.
+    Array { name: String, shape: Vec<usize>, data: Vec<f64> },
+    /// Sparse `rows × cols` matrix, written as MatrixMarket coordinate `.mtx` (0-based entries
+    /// here, 1-based in the file; `symmetric` keeps only the lower triangle i ≥ j).
+    Sparse { name: String, rows: usize, cols: usize, entries: Vec<(usize, usize, f64)>, symmetric: bool },
 }
 
 /// Everything one sweep point produced.
@@ -321,4 +344,19 @@ macro_rules! __default_doc {
     () => {
         None
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Counts keep their value: exact integers up to i64::MAX, exact text beyond (no clipping).
+    #[test]
+    fn counts_are_never_clipped() {
+        let row = Row::new().count("a", 7).count("b", i64::MAX as usize).count("c", usize::MAX).int("d", -3);
+        assert_eq!(row.0[0].1, Value::Int(7));
+        assert_eq!(row.0[1].1, Value::Int(i64::MAX));
+        assert_eq!(row.0[2].1, Value::Text(usize::MAX.to_string()));
+        assert_eq!(row.0[3].1, Value::Int(-3));
+    }
 }

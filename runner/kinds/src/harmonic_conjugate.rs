@@ -7,7 +7,7 @@ use glam::DVec3;
 use geom::hodge::{conjugate_harmonic, dirichlet_energy, harmonic_extension, FunctionSpace};
 use geom::surfaces;
 
-use crate::check::in_range;
+use polycmc_engine::kind::in_range;
 use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::params;
 
@@ -64,7 +64,7 @@ impl ExperimentKind for HarmonicConjugate {
         out.push(
             "conjugate",
             Row::new()
-                .int("vertices", m.vertex_count() as i64)
+                .count("vertices", m.vertex_count())
                 .float("h", h)
                 .float("energy", energy)
                 // ½∫_disk |∇ Re z^k|² = ½∫ k² r^{2k−2} = kπ/2.

@@ -83,7 +83,9 @@ struct ReportArgs {
 struct FileArgs {
     /// Experiment file (TOML).
     file: PathBuf,
-    /// Override a value: `params.n=30`, `sweep.n=[15,30]`, or a bare parameter `n=30` (fixes it).
+    /// Override a value: `params.n=30`, `sweep.n=[15,30]`, `sweep.zip[0].k=[1,2]`, a bare parameter
+    /// `n=30` (fixes it, also inside a zip group or point sets), or `NAME.n=30` for one experiment
+    /// of an aggregate file (otherwise an override applies to every included file).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     sets: Vec<String>,
 }
@@ -192,8 +194,19 @@ fn dispatch(cat: &Catalogue, cmd: Command) -> Result<u8> {
             Ok(0)
         }
         Command::Show(a) => {
-            for e in load(cat, &a)? {
+            let exps = load(cat, &a)?;
+            for e in &exps {
                 say!("# {} ({}), {} points", e.name, e.kind.name(), e.points.len());
+                let (mine, every): (Vec<&String>, Vec<&String>) =
+                    e.overrides.iter().partition(|o| o.starts_with(&format!("{}.", e.name)));
+                for o in mine {
+                    say!("# --set {o} (this experiment only)");
+                }
+                for o in every {
+                    let scope =
+                        if exps.len() > 1 { " (applies to every included file; NAME.KEY=… targets one)" } else { "" };
+                    say!("# --set {o}{scope}");
+                }
                 for p in &e.points {
                     say!("{} {} {}", p.index, p.id, crate::canonical::canonical_string(&p.canonical));
                 }

@@ -249,7 +249,9 @@ fn baseline_section(e: &Experiment, dirs: &Dirs, tables: &[Table]) -> String {
     let status = if !dir.is_dir() {
         "<p>No baseline (<code>polycmc bless</code> writes one).</p>".to_string()
     } else {
-        let diffs = baseline::compare(tables, &dir, &e.raw.checks);
+        // Timings are wall time, never part of a baseline (see `app::split_timings`).
+        let compared: Vec<Table> = tables.iter().filter(|t| t.name != "timings").cloned().collect();
+        let diffs = baseline::compare(&compared, &dir, &e.raw.checks);
         if diffs.is_empty() {
             format!(
                 "<p class=\"ok\">All compared tables match the baseline in <code>{}</code>.</p>",

@@ -143,3 +143,89 @@ fn matrix_market_reads_back() {
     let upper = Artefact::Sparse { name: "U".into(), rows: 2, cols: 2, entries: vec![(0, 1, 1.0)], symmetric: true };
     assert!(write(&sb.path("out"), &upper).unwrap_err().to_string().contains("above the diagonal"));
 }
+
+/// Reads a MatrixMarket `coordinate real symmetric` file into a dense matrix (both triangles).
+fn read_mtx_dense(text: &str) -> Vec<Vec<f64>> {
+    let mut lines = text.lines().filter(|l| !l.starts_with('%'));
+    let size: Vec<usize> = lines.next().unwrap().split_whitespace().map(|w| w.parse().unwrap()).collect();
+    let mut m = vec![vec![0.0; size[1]]; size[0]];
+    for l in lines {
+        let w: Vec<&str> = l.split_whitespace().collect();
+        let (i, j, v): (usize, usize, f64) = (w[0].parse().unwrap(), w[1].parse().unwrap(), w[2].parse().unwrap());
+        m[i - 1][j - 1] = v;
+        m[j - 1][i - 1] = v;
+    }
+    m
+}
+
+fn mat_vec(m: &[Vec<f64>], x: &[f64]) -> Vec<f64> {
+    m.iter().map(|r| r.iter().zip(x).map(|(a, b)| a * b).sum()).collect()
+}
+
+/// The single point folder of experiment `name` under `out`.
+fn point_dir(out: &std::path::Path, name: &str) -> std::path::PathBuf {
+    let dirs: Vec<_> = std::fs::read_dir(out.join(name))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_dir() && !p.file_name().unwrap().to_string_lossy().starts_with('.'))
+        .collect();
+    assert_eq!(dirs.len(), 1, "{dirs:?}");
+    dirs[0].clone()
+}
+
+/// The TOML block after `marker` in README.md (so the README's example is what this test runs).
+fn readme_toml(marker: &str) -> String {
+    let readme = std::fs::read_to_string(common::project_root().join("README.md")).unwrap();
+    let after = readme.split(marker).nth(1).unwrap_or_else(|| panic!("README has {marker}"));
+    after.split("```toml\n").nth(1).unwrap().split("```").next().unwrap().to_string()
+}
+
+/// `export = ["mesh", "eigenvectors", "matrices"]` of both spectrum kinds, checked from the files
+/// alone: Q x = λ S x (relative residual ≤ 1e-9: dense generalized eigensolver, rounding ~1e-13
+/// times the condition of S), xᵢᵀ S xⱼ = δᵢⱼ (1e-10), Q and S symmetric positive (S) by
+/// construction of the reader, and the PLY's phi_k equal to the eigenvector's normal (z, for the
+/// flat square) component at each interior vertex.
+#[test]
+fn spectrum_exports_satisfy_the_eigenproblem() {
+    use common::{polycmc, OutputText};
+    let sb = Sandbox::new("spectrum-export");
+    let square = readme_toml("<!-- example: spectrum export -->");
+    let catenoid = "name = \"export_catenoid\"\nkind = \"catenoid_spectrum\"\n[params]\nmeridians = 6\nrings = 5\n\
+                    modes = 3\nexport = [\"eigenvectors\", \"matrices\"]\n";
+    for (name, toml) in [("export_square", square.as_str()), ("export_catenoid", catenoid)] {
+        let file = sb.write(&format!("{name}.toml"), toml);
+        let out = sb.path("out");
+        let run = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
+        assert!(run.status.success(), "{}", run.stderr_text());
+        let dir = point_dir(&out, name);
+        let q = read_mtx_dense(&std::fs::read_to_string(dir.join("Q.mtx")).unwrap());
+        let s = read_mtx_dense(&std::fs::read_to_string(dir.join("S.mtx")).unwrap());
+        let (shape, x) = read_npy(&std::fs::read(dir.join("eigenvectors.npy")).unwrap());
+        let (_, lambda) = read_npy(&std::fs::read(dir.join("eigenvalues.npy")).unwrap());
+        let dim = q.len();
+        assert_eq!(shape, format!("({}, {dim})", lambda.len()));
+        assert_eq!(lambda.len(), 3);
+        let vecs: Vec<&[f64]> = x.chunks(dim).collect();
+        for (i, xi) in vecs.iter().enumerate() {
+            let (qx, sx) = (mat_vec(&q, xi), mat_vec(&s, xi));
+            let r: f64 = qx.iter().zip(&sx).map(|(a, b)| (a - lambda[i] * b).powi(2)).sum::<f64>().sqrt();
+            let scale: f64 = sx.iter().map(|b| b * b).sum::<f64>().sqrt() * lambda[i].abs().max(1.0);
+            assert!(r / scale < 1e-9, "{name} mode {i}: residual {}", r / scale);
+            for (j, xj) in vecs.iter().enumerate() {
+                let g: f64 = xj.iter().zip(&sx).map(|(a, b)| a * b).sum();
+                assert!((g - if i == j { 1.0 } else { 0.0 }).abs() < 1e-10, "{name} S-inner ({i},{j}) = {g}");
+            }
+        }
+        if name == "export_square" {
+            // Smooth limit: λ₀ → 2 = 1² + 1² (§6.2); at n = 6 the discrete value is within 5 %.
+            assert!((lambda[0] - 2.0).abs() < 0.1, "λ0 = {}", lambda[0]);
+            let (props, verts, faces) = read_ply(&std::fs::read(dir.join("mesh.ply")).unwrap());
+            assert_eq!(faces.len(), 2 * 36);
+            let phi = props.iter().position(|p| p == "phi_0").unwrap();
+            let (_, interior) = read_npy(&std::fs::read(dir.join("interior_vertices.npy")).unwrap());
+            for (k, &v) in interior.iter().enumerate() {
+                assert_eq!(verts[v as usize][phi], vecs[0][3 * k + 2], "normal of the flat square is e_z");
+            }
+        }
+    }
+}

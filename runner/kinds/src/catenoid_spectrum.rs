@@ -9,6 +9,7 @@ use std::time::Instant;
 use geom::spectra::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode, ComputedSpectrum};
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
 
+use crate::spectrum_export::{spectrum_exports, Export};
 use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver};
 use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::{choice, params};
@@ -48,6 +49,8 @@ params! {
         observed_order: bool = false,
         /// Study label, echoed for plot filters (e.g. convergence, critical).
         study: Study = Study::Convergence,
+        /// Data files: any of "mesh" (PLY with eigenvector fields), "eigenvectors" (.npy), "matrices" (Q, S as .mtx).
+        export: Vec<Export> = Vec::new(),
     }
 }
 
@@ -143,6 +146,9 @@ impl ExperimentKind for CatenoidSpectrum {
         for (source, value) in [("discrete", lambda0), ("smooth", smooth0)] {
             out.push("lambda0", Row::new().text("source", source).float("lambda0", value));
         }
+        let surface = discrete_catenoid(&DiscreteCatenoidParams::symmetric(p.meridians, p.rings, p.height, 1.0)?)?;
+        let count = if p.count == 0 { p.modes + 4 } else { p.count };
+        out.artefacts.extend(spectrum_exports(&surface, &p.export, p.modes, p.sigma, count)?);
         Ok(out)
     }
 }

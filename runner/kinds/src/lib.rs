@@ -6,12 +6,14 @@ use polycmc_engine::catalogue::{entry, Catalogue};
 
 pub mod catenoid_spectrum;
 pub mod conjugation;
+pub mod figure;
 pub mod geodesics;
 pub mod harmonic_conjugate;
 pub mod hierarchy;
 pub mod hodge;
 pub mod octo_period;
 pub mod sleep;
+pub mod spectrum_export;
 pub mod spectrum_options;
 pub mod square_spectrum;
 pub mod topology;
@@ -30,6 +32,7 @@ pub fn catalogue() -> Catalogue {
         entry::<catenoid_spectrum::CatenoidSpectrum>(),   // ch. 6.5
         entry::<hodge::Hodge>(),                          // ch. 7
         entry::<hierarchy::Hierarchy>(),                  // ch. 8
+        entry::<figure::FigureKind>(),                    // thesis figures 6.4–6.6
         entry::<sleep::Sleep>(),                          // runner tests
     ])
 }

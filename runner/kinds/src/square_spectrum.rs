@@ -8,6 +8,7 @@ use std::time::Instant;
 use geom::spectra::{rectangle_eigenvalues, ComputedSpectrum, RectangleMode};
 use geom::surfaces::{rectangle_grid, DiagonalPattern};
 
+use crate::spectrum_export::{spectrum_exports, Export};
 use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
 use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::{choice, params};
@@ -55,6 +56,8 @@ params! {
         observed_order: bool = true,
         /// Emit the whole spectrum (table `full_spectrum`), dense path only.
         full_spectrum: bool = false,
+        /// Data files: any of "mesh" (PLY with eigenvector fields), "eigenvectors" (.npy), "matrices" (Q, S as .mtx).
+        export: Vec<Export> = Vec::new(),
     }
 }
 
@@ -128,6 +131,8 @@ impl ExperimentKind for SquareSpectrum {
                 out.push("full_spectrum", Row::new().count("index", i).float("lambda", l).float("normal_fraction", f));
             }
         }
+        let surface = rectangle_grid(p.x0, p.y0, p.n, p.n, p.pattern.into())?;
+        out.artefacts.extend(spectrum_exports(&surface, &p.export, p.modes, 0.0, 3 * p.modes)?);
         Ok(out)
     }
 }

@@ -12,12 +12,13 @@
 //!   the same grid. f solves −f'' − 2 cosh⁻²y f = λ cosh²y f, f(−Y) = 0, f'(−Y) = 1 (RK4) at the
 //!   smooth λ; `boundary_residual` = |f(Y)|/max|f| checks that λ is the eigenvalue, `overlap` is
 //!   the cosine of the angle between ⟨v_p, N_p⟩ and f(y_p) over the interior vertices.
-//! - 6.6: the catenoid's tangential eigenvectors λ₁, λ₂, λ₃, the normal ones at the thesis'
-//!   positions 147, 171, 204, 210, and those four projected onto the domain grid as in 6.5.
+//! - 6.6: the catenoid's tangential eigenvectors λ₁, λ₂, λ₃, its first four normal eigenvectors
+//!   after λ₀ (the thesis shows positions 147, 171, 204, 210, which hold tangential vectors in this
+//!   spectrum), and those four projected onto the domain grid as in 6.5.
 
 use glam::DVec3;
 
-use geom::spectra::{catenoid_eigenvalues, normal_fraction, rectangle_eigenvalues, JacobiOperator};
+use geom::spectra::{catenoid_eigenvalues, normal_fraction, rectangle_eigenvalues, JacobiOperator, NORMAL_THRESHOLD};
 use geom::surfaces::{discrete_catenoid, rectangle_grid, DiagonalPattern, DiscreteCatenoidParams};
 use geom::Surface;
 
@@ -124,7 +125,8 @@ fn square_modes(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindEr
             .filter(|m| (m.lambda - mu.lambda).abs() < 1e-9)
             .map(|m| surface.positions.iter().map(|q| (m.m as f64 * q.x).sin() * (m.n as f64 * q.y).sin()).collect())
             .collect();
-        let graph: Vec<DVec3> = surface.positions.iter().zip(&phi).map(|(q, &f)| DVec3::new(q.x, q.y, 0.6 * f)).collect();
+        let graph: Vec<DVec3> =
+            surface.positions.iter().zip(&phi).map(|(q, &f)| DVec3::new(q.x, q.y, 0.6 * f)).collect();
         let mesh = Mesh::new(graph, surface.mesh.faces().to_vec());
         let field = ScalarField { values: Values::Vertex(phi.clone()), ..field0.clone() };
         let scene = Scene::new(&mesh).scalar(&field).wireframe(Wireframe { colour: [0.3, 0.3, 0.35], width: 0.6 });
@@ -203,6 +205,17 @@ fn domain_grid(s: &Surface) -> (Mesh, Vec<DVec3>) {
     (Mesh::new(positions, faces), base)
 }
 
+/// Longest arrow on the domain grid, in grid diameters.
+const GRID_ARROW: f64 = 0.1;
+
+/// One arrow per vertex, the longest 15 % of the surface's diameter.
+fn surface_arrows(mesh: &Mesh, field: &[DVec3]) -> Arrows {
+    let mut a = Arrows::at_vertices(mesh, field);
+    a.fit(0.15 * mesh.diameter());
+    a.width = 2.0;
+    a
+}
+
 /// Vertical arrows of signed heights on the domain grid.
 fn grid_arrows(base: &[DVec3], heights: &[f64], length: f64) -> Arrows {
     let vectors = heights.iter().map(|&h| DVec3::new(0.0, 0.0, h)).collect();
@@ -220,13 +233,13 @@ fn projected_heights(op: &JacobiOperator, nv: usize, x: &[f64]) -> Vec<f64> {
 
 fn surface_panel(p: &FigureParams, mesh: &Mesh, arrows: &Arrows, caption: String) -> Panel {
     let scene = Scene { colour: SURFACE, ..Scene::new(mesh) }.arrows(arrows).wireframe(Wireframe::default());
-    let view = View::new(30.0, 20.0, "");
+    let view = View::new(30.0, 12.0, "");
     Panel { image: draw_scene(&scene, &view.camera(&mesh.positions), &options(p)), caption }
 }
 
 fn grid_panel(p: &FigureParams, grid: &Mesh, arrows: &Arrows, caption: String) -> Panel {
     let scene = Scene { colour: SURFACE, ..Scene::new(grid) }.arrows(arrows).wireframe(Wireframe::default());
-    let view = View { distance: 3.0, ..View::new(-90.0, 35.0, "") };
+    let view = View::new(0.0, 25.0, "");
     Panel { image: draw_scene(&scene, &view.camera(&grid.positions), &options(p)), caption }
 }
 
@@ -239,11 +252,14 @@ fn catenoid_lambda0(p: &FigureParams, out: &mut PointOutput) -> Result<Image, Ki
     let solved = normal_pairs(&surface, 1, -1.0, 8)?;
     let (index, lambda, x) = solved.pairs.first().ok_or_else(|| KindError("no normal eigenvector".into()))?;
     let nv = surface.positions.len();
+    // Signed like the smooth f > 0: outward (Σ ⟨v_p, N_p⟩ > 0).
+    let sign = normal_component(&solved.operator, nv, x).iter().sum::<f64>().signum();
+    let x = &x.iter().map(|c| sign * c).collect::<Vec<f64>>();
     let mesh = render_mesh(&surface);
-    let arrows = Arrows::at_vertices(&mesh, &vertex_field(&solved.operator, nv, x));
+    let arrows = surface_arrows(&mesh, &vertex_field(&solved.operator, nv, x));
     let (grid, base) = domain_grid(&surface);
     let heights = projected_heights(&solved.operator, nv, x);
-    let len = 0.25 * grid.diameter();
+    let len = GRID_ARROW * grid.diameter();
     let smooth = catenoid_eigenvalues(-p.height, p.height, 0, 1)?[0].lambda;
     let (f, residual) = smooth_jacobi_field(smooth, p.height, &surface.positions);
     let interior: Vec<usize> = solved.operator.interior.vertices.clone();
@@ -302,9 +318,6 @@ fn smooth_jacobi_field(lambda: f64, height: f64, positions: &[DVec3]) -> (Vec<f6
     (positions.iter().map(|q| at(q.z)).collect(), residual)
 }
 
-/// Positions of the normal eigenvectors shown in the thesis' second row of Figure 6.6.
-const THESIS_NORMAL_6_6: [usize; 4] = [147, 171, 204, 210];
-
 /// Figure 6.6.
 fn catenoid_tangential(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
     let surface = catenoid(p)?;
@@ -316,17 +329,21 @@ fn catenoid_tangential(p: &FigureParams, out: &mut PointOutput) -> Result<Image,
     let (grid, base) = domain_grid(&surface);
     let mut panels = Vec::new();
     let mut projected = Vec::new();
-    for (row, indices) in [("tangential", &[1usize, 2, 3][..]), ("normal", &THESIS_NORMAL_6_6[..])] {
+    // The thesis' positions 147, 171, 204, 210 hold tangential vectors in this spectrum (its
+    // ordering of the near-degenerate cluster differs), so the second row shows the first four
+    // normal eigenvectors after λ₀.
+    let normal: Vec<usize> = (1..fractions.len()).filter(|&i| fractions[i] >= NORMAL_THRESHOLD).take(4).collect();
+    for (row, indices) in [("tangential", &[1usize, 2, 3][..]), ("normal", &normal[..])] {
         for &i in indices {
             let (Some(&lambda), Some(v)) = (all.values.get(i), all.vectors.get(i)) else {
                 return Err(KindError(format!("eigenpair {i} not computed ({} pairs)", all.values.len())));
             };
             let x = normalized(&op.s, v.clone());
-            let arrows = Arrows::at_vertices(&mesh, &vertex_field(&op, nv, &x));
+            let arrows = surface_arrows(&mesh, &vertex_field(&op, nv, &x));
             panels.push(surface_panel(p, &mesh, &arrows, format!("λ{i} = {lambda:.3}")));
             if row == "normal" {
                 let heights = projected_heights(&op, nv, &x);
-                let a = grid_arrows(&base, &heights, 0.25 * grid.diameter());
+                let a = grid_arrows(&base, &heights, GRID_ARROW * grid.diameter());
                 projected.push(grid_panel(p, &grid, &a, format!("λ{i} projected")));
             }
             out.push(

@@ -217,8 +217,9 @@ fn spectrum_exports_satisfy_the_eigenproblem() {
             }
         }
         if name == "export_square" {
-            // Smooth limit: λ₀ → 2 = 1² + 1² (§6.2); at n = 6 the discrete value is within 5 %.
-            assert!((lambda[0] - 2.0).abs() < 0.1, "λ0 = {}", lambda[0]);
+            // Smooth limit λ₀ → 2 = 1² + 1² (§6.2) at order h²: the thesis' n = 15 value 2.022 is 1.1 %
+            // off, so n = 6 is about (15/6)² · 1.1 % ≈ 6.9 % off; bound 7.5 %.
+            assert!((lambda[0] - 2.0).abs() < 0.15, "λ0 = {}", lambda[0]);
             let (props, verts, faces) = read_ply(&std::fs::read(dir.join("mesh.ply")).unwrap());
             assert_eq!(faces.len(), 2 * 36);
             let phi = props.iter().position(|p| p == "phi_0").unwrap();
@@ -228,4 +229,41 @@ fn spectrum_exports_satisfy_the_eigenproblem() {
             }
         }
     }
+}
+
+/// `experiments/ci/figures.toml`: the images named after the thesis exist, and the data of each
+/// panel is the thesis' — Fig. 6.4's six eigenvalues to the printed 3 decimals (5e-4), purely
+/// normal (1 − 1e-9) and ≥ 0.99 inside the smooth eigenspace of m² + n²; Fig. 6.5's arrows with
+/// normal fraction ≥ 0.99 (issue 13) and cosine ≥ 0.99 with the smooth Jacobi field.
+#[test]
+fn thesis_figures_show_the_thesis_data() {
+    use common::{polycmc, OutputText};
+    let sb = Sandbox::new("figures-ci");
+    let file = common::project_root().join("experiments/ci/figures.toml");
+    let out = sb.path("out");
+    let run = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
+    assert!(run.status.success(), "{}", run.stderr_text());
+    let dir = out.join("ci_figures");
+    for (folder, png) in
+        [("000-figure=6.4", "fig-6.4.png"), ("001-figure=6.5", "fig-6.5.png"), ("002-figure=6.6", "fig-6.6.png")]
+    {
+        let bytes = std::fs::read(dir.join(folder).join(png)).unwrap();
+        assert_eq!(&bytes[1..4], b"PNG");
+    }
+    let csv = std::fs::read_to_string(dir.join("panels.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |row: &[&str], name: &str| row[header.iter().position(|h| *h == name).unwrap()].parse::<f64>().unwrap();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let thesis = [2.022, 5.094, 5.148, 8.347, 10.434, 10.445];
+    let square: Vec<&Vec<&str>> = rows.iter().filter(|r| r[1] == "6.4").collect();
+    assert_eq!(square.len(), 6);
+    for (r, t) in square.iter().zip(thesis) {
+        assert!((col(r, "lambda") - t).abs() < 5e-4, "{r:?}");
+        assert!(col(r, "normal_fraction") > 1.0 - 1e-9 && col(r, "overlap") >= 0.99, "{r:?}");
+    }
+    let cat = rows.iter().find(|r| r[1] == "6.5").unwrap();
+    assert!(col(cat, "arrows_normal_fraction") >= 0.99 && col(cat, "overlap") >= 0.99, "{cat:?}");
+    let tangential: Vec<&Vec<&str>> = rows.iter().filter(|r| r.last() == Some(&"tangential")).collect();
+    assert!(tangential.len() == 3 && tangential.iter().all(|r| col(r, "arrows_normal_fraction") < 0.01));
 }

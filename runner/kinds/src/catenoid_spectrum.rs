@@ -73,7 +73,7 @@ fn solve(
     let params = DiscreteCatenoidParams::symmetric(meridians, rings, p.height, 1.0)?;
     let surface = discrete_catenoid(&params)?;
     let count = if p.count == 0 { p.modes + 4 } else { p.count };
-    spectrum_options::normal_spectrum(&surface, p.operator, p.solver, p.sigma, count)
+    spectrum_options::normal_spectrum(&surface, 0.0, p.operator, p.solver, p.sigma, count)
 }
 
 impl ExperimentKind for CatenoidSpectrum {

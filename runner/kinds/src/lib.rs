@@ -6,10 +6,12 @@ use polycmc_engine::catalogue::{entry, Catalogue};
 
 pub mod catenoid_spectrum;
 pub mod conjugation;
+pub mod gallery;
 pub mod geodesics;
 pub mod harmonic_conjugate;
 pub mod hierarchy;
 pub mod hodge;
+pub mod mesh_spectrum;
 pub mod octo_period;
 pub mod sleep;
 pub mod spectrum_options;
@@ -28,6 +30,8 @@ pub fn catalogue() -> Catalogue {
         entry::<octo_period::OctoPeriod>(),               // ch. 5.6
         entry::<square_spectrum::SquareSpectrum>(),       // ch. 6.5
         entry::<catenoid_spectrum::CatenoidSpectrum>(),   // ch. 6.5
+        entry::<gallery::Gallery>(),                      // ch. 5.1, 6.5
+        entry::<mesh_spectrum::MeshSpectrum>(),           // ch. 6.5, any OBJ mesh
         entry::<hodge::Hodge>(),                          // ch. 7
         entry::<hierarchy::Hierarchy>(),                  // ch. 8
         entry::<sleep::Sleep>(),                          // runner tests

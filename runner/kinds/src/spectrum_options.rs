@@ -57,9 +57,11 @@ impl Solver {
     }
 }
 
-/// The spectrum of `surface` (a minimal surface, H = 0) and its normal eigenvalues.
+/// The spectrum of `surface` (mean curvature `h` of Def. 113; 0 for minimal surfaces) and its
+/// normal eigenvalues.
 pub fn normal_spectrum(
     surface: &Surface,
+    h: f64,
     operator: Operator,
     solver: Solver,
     sigma: f64,
@@ -67,7 +69,7 @@ pub fn normal_spectrum(
 ) -> Result<(ComputedSpectrum, Vec<NormalEigenvalue>), KindError> {
     let operator = OperatorChoice::from(operator);
     let solver = solver.resolve(operator.unknowns(surface), sigma, count);
-    let spectrum = compute_spectrum(surface, 0.0, operator, solver)?;
+    let spectrum = compute_spectrum(surface, h, operator, solver)?;
     let normal = spectrum.normal_modes();
     Ok((spectrum, normal))
 }

@@ -64,7 +64,7 @@ pub struct SquareSpectrum;
 /// Runs one grid: the computed spectrum and its normal eigenvalues (normal fraction ≥ ½, ascending).
 fn normal_spectrum(p: &SquareSpectrumParams, n: usize) -> Result<(ComputedSpectrum, Vec<NormalEigenvalue>), KindError> {
     let surface = rectangle_grid(p.x0, p.y0, n, n, p.pattern.into())?;
-    spectrum_options::normal_spectrum(&surface, p.operator, p.solver, 0.0, p.modes)
+    spectrum_options::normal_spectrum(&surface, 0.0, p.operator, p.solver, 0.0, p.modes)
 }
 
 impl ExperimentKind for SquareSpectrum {

@@ -1,0 +1,11 @@
+zmax := 0.55; rmax := cosh(zmax); recalc;
+u; r; g 5; hessian; r; g 5; hessian; r; g 5; hessian; hessian; hessian;
+printf "area %20.15g true %20.15g\n", total_area, 2*pi*(zmax + 0.5*sinh(2*zmax));
+linear_metric_mix := 1;
+linear_metric;
+ritz(-10,8);
+define vertex attribute objnum integer;
+vcount := 0;
+foreach vertex vv do { vcount += 1; vv.objnum := vcount; printf "v %.17g %.17g %.17g\n", vv.x, vv.y, vv.z >> "cat.obj" };
+foreach facet ff do { printf "f %d %d %d\n", ff.vertex[1].objnum, ff.vertex[2].objnum, ff.vertex[3].objnum >> "cat.obj" };
+quit;

@@ -1,0 +1,266 @@
+//! `gallery`: spectra of the Jacobi operator on discrete minimal and CMC surfaces found
+//! numerically (thesis §5.1, §6.5), each against an independent smooth reference:
+//!
+//! - `cylinder`: the discrete CMC cylinder of §5.1 (k sectors, square quads, H of Def. 113 fitted,
+//!   = 1/(a cos(π/k))) and Q = Q^a − H Q^V (Prop. 153/154) against the smooth cylinder
+//!   −Δ − 1/a² with Dirichlet ends, λ = (πj/L)² + (m² − 1)/a² (normal modes only: with H ≠ 0
+//!   the full operator's tangential cluster reaches below λ₀, see geom's cylinder tests).
+//! - `enneper`: Enneper's disk |w| < r (classical scale) moved to a discrete minimal surface by
+//!   normal-gauge Newton, against the planar reference Λ⁻²(−Δ₀ − V) on the parameter disk
+//!   (Richardson extrapolation of two fine P1 solutions). r = 1 is exactly critical.
+//!
+//! Observed orders compare with the mesh of half the resolution.
+
+use std::f64::consts::{PI, TAU};
+use std::time::Instant;
+
+use geom::minimal::{normal_gauge_critical_point, CmcFit, NewtonOptions};
+use geom::spectra::{cylinder_eigenvalues, planar_jacobi_spectrum, JacobiPencil, OperatorChoice};
+use geom::surfaces::{cylinder, weierstrass_surface, ParameterDomain, WeierstrassData};
+use geom::Surface;
+
+use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
+use polycmc_engine::kind::{in_range, Artefact, require, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::{choice, params};
+
+choice! {
+    /// Which surface of the gallery.
+    pub enum GallerySurface {
+        /// The discrete CMC cylinder of §5.1 (radius a, length L).
+        Cylinder = "cylinder",
+        /// Enneper's disk |w| < r, normal-gauge Newton critical point.
+        Enneper = "enneper",
+    }
+}
+
+choice! {
+    /// Study label, echoed for plot filters.
+    pub enum GalleryStudy {
+        /// A refinement sequence at fixed geometry.
+        Convergence = "convergence",
+        /// Enneper radii across the critical radius r = 1.
+        Critical = "critical",
+    }
+}
+
+params! {
+    /// Parameters of the `gallery` kind.
+    pub struct GalleryParams {
+        /// cylinder or enneper.
+        surface: GallerySurface = GallerySurface::Enneper,
+        /// Cylinder: sectors k (≥ 4, even with observed_order). Enneper: rings of the disk.
+        resolution: usize = 16,
+        /// Cylinder radius a, or the Enneper parameter-disk radius r.
+        radius: f64 = 1.2,
+        /// Cylinder length L (0: the thesis' 5π/4).
+        length: f64 = 0.0,
+        /// Number of normal eigenvalues reported.
+        modes: usize = 6,
+        /// Operator: normal (n × n) or full (3n × 3n, its normal modes are read).
+        operator: Operator = Operator::Normal,
+        /// Solver: auto, dense or sparse (shift-invert at `sigma`).
+        solver: Solver = Solver::Auto,
+        /// Shift of the sparse path.
+        sigma: f64 = -1.0,
+        /// Also solve the mesh of half the resolution for observed orders.
+        observed_order: bool = false,
+        /// Enneper planar reference: Richardson of the P1 solutions on reference_rings/2 and
+        /// reference_rings rings (ring disk, base 8).
+        reference_rings: usize = 64,
+        /// Write the discrete surface as a mesh artefact `surface` (OBJ + PLY).
+        export_mesh: bool = false,
+        /// Study label.
+        study: GalleryStudy = GalleryStudy::Convergence,
+    }
+}
+
+/// The gallery kind.
+pub struct Gallery;
+
+/// A discrete surface of the gallery with the constant H it is critical for.
+struct Prepared {
+    surface: Surface,
+    h: f64,
+    /// Def. 113's H of the discrete cylinder by §5.1 (1/(a cos(π/k))); 0 for minimal surfaces.
+    expected_h: f64,
+    newton_steps: usize,
+    tangential_residual: f64,
+}
+
+/// A reference eigenvalue with its label.
+struct Reference {
+    label: String,
+    lambda: f64,
+}
+
+fn length(p: &GalleryParams) -> f64 {
+    if p.length > 0.0 {
+        p.length
+    } else {
+        5.0 * PI / 4.0
+    }
+}
+
+/// Ring intervals of the cylinder with k sectors: the nearest integer to L/(2πa/k) (square quads).
+fn cylinder_rings(p: &GalleryParams, k: usize) -> usize {
+    ((length(p) * k as f64 / (TAU * p.radius)).round() as usize).max(1)
+}
+
+fn prepare(p: &GalleryParams, resolution: usize) -> Result<Prepared, KindError> {
+    match p.surface {
+        GallerySurface::Cylinder => {
+            let surface = cylinder(p.radius, length(p), resolution, cylinder_rings(p, resolution))?;
+            let h = CmcFit::of(&surface)?.mean_curvature;
+            let expected_h = 1.0 / (p.radius * (PI / resolution as f64).cos());
+            Ok(Prepared { surface, h, expected_h, newton_steps: 0, tangential_residual: 0.0 })
+        }
+        GallerySurface::Enneper => {
+            let domain = ParameterDomain::disk(p.radius, resolution, 8)?;
+            let start = weierstrass_surface(WeierstrassData::Enneper, &domain)?;
+            let c = normal_gauge_critical_point(&start, 0.0, &NewtonOptions::default())?;
+            Ok(Prepared {
+                surface: c.surface,
+                h: 0.0,
+                expected_h: 0.0,
+                newton_steps: c.residuals.len() - 1,
+                tangential_residual: c.tangential_residual,
+            })
+        }
+    }
+}
+
+/// Mesh size: cylinder 2πa/k, Enneper r/rings (parameter units).
+fn mesh_size(p: &GalleryParams, resolution: usize) -> f64 {
+    match p.surface {
+        GallerySurface::Cylinder => TAU * p.radius / resolution as f64,
+        GallerySurface::Enneper => p.radius / resolution as f64,
+    }
+}
+
+fn references(p: &GalleryParams) -> Result<Vec<Reference>, KindError> {
+    match p.surface {
+        GallerySurface::Cylinder => {
+            let modes = cylinder_eigenvalues(p.radius, length(p), p.modes)?;
+            let mut list: Vec<Reference> = modes
+                .iter()
+                .flat_map(|m| {
+                    std::iter::repeat_n(Reference { label: format!("j={},m={}", m.j, m.m), lambda: m.lambda }, m.multiplicity)
+                })
+                .collect();
+            list.truncate(p.modes);
+            Ok(list)
+        }
+        GallerySurface::Enneper => {
+            let planar = |rings: usize| -> Result<Vec<f64>, KindError> {
+                Ok(planar_jacobi_spectrum(WeierstrassData::Enneper, &ParameterDomain::disk(p.radius, rings, 8)?, p.modes)?)
+            };
+            let (coarse, fine) = (planar(p.reference_rings / 2)?, planar(p.reference_rings)?);
+            // P1 eigenvalues converge at O(h²) (measured ratios 4.1–4.5): Richardson b + (b − a)/3.
+            Ok(coarse
+                .iter()
+                .zip(&fine)
+                .enumerate()
+                .map(|(i, (a, b))| Reference { label: format!("mu{i}"), lambda: b + (b - a) / 3.0 })
+                .collect())
+        }
+    }
+}
+
+fn normal_modes(p: &GalleryParams, s: &Prepared) -> Result<(usize, usize, Vec<NormalEigenvalue>), KindError> {
+    let count = p.modes + 4;
+    let (spectrum, normal) = spectrum_options::normal_spectrum(&s.surface, s.h, p.operator, p.solver, p.sigma, count)?;
+    Ok((spectrum.interior_vertices, spectrum.dim, normal))
+}
+
+impl ExperimentKind for Gallery {
+    type Params = GalleryParams;
+    const NAME: &'static str = "gallery";
+    const DOC: &'static str = "Normal spectrum of Q = Q^a − H Q^V on the discrete CMC cylinder (§5.1) against \
+        (πj/L)² + (m² − 1)/a², and on Enneper's disk found by normal-gauge Newton against the planar \
+        reference Λ⁻²(−Δ₀ − V), with index and observed orders (thesis §6.5)";
+
+    fn validate(p: &GalleryParams) -> Result<(), Rejection> {
+        let min_resolution = if p.surface == GallerySurface::Cylinder { 4 } else { 2 };
+        require(p.resolution >= min_resolution, "resolution", "cylinder needs ≥ 4 sectors, Enneper ≥ 2 rings")?;
+        require(
+            !p.observed_order || p.resolution >= 2 * min_resolution,
+            "observed_order",
+            "needs a resolution of at least twice the minimum for the coarse mesh",
+        )?;
+        require(p.radius > 0.0 && p.radius.is_finite(), "radius", "must be finite and > 0")?;
+        require(p.length >= 0.0 && p.length.is_finite(), "length", "must be finite and ≥ 0 (0: 5π/4)")?;
+        in_range("modes", p.modes, 1..=200)?;
+        require(p.sigma.is_finite(), "sigma", "must be finite")?;
+        require(
+            p.surface != GallerySurface::Enneper || p.reference_rings >= 8,
+            "reference_rings",
+            "must be ≥ 8 (the coarse reference has half as many)",
+        )
+    }
+
+    fn run(p: &GalleryParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
+        let start = Instant::now();
+        let s = prepare(p, p.resolution)?;
+        let (interior, dim, normal) = normal_modes(p, &s)?;
+        let coarse = if p.observed_order {
+            let c = prepare(p, p.resolution / 2)?;
+            Some(normal_modes(p, &c)?.2)
+        } else {
+            None
+        };
+        let index = JacobiPencil::new(&s.surface, s.h, OperatorChoice::Normal)?.index(ZERO)?;
+        let fit = CmcFit::of(&s.surface)?;
+        let residual = CmcFit::residual_for(&s.surface, s.h);
+        let reference = references(p)?;
+        let seconds = start.elapsed().as_secs_f64();
+        let mut out = PointOutput::default();
+        if p.export_mesh {
+            out.artefact(Artefact::Mesh {
+                name: "surface".into(),
+                positions: s.surface.positions.iter().map(|x| x.to_array()).collect(),
+                faces: s.surface.mesh.faces().to_vec(),
+            });
+        }
+        for (k, r) in reference.iter().enumerate() {
+            let Some(&(position, lambda, fraction)) = normal.get(k) else { break };
+            let error = lambda - r.lambda;
+            let mut row = Row::new()
+                .count("mode", k)
+                .text("label", r.label.clone())
+                .float("h", mesh_size(p, p.resolution))
+                .count("position", position)
+                .float("lambda", lambda)
+                .float("reference", r.lambda)
+                .float("error", error)
+                .float("abs_error", error.abs())
+                .float("normal_fraction", fraction);
+            if let Some(&(_, lc, _)) = coarse.as_ref().and_then(|c| c.get(k)) {
+                row = row.float("order", ((lc - r.lambda).abs() / error.abs()).log2());
+            }
+            out.push("spectrum", row);
+        }
+        let lambda0 = normal.first().map_or(f64::NAN, |n| n.1);
+        let reference0 = reference.first().map_or(f64::NAN, |r| r.lambda);
+        let summary = Row::new()
+            .count("interior_vertices", interior)
+            .count("dim", dim)
+            .float("mean_curvature", s.h)
+            .float("expected_mean_curvature", s.expected_h)
+            .float("residual", residual)
+            .float("residual_over_scale", residual / fit.scale)
+            .count("newton_steps", s.newton_steps)
+            .float("tangential_residual", s.tangential_residual)
+            .count("index", normal.iter().filter(|n| n.1 < -ZERO).count())
+            .count("certified_index", index.below)
+            .bool("index_certified", index.certified)
+            .count("reference_index", reference.iter().filter(|r| r.lambda < 0.0).count())
+            .float("lambda0", lambda0)
+            .float("reference_lambda0", reference0)
+            .float("seconds", seconds);
+        out.push("summary", summary);
+        for (source, value) in [("discrete", lambda0), ("reference", reference0)] {
+            out.push("lambda0", Row::new().text("source", source).float("lambda0", value));
+        }
+        Ok(out)
+    }
+}

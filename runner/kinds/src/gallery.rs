@@ -20,7 +20,9 @@ use geom::surfaces::{cylinder, weierstrass_surface, ParameterDomain, Weierstrass
 use geom::Surface;
 
 use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
-use polycmc_engine::kind::{in_range, Artefact, require, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::kind::{
+    in_range, require, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row,
+};
 use polycmc_engine::{choice, params};
 
 choice! {
@@ -88,6 +90,7 @@ struct Prepared {
 }
 
 /// A reference eigenvalue with its label.
+#[derive(Clone)]
 struct Reference {
     label: String,
     lambda: f64,
@@ -144,7 +147,10 @@ fn references(p: &GalleryParams) -> Result<Vec<Reference>, KindError> {
             let mut list: Vec<Reference> = modes
                 .iter()
                 .flat_map(|m| {
-                    std::iter::repeat_n(Reference { label: format!("j={},m={}", m.j, m.m), lambda: m.lambda }, m.multiplicity)
+                    std::iter::repeat_n(
+                        Reference { label: format!("j={},m={}", m.j, m.m), lambda: m.lambda },
+                        m.multiplicity,
+                    )
                 })
                 .collect();
             list.truncate(p.modes);
@@ -152,7 +158,11 @@ fn references(p: &GalleryParams) -> Result<Vec<Reference>, KindError> {
         }
         GallerySurface::Enneper => {
             let planar = |rings: usize| -> Result<Vec<f64>, KindError> {
-                Ok(planar_jacobi_spectrum(WeierstrassData::Enneper, &ParameterDomain::disk(p.radius, rings, 8)?, p.modes)?)
+                Ok(planar_jacobi_spectrum(
+                    WeierstrassData::Enneper,
+                    &ParameterDomain::disk(p.radius, rings, 8)?,
+                    p.modes,
+                )?)
             };
             let (coarse, fine) = (planar(p.reference_rings / 2)?, planar(p.reference_rings)?);
             // P1 eigenvalues converge at O(h²) (measured ratios 4.1–4.5): Richardson b + (b − a)/3.

@@ -11,9 +11,9 @@
 
 use std::time::Instant;
 
+use geom::linalg::SliceOptions;
 use geom::minimal::CmcFit;
 use geom::spectra::{CertifiedSpectrum, JacobiPencil, OperatorChoice};
-use geom::linalg::SliceOptions;
 
 use crate::spectrum_options::Operator;
 use polycmc_engine::kind::{in_range, require, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
@@ -86,8 +86,8 @@ impl ExperimentKind for MeshSpectrum {
 
     fn run(p: &MeshSpectrumParams, ctx: &PointContext) -> Result<PointOutput, KindError> {
         let start = Instant::now();
-        let surface = geom::io::parse_obj(ctx.input_text(&p.mesh)?)
-            .map_err(|e| KindError(format!("OBJ `{}`: {e}", p.mesh)))?;
+        let surface =
+            geom::io::parse_obj(ctx.input_text(&p.mesh)?).map_err(|e| KindError(format!("OBJ `{}`: {e}", p.mesh)))?;
         let fit = CmcFit::of(&surface)?;
         let h = match p.curvature {
             CurvatureSource::Given => p.mean_curvature,

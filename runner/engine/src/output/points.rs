@@ -47,12 +47,7 @@ pub fn write_points_csv(exp: &Experiment, out: &Path, statuses: &[PointStatus]) 
         .iter()
         .map(|s| {
             let p = &exp.points[s.index];
-            let mut r = vec![
-                s.index.to_string(),
-                s.id.clone(),
-                point_folder(p, exp.points.len()),
-                s.status.as_str().to_string(),
-            ];
+            let mut r = vec![s.index.to_string(), s.id.clone(), point_folder(p, exp.points.len()), s.status.as_str().to_string()];
             r.extend(p.varying.iter().map(|(_, v)| cell_text(v)));
             r
         })

@@ -28,14 +28,21 @@
 //! in floating point with estimated norms, not interval arithmetic: it turns a shift at (or within
 //! rounding of) an eigenvalue, or a factorization with large growth, into an *uncertain* count,
 //! and it does not claim more.
+//!
+//! **SPD shortcut.** Where Q − σS is expected to be positive definite (σ below the spectrum, e.g.
+//! the lower end of a window), [`SymmetricPencil::count_below_prefer_spd`] first tries a plain
+//! supernodal LLᵀ on the same symbolic structure: when it succeeds the factored matrix is SPD
+//! (inertia (0, 0, n), Cholesky's backward error is bounded without growth), it is cheaper than
+//! LBLᵀ and its solves are too; when a pivot is not positive it falls back to LBLᵀ. The Weyl check
+//! is the same for both.
 
 use faer::diag::Diag;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigenvectors};
 use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, CholeskySymbolicParams, IntranodeLbltRef, SymbolicCholesky, SymbolicCholeskyRaw,
-    SymmetricOrdering,
+    factorize_symbolic_cholesky, CholeskySymbolicParams, IntranodeLbltRef, LltRef, SymbolicCholesky,
+    SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
@@ -195,8 +202,45 @@ impl SymmetricPencil {
             params,
         );
         drop(vals);
-        let factor = ShiftedLblt { pencil: self, sigma, values, subdiag, fwd, inv };
-        Ok(factor)
+        let pivots = Some(Pivots { subdiag, fwd, inv });
+        Ok(ShiftedLblt { pencil: self, sigma, values, pivots })
+    }
+
+    /// LLᵀ of Q − σS, or `None` when a pivot is not positive (Q − σS numerically not SPD).
+    pub fn factor_spd_at(&self, sigma: f64) -> Result<Option<ShiftedLblt<'_>>> {
+        if !sigma.is_finite() {
+            return self.factor_at(sigma).map(Some);
+        }
+        let vals = self.shifted_values(sigma);
+        let a = SparseColMatRef::new(self.pattern(), &vals);
+        let mut values = vec![0.0; self.symbolic.len_val()];
+        let par = Par::Seq;
+        let params = Default::default();
+        let mut buf = MemBuffer::new(self.symbolic.factorize_numeric_llt_scratch::<f64>(par, params));
+        let ok = self
+            .symbolic
+            .factorize_numeric_llt(
+                &mut values,
+                a,
+                Side::Lower,
+                Default::default(),
+                par,
+                MemStack::new(&mut buf),
+                params,
+            )
+            .is_ok();
+        Ok(ok.then(|| ShiftedLblt { pencil: self, sigma, values, pivots: None }))
+    }
+
+    /// Like [`SymmetricPencil::count_below`], trying LLᵀ first (see the module doc's SPD shortcut).
+    pub fn count_below_prefer_spd(&self, sigma: f64) -> Result<(EigenvalueCount, ShiftedLblt<'_>)> {
+        match self.factor_spd_at(sigma)? {
+            Some(factor) => {
+                let count = factor.checked_count()?;
+                Ok((count, factor))
+            }
+            None => self.count_below(sigma),
+        }
     }
 
     /// #{λ < σ} with the check of the module doc; also returns the factor (for shift-invert at σ).
@@ -235,12 +279,19 @@ fn merge_patterns(q: &SparseMatrix, s: &SparseMatrix) -> (Vec<usize>, Vec<usize>
     (col_ptr, rows, qv, sv)
 }
 
-/// P L B Lᵀ Pᵀ of Q − σS (faer intranodal Bunch–Kaufman, supernodal).
+/// P L B Lᵀ Pᵀ of Q − σS (faer intranodal Bunch–Kaufman, supernodal), or its LLᵀ (B = I, no
+/// pivoting) when it came from [`SymmetricPencil::factor_spd_at`].
 #[derive(Debug)]
 pub struct ShiftedLblt<'p> {
     pencil: &'p SymmetricPencil,
     sigma: f64,
     values: Vec<f64>,
+    /// B's subdiagonal and the intranodal pivoting permutation; `None` for an LLᵀ.
+    pivots: Option<Pivots>,
+}
+
+#[derive(Debug)]
+struct Pivots {
     subdiag: Vec<f64>,
     fwd: Vec<usize>,
     inv: Vec<usize>,
@@ -254,6 +305,9 @@ impl ShiftedLblt<'_> {
 
     /// Inertia of B (= of the factored matrix P L B Lᵀ Pᵀ), or an error when a pivot is not finite.
     pub fn inertia(&self) -> Result<Inertia> {
+        let Some(pivots) = &self.pivots else {
+            return Ok(Inertia { negative: 0, zero: 0, positive: self.pencil.n });
+        };
         let SymbolicCholeskyRaw::Supernodal(sym) = self.pencil.symbolic.raw() else {
             return Err(GeomError::LinearAlgebra("LBLᵀ needs a supernodal structure".into()));
         };
@@ -271,7 +325,7 @@ impl ShiftedLblt<'_> {
             let d = |j: usize| self.values[offset + j * nrows + j];
             let mut j = 0;
             while j < ncols {
-                let e = self.subdiag[start + j];
+                let e = pivots.subdiag[start + j];
                 if !(d(j).is_finite() && e.is_finite()) {
                     return Err(GeomError::LinearAlgebra(format!(
                         "LBLᵀ of Q − σS (σ = {}) produced a non-finite pivot",
@@ -304,16 +358,24 @@ impl ShiftedLblt<'_> {
         let n = self.pencil.n;
         let k = b.len() / n;
         let symbolic = &self.pencil.symbolic;
-        let perm = PermRef::new_checked(&self.fwd, &self.inv, n);
-        let lblt = IntranodeLbltRef::new(symbolic, &self.values, &self.subdiag, perm);
         let par = Par::Seq;
         let mut buf = MemBuffer::new(symbolic.solve_in_place_scratch::<f64>(k, par));
-        lblt.solve_in_place_with_conj(
-            Conj::No,
-            MatMut::from_column_major_slice_mut(b, n, k),
-            par,
-            MemStack::new(&mut buf),
-        );
+        let rhs = MatMut::from_column_major_slice_mut(b, n, k);
+        match &self.pivots {
+            Some(p) => {
+                let perm = PermRef::new_checked(&p.fwd, &p.inv, n);
+                let lblt = IntranodeLbltRef::new(symbolic, &self.values, &p.subdiag, perm);
+                lblt.solve_in_place_with_conj(Conj::No, rhs, par, MemStack::new(&mut buf));
+            }
+            None => {
+                LltRef::new(symbolic, &self.values).solve_in_place_with_conj(
+                    Conj::No,
+                    rhs,
+                    par,
+                    MemStack::new(&mut buf),
+                );
+            }
+        }
     }
 
     /// The count #{λ < σ} with the Weyl check of the module doc.

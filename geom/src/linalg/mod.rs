@@ -28,7 +28,9 @@ pub use dense_eigen::{dense_from_triplets, generalized_eigen_dense};
 pub use inertia::{EigenvalueCount, Inertia, ShiftedLblt, SymmetricPencil};
 pub use lanczos::{shift_invert_eigen, LanczosOptions};
 pub use sparse::{ShiftedFactor, SparseCholesky, SparseLu, SparseMatrix};
-pub use spectrum_slicing::{eigenpairs_in_window, lowest_eigenpairs_above, CertifiedEigenPairs, SliceOptions};
+pub use spectrum_slicing::{
+    eigenpairs_below_count, eigenpairs_in_window, lowest_eigenpairs_above, CertifiedEigenPairs, SliceOptions,
+};
 
 /// A sparse matrix entry (row, column, value); duplicates are to be summed.
 pub type Triplet = (usize, usize, f64);

@@ -75,6 +75,24 @@ pub fn eigenpairs_in_window(
     }
     let (upper, factor) = pencil.count_below(hi)?;
     drop(factor);
+    eigenpairs_below_count(pencil, lo, upper, options)
+}
+
+/// All eigenpairs with lo ≤ λ < upper.shift for an already computed count `upper` at the upper
+/// end (e.g. the index #{λ < −ε}): one factorization (at lo) instead of two.
+pub fn eigenpairs_below_count(
+    pencil: &SymmetricPencil,
+    lo: f64,
+    upper: EigenvalueCount,
+    options: &SliceOptions,
+) -> Result<CertifiedEigenPairs> {
+    if !(lo.is_finite() && lo < upper.shift) {
+        return Err(GeomError::InvalidParameter {
+            name: "window",
+            value: format!("[{lo}, {})", upper.shift),
+            reason: "needs finite lo < hi".into(),
+        });
+    }
     let (lower, factor) = reliable_lower_count(pencil, lo)?;
     solve_counted_window(pencil, &factor, lower, upper, options)
 }
@@ -123,8 +141,9 @@ pub fn lowest_eigenpairs_above(
 /// The count and factor at the shift-invert shift lo; an uncertain count there means lo is within
 /// rounding of an eigenvalue (or the factorization lost accuracy), so shift-invert at lo is
 /// meaningless: an error that asks to move lo.
+/// LLᵀ is tried first: the lower end is usually below the spectrum.
 fn reliable_lower_count(pencil: &SymmetricPencil, lo: f64) -> Result<(EigenvalueCount, ShiftedLblt<'_>)> {
-    let (lower, factor) = pencil.count_below(lo)?;
+    let (lower, factor) = pencil.count_below_prefer_spd(lo)?;
     if !lower.certified {
         return Err(GeomError::LinearAlgebra(format!(
             "the count below lo = {lo} is not certified (estimated gap {:.1e} vs backward error {:.1e}): lo is \

@@ -16,7 +16,8 @@ use super::jacobi_operator::JacobiOperator;
 use super::normal_assembly::assemble_normal_operator;
 use crate::error::{GeomError, Result};
 use crate::linalg::{
-    eigenpairs_in_window, lowest_eigenpairs_above, CertifiedEigenPairs, EigenvalueCount, SliceOptions, SymmetricPencil,
+    eigenpairs_below_count, eigenpairs_in_window, lowest_eigenpairs_above, CertifiedEigenPairs, EigenvalueCount,
+    SliceOptions, SymmetricPencil,
 };
 use crate::mesh::Surface;
 
@@ -79,6 +80,17 @@ impl JacobiPencil {
     /// All eigenpairs with lo ≤ λ < hi, certified by two counts.
     pub fn window(&self, lo: f64, hi: f64, options: &SliceOptions) -> Result<CertifiedSpectrum> {
         Ok(self.spectrum(eigenpairs_in_window(&self.pencil, lo, hi, options)?))
+    }
+
+    /// All eigenpairs with lo ≤ λ < upper.shift for a count `upper` already taken (e.g. the index
+    /// from [`JacobiPencil::index`]): λ₀ and the index from two factorizations in all.
+    pub fn window_below_count(
+        &self,
+        lo: f64,
+        upper: EigenvalueCount,
+        options: &SliceOptions,
+    ) -> Result<CertifiedSpectrum> {
+        Ok(self.spectrum(eigenpairs_below_count(&self.pencil, lo, upper, options)?))
     }
 
     fn spectrum(&self, c: CertifiedEigenPairs) -> CertifiedSpectrum {

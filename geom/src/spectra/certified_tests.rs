@@ -128,8 +128,7 @@ fn window_matches_dense_including_double_eigenvalues() {
 }
 
 /// (name, Q, S, n, dense spectrum, lo, k).
-type Run<'a> =
-    (&'a str, &'a [crate::linalg::Triplet], &'a [crate::linalg::Triplet], usize, EigenPairs, f64, usize);
+type Run<'a> = (&'a str, &'a [crate::linalg::Triplet], &'a [crate::linalg::Triplet], usize, EigenPairs, f64, usize);
 
 /// Lowest eigenpairs above a shift: the normal-only catenoid from below its spectrum (λ₀ < 0 and
 /// the double m = 1, 2 modes), the full square just above its 392-fold zero (the thesis' 2.022,
@@ -215,4 +214,35 @@ fn index_from_one_factorization() {
     let dense = JacobiOperator::new(&cat, 0.0).unwrap().dense_spectrum().unwrap();
     assert_eq!(dense.values.iter().filter(|&&v| v < -1e-6).count(), 1);
     assert!(certified_index(&cat, 0.0, OperatorChoice::Full, -1.0).is_err());
+}
+
+/// The SPD shortcut: below the spectrum LLᵀ succeeds (count 0, certified, and its solves invert
+/// Q − σS: residual of one solve at rounding, 1e-10 relative allows a condition number ~10³ times
+/// √n·u·‖A‖); inside the spectrum LLᵀ refuses and the fallback LBLᵀ gives the dense count.
+#[test]
+fn spd_shortcut_below_the_spectrum_and_fallback_inside() {
+    for (name, pencil, dense) in cases() {
+        let v = &dense.values;
+        let below = v[0] - 0.5;
+        assert!(pencil.factor_spd_at(below).unwrap().is_some(), "{name}: LLᵀ below the spectrum");
+        let (count, factor) = pencil.count_below_prefer_spd(below).unwrap();
+        assert!(count.certified && count.below == 0, "{name}: {count:?}");
+        let n = pencil.dim();
+        let b: Vec<f64> = (0..n).map(|i| ((i * 7 + 3) % 11) as f64 - 5.0).collect();
+        let mut x = b.clone();
+        factor.solve_in_place(&mut x);
+        let (mut qx, mut sx) = (vec![0.0; n], vec![0.0; n]);
+        pencil.q_mul(&x, &mut qx);
+        pencil.s_mul(&x, &mut sx);
+        let r: f64 = (0..n).map(|i| (qx[i] - below * sx[i] - b[i]).powi(2)).sum::<f64>().sqrt();
+        let bn: f64 = b.iter().map(|t| t * t).sum::<f64>().sqrt();
+        assert!(r < 1e-10 * bn, "{name}: LLᵀ solve residual {r:e}");
+        let inside = 0.5 * (v[n / 2] + v[n / 2 + 1]);
+        if v[n / 2 + 1] - v[n / 2] > 1e-6 * (1.0 + v[n / 2].abs()) {
+            assert!(pencil.factor_spd_at(inside).unwrap().is_none(), "{name}: LLᵀ of an indefinite matrix");
+            let (count, _) = pencil.count_below_prefer_spd(inside).unwrap();
+            assert!(count.certified, "{name}: {count:?}");
+            assert_eq!(count.below, dense_count(v, inside), "{name}: fallback count");
+        }
+    }
 }

@@ -6,10 +6,10 @@
 
 use std::time::Instant;
 
-use geom::spectra::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode, ComputedSpectrum};
+use geom::spectra::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode};
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
 
-use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver};
+use crate::spectrum_options::{self, Operator, SolveRequest, Solver, SpectrumRun};
 use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::{choice, params};
 
@@ -22,6 +22,10 @@ choice! {
         Convergence = "convergence",
         /// Heights around the critical height of the index jump.
         Critical = "critical",
+        /// A refinement sequence of the full 3n operator (certified slicing).
+        FullOperator = "full_operator",
+        /// The certified index alone at a large mesh.
+        Index = "index",
     }
 }
 
@@ -38,8 +42,13 @@ params! {
         modes: usize = 8,
         /// Operator: full (3n × 3n, the thesis' S⁻¹Q) or normal (n × n normal variations).
         operator: Operator = Operator::Full,
-        /// Solver: dense, sparse (shift-invert at `sigma`) or auto (dense up to 2400 unknowns).
+        /// Solver: dense, sparse (shift-invert at `sigma`), certified (spectrum slicing above `sigma`
+        /// with inertia counts) or auto (dense up to 2400 unknowns).
         solver: Solver = Solver::Auto,
+        /// Only the certified index #{λ < −index_epsilon} from one LBLᵀ (no eigensolve).
+        index_only: bool = false,
+        /// ε of the certified index #{λ < −ε} (above the spread of the tangential eigenvalues at 0).
+        index_epsilon: f64 = 1e-3,
         /// Shift of the sparse path.
         sigma: f64 = -1.0,
         /// Eigenpairs requested from the sparse path (0: `modes` + 4).
@@ -64,16 +73,20 @@ fn smooth_modes(height: f64, count: usize) -> Result<Vec<CatenoidMode>, KindErro
     Ok(expanded)
 }
 
-/// The spectrum of one mesh and its normal eigenvalues (normal fraction ≥ ½).
-fn solve(
-    p: &CatenoidSpectrumParams,
-    meridians: usize,
-    rings: usize,
-) -> Result<(ComputedSpectrum, Vec<NormalEigenvalue>), KindError> {
+/// The spectrum of one mesh, its normal eigenvalues (normal fraction ≥ ½) and certified counts.
+fn solve(p: &CatenoidSpectrumParams, meridians: usize, rings: usize) -> Result<SpectrumRun, KindError> {
     let params = DiscreteCatenoidParams::symmetric(meridians, rings, p.height, 1.0)?;
     let surface = discrete_catenoid(&params)?;
     let count = if p.count == 0 { p.modes + 4 } else { p.count };
-    spectrum_options::normal_spectrum(&surface, p.operator, p.solver, p.sigma, count)
+    let request = SolveRequest {
+        operator: p.operator,
+        solver: p.solver,
+        sigma: p.sigma,
+        count,
+        index_only: p.index_only,
+        index_epsilon: p.index_epsilon,
+    };
+    spectrum_options::solve_spectrum(&surface, &request)
 }
 
 impl ExperimentKind for CatenoidSpectrum {
@@ -98,15 +111,23 @@ impl ExperimentKind for CatenoidSpectrum {
         if p.modes == 0 || !p.sigma.is_finite() {
             return Err(Rejection::new("modes", "modes must be ≥ 1 and sigma finite"));
         }
+        if !(p.index_epsilon > 0.0 && p.index_epsilon.is_finite()) {
+            return Err(Rejection::new("index_epsilon", "must be finite and > 0"));
+        }
+        if p.index_only && p.observed_order {
+            return Err(Rejection::new("index_only", "has no eigenvalues for an observed order"));
+        }
         Ok(())
     }
 
     fn run(p: &CatenoidSpectrumParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
         let start = Instant::now();
-        let (spectrum, normal) = solve(p, p.meridians, p.rings)?;
+        let run = solve(p, p.meridians, p.rings)?;
+        let normal = &run.normal;
         let seconds = start.elapsed().as_secs_f64();
         let smooth = smooth_modes(p.height, p.modes)?;
-        let coarse = if p.observed_order { Some(solve(p, p.meridians / 2, (p.rings - 1) / 2 + 1)?.1) } else { None };
+        let coarse =
+            if p.observed_order { Some(solve(p, p.meridians / 2, (p.rings - 1) / 2 + 1)?.normal) } else { None };
         let ratio = p.meridians as f64 / (p.meridians / 2) as f64;
         let mut out = PointOutput::default();
         for (k, mode) in smooth.iter().enumerate() {
@@ -129,17 +150,23 @@ impl ExperimentKind for CatenoidSpectrum {
             if let Some(&(_, lc, _)) = coarse.as_ref().and_then(|c| c.get(k)) {
                 row = row.float("order", ((lc - mode.lambda).abs() / error.abs()).ln() / ratio.ln());
             }
-            out.push("spectrum", row);
+            out.push("spectrum", spectrum_options::certify_position(row, &run));
         }
         let lambda0 = normal.first().map(|n| n.1).unwrap_or(f64::NAN);
         let smooth0 = smooth.first().map(|m| m.lambda).unwrap_or(f64::NAN);
-        let summary = spectrum_options::summary_row(&spectrum, |r| r)
-            .count("smooth_index", smooth.iter().filter(|m| m.lambda < 0.0).count())
-            .float("lambda0", lambda0)
+        let mut summary = spectrum_options::run_summary_row(&run, |r| r)
+            .count("smooth_index", smooth.iter().filter(|m| m.lambda < 0.0).count());
+        if !p.index_only {
+            summary = summary.float("lambda0", lambda0);
+        }
+        let summary = summary
             .float("smooth_lambda0", smooth0)
             .float("height_over_critical", p.height / critical_catenoid_height())
             .float("seconds", seconds);
         out.push("summary", summary);
+        if p.index_only {
+            return Ok(out);
+        }
         for (source, value) in [("discrete", lambda0), ("smooth", smooth0)] {
             out.push("lambda0", Row::new().text("source", source).float("lambda0", value));
         }

@@ -1,8 +1,15 @@
 //! What the two spectrum kinds (`square_spectrum`, `catenoid_spectrum`) share: the operator and
 //! solver choices as TOML enums mapped to geom's typed choices, and the summary row of a computed
 //! spectrum (thesis §6.5).
+//!
+//! The `certified` solver and the `index_only` option go through geom's [`JacobiPencil`]: every
+//! count (the index #{λ < −ε}, the position of the first eigenvalue of the window, the number of
+//! eigenvalues in it) is read off the inertia of one sparse LBLᵀ (Sylvester's law), and each such
+//! count is printed with a boolean `…_certified` column beside it (the columns appear only on points
+//! that took that path; dense and sparse points have no inertia evidence).
 
-use geom::spectra::{compute_spectrum, index_of, ComputedSpectrum, OperatorChoice, SolverChoice};
+use geom::linalg::{EigenvalueCount, SliceOptions};
+use geom::spectra::{compute_spectrum, index_of, ComputedSpectrum, JacobiPencil, OperatorChoice, SolverChoice};
 use geom::Surface;
 
 use polycmc_engine::choice;
@@ -33,6 +40,8 @@ choice! {
         Dense = "dense",
         /// Shift-invert Lanczos around the kind's shift.
         Sparse = "sparse",
+        /// Spectrum slicing with certified inertia counts (block Krylov–Schur above the shift).
+        Certified = "certified",
     }
 }
 
@@ -52,7 +61,7 @@ impl Solver {
         match self {
             Solver::Auto => SolverChoice::auto(unknowns, sigma, count),
             Solver::Dense => SolverChoice::Dense,
-            Solver::Sparse => SolverChoice::Sparse { sigma, count },
+            Solver::Sparse | Solver::Certified => SolverChoice::Sparse { sigma, count },
         }
     }
 }
@@ -82,4 +91,115 @@ pub fn summary_row(spectrum: &ComputedSpectrum, extra: impl FnOnce(Row) -> Row) 
     extra(row)
         .count("negative", spectrum.values.iter().filter(|&&v| v < -ZERO).count())
         .count("index", index_of(&spectrum.values, &spectrum.normal_fractions, ZERO))
+}
+
+/// The inertia evidence of a point solved by the certified path (or with `index_only`).
+#[derive(Debug, Clone, Copy)]
+pub struct CertifiedCounts {
+    /// #{λ < −ε}: the index, from one LBLᵀ of Q + εS.
+    pub index: EigenvalueCount,
+    /// #{λ < lo} and #{λ < hi} of the computed window (None with `index_only`).
+    pub window: Option<(EigenvalueCount, EigenvalueCount, bool)>,
+}
+
+/// A solved point: the spectrum, its normal eigenvalues and, on the certified path, the counts.
+#[derive(Debug, Clone)]
+pub struct SpectrumRun {
+    /// Computed eigenvalues (a window of the spectrum on the sparse and certified paths).
+    pub spectrum: ComputedSpectrum,
+    /// Normal eigenvalues (position in the whole spectrum when certified).
+    pub normal: Vec<NormalEigenvalue>,
+    /// Certified counts (certified solver or `index_only`).
+    pub counts: Option<CertifiedCounts>,
+}
+
+/// How a point is solved: the solver with its shift and pair count, and the certified index options.
+#[derive(Debug, Clone, Copy)]
+pub struct SolveRequest {
+    /// Operator.
+    pub operator: Operator,
+    /// Solver.
+    pub solver: Solver,
+    /// Shift (sparse) or lower end lo of the certified window.
+    pub sigma: f64,
+    /// Pairs requested (sparse, certified).
+    pub count: usize,
+    /// Only the certified index: one LBLᵀ, no eigensolve.
+    pub index_only: bool,
+    /// ε of the index #{λ < −ε}.
+    pub index_epsilon: f64,
+}
+
+/// Solves a minimal surface (H = 0) as `request` says.
+pub fn solve_spectrum(surface: &Surface, request: &SolveRequest) -> Result<SpectrumRun, KindError> {
+    if request.solver != Solver::Certified && !request.index_only {
+        let (spectrum, normal) =
+            normal_spectrum(surface, request.operator, request.solver, request.sigma, request.count)?;
+        return Ok(SpectrumRun { spectrum, normal, counts: None });
+    }
+    let pencil = JacobiPencil::new(surface, 0.0, request.operator.into())?;
+    let index = pencil.index(request.index_epsilon)?;
+    let empty = |dim| ComputedSpectrum {
+        dim,
+        interior_vertices: pencil.interior_vertices,
+        values: Vec::new(),
+        normal_fractions: Vec::new(),
+    };
+    if request.index_only {
+        let counts = Some(CertifiedCounts { index, window: None });
+        return Ok(SpectrumRun { spectrum: empty(pencil.pencil.dim()), normal: Vec::new(), counts });
+    }
+    let options = SliceOptions::default();
+    // A window ending at the index shift reuses its factorization (λ₀ and the index from two LBLᵀ);
+    // when it holds fewer than `count` eigenvalues the lowest `count` above σ are searched instead.
+    let below_index = if request.sigma < -request.index_epsilon {
+        Some(pencil.window_below_count(request.sigma, index, &options)?).filter(|w| w.values.len() >= request.count)
+    } else {
+        None
+    };
+    let window = match below_index {
+        Some(w) => w,
+        None => pencil.lowest_above(request.sigma, request.count, &options)?,
+    };
+    let offset = window.lower.below;
+    let spectrum = ComputedSpectrum {
+        dim: window.dim,
+        interior_vertices: window.interior_vertices,
+        values: window.values,
+        normal_fractions: window.normal_fractions,
+    };
+    let normal = spectrum.normal_modes().into_iter().map(|(i, l, f)| (offset + i, l, f)).collect();
+    let counts = Some(CertifiedCounts { index, window: Some((window.lower, window.upper, window.certified)) });
+    Ok(SpectrumRun { spectrum, normal, counts })
+}
+
+/// [`summary_row`], or on the certified path: `negative` and `index` both the certified count
+/// #{λ < −ε} with `index_certified`, then `below_window` = #{λ < lo}, `window_count` =
+/// #{lo ≤ λ < hi} (= `computed` when certified) and `count_certified`.
+pub fn run_summary_row(run: &SpectrumRun, extra: impl FnOnce(Row) -> Row) -> Row {
+    let Some(counts) = &run.counts else { return summary_row(&run.spectrum, extra) };
+    let s = &run.spectrum;
+    let row = Row::new()
+        .count("interior_vertices", s.interior_vertices)
+        .count("dim", s.dim)
+        .count("computed", s.values.len());
+    let mut row = extra(row)
+        .count("negative", counts.index.below)
+        .count("index", counts.index.below)
+        .bool("index_certified", counts.index.certified);
+    if let Some((lower, upper, certified)) = counts.window {
+        row = row
+            .count("below_window", lower.below)
+            .count("window_count", upper.below.saturating_sub(lower.below))
+            .bool("count_certified", certified);
+    }
+    row
+}
+
+/// Adds `count_certified` to a spectrum row of a certified point (its `index` is a certified position).
+pub fn certify_position(row: Row, run: &SpectrumRun) -> Row {
+    match run.counts.and_then(|c| c.window) {
+        Some((_, _, certified)) => row.bool("count_certified", certified),
+        None => row,
+    }
 }

@@ -5,10 +5,10 @@
 
 use std::time::Instant;
 
-use geom::spectra::{rectangle_eigenvalues, ComputedSpectrum, RectangleMode};
+use geom::spectra::{rectangle_eigenvalues, RectangleMode};
 use geom::surfaces::{rectangle_grid, DiagonalPattern};
 
-use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
+use crate::spectrum_options::{self, Operator, SolveRequest, Solver, SpectrumRun, ZERO};
 use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::{choice, params};
 
@@ -49,8 +49,14 @@ params! {
         modes: usize = 10,
         /// Operator: full (3n × 3n, the thesis' S⁻¹Q) or normal (n × n normal variations).
         operator: Operator = Operator::Full,
-        /// Solver: dense (all eigenpairs), sparse (shift-invert, σ = 0) or auto (dense up to 2400 unknowns).
+        /// Solver: dense (all eigenpairs), sparse (shift-invert, σ = 0), certified (spectrum slicing
+        /// above σ = index_epsilon, above the exactly-zero tangential eigenvalues, with inertia counts)
+        /// or auto (dense up to 2400 unknowns).
         solver: Solver = Solver::Auto,
+        /// Only the certified index #{λ < −index_epsilon} from one LBLᵀ (no eigensolve).
+        index_only: bool = false,
+        /// ε of the certified index #{λ < −ε} and of the certified window's lower end +ε.
+        index_epsilon: f64 = 1e-3,
         /// Also compute the grid with ⌊n/2⌋ squares per side for the observed order of each mode.
         observed_order: bool = true,
         /// Emit the whole spectrum (table `full_spectrum`), dense path only.
@@ -61,10 +67,21 @@ params! {
 /// The square spectrum kind.
 pub struct SquareSpectrum;
 
-/// Runs one grid: the computed spectrum and its normal eigenvalues (normal fraction ≥ ½, ascending).
-fn normal_spectrum(p: &SquareSpectrumParams, n: usize) -> Result<(ComputedSpectrum, Vec<NormalEigenvalue>), KindError> {
+/// Runs one grid: the computed spectrum, its normal eigenvalues (normal fraction ≥ ½, ascending)
+/// and certified counts. The certified window starts at +ε: the flat square's tangential
+/// eigenvalues are exactly 0 (§6.5), so #{λ < ε} is the certified number of zero eigenvalues.
+fn normal_spectrum(p: &SquareSpectrumParams, n: usize) -> Result<SpectrumRun, KindError> {
     let surface = rectangle_grid(p.x0, p.y0, n, n, p.pattern.into())?;
-    spectrum_options::normal_spectrum(&surface, p.operator, p.solver, 0.0, p.modes)
+    let sigma = if p.solver == Solver::Certified { p.index_epsilon } else { 0.0 };
+    let request = SolveRequest {
+        operator: p.operator,
+        solver: p.solver,
+        sigma,
+        count: p.modes,
+        index_only: p.index_only,
+        index_epsilon: p.index_epsilon,
+    };
+    spectrum_options::solve_spectrum(&surface, &request)
 }
 
 impl ExperimentKind for SquareSpectrum {
@@ -83,16 +100,23 @@ impl ExperimentKind for SquareSpectrum {
         if p.modes == 0 {
             return Err(Rejection::new("modes", "must be ≥ 1"));
         }
+        if !(p.index_epsilon > 0.0 && p.index_epsilon.is_finite()) {
+            return Err(Rejection::new("index_epsilon", "must be finite and > 0"));
+        }
+        if p.index_only && p.observed_order {
+            return Err(Rejection::new("index_only", "has no eigenvalues for an observed order"));
+        }
         Ok(())
     }
 
     fn run(p: &SquareSpectrumParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
         let start = Instant::now();
-        let (spectrum, normal) = normal_spectrum(p, p.n)?;
+        let run = normal_spectrum(p, p.n)?;
+        let (spectrum, normal) = (&run.spectrum, &run.normal);
         let seconds = start.elapsed().as_secs_f64();
         let smooth: Vec<RectangleMode> = rectangle_eigenvalues(p.x0, p.y0, p.modes)?;
         let coarse_n = p.n / 2;
-        let coarse = if p.observed_order { Some(normal_spectrum(p, coarse_n)?.1) } else { None };
+        let coarse = if p.observed_order { Some(normal_spectrum(p, coarse_n)?.normal) } else { None };
         let mut out = PointOutput::default();
         for (k, mode) in smooth.iter().enumerate() {
             let Some(&(global, lambda, fraction)) = normal.get(k) else { break };
@@ -114,13 +138,18 @@ impl ExperimentKind for SquareSpectrum {
             if let Some(o) = order {
                 row = row.float("order", o);
             }
-            out.push("spectrum", row);
+            out.push("spectrum", spectrum_options::certify_position(row, &run));
         }
         let zero = spectrum.values.iter().filter(|v| v.abs() < ZERO).count();
         let zero_tangential =
             spectrum.values.iter().zip(&spectrum.normal_fractions).filter(|(v, &f)| v.abs() < ZERO && f < ZERO).count();
-        let summary = spectrum_options::summary_row(&spectrum, |r| {
-            r.count("zero", zero).count("zero_tangential", zero_tangential)
+        // Certified points: the zero eigenvalues lie below the window, counted by `below_window`.
+        let summary = spectrum_options::run_summary_row(&run, |r| {
+            if run.counts.is_some() {
+                r
+            } else {
+                r.count("zero", zero).count("zero_tangential", zero_tangential)
+            }
         });
         out.push("summary", summary.float("seconds", seconds));
         if p.full_spectrum {

@@ -1,8 +1,8 @@
 //! Benchmark of the Jacobi spectra (issues 3 and 10) on a discrete catenoid (Thm 107) with ≥ 10⁵
 //! interior vertices, every ratio measured in the same run on the same matrices:
 //!
-//! 1. full operator (3n unknowns): λ₀ + certified index (window [−1, −ε) by two LBLᵀ counts and
-//!    block Krylov–Schur) vs one sparse Cholesky of Q + S, and vs scipy `eigsh(k=1, sigma=-1)`
+//! 1. full operator (3n unknowns): λ₀ + certified index (the index from one LBLᵀ of Q + εS, then the
+//!    window [−1, −ε) with that count reused: one LLᵀ at −1 (SPD there) and block Krylov–Schur) vs one sparse Cholesky of Q + S, and vs scipy `eigsh(k=1, sigma=-1)`
 //!    (SuperLU with COLAMD) on the exported matrices;
 //! 2. normal-only (n unknowns): the 20 lowest eigenpairs (certified) vs one Cholesky + 40 solves,
 //!    and vs scipy `eigsh(k=20, sigma=-1)`;
@@ -19,11 +19,11 @@
 use std::process::Command;
 use std::time::Instant;
 
+use geom::linalg::Triplet;
 use geom::linalg::{
-    dense_from_triplets, eigenpairs_in_window, generalized_eigen_dense, lowest_eigenpairs_above, SliceOptions,
+    dense_from_triplets, eigenpairs_below_count, generalized_eigen_dense, lowest_eigenpairs_above, SliceOptions,
     SparseCholesky, SparseMatrix, SymmetricPencil,
 };
-use geom::linalg::Triplet;
 use geom::spectra::{assemble_normal_operator, JacobiOperator, JacobiPencil, OperatorChoice};
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
 use geom::Surface;
@@ -120,13 +120,18 @@ fn run_stage(stage: &str) {
             let t = Instant::now();
             let pencil = SymmetricPencil::from_triplets(full.dim(), &full.q, &full.s).expect("pencil");
             drop(full);
-            let w = eigenpairs_in_window(&pencil, -1.0, -INDEX_EPSILON, &options).expect("λ₀");
+            let t_index = Instant::now();
+            let (upper, factor) = pencil.count_below(-INDEX_EPSILON).expect("index");
+            drop(factor);
+            let index_secs = t_index.elapsed().as_secs_f64();
+            let w = eigenpairs_below_count(&pencil, -1.0, upper, &options).expect("λ₀");
             let secs = t.elapsed().as_secs_f64();
             emit(
                 stage,
                 &[
                     ("seconds", format!("{secs:.3}")),
                     ("lambda0", format!("{:.10}", w.pairs.values.first().copied().unwrap_or(f64::NAN))),
+                    ("index_seconds", format!("{index_secs:.3}")),
                     ("index", w.upper.below.to_string()),
                     ("certified", w.certified.to_string()),
                     ("factor_nnz", pencil.factor_nnz().to_string()),
@@ -298,8 +303,8 @@ fn main() {
         );
     }
     println!(
-        "|   λ₀ = {}, index = {} (certified {}), factor nnz {} vs Cholesky {} | | | | Cholesky peak {} MB |",
-        ours["lambda0"], ours["index"], ours["certified"], ours["factor_nnz"], chol["factor_nnz"], chol["peak_mb"]
+        "|   λ₀ = {}, index = {} (certified {}; its LBLᵀ count at −ε {} s, the rest: LLᵀ at −1 + check + Krylov), factor nnz {} vs Cholesky {} | | | | Cholesky peak {} MB |",
+        ours["lambda0"], ours["index"], ours["certified"], ours["index_seconds"], ours["factor_nnz"], chol["factor_nnz"], chol["peak_mb"]
     );
     row("2. normal-only 20 lowest (certified)", &n20, num(&nchol, "seconds"), "Cholesky + 40 solves");
     if let Some(s) = &scipy20 {

@@ -184,7 +184,9 @@ fn solve_counted_window(
         let empty = EigenPairs { values: Vec::new(), vectors: Vec::new() };
         return Ok(CertifiedEigenPairs { pairs: empty, error_bounds: Vec::new(), lower, upper, certified: counts_ok });
     }
+    // No multiplicity in the window exceeds its count: a block wider than `want` only costs solves.
     let mut krylov = options.krylov;
+    krylov.block = krylov.block.min(want);
     let mut last = None;
     for _attempt in 0..3 {
         let found = shift_invert(pencil, factor, want, &krylov)?;

@@ -12,10 +12,10 @@
 use std::f64::consts::TAU;
 use std::time::Instant;
 
-use geom::geodesics::straightest_geodesic::{trace, TraceOptions};
+use geom::geodesics::{trace, TraceOptions};
 use geom::geodesics::{Direction, FaceCharts, SurfacePoint, TangentVector};
 use geom::surfaces;
-use geom::waves::texture_atlas::build_wave_texture;
+use geom::waves::build_wave_texture;
 use geom::waves::{DistanceCircles, TextureAtlas, WaveParams};
 use glam::DVec2;
 use rayon::prelude::*;

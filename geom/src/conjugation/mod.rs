@@ -25,7 +25,7 @@ pub use polygon_patch::{
     quadrilateral_polygon_mesh, triangle_polygon_mesh, BoundaryLabel, ContourPatch, PlanarPolygonMesh,
 };
 pub use reflection::{reflect_patch, reflection_group};
-pub use root_bracket::{brent_root, BracketedRoot};
+pub use root_bracket::BracketedRoot;
 pub use spherical::{conjugate_s3, SphericalConjugate};
 
 #[cfg(test)]

@@ -1,6 +1,6 @@
-//! The O,C-TO period problem (thesis §5.6, Alg. 144): contour (notes §2) → Pinkall–Polthier
+//! The O,C-TO period problem (thesis §5.6, Alg. 144): contour (Remark 115; derived in the `s3::contour` module doc) → Pinkall–Polthier
 //! iteration in S³ (§5.3) → conjugation of the last harmonic map (Thm 137) → arc planes and period
-//! (notes §5), with the checks of Thm 141 on every evaluation, and the root of the period along
+//! (Thm 141; derived in the `period` module doc), with the checks of Thm 141 on every evaluation, and the root of the period along
 //! a one-parameter family t(τ) = t0 + τ(t1 − t0) of contours at fixed l1 ([`OctoFamily`]).
 
 use glam::DVec3;

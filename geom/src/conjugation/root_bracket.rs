@@ -17,7 +17,7 @@ pub struct BracketedRoot {
 /// Brent's method on [a, b] with f(a)·f(b) ≤ 0, stopping when the bracket is narrower than
 /// `tolerance` or f vanishes. Errors from f are passed through; a bracket without sign change is
 /// an error naming both values.
-pub fn brent_root(
+pub(crate) fn brent_root(
     mut f: impl FnMut(f64) -> Result<f64>,
     a: f64,
     b: f64,

@@ -153,6 +153,13 @@ impl FaceCharts {
         b[0] * a + b[1] * c + b[2] * d
     }
 
+    /// The face whose centroid (the chart centroid mapped to space) is nearest to `q`; the first
+    /// such face on ties, `None` only for a mesh without faces.
+    pub fn nearest_face_centroid(&self, q: DVec3) -> Option<FaceId> {
+        let centroid = |f: FaceId| self.ambient(f, self.chart_point(f, [1.0 / 3.0; 3]));
+        (0..self.mesh.face_count()).min_by(|&a, &b| centroid(a).distance(q).total_cmp(&centroid(b).distance(q)))
+    }
+
     /// Barycentric coordinates of chart point `p` of face `f`.
     pub fn barycentric(&self, f: FaceId, p: DVec2) -> [f64; 3] {
         let [a, b, c] = self.layout[f];

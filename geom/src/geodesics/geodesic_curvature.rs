@@ -18,7 +18,7 @@ use glam::DVec2;
 use super::straightest_geodesic::{straightest_segment_between, TraceEvent};
 use super::{Direction, FaceCharts, GeodesicTrace, SurfacePoint, TangentVector};
 use crate::error::{GeomError, Result};
-use crate::geometry::gauss_curvature::kahan_sum;
+use crate::geometry::kahan_sum;
 use crate::mesh::VertexId;
 
 /// Discrete geodesic curvature κ_g = (2π/θ)(θ/2 − β) of a curve with curve angle β at a point of

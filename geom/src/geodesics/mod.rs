@@ -8,23 +8,24 @@
 //! rule θ_l = θ_r = θ/2 at vertices. Ambient positions are only used to report 3D points.
 
 mod face_charts;
-pub mod geodesic_curvature;
-pub mod geodesic_integrators;
-pub mod parallel_translation;
-pub mod straightest_geodesic;
-pub mod surface_point;
-pub mod tangent_vector;
+mod geodesic_curvature;
+mod geodesic_integrators;
+mod parallel_translation;
+mod straightest_geodesic;
+mod surface_point;
+mod tangent_vector;
 
 pub use face_charts::FaceCharts;
-pub use geodesic_curvature::{GeodesicPolygon, PolygonCorner, RegionCurvature};
+pub use geodesic_curvature::{normalized_corner_angles, GeodesicPolygon, PolygonCorner, RegionCurvature};
 pub use geodesic_integrators::{geodesic_euler, geodesic_runge_kutta, IntegratorStep, ProjectedField, TangentField};
 pub use parallel_translation::{holonomy, translate_along_straightest, Holonomy};
+pub use straightest_geodesic::chart_to_ambient;
 pub use straightest_geodesic::{
     straightest_geodesic, straightest_segment_between, trace, GeodesicTrace, Segment, StopReason, TraceEvent,
     TraceOptions,
 };
 pub use surface_point::SurfacePoint;
-pub use tangent_vector::{Direction, TangentVector};
+pub use tangent_vector::{normalized_angle_between, Direction, TangentVector};
 
 #[cfg(test)]
 mod tests;

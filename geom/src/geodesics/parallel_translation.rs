@@ -14,11 +14,11 @@ use std::f64::consts::TAU;
 use glam::DVec2;
 
 use super::geodesic_curvature::chart_direction_in;
-use super::{Direction, FaceCharts, GeodesicPolygon, GeodesicTrace, SurfacePoint, TangentVector};
+use super::{Direction, FaceCharts, GeodesicPolygon, GeodesicTrace, SurfacePoint};
 use crate::error::Result;
 
 /// Signed angle from `a` to `b` in (−π, π].
-pub fn signed_angle(a: DVec2, b: DVec2) -> f64 {
+pub(crate) fn signed_angle(a: DVec2, b: DVec2) -> f64 {
     a.perp_dot(b).atan2(a.dot(b))
 }
 
@@ -80,9 +80,4 @@ pub fn holonomy(s: &FaceCharts, poly: &GeodesicPolygon, alpha0: f64) -> Result<H
         }
     }
     Ok(Holonomy { alpha_start: alpha0, alpha_end: alpha })
-}
-
-/// The tangent vector at the start of a polygon side rotated to normalized angle α from it.
-pub fn vector_at_side_start(s: &FaceCharts, t: &TangentVector, alpha: f64) -> TangentVector {
-    super::straightest_geodesic::rotate_tangent(s, t, -alpha * t.point.total_angle(s) / TAU)
 }

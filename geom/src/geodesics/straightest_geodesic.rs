@@ -534,7 +534,7 @@ fn first_chart_direction(s: &FaceCharts, t: &TangentVector) -> (FaceId, DVec2, D
 }
 
 /// Rotates a tangent vector by `angle` (counter-clockwise; at a vertex in the angle coordinate).
-pub fn rotate_tangent(s: &FaceCharts, t: &TangentVector, angle: f64) -> TangentVector {
+pub(crate) fn rotate_tangent(s: &FaceCharts, t: &TangentVector, angle: f64) -> TangentVector {
     let direction = match (t.point, t.direction) {
         (SurfacePoint::Vertex(v), Direction::Vertex { angle: a }) => {
             Direction::Vertex { angle: (a + angle).rem_euclid(s.total_angle(v)) }
@@ -618,7 +618,7 @@ fn face_frames(s: &FaceCharts, f: FaceId) -> (DVec3, DVec3, DVec2) {
 
 /// Components of an ambient vector in the chart of face `f` (orthogonal projection onto the face
 /// plane, then the isometry of the plane onto the chart).
-pub fn ambient_to_chart(s: &FaceCharts, f: FaceId, v: DVec3) -> DVec2 {
+pub(crate) fn ambient_to_chart(s: &FaceCharts, f: FaceId, v: DVec3) -> DVec2 {
     let (ex, ey, cx) = face_frames(s, f);
     let local = DVec2::new(v.dot(ex), v.dot(ey));
     cx.rotate(local)

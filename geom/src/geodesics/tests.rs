@@ -295,14 +295,7 @@ fn non_separating_loop_is_rejected() {
         .map(|j| {
             let v = (j as f64 + 0.5) / 8.0 * TAU;
             let target = DVec3::new(3.0 + v.cos(), 0.05, v.sin());
-            let f = (0..s.mesh.face_count())
-                .min_by(|&a, &b| {
-                    let ca = s.ambient(a, s.chart_point(a, [1.0 / 3.0; 3]));
-                    let cb = s.ambient(b, s.chart_point(b, [1.0 / 3.0; 3]));
-                    ca.distance(target).total_cmp(&cb.distance(target))
-                })
-                .unwrap();
-            SurfacePoint::face_centroid(f)
+            SurfacePoint::face_centroid(s.nearest_face_centroid(target).unwrap())
         })
         .collect();
     let poly = GeodesicPolygon::through(&s, &corners).unwrap();
@@ -319,13 +312,7 @@ fn euler_and_runge_kutta_orders_on_the_sphere() {
     let field = ProjectedField(|p: DVec3| DVec3::Z.cross(p));
     let lat = 75f64.to_radians();
     let p0 = DVec3::new(lat.cos(), 0.0, lat.sin());
-    let f0 = (0..s.mesh.face_count())
-        .min_by(|&a, &b| {
-            let ca = s.ambient(a, s.chart_point(a, [1.0 / 3.0; 3]));
-            let cb = s.ambient(b, s.chart_point(b, [1.0 / 3.0; 3]));
-            ca.distance(p0).total_cmp(&cb.distance(p0))
-        })
-        .unwrap();
+    let f0 = s.nearest_face_centroid(p0).unwrap();
     let y0 = IntegratorStep { face: f0, p: s.chart_point(f0, [1.0 / 3.0; 3]) };
     let start = y0.ambient(&s).normalize();
     let err = |ys: &[IntegratorStep]| ys.last().unwrap().ambient(&s).normalize().distance(start);
@@ -389,4 +376,46 @@ fn bad_input_is_rejected_with_typed_errors() {
         Err(crate::GeomError::InvalidParameter { name: "length", .. })
     ));
     assert!(GeodesicPolygon::through(&s, &[SurfacePoint::face_centroid(0), SurfacePoint::face_centroid(1)]).is_err());
+}
+
+#[test]
+fn tmp_nearest_face_centroid_measures_agree() {
+    use crate::surfaces;
+    let cases: Vec<(crate::mesh::Surface, DVec3)> = vec![
+        (surfaces::cube(2.0, 16).unwrap(), DVec3::new(0.3, 0.1, 1.0)),
+        (surfaces::cube(2.0, 4).unwrap(), DVec3::new(0.3, 0.1, 1.0)),
+        (surfaces::cube(2.0, 8).unwrap(), DVec3::new(0.3, 0.1, 1.0)),
+        (
+            surfaces::rectangle_grid(4.0, 4.0, 40, 40, surfaces::DiagonalPattern::Alternating).unwrap(),
+            DVec3::new(2.0, 2.0, 0.0),
+        ),
+        (
+            surfaces::rectangle_grid(4.0, 4.0, 20, 20, surfaces::DiagonalPattern::Alternating).unwrap(),
+            DVec3::new(2.0, 2.0, 0.0),
+        ),
+        (
+            surfaces::rectangle_grid(4.0, 4.0, 10, 10, surfaces::DiagonalPattern::Alternating).unwrap(),
+            DVec3::new(2.0, 2.0, 0.0),
+        ),
+        (surfaces::icosphere(1.0, 6).unwrap(), DVec3::new(0.0, 0.0, 1.0)),
+        (surfaces::icosphere(1.0, 4).unwrap(), DVec3::new(0.0, 0.0, 1.0)),
+        (surfaces::icosphere(1.0, 3).unwrap(), DVec3::new(0.0, 0.0, 1.0)),
+        (surfaces::icosphere(1.0, 5).unwrap(), DVec3::new(0.0, 0.0, 1.0)),
+        (
+            surfaces::rectangle_grid(4.0, 4.0, 12, 12, surfaces::DiagonalPattern::Alternating).unwrap(),
+            DVec3::new(2.0, 2.0, 0.0),
+        ),
+    ];
+    for (surf, q) in cases {
+        let s = FaceCharts::new(&surf).unwrap();
+        let bary = (0..s.mesh.face_count())
+            .min_by(|&a, &b| {
+                let ca = SurfacePoint::face_centroid(a).ambient(&s);
+                let cb = SurfacePoint::face_centroid(b).ambient(&s);
+                ca.distance(q).total_cmp(&cb.distance(q))
+            })
+            .unwrap();
+        assert_eq!(s.nearest_face_centroid(q), Some(bary), "{q}");
+        eprintln!("{} faces: {bary}", s.mesh.face_count());
+    }
 }

@@ -10,7 +10,7 @@ pub fn face_points(mesh: &SurfaceMesh, positions: &[DVec3], f: FaceId) -> [DVec3
 }
 
 /// Area vector ½ (p₁ − p₀) × (p₂ − p₀) of face `f` (length = area, direction = unit normal).
-pub fn face_area_vector(mesh: &SurfaceMesh, positions: &[DVec3], f: FaceId) -> DVec3 {
+pub(crate) fn face_area_vector(mesh: &SurfaceMesh, positions: &[DVec3], f: FaceId) -> DVec3 {
     let [a, b, c] = face_points(mesh, positions, f);
     0.5 * (b - a).cross(c - a)
 }
@@ -22,7 +22,7 @@ pub fn face_normals(mesh: &SurfaceMesh, positions: &[DVec3]) -> Vec<DVec3> {
 
 /// Angle-weighted vertex normals: Σ θ_f N_f over the star, normalized. The weighting is
 /// independent of how the star is triangulated, which is why it is the default normal here.
-pub fn vertex_normals_angle_weighted(mesh: &SurfaceMesh, positions: &[DVec3]) -> Vec<DVec3> {
+pub(crate) fn vertex_normals_angle_weighted(mesh: &SurfaceMesh, positions: &[DVec3]) -> Vec<DVec3> {
     let mut n = vec![DVec3::ZERO; mesh.vertex_count()];
     for f in 0..mesh.face_count() {
         let pts = face_points(mesh, positions, f);
@@ -50,7 +50,7 @@ pub fn vertex_normals_area_weighted(mesh: &SurfaceMesh, positions: &[DVec3]) -> 
 }
 
 /// Centroid of the star of `v` (used by smoothing in the surface generators).
-pub fn one_ring_centroid(mesh: &SurfaceMesh, positions: &[DVec3], v: VertexId) -> DVec3 {
+pub(crate) fn one_ring_centroid(mesh: &SurfaceMesh, positions: &[DVec3], v: VertexId) -> DVec3 {
     let mut sum = DVec3::ZERO;
     let mut count = 0.0;
     for h in mesh.outgoing(v) {

@@ -3,7 +3,7 @@
 
 use std::f64::consts::{PI, TAU};
 
-use crate::geometry::intrinsic::IntrinsicGeometry;
+use crate::geometry::IntrinsicGeometry;
 use crate::mesh::SurfaceMesh;
 
 /// K(p) = 2π − θ(p) at interior vertices (Def. 19); 0 at boundary vertices, whose angle enters
@@ -48,7 +48,7 @@ impl GaussBonnet {
 }
 
 /// Compensated (Kahan–Babuška) sum.
-pub fn kahan_sum(values: &[f64]) -> f64 {
+pub(crate) fn kahan_sum(values: &[f64]) -> f64 {
     let (mut sum, mut comp) = (0.0f64, 0.0f64);
     for &x in values {
         let t = sum + x;

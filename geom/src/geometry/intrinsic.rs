@@ -3,7 +3,7 @@
 //! — corner angles, cotangent weights, areas — is a function of the lengths alone.
 
 use crate::error::{GeomError, Result};
-use crate::geometry::point::AmbientPoint;
+use crate::geometry::AmbientPoint;
 use crate::mesh::{EdgeId, FaceId, HalfedgeId, SurfaceMesh};
 
 /// Edge lengths |p − q| of a mesh realized in some ℝⁿ, checked finite.
@@ -117,12 +117,12 @@ impl IntrinsicGeometry {
 }
 
 /// Side lengths of face `f` in half-edge order: side i is half-edge `3f + i`.
-pub fn face_side_lengths(mesh: &SurfaceMesh, edge_lengths: &[f64], f: FaceId) -> [f64; 3] {
+pub(crate) fn face_side_lengths(mesh: &SurfaceMesh, edge_lengths: &[f64], f: FaceId) -> [f64; 3] {
     [0, 1, 2].map(|i| edge_lengths[mesh.he_edge(mesh.face_halfedge(f, i))])
 }
 
 /// Area from side lengths by Kahan's numerically stable Heron formula.
-pub fn triangle_area_from_lengths(l: [f64; 3]) -> f64 {
+pub(crate) fn triangle_area_from_lengths(l: [f64; 3]) -> f64 {
     let mut s = l;
     s.sort_by(|x, y| y.total_cmp(x)); // a ≥ b ≥ c
     let [a, b, c] = s;
@@ -136,7 +136,7 @@ pub fn triangle_area_from_lengths(l: [f64; 3]) -> f64 {
 
 /// Corner angles from side lengths where side i = half-edge 3f+i runs from corner i to i+1;
 /// corner i is opposite to side i+1. Uses atan2 of (4A, b²+c²−a²) for accuracy at all angles.
-pub fn corner_angles_from_lengths(l: [f64; 3]) -> [f64; 3] {
+pub(crate) fn corner_angles_from_lengths(l: [f64; 3]) -> [f64; 3] {
     let four_area = 4.0 * triangle_area_from_lengths(l);
     [0, 1, 2].map(|i| {
         let a = l[(i + 1) % 3]; // opposite side

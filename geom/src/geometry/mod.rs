@@ -1,12 +1,15 @@
 //! Geometry layered over connectivity: intrinsic (edge lengths → angles, cotans, areas,
 //! Gauss curvature) under embedded (positions → normals, area vectors).
 
-pub mod embedded;
-pub mod gauss_curvature;
-pub mod intrinsic;
-pub mod point;
+mod embedded;
+mod gauss_curvature;
+mod intrinsic;
+mod point;
 
-pub use gauss_curvature::{gauss_curvature, GaussBonnet};
+pub(crate) use embedded::{face_area_vector, one_ring_centroid, vertex_normals_angle_weighted};
+pub use embedded::{face_normals, face_points, vertex_normals_area_weighted};
+pub(crate) use gauss_curvature::kahan_sum;
+pub use gauss_curvature::{boundary_turning_angles, gauss_curvature, GaussBonnet};
 pub use intrinsic::{edge_lengths, IntrinsicGeometry};
 pub use point::AmbientPoint;
 

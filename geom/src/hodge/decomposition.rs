@@ -20,7 +20,7 @@ use glam::DVec3;
 
 use super::face_field::{cogradient, gradient, FaceField};
 use crate::error::{GeomError, Result};
-use crate::geometry::embedded::face_area_vector;
+use crate::geometry::face_area_vector;
 use crate::geometry::IntrinsicGeometry;
 use crate::linalg::Triplet;
 use crate::linalg::{SparseLu, SparseMatrix};

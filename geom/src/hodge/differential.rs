@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use crate::geometry::embedded::face_area_vector;
+use crate::geometry::face_area_vector;
 use crate::mesh::{HalfedgeId, SurfaceMesh};
 
 fn edge_vector(mesh: &SurfaceMesh, positions: &[DVec3], h: HalfedgeId) -> DVec3 {

@@ -2,7 +2,7 @@
 
 use glam::DVec3;
 
-use crate::geometry::embedded::{face_area_vector, face_points};
+use crate::geometry::{face_area_vector, face_points};
 use crate::mesh::SurfaceMesh;
 
 /// One constant tangent vector per face.

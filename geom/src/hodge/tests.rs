@@ -162,7 +162,7 @@ fn discrete_differential_identities() {
             .flat_map(|lp| (0..lp.len()).map(move |i| (lp[i], lp[(i + 1) % lp.len()])))
             .map(|(a, b)| {
                 let h = (0..m.halfedge_count()).find(|&h| m.tail(h) == a && m.head(h) == b).unwrap();
-                let n = crate::geometry::embedded::face_area_vector(m, pos, m.he_face(h)).normalize();
+                let n = crate::geometry::face_area_vector(m, pos, m.he_face(h)).normalize();
                 -v[m.he_face(h)].dot(n.cross(pos[b] - pos[a]))
             })
             .sum();

@@ -31,11 +31,11 @@ use glam::DVec3;
 
 use super::cmc_fit::{bounding_diameter, free_vertices};
 use crate::error::{GeomError, Result};
-use crate::geometry::embedded::vertex_normals_angle_weighted;
-use crate::linalg::{ShiftedFactor, SparseMatrix};
-use crate::operators::{area_gradient, second_variation_triplets, volume_gradient, InteriorVertices};
+use crate::geometry::vertex_normals_angle_weighted;
 use crate::linalg::Triplet;
+use crate::linalg::{ShiftedFactor, SparseMatrix};
 use crate::mesh::Surface;
+use crate::operators::{area_gradient, second_variation_triplets, volume_gradient, InteriorVertices};
 
 /// Controls of [`normal_gauge_critical_point`].
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -4,7 +4,7 @@
 
 use glam::DVec3;
 
-use crate::geometry::embedded::{face_area_vector, face_points};
+use crate::geometry::{face_area_vector, face_points};
 use crate::mesh::SurfaceMesh;
 
 /// Total Euclidean area Σ_T ½ |(q − p) × (r − p)|.

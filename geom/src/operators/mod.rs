@@ -21,8 +21,6 @@ pub use cotan_laplacian::cotan_stiffness_triplets;
 pub use interior_vertices::InteriorVertices;
 pub use mass_matrix::{mass_matrix_triplets, scalar_mass_triplets};
 pub use mean_curvature::{mean_curvature_cotan, mean_curvature_vector};
-pub use second_variation::{
-    area_hessian_triplets, cross_matrix, push_block, second_variation_triplets, triangle_area_hessian,
-    triangle_volume_hessian, volume_hessian_triplets,
-};
+pub use second_variation::{area_hessian_triplets, second_variation_triplets, volume_hessian_triplets};
+pub(crate) use second_variation::{triangle_area_hessian, triangle_volume_hessian};
 pub use volume_gradient::{volume, volume_gradient};

@@ -19,17 +19,17 @@
 use glam::{DMat3, DVec3};
 
 use super::interior_vertices::InteriorVertices;
-use crate::geometry::embedded::face_points;
+use crate::geometry::face_points;
 use crate::linalg::Triplet;
 use crate::mesh::SurfaceMesh;
 
 /// The cross-product matrix [a]ₓ with [a]ₓ b = a × b.
-pub fn cross_matrix(a: DVec3) -> DMat3 {
+pub(crate) fn cross_matrix(a: DVec3) -> DMat3 {
     DMat3::from_cols(DVec3::new(0.0, a.z, -a.y), DVec3::new(-a.z, 0.0, a.x), DVec3::new(a.y, -a.x, 0.0))
 }
 
 /// The 3 × 3 blocks ∂²area T/∂p_i∂p_j of one triangle (indexed [i][j] by corner).
-pub fn triangle_area_hessian(pts: [DVec3; 3]) -> [[DMat3; 3]; 3] {
+pub(crate) fn triangle_area_hessian(pts: [DVec3; 3]) -> [[DMat3; 3]; 3] {
     let n = (pts[1] - pts[0]).cross(pts[2] - pts[0]);
     let area = 0.5 * n.length();
     let normal = n / n.length();
@@ -52,7 +52,7 @@ pub fn triangle_area_hessian(pts: [DVec3; 3]) -> [[DMat3; 3]; 3] {
 }
 
 /// The 3 × 3 blocks ∂²vol T/∂p_i∂p_j of one triangle, vol T = ⅙⟨p₀, p₁ × p₂⟩.
-pub fn triangle_volume_hessian(pts: [DVec3; 3]) -> [[DMat3; 3]; 3] {
+pub(crate) fn triangle_volume_hessian(pts: [DVec3; 3]) -> [[DMat3; 3]; 3] {
     std::array::from_fn(|i| {
         std::array::from_fn(|j| {
             if j == (i + 1) % 3 {
@@ -90,7 +90,7 @@ fn assemble(
 }
 
 /// Appends the 9 entries of `block` at block position (bi, bj).
-pub fn push_block(out: &mut Vec<Triplet>, bi: usize, bj: usize, block: DMat3) {
+pub(crate) fn push_block(out: &mut Vec<Triplet>, bi: usize, bj: usize, block: DMat3) {
     for c in 0..3 {
         let col = block.col(c);
         for r in 0..3 {

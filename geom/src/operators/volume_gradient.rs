@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use crate::geometry::embedded::face_points;
+use crate::geometry::face_points;
 use crate::mesh::SurfaceMesh;
 
 /// Oriented volume ⅙ Σ_T ⟨p, q × r⟩.

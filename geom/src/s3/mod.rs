@@ -11,7 +11,7 @@ mod quaternion;
 pub use contour::{close_octo_contour, octo_directions, Branch, SphericalContour, OCTO_ANGLES};
 pub use great_circle::GreatCircleArc;
 pub use known_contours::{clifford_quadrilateral, lawson_quadrilateral, octant_triangle};
-pub use quaternion::{exp_imag, from_imag, im, qconj, qmul, ONE};
+pub(crate) use quaternion::{im, qconj, qmul};
 
 #[cfg(test)]
 mod tests;

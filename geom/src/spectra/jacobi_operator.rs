@@ -6,7 +6,7 @@ use glam::DVec3;
 
 use super::diagnostics::normal_fraction;
 use crate::error::{GeomError, Result};
-use crate::geometry::embedded::vertex_normals_angle_weighted;
+use crate::geometry::vertex_normals_angle_weighted;
 use crate::geometry::IntrinsicGeometry;
 use crate::linalg::Triplet;
 use crate::linalg::{dense_from_triplets, generalized_eigen_dense, shift_invert_eigen, EigenPairs, LanczosOptions};

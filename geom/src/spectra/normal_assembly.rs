@@ -11,11 +11,11 @@
 
 use super::normal_operator::NormalJacobiOperator;
 use crate::error::{GeomError, Result};
-use crate::geometry::embedded::{face_points, vertex_normals_angle_weighted};
 use crate::geometry::IntrinsicGeometry;
-use crate::operators::{triangle_area_hessian, triangle_volume_hessian, InteriorVertices};
+use crate::geometry::{face_points, vertex_normals_angle_weighted};
 use crate::linalg::Triplet;
 use crate::mesh::Surface;
+use crate::operators::{triangle_area_hessian, triangle_volume_hessian, InteriorVertices};
 
 /// Q_N and S_N of `surface` with constant mean curvature `mean_curvature` (0: minimal).
 pub fn assemble_normal_operator(surface: &Surface, mean_curvature: f64) -> Result<NormalJacobiOperator> {

@@ -198,7 +198,7 @@ fn catenoid_from_meridian(k: usize, meridian: &[(f64, f64)]) -> Result<Surface> 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::embedded::face_points;
+    use crate::geometry::face_points;
     use crate::operators::area_gradient;
 
     /// Largest |∇_p area| over interior vertices divided by the local scale Σ_{T∋p} ½|r − q| (the

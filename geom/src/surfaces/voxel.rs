@@ -7,7 +7,7 @@ use std::collections::{BTreeSet, HashMap};
 use glam::{DVec3, IVec3};
 
 use crate::error::{require_at_least, GeomError, Result};
-use crate::geometry::embedded::one_ring_centroid;
+use crate::geometry::one_ring_centroid;
 use crate::mesh::Surface;
 
 /// Boundary of the union of the unit cubes `[c, c + 1]³` for `c ∈ cells`, each exposed cube face

@@ -20,7 +20,7 @@ use std::f64::consts::{PI, TAU};
 use glam::{DVec2, DVec3};
 
 use crate::error::{require_positive, GeomError, Result};
-use crate::geodesics::straightest_geodesic::{chart_to_ambient, trace, TraceOptions};
+use crate::geodesics::{chart_to_ambient, trace, TraceOptions};
 use crate::geodesics::{Direction, FaceCharts, GeodesicTrace, StopReason, SurfacePoint, TangentVector, TraceEvent};
 use crate::mesh::{FaceId, VertexId};
 
@@ -126,6 +126,8 @@ pub struct Particle {
     pub x: DVec3,
     /// Stopped at the boundary.
     pub stopped: bool,
+    /// The link from this particle to the next one of the front (cyclically) is torn.
+    pub link_broken: bool,
 }
 
 /// Statistics of one front.
@@ -154,8 +156,6 @@ pub struct DistanceCircles {
     pub origins: Vec<Origin>,
     /// Current front, cyclically ordered.
     pub front: Vec<Particle>,
-    /// `broken[i]`: the link from particle i to i+1 (cyclically) is torn.
-    pub broken: Vec<bool>,
     /// Current time.
     pub t: f64,
     /// Stats per front (index 0: t = 0).
@@ -220,7 +220,6 @@ impl DistanceCircles {
             params,
             origins: vec![origin],
             front: Vec::new(),
-            broken: Vec::new(),
             t: 0.0,
             stats: Vec::new(),
             first_self_hit: None,
@@ -233,7 +232,6 @@ impl DistanceCircles {
             let p = w.retrace(s, 0, TAU * i as f64 / n as f64, 0.0)?;
             w.front.push(p);
         }
-        w.broken = vec![false; n];
         let st = w.front_stats(s);
         w.stats.push(st);
         Ok(w)
@@ -275,7 +273,7 @@ impl DistanceCircles {
                     t_a: t_old + seg.s0,
                 });
             }
-            self.front[i] = particle_from_trace(s, q.origin, q.param, &tr);
+            self.front[i] = Particle { link_broken: q.link_broken, ..particle_from_trace(s, q.origin, q.param, &tr) };
         }
         self.t += dt;
         let before = self.front.clone();
@@ -340,14 +338,14 @@ impl DistanceCircles {
             let n = self.front.len();
             let j = (i + 1) % n;
             let (a, b) = (self.front[i], self.front[j]);
-            if self.broken[i] || a.x.distance(b.x) <= self.params.max_spacing || a.stopped && b.stopped {
+            if self.front[i].link_broken || a.x.distance(b.x) <= self.params.max_spacing || a.stopped && b.stopped {
                 i += 1;
                 continue;
             }
             if a.origin != b.origin {
                 let inserted = self.try_branch(s, i)?;
                 if inserted == 0 {
-                    self.broken[i] = true;
+                    self.front[i].link_broken = true;
                 }
                 i += 1;
                 continue;
@@ -356,7 +354,6 @@ impl DistanceCircles {
             if gap.abs() > self.params.min_angle && self.front.len() < self.params.max_particles {
                 let mid = self.retrace(s, a.origin, a.param + 0.5 * gap, self.t)?;
                 self.front.insert(i + 1, mid);
-                self.broken.insert(i + 1, false);
                 continue; // re-check link i
             }
             if gap.abs() <= self.params.min_angle {
@@ -365,7 +362,7 @@ impl DistanceCircles {
                     continue; // re-check the new links
                 }
             }
-            self.broken[i] = true;
+            self.front[i].link_broken = true;
             i += 1;
         }
         Ok(())
@@ -465,7 +462,7 @@ impl DistanceCircles {
         // beyond v).
         for (idx, q, lim) in [(i, a, from), (j, b, to)] {
             if q.origin != o && lim == mid {
-                self.front[idx] = self.retrace(s, o, mid, self.t)?;
+                self.front[idx] = Particle { link_broken: q.link_broken, ..self.retrace(s, o, mid, self.t)? };
             }
         }
         let arc = (to - from).abs() * (self.t - t0);
@@ -483,7 +480,6 @@ impl DistanceCircles {
         let inserted = fresh.len();
         for (m, p) in fresh.into_iter().enumerate() {
             self.front.insert(at + m, p);
-            self.broken.insert(at + m, false);
         }
         Ok(inserted)
     }
@@ -504,13 +500,12 @@ impl DistanceCircles {
             let (a, b, c) = (self.front[i - 1], self.front[i], self.front[i + 1]);
             let same = a.origin == b.origin && b.origin == c.origin;
             if same
-                && !self.broken[i - 1]
-                && !self.broken[i]
+                && !self.front[i - 1].link_broken
+                && !self.front[i].link_broken
                 && a.x.distance(b.x) < self.params.min_spacing
                 && b.x.distance(c.x) < self.params.min_spacing
             {
                 self.front.remove(i);
-                self.broken.remove(i);
                 continue;
             }
             i += 1;
@@ -529,7 +524,8 @@ impl DistanceCircles {
         let n = self.front.len();
         let mut cum = vec![0.0; n + 1];
         for i in 0..n {
-            let step = if self.broken[i] { 0.0 } else { self.front[i].x.distance(self.front[(i + 1) % n].x) };
+            let step =
+                if self.front[i].link_broken { 0.0 } else { self.front[i].x.distance(self.front[(i + 1) % n].x) };
             cum[i + 1] = cum[i] + step;
         }
         let total = cum[n];
@@ -573,7 +569,7 @@ impl DistanceCircles {
         let mut broken = 0;
         let mut gaps = Vec::new();
         for i in 0..n {
-            if self.broken[i] {
+            if self.front[i].link_broken {
                 broken += 1;
                 continue;
             }
@@ -599,7 +595,7 @@ impl DistanceCircles {
             while gap.abs() < SPAN {
                 let next = (k + 1) % n;
                 let b = self.front[next];
-                if self.broken[k] || b.origin != a.origin || b.stopped || next == i {
+                if self.front[k].link_broken || b.origin != a.origin || b.stopped || next == i {
                     ok = false;
                     break;
                 }
@@ -639,7 +635,7 @@ fn particle_from_trace(s: &FaceCharts, origin: u32, param: f64, tr: &GeodesicTra
     let (face, p, d) = tr.end_chart;
     let stopped = !matches!(tr.stop, StopReason::LengthReached);
     let x = if stopped { tr.end.point.ambient(s) } else { s.ambient(face, p) };
-    Particle { origin, param, face, p, d, x, stopped }
+    Particle { origin, param, face, p, d, x, stopped, link_broken: false }
 }
 
 /// The vertex of curvature K > `threshold` that the trace passes closest to, within `tol` (or

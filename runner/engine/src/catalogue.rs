@@ -9,12 +9,31 @@ use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, Poi
 /// Every kind the binary knows, in the order `polycmc list` shows them.
 pub struct Catalogue {
     kinds: Vec<&'static dyn DynKind>,
+    glossaries: Vec<Glossary>,
+}
+
+/// A table of named values several kinds share (e.g. the named surfaces), listed after the kinds.
+pub struct Glossary {
+    /// Heading, e.g. "named surfaces (`surface` of topology, hodge, …)".
+    pub title: &'static str,
+    /// (TOML spelling, doc) pairs.
+    pub entries: Vec<(&'static str, &'static str)>,
 }
 
 impl Catalogue {
     /// A catalogue of the given kinds (see [`entry`]).
     pub fn new(kinds: Vec<&'static dyn DynKind>) -> Self {
-        Catalogue { kinds }
+        Catalogue { kinds, glossaries: Vec::new() }
+    }
+    /// Adds a shared table of named values for `polycmc list`.
+    pub fn with_glossary(mut self, title: &'static str, names: &[&'static str], docs: &[&'static str]) -> Self {
+        let entries = names.iter().copied().zip(docs.iter().map(|d| d.trim())).collect();
+        self.glossaries.push(Glossary { title, entries });
+        self
+    }
+    /// The shared tables, in registration order.
+    pub fn glossaries(&self) -> &[Glossary] {
+        &self.glossaries
     }
     /// Looks a kind up by its `kind = "…"` name.
     pub fn find(&self, name: &str) -> Option<&'static dyn DynKind> {

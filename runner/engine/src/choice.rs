@@ -27,6 +27,10 @@ macro_rules! choice {
         impl $name {
             /// Every TOML spelling, in declaration order.
             pub const NAMES: &'static [&'static str] = &[$($spelling),+];
+            /// Every choice, in declaration order.
+            pub const ALL: &'static [Self] = &[$($name::$variant),+];
+            /// The doc comment of every choice, in declaration order (lines joined).
+            pub const DOCS: &'static [&'static str] = &[$(concat!($($vdoc),*)),+];
             /// The TOML spelling.
             pub fn as_str(self) -> &'static str {
                 match self {
@@ -62,6 +66,8 @@ mod tests {
         assert_eq!(h.colour, Colour::DarkBlue);
         assert_eq!(Colour::DarkBlue.as_str(), "dark_blue");
         assert_eq!(Colour::NAMES, &["red", "dark_blue"]);
+        assert_eq!(Colour::ALL, &[Colour::Red, Colour::DarkBlue]);
+        assert_eq!(Colour::DOCS, &["", ""]);
         let err = toml::from_str::<Holder>("colour = \"green\"").unwrap_err().to_string();
         assert!(err.contains("unknown variant `green`, expected `red` or `dark_blue`"), "{err}");
     }

@@ -299,6 +299,13 @@ fn list(cat: &Catalogue) {
         }
         println!();
     }
+    for g in cat.glossaries() {
+        println!("{}", g.title);
+        for (name, doc) in &g.entries {
+            println!("    {name:<20} {doc}");
+        }
+        println!();
+    }
 }
 
 fn slurm(cat: &Catalogue, a: &SlurmArgs) -> Result<u8> {

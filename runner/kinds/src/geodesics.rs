@@ -5,18 +5,18 @@
 
 use std::f64::consts::TAU;
 
-use geom::geodesics::geodesic_integrators::{geodesic_euler, geodesic_runge_kutta, IntegratorStep, ProjectedField};
-use geom::geodesics::straightest_geodesic::chart_to_ambient;
+use geom::geodesics::chart_to_ambient;
+use geom::geodesics::{geodesic_euler, geodesic_runge_kutta, IntegratorStep, ProjectedField};
 use geom::geodesics::{
     holonomy, straightest_geodesic, Direction, FaceCharts, GeodesicPolygon, StopReason, SurfacePoint, TangentVector,
 };
 use geom::random::SplitMix64;
-use geom::surfaces::{self, DiagonalPattern};
-use geom::Surface;
 use glam::{DVec2, DVec3};
 
 use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::{choice, params};
+
+use crate::surfaces::NamedSurface;
 
 choice! {
     /// What a `geodesics` point computes.
@@ -40,24 +40,6 @@ choice! {
     }
 }
 
-choice! {
-    /// The test surfaces of the geodesic and wave kinds.
-    pub enum TestSurface {
-        /// [0, 4]² with `resolution` alternating-diagonal squares per side.
-        Square = "square",
-        /// Icosphere of radius 1, subdivision level `resolution`.
-        Icosphere = "icosphere",
-        /// Torus R = 3, r = 1 with `resolution` tube and 3·`resolution` axial segments.
-        Torus = "torus",
-        /// Cube of edge 2 with `resolution` squares per edge.
-        Cube = "cube",
-        /// Voxel genus-2 pretzel (exact corners), `resolution` squares per unit edge.
-        Pretzel = "pretzel",
-        /// The pretzel after 3 smoothing steps.
-        PretzelSmooth = "pretzel_smooth",
-    }
-}
-
 params! {
     /// Parameters of the `geodesics` kind.
     pub struct GeodesicsParams {
@@ -65,11 +47,9 @@ params! {
         /// (Euler / Runge–Kutta error on the rotation field of the icosphere), flat_lines
         /// (straightness on a flat patch).
         study: Study = Study::GaussBonnet,
-        /// Test surface: square (4×4 patch), icosphere (R = 1), torus (R = 3, r = 1), cube (edge 2),
-        /// pretzel (voxel genus 2, exact corners), pretzel_smooth (3 smoothing steps).
-        surface: TestSurface = TestSurface::Cube,
-        /// Resolution: grid squares per side (square), subdivision level (icosphere), tube
-        /// segments (torus; 3× as many around the axis), squares per cube edge (cube, pretzel).
+        /// Surface: a named surface (see the table at the end of `polycmc list`).
+        surface: NamedSurface = NamedSurface::Cube,
+        /// Resolution n of the named surface (its sizes as functions of n: `polycmc list`).
         resolution: usize = 6,
         /// gauss_bonnet: geodesic radius of the ring polygons around the centre vertices.
         radius: f64 = 0.6,
@@ -103,7 +83,7 @@ impl ExperimentKind for Geodesics {
         geodesic Euler / Runge–Kutta convergence on the rotation field of an icosphere (Alg. 48/49, Fig. 2.9)";
 
     fn validate(p: &GeodesicsParams) -> Result<(), Rejection> {
-        check_surface(p.surface, p.resolution)?;
+        p.surface.check(p.resolution)?;
         if !(p.radius.is_finite() && p.radius > 0.0) {
             return Err(Rejection::new("radius", "must be a finite number > 0"));
         }
@@ -116,17 +96,17 @@ impl ExperimentKind for Geodesics {
         if !(p.latitude_deg.abs() < 89.0) {
             return Err(Rejection::new("latitude_deg", "must lie in (−89°, 89°)"));
         }
-        if p.study == Study::Integrators && p.surface != TestSurface::Icosphere {
+        if p.study == Study::Integrators && p.surface != NamedSurface::Icosphere {
             return Err(Rejection::new("surface", "the integrators study uses the rotation field of the icosphere"));
         }
-        if p.study == Study::FlatLines && p.surface != TestSurface::Square {
+        if p.study == Study::FlatLines && p.surface != NamedSurface::Square {
             return Err(Rejection::new("surface", "the flat_lines study needs the flat square"));
         }
         Ok(())
     }
 
     fn run(p: &GeodesicsParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
-        let surface = build_surface(p.surface, p.resolution)?;
+        let surface = p.surface.build(p.resolution)?;
         let s = FaceCharts::new(&surface)?;
         let mut out = PointOutput::default();
         match p.study {
@@ -136,30 +116,6 @@ impl ExperimentKind for Geodesics {
         }
         Ok(out)
     }
-}
-
-/// Rejects resolutions out of range for `surface`.
-pub fn check_surface(surface: TestSurface, resolution: usize) -> Result<(), Rejection> {
-    let max = if surface == TestSurface::Icosphere { 8 } else { 400 };
-    if resolution == 0 || resolution > max {
-        return Err(Rejection::new("resolution", format!("must be in 1..={max} for {surface}")));
-    }
-    if surface == TestSurface::Torus && resolution < 3 {
-        return Err(Rejection::new("resolution", "the torus needs at least 3 tube segments"));
-    }
-    Ok(())
-}
-
-/// Builds a test surface (see [`GeodesicsParams::surface`]).
-pub fn build_surface(surface: TestSurface, n: usize) -> Result<Surface, KindError> {
-    Ok(match surface {
-        TestSurface::Square => surfaces::rectangle_grid(4.0, 4.0, n, n, DiagonalPattern::Alternating)?,
-        TestSurface::Icosphere => surfaces::icosphere(1.0, n)?,
-        TestSurface::Torus => surfaces::torus(3.0, 1.0, 3 * n, n)?,
-        TestSurface::Cube => surfaces::cube(2.0, n)?,
-        TestSurface::Pretzel => surfaces::pretzel(1.0, n, 0)?,
-        TestSurface::PretzelSmooth => surfaces::pretzel(1.0, n, 3)?,
-    })
 }
 
 fn gauss_bonnet(p: &GeodesicsParams, s: &FaceCharts, out: &mut PointOutput) -> Result<(), KindError> {
@@ -230,13 +186,7 @@ fn integrators(p: &GeodesicsParams, s: &FaceCharts, out: &mut PointOutput) -> Re
     let field = ProjectedField(|x: DVec3| DVec3::Z.cross(x));
     let lat = p.latitude_deg.to_radians();
     let p0 = DVec3::new(lat.cos(), 0.0, lat.sin());
-    let face = (0..s.mesh.face_count())
-        .min_by(|&a, &b| {
-            let ca = s.ambient(a, s.chart_point(a, [1.0 / 3.0; 3]));
-            let cb = s.ambient(b, s.chart_point(b, [1.0 / 3.0; 3]));
-            ca.distance(p0).total_cmp(&cb.distance(p0))
-        })
-        .unwrap_or(0);
+    let face = s.nearest_face_centroid(p0).unwrap_or(0);
     let y0 = IntegratorStep { face, p: s.chart_point(face, [1.0 / 3.0; 3]) };
     let h = TAU / p.steps as f64;
     let ys = if p.method == Method::Euler {

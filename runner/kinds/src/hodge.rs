@@ -3,28 +3,15 @@
 
 use glam::DVec3;
 
-use geom::geometry::embedded::face_points;
+use geom::geometry::face_points;
 use geom::hodge::{self, CoexactSpace, CriticalKind, FaceField};
 use geom::random::mix64;
-use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 
 use polycmc_engine::kind::{in_range, require, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::{choice, params};
 
-choice! {
-    /// The surfaces of the `hodge` kind.
-    pub enum HodgeSurface {
-        /// [-1, 1]² with `resolution` alternating-diagonal squares per side.
-        Square = "square",
-        /// Torus R = 3, r = 1 with `resolution` axial and max(resolution/2, 3) tube segments.
-        Torus = "torus",
-        /// Genus-2 pretzel, `resolution` squares per unit edge, 2·`resolution` smoothing steps.
-        Pretzel = "pretzel",
-        /// Icosphere of radius 1, subdivision level `resolution`.
-        Icosphere = "icosphere",
-    }
-}
+use crate::surfaces::NamedSurface;
 
 choice! {
     /// The decomposed vector field.
@@ -61,10 +48,10 @@ use polycmc_engine::render::{self, Camera, RenderOptions};
 params! {
     /// Parameters of the `hodge` kind.
     pub struct HodgeParams {
-        /// Surface: square ([-1,1]², alternating diagonals), torus (R = 3, r = 1), pretzel (genus 2), icosphere.
-        surface: HodgeSurface = HodgeSurface::Square,
-        /// Grid squares per side (square), segments around the axis (torus, tube: half of it),
-        /// squares per unit cube edge (pretzel), subdivision level (icosphere).
+        /// Surface: a named surface (see the table at the end of `polycmc list`); the test field
+        /// needs `centred_square` ([−1, 1]²).
+        surface: NamedSurface = NamedSurface::CentredSquare,
+        /// Resolution n ≥ 2 of the named surface (its sizes as functions of n: `polycmc list`).
         resolution: usize = 32,
         /// Field: `test` (a source at `source` plus a vortex at `vortex`, Fig. 7.2; planar surfaces),
         /// `rotation` (tangential part of the rotation field e_z × x of space, Fig. 7.1), or `random`.
@@ -98,16 +85,17 @@ impl ExperimentKind for Hodge {
 
     fn validate(p: &HodgeParams) -> Result<(), Rejection> {
         require(
-            p.field != Field::Test || p.surface == HodgeSurface::Square,
+            p.field != Field::Test || p.surface == NamedSurface::CentredSquare,
             "field",
-            "the test field (source + vortex in the plane) needs surface = \"square\"",
+            "the test field (source + vortex in the plane) needs surface = \"centred_square\"",
         )?;
+        p.surface.check(p.resolution)?;
         require(p.width > 0.0, "width", "must be > 0")?;
-        in_range("resolution", p.resolution, 2..=if p.surface == HodgeSurface::Icosphere { 7 } else { 4096 })
+        in_range("resolution", p.resolution, 2..=if p.surface == NamedSurface::Icosphere { 7 } else { 4096 })
     }
 
     fn run(p: &HodgeParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
-        let s = build_surface(p)?;
+        let s = p.surface.build(p.resolution)?;
         let (m, pos) = (&s.mesh, &s.positions);
         let xi = build_field(p, &s);
         let space = CoexactSpace::from(p.space);
@@ -148,7 +136,7 @@ impl ExperimentKind for Hodge {
 
 /// Potentials in a diverging colour map (symmetric about 0), |v| in viridis, Lambert shaded.
 fn render_views(out: &mut PointOutput, p: &HodgeParams, s: &Surface, u: &[f64], w: &[f64], harmonic: &[DVec3]) {
-    let (elevation, azimuth) = if p.surface == HodgeSurface::Square { (90.0, 0.0) } else { (40.0, -60.0) };
+    let (elevation, azimuth) = if p.surface == NamedSurface::CentredSquare { (90.0, 0.0) } else { (40.0, -60.0) };
     let camera = Camera::orbit(&s.positions, azimuth, elevation, 2.6, 40.0);
     let opts = RenderOptions { width: 480, height: 480, ..RenderOptions::default() };
     let faces = s.mesh.faces();
@@ -161,22 +149,6 @@ fn render_views(out: &mut PointOutput, p: &HodgeParams, s: &Surface, u: &[f64], 
     let top = harmonic.iter().fold(0.0f64, |m, v| m.max(v.length())).max(f64::MIN_POSITIVE);
     let img = render::render(&s.positions, faces, &camera, &opts, |f, _| render::viridis(harmonic[f].length() / top));
     out.artefact(render::png("view_harmonic", opts.width, opts.height, img));
-}
-
-fn build_surface(p: &HodgeParams) -> Result<Surface, KindError> {
-    let n = p.resolution;
-    let mut s = match p.surface {
-        HodgeSurface::Square => surfaces::rectangle_grid(2.0, 2.0, n, n, DiagonalPattern::Alternating)?,
-        HodgeSurface::Torus => surfaces::torus(3.0, 1.0, n, (n / 2).max(3))?,
-        HodgeSurface::Pretzel => surfaces::pretzel(1.0, n, 2 * n)?,
-        HodgeSurface::Icosphere => surfaces::icosphere(1.0, n)?,
-    };
-    if p.surface == HodgeSurface::Square {
-        for q in &mut s.positions {
-            *q -= DVec3::new(1.0, 1.0, 0.0);
-        }
-    }
-    Ok(s)
 }
 
 fn centroid(s: &Surface, f: usize) -> DVec3 {

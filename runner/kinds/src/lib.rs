@@ -14,6 +14,7 @@ pub mod octo_period;
 pub mod sleep;
 pub mod spectrum_options;
 pub mod square_spectrum;
+pub mod surfaces;
 pub mod topology;
 pub mod wave_textures;
 
@@ -32,4 +33,9 @@ pub fn catalogue() -> Catalogue {
         entry::<hierarchy::Hierarchy>(),                  // ch. 8
         entry::<sleep::Sleep>(),                          // runner tests
     ])
+    .with_glossary(
+        "named surfaces (`surface` of topology, geodesics, wave_textures, hodge; n = `resolution`)",
+        surfaces::NamedSurface::NAMES,
+        surfaces::NamedSurface::DOCS,
+    )
 }

@@ -1,6 +1,6 @@
 //! `octo_period`: the period problem of the CMC companion of Schoen's O,C-TO (thesis §5.6,
-//! Alg. 144, tables 1 and 2, Figs. 5.9–5.11; contour, conjugation and period after
-//! notes/octo-contour.md). Every evaluation checks Thm 141 (planar conjugate arcs, conjugate
+//! Alg. 144, tables 1 and 2, Figs. 5.9–5.11; contour derived in the module doc of
+//! `geom::s3::contour`, conjugation and period in `geom::conjugation`). Every evaluation checks Thm 141 (planar conjugate arcs, conjugate
 //! corner angles = contour angles) and fails the point if either is violated.
 
 use geom::conjugation::{
@@ -54,7 +54,7 @@ params! {
         mode: Mode = Mode::Period,
         /// Length l1 of arc 1 of the spherical contour (the size of the patch in S³).
         l1: f64 = 0.3,
-        /// Side of the CMC family: "plus" or "minus" (Lie directions ±d_k, notes §2).
+        /// Side of the CMC family: "plus" or "minus" (Lie directions ±d_k, Fig. 5.11; see `geom::s3::contour`).
         branch: Side = Side::Plus,
         /// Triangles of the pentagon mesh (thesis: 7, 31, 105, 291).
         triangles: usize = 105,

@@ -3,44 +3,61 @@
 
 use geom::geometry::{GaussBonnet, IntrinsicGeometry};
 use geom::random::SplitMix64;
-use geom::surfaces::{self, DiagonalPattern};
 use geom::Surface;
 
 use polycmc_engine::kind::{require, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
-use polycmc_engine::{choice, params};
+use polycmc_engine::params;
 
-choice! {
-    /// The surfaces of the `topology` kind (n = `resolution`).
-    pub enum TopologySurface {
-        /// [0, 1]², n × n squares cut lower left to upper right.
-        Square = "square",
-        /// Unit disk, max(n, 3) sectors, ⌈n/2⌉ rings.
-        Disk = "disk",
-        /// Cylinder r = 1, height 2, max(n, 3) sectors, n rings.
-        Cylinder = "cylinder",
-        /// Catenoid annulus (waist 1, height 1.2), max(n, 3) sectors, n rings.
-        Catenoid = "catenoid",
-        /// Unit icosphere, subdivision level ⌊log₂ n⌋.
-        Icosphere = "icosphere",
-        /// Torus R = 3, r = 1, 2·max(n, 2) × max(n, 3) segments.
-        Torus = "torus",
-        /// Unit cube, n squares per edge.
-        Cube = "cube",
-        /// Voxel genus-2 pretzel, n squares per unit edge.
-        Pretzel = "pretzel",
-        /// The OBJ file at `path`.
-        Obj = "obj",
+use crate::surfaces::NamedSurface;
+
+/// The surface of a `topology` point: a named surface or the OBJ file at `path`. In TOML a
+/// string, `"obj"` or a [`NamedSurface`] name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum TopologySurface {
+    /// A surface of the registry.
+    Named(NamedSurface),
+    /// The OBJ file at `path`.
+    Obj,
+}
+
+impl TopologySurface {
+    /// The TOML spelling.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            TopologySurface::Named(s) => s.as_str(),
+            TopologySurface::Obj => "obj",
+        }
+    }
+}
+
+impl serde::Serialize for TopologySurface {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.as_str())
+    }
+}
+
+impl<'de> serde::Deserialize<'de> for TopologySurface {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        let name = String::deserialize(d)?;
+        if name == "obj" {
+            return Ok(TopologySurface::Obj);
+        }
+        match NamedSurface::NAMES.iter().position(|n| *n == name) {
+            Some(i) => Ok(TopologySurface::Named(NamedSurface::ALL[i])),
+            None => Err(serde::de::Error::custom(format!(
+                "unknown variant `{name}`, expected one of `{}`, or `obj`",
+                NamedSurface::NAMES.join("`, `")
+            ))),
+        }
     }
 }
 
 params! {
     /// Parameters of the `topology` kind.
     pub struct TopologyParams {
-        /// Surface: square, disk, cylinder, catenoid, icosphere, torus, cube, pretzel, or obj.
-        surface: TopologySurface = TopologySurface::Torus,
-        /// Resolution: grid squares per side (square), sectors (disk, cylinder, catenoid, torus:
-        /// rings/tube segments are derived from it), segments per icosahedron edge rounded down to a
-        /// power of two (icosphere), or squares per cube face edge (cube, pretzel). Ignored for obj.
+        /// Surface: a named surface (see the table at the end of `polycmc list`) or `obj`.
+        surface: TopologySurface = TopologySurface::Named(NamedSurface::Torus2to1),
+        /// Resolution n of the named surface (its sizes as functions of n: `polycmc list`). Ignored for obj.
         resolution: usize = 8,
         /// OBJ file, relative to the experiment file (surface = "obj").
         path: String = String::new(),
@@ -66,7 +83,9 @@ impl ExperimentKind for Topology {
             "path",
             "surface = \"obj\" needs `path` to an OBJ file",
         )?;
-        require(p.surface == TopologySurface::Obj || p.resolution > 0, "resolution", "must be at least 1")?;
+        if let TopologySurface::Named(s) = p.surface {
+            s.check(p.resolution)?;
+        }
         require(p.jitter >= 0.0 && p.jitter < 0.25, "jitter", "must be in [0, 0.25) so that no triangle flips")
     }
 
@@ -106,22 +125,13 @@ impl ExperimentKind for Topology {
 }
 
 fn build_surface(p: &TopologyParams, ctx: &PointContext) -> Result<Surface, KindError> {
-    let n = p.resolution;
-    let s = match p.surface {
-        TopologySurface::Square => surfaces::rectangle_grid(1.0, 1.0, n, n, DiagonalPattern::LowerLeftUpperRight)?,
-        TopologySurface::Disk => surfaces::disk(1.0, n.max(3), n.div_ceil(2))?,
-        TopologySurface::Cylinder => surfaces::cylinder(1.0, 2.0, n.max(3), n)?,
-        TopologySurface::Catenoid => surfaces::catenoid_annulus(1.0, 1.2, n.max(3), n)?,
-        TopologySurface::Icosphere => surfaces::icosphere(1.0, n.ilog2() as usize)?,
-        TopologySurface::Torus => surfaces::torus(3.0, 1.0, 2 * n.max(2), n.max(3))?,
-        TopologySurface::Cube => surfaces::cube(1.0, n)?,
-        TopologySurface::Pretzel => surfaces::pretzel(1.0, n, 0)?,
+    match p.surface {
+        TopologySurface::Named(s) => s.build(p.resolution),
         TopologySurface::Obj => {
             let text = ctx.input_text(&p.path)?;
-            geom::io::parse_obj(text).map_err(|e| KindError(format!("OBJ `{}`: {e}", p.path)))?
+            geom::io::parse_obj(text).map_err(|e| KindError(format!("OBJ `{}`: {e}", p.path)))
         }
-    };
-    Ok(s)
+    }
 }
 
 /// Moves every vertex by up to `amount` mean edge lengths in a direction fixed by its index

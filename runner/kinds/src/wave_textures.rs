@@ -8,11 +8,11 @@ use std::f64::consts::{PI, TAU};
 use std::time::Instant;
 
 use geom::geodesics::{FaceCharts, SurfacePoint};
-use geom::waves::texture_atlas::build_wave_texture;
+use geom::waves::build_wave_texture;
 use geom::waves::{BranchedTexture, DistanceCircles, TextureAtlas, WaveParams};
 use glam::DVec3;
 
-use crate::geodesics::{build_surface, check_surface, TestSurface};
+use crate::surfaces::NamedSurface;
 use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
 use polycmc_engine::{choice, params};
 
@@ -30,10 +30,9 @@ use polycmc_engine::render::{self, Camera, RenderOptions, Shading};
 params! {
     /// Parameters of the `wave_textures` kind.
     pub struct WaveTexturesParams {
-        /// Test surface: square (4×4), icosphere (R = 1), torus (R = 3, r = 1), cube (edge 2),
-        /// pretzel, pretzel_smooth (see the `geodesics` kind).
-        surface: TestSurface = TestSurface::Cube,
-        /// Resolution (as in the `geodesics` kind).
+        /// Surface: a named surface (see the table at the end of `polycmc list`).
+        surface: NamedSurface = NamedSurface::Cube,
+        /// Resolution n of the named surface (its sizes as functions of n: `polycmc list`).
         resolution: usize = 8,
         /// Source: the mesh vertex (source_on = "vertex") or face (source_on = "face", its
         /// centroid) nearest to (source_x, source_y, source_z).
@@ -89,7 +88,7 @@ impl ExperimentKind for WaveTextures {
         (Figs. 2.10, 2.11/2.14, 2.13, 2.17)";
 
     fn validate(p: &WaveTexturesParams) -> Result<(), Rejection> {
-        check_surface(p.surface, p.resolution)?;
+        p.surface.check(p.resolution)?;
         for (k, v) in [("source_x", p.source_x), ("source_y", p.source_y), ("source_z", p.source_z)] {
             if !v.is_finite() {
                 return Err(Rejection::new(k, "must be finite"));
@@ -123,7 +122,7 @@ impl ExperimentKind for WaveTextures {
     }
 
     fn run(p: &WaveTexturesParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
-        let surface = build_surface(p.surface, p.resolution)?;
+        let surface = p.surface.build(p.resolution)?;
         let s = FaceCharts::new(&surface)?;
         let source = locate_source(&s, p);
         let spacing = if p.spacing > 0.0 { p.spacing } else { 0.5 * p.texel };
@@ -165,23 +164,16 @@ fn locate_source(s: &FaceCharts, p: &WaveTexturesParams) -> SurfacePoint {
             .unwrap_or(0);
         SurfacePoint::Vertex(v)
     } else {
-        let f = (0..s.mesh.face_count())
-            .min_by(|&a, &b| {
-                let ca = SurfacePoint::face_centroid(a).ambient(s);
-                let cb = SurfacePoint::face_centroid(b).ambient(s);
-                ca.distance(q).total_cmp(&cb.distance(q))
-            })
-            .unwrap_or(0);
-        SurfacePoint::face_centroid(f)
+        SurfacePoint::face_centroid(s.nearest_face_centroid(q).unwrap_or(0))
     }
 }
 
 /// Exact reference front lengths where they are known: 2πt on the flat square, 2π sin t on the
 /// unit sphere (NaN elsewhere).
-fn reference_length(surface: TestSurface, t: f64) -> f64 {
+fn reference_length(surface: NamedSurface, t: f64) -> f64 {
     match surface {
-        TestSurface::Square => TAU * t,
-        TestSurface::Icosphere if t <= PI => TAU * t.sin(),
+        NamedSurface::Square => TAU * t,
+        NamedSurface::Icosphere if t <= PI => TAU * t.sin(),
         _ => f64::NAN,
     }
 }
@@ -250,7 +242,7 @@ fn source_row(
             .count("max_height", areas.len().saturating_sub(1))
             .float(
                 "wedge_area_cube",
-                if p.surface == TestSurface::Cube { PI * (p.t_max - 2f64.sqrt()).powi(2) } else { f64::NAN },
+                if p.surface == NamedSurface::Cube { PI * (p.t_max - 2f64.sqrt()).powi(2) } else { f64::NAN },
             )
             .float("seconds", seconds),
     );

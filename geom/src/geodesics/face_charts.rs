@@ -153,10 +153,13 @@ impl FaceCharts {
         b[0] * a + b[1] * c + b[2] * d
     }
 
-    /// The face whose centroid (the chart centroid mapped to space) is nearest to `q`; the first
-    /// such face on ties, `None` only for a mesh without faces.
+    /// The face whose centroid (a + b + c)/3, evaluated as ⅓a + ⅓b + ⅓c, is nearest to `q`; the
+    /// first such face on ties, `None` only for a mesh without faces.
     pub fn nearest_face_centroid(&self, q: DVec3) -> Option<FaceId> {
-        let centroid = |f: FaceId| self.ambient(f, self.chart_point(f, [1.0 / 3.0; 3]));
+        let centroid = |f: FaceId| {
+            let [a, b, c] = self.mesh.face(f).map(|v| self.positions[v]);
+            (1.0 / 3.0) * a + (1.0 / 3.0) * b + (1.0 / 3.0) * c
+        };
         (0..self.mesh.face_count()).min_by(|&a, &b| centroid(a).distance(q).total_cmp(&centroid(b).distance(q)))
     }
 

@@ -378,44 +378,13 @@ fn bad_input_is_rejected_with_typed_errors() {
     assert!(GeodesicPolygon::through(&s, &[SurfacePoint::face_centroid(0), SurfacePoint::face_centroid(1)]).is_err());
 }
 
+/// Every face is the nearest-centroid face of its own centroid (distance 0; the centroids of a
+/// valid mesh are distinct).
 #[test]
-fn tmp_nearest_face_centroid_measures_agree() {
-    use crate::surfaces;
-    let cases: Vec<(crate::mesh::Surface, DVec3)> = vec![
-        (surfaces::cube(2.0, 16).unwrap(), DVec3::new(0.3, 0.1, 1.0)),
-        (surfaces::cube(2.0, 4).unwrap(), DVec3::new(0.3, 0.1, 1.0)),
-        (surfaces::cube(2.0, 8).unwrap(), DVec3::new(0.3, 0.1, 1.0)),
-        (
-            surfaces::rectangle_grid(4.0, 4.0, 40, 40, surfaces::DiagonalPattern::Alternating).unwrap(),
-            DVec3::new(2.0, 2.0, 0.0),
-        ),
-        (
-            surfaces::rectangle_grid(4.0, 4.0, 20, 20, surfaces::DiagonalPattern::Alternating).unwrap(),
-            DVec3::new(2.0, 2.0, 0.0),
-        ),
-        (
-            surfaces::rectangle_grid(4.0, 4.0, 10, 10, surfaces::DiagonalPattern::Alternating).unwrap(),
-            DVec3::new(2.0, 2.0, 0.0),
-        ),
-        (surfaces::icosphere(1.0, 6).unwrap(), DVec3::new(0.0, 0.0, 1.0)),
-        (surfaces::icosphere(1.0, 4).unwrap(), DVec3::new(0.0, 0.0, 1.0)),
-        (surfaces::icosphere(1.0, 3).unwrap(), DVec3::new(0.0, 0.0, 1.0)),
-        (surfaces::icosphere(1.0, 5).unwrap(), DVec3::new(0.0, 0.0, 1.0)),
-        (
-            surfaces::rectangle_grid(4.0, 4.0, 12, 12, surfaces::DiagonalPattern::Alternating).unwrap(),
-            DVec3::new(2.0, 2.0, 0.0),
-        ),
-    ];
-    for (surf, q) in cases {
-        let s = FaceCharts::new(&surf).unwrap();
-        let bary = (0..s.mesh.face_count())
-            .min_by(|&a, &b| {
-                let ca = SurfacePoint::face_centroid(a).ambient(&s);
-                let cb = SurfacePoint::face_centroid(b).ambient(&s);
-                ca.distance(q).total_cmp(&cb.distance(q))
-            })
-            .unwrap();
-        assert_eq!(s.nearest_face_centroid(q), Some(bary), "{q}");
-        eprintln!("{} faces: {bary}", s.mesh.face_count());
+fn nearest_face_centroid_finds_each_face_from_its_centroid() {
+    let s = FaceCharts::new(&surfaces::icosphere(1.0, 2).unwrap()).unwrap();
+    for f in 0..s.mesh.face_count() {
+        let c = SurfacePoint::face_centroid(f).ambient(&s);
+        assert_eq!(s.nearest_face_centroid(c), Some(f));
     }
 }

@@ -2,6 +2,7 @@ use std::f64::consts::{FRAC_PI_2, FRAC_PI_3, PI};
 
 use glam::{DVec3, DVec4};
 
+use super::quaternion::{exp_imag, from_imag, ONE};
 use super::*;
 
 /// Quaternion identities: i j = k, j k = i, k i = j, i² = −1, and |exp v| = 1.

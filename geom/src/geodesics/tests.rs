@@ -295,14 +295,7 @@ fn non_separating_loop_is_rejected() {
         .map(|j| {
             let v = (j as f64 + 0.5) / 8.0 * TAU;
             let target = DVec3::new(3.0 + v.cos(), 0.05, v.sin());
-            let f = (0..s.mesh.face_count())
-                .min_by(|&a, &b| {
-                    let ca = s.ambient(a, s.chart_point(a, [1.0 / 3.0; 3]));
-                    let cb = s.ambient(b, s.chart_point(b, [1.0 / 3.0; 3]));
-                    ca.distance(target).total_cmp(&cb.distance(target))
-                })
-                .unwrap();
-            SurfacePoint::face_centroid(f)
+            SurfacePoint::face_centroid(s.nearest_face_centroid(target).unwrap())
         })
         .collect();
     let poly = GeodesicPolygon::through(&s, &corners).unwrap();
@@ -319,13 +312,7 @@ fn euler_and_runge_kutta_orders_on_the_sphere() {
     let field = ProjectedField(|p: DVec3| DVec3::Z.cross(p));
     let lat = 75f64.to_radians();
     let p0 = DVec3::new(lat.cos(), 0.0, lat.sin());
-    let f0 = (0..s.mesh.face_count())
-        .min_by(|&a, &b| {
-            let ca = s.ambient(a, s.chart_point(a, [1.0 / 3.0; 3]));
-            let cb = s.ambient(b, s.chart_point(b, [1.0 / 3.0; 3]));
-            ca.distance(p0).total_cmp(&cb.distance(p0))
-        })
-        .unwrap();
+    let f0 = s.nearest_face_centroid(p0).unwrap();
     let y0 = IntegratorStep { face: f0, p: s.chart_point(f0, [1.0 / 3.0; 3]) };
     let start = y0.ambient(&s).normalize();
     let err = |ys: &[IntegratorStep]| ys.last().unwrap().ambient(&s).normalize().distance(start);
@@ -389,4 +376,15 @@ fn bad_input_is_rejected_with_typed_errors() {
         Err(crate::GeomError::InvalidParameter { name: "length", .. })
     ));
     assert!(GeodesicPolygon::through(&s, &[SurfacePoint::face_centroid(0), SurfacePoint::face_centroid(1)]).is_err());
+}
+
+/// Every face is the nearest-centroid face of its own centroid (distance 0; the centroids of a
+/// valid mesh are distinct).
+#[test]
+fn nearest_face_centroid_finds_each_face_from_its_centroid() {
+    let s = FaceCharts::new(&surfaces::icosphere(1.0, 2).unwrap()).unwrap();
+    for f in 0..s.mesh.face_count() {
+        let c = SurfacePoint::face_centroid(f).ambient(&s);
+        assert_eq!(s.nearest_face_centroid(c), Some(f));
+    }
 }

@@ -31,7 +31,7 @@ use glam::DVec3;
 
 use super::cmc_fit::{bounding_diameter, free_vertices};
 use crate::error::{GeomError, Result};
-use crate::geometry::embedded::vertex_normals_angle_weighted;
+use crate::geometry::vertex_normals_angle_weighted;
 use crate::linalg::Triplet;
 use crate::linalg::{ShiftedFactor, SparseMatrix};
 use crate::mesh::Surface;

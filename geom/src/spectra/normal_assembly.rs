@@ -11,8 +11,8 @@
 
 use super::normal_operator::NormalJacobiOperator;
 use crate::error::{GeomError, Result};
-use crate::geometry::embedded::{face_points, vertex_normals_angle_weighted};
 use crate::geometry::IntrinsicGeometry;
+use crate::geometry::{face_points, vertex_normals_angle_weighted};
 use crate::linalg::Triplet;
 use crate::mesh::Surface;
 use crate::operators::{triangle_area_hessian, triangle_volume_hessian, InteriorVertices};

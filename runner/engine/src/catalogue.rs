@@ -10,12 +10,21 @@ use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, Poi
 pub struct Catalogue {
     kinds: Vec<&'static dyn DynKind>,
     source_hash: Option<&'static str>,
+    glossaries: Vec<Glossary>,
+}
+
+/// A table of named values several kinds share (e.g. the named surfaces), listed after the kinds.
+pub struct Glossary {
+    /// Heading, e.g. "named surfaces (`surface` of topology, hodge, …)".
+    pub title: &'static str,
+    /// (TOML spelling, doc) pairs.
+    pub entries: Vec<(&'static str, &'static str)>,
 }
 
 impl Catalogue {
     /// A catalogue of the given kinds (see [`entry`]).
     pub fn new(kinds: Vec<&'static dyn DynKind>) -> Self {
-        Catalogue { kinds, source_hash: None }
+        Catalogue { kinds, source_hash: None, glossaries: Vec::new() }
     }
     /// The hash of the source that computes the kinds' results (hashed at build time by the
     /// binary's build script): the code version of every cache key. Without it the engine falls
@@ -27,6 +36,16 @@ impl Catalogue {
     /// The source hash given by [`Catalogue::with_source_hash`].
     pub fn source_hash(&self) -> Option<&'static str> {
         self.source_hash
+    }
+    /// Adds a shared table of named values for `polycmc list`.
+    pub fn with_glossary(mut self, title: &'static str, names: &[&'static str], docs: &[&'static str]) -> Self {
+        let entries = names.iter().copied().zip(docs.iter().map(|d| d.trim())).collect();
+        self.glossaries.push(Glossary { title, entries });
+        self
+    }
+    /// The shared tables, in registration order.
+    pub fn glossaries(&self) -> &[Glossary] {
+        &self.glossaries
     }
     /// Looks a kind up by its `kind = "…"` name.
     pub fn find(&self, name: &str) -> Option<&'static dyn DynKind> {

@@ -348,6 +348,15 @@ fn list(cat: &Catalogue, only: Option<&str>) -> Result<u8> {
     for k in kinds {
         say!("{}", describe_kind(k));
     }
+    if only.is_none() {
+        for g in cat.glossaries() {
+            say!("{}", g.title);
+            for (name, doc) in &g.entries {
+                say!("    {name:<20} {doc}");
+            }
+            say!("");
+        }
+    }
     Ok(0)
 }
 

@@ -18,6 +18,7 @@ pub mod sleep;
 pub mod spectrum_export;
 pub mod spectrum_options;
 pub mod square_spectrum;
+pub mod surfaces;
 pub mod topology;
 pub mod wave_textures;
 
@@ -39,4 +40,9 @@ pub fn catalogue() -> Catalogue {
         entry::<figure::FigureKind>(),                    // thesis figures 6.4–6.6
         entry::<sleep::Sleep>(),                          // runner tests
     ])
+    .with_glossary(
+        "named surfaces (`surface` of topology, geodesics, wave_textures, hodge; n = `resolution`)",
+        surfaces::NamedSurface::NAMES,
+        surfaces::NamedSurface::DOCS,
+    )
 }

@@ -119,8 +119,11 @@ fn cube_resolution_that_overflows_is_rejected() {
         "name = \"c\"\nkind = \"topology\"\n[params]\nsurface = \"cube\"\nresolution = 4294967296\n",
     );
     let out = polycmc(&["run", f.to_str().unwrap(), "--out", sb.path("out").to_str().unwrap(), "-q"]);
-    assert_ne!(out.status.code(), Some(0), "v = e = f = 0 with exit 0 before");
-    assert!(out.stderr_text().contains("subdivision"), "{}", out.stderr_text());
+    // Rejected by validation before any work (the named-surface registry bounds the resolution),
+    // where it once gave v = e = f = 0 with exit 0.
+    assert_eq!(out.status.code(), Some(1), "{}", out.stderr_text());
+    let err = out.stderr_text();
+    assert!(err.contains("c.toml:5:1: key `params.resolution`: must be in 1..="), "{err}");
 }
 
 #[test]

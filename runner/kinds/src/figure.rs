@@ -23,7 +23,7 @@ use geom::surfaces::{discrete_catenoid, rectangle_grid, DiagonalPattern, Discret
 use geom::Surface;
 
 use crate::spectrum_export::{eigenpairs, normal_component, normal_pairs, normalized, vertex_field};
-use polycmc_engine::kind::{in_range, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::kind::{in_range, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc};
 use polycmc_engine::render::{
     compose, draw_scene, Arrows, ColourMap, Image, Mesh, Panel, RenderOptions, ScalarField, Scene, Values, View,
     Wireframe,
@@ -71,6 +71,24 @@ impl ExperimentKind for FigureKind {
     const NAME: &'static str = "figure";
     const DOC: &'static str = "The thesis' eigenvector figures 6.4–6.6 as PNG images named after the thesis, with the \
         eigenvalues, normal fractions and smooth overlaps each panel shows (thesis §6.5)";
+
+    fn tables() -> Vec<TableDoc> {
+        vec![TableDoc::new(
+            "panels",
+            &[
+                ("panel", "", "panel of the figure"),
+                ("index", "", "position of the eigenvalue in the whole spectrum"),
+                ("lambda", "", "eigenvalue shown"),
+                ("thesis", "", "the value the thesis prints (empty if none)"),
+                ("smooth", "", "smooth reference eigenvalue"),
+                ("normal_fraction", "", "normal share of the eigenvector"),
+                ("overlap", "", "overlap with the smooth eigenspace"),
+                ("arrows_normal_fraction", "", "normal share of the drawn arrows"),
+                ("boundary_residual", "", "boundary-condition residual of the smooth field"),
+                ("row", "", "row of the figure"),
+            ],
+        )]
+    }
 
     fn validate(p: &FigureParams) -> Result<(), Rejection> {
         in_range("size", p.size, 64..=2048)?;

@@ -21,7 +21,7 @@ use geom::Surface;
 
 use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
 use polycmc_engine::kind::{
-    in_range, require, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row,
+    in_range, require, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc,
 };
 use polycmc_engine::{choice, params};
 
@@ -188,6 +188,47 @@ impl ExperimentKind for Gallery {
     const DOC: &'static str = "Normal spectrum of Q = Q^a − H Q^V on the discrete CMC cylinder (§5.1) against \
         (πj/L)² + (m² − 1)/a², and on Enneper's disk found by normal-gauge Newton against the planar \
         reference Λ⁻²(−Δ₀ − V), with index and observed orders (thesis §6.5)";
+
+    fn tables() -> Vec<TableDoc> {
+        vec![
+            TableDoc::new(
+                "spectrum",
+                &[
+                    ("mode", "", "rank among the normal eigenvalues, from 0"),
+                    ("label", "", "smooth mode the eigenvalue is compared with"),
+                    ("h", "", "mesh size of the point"),
+                    ("position", "", "position in the whole computed spectrum"),
+                    ("lambda", "", "discrete normal eigenvalue"),
+                    ("reference", "", "independent reference (exact cylinder spectrum or planar P1 reference)"),
+                    ("error", "", "lambda − reference"),
+                    ("abs_error", "", "|lambda − reference|"),
+                    ("normal_fraction", "", "normal share of the eigenvector"),
+                    ("order", "", "observed order against the mesh at half resolution (if computed)"),
+                ],
+            ),
+            TableDoc::new(
+                "summary",
+                &[
+                    ("seconds", "s", "wall time of the point (moved to timings.csv)"),
+                    ("interior_vertices", "", "interior vertices"),
+                    ("dim", "", "dimension of the operator"),
+                    ("mean_curvature", "", "H of Def. 113 used in Q = Q^a − H Q^V (κ₁ + κ₂)"),
+                    ("expected_mean_curvature", "", "H the construction predicts"),
+                    ("residual", "", "max |∇area − H ∇vol| over interior vertices"),
+                    ("residual_over_scale", "", "residual / (mean edge length)"),
+                    ("newton_steps", "", "steps of the normal-gauge Newton iteration (0 if none)"),
+                    ("tangential_residual", "", "tangential part of the area gradient left by the normal gauge"),
+                    ("index", "", "negative normal eigenvalues among those computed"),
+                    ("certified_index", "", "index from the inertia of one LBLᵀ factorization"),
+                    ("index_certified", "", "whether that inertia count is certified"),
+                    ("reference_index", "", "index of the reference problem"),
+                    ("lambda0", "", "lowest normal eigenvalue"),
+                    ("reference_lambda0", "", "lowest reference eigenvalue"),
+                ],
+            ),
+            TableDoc::new("lambda0", &[("source", "", "discrete or reference"), ("lambda0", "", "lowest eigenvalue")]),
+        ]
+    }
 
     fn validate(p: &GalleryParams) -> Result<(), Rejection> {
         let min_resolution = if p.surface == GallerySurface::Cylinder { 4 } else { 2 };

@@ -16,7 +16,9 @@ use geom::minimal::CmcFit;
 use geom::spectra::{CertifiedSpectrum, JacobiPencil, OperatorChoice};
 
 use crate::spectrum_options::Operator;
-use polycmc_engine::kind::{in_range, require, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row};
+use polycmc_engine::kind::{
+    in_range, require, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc,
+};
 use polycmc_engine::{choice, params};
 
 /// Residuals above this share of the scale flag the mesh as not critical.
@@ -72,6 +74,41 @@ impl ExperimentKind for MeshSpectrum {
     const DOC: &'static str = "Certified index and lowest eigenvalues (with normal fractions) of the Jacobi \
         operator of an OBJ mesh with fixed boundary, H given or fitted (Def. 113), and its minimality \
         residual |∇area − H∇vol| (thesis Def. 157/159, §6.5)";
+
+    fn tables() -> Vec<TableDoc> {
+        vec![
+            TableDoc::new(
+                "spectrum",
+                &[
+                    ("mode", "", "rank from the lowest eigenvalue, from 0"),
+                    ("lambda", "", "eigenvalue of the Jacobi operator"),
+                    ("error_bound", "", "residual bound on the eigenvalue"),
+                    ("normal_fraction", "", "normal share of the eigenvector"),
+                ],
+            ),
+            TableDoc::new(
+                "summary",
+                &[
+                    ("seconds", "s", "wall time of the point (moved to timings.csv)"),
+                    ("vertices", "", "vertices of the mesh"),
+                    ("faces", "", "triangles of the mesh"),
+                    ("boundary_vertices", "", "fixed boundary vertices"),
+                    ("interior_vertices", "", "interior vertices"),
+                    ("dim", "", "dimension of the operator"),
+                    ("mean_curvature", "", "H used (Def. 113: ∇area = H ∇vol)"),
+                    ("fitted_mean_curvature", "", "least-squares H of the mesh"),
+                    ("fit_residual", "", "max |∇area − H_fit ∇vol|"),
+                    ("residual", "", "max |∇area − H ∇vol| over interior vertices"),
+                    ("scale", "length", "mean edge length"),
+                    ("residual_over_scale", "", "residual / scale"),
+                    ("residual_warning", "", "residual_over_scale above 1e-8: not a discrete CMC surface"),
+                    ("index", "", "eigenvalues below −ε (certified by inertia where index_certified)"),
+                    ("index_certified", "", "whether the index count is certified"),
+                    ("spectrum_certified", "", "whether the listed eigenvalues are certified complete"),
+                ],
+            ),
+        ]
+    }
 
     fn validate(p: &MeshSpectrumParams) -> Result<(), Rejection> {
         require(!p.mesh.is_empty(), "mesh", "needs the path of an OBJ file")?;

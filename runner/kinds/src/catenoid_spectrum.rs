@@ -99,10 +99,9 @@ impl ExperimentKind for CatenoidSpectrum {
         against the smooth catenoid portion's Sturm–Liouville spectrum (Lemma 150), thesis §6.2, §6.5";
     fn tables() -> Vec<TableDoc> {
         vec![
-            TableDoc::new(
+            spectrum_options::certified(TableDoc::new(
                 "spectrum",
                 &[
-                    ("count_certified", "", "whether the row's position is certified by inertia counts"),
                     ("mode", "", "rank among the normal eigenvalues, from 0"),
                     ("h", "", "angular mesh size 2π / meridians"),
                     ("index", "", "position in the whole computed spectrum"),
@@ -118,18 +117,10 @@ impl ExperimentKind for CatenoidSpectrum {
                     ("normal_fraction", "", "normal share of the eigenvector"),
                     ("order", "", "observed convergence order against the coarser mesh (if computed)"),
                 ],
-            ),
-            TableDoc::new(
+            )),
+            spectrum_options::certified(TableDoc::new(
                 "summary",
                 &[
-                    (
-                        "index_certified",
-                        "",
-                        "whether the index count is certified by inertia (certified solver, index_only)",
-                    ),
-                    ("below_window", "", "certified count of eigenvalues below the computed window"),
-                    ("window_count", "", "certified count of eigenvalues in the computed window"),
-                    ("count_certified", "", "whether both window counts are certified by inertia"),
                     ("interior_vertices", "", "interior vertices"),
                     ("dim", "", "dimension of the operator"),
                     ("computed", "", "eigenpairs computed"),
@@ -141,7 +132,7 @@ impl ExperimentKind for CatenoidSpectrum {
                     ("height_over_critical", "", "height / height of the critical catenoid (Y·tanh Y = 1)"),
                     ("seconds", "s", "wall time of the point"),
                 ],
-            ),
+            )),
             TableDoc::new(
                 "lambda0",
                 &[

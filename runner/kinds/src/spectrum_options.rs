@@ -13,7 +13,7 @@ use geom::spectra::{compute_spectrum, index_of, ComputedSpectrum, JacobiPencil, 
 use geom::Surface;
 
 use polycmc_engine::choice;
-use polycmc_engine::kind::{KindError, Row};
+use polycmc_engine::kind::{ColumnDoc, KindError, Row, TableDoc};
 
 /// A normal eigenvalue: (index in the computed spectrum, λ, normal fraction).
 pub type NormalEigenvalue = (usize, f64, f64);
@@ -204,4 +204,21 @@ pub fn certify_position(row: Row, run: &SpectrumRun) -> Row {
         Some((_, _, certified)) => row.bool("count_certified", certified),
         None => row,
     }
+}
+
+/// Adds the inertia-count columns that certified points write (see [`run_summary_row`]) to a
+/// spectrum kind's `spectrum` or `summary` table declaration.
+pub fn certified(mut table: TableDoc) -> TableDoc {
+    let extra: &[(&'static str, &'static str)] = if table.name == "summary" {
+        &[
+            ("index_certified", "whether the index count is certified by inertia (certified solver, index_only)"),
+            ("below_window", "certified count of eigenvalues below the computed window"),
+            ("window_count", "certified count of eigenvalues in the computed window"),
+            ("count_certified", "whether both window counts are certified by inertia"),
+        ]
+    } else {
+        &[("count_certified", "whether the row's position is certified by inertia counts")]
+    };
+    table.columns.extend(extra.iter().map(|&(name, doc)| ColumnDoc { name, unit: "", doc }));
+    table
 }

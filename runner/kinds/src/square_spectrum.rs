@@ -94,10 +94,9 @@ impl ExperimentKind for SquareSpectrum {
         pattern against m²π²/x0² + n²π²/y0², with normal fractions and observed orders (thesis §6.2, §6.5)";
     fn tables() -> Vec<TableDoc> {
         vec![
-            TableDoc::new(
+            spectrum_options::certified(TableDoc::new(
                 "spectrum",
                 &[
-                    ("count_certified", "", "whether the row's position is certified by inertia counts"),
                     ("mode", "", "rank among the normal eigenvalues, from 0"),
                     ("h", "length", "mesh size x0 / n"),
                     ("index", "", "position in the whole computed spectrum"),
@@ -109,18 +108,10 @@ impl ExperimentKind for SquareSpectrum {
                     ("normal_fraction", "", "share of the eigenvector's S-norm in the normal direction"),
                     ("order", "", "observed convergence order against the grid with ⌊n/2⌋ (if computed)"),
                 ],
-            ),
-            TableDoc::new(
+            )),
+            spectrum_options::certified(TableDoc::new(
                 "summary",
                 &[
-                    (
-                        "index_certified",
-                        "",
-                        "whether the index count is certified by inertia (certified solver, index_only)",
-                    ),
-                    ("below_window", "", "certified count of eigenvalues below the computed window"),
-                    ("window_count", "", "certified count of eigenvalues in the computed window"),
-                    ("count_certified", "", "whether both window counts are certified by inertia"),
                     ("interior_vertices", "", "interior vertices of the grid"),
                     ("dim", "", "dimension of the operator"),
                     ("computed", "", "eigenpairs computed"),
@@ -130,7 +121,7 @@ impl ExperimentKind for SquareSpectrum {
                     ("index", "", "negative normal eigenvalues (the index)"),
                     ("seconds", "s", "wall time of the point"),
                 ],
-            ),
+            )),
             TableDoc::new(
                 "full_spectrum",
                 &[

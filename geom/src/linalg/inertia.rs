@@ -213,23 +213,8 @@ impl SymmetricPencil {
         }
         let vals = self.shifted_values(sigma);
         let a = SparseColMatRef::new(self.pattern(), &vals);
-        let mut values = vec![0.0; self.symbolic.len_val()];
-        let par = Par::Seq;
-        let params = Default::default();
-        let mut buf = MemBuffer::new(self.symbolic.factorize_numeric_llt_scratch::<f64>(par, params));
-        let ok = self
-            .symbolic
-            .factorize_numeric_llt(
-                &mut values,
-                a,
-                Side::Lower,
-                Default::default(),
-                par,
-                MemStack::new(&mut buf),
-                params,
-            )
-            .is_ok();
-        Ok(ok.then(|| ShiftedLblt { pencil: self, sigma, values, pivots: None }))
+        let values = super::sparse::numeric_llt(&self.symbolic, a);
+        Ok(values.map(|values| ShiftedLblt { pencil: self, sigma, values, pivots: None }))
     }
 
     /// Like [`SymmetricPencil::count_below`], trying LLᵀ first (see the module doc's SPD shortcut).

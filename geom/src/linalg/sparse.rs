@@ -9,6 +9,29 @@ use faer::{Conj, MatMut, Par, Side};
 use super::Triplet;
 use crate::error::{GeomError, Result};
 
+/// The numeric LLᵀ factor values of `a` (lower triangle read) on `symbolic`'s structure, one
+/// thread; `None` if `a` is not positive definite.
+pub(crate) fn numeric_llt(
+    symbolic: &SymbolicCholesky<usize>,
+    a: faer::sparse::SparseColMatRef<'_, usize, f64>,
+) -> Option<Vec<f64>> {
+    let mut values = vec![0.0; symbolic.len_val()];
+    let par = Par::Seq;
+    let mut buf = MemBuffer::new(symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()));
+    let ok = symbolic
+        .factorize_numeric_llt(
+            &mut values,
+            a,
+            Side::Lower,
+            Default::default(),
+            par,
+            MemStack::new(&mut buf),
+            Default::default(),
+        )
+        .is_ok();
+    ok.then_some(values)
+}
+
 /// A square sparse matrix in compressed sparse column form.
 #[derive(Debug, Clone)]
 pub struct SparseMatrix {
@@ -157,20 +180,8 @@ impl SparseCholesky {
         let m = a.faer().as_ref();
         let symbolic = factorize_symbolic_cholesky(m.symbolic(), Side::Lower, Default::default(), Default::default())
             .map_err(|e| GeomError::LinearAlgebra(format!("symbolic Cholesky: {e:?}")))?;
-        let mut values = vec![0.0; symbolic.len_val()];
-        let par = Par::Seq;
-        let mut buf = MemBuffer::new(symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()));
-        symbolic
-            .factorize_numeric_llt(
-                &mut values,
-                m,
-                Side::Lower,
-                Default::default(),
-                par,
-                MemStack::new(&mut buf),
-                Default::default(),
-            )
-            .map_err(|e| GeomError::LinearAlgebra(format!("matrix is not positive definite: {e:?}")))?;
+        let values = numeric_llt(&symbolic, m)
+            .ok_or_else(|| GeomError::LinearAlgebra("matrix is not positive definite".into()))?;
         Ok(SparseCholesky { symbolic, values, n: a.dim() })
     }
 

@@ -206,7 +206,7 @@ fn random_sweep(rng: &mut Rng) -> (toml::Table, toml::Table) {
             }
             2 => {
                 let args = vec![f(rng), f(rng), i(rng)];
-                generator(*rng.pick(&["linspace", "geomspace"]), args)
+                generator(rng.pick::<&str>(&["linspace", "geomspace"]), args)
             }
             _ => {
                 let args = (0..rng.below(4)).map(|_| f(rng)).collect();

@@ -128,10 +128,14 @@ pub fn finalize(exp: &Experiment, out: &Path, outputs: &[(usize, PointOutput)]) 
 /// Columns that time the computation instead of describing its result.
 pub const TIMING_COLUMNS: [&str; 1] = ["seconds"];
 
+/// Name of the table (and CSV) the timing columns move to; never compared with a baseline.
+pub const TIMINGS_TABLE: &str = "timings";
+
 /// Moves the timing columns out of the result tables (which must be byte-identical for any
 /// thread count and run) into one `timings` table: `table, point, <column>` per timed row.
 pub fn split_timings(mut tables: Vec<Table>) -> (Vec<Table>, Option<Table>) {
-    let mut timings = Table { name: "timings".into(), columns: vec!["table".into(), "point".into()], rows: Vec::new() };
+    let mut timings =
+        Table { name: TIMINGS_TABLE.into(), columns: vec!["table".into(), "point".into()], rows: Vec::new() };
     for t in &mut tables {
         for name in TIMING_COLUMNS {
             let Some(c) = t.column(name) else { continue };

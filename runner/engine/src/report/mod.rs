@@ -250,7 +250,7 @@ fn baseline_section(e: &Experiment, dirs: &Dirs, tables: &[Table]) -> String {
         "<p>No baseline (<code>polycmc bless</code> writes one).</p>".to_string()
     } else {
         // Timings are wall time, never part of a baseline (see `app::split_timings`).
-        let compared: Vec<Table> = tables.iter().filter(|t| t.name != "timings").cloned().collect();
+        let compared: Vec<Table> = tables.iter().filter(|t| t.name != crate::app::TIMINGS_TABLE).cloned().collect();
         let diffs = baseline::compare(&compared, &dir, &e.raw.checks);
         if diffs.is_empty() {
             format!(

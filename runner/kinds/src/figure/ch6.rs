@@ -1,6 +1,5 @@
-//! `figure`: the thesis' eigenvector figures of §6.5 as images named after the thesis
-//! (`fig-6.4.png`, `fig-6.5.png`, `fig-6.6.png`), with a `panels` table of the data each panel
-//! shows so the picture can be checked against the thesis' numbers:
+//! Figures 6.4–6.6: the thesis' eigenvector figures of §6.5, with a `panels` table of the data
+//! each panel shows so the picture can be checked against the thesis' numbers:
 //!
 //! - 6.4: the six lowest positive eigenvectors of S⁻¹Q (Def. 159) on the n = 15 square (ll_ur
 //!   diagonals), as scalar fields φ = ⟨v, N⟩ drawn on the graph of φ; `overlap` = |Pφ|/|φ| with P
@@ -22,103 +21,20 @@ use geom::spectra::{catenoid_eigenvalues, normal_fraction, rectangle_eigenvalues
 use geom::surfaces::{discrete_catenoid, rectangle_grid, DiagonalPattern, DiscreteCatenoidParams};
 use geom::Surface;
 
+use super::{options, render_mesh, Figure, FigureParams, BACKGROUND, SURFACE};
 use crate::spectrum_export::{eigenpairs, normal_component, normal_pairs, normalized, vertex_field};
-use polycmc_engine::kind::{in_range, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc};
+use polycmc_engine::kind::{KindError, PointOutput, Row};
 use polycmc_engine::render::{
-    compose, draw_scene, Arrows, ColourMap, Image, Mesh, Panel, RenderOptions, ScalarField, Scene, Values, View,
-    Wireframe,
+    compose, draw_scene, Arrows, ColourMap, Image, Mesh, Panel, ScalarField, Scene, Values, View, Wireframe,
 };
-use polycmc_engine::{choice, params};
 
-choice! {
-    /// Which thesis figure to draw.
-    pub enum Figure {
-        /// Six first positive eigenvectors of the n = 15 square.
-        Fig6_4 = "6.4",
-        /// Catenoid λ₀ eigenvector beside the smooth Jacobi field.
-        Fig6_5 = "6.5",
-        /// Tangential and normal catenoid eigenvectors, projected.
-        Fig6_6 = "6.6",
+/// Draws figure 6.4, 6.5 or 6.6.
+pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    match p.figure {
+        Figure::Fig6_4 => square_modes(p, out),
+        Figure::Fig6_5 => catenoid_lambda0(p, out),
+        _ => catenoid_tangential(p, out),
     }
-}
-
-params! {
-    /// Parameters of the `figure` kind.
-    pub struct FigureParams {
-        /// Thesis figure number: 6.4, 6.5 or 6.6.
-        figure: Figure,
-        /// Panel width and height in pixels.
-        size: u32 = 320,
-        /// Squares per side of the square (6.4).
-        n: usize = 15,
-        /// Catenoid meridians (6.5, 6.6).
-        meridians: usize = 14,
-        /// Catenoid rings including the two boundary rings (6.5, 6.6).
-        rings: usize = 11,
-        /// Catenoid boundary rings at z = ±height (6.5, 6.6).
-        height: f64 = 1.91,
-    }
-}
-
-/// The figure kind.
-pub struct FigureKind;
-
-const BACKGROUND: [u8; 4] = [255, 255, 255, 255];
-const SURFACE: [f32; 3] = [0.78, 0.8, 0.84];
-
-impl ExperimentKind for FigureKind {
-    type Params = FigureParams;
-    const NAME: &'static str = "figure";
-    const DOC: &'static str = "The thesis' eigenvector figures 6.4–6.6 as PNG images named after the thesis, with the \
-        eigenvalues, normal fractions and smooth overlaps each panel shows (thesis §6.5)";
-
-    fn tables() -> Vec<TableDoc> {
-        vec![TableDoc::new(
-            "panels",
-            &[
-                ("panel", "", "panel of the figure"),
-                ("index", "", "position of the eigenvalue in the whole spectrum"),
-                ("lambda", "", "eigenvalue shown"),
-                ("thesis", "", "the value the thesis prints (empty if none)"),
-                ("smooth", "", "smooth reference eigenvalue"),
-                ("normal_fraction", "", "normal share of the eigenvector"),
-                ("overlap", "", "overlap with the smooth eigenspace"),
-                ("arrows_normal_fraction", "", "normal share of the drawn arrows"),
-                ("boundary_residual", "", "boundary-condition residual of the smooth field"),
-                ("row", "", "row of the figure"),
-            ],
-        )]
-    }
-
-    fn validate(p: &FigureParams) -> Result<(), Rejection> {
-        in_range("size", p.size, 64..=2048)?;
-        in_range("n", p.n, 4..=40)?;
-        in_range("meridians", p.meridians, 3..=64)?;
-        in_range("rings", p.rings, 3..=64)?;
-        if !(p.height > 0.0 && p.height.is_finite()) {
-            return Err(Rejection::new("height", "must be finite and > 0"));
-        }
-        Ok(())
-    }
-
-    fn run(p: &FigureParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
-        let mut out = PointOutput::default();
-        let image = match p.figure {
-            Figure::Fig6_4 => square_modes(p, &mut out)?,
-            Figure::Fig6_5 => catenoid_lambda0(p, &mut out)?,
-            Figure::Fig6_6 => catenoid_tangential(p, &mut out)?,
-        };
-        out.artefact(image.into_png(&format!("fig-{}", p.figure)));
-        Ok(out)
-    }
-}
-
-fn options(p: &FigureParams) -> RenderOptions {
-    RenderOptions { width: p.size, height: p.size, background: BACKGROUND, ..RenderOptions::default() }
-}
-
-fn render_mesh(s: &Surface) -> Mesh {
-    Mesh::new(s.positions.clone(), s.mesh.faces().to_vec())
 }
 
 /// Thesis' λ₃₉₂ … λ₃₉₇ of the n = 15 square (§6.5).

@@ -4,8 +4,8 @@
 //! lookups all fit — with flat or two-sided Lambert shading, into an RGBA8 buffer that becomes an
 //! [`Artefact::Png`]. Supersampling (k × k samples per pixel) smooths edges.
 //!
-//! On top of it, figures: [`Scene`] (a [`Mesh`] with a [`ScalarField`], [`Arrows`] and a
-//! [`Wireframe`]), [`multi_view`] / [`compose`] (several captioned views, a title and a
+//! On top of it, figures: [`Scene`] (a [`Mesh`] with a [`ScalarField`], [`Arrows`], a
+//! [`Wireframe`] and [`Polyline`]s), [`multi_view`] / [`compose`] (several captioned views, a title and a
 //! [`colour_bar`] in one image), symmetry copies ([`Mesh::replicate`], [`generate_group`]) and
 //! non-conforming surfaces ([`Mesh::crouzeix_raviart`]). Text uses the embedded DejaVu Sans.
 //! Everything is single-threaded f64/f32 arithmetic in a fixed order: the same input gives the
@@ -28,7 +28,7 @@ pub use figure::{compose, multi_view, Panel, View};
 pub use image::{rgba8, Image};
 pub use mesh::{generate_group, reflection, replicate_values, replicate_vectors, Mesh, SymmetryError};
 pub use rasterizer::{render, Camera, Canvas, RenderOptions, Shading};
-pub use scene::{draw_scene, Scene, Wireframe};
+pub use scene::{draw_scene, Polyline, Scene, Wireframe};
 pub use text::{draw_text, text_mask, TextMask};
 
 use crate::kind::Artefact;

@@ -1,5 +1,6 @@
 //! One view of a surface: the mesh coloured by a base colour or a scalar field, then the
-//! wireframe and the arrow glyphs drawn over it with the z-buffer (see [`super::rasterizer`]).
+//! wireframe, the curves (geodesics, contours, flow lines) and the arrow glyphs drawn over it with
+//! the z-buffer (see [`super::rasterizer`]).
 
 use glam::DVec3;
 
@@ -28,6 +29,34 @@ impl Default for Wireframe {
     }
 }
 
+/// A polyline in space (a geodesic, a contour, a flow line), drawn over the surface with the
+/// z-buffer: hidden where the surface is in front of it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Polyline {
+    /// Its points, in order.
+    pub points: Vec<DVec3>,
+    /// Line colour.
+    pub colour: [f32; 3],
+    /// Width in output pixels.
+    pub width: f64,
+    /// Whether the last point connects back to the first.
+    pub closed: bool,
+}
+
+impl Polyline {
+    /// An open polyline through `points`, 2 px wide.
+    pub fn new(points: Vec<DVec3>, colour: [f32; 3]) -> Polyline {
+        Polyline { points, colour, width: 2.0, closed: false }
+    }
+
+    /// Its segments, the closing one included when `closed`.
+    fn segments(&self) -> impl Iterator<Item = (DVec3, DVec3)> + '_ {
+        let n = self.points.len();
+        let count = if self.closed && n > 2 { n } else { n.saturating_sub(1) };
+        (0..count).map(move |i| (self.points[i], self.points[(i + 1) % n]))
+    }
+}
+
 /// What to draw.
 #[derive(Debug, Clone, Copy)]
 pub struct Scene<'a> {
@@ -41,12 +70,14 @@ pub struct Scene<'a> {
     pub arrows: Option<&'a Arrows>,
     /// Edge outlines.
     pub wireframe: Option<Wireframe>,
+    /// Curves drawn over the surface.
+    pub curves: &'a [Polyline],
 }
 
 impl<'a> Scene<'a> {
     /// A light grey surface with nothing on it.
     pub fn new(mesh: &'a Mesh) -> Scene<'a> {
-        Scene { mesh, colour: [0.82, 0.84, 0.88], scalar: None, arrows: None, wireframe: None }
+        Scene { mesh, colour: [0.82, 0.84, 0.88], scalar: None, arrows: None, wireframe: None, curves: &[] }
     }
     /// With a scalar field.
     pub fn scalar(mut self, s: &'a ScalarField) -> Self {
@@ -63,6 +94,11 @@ impl<'a> Scene<'a> {
         self.wireframe = Some(w);
         self
     }
+    /// With curves over the surface.
+    pub fn curves(mut self, curves: &'a [Polyline]) -> Self {
+        self.curves = curves;
+        self
+    }
 }
 
 /// Renders `scene` through `camera`.
@@ -76,6 +112,11 @@ pub fn draw_scene(scene: &Scene, camera: &Camera, opts: &RenderOptions) -> Image
     if let Some(w) = scene.wireframe {
         for [i, j] in mesh.edges() {
             c.segment(mesh.positions[i], mesh.positions[j], w.colour, w.width, LINE_BIAS);
+        }
+    }
+    for curve in scene.curves {
+        for (a, b) in curve.segments() {
+            c.segment(a, b, curve.colour, curve.width, LINE_BIAS);
         }
     }
     if let Some(a) = scene.arrows {

@@ -146,6 +146,24 @@ fn wireframe_draws_the_edges() {
     assert!(is(img.pixel(45, 32), Scene::new(&m).colour), "off the edges");
 }
 
+/// A polyline around the square's centre at half its size, from the top-left corner clockwise: at
+/// focal 32 px and distance 1 its bottom side y = −0.5 is pixel row 48 and its closing segment
+/// (the left side x = −0.5) column 16; the centre keeps the surface colour.
+#[test]
+fn polylines_are_drawn_closed_over_the_surface() {
+    let m = square_mesh();
+    let cam = Camera { eye: DVec3::new(0.0, 0.0, 1.0), target: DVec3::ZERO, up: DVec3::Y, fov_deg: 90.0 };
+    let square = [(-0.5, 0.5), (0.5, 0.5), (0.5, -0.5), (-0.5, -0.5)];
+    let mut curve = Polyline::new(square.iter().map(|&(x, y)| DVec3::new(x, y, 0.0)).collect(), [1.0, 0.0, 0.0]);
+    let open = draw_scene(&Scene::new(&m).curves(std::slice::from_ref(&curve)), &cam, &flat(64, 64));
+    assert!(is(open.pixel(32, 48), [1.0, 0.0, 0.0]), "bottom side");
+    assert!(!is(open.pixel(16, 32), [1.0, 0.0, 0.0]), "open: no closing segment");
+    curve.closed = true;
+    let closed = draw_scene(&Scene::new(&m).curves(std::slice::from_ref(&curve)), &cam, &flat(64, 64));
+    assert!(is(closed.pixel(16, 32), [1.0, 0.0, 0.0]), "closed: left side");
+    assert!(is(closed.pixel(32, 32), Scene::new(&m).colour), "centre untouched");
+}
+
 #[test]
 fn range_labels_are_compact() {
     assert_eq!(range_label(3.5), "3.5");

@@ -234,6 +234,19 @@ fn shards_merge_into_the_unsharded_tables() {
         read_text(full.join("ci_topology/topology.csv")).unwrap(),
         read_text(merged.join("ci_topology/topology.csv")).unwrap()
     );
+    // points.csv and manifest.json as after an unsharded run (status `cached`: loaded, not computed).
+    let points = |dir: &std::path::Path| read_text(dir.join("ci_topology/points.csv")).unwrap();
+    let (full_points, merged_points) = (points(&full), points(&merged));
+    assert_eq!(full_points.replace(",ok,", ",cached,"), merged_points);
+    assert_eq!(merged_points.lines().count(), full_points.lines().count());
+    let manifest: serde_json::Value =
+        serde_json::from_str(&read_text(merged.join("ci_topology/manifest.json")).unwrap()).unwrap();
+    assert_eq!(manifest["points"].as_array().unwrap().len(), full_points.lines().count() - 1);
+    let report = polycmc(&["report", f, "--out", merged.to_str().unwrap()]);
+    assert!(report.status.success(), "{}", report.stderr_text());
+    let html = read_text(merged.join("ci_topology/index.html")).unwrap();
+    let folder = merged_points.lines().nth(1).unwrap().split(',').nth(2).unwrap();
+    assert!(html.contains(folder), "the report after a merge lists the points' folders");
     let bad = polycmc(&["run", f, "--shard", "3/3"]);
     assert_eq!(bad.status.code(), Some(1));
 }

@@ -238,14 +238,26 @@ pub fn bless(exp: &Experiment, dirs: &Dirs, outcome: &Outcome) -> Result<PathBuf
 pub fn merge(exp: &Experiment, dirs: &Dirs, from: &[PathBuf]) -> Result<Outcome> {
     let out = dirs.out_dir(exp);
     let _lock = exec::lock::acquire(&out, false)?;
+    let started = manifest::now_rfc3339();
     let mut outputs = Vec::new();
+    let mut statuses = Vec::new();
     let mut missing = Vec::new();
     for p in &exp.points {
         let key = cache::point_key(exp, p);
         let found =
             cache::load(&out, &key).or_else(|| from.iter().find_map(|d| import(&d.join(&exp.name), &out, &key)));
         match found {
-            Some(rec) => outputs.push((p.index, rec.output())),
+            Some(rec) => {
+                outputs.push((p.index, rec.output()));
+                statuses.push(exec::PointStatus {
+                    index: p.index,
+                    id: rec.point_id.clone(),
+                    key,
+                    status: exec::PointOutcome::Cached,
+                    message: None,
+                    seconds: rec.seconds,
+                });
+            }
             None => missing.push(p.index),
         }
     }
@@ -260,7 +272,14 @@ pub fn merge(exp: &Experiment, dirs: &Dirs, from: &[PathBuf]) -> Result<Outcome>
             failures
         )));
     }
-    finalize(exp, &out, &outputs)
+    // The merged directory reads like an unsharded run's: manifest.json (points loaded from the
+    // shards' records, hence `cached`) and points.csv, so `report` works after a sharded run.
+    let opts = RunOptions { jobs: 1, force: false, shard: None, quiet: true };
+    write_manifest(exp, &out.join("manifest.json"), &statuses, &opts, &started)?;
+    crate::output::points::write_points_csv(exp, &out, &statuses)?;
+    let mut outcome = finalize(exp, &out, &outputs)?;
+    outcome.statuses = statuses;
+    Ok(outcome)
 }
 
 /// Copies a record and its artefacts from a shard's output directory into `out`.

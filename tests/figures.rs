@@ -227,8 +227,46 @@ fn spectrum_exports_satisfy_the_eigenproblem() {
             for (k, &v) in interior.iter().enumerate() {
                 assert_eq!(verts[v as usize][phi], vecs[0][3 * k + 2], "normal of the flat square is e_z");
             }
+            ply_reads_back_as_a_user_mesh(&sb, &dir.join("mesh.ply"), &lambda);
         }
     }
+}
+
+/// The exported binary PLY (with its per-vertex fields) as a user's mesh: `topology` finds the
+/// square's disk (χ = 1, one boundary component) and `mesh_spectrum` (normal operator, H = 0
+/// given, boundary fixed) the exported eigenvalues again. On a flat surface the full operator's
+/// normal block is the normal operator exactly, so they agree to the solvers' accuracy (1e-9).
+fn ply_reads_back_as_a_user_mesh(sb: &Sandbox, ply: &std::path::Path, lambda: &[f64]) {
+    use common::{polycmc, OutputText};
+    let path = ply.to_str().unwrap();
+    let toml = format!(
+        "name = \"user_ply\"\nkind = \"mesh_spectrum\"\n[params]\nmesh = \"{path}\"\ncurvature = \"given\"\n\
+         operator = \"normal\"\nmodes = 3\n"
+    );
+    let topo =
+        format!("name = \"user_ply_topology\"\nkind = \"topology\"\n[params]\nsurface = \"obj\"\npath = \"{path}\"\n");
+    let out = sb.path("out");
+    for (name, text) in [("user_ply", toml), ("user_ply_topology", topo)] {
+        let file = sb.write(&format!("{name}.toml"), &text);
+        let run = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
+        assert!(run.status.success(), "{name}: {}", run.stderr_text());
+    }
+    let spectrum = std::fs::read_to_string(out.join("user_ply/spectrum.csv")).unwrap();
+    let read: Vec<f64> = csv_column(&spectrum, "lambda").iter().map(|v| v.parse().unwrap()).collect();
+    assert_eq!(read.len(), 3);
+    for (a, b) in read.iter().zip(lambda) {
+        assert!((a - b).abs() < 1e-9 * b.abs().max(1.0), "PLY input λ = {a}, exported λ = {b}");
+    }
+    let topology = std::fs::read_to_string(out.join("user_ply_topology/topology.csv")).unwrap();
+    assert_eq!(csv_column(&topology, "chi"), ["1"]);
+    assert_eq!(csv_column(&topology, "boundary_components"), ["1"]);
+}
+
+/// The cells of column `name` of a CSV table (no quoted commas in these tables).
+fn csv_column(csv: &str, name: &str) -> Vec<String> {
+    let mut lines = csv.lines();
+    let at = lines.next().unwrap().split(',').position(|c| c == name).unwrap_or_else(|| panic!("column {name}"));
+    lines.map(|l| l.split(',').nth(at).unwrap().to_string()).collect()
 }
 
 /// `experiments/ci/figures.toml`: the images named after the thesis exist, and the data of each

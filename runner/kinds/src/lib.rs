@@ -12,6 +12,7 @@ pub mod geodesics;
 pub mod harmonic_conjugate;
 pub mod hierarchy;
 pub mod hodge;
+pub mod mesh_input;
 pub mod mesh_spectrum;
 pub mod octo_period;
 pub mod sleep;

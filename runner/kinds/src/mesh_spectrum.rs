@@ -1,5 +1,5 @@
 //! `mesh_spectrum`: the index and lowest eigenvalues of the Jacobi operator of a surface the user
-//! brings as an OBJ file (thesis Def. 157/159, §6.5). The boundary vertices are fixed (the
+//! brings as an OBJ or PLY file (thesis Def. 157/159, §6.5). The boundary vertices are fixed (the
 //! permissible variations of Def. 90 vanish there); H is given or fitted (Def. 113, least squares
 //! over the interior vertices). The mesh must be a triangulated 2-manifold, which
 //! [`geom::io::parse_obj`] checks, with at least one interior vertex.
@@ -37,7 +37,7 @@ choice! {
 params! {
     /// Parameters of the `mesh_spectrum` kind.
     pub struct MeshSpectrumParams {
-        /// Path of the OBJ file (relative to the experiment file).
+        /// Path of the OBJ or PLY file (relative to the experiment file).
         mesh: String = String::new(),
         /// given (use `mean_curvature`) or fit (Def. 113 least squares).
         curvature: CurvatureSource = CurvatureSource::Given,
@@ -72,7 +72,7 @@ impl ExperimentKind for MeshSpectrum {
     type Params = MeshSpectrumParams;
     const NAME: &'static str = "mesh_spectrum";
     const DOC: &'static str = "Certified index and lowest eigenvalues (with normal fractions) of the Jacobi \
-        operator of an OBJ mesh with fixed boundary, H given or fitted (Def. 113), and its minimality \
+        operator of an OBJ or PLY mesh with fixed boundary, H given or fitted (Def. 113), and its minimality \
         residual |∇area − H∇vol| (thesis Def. 157/159, §6.5)";
 
     fn tables() -> Vec<TableDoc> {
@@ -111,7 +111,8 @@ impl ExperimentKind for MeshSpectrum {
     }
 
     fn validate(p: &MeshSpectrumParams) -> Result<(), Rejection> {
-        require(!p.mesh.is_empty(), "mesh", "needs the path of an OBJ file")?;
+        require(!p.mesh.is_empty(), "mesh", "needs the path of an OBJ or PLY file")?;
+        crate::mesh_input::MeshFormat::of(&p.mesh).map_err(|why| Rejection::new("mesh", why))?;
         require(p.mean_curvature.is_finite(), "mean_curvature", "must be finite")?;
         require(p.epsilon >= 0.0 && p.epsilon.is_finite(), "epsilon", "must be finite and ≥ 0")?;
         in_range("modes", p.modes, 1..=200)
@@ -123,8 +124,7 @@ impl ExperimentKind for MeshSpectrum {
 
     fn run(p: &MeshSpectrumParams, ctx: &PointContext) -> Result<PointOutput, KindError> {
         let start = Instant::now();
-        let surface =
-            geom::io::parse_obj(ctx.input_text(&p.mesh)?).map_err(|e| KindError(format!("OBJ `{}`: {e}", p.mesh)))?;
+        let surface = crate::mesh_input::read_surface(ctx, &p.mesh)?;
         let fit = CmcFit::of(&surface)?;
         let h = match p.curvature {
             CurvatureSource::Given => p.mean_curvature,

@@ -1,4 +1,4 @@
-//! `topology`: combinatorial and curvature invariants of generated surfaces and OBJ files
+//! `topology`: combinatorial and curvature invariants of generated surfaces and mesh files (OBJ, PLY)
 //! (thesis §1.2 eqs. 1.1–1.4, Def. 19, Thm 20, and Thm 42 with the boundary as the curve).
 
 use geom::geometry::{GaussBonnet, IntrinsicGeometry};
@@ -10,13 +10,13 @@ use polycmc_engine::params;
 
 use crate::surfaces::NamedSurface;
 
-/// The surface of a `topology` point: a named surface or the OBJ file at `path`. In TOML a
+/// The surface of a `topology` point: a named surface or the mesh file (OBJ or PLY) at `path`. In TOML a
 /// string, `"obj"` or a [`NamedSurface`] name.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum TopologySurface {
     /// A surface of the registry.
     Named(NamedSurface),
-    /// The OBJ file at `path`.
+    /// The mesh file at `path` (`.obj` or `.ply`).
     Obj,
 }
 
@@ -55,7 +55,8 @@ impl<'de> serde::Deserialize<'de> for TopologySurface {
 params! {
     /// Parameters of the `topology` kind.
     pub struct TopologyParams {
-        /// Surface: a named surface (see the table at the end of `polycmc list`) or `obj`.
+        /// Surface: a named surface (see the table at the end of `polycmc list`) or `obj` (the mesh
+        /// file at `path`, OBJ or PLY).
         surface: TopologySurface = TopologySurface::Named(NamedSurface::Torus2to1),
         /// Resolution n of the named surface (its sizes as functions of n: `polycmc list`). Ignored for obj.
         resolution: usize = 8,
@@ -101,8 +102,11 @@ impl ExperimentKind for Topology {
         require(
             p.surface != TopologySurface::Obj || !p.path.is_empty(),
             "path",
-            "surface = \"obj\" needs `path` to an OBJ file",
+            "surface = \"obj\" needs `path` to an OBJ or PLY file",
         )?;
+        if p.surface == TopologySurface::Obj {
+            crate::mesh_input::MeshFormat::of(&p.path).map_err(|why| Rejection::new("path", why))?;
+        }
         if let TopologySurface::Named(s) = p.surface {
             s.check(p.resolution)?;
         }
@@ -147,10 +151,7 @@ impl ExperimentKind for Topology {
 fn build_surface(p: &TopologyParams, ctx: &PointContext) -> Result<Surface, KindError> {
     match p.surface {
         TopologySurface::Named(s) => s.build(p.resolution),
-        TopologySurface::Obj => {
-            let text = ctx.input_text(&p.path)?;
-            geom::io::parse_obj(text).map_err(|e| KindError(format!("OBJ `{}`: {e}", p.path)))
-        }
+        TopologySurface::Obj => crate::mesh_input::read_surface(ctx, &p.path),
     }
 }
 

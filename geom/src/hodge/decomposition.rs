@@ -220,6 +220,30 @@ impl PiecewiseLinearSpace {
         Ok(x)
     }
 
+    /// Solves K x = rhs on the dofs not `fixed`, with x = 0 on the fixed ones (a Dirichlet
+    /// problem: no mean is removed). On a closed surface (nothing fixed) this is [`Self::minimize`].
+    pub(super) fn minimize_with_zeros(&self, rhs: &[f64], fixed: &[bool]) -> Result<Vec<f64>> {
+        if !fixed.contains(&true) {
+            return self.minimize(rhs);
+        }
+        let mut next = 0;
+        let reduced: Vec<Option<usize>> = fixed
+            .iter()
+            .map(|&f| {
+                (!f).then(|| {
+                    next += 1;
+                    next - 1
+                })
+            })
+            .collect();
+        let triplets: Vec<Triplet> =
+            self.stiffness.iter().filter_map(|&(i, j, w)| Some((reduced[i]?, reduced[j]?, w))).collect();
+        let lu = SparseLu::factor(&SparseMatrix::from_triplets(next, &triplets)?)?;
+        let mut r: Vec<f64> = rhs.iter().zip(&reduced).filter_map(|(&b, r)| r.map(|_| b)).collect();
+        lu.solve_in_place(&mut r);
+        Ok(reduced.iter().map(|ri| ri.map_or(0.0, |i| r[i])).collect())
+    }
+
     /// ∇x per face.
     pub(super) fn gradient(&self, mesh: &SurfaceMesh, positions: &[DVec3], x: &[f64]) -> FaceField {
         self.face_basis

@@ -10,12 +10,14 @@ mod critical_points;
 mod decomposition;
 mod differential;
 mod face_field;
+mod zero_boundary_decomposition;
 
 pub use conjugate_harmonic::{conjugate_harmonic, dirichlet_energy, harmonic_extension, Conjugate, FunctionSpace};
 pub use critical_points::{critical_points, CriticalKind, CriticalPoint};
 pub use decomposition::{hodge_decomposition, CoexactSpace, HodgeDecomposition};
 pub use differential::{divergence, divergence_at_edges, rotation, rotation_at_edges};
 pub use face_field::{cogradient, face_inner_product, gradient, tangential_part, FaceField};
+pub use zero_boundary_decomposition::hodge_decomposition_zero_boundary;
 
 #[cfg(test)]
 mod tests;

@@ -218,3 +218,39 @@ fn conjugate_harmonic_pairs_on_the_disk() {
     let v: Vec<f64> = pos.iter().map(|p| p.x * p.x).collect();
     assert!(conjugate_harmonic(m, pos, &v, FunctionSpace::Conforming).unwrap().residual > 1e-3);
 }
+
+/// §7.5.1 with zero boundary values: ξ = ∇f + J∇g + ∇h with f, g zero on the boundary and h
+/// discrete harmonic is recovered exactly (u = f, w = g, v = ∇h — ∇h is L²-orthogonal to ∇φ_p
+/// and J∇φ_p of every interior hat function), and for a random field the three parts are
+/// mutually L²-orthogonal with div_h v = rot_h v = 0 at interior vertices, to rounding.
+#[test]
+fn zero_boundary_decomposition_recovers_its_parts_and_is_orthogonal() {
+    let s = surfaces::rectangle_grid(2.0, 1.5, 12, 9, DiagonalPattern::Alternating).unwrap();
+    let (m, pos) = (&s.mesh, &s.positions);
+    let n = m.vertex_count();
+    let interior = |f: Vec<f64>| -> Vec<f64> {
+        f.iter().enumerate().map(|(v, &x)| if m.is_boundary_vertex(v) { 0.0 } else { x }).collect()
+    };
+    let (f, g) = (interior(random_function(n, 3)), interior(random_function(n, 4)));
+    let h = harmonic_extension(m, pos, |q| (3.0 * q.x).sin() + q.y * q.y).unwrap();
+    let (gf, jg, gh) = (gradient(m, pos, &f), cogradient(m, pos, &g), gradient(m, pos, &h));
+    let xi: Vec<DVec3> = (0..m.face_count()).map(|t| gf[t] + jg[t] + gh[t]).collect();
+    let d = hodge_decomposition_zero_boundary(m, pos, &xi).unwrap();
+    let diff = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    // Sparse LU on ~10² unknowns with O(1) data: rounding ~1e-13; bound 1e-10.
+    assert!(diff(&d.u, &f) < 1e-10 && diff(&d.w, &g) < 1e-10, "{} {}", diff(&d.u, &f), diff(&d.w, &g));
+    let dv = (0..m.face_count()).map(|t| (d.harmonic[t] - gh[t]).length()).fold(0.0, f64::max);
+    assert!(dv < 1e-10, "harmonic part off by {dv}");
+    let xi = random_field(&s, 9);
+    let d = hodge_decomposition_zero_boundary(m, pos, &xi).unwrap();
+    let ip = |a: &[DVec3], b: &[DVec3]| face_inner_product(m, pos, a, b);
+    let total = ip(&xi, &xi);
+    for (a, b) in [(&d.exact, &d.coexact), (&d.exact, &d.harmonic), (&d.coexact, &d.harmonic)] {
+        assert!(ip(a, b).abs() / total < 1e-12, "{}", ip(a, b) / total);
+    }
+    let interior_max =
+        |v: Vec<f64>| (0..n).filter(|&p| !m.is_boundary_vertex(p)).map(|p| v[p].abs()).fold(0.0, f64::max);
+    assert!(interior_max(divergence(m, pos, &d.harmonic)) < 1e-12);
+    assert!(interior_max(rotation(m, pos, &d.harmonic)) < 1e-12);
+    assert!((0..n).filter(|&p| m.is_boundary_vertex(p)).all(|p| d.u[p] == 0.0 && d.w[p] == 0.0));
+}

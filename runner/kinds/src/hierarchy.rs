@@ -153,8 +153,9 @@ impl ExperimentKind for Hierarchy {
     }
 }
 
+/// A key shape (radial graphs over the unit sphere).
 #[derive(Clone, Copy, PartialEq)]
-enum Shape {
+pub(crate) enum Shape {
     Sphere,
     Ellipsoid,
     Superellipsoid,
@@ -174,13 +175,13 @@ impl Shape {
 }
 
 /// Radial distance of a leaf's centroid from the shape.
-fn deviation(h: &TriangleHierarchy, n: usize, shape: Shape) -> f64 {
+pub(crate) fn deviation(h: &TriangleHierarchy, n: usize, shape: Shape) -> f64 {
     let c = h.vertices(n).iter().map(|&v| h.positions[v]).sum::<DVec3>() / 3.0;
     (shape.project(c) - c).length()
 }
 
 /// Icosahedron refined until every leaf (facing `camera`, if given) deviates less than `tol`.
-fn key_hierarchy(shape: Shape, camera: Option<DVec3>, tol: f64) -> Result<TriangleHierarchy, KindError> {
+pub(crate) fn key_hierarchy(shape: Shape, camera: Option<DVec3>, tol: f64) -> Result<TriangleHierarchy, KindError> {
     // Condition 178.2: every key uses the marking of the unit icosahedron, whatever its shape.
     let base = surfaces::icosahedron()?;
     let marking = TriangleHierarchy::from_surface(&base);
@@ -207,7 +208,7 @@ fn key_hierarchy(shape: Shape, camera: Option<DVec3>, tol: f64) -> Result<Triang
     }
 }
 
-fn area(h: &TriangleHierarchy) -> geom::Result<f64> {
+pub(crate) fn area(h: &TriangleHierarchy) -> geom::Result<f64> {
     let s = h.leaf_surface()?;
     Ok(IntrinsicGeometry::from_positions(&s.mesh, &s.positions)?.total_area())
 }

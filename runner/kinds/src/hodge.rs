@@ -241,7 +241,8 @@ fn mean_edge_length(s: &Surface) -> f64 {
         / m.edge_count() as f64
 }
 
-fn vertex_average(s: &Surface, w: &[f64]) -> Vec<f64> {
+/// Vertex values of an edge-midpoint function: the mean over the edges at each vertex.
+pub(crate) fn vertex_average(s: &Surface, w: &[f64]) -> Vec<f64> {
     let mut sum = vec![0.0; s.mesh.vertex_count()];
     let mut count = vec![0.0; s.mesh.vertex_count()];
     for (e, &we) in w.iter().enumerate() {

@@ -17,6 +17,7 @@ use polycmc_engine::render::{Mesh, RenderOptions};
 use polycmc_engine::{choice, params};
 
 mod ch6;
+mod ch7_8;
 
 choice! {
     /// Which thesis figure to draw.
@@ -31,6 +32,26 @@ choice! {
         /// Tangential and normal catenoid eigenvectors, projected.
         Fig6_6 = "6.6",
         // ── chapters 7–8 (ch7_8.rs) ──
+        /// Tangential part of a rotation of space on the pretzel, decomposed.
+        Fig7_1 = "7.1",
+        /// A source and two vortices, decomposed.
+        Fig7_2 = "7.2",
+        /// Incompressible flow around a cylinder, decomposed.
+        Fig7_3 = "7.3",
+        /// The index-3 singularity z³, decomposed.
+        Fig7_6 = "7.6",
+        /// Rivara bisection at the refinement edge; children inherit refinement edges.
+        Fig8_2 = "8.2",
+        /// Two Rivara steps give the vertices of a 4-1 split.
+        Fig8_3 = "8.3",
+        /// One step of Alg. 177 with marked triangles and refinement edges.
+        Fig8_4 = "8.4",
+        /// Vertex numbering of the children: refinement edge opposite vertex 1.
+        Fig8_5 = "8.5",
+        /// View-dependent keyframes of a sphere and their interpolation.
+        Fig8_9 = "8.9",
+        /// A view-dependent representation: coarse behind, fine in front.
+        Fig8_10 = "8.10",
     }
 }
 
@@ -53,6 +74,12 @@ params! {
         /// Catenoid boundary rings at z = ±height (6.5, 6.6).
         height: f64 = 1.91,
         // ── chapters 7–8 ──
+        /// Squares per side of [−1, 1]² (7.2), rings of the annulus / the unit disk (7.3, 7.6).
+        grid: usize = 16,
+        /// Squares per unit edge of the pretzel (7.1).
+        pretzel: usize = 2,
+        /// Refinement tolerance of the view-dependent hierarchies (8.9, 8.10).
+        tolerance: f64 = 0.01,
     }
 }
 
@@ -104,6 +131,11 @@ impl ExperimentKind for FigureKind {
         in_range("n", p.n, 4..=40)?;
         in_range("meridians", p.meridians, 3..=64)?;
         in_range("rings", p.rings, 3..=64)?;
+        in_range("grid", p.grid, 4..=128)?;
+        in_range("pretzel", p.pretzel, 1..=8)?;
+        if !(p.tolerance >= 1e-4 && p.tolerance < 1.0) {
+            return Err(Rejection::new("tolerance", "must be in [1e-4, 1)"));
+        }
         if !(p.height > 0.0 && p.height.is_finite()) {
             return Err(Rejection::new("height", "must be finite and > 0"));
         }
@@ -117,6 +149,9 @@ impl ExperimentKind for FigureKind {
             // ── chapters 4–5 ──
             Figure::Fig6_4 | Figure::Fig6_5 | Figure::Fig6_6 => ch6::draw(p, &mut out)?,
             // ── chapters 7–8 ──
+            Figure::Fig7_1 | Figure::Fig7_2 | Figure::Fig7_3 | Figure::Fig7_6 => ch7_8::draw(p, &mut out)?,
+            Figure::Fig8_2 | Figure::Fig8_3 | Figure::Fig8_4 | Figure::Fig8_5 => ch7_8::draw_rivara(p, &mut out)?,
+            Figure::Fig8_9 | Figure::Fig8_10 => ch7_8::draw_view_dependent(p, &mut out)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.figure)));
         Ok(out)

@@ -83,10 +83,10 @@ fn chapter_7_8_figures_show_their_data() {
     assert!(get("7.3", "rotation_free_fraction").0 < 1e-10);
     let h73 = get("7.3", "mesh_size").0;
     assert!(get("7.3", "vortex_top_error").0 <= h73 && get("7.3", "vortex_bottom_error").0 <= h73);
-    assert_eq!(get("7.6", "field_index").0, 3.0_f64.round());
+    assert!((get("7.6", "field_index").0 - 3.0).abs() < 1e-9, "winding number of z³");
     assert_eq!(get("8.2", "children_inherit_edges").0, 1.0);
     assert_eq!(get("8.2", "new_vertex_offset").0, 0.0);
-    assert_eq!(get("8.2", "child0_area_ratio").0, 0.5);
+    assert!((get("8.2", "child0_area_ratio").0 - 0.5).abs() < 1e-15, "bisection halves the area");
     assert_eq!(get("8.3", "vertices_after_two_steps"), (6.0, 6.0));
     assert_eq!(get("8.3", "vertex_set_offset").0, 0.0);
     assert_eq!(get("8.4", "conforming").0, 1.0);

@@ -8,7 +8,7 @@
 mod common;
 use common::{polycmc, OutputText, Sandbox};
 
-const FIGURES: [&str; 10] = ["7.1", "7.2", "7.3", "7.6", "8.2", "8.3", "8.4", "8.5", "8.9", "8.10"];
+const FIGURES: [&str; 11] = ["7.1", "7.2", "7.3", "7.6", "8.2", "8.3", "8.4", "8.5", "8.9", "8.10", "8.12"];
 
 /// experiments/ci/figures.toml with the sweep and the `[[expect]]` blocks of these figures only.
 fn restricted_file(sb: &Sandbox) -> std::path::PathBuf {
@@ -20,7 +20,7 @@ fn restricted_file(sb: &Sandbox) -> std::path::PathBuf {
     let list = FIGURES.map(|f| format!("\"{f}\"")).join(", ");
     let mut out = format!("{}figure = [{list}]{}", &head[..start], &head[end..]);
     let mine: Vec<&str> = blocks.filter(|b| FIGURES.iter().any(|f| b.contains(&format!("figure = \"{f}\"")))).collect();
-    assert!(mine.len() >= 60, "{} expectations of these figures", mine.len());
+    assert!(mine.len() >= 63, "{} expectations of these figures", mine.len());
     for b in mine {
         out.push_str("\n[[expect]]");
         out.push_str(b);
@@ -95,6 +95,8 @@ fn chapter_7_8_figures_show_their_data() {
     let (leaves, union) = get("8.9", "union_leaves");
     assert!(leaves == union && leaves > 500.0, "8.9: {leaves} leaves, union {union}");
     assert_eq!(get("8.10", "front_deviation_margin").0, 0.0);
+    assert_eq!(get("8.12", "union_leaves_defect").0, 0.0);
+    assert!(get("8.12", "key_area_defect").0 < 1e-12 && get("8.12", "edge_area_jump").0 < 1e-12);
     // Images: decode, size, drawn content (non-background pixels), colour bar on the ch. 7 ones.
     let again = run(&sb, "b");
     for (k, fig) in FIGURES.iter().enumerate() {

@@ -159,6 +159,10 @@ pub(crate) enum Shape {
     Sphere,
     Ellipsoid,
     Superellipsoid,
+    /// r = 1 + 0.25 (x⁴ + y⁴ + z⁴ − 3/5)·5/2: six bumps on the axes (a "star", Fig. 8.12).
+    Star,
+    /// r = 0.7 + 0.6 x² (unit direction): a "bone" along x (Fig. 8.12).
+    Bone,
 }
 
 impl Shape {
@@ -169,6 +173,8 @@ impl Shape {
             Shape::Sphere => 1.0,
             Shape::Ellipsoid => 1.0 / ((d.x / 1.5).powi(2) + d.y.powi(2) + (d.z / 0.6).powi(2)).sqrt(),
             Shape::Superellipsoid => (d.x.powi(4) + d.y.powi(4) + d.z.powi(4)).powf(-0.25),
+            Shape::Star => 1.0 + 0.625 * (d.x.powi(4) + d.y.powi(4) + d.z.powi(4) - 0.6),
+            Shape::Bone => 0.7 + 0.6 * d.x * d.x,
         };
         d * r
     }

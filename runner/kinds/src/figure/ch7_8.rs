@@ -660,11 +660,12 @@ fn label_corners(p: &FigureParams, h: &TriangleHierarchy, leaves: &[NodeId], img
 
 // ── chapter 8: view-dependent hierarchies (§8.4) ──
 
-/// Draws figure 8.9 or 8.10.
+/// Draws figure 8.9, 8.10 or 8.12.
 pub(super) fn draw_view_dependent(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
     match p.figure {
         Figure::Fig8_9 => sphere_keyframes(p, out),
-        _ => front_and_back(p, out),
+        Figure::Fig8_10 => front_and_back(p, out),
+        _ => two_parameter_family(p, out),
     }
 }
 
@@ -767,4 +768,66 @@ fn front_and_back(p: &FigureParams, out: &mut PointOutput) -> Result<Image, Kind
         leaf_panel(p, &h, &View::new(0.0, 15.0, ""), None, &[], "from the camera".into())?,
     ];
     Ok(compose(&panels, 2, Some("Fig. 8.10: view-dependent hierarchy"), None, BACKGROUND))
+}
+
+/// Figure 8.12: keys at the corners (ellipsoid, cushion = superellipsoid, star, bone) and the
+/// centre (sphere) of the parameter square, split into the four triangles (corner, next corner,
+/// centre); each key refined uniformly to `tolerance` (different combinatorics). The 3 × 3
+/// panels show H(b) = b₁H₁ + b₂H₂ + b₃H₃ (eq. 8.5) at the corners, edge midpoints and centre.
+fn two_parameter_family(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let shapes = [Shape::Ellipsoid, Shape::Superellipsoid, Shape::Star, Shape::Bone, Shape::Sphere];
+    let keys: Vec<TriangleHierarchy> =
+        shapes.iter().map(|&s| key_hierarchy(s, None, 2.0 * p.tolerance)).collect::<Result<_, _>>()?;
+    // Corners of the square, counter-clockwise from (0, 0); key 4 at (½, ½).
+    let corners = [[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+    // H at a domain point given as weights on the three keys of domain triangle t.
+    let at = |t: usize, b: [f64; 3]| -> Result<TriangleHierarchy, KindError> {
+        let refs = [&keys[t], &keys[(t + 1) % 4], &keys[4]];
+        Ok(interpolate(&refs, &b)?)
+    };
+    let view = View { distance: 3.0, ..View::new(-50.0, 25.0, "") };
+    let mut panels = Vec::new();
+    let mut worst_key: f64 = 0.0;
+    let mut worst_union: f64 = 0.0;
+    for j in (0..3).rev() {
+        for i in 0..3 {
+            let (x, y) = (i as f64 / 2.0, j as f64 / 2.0);
+            // The domain triangle holding (x, y) and its barycentric coordinates there.
+            let t = (0..4)
+                .find(|&t| barycentric(corners[t], corners[(t + 1) % 4], [x, y]).iter().all(|&b| b >= -1e-12))
+                .unwrap_or(0);
+            let b = barycentric(corners[t], corners[(t + 1) % 4], [x, y]);
+            let h = at(t, b)?;
+            let union: std::collections::BTreeSet<_> =
+                [&keys[t], &keys[(t + 1) % 4], &keys[4]].iter().flat_map(|k| topological_nodes(k)).collect();
+            worst_union =
+                worst_union.max((h.leaves().len() as f64 - ((union.len() + h.root_count()) / 2) as f64).abs());
+            if let Some(k) = b.iter().position(|&w| w == 1.0) {
+                let key = [t, (t + 1) % 4, 4][k];
+                worst_key = worst_key.max((area(&h)? - area(&keys[key])?).abs() / area(&keys[key])?);
+            }
+            panels.push(leaf_panel(p, &h, &view, None, &[], format!("({x}, {y}): {}", h.leaves().len()))?);
+        }
+    }
+    check(out, 0, "key_area_defect", worst_key, 0.0, "eq. 8.5: at a domain vertex H(b) is that vertex's key");
+    check(out, 0, "union_leaves_defect", worst_union, 0.0, "Thm 180: H(b) lives on the union of its three keys' trees");
+    // Continuity across the interior domain edge from corner 1 to the centre: the same point
+    // from both adjacent triangles gives the same surface (areas agree), although the two unions
+    // differ in combinatorics.
+    let left = at(0, [0.0, 0.5, 0.5])?;
+    let right = at(1, [0.5, 0.0, 0.5])?;
+    let jump = (area(&left)? - area(&right)?).abs() / area(&left)?;
+    check(out, 1, "edge_area_jump", jump, 0.0, "Thm 180 / Fig. 8.12: continuous across domain edges");
+    let conforming = f64::from(u8::from(left.is_conforming() && right.is_conforming()));
+    check(out, 1, "conforming", conforming, 1.0, "Thm 179: keys with the same marked roots stay compatible");
+    Ok(compose(&panels, 3, Some("Fig. 8.12: a two-parameter family of hierarchies"), None, BACKGROUND))
+}
+
+/// Barycentric coordinates of `q` in the domain triangle (a, b, centre (½, ½)).
+fn barycentric(a: [f64; 2], b: [f64; 2], q: [f64; 2]) -> [f64; 3] {
+    let c = [0.5, 0.5];
+    let det = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+    let lb = ((q[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (q[1] - a[1])) / det;
+    let lc = ((b[0] - a[0]) * (q[1] - a[1]) - (q[0] - a[0]) * (b[1] - a[1])) / det;
+    [1.0 - lb - lc, lb, lc]
 }

@@ -52,6 +52,8 @@ choice! {
         Fig8_9 = "8.9",
         /// A view-dependent representation: coarse behind, fine in front.
         Fig8_10 = "8.10",
+        /// Interpolation in a two-parameter family of key hierarchies.
+        Fig8_12 = "8.12",
     }
 }
 
@@ -151,7 +153,7 @@ impl ExperimentKind for FigureKind {
             // ── chapters 7–8 ──
             Figure::Fig7_1 | Figure::Fig7_2 | Figure::Fig7_3 | Figure::Fig7_6 => ch7_8::draw(p, &mut out)?,
             Figure::Fig8_2 | Figure::Fig8_3 | Figure::Fig8_4 | Figure::Fig8_5 => ch7_8::draw_rivara(p, &mut out)?,
-            Figure::Fig8_9 | Figure::Fig8_10 => ch7_8::draw_view_dependent(p, &mut out)?,
+            Figure::Fig8_9 | Figure::Fig8_10 | Figure::Fig8_12 => ch7_8::draw_view_dependent(p, &mut out)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.figure)));
         Ok(out)

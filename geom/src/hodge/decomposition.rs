@@ -59,16 +59,7 @@ pub fn hodge_decomposition(
     xi: &[DVec3],
     space: CoexactSpace,
 ) -> Result<HodgeDecomposition> {
-    if xi.len() != mesh.face_count() {
-        return Err(GeomError::InvalidParameter {
-            name: "field",
-            value: xi.len().to_string(),
-            reason: format!("needs one vector per face ({})", mesh.face_count()),
-        });
-    }
-    if let Some(f) = xi.iter().position(|v| !v.is_finite()) {
-        return Err(GeomError::NonFinite { what: "vector field", index: f });
-    }
+    check_field(mesh, xi)?;
     let geometry = IntrinsicGeometry::from_positions(mesh, positions)?;
     let vertices = vertex_space(mesh, positions, &geometry);
     let u = vertices.minimize(&load(mesh, positions, xi, &vertices, false))?;
@@ -88,6 +79,21 @@ pub fn hodge_decomposition(
     };
     let harmonic = (0..mesh.face_count()).map(|f| xi[f] - exact[f] - coexact[f]).collect();
     Ok(HodgeDecomposition { u, w, exact, coexact, harmonic })
+}
+
+/// One finite vector per face, or a typed error.
+pub(super) fn check_field(mesh: &SurfaceMesh, xi: &[DVec3]) -> Result<()> {
+    if xi.len() != mesh.face_count() {
+        return Err(GeomError::InvalidParameter {
+            name: "field",
+            value: xi.len().to_string(),
+            reason: format!("needs one vector per face ({})", mesh.face_count()),
+        });
+    }
+    if let Some(f) = xi.iter().position(|v| !v.is_finite()) {
+        return Err(GeomError::NonFinite { what: "vector field", index: f });
+    }
+    Ok(())
 }
 
 /// A piecewise linear function space on the faces: per face, the three basis functions' dofs
@@ -192,21 +198,8 @@ impl PiecewiseLinearSpace {
     /// the mean per component.
     pub(super) fn minimize(&self, rhs: &[f64]) -> Result<Vec<f64>> {
         let mut seen = std::collections::BTreeSet::new();
-        let mut next = 0;
-        let reduced: Vec<Option<usize>> = (0..self.dofs)
-            .map(|i| {
-                (!seen.insert(self.component[i])).then(|| {
-                    next += 1;
-                    next - 1
-                })
-            })
-            .collect();
-        let triplets: Vec<Triplet> =
-            self.stiffness.iter().filter_map(|&(i, j, w)| Some((reduced[i]?, reduced[j]?, w))).collect();
-        let lu = SparseLu::factor(&SparseMatrix::from_triplets(next, &triplets)?)?;
-        let mut r: Vec<f64> = rhs.iter().zip(&reduced).filter_map(|(&b, r)| r.map(|_| b)).collect();
-        lu.solve_in_place(&mut r);
-        let mut x: Vec<f64> = reduced.iter().map(|ri| ri.map_or(0.0, |i| r[i])).collect();
+        let pinned: Vec<bool> = (0..self.dofs).map(|i| seen.insert(self.component[i])).collect();
+        let mut x = self.solve_free(rhs, &pinned)?;
         let mut mean = std::collections::BTreeMap::<usize, (f64, f64)>::new();
         for i in 0..self.dofs {
             let e = mean.entry(self.component[i]).or_insert((0.0, 0.0));
@@ -226,6 +219,11 @@ impl PiecewiseLinearSpace {
         if !fixed.contains(&true) {
             return self.minimize(rhs);
         }
+        self.solve_free(rhs, fixed)
+    }
+
+    /// K x = rhs restricted to the dofs not `fixed` (x = 0 on those), by sparse LU.
+    fn solve_free(&self, rhs: &[f64], fixed: &[bool]) -> Result<Vec<f64>> {
         let mut next = 0;
         let reduced: Vec<Option<usize>> = fixed
             .iter()

@@ -21,7 +21,7 @@
 
 use glam::DVec3;
 
-use super::decomposition::{load, vertex_space, HodgeDecomposition};
+use super::decomposition::{check_field, load, vertex_space, HodgeDecomposition};
 use super::face_field::{cogradient, gradient};
 use crate::error::{GeomError, Result};
 use crate::geometry::IntrinsicGeometry;
@@ -33,16 +33,7 @@ pub fn hodge_decomposition_zero_boundary(
     positions: &[DVec3],
     xi: &[DVec3],
 ) -> Result<HodgeDecomposition> {
-    if xi.len() != mesh.face_count() {
-        return Err(GeomError::InvalidParameter {
-            name: "field",
-            value: xi.len().to_string(),
-            reason: format!("needs one vector per face ({})", mesh.face_count()),
-        });
-    }
-    if let Some(f) = xi.iter().position(|v| !v.is_finite()) {
-        return Err(GeomError::NonFinite { what: "vector field", index: f });
-    }
+    check_field(mesh, xi)?;
     if (0..mesh.vertex_count()).all(|v| mesh.is_boundary_vertex(v)) {
         return Err(GeomError::InvalidParameter {
             name: "mesh",

@@ -153,11 +153,16 @@ impl ExperimentKind for Hierarchy {
     }
 }
 
+/// A key shape (radial graphs over the unit sphere).
 #[derive(Clone, Copy, PartialEq)]
-enum Shape {
+pub(crate) enum Shape {
     Sphere,
     Ellipsoid,
     Superellipsoid,
+    /// r = 1 + 0.25 (x⁴ + y⁴ + z⁴ − 3/5)·5/2: six bumps on the axes (a "star", Fig. 8.12).
+    Star,
+    /// r = 0.7 + 0.6 x² (unit direction): a "bone" along x (Fig. 8.12).
+    Bone,
 }
 
 impl Shape {
@@ -168,19 +173,21 @@ impl Shape {
             Shape::Sphere => 1.0,
             Shape::Ellipsoid => 1.0 / ((d.x / 1.5).powi(2) + d.y.powi(2) + (d.z / 0.6).powi(2)).sqrt(),
             Shape::Superellipsoid => (d.x.powi(4) + d.y.powi(4) + d.z.powi(4)).powf(-0.25),
+            Shape::Star => 1.0 + 0.625 * (d.x.powi(4) + d.y.powi(4) + d.z.powi(4) - 0.6),
+            Shape::Bone => 0.7 + 0.6 * d.x * d.x,
         };
         d * r
     }
 }
 
 /// Radial distance of a leaf's centroid from the shape.
-fn deviation(h: &TriangleHierarchy, n: usize, shape: Shape) -> f64 {
+pub(crate) fn deviation(h: &TriangleHierarchy, n: usize, shape: Shape) -> f64 {
     let c = h.vertices(n).iter().map(|&v| h.positions[v]).sum::<DVec3>() / 3.0;
     (shape.project(c) - c).length()
 }
 
 /// Icosahedron refined until every leaf (facing `camera`, if given) deviates less than `tol`.
-fn key_hierarchy(shape: Shape, camera: Option<DVec3>, tol: f64) -> Result<TriangleHierarchy, KindError> {
+pub(crate) fn key_hierarchy(shape: Shape, camera: Option<DVec3>, tol: f64) -> Result<TriangleHierarchy, KindError> {
     // Condition 178.2: every key uses the marking of the unit icosahedron, whatever its shape.
     let base = surfaces::icosahedron()?;
     let marking = TriangleHierarchy::from_surface(&base);
@@ -207,7 +214,7 @@ fn key_hierarchy(shape: Shape, camera: Option<DVec3>, tol: f64) -> Result<Triang
     }
 }
 
-fn area(h: &TriangleHierarchy) -> geom::Result<f64> {
+pub(crate) fn area(h: &TriangleHierarchy) -> geom::Result<f64> {
     let s = h.leaf_surface()?;
     Ok(IntrinsicGeometry::from_positions(&s.mesh, &s.positions)?.total_area())
 }

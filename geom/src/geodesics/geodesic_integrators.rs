@@ -104,6 +104,21 @@ fn translated_back(s: &FaceCharts, field: &impl TangentField, y: IntegratorStep,
     Ok(w.length() * DVec2::from_angle(signed_angle(d1, w)).rotate(d0))
 }
 
+/// The velocity v_i = (v¹ + 2v² + 2v³ + v⁴)/6 of one geodesic Runge–Kutta step from y (eqs.
+/// 2.15–2.16), a chart vector of y's face: the step is the straightest geodesic δ(h, y, v_i).
+pub fn geodesic_runge_kutta_velocity(
+    s: &FaceCharts,
+    field: &impl TangentField,
+    y: IntegratorStep,
+    h: f64,
+) -> Result<DVec2> {
+    let v1 = field.at(s, y.face, y.p);
+    let v2 = translated_back(s, field, y, v1, 0.5 * h)?;
+    let v3 = translated_back(s, field, y, v2, 0.5 * h)?;
+    let v4 = translated_back(s, field, y, v3, h)?;
+    Ok((v1 + 2.0 * v2 + 2.0 * v3 + v4) / 6.0)
+}
+
 /// One geodesic Runge–Kutta step (Alg. 49, eqs. 2.14–2.16).
 pub fn geodesic_runge_kutta_step(
     s: &FaceCharts,
@@ -111,11 +126,7 @@ pub fn geodesic_runge_kutta_step(
     y: IntegratorStep,
     h: f64,
 ) -> Result<IntegratorStep> {
-    let v1 = field.at(s, y.face, y.p);
-    let v2 = translated_back(s, field, y, v1, 0.5 * h)?;
-    let v3 = translated_back(s, field, y, v2, 0.5 * h)?;
-    let v4 = translated_back(s, field, y, v3, h)?;
-    let v = (v1 + 2.0 * v2 + 2.0 * v3 + v4) / 6.0;
+    let v = geodesic_runge_kutta_velocity(s, field, y, h)?;
     Ok(shoot(s, y, v, h)?.0)
 }
 

@@ -388,3 +388,27 @@ fn nearest_face_centroid_finds_each_face_from_its_centroid() {
         assert_eq!(s.nearest_face_centroid(c), Some(f));
     }
 }
+
+/// Dijkstra on the 12 × 12 ll_ur grid of spacing h = 1/4 from the centre vertex equals the closed
+/// form of the grid metric (module doc of `edge_graph_distance`): h(√2 min + |Δ|) in the quadrants
+/// of the diagonal, h(|a| + |b|) in the others — to 1e-12 (sums of ≤ 12 edge lengths, rounding
+/// ~1e-15 each). An out-of-range source is a typed error.
+#[test]
+fn dijkstra_matches_the_grid_metric() {
+    let n = 12;
+    let g = surfaces::rectangle_grid(3.0, 3.0, n, n, DiagonalPattern::LowerLeftUpperRight).unwrap();
+    let s = FaceCharts::new(&g).unwrap();
+    let c = (n / 2) * (n + 1) + n / 2;
+    let d = edge_graph_distances(&s, c).unwrap();
+    let h = 3.0 / n as f64;
+    for (v, dv) in d.iter().enumerate() {
+        let (a, b) = ((v % (n + 1)) as f64 - 6.0, (v / (n + 1)) as f64 - 6.0);
+        let exact = if a * b >= 0.0 {
+            h * (2f64.sqrt() * a.abs().min(b.abs()) + (a.abs() - b.abs()).abs())
+        } else {
+            h * (a.abs() + b.abs())
+        };
+        assert!((dv - exact).abs() < 1e-12, "vertex {v}: {dv} vs {exact}");
+    }
+    assert!(matches!(edge_graph_distances(&s, 10_000), Err(crate::GeomError::InvalidParameter { name: "source", .. })));
+}

@@ -16,12 +16,23 @@ use polycmc_engine::kind::{in_range, ExperimentKind, KindError, PointContext, Po
 use polycmc_engine::render::{Mesh, RenderOptions};
 use polycmc_engine::{choice, params};
 
+mod ch2;
 mod ch6;
 
 choice! {
     /// Which thesis figure to draw.
     pub enum Figure {
         // ── chapter 2 (ch2.rs) ──
+        /// Dijkstra distance circles beside the geodesic flow of straightest geodesics.
+        Fig2_1 = "2.1",
+        /// Straightest geodesics through a spherical and a hyperbolic vertex.
+        Fig2_4 = "2.4",
+        /// Shortest geodesics cannot pass a spherical vertex and branch at a hyperbolic one.
+        Fig2_5 = "2.5",
+        /// Parallel translation along straightest geodesics γ₁, γ₂ and a polygon δ.
+        Fig2_8 = "2.8",
+        /// Geodesic Euler (step h) vs Runge–Kutta (step 4h) on the sphere's rotation field.
+        Fig2_9 = "2.9",
         // ── chapters 4–5 (ch4_5.rs) ──
         // ── chapter 6 (ch6.rs) ──
         /// Six first positive eigenvectors of the n = 15 square.
@@ -42,6 +53,18 @@ params! {
         /// Panel width and height in pixels.
         size: u32 = 320,
         // ── chapter 2 ──
+        /// Squares per side of the flat grid (2.1).
+        grid: usize = 16,
+        /// Distance circles drawn (2.1).
+        circles: usize = 5,
+        /// Straightest geodesics per geodesic circle (2.1).
+        rays: usize = 96,
+        /// Subdivision of each unit cube face (2.4, 2.5, 2.8).
+        subdivision: usize = 4,
+        /// Geodesic Euler steps per revolution; Runge–Kutta takes a quarter of them (2.9).
+        steps: usize = 16,
+        /// Subdivision level of the icosphere (2.9).
+        sphere_level: usize = 3,
         // ── chapters 4–5 ──
         // ── chapter 6 ──
         /// Squares per side of the square (6.4).
@@ -101,6 +124,18 @@ impl ExperimentKind for FigureKind {
 
     fn validate(p: &FigureParams) -> Result<(), Rejection> {
         in_range("size", p.size, 64..=2048)?;
+        in_range("grid", p.grid, 2..=200)?;
+        if p.grid % 2 != 0 {
+            return Err(Rejection::new("grid", "must be even (the source is the centre vertex)"));
+        }
+        in_range("circles", p.circles, 1..=50)?;
+        in_range("rays", p.rays, 8..=4096)?;
+        in_range("subdivision", p.subdivision, 1..=32)?;
+        in_range("steps", p.steps, 8..=4096)?;
+        if p.steps % 4 != 0 {
+            return Err(Rejection::new("steps", "must be a multiple of 4 (Runge–Kutta takes steps/4 of 4h)"));
+        }
+        in_range("sphere_level", p.sphere_level, 1..=6)?;
         in_range("n", p.n, 4..=40)?;
         in_range("meridians", p.meridians, 3..=64)?;
         in_range("rings", p.rings, 3..=64)?;
@@ -114,6 +149,9 @@ impl ExperimentKind for FigureKind {
         let mut out = PointOutput::default();
         let image = match p.figure {
             // ── chapter 2 ──
+            Figure::Fig2_1 | Figure::Fig2_4 | Figure::Fig2_5 | Figure::Fig2_8 | Figure::Fig2_9 => {
+                ch2::draw(p, &mut out)?
+            }
             // ── chapters 4–5 ──
             Figure::Fig6_4 | Figure::Fig6_5 | Figure::Fig6_6 => ch6::draw(p, &mut out)?,
             // ── chapters 7–8 ──

@@ -1,0 +1,619 @@
+//! Figures 2.1, 2.4, 2.5, 2.8 and 2.9: straightest geodesics (thesis §2.2–2.4) drawn on the
+//! surface, with a row of the `data` table for every number a picture shows:
+//!
+//! - 2.1: combinatorial distance circles (Dijkstra in the edge graph) beside the geodesic flow
+//!   δ_t(φ) = γ_φ(t) (eq. 2.18) of straightest geodesics from the centre of the flat ll_ur grid.
+//!   Checked: Dijkstra against the closed form of the grid's edge metric, its anisotropy (√2 on
+//!   the anti-diagonal, 1 on the axes), the geodesic circles' radius (exact: straight lines on a
+//!   flat surface, Lemma 37.1) and perimeter (the inscribed regular N-gon).
+//! - 2.4: a pencil of parallel straightest geodesics through a spherical vertex (a convex corner
+//!   of an L-shaped union of three unit cubes, θ = 3π/2) and a hyperbolic one (its inner corner,
+//!   θ = 5π/2). Checked: θ against the exact cone angles and θ_l − θ_r = 0 at the vertex (Def. 34)
+//!   from the trace's own vertex event.
+//! - 2.5: at the spherical vertex the straightest geodesic a → p → b is not shortest (Lemma
+//!   37.2): the two straight lines of the unfolded cone on either side, shot from a at the angle
+//!   the law of cosines gives for the curve angle β = θ/2 at p, reach b with length
+//!   √(r_a² + r_b² − 2 r_a r_b cos β) < r_a + r_b. At the hyperbolic vertex every outbound
+//!   direction with θ_l, θ_r ∈ [π, θ − π] continues as a shortest curve (Lemma 37.3); the middle
+//!   one is the straightest.
+//! - 2.8: vectors parallel-translated along two straightest geodesics γ₁, γ₂ passing on either
+//!   side of a cube corner and along a closed geodesic polygon δ around it (Def. 45, Lemma 46:
+//!   along a straightest geodesic the vector is constant in the trace's developed plane). Checked:
+//!   the vector's rotation around δ against the enclosed curvature K = π/2 (Lemma 47), and
+//!   geom's holonomy defect 2πχ − K.
+//! - 2.9: the geodesic Euler method (Alg. 48, step h) and the geodesic Runge–Kutta method
+//!   (Alg. 49, step 4h) on the rotation field Z × x of an icosphere from latitude 30°, over one
+//!   revolution, beside the smooth flow line. Drawn are the straightest step segments δ(h, y_i,
+//!   v_i) themselves (their ends are the integrators' points, checked to 1e-12); the data are the
+//!   end-point errors at h and h/2 and the observed orders.
+
+use std::f64::consts::{FRAC_PI_2, PI, SQRT_2, TAU};
+
+use glam::{DVec2, DVec3, IVec3};
+
+use geom::geodesics::{
+    chart_to_ambient, edge_graph_distances, geodesic_euler, geodesic_runge_kutta, geodesic_runge_kutta_velocity,
+    holonomy, straightest_geodesic, Direction, FaceCharts, GeodesicPolygon, GeodesicTrace, IntegratorStep,
+    ProjectedField, SurfacePoint, TangentField, TangentVector, TraceEvent,
+};
+use geom::mesh::VertexId;
+use geom::surfaces::{cube, icosphere, rectangle_grid, voxel_surface, DiagonalPattern};
+use geom::Surface;
+
+use super::{check, options, render_mesh, Figure, FigureParams, BACKGROUND};
+use polycmc_engine::kind::{KindError, PointOutput};
+use polycmc_engine::render::{
+    compose, draw_scene, Arrows, Camera, ColourMap, Image, Mesh, Panel, Polyline, ScalarField, Scene, Values, Wireframe,
+};
+
+/// Straightest geodesics drawn in crimson, shortest / comparison curves in blue.
+const STRAIGHTEST: [f32; 3] = [0.8, 0.1, 0.2];
+const SHORTEST: [f32; 3] = [0.1, 0.3, 0.85];
+const FLOW: [f32; 3] = [0.35, 0.35, 0.35];
+const GRID: Wireframe = Wireframe { colour: [0.55, 0.57, 0.62], width: 0.5 };
+
+/// Draws figure 2.1, 2.4, 2.5, 2.8 or 2.9.
+pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    match p.figure {
+        Figure::Fig2_1 => distance_circles(p, out),
+        Figure::Fig2_4 => through_vertices(p, out),
+        Figure::Fig2_5 => shortest_at_vertices(p, out),
+        Figure::Fig2_8 => parallel_translation(p, out),
+        _ => euler_and_runge_kutta(p, out),
+    }
+}
+
+/// The panel of `scene` seen from (azimuth, elevation), framed on `focus`.
+fn panel(p: &FigureParams, scene: &Scene, focus: &[DVec3], view: (f64, f64), caption: String) -> Panel {
+    let camera = Camera::orbit(focus, view.0, view.1, 3.9, 30.0);
+    Panel { image: draw_scene(scene, &camera, &options(p)), caption }
+}
+
+/// A polyline through the recorded points of a trace.
+fn line(s: &FaceCharts, tr: &GeodesicTrace, colour: [f32; 3]) -> Polyline {
+    Polyline::new(tr.ambient_points(s), colour)
+}
+
+// ── Figure 2.1 ──
+
+/// Figure 2.1: Dijkstra circles (left) and straightest-geodesic circles (right) on the flat grid.
+fn distance_circles(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let (n, side) = (p.grid, 2.0);
+    let surface = rectangle_grid(side, side, n, n, DiagonalPattern::LowerLeftUpperRight)?;
+    let s = FaceCharts::new(&surface)?;
+    let c = (n / 2) * (n + 1) + n / 2;
+    let centre = surface.positions[c];
+    let dijkstra = edge_graph_distances(&s, c)?;
+    grid_metric_checks(out, &surface, centre, side / n as f64, &dijkstra);
+
+    let radii: Vec<f64> = (1..=p.circles).map(|k| 0.9 * 0.5 * side * k as f64 / p.circles as f64).collect();
+    let mesh = render_mesh(&surface);
+    let mut combinatorial = Vec::new();
+    for &r in &radii {
+        combinatorial.extend(level_set(&mesh, &dijkstra, r, STRAIGHTEST));
+    }
+    let (mut geodesic, mut radius_error, mut perimeter) = (Vec::new(), 0.0f64, 0.0);
+    for &r in &radii {
+        let mut ends = Vec::with_capacity(p.rays);
+        for k in 0..p.rays {
+            let start = TangentVector::at_vertex_normalized(&s, c, TAU * k as f64 / p.rays as f64);
+            let q = straightest_geodesic(&s, &start, r)?.end_ambient(&s);
+            radius_error = radius_error.max((q.distance(centre) - r).abs());
+            ends.push(q);
+        }
+        perimeter = (0..ends.len()).map(|i| ends[i].distance(ends[(i + 1) % ends.len()])).sum();
+        geodesic.push(Polyline { closed: true, ..Polyline::new(ends, SHORTEST) });
+    }
+    for k in 0..16 {
+        let start = TangentVector::at_vertex_normalized(&s, c, TAU * (k as f64 + 0.5) / 16.0);
+        geodesic.push(Polyline {
+            width: 1.0,
+            ..line(&s, &straightest_geodesic(&s, &start, radii[radii.len() - 1])?, FLOW)
+        });
+    }
+    let r = radii[radii.len() - 1];
+    let rays = p.rays as f64;
+    check(
+        out,
+        1,
+        "geodesic_radius_error",
+        radius_error,
+        0.0,
+        "flat grid: straightest geodesics are straight (Lemma 37.1)",
+    );
+    let polygon = 2.0 * rays * r * (PI / rays).sin();
+    check(out, 1, "geodesic_circle_perimeter", perimeter, polygon, "perimeter 2Nr sin(π/N) of the inscribed N-gon");
+
+    let max = dijkstra.iter().fold(0.0f64, |a, &b| a.max(b));
+    let euclid: Vec<f64> = surface.positions.iter().map(|q| q.distance(centre)).collect();
+    let field =
+        |v: &[f64]| ScalarField::new(Values::Vertex(v.to_vec()), ColourMap::Viridis, "distance").with_range(0.0, max);
+    let (fd, fe) = (field(&dijkstra), field(&euclid));
+    let top = (-90.0, 90.0);
+    let panels = [
+        panel(
+            p,
+            &Scene::new(&mesh).scalar(&fd).wireframe(GRID).curves(&combinatorial),
+            &mesh.positions,
+            top,
+            "Dijkstra (edge graph)".into(),
+        ),
+        panel(
+            p,
+            &Scene::new(&mesh).scalar(&fe).wireframe(GRID).curves(&geodesic),
+            &mesh.positions,
+            top,
+            "straightest geodesics".into(),
+        ),
+    ];
+    Ok(compose(&panels, 2, Some("Figure 2.1: distance circles, Dijkstra vs geodesic flow"), Some(&fd), BACKGROUND))
+}
+
+/// Rows of 2.1's left panel: Dijkstra against the closed form of the grid metric and its
+/// anisotropy relative to the Euclidean distance.
+fn grid_metric_checks(out: &mut PointOutput, surface: &Surface, centre: DVec3, h: f64, d: &[f64]) {
+    let (mut err, mut hi, mut lo) = (0.0f64, 0.0f64, f64::INFINITY);
+    for (q, &dv) in surface.positions.iter().zip(d) {
+        let (a, b) = (((q.x - centre.x) / h).round(), ((q.y - centre.y) / h).round());
+        let exact = if a * b >= 0.0 {
+            h * (SQRT_2 * a.abs().min(b.abs()) + (a.abs() - b.abs()).abs())
+        } else {
+            h * (a.abs() + b.abs())
+        };
+        err = err.max((dv - exact).abs());
+        let e = q.distance(centre);
+        if e > 0.0 {
+            (hi, lo) = (hi.max(dv / e), lo.min(dv / e));
+        }
+    }
+    let src = "closed form of the ll_ur grid's edge metric (geom::geodesics::edge_graph_distances)";
+    check(out, 0, "dijkstra_minus_grid_metric", err, 0.0, src);
+    check(
+        out,
+        0,
+        "dijkstra_over_euclid_max",
+        hi,
+        SQRT_2,
+        "grid metric: (|a| + |b|)/√(a² + b²) = √2 on the anti-diagonal",
+    );
+    check(out, 0, "dijkstra_over_euclid_min", lo, 1.0, "grid metric = Euclid along the axes and the diagonal");
+}
+
+/// The level set {f = level} of a piecewise linear vertex function as 2-point polylines
+/// (marching triangles; a vertex with f = level counts as above).
+fn level_set(mesh: &Mesh, f: &[f64], level: f64, colour: [f32; 3]) -> Vec<Polyline> {
+    let mut out = Vec::new();
+    for face in &mesh.faces {
+        let mut pts = Vec::new();
+        for k in 0..3 {
+            let (i, j) = (face[k], face[(k + 1) % 3]);
+            if (f[i] >= level) != (f[j] >= level) {
+                let t = (level - f[i]) / (f[j] - f[i]);
+                pts.push(mesh.positions[i].lerp(mesh.positions[j], t));
+            }
+        }
+        if pts.len() == 2 {
+            out.push(Polyline::new(pts, colour));
+        }
+    }
+    out
+}
+
+// ── Figures 2.4 and 2.5 ──
+
+/// The L-shaped union of three unit cubes with its convex corner p = (2, 0, 1) (θ = 3π/2) and
+/// its inner corner q = (1, 1, 1) (θ = 5π/2).
+struct LShape {
+    surface: Surface,
+    s: FaceCharts,
+    spherical: VertexId,
+    hyperbolic: VertexId,
+}
+
+impl LShape {
+    fn new(p: &FigureParams) -> Result<LShape, KindError> {
+        let surface = voxel_surface(&[IVec3::ZERO, IVec3::X, IVec3::Y], p.subdivision)?;
+        let s = FaceCharts::new(&surface)?;
+        let at = |q: DVec3| {
+            (0..surface.positions.len())
+                .min_by(|&a, &b| surface.positions[a].distance(q).total_cmp(&surface.positions[b].distance(q)))
+                .unwrap_or(0)
+        };
+        let (spherical, hyperbolic) = (at(DVec3::new(2.0, 0.0, 1.0)), at(DVec3::ONE));
+        Ok(LShape { surface, s, spherical, hyperbolic })
+    }
+}
+
+/// The face point at ambient position x (on the face plane to 1e-12, barycentric ≥ −1e-12).
+fn locate(s: &FaceCharts, x: DVec3) -> Option<SurfacePoint> {
+    (0..s.mesh.face_count()).find_map(|f| {
+        let [a, b, c] = s.mesh.face(f).map(|v| s.positions[v]);
+        let n = (b - a).cross(c - a);
+        let area = n.length();
+        if ((x - a).dot(n) / area).abs() > 1e-12 {
+            return None;
+        }
+        let bary = [(b - x).cross(c - x), (c - x).cross(a - x), (a - x).cross(b - x)].map(|w| w.dot(n) / (area * area));
+        bary.iter().all(|&w| w >= -1e-12).then_some(SurfacePoint::Face { face: f, bary })
+    })
+}
+
+/// Start of a straightest geodesic aimed at vertex v from v + r·u (u a unit vector in the plane
+/// of a face at v: the approach lies in that face).
+fn aimed_at(s: &FaceCharts, v: VertexId, u: DVec3, r: f64) -> Result<TangentVector, KindError> {
+    let x = s.positions[v] + r * u;
+    let point = locate(s, x).ok_or_else(|| KindError(format!("no face contains the start point {x}")))?;
+    Ok(TangentVector::from_ambient(s, point, -u))
+}
+
+/// The curve angles (θ_l, θ_r) of a trace at its passage through v (None if it missed v).
+fn curve_angles(s: &FaceCharts, tr: &GeodesicTrace, v: VertexId) -> Option<(f64, f64, f64)> {
+    tr.events.iter().find_map(|e| match *e {
+        TraceEvent::ThroughVertex { vertex, back_angle, out_angle, .. } if vertex == v => {
+            let theta = s.total_angle(v);
+            let left = (out_angle - back_angle).rem_euclid(theta);
+            Some((left, theta - left, back_angle))
+        }
+        _ => None,
+    })
+}
+
+/// The straightest geodesic from distance r before v through v to distance r behind it, with its
+/// curve angles at v.
+fn through(
+    s: &FaceCharts,
+    v: VertexId,
+    u: DVec3,
+    r: f64,
+) -> Result<(TangentVector, GeodesicTrace, (f64, f64, f64)), KindError> {
+    let a = aimed_at(s, v, u, r)?;
+    let tr = straightest_geodesic(s, &a, 2.0 * r)?;
+    let angles =
+        curve_angles(s, &tr, v).ok_or_else(|| KindError(format!("the geodesic aimed at vertex {v} missed it")))?;
+    Ok((a, tr, angles))
+}
+
+/// Chart direction `d` of a face point turned by `angle`.
+fn turned(t: &TangentVector, angle: f64) -> TangentVector {
+    match t.direction {
+        Direction::Face { face, dir } => {
+            TangentVector { direction: Direction::Face { face, dir: DVec2::from_angle(angle).rotate(dir) }, ..*t }
+        }
+        Direction::Vertex { angle: a } => TangentVector { direction: Direction::Vertex { angle: a + angle }, ..*t },
+    }
+}
+
+/// Unit direction in the top face (z = 1) at angle ψ from the x-axis, pointing from the vertex to
+/// the start of the inbound geodesic (ψ away from the mesh edges and diagonals).
+fn inbound(psi_deg: f64) -> DVec3 {
+    let psi = psi_deg.to_radians();
+    DVec3::new(psi.cos(), psi.sin(), 0.0)
+}
+/// Spherical vertex (2, 0, 1): approach over the top face from 145° (the face lies at 90°–180°).
+const FROM_SPHERICAL: f64 = 145.0;
+/// Hyperbolic vertex (1, 1, 1): approach over the top face of the cube at the origin, from 215°.
+const FROM_HYPERBOLIC: f64 = 215.0;
+/// Distance of the start from the vertex.
+const REACH: f64 = 0.6;
+
+/// Figure 2.4: pencils of parallel straightest geodesics through a spherical and a hyperbolic vertex.
+fn through_vertices(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let l = LShape::new(p)?;
+    let s = &l.s;
+    let mesh = render_mesh(&l.surface);
+    let mut panels = Vec::new();
+    for (k, (v, from, exact, name, view)) in [
+        (l.spherical, FROM_SPHERICAL, 1.5 * PI, "spherical vertex, θ = 3π/2", (-45.0, 35.0)),
+        (l.hyperbolic, FROM_HYPERBOLIC, 2.5 * PI, "hyperbolic vertex, θ = 5π/2", (45.0, 35.0)),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let (a, tr, (left, right, _)) = through(s, v, inbound(from), REACH)?;
+        check(
+            out,
+            k,
+            "vertex_angle",
+            s.total_angle(v),
+            exact,
+            "cone angle: three (five) right angles of the unit cubes",
+        );
+        check(out, k, "left_minus_right_angle", left - right, 0.0, "Def. 34: equal curve angles at the vertex");
+        let mut curves = vec![line(s, &tr, STRAIGHTEST)];
+        for j in [-3i32, -2, -1, 1, 2, 3] {
+            let side = FRAC_PI_2 * f64::from(j.signum());
+            let offset = straightest_geodesic(s, &turned(&a, side), 0.1 * f64::from(j.abs()))?;
+            let (face, q, e) = offset.end_chart;
+            let start = TangentVector {
+                point: SurfacePoint::from_chart(s, face, q),
+                direction: Direction::Face { face, dir: DVec2::from_angle(-side).rotate(e) },
+            };
+            curves.push(line(s, &straightest_geodesic(s, &start, 2.0 * REACH)?, SHORTEST));
+        }
+        let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
+        let scene = Scene::new(&mesh).wireframe(GRID).curves(&curves);
+        panels.push(panel(p, &scene, &focus, view, name.to_string()));
+    }
+    Ok(compose(&panels, 2, Some("Figure 2.4: straightest geodesics through vertices"), None, BACKGROUND))
+}
+
+/// Figure 2.5: straightest vs shortest at a spherical vertex (two shorter curves exist) and the
+/// family of shortest continuations at a hyperbolic vertex.
+fn shortest_at_vertices(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let l = LShape::new(p)?;
+    let s = &l.s;
+    let mesh = render_mesh(&l.surface);
+    // Spherical vertex: the straightest a → p → b and the two straight lines of the unfolded cone.
+    let (a, tr, (left, _, _)) = through(s, l.spherical, inbound(FROM_SPHERICAL), REACH)?;
+    let b = tr.end_ambient(s);
+    let beta = left; // = θ/2 on both sides
+    let length = (2.0 * REACH * REACH * (1.0 - beta.cos())).sqrt();
+    let turn = (REACH * beta.sin()).atan2(REACH - REACH * beta.cos());
+    let mut curves = vec![line(s, &tr, STRAIGHTEST)];
+    for (k, sign) in [(0, 1.0), (1, -1.0)] {
+        let short = straightest_geodesic(s, &turned(&a, sign * turn), length)?;
+        let side = if k == 0 { "left" } else { "right" };
+        check(
+            out,
+            0,
+            &format!("shortest_{side}_miss"),
+            short.end_ambient(s).distance(b),
+            0.0,
+            "law of cosines in the unfolded cone (Lemma 37.2)",
+        );
+        check(
+            out,
+            0,
+            &format!("shortest_{side}_vertices_passed"),
+            short.vertices_passed as f64,
+            0.0,
+            "the shorter curve avoids the vertex",
+        );
+        curves.push(line(s, &short, SHORTEST));
+    }
+    check(
+        out,
+        0,
+        "shortest_over_straightest",
+        length / tr.length,
+        (0.5 * beta).sin(),
+        "2r sin(β/2) / 2r with β = 3π/4",
+    );
+    let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
+    let mut panels = vec![panel(
+        p,
+        &Scene::new(&mesh).wireframe(GRID).curves(&curves),
+        &focus,
+        (-45.0, 35.0),
+        "spherical p: a → p → b is not shortest".into(),
+    )];
+
+    // Hyperbolic vertex: outbound directions back + π + k(θ − 2π)/4, k = 0 … 4.
+    let q = l.hyperbolic;
+    let theta = s.total_angle(q);
+    let (_, tr, (_, _, back)) = through(s, q, inbound(FROM_HYPERBOLIC), REACH)?;
+    let inbound: Vec<DVec3> = tr
+        .ambient_points(s)
+        .into_iter()
+        .take_while(|x| x.distance(s.positions[q]) > 1e-12)
+        .chain([s.positions[q]])
+        .collect();
+    let mut curves = vec![Polyline::new(inbound, STRAIGHTEST)];
+    let (mut smallest, mut middle) = (f64::INFINITY, f64::NAN);
+    for k in 0..5 {
+        let out_angle = back + PI + k as f64 * (theta - TAU) / 4.0;
+        let left = (out_angle - back).rem_euclid(theta);
+        smallest = smallest.min(left.min(theta - left));
+        let start = TangentVector {
+            point: SurfacePoint::Vertex(q),
+            direction: Direction::Vertex { angle: out_angle.rem_euclid(theta) },
+        };
+        let cont = straightest_geodesic(s, &start, REACH)?;
+        if k == 2 {
+            middle = left - 0.5 * theta;
+        }
+        curves.push(line(s, &cont, if k == 2 { STRAIGHTEST } else { SHORTEST }));
+    }
+    check(out, 1, "family_smallest_curve_angle", smallest, PI, "Lemma 37.3: θ_l, θ_r ∈ [π, θ − π], the extremes at π");
+    check(
+        out,
+        1,
+        "middle_member_minus_straightest",
+        middle,
+        0.0,
+        "Lemma 37.3: only the middle member is straightest (θ_l = θ/2)",
+    );
+    let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
+    panels.push(panel(
+        p,
+        &Scene::new(&mesh).wireframe(GRID).curves(&curves),
+        &focus,
+        (45.0, 35.0),
+        "hyperbolic q: many shortest continuations".into(),
+    ));
+    Ok(compose(&panels, 2, Some("Figure 2.5: shortest geodesics at vertices"), None, BACKGROUND))
+}
+
+// ── Figure 2.8 ──
+
+/// Arrows of a vector parallel-translated along a straightest trace (Lemma 46: constant in the
+/// developed plane), sampled every `spacing`; `w` is the vector in the chart of the trace's first
+/// face. Returns the arrows (base, vector, normal) and the vector at the end (end face's chart).
+fn translated_arrows(
+    s: &FaceCharts,
+    tr: &GeodesicTrace,
+    w: DVec2,
+    spacing: f64,
+    arrows: &mut [Vec<DVec3>; 3],
+) -> DVec2 {
+    let Some(first) = tr.segments.first() else { return w };
+    let w_dev = first.rot.rotate(w);
+    let unrotate = |rot: DVec2| DVec2::new(rot.x, -rot.y).rotate(w_dev);
+    let mut next = 0.0;
+    for seg in &tr.segments {
+        let len = seg.a.distance(seg.b);
+        while next < seg.s0 + len {
+            let x = seg.a + (next - seg.s0) / len * (seg.b - seg.a);
+            let [i, j, k] = s.mesh.face(seg.face).map(|v| s.positions[v]);
+            arrows[0].push(s.ambient(seg.face, x));
+            arrows[1].push(chart_to_ambient(s, seg.face, unrotate(seg.rot)));
+            arrows[2].push((j - i).cross(k - i).normalize());
+            next += spacing;
+        }
+    }
+    tr.segments.last().map_or(w, |seg| unrotate(seg.rot))
+}
+
+/// `w` in the chart of face `from` expressed in the chart of `to` (the same face, or a neighbour
+/// across a shared edge: unfolding).
+fn chart_vector_in(s: &FaceCharts, from: usize, w: DVec2, to: usize) -> Result<DVec2, KindError> {
+    if from == to {
+        return Ok(w);
+    }
+    (0..3)
+        .map(|i| s.mesh.face_halfedge(from, i))
+        .find_map(|h| s.mesh.twin(h).filter(|&t| s.mesh.he_face(t) == to).map(|t| s.unfold_direction(h, t, w)))
+        .ok_or_else(|| KindError(format!("polygon corner between non-adjacent faces {from} and {to}")))
+}
+
+/// Figure 2.8: parallel translation along γ₁, γ₂ (straightest, on either side of a cube corner)
+/// and along a closed geodesic polygon δ around it.
+fn parallel_translation(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let surface = cube(2.0, p.subdivision)?;
+    let s = FaceCharts::new(&surface)?;
+    let corner = (0..surface.positions.len())
+        .max_by(|&a, &b| surface.positions[a].element_sum().total_cmp(&surface.positions[b].element_sum()))
+        .unwrap_or(0);
+    let spacing = 0.16;
+    let mut arrows: [Vec<DVec3>; 3] = Default::default();
+    let start = aimed_at(&s, corner, inbound(235.0), 1.0)?;
+    let mut curves = Vec::new();
+    for (k, side) in [0.3, -0.3].into_iter().enumerate() {
+        let t = turned(&start, side);
+        let Direction::Face { dir, .. } = t.direction else { unreachable!() };
+        let tr = straightest_geodesic(&s, &t, 2.0)?;
+        let w = DVec2::from_angle(1.2).rotate(dir) * 0.8;
+        translated_arrows(&s, &tr, w, spacing, &mut arrows);
+        curves.push(line(&s, &tr, if k == 0 { STRAIGHTEST } else { SHORTEST }));
+    }
+    // δ: a geodesic pentagon around the corner (Ω to its left contains only the corner).
+    let corners = GeodesicPolygon::ring_corners(&s, corner, 0.55, 5, false)?;
+    let poly = GeodesicPolygon::through(&s, &corners)?;
+    let Direction::Face { dir: d0, .. } = poly.side_starts[0].direction else {
+        return Err(KindError("a polygon corner lies on a vertex".into()));
+    };
+    let w0 = DVec2::from_angle(1.0).rotate(d0) * 0.8;
+    let mut w = w0;
+    for (i, side) in poly.sides.iter().enumerate() {
+        let end = translated_arrows(&s, side, w, spacing, &mut arrows);
+        let Direction::Face { face: next, .. } = poly.side_starts[(i + 1) % poly.sides.len()].direction else {
+            return Err(KindError("a polygon corner lies on a vertex".into()));
+        };
+        w = chart_vector_in(&s, side.end_chart.0, end, next)?;
+        curves.push(Polyline { width: 1.5, ..line(&s, side, FLOW) });
+    }
+    let rotation = w0.perp_dot(w).atan2(w0.dot(w));
+    let k = s.angle_excess(corner);
+    check(out, 2, "corner_curvature", k, FRAC_PI_2, "cube corner: K = 2π − 3π/2");
+    check(
+        out,
+        2,
+        "vector_rotation_around_delta",
+        rotation,
+        FRAC_PI_2,
+        "Lemma 47: the vector turns by the enclosed K = π/2",
+    );
+    let defect = holonomy(&s, &poly, 0.3)?.defect();
+    check(out, 2, "holonomy_defect", defect, TAU - FRAC_PI_2, "Lemma 47: α(ℓ) − α(0) = 2πχ(Ω) − K, χ = 1");
+    let mesh = render_mesh(&surface);
+    let [base, vector, normal] = arrows;
+    let arr = Arrows::new(base, vector, normal, 2.0);
+    let scene = Scene::new(&mesh).wireframe(GRID).curves(&curves).arrows(&arr);
+    let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
+    let panels = [
+        panel(p, &scene, &focus, (45.0, 35.0), "γ1 (red), γ2 (blue), δ (grey)".into()),
+        panel(p, &scene, &focus, (20.0, 15.0), "the same from the side".into()),
+    ];
+    Ok(compose(&panels, 2, Some("Figure 2.8: parallel translation along γ1, γ2 and δ"), None, BACKGROUND))
+}
+
+// ── Figure 2.9 ──
+
+/// The straightest step segment δ(h, y, v) of an integrator and its end point.
+fn step_segment(s: &FaceCharts, y: IntegratorStep, v: DVec2, h: f64) -> Result<GeodesicTrace, KindError> {
+    let start = TangentVector {
+        point: SurfacePoint::from_chart(s, y.face, y.p),
+        direction: Direction::Face { face: y.face, dir: v.normalize() },
+    };
+    Ok(straightest_geodesic(s, &start, h * v.length())?)
+}
+
+/// Figure 2.9: geodesic Euler (step h) and Runge–Kutta (step 4h) on the rotation field of an
+/// icosphere, with the smooth flow line.
+fn euler_and_runge_kutta(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let surface = icosphere(1.0, p.sphere_level)?;
+    let s = FaceCharts::new(&surface)?;
+    let field = ProjectedField(|x: DVec3| DVec3::Z.cross(x));
+    let lat = 30f64.to_radians();
+    let p0 = DVec3::new(lat.cos(), 0.0, lat.sin());
+    let face = s.nearest_face_centroid(p0).unwrap_or(0);
+    let y0 = IntegratorStep { face, p: s.chart_point(face, [1.0 / 3.0; 3]) };
+    let start = y0.ambient(&s).normalize();
+    let error = |ys: &[IntegratorStep]| ys.last().map_or(0.0, |y| y.ambient(&s).normalize().distance(start));
+    let n = p.steps;
+    let h = TAU / n as f64;
+    let euler = geodesic_euler(&s, &field, y0, h, n)?;
+    let rk = geodesic_runge_kutta(&s, &field, y0, 4.0 * h, n / 4)?;
+    check(out, 0, "euler_error", error(&euler), 0.0, "|y_n − y_0|: the smooth flow line is closed");
+    check(out, 1, "rk4_error", error(&rk), 0.0, "|y_n − y_0|: the smooth flow line is closed");
+    check(
+        out,
+        1,
+        "rk4_over_euler_error",
+        error(&rk) / error(&euler),
+        0.0,
+        "Fig. 2.9: RK4 at 4h is closer to the flow than Euler at h",
+    );
+    // Observed orders log2(e(h)/e(h/2)): Euler from 8n to 16n steps per revolution; RK4 from the
+    // figure's n/4 to n/2 steps. At more RK4 steps the error stalls at the distance between the
+    // polyhedral and the smooth flow line (level 3: order 0.08 from n to 2n; level 5: 2.4).
+    let order = |e1: f64, e2: f64| (e1 / e2).log2();
+    let e8 = error(&geodesic_euler(&s, &field, y0, h / 8.0, 8 * n)?);
+    let e16 = error(&geodesic_euler(&s, &field, y0, h / 16.0, 16 * n)?);
+    check(out, 0, "euler_order", order(e8, e16), 1.0, "Alg. 48 is first order (observed, 8n → 16n steps)");
+    let r2 = error(&geodesic_runge_kutta(&s, &field, y0, 2.0 * h, n / 2)?);
+    check(out, 1, "rk4_order", order(error(&rk), r2), 4.0, "classical order 4 (observed, n/4 → n/2 steps)");
+
+    let (mut euler_line, mut rk_line, mut miss) = (Vec::new(), Vec::new(), 0.0f64);
+    for (ys, step, line_out, is_rk) in [(&euler, h, &mut euler_line, false), (&rk, 4.0 * h, &mut rk_line, true)] {
+        for w in ys.windows(2) {
+            let v = if is_rk {
+                geodesic_runge_kutta_velocity(&s, &field, w[0], step)?
+            } else {
+                field.at(&s, w[0].face, w[0].p)
+            };
+            let seg = step_segment(&s, w[0], v, step)?;
+            miss = miss.max(seg.end_ambient(&s).distance(w[1].ambient(&s)));
+            line_out.extend(seg.ambient_points(&s));
+        }
+    }
+    check(out, 2, "drawn_segment_end_miss", miss, 0.0, "the drawn step segments end at the integrators' points");
+    let flow: Vec<DVec3> = (0..256)
+        .map(|k| {
+            let t = TAU * k as f64 / 256.0;
+            DVec3::new(lat.cos() * t.cos(), lat.cos() * t.sin(), lat.sin())
+        })
+        .collect();
+    let curves = [
+        Polyline { width: 1.0, closed: true, ..Polyline::new(flow, FLOW) },
+        Polyline::new(euler_line, SHORTEST),
+        Polyline::new(rk_line, STRAIGHTEST),
+    ];
+    let mesh = render_mesh(&surface);
+    let scene = Scene::new(&mesh).wireframe(GRID).curves(&curves);
+    let panels = [
+        panel(p, &scene, &mesh.positions, (-30.0, 35.0), format!("Euler h = 2π/{n} (blue), RK4 4h (red)")),
+        panel(p, &scene, &mesh.positions, (150.0, 30.0), "the back; grey: the flow line".into()),
+    ];
+    Ok(compose(&panels, 2, Some("Figure 2.9: geodesic Euler vs Runge–Kutta"), None, BACKGROUND))
+}

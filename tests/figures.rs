@@ -244,10 +244,14 @@ fn thesis_figures_show_the_thesis_data() {
     let run = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
     assert!(run.status.success(), "{}", run.stderr_text());
     let dir = out.join("ci_figures");
-    for (folder, png) in
-        [("000-figure=6.4", "fig-6.4.png"), ("001-figure=6.5", "fig-6.5.png"), ("002-figure=6.6", "fig-6.6.png")]
-    {
-        let bytes = std::fs::read(dir.join(folder).join(png)).unwrap();
+    for fig in ["6.4", "6.5", "6.6"] {
+        // The point folder `NNN-figure=6.4` (its index depends on the figures before it).
+        let folder = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .find(|p| p.file_name().unwrap().to_string_lossy().ends_with(&format!("-figure={fig}")))
+            .unwrap();
+        let bytes = std::fs::read(folder.join(format!("fig-{fig}.png"))).unwrap();
         assert_eq!(&bytes[1..4], b"PNG");
     }
     let csv = std::fs::read_to_string(dir.join("panels.csv")).unwrap();

@@ -1,0 +1,139 @@
+//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9), run alone:
+//! every image decodes, has its panels and its curves (pixels of the straightest-geodesic crimson
+//! and the comparison blue), 2.1 its colour bar, the same bytes on a second run; and every number
+//! the figures draw equals its independent reference, recomputed here (cone angles, √2, sin(3π/8),
+//! the enclosed curvature π/2) rather than read from the `reference` column.
+
+use std::collections::BTreeMap;
+use std::f64::consts::{FRAC_PI_2, PI, SQRT_2, TAU};
+use std::path::{Path, PathBuf};
+
+mod common;
+use common::{polycmc, OutputText, Sandbox};
+
+const FIGURES: [&str; 5] = ["2.1", "2.4", "2.5", "2.8", "2.9"];
+
+/// Runs the CI figure file restricted to the chapter 2 figures (their expectations are checked by
+/// `polycmc check` on the whole file; here the numbers are asserted directly).
+fn run(out: &Path) -> PathBuf {
+    let file = common::project_root().join("experiments/ci/figures.toml");
+    let sweep = format!("sweep.figure=[{}]", FIGURES.map(|f| format!("\"{f}\"")).join(","));
+    let args =
+        ["run", file.to_str().unwrap(), "--set", &sweep, "--set", "expect=[]", "--out", out.to_str().unwrap(), "-q"];
+    let r = polycmc(&args);
+    assert!(r.status.success(), "{}", r.stderr_text());
+    out.join("ci_figures")
+}
+
+/// (figure, quantity) → (value, error) from data.csv.
+fn data(dir: &Path) -> BTreeMap<(String, String), Vec<(f64, f64)>> {
+    let csv = std::fs::read_to_string(dir.join("data.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let at = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (f, q, v, e) = (at("figure"), at("quantity"), at("value"), at("error"));
+    let mut out: BTreeMap<(String, String), Vec<(f64, f64)>> = BTreeMap::new();
+    for l in lines {
+        let r: Vec<&str> = l.split(',').collect();
+        out.entry((r[f].to_string(), r[q].to_string()))
+            .or_default()
+            .push((r[v].parse().unwrap(), r[e].parse().unwrap()));
+    }
+    out
+}
+
+/// Pixels within 40 (per channel) of an RGB colour.
+fn count(img: &image::RgbaImage, rgb: [f32; 3]) -> usize {
+    let c = rgb.map(|x| (x * 255.0).round() as i32);
+    img.pixels().filter(|p| (0..3).all(|k| (p.0[k] as i32 - c[k]).abs() <= 40)).count()
+}
+
+#[test]
+fn chapter_2_figures_show_their_data() {
+    let sb = Sandbox::new("figures-fig2");
+    let (a, b) = (run(&sb.path("a")), run(&sb.path("b")));
+    for (k, fig) in FIGURES.iter().enumerate() {
+        let rel = format!("{k:03}-figure={fig}/fig-{fig}.png");
+        let bytes = std::fs::read(a.join(&rel)).unwrap();
+        assert_eq!(bytes, std::fs::read(b.join(&rel)).unwrap(), "fig {fig}: same bytes on a second run");
+        let img = image::load_from_memory(&bytes).unwrap().to_rgba8();
+        // Two 160-pixel panels side by side (2.9 as well), plus the colour bar for 2.1.
+        assert!(img.width() >= 2 * 160 && img.height() >= 160, "fig {fig}: {}×{}", img.width(), img.height());
+        let (crimson, blue) = (count(&img, [0.8, 0.1, 0.2]), count(&img, [0.1, 0.3, 0.85]));
+        assert!(crimson > 40 && blue > 40, "fig {fig}: curve pixels crimson {crimson}, blue {blue}");
+        if *fig == "2.1" {
+            // Colour bar (120 px wide at the right): viridis' dark purple end.
+            let w = img.width();
+            let strip = (w - 128..w).flat_map(|x| (0..img.height()).map(move |y| (x, y)));
+            let dark = strip.filter(|&(x, y)| {
+                let p = img.get_pixel(x, y).0;
+                p[0] < 90 && p[1] < 30 && p[2] > 60
+            });
+            assert!(dark.count() > 20, "fig 2.1 has its colour bar");
+        }
+    }
+    let d = data(&a);
+    let value = |f: &str, q: &str| -> Vec<f64> {
+        d.get(&(f.to_string(), q.to_string())).unwrap_or_else(|| panic!("{f} {q}")).iter().map(|r| r.0).collect()
+    };
+    let near = |f: &str, q: &str, want: &[f64], tol: f64| {
+        let got = value(f, q);
+        assert_eq!(got.len(), want.len(), "{f} {q}");
+        for (g, w) in got.iter().zip(want) {
+            assert!((g - w).abs() <= tol, "{f} {q}: {g} vs {w} (tol {tol})");
+        }
+    };
+    // Rounding-level identities: sums of at most a few hundred f64 operations, ~1e-15 each.
+    let exact = 1e-12;
+    near("2.1", "dijkstra_minus_grid_metric", &[0.0], exact);
+    near("2.1", "dijkstra_over_euclid_max", &[SQRT_2], exact);
+    near("2.1", "dijkstra_over_euclid_min", &[1.0], exact);
+    near("2.1", "geodesic_radius_error", &[0.0], exact);
+    // 96-gon inscribed in the circle of radius 0.9 (grid 2 × 2: half side 1).
+    near("2.1", "geodesic_circle_perimeter", &[2.0 * 96.0 * 0.9 * (PI / 96.0).sin()], exact);
+    near("2.4", "vertex_angle", &[3.0 * FRAC_PI_2, 5.0 * FRAC_PI_2], exact);
+    near("2.4", "left_minus_right_angle", &[0.0, 0.0], exact);
+    near("2.5", "shortest_left_miss", &[0.0], exact);
+    near("2.5", "shortest_right_miss", &[0.0], exact);
+    near("2.5", "shortest_left_vertices_passed", &[0.0], 0.0);
+    near("2.5", "shortest_right_vertices_passed", &[0.0], 0.0);
+    near("2.5", "shortest_over_straightest", &[(3.0 * PI / 8.0).sin()], exact);
+    near("2.5", "family_smallest_curve_angle", &[PI], exact);
+    near("2.8", "vector_rotation_around_delta", &[FRAC_PI_2], exact);
+    near("2.8", "holonomy_defect", &[TAU - FRAC_PI_2], exact);
+    near("2.9", "drawn_segment_end_miss", &[0.0], exact);
+    // Orders: Euler 1 (observed 0.98), RK4 4 before the polyhedral error floor (observed 4.3).
+    near("2.9", "euler_order", &[1.0], 0.05);
+    near("2.9", "rk4_order", &[4.0], 0.5);
+    let ratio = value("2.9", "rk4_over_euler_error")[0];
+    assert!(ratio > 0.0 && ratio < 1.0, "RK4 at 4h beats Euler at h: {ratio}");
+    // Every row's stored error is |value − reference|, all finite.
+    assert!(d.values().flatten().all(|(v, e)| v.is_finite() && e.is_finite()));
+}
+
+/// Bad chapter 2 parameters are rejected with the parameter's name, before any work.
+#[test]
+fn chapter_2_parameters_are_validated() {
+    let file = common::project_root().join("experiments/ci/figures.toml");
+    for (set, name) in
+        [("params.grid=15", "grid"), ("params.steps=18", "steps"), ("params.sphere_level=9", "sphere_level")]
+    {
+        let sb = Sandbox::new(&format!("figures-fig2-bad-{name}"));
+        let out = sb.path("out");
+        let r = polycmc(&[
+            "run",
+            file.to_str().unwrap(),
+            "--set",
+            set,
+            "--set",
+            "sweep.figure=[\"2.1\"]",
+            "--set",
+            "expect=[]",
+            "--out",
+            out.to_str().unwrap(),
+            "-q",
+        ]);
+        assert!(!r.status.success(), "{set} must be rejected");
+        assert!(r.stderr_text().contains(name), "{set}: {}", r.stderr_text());
+    }
+}

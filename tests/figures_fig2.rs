@@ -1,6 +1,6 @@
-//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9), run alone:
+//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.11), run alone:
 //! every image decodes, has its panels and its curves (pixels of the straightest-geodesic crimson
-//! and the comparison blue), 2.1 its colour bar, the same bytes on a second run; and every number
+//! and the comparison blue; 2.11 its three stack-height colours), 2.1 its colour bar, the same bytes on a second run; and every number
 //! the figures draw equals its independent reference, recomputed here (cone angles, √2, sin(3π/8),
 //! the enclosed curvature π/2) rather than read from the `reference` column.
 
@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 mod common;
 use common::{polycmc, OutputText, Sandbox};
 
-const FIGURES: [&str; 5] = ["2.1", "2.4", "2.5", "2.8", "2.9"];
+const FIGURES: [&str; 6] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.11"];
 
 /// Runs the CI figure file restricted to the chapter 2 figures (their expectations are checked by
 /// `polycmc check` on the whole file; here the numbers are asserted directly).
@@ -48,6 +48,20 @@ fn count(img: &image::RgbaImage, rgb: [f32; 3]) -> usize {
     img.pixels().filter(|p| (0..3).all(|k| (p.0[k] as i32 - c[k]).abs() <= 40)).count()
 }
 
+/// Pixels whose colour scaled to max channel 1 is within 0.1 of `rgb` scaled likewise (a shaded
+/// version of the colour; near-black pixels excluded).
+fn count_hue(img: &image::RgbaImage, rgb: [f32; 3]) -> usize {
+    let m = rgb.iter().fold(0.0f32, |a, &b| a.max(b));
+    let c = rgb.map(|x| x / m);
+    img.pixels()
+        .filter(|p| {
+            let q = [p.0[0], p.0[1], p.0[2]].map(f32::from);
+            let mq = q.iter().fold(0.0f32, |a, &b| a.max(b));
+            mq > 60.0 && (0..3).all(|k| (q[k] / mq - c[k]).abs() <= 0.1)
+        })
+        .count()
+}
+
 #[test]
 fn chapter_2_figures_show_their_data() {
     let sb = Sandbox::new("figures-fig2");
@@ -59,8 +73,15 @@ fn chapter_2_figures_show_their_data() {
         let img = image::load_from_memory(&bytes).unwrap().to_rgba8();
         // Two 160-pixel panels side by side (2.9 as well), plus the colour bar for 2.1.
         assert!(img.width() >= 2 * 160 && img.height() >= 160, "fig {fig}: {}×{}", img.width(), img.height());
-        let (crimson, blue) = (count(&img, [0.8, 0.1, 0.2]), count(&img, [0.1, 0.3, 0.85]));
-        assert!(crimson > 40 && blue > 40, "fig {fig}: curve pixels crimson {crimson}, blue {blue}");
+        if *fig == "2.11" {
+            // Stack heights 1, 2, 3 in the categorical colours, compared by hue (Lambert shading
+            // scales a face's colour).
+            let layers = [[0.35, 0.60, 0.85], [0.95, 0.65, 0.20], [0.85, 0.25, 0.25]].map(|c| count_hue(&img, c));
+            assert!(layers.iter().all(|&n| n > 40), "fig 2.11: layer pixels {layers:?}");
+        } else {
+            let (crimson, blue) = (count(&img, [0.8, 0.1, 0.2]), count(&img, [0.1, 0.3, 0.85]));
+            assert!(crimson > 40 && blue > 40, "fig {fig}: curve pixels crimson {crimson}, blue {blue}");
+        }
         if *fig == "2.1" {
             // Colour bar (120 px wide at the right): viridis' dark purple end.
             let w = img.width();
@@ -105,6 +126,11 @@ fn chapter_2_figures_show_their_data() {
     // Orders: Euler 1 (observed 0.98), RK4 4 before the polyhedral error floor (observed 4.3).
     near("2.9", "euler_order", &[1.0], 0.05);
     near("2.9", "rk4_order", &[4.0], 0.5);
+    near("2.11", "branch_events", &[4.0], 0.0);
+    near("2.11", "first_branch_time", &[SQRT_2], 1e-9);
+    // π(T − √2)², T = 2.8: texels of 0.05 on the region boundaries, 6 % (measured 0.6 %).
+    let sector = PI * (2.8 - SQRT_2).powi(2);
+    near("2.11", "three_sheet_area", &[sector], 0.06 * sector);
     let ratio = value("2.9", "rk4_over_euler_error")[0];
     assert!(ratio > 0.0 && ratio < 1.0, "RK4 at 4h beats Euler at h: {ratio}");
     // Every row's stored error is |value − reference|, all finite.

@@ -177,18 +177,8 @@ impl ExperimentKind for WaveTextures {
         let s = FaceCharts::new(&surface)?;
         let source = locate_source(&s, p);
         let spacing = if p.spacing > 0.0 { p.spacing } else { 0.5 * p.texel };
-        let steps = (p.t_max / p.dt).ceil() as usize;
-        let params = WaveParams {
-            dt: p.dt,
-            steps,
-            initial_particles: p.initial_particles,
-            max_spacing: spacing,
-            min_spacing: 0.2 * spacing,
-            min_angle: 1e-9,
-            branch_curvature: p.branch_curvature,
-            max_particles: 2_000_000,
-            hit_distance: if p.hit_distance > 0.0 { p.hit_distance } else { 2.0 * p.dt },
-        };
+        let hit = if p.hit_distance > 0.0 { p.hit_distance } else { 2.0 * p.dt };
+        let params = wave_params(p.dt, p.t_max, p.initial_particles, spacing, p.branch_curvature, hit);
         let clock = Instant::now();
         let mut wave = DistanceCircles::new(&s, source, params)?;
         let atlas = TextureAtlas::new(&s, p.texel, p.atlas_width)?;
@@ -203,6 +193,58 @@ impl ExperimentKind for WaveTextures {
             render_views(p, &surface, &s, &tex, &mut out);
         }
         Ok(out)
+    }
+}
+
+/// The wave's parameters: fronts every `dt` up to `t_max`, particles at most `spacing` apart
+/// (and at least a fifth of it), branching at vertices with K > `branch_curvature`.
+pub(crate) fn wave_params(
+    dt: f64,
+    t_max: f64,
+    initial_particles: usize,
+    spacing: f64,
+    branch_curvature: f64,
+    hit_distance: f64,
+) -> WaveParams {
+    WaveParams {
+        dt,
+        steps: (t_max / dt).ceil() as usize,
+        initial_particles,
+        max_spacing: spacing,
+        min_spacing: 0.2 * spacing,
+        min_angle: 1e-9,
+        branch_curvature,
+        max_particles: 2_000_000,
+        hit_distance,
+    }
+}
+
+/// Colour of face f at barycentric b by the stack height of its texel (categorical, Fig. 2.14).
+pub(crate) fn stack_height_colour(
+    s: &FaceCharts,
+    tex: &BranchedTexture,
+    heights: &[u32],
+    f: usize,
+    b: [f64; 3],
+) -> [f32; 3] {
+    render::categorical(heights[tex.atlas.texel(f, s.chart_point(f, b))])
+}
+
+/// Colour of face f at barycentric b by an animation frame (the interfering sheets' sum, blue–
+/// white–red), grey where no sheet covers the texel.
+pub(crate) fn wave_frame_colour(
+    s: &FaceCharts,
+    tex: &BranchedTexture,
+    heights: &[u32],
+    frame: &[f32],
+    f: usize,
+    b: [f64; 3],
+) -> [f32; 3] {
+    let k = tex.atlas.texel(f, s.chart_point(f, b));
+    if heights[k] == 0 {
+        [0.8, 0.8, 0.8]
+    } else {
+        render::diverging(0.5 + frame[k] as f64 / 6.0)
     }
 }
 
@@ -357,16 +399,11 @@ fn render_views(
     let texel = |f: usize, b: [f64; 3]| tex.atlas.texel(f, s.chart_point(f, b));
     let heights = tex.stack_heights();
     let img =
-        render::render(&surface.positions, faces, &camera, &opts, |f, b| render::categorical(heights[texel(f, b)]));
+        render::render(&surface.positions, faces, &camera, &opts, |f, b| stack_height_colour(s, tex, &heights, f, b));
     out.artefact(render::png("view_stack_heights", p.image_size, p.image_size, img));
     let frame = tex.wave_frame(0.0, p.wavelength);
     let img = render::render(&surface.positions, faces, &camera, &opts, |f, b| {
-        let k = texel(f, b);
-        if heights[k] == 0 {
-            [0.8, 0.8, 0.8]
-        } else {
-            render::diverging(0.5 + frame[k] as f64 / 6.0)
-        }
+        wave_frame_colour(s, tex, &heights, &frame, f, b)
     });
     out.artefact(render::png("view_wave_000", p.image_size, p.image_size, img));
     // Fig. 2.13/2.15: the distance circles t̄ ∈ λℤ of every sheet, coloured by the sheet's branch

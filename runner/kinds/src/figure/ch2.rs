@@ -26,6 +26,14 @@
 //!   revolution, beside the smooth flow line. Drawn are the straightest step segments δ(h, y_i,
 //!   v_i) themselves (their ends are the integrators' points, checked to 1e-12); the data are the
 //!   end-point errors at h and h/2 and the observed orders.
+//! - 2.11 (with 2.14's right picture): a point wave from the top-face centre of the cube of edge 2
+//!   (§2.5, the `wave_textures` computation: distance circles with branching at the corners, the
+//!   branched texture map), drawn as the interfering sheets of one animation frame and as the
+//!   stack height of each texel. Checked: four branchings (the top corners, K = π/2 > threshold)
+//!   at t = √2 (their distance from the source), and the three-sheet area against the
+//!   `wave_textures` reference 4 · (K/2)(T − √2)² = π(T − √2)²: behind each corner the front
+//!   splits in two layers and the corner emits a third (Fig. 2.13), and the thrice-covered region
+//!   is a sector of angle K = π/2 and radius T − √2.
 
 use std::f64::consts::{FRAC_PI_2, PI, SQRT_2, TAU};
 
@@ -41,9 +49,13 @@ use geom::surfaces::{cube, icosphere, rectangle_grid, voxel_surface, DiagonalPat
 use geom::Surface;
 
 use super::{check, options, render_mesh, Figure, FigureParams, BACKGROUND};
+use crate::surfaces::NamedSurface;
+use crate::wave_textures::{stack_height_colour, wave_frame_colour, wave_params};
+use geom::waves::{build_wave_texture, DistanceCircles, TextureAtlas};
 use polycmc_engine::kind::{KindError, PointOutput};
 use polycmc_engine::render::{
-    compose, draw_scene, Arrows, Camera, ColourMap, Image, Mesh, Panel, Polyline, ScalarField, Scene, Values, Wireframe,
+    compose, draw_scene, render, Arrows, Camera, ColourMap, Image, Mesh, Panel, Polyline, ScalarField, Scene, Values,
+    Wireframe,
 };
 
 /// Straightest geodesics drawn in crimson, shortest / comparison curves in blue.
@@ -52,14 +64,15 @@ const SHORTEST: [f32; 3] = [0.1, 0.3, 0.85];
 const FLOW: [f32; 3] = [0.35, 0.35, 0.35];
 const GRID: Wireframe = Wireframe { colour: [0.55, 0.57, 0.62], width: 0.5 };
 
-/// Draws figure 2.1, 2.4, 2.5, 2.8 or 2.9.
+/// Draws figure 2.1, 2.4, 2.5, 2.8, 2.9 or 2.11.
 pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
     match p.figure {
         Figure::Fig2_1 => distance_circles(p, out),
         Figure::Fig2_4 => through_vertices(p, out),
         Figure::Fig2_5 => shortest_at_vertices(p, out),
         Figure::Fig2_8 => parallel_translation(p, out),
-        _ => euler_and_runge_kutta(p, out),
+        Figure::Fig2_9 => euler_and_runge_kutta(p, out),
+        _ => cube_wave(p, out),
     }
 }
 
@@ -616,4 +629,57 @@ fn euler_and_runge_kutta(p: &FigureParams, out: &mut PointOutput) -> Result<Imag
         panel(p, &scene, &mesh.positions, (150.0, 30.0), "the back; grey: the flow line".into()),
     ];
     Ok(compose(&panels, 2, Some("Figure 2.9: geodesic Euler vs Runge–Kutta"), None, BACKGROUND))
+}
+
+// ── Figure 2.11 ──
+
+/// Figure 2.11: the point wave from the top-face centre of the cube branching at its corners,
+/// as interfering texture layers (one animation frame) and as stack heights (Fig. 2.14, right).
+fn cube_wave(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let surface = NamedSurface::Cube.build(p.wave_resolution)?;
+    let s = FaceCharts::new(&surface)?;
+    let top = DVec3::Z;
+    let source = (0..surface.positions.len())
+        .min_by(|&a, &b| surface.positions[a].distance(top).total_cmp(&surface.positions[b].distance(top)))
+        .unwrap_or(0);
+    let (dt, t_max) = (0.1, p.wave_t_max);
+    let params = wave_params(dt, t_max, 32, 0.5 * p.wave_texel, 0.5, 2.0 * dt);
+    let mut wave = DistanceCircles::new(&s, SurfacePoint::Vertex(source), params)?;
+    let tex = build_wave_texture(&s, &mut wave, TextureAtlas::new(&s, p.wave_texel, 512)?)?;
+    let first = wave.branches.iter().map(|b| b.time).fold(f64::NAN, f64::min);
+    check(
+        out,
+        0,
+        "branch_events",
+        wave.branches.len() as f64,
+        4.0,
+        "the four top corners (K = π/2 > 0.5) branch the wave",
+    );
+    check(out, 0, "first_branch_time", first, SQRT_2, "the top corners lie at distance √2 from the top-face centre");
+    let areas = tex.area_by_height();
+    let three = areas.get(3).copied().unwrap_or(0.0);
+    check(
+        out,
+        1,
+        "three_sheet_area",
+        three,
+        PI * (t_max - SQRT_2).powi(2),
+        "§2.5.3: 4 · (K/2)(T − √2)² = π(T − √2)² behind the corners",
+    );
+    let heights = tex.stack_heights();
+    let frame = tex.wave_frame(0.0, 0.25);
+    let camera = Camera::orbit(&surface.positions, 35.0, 30.0, 3.2, 40.0);
+    let opts = options(p);
+    let (w, h) = (opts.width, opts.height);
+    let faces = surface.mesh.faces();
+    let image = |rgba| Image { width: w, height: h, rgba };
+    let waves =
+        render(&surface.positions, faces, &camera, &opts, |f, b| wave_frame_colour(&s, &tex, &heights, &frame, f, b));
+    let stacks =
+        render(&surface.positions, faces, &camera, &opts, |f, b| stack_height_colour(&s, &tex, &heights, f, b));
+    let panels = [
+        Panel { image: image(waves), caption: "interfering layers".into() },
+        Panel { image: image(stacks), caption: "layers: blue 1, orange 2, red 3".into() },
+    ];
+    Ok(compose(&panels, 2, Some("Figure 2.11: point wave on the cube"), None, BACKGROUND))
 }

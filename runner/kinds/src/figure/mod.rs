@@ -33,6 +33,8 @@ choice! {
         Fig2_8 = "2.8",
         /// Geodesic Euler (step h) vs Runge–Kutta (step 4h) on the sphere's rotation field.
         Fig2_9 = "2.9",
+        /// A point wave on the cube branching at its corners: texture layers and stack heights.
+        Fig2_11 = "2.11",
         // ── chapters 4–5 (ch4_5.rs) ──
         // ── chapter 6 (ch6.rs) ──
         /// Six first positive eigenvectors of the n = 15 square.
@@ -65,6 +67,12 @@ params! {
         steps: usize = 16,
         /// Subdivision level of the icosphere (2.9).
         sphere_level: usize = 3,
+        /// Resolution of the named cube surface of the point wave (2.11).
+        wave_resolution: usize = 8,
+        /// Base texel size of the branched texture map (2.11).
+        wave_texel: f64 = 0.05,
+        /// Radius of the last front of the point wave (2.11).
+        wave_t_max: f64 = 2.8,
         // ── chapters 4–5 ──
         // ── chapter 6 ──
         /// Squares per side of the square (6.4).
@@ -136,6 +144,16 @@ impl ExperimentKind for FigureKind {
             return Err(Rejection::new("steps", "must be a multiple of 4 (Runge–Kutta takes steps/4 of 4h)"));
         }
         in_range("sphere_level", p.sphere_level, 1..=6)?;
+        in_range("wave_resolution", p.wave_resolution, 1..=32)?;
+        if !(p.wave_texel >= 0.005 && p.wave_texel <= 0.5) {
+            return Err(Rejection::new("wave_texel", "must lie in [0.005, 0.5]"));
+        }
+        if !(p.wave_t_max > 1.5 && p.wave_t_max <= 3.5) {
+            return Err(Rejection::new(
+                "wave_t_max",
+                "must lie in (1.5, 3.5]: past the corners, before the fronts meet",
+            ));
+        }
         in_range("n", p.n, 4..=40)?;
         in_range("meridians", p.meridians, 3..=64)?;
         in_range("rings", p.rings, 3..=64)?;
@@ -149,7 +167,7 @@ impl ExperimentKind for FigureKind {
         let mut out = PointOutput::default();
         let image = match p.figure {
             // ── chapter 2 ──
-            Figure::Fig2_1 | Figure::Fig2_4 | Figure::Fig2_5 | Figure::Fig2_8 | Figure::Fig2_9 => {
+            Figure::Fig2_1 | Figure::Fig2_4 | Figure::Fig2_5 | Figure::Fig2_8 | Figure::Fig2_9 | Figure::Fig2_11 => {
                 ch2::draw(p, &mut out)?
             }
             // ── chapters 4–5 ──

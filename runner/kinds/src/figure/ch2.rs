@@ -82,6 +82,12 @@ fn panel(p: &FigureParams, scene: &Scene, focus: &[DVec3], view: (f64, f64), cap
     Panel { image: draw_scene(scene, &camera, &options(p)), caption }
 }
 
+/// The vertex nearest to q.
+fn nearest_vertex(surface: &Surface, q: DVec3) -> VertexId {
+    let d = |v: &usize| surface.positions[*v].distance(q);
+    (0..surface.positions.len()).min_by(|a, b| d(a).total_cmp(&d(b))).unwrap_or(0)
+}
+
 /// A polyline through the recorded points of a trace.
 fn line(s: &FaceCharts, tr: &GeodesicTrace, colour: [f32; 3]) -> Polyline {
     Polyline::new(tr.ambient_points(s), colour)
@@ -227,11 +233,7 @@ impl LShape {
     fn new(p: &FigureParams) -> Result<LShape, KindError> {
         let surface = voxel_surface(&[IVec3::ZERO, IVec3::X, IVec3::Y], p.subdivision)?;
         let s = FaceCharts::new(&surface)?;
-        let at = |q: DVec3| {
-            (0..surface.positions.len())
-                .min_by(|&a, &b| surface.positions[a].distance(q).total_cmp(&surface.positions[b].distance(q)))
-                .unwrap_or(0)
-        };
+        let at = |q: DVec3| nearest_vertex(&surface, q);
         let (spherical, hyperbolic) = (at(DVec3::new(2.0, 0.0, 1.0)), at(DVec3::ONE));
         Ok(LShape { surface, s, spherical, hyperbolic })
     }
@@ -259,6 +261,10 @@ fn aimed_at(s: &FaceCharts, v: VertexId, u: DVec3, r: f64) -> Result<TangentVect
     Ok(TangentVector::from_ambient(s, point, -u))
 }
 
+/// A straightest geodesic through a vertex: its start (aimed at the vertex), the trace, and its
+/// curve angles (θ_l, θ_r, back angle coordinate) at the vertex.
+type Through = (TangentVector, GeodesicTrace, (f64, f64, f64));
+
 /// The curve angles (θ_l, θ_r) of a trace at its passage through v (None if it missed v).
 fn curve_angles(s: &FaceCharts, tr: &GeodesicTrace, v: VertexId) -> Option<(f64, f64, f64)> {
     tr.events.iter().find_map(|e| match *e {
@@ -273,12 +279,7 @@ fn curve_angles(s: &FaceCharts, tr: &GeodesicTrace, v: VertexId) -> Option<(f64,
 
 /// The straightest geodesic from distance r before v through v to distance r behind it, with its
 /// curve angles at v.
-fn through(
-    s: &FaceCharts,
-    v: VertexId,
-    u: DVec3,
-    r: f64,
-) -> Result<(TangentVector, GeodesicTrace, (f64, f64, f64)), KindError> {
+fn through(s: &FaceCharts, v: VertexId, u: DVec3, r: f64) -> Result<Through, KindError> {
     let a = aimed_at(s, v, u, r)?;
     let tr = straightest_geodesic(s, &a, 2.0 * r)?;
     let angles =
@@ -494,9 +495,7 @@ fn chart_vector_in(s: &FaceCharts, from: usize, w: DVec2, to: usize) -> Result<D
 fn parallel_translation(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
     let surface = cube(2.0, p.subdivision)?;
     let s = FaceCharts::new(&surface)?;
-    let corner = (0..surface.positions.len())
-        .max_by(|&a, &b| surface.positions[a].element_sum().total_cmp(&surface.positions[b].element_sum()))
-        .unwrap_or(0);
+    let corner = nearest_vertex(&surface, DVec3::ONE);
     let spacing = 0.16;
     let mut arrows: [Vec<DVec3>; 3] = Default::default();
     let start = aimed_at(&s, corner, inbound(235.0), 1.0)?;
@@ -638,10 +637,7 @@ fn euler_and_runge_kutta(p: &FigureParams, out: &mut PointOutput) -> Result<Imag
 fn cube_wave(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
     let surface = NamedSurface::Cube.build(p.wave_resolution)?;
     let s = FaceCharts::new(&surface)?;
-    let top = DVec3::Z;
-    let source = (0..surface.positions.len())
-        .min_by(|&a, &b| surface.positions[a].distance(top).total_cmp(&surface.positions[b].distance(top)))
-        .unwrap_or(0);
+    let source = nearest_vertex(&surface, DVec3::Z);
     let (dt, t_max) = (0.1, p.wave_t_max);
     let params = wave_params(dt, t_max, 32, 0.5 * p.wave_texel, 0.5, 2.0 * dt);
     let mut wave = DistanceCircles::new(&s, SurfacePoint::Vertex(source), params)?;

@@ -133,14 +133,14 @@ impl ExperimentKind for FigureKind {
     fn validate(p: &FigureParams) -> Result<(), Rejection> {
         in_range("size", p.size, 64..=2048)?;
         in_range("grid", p.grid, 2..=200)?;
-        if p.grid % 2 != 0 {
+        if !p.grid.is_multiple_of(2) {
             return Err(Rejection::new("grid", "must be even (the source is the centre vertex)"));
         }
         in_range("circles", p.circles, 1..=50)?;
         in_range("rays", p.rays, 8..=4096)?;
         in_range("subdivision", p.subdivision, 1..=32)?;
         in_range("steps", p.steps, 8..=4096)?;
-        if p.steps % 4 != 0 {
+        if !p.steps.is_multiple_of(4) {
             return Err(Rejection::new("steps", "must be a multiple of 4 (Runge–Kutta takes steps/4 of 4h)"));
         }
         in_range("sphere_level", p.sphere_level, 1..=6)?;

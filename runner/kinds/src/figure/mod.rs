@@ -16,6 +16,7 @@ use polycmc_engine::kind::{in_range, ExperimentKind, KindError, PointContext, Po
 use polycmc_engine::render::{Mesh, RenderOptions};
 use polycmc_engine::{choice, params};
 
+mod ch2;
 mod ch6;
 mod ch7_8;
 
@@ -23,6 +24,18 @@ choice! {
     /// Which thesis figure to draw.
     pub enum Figure {
         // ── chapter 2 (ch2.rs) ──
+        /// Dijkstra distance circles beside the geodesic flow of straightest geodesics.
+        Fig2_1 = "2.1",
+        /// Straightest geodesics through a spherical and a hyperbolic vertex.
+        Fig2_4 = "2.4",
+        /// Shortest geodesics cannot pass a spherical vertex and branch at a hyperbolic one.
+        Fig2_5 = "2.5",
+        /// Parallel translation along straightest geodesics γ₁, γ₂ and a polygon δ.
+        Fig2_8 = "2.8",
+        /// Geodesic Euler (step h) vs Runge–Kutta (step 4h) on the sphere's rotation field.
+        Fig2_9 = "2.9",
+        /// A point wave on the cube branching at its corners: texture layers and stack heights.
+        Fig2_11 = "2.11",
         // ── chapters 4–5 (ch4_5.rs) ──
         // ── chapter 6 (ch6.rs) ──
         /// Six first positive eigenvectors of the n = 15 square.
@@ -64,7 +77,26 @@ params! {
         figure: Figure,
         /// Panel width and height in pixels.
         size: u32 = 320,
+        /// Squares per side of the flat grid (2.1) and of [−1, 1]² (7.2); rings of the annulus and
+        /// the unit disk (7.3, 7.6). Even: 2.1's source is the centre vertex.
+        grid: usize = 16,
         // ── chapter 2 ──
+        /// Distance circles drawn (2.1).
+        circles: usize = 5,
+        /// Straightest geodesics per geodesic circle (2.1).
+        rays: usize = 96,
+        /// Subdivision of each unit cube face (2.4, 2.5, 2.8).
+        subdivision: usize = 4,
+        /// Geodesic Euler steps per revolution; Runge–Kutta takes a quarter of them (2.9).
+        steps: usize = 16,
+        /// Subdivision level of the icosphere (2.9).
+        sphere_level: usize = 3,
+        /// Resolution of the named cube surface of the point wave (2.11).
+        wave_resolution: usize = 8,
+        /// Base texel size of the branched texture map (2.11).
+        wave_texel: f64 = 0.05,
+        /// Radius of the last front of the point wave (2.11).
+        wave_t_max: f64 = 2.8,
         // ── chapters 4–5 ──
         // ── chapter 6 ──
         /// Squares per side of the square (6.4).
@@ -76,8 +108,6 @@ params! {
         /// Catenoid boundary rings at z = ±height (6.5, 6.6).
         height: f64 = 1.91,
         // ── chapters 7–8 ──
-        /// Squares per side of [−1, 1]² (7.2), rings of the annulus / the unit disk (7.3, 7.6).
-        grid: usize = 16,
         /// Squares per unit edge of the pretzel (7.1).
         pretzel: usize = 2,
         /// Refinement tolerance of the view-dependent hierarchies (8.9, 8.10).
@@ -130,10 +160,31 @@ impl ExperimentKind for FigureKind {
 
     fn validate(p: &FigureParams) -> Result<(), Rejection> {
         in_range("size", p.size, 64..=2048)?;
+        in_range("grid", p.grid, 4..=128)?;
+        if !p.grid.is_multiple_of(2) {
+            return Err(Rejection::new("grid", "must be even (the source is the centre vertex)"));
+        }
+        in_range("circles", p.circles, 1..=50)?;
+        in_range("rays", p.rays, 8..=4096)?;
+        in_range("subdivision", p.subdivision, 1..=32)?;
+        in_range("steps", p.steps, 8..=4096)?;
+        if !p.steps.is_multiple_of(4) {
+            return Err(Rejection::new("steps", "must be a multiple of 4 (Runge–Kutta takes steps/4 of 4h)"));
+        }
+        in_range("sphere_level", p.sphere_level, 1..=6)?;
+        in_range("wave_resolution", p.wave_resolution, 1..=32)?;
+        if !(p.wave_texel >= 0.005 && p.wave_texel <= 0.5) {
+            return Err(Rejection::new("wave_texel", "must lie in [0.005, 0.5]"));
+        }
+        if !(p.wave_t_max > 1.5 && p.wave_t_max <= 3.5) {
+            return Err(Rejection::new(
+                "wave_t_max",
+                "must lie in (1.5, 3.5]: past the corners, before the fronts meet",
+            ));
+        }
         in_range("n", p.n, 4..=40)?;
         in_range("meridians", p.meridians, 3..=64)?;
         in_range("rings", p.rings, 3..=64)?;
-        in_range("grid", p.grid, 4..=128)?;
         in_range("pretzel", p.pretzel, 1..=8)?;
         if !(p.tolerance >= 1e-4 && p.tolerance < 1.0) {
             return Err(Rejection::new("tolerance", "must be in [1e-4, 1)"));
@@ -148,6 +199,9 @@ impl ExperimentKind for FigureKind {
         let mut out = PointOutput::default();
         let image = match p.figure {
             // ── chapter 2 ──
+            Figure::Fig2_1 | Figure::Fig2_4 | Figure::Fig2_5 | Figure::Fig2_8 | Figure::Fig2_9 | Figure::Fig2_11 => {
+                ch2::draw(p, &mut out)?
+            }
             // ── chapters 4–5 ──
             Figure::Fig6_4 | Figure::Fig6_5 | Figure::Fig6_6 => ch6::draw(p, &mut out)?,
             // ── chapters 7–8 ──

@@ -48,21 +48,65 @@ fn unit_normal(a: DVec3, b: DVec3, c: DVec3, f: usize) -> Result<DVec3> {
     Ok(n / l)
 }
 
-/// id* of a conforming surface, integrated by breadth-first search over edges from edge 0.
-pub fn conjugate_conforming(mesh: &SurfaceMesh, positions: &[DVec3]) -> Result<NonConformingConjugate> {
-    let ne = mesh.edge_count();
-    let normals: Vec<DVec3> = (0..mesh.face_count())
+fn face_normals(mesh: &SurfaceMesh, positions: &[DVec3]) -> Result<Vec<DVec3>> {
+    (0..mesh.face_count())
         .map(|f| {
             let [a, b, c] = mesh.face(f).map(|v| positions[v]);
             unit_normal(a, b, c, f)
         })
-        .collect::<Result<_>>()?;
+        .collect()
+}
+
+/// id* of a conforming surface, integrated by breadth-first search over edges from edge 0.
+pub fn conjugate_conforming(mesh: &SurfaceMesh, positions: &[DVec3]) -> Result<NonConformingConjugate> {
+    let normals = face_normals(mesh, positions)?;
     // Increment from the midpoint of side i (half-edge 3f+i) to side i+1 of face f:
     // side i runs corner i → i+1, side i+1 runs i+1 → i+2; m_{i+1} − m_i = (p_{i+2} − p_i)/2.
     let increment = |f: usize, i: usize| {
         let t = mesh.face(f);
         normals[f].cross(positions[t[(i + 2) % 3]] - positions[t[i]]) * 0.5
     };
+    integrate_midpoints(mesh, &increment)
+}
+
+/// The conjugate F* of a discrete harmonic map F: `domain` → `image` (Alg. 104 step 2; Thm 71 per
+/// coordinate): inside a domain triangle T the increment between side midpoints is
+/// dF_T(J_T (p_{i+2} − p_i)/2), J_T the 90° rotation in the plane of the *domain* triangle and dF_T
+/// the linear map of T onto its image. Around an interior vertex the increments sum to the
+/// Dirichlet gradient Σ_q w_pq (F(p) − F(q)) with the domain's cot weights (the per-triangle
+/// identity area_T ∇φ_p = ½ J_T(opposite side)), so F* is closed exactly where F is harmonic, and
+/// around a boundary vertex they sum to ∂E_D/∂F(p). With `domain == image` this is id*
+/// ([`conjugate_conforming`]).
+pub fn conjugate_harmonic_map(mesh: &SurfaceMesh, domain: &[DVec3], image: &[DVec3]) -> Result<NonConformingConjugate> {
+    if domain.len() != mesh.vertex_count() || image.len() != mesh.vertex_count() {
+        return Err(GeomError::InvalidParameter {
+            name: "image",
+            value: format!("{} domain and {} image positions", domain.len(), image.len()),
+            reason: format!("the mesh has {} vertices", mesh.vertex_count()),
+        });
+    }
+    let normals = face_normals(mesh, domain)?;
+    let increment = |f: usize, i: usize| {
+        let t = mesh.face(f);
+        let w = normals[f].cross(domain[t[(i + 2) % 3]] - domain[t[i]]) * 0.5;
+        let (e1, e2) = (domain[t[1]] - domain[t[0]], domain[t[2]] - domain[t[0]]);
+        let (g11, g12, g22) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
+        let det = g11 * g22 - g12 * g12; // > 0: the domain triangle has positive area (checked above)
+        let (r1, r2) = (w.dot(e1), w.dot(e2));
+        let alpha = (g22 * r1 - g12 * r2) / det;
+        let beta = (g11 * r2 - g12 * r1) / det;
+        (image[t[1]] - image[t[0]]) * alpha + (image[t[2]] - image[t[0]]) * beta
+    };
+    integrate_midpoints(mesh, &increment)
+}
+
+/// Midpoint values from per-face increments `increment(f, i)` (side i → side i+1 of face f), by
+/// breadth-first search from edge 0, with the corners, closedness and integration mismatch.
+fn integrate_midpoints(
+    mesh: &SurfaceMesh,
+    increment: &dyn Fn(usize, usize) -> DVec3,
+) -> Result<NonConformingConjugate> {
+    let ne = mesh.edge_count();
     let mut m: Vec<Option<DVec3>> = vec![None; ne];
     m[0] = Some(DVec3::ZERO);
     let mut queue = VecDeque::from([0usize]);

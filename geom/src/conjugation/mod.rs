@@ -11,10 +11,13 @@ mod period;
 mod polygon_patch;
 mod reflection;
 mod root_bracket;
+mod schwarz;
 mod spherical;
 
 pub use catenoid_patch::half_catenoid;
-pub use euclidean::{conjugate_conforming, conjugate_nonconforming, ConformingConjugate, NonConformingConjugate};
+pub use euclidean::{
+    conjugate_conforming, conjugate_harmonic_map, conjugate_nonconforming, ConformingConjugate, NonConformingConjugate,
+};
 pub use octo::{
     evaluate_octo, octo_patch_mesh, octo_period_per_step, solve_octo_root, OctoEvaluation, OctoFamily, OctoRoot,
     OctoSetup,
@@ -26,8 +29,13 @@ pub use polygon_patch::{
 };
 pub use reflection::{reflect_patch, reflection_group};
 pub use root_bracket::BracketedRoot;
+pub use schwarz::{
+    schwarz_p, MirrorPlane, SchwarzP, SchwarzPOptions, SideVertices, SCHWARZ_D_CORNERS, SCHWARZ_P_UNIT_CELL_AREA,
+};
 pub use spherical::{conjugate_s3, SphericalConjugate};
 
+#[cfg(test)]
+mod schwarz_tests;
 #[cfg(test)]
 mod tests;
 

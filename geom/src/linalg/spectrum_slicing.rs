@@ -12,7 +12,11 @@
 //!
 //! Error bound: a converged Ritz pair (θ, x) with residual ρ = ‖Bx − θx‖_S < θ has an eigenvalue
 //! ν ∈ [θ − ρ, θ + ρ], i.e. an eigenvalue λ ∈ [lo + 1/(θ + ρ), lo + 1/(θ − ρ)]; the bound reported
-//! is the larger distance of λ = lo + 1/θ to these ends, 1/(θ − ρ) − 1/θ.
+//! is the larger distance of λ = lo + 1/θ to these ends, 1/(θ − ρ) − 1/θ = ρ / (θ(θ − ρ)) (the
+//! right-hand form: the left one cancels to exactly 0 once ρ/θ² falls below an ulp of 1/θ). ρ is
+//! the residual ‖Bx − θx‖_S recomputed from the returned vector (one block solve for all pairs),
+//! or the Krylov estimate ‖E y‖ if larger: that estimate is exact only in exact arithmetic and
+//! falls far below the rounding floor of the computed vector once the Ritz pair has converged.
 
 use super::block_krylov_schur::{largest_eigenpairs, BlockKrylovOptions, SelfAdjointOperator};
 use super::inertia::{EigenvalueCount, ShiftedLblt, SymmetricPencil};
@@ -230,14 +234,16 @@ fn shift_invert(
     let s_mul = |x: &[f64], y: &mut [f64]| pencil.s_mul(x, y);
     let op = SelfAdjointOperator { n, apply: &apply, s_mul: &s_mul };
     let ritz = largest_eigenpairs(&op, want, options)?;
+    let explicit = explicit_residuals(pencil, &apply, &ritz.nu, &ritz.vectors);
     let sigma = factor.shift();
     let mut out: Vec<(f64, f64, Vec<f64>)> = Vec::with_capacity(want);
-    for (c, (&theta, &rho)) in ritz.nu.iter().zip(&ritz.residual).enumerate() {
+    for (c, ((&theta, &krylov_rho), &explicit_rho)) in ritz.nu.iter().zip(&ritz.residual).zip(&explicit).enumerate() {
         if theta <= 0.0 {
             // ν ≤ 0 means λ ≤ σ: fewer than `want` eigenvalues above σ were reachable.
             continue;
         }
-        let bound = if theta > rho { 1.0 / (theta - rho) - 1.0 / theta } else { f64::INFINITY };
+        let rho = krylov_rho.max(explicit_rho);
+        let bound = if theta > rho { rho / (theta * (theta - rho)) } else { f64::INFINITY };
         out.push((sigma + 1.0 / theta, bound, ritz.vectors[n * c..n * (c + 1)].to_vec()));
     }
     out.sort_by(|a, b| a.0.total_cmp(&b.0));
@@ -245,4 +251,28 @@ fn shift_invert(
     let values = out.iter().map(|o| o.0).collect();
     let vectors = out.into_iter().map(|o| o.2).collect();
     Ok(Found { pairs: EigenPairs { values, vectors }, error_bounds })
+}
+
+/// ‖B x_c − θ_c x_c‖_S for every Ritz pair (column-major vectors), B applied to the whole block.
+fn explicit_residuals(
+    pencil: &SymmetricPencil,
+    apply: &dyn Fn(&[f64], &mut [f64]),
+    theta: &[f64],
+    vectors: &[f64],
+) -> Vec<f64> {
+    let n = pencil.dim();
+    let mut r = vec![0.0; vectors.len()];
+    apply(vectors, &mut r);
+    for (c, &t) in theta.iter().enumerate() {
+        for i in n * c..n * (c + 1) {
+            r[i] -= t * vectors[i];
+        }
+    }
+    let mut sr = vec![0.0; r.len()];
+    pencil.s_mul(&r, &mut sr);
+    (0..theta.len())
+        .map(|c| {
+            r[n * c..n * (c + 1)].iter().zip(&sr[n * c..n * (c + 1)]).map(|(a, b)| a * b).sum::<f64>().max(0.0).sqrt()
+        })
+        .collect()
 }

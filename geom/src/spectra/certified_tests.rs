@@ -246,3 +246,23 @@ fn spd_shortcut_below_the_spectrum_and_fallback_inside() {
         }
     }
 }
+
+/// The reported error bounds are real bounds, not zeros: every one is positive and finite, below
+/// 1e-8 (the Krylov tolerance 1e-11 on ν times (λ − lo)² ≲ 10²), and at least the distance to the
+/// dense eigenvalue up to the dense solver's own rounding (1e-12 · (1 + |λ|): an O(n ε κ) error of
+/// the 126-unknown normal pencil). Before the fix the bound 1/(θ − ρ) − 1/θ cancelled to exactly
+/// 0.0 and the Krylov estimate ρ = ‖E y‖ dropped below the vector's rounding floor.
+#[test]
+fn error_bounds_are_positive_and_hold() {
+    let op = catenoid();
+    let normal = NormalJacobiOperator::from_full(&op);
+    let dense = normal.dense_spectrum().unwrap();
+    let pencil = SymmetricPencil::from_triplets(normal.dim(), &normal.q, &normal.s).unwrap();
+    let w = lowest_eigenpairs_above(&pencil, -1.0, 8, &SliceOptions::default()).unwrap();
+    assert!(w.error_bounds.len() >= 8);
+    for (&l, &bound) in w.pairs.values.iter().zip(&w.error_bounds) {
+        assert!(bound > 0.0 && bound < 1e-8, "bound {bound} at λ = {l}");
+        let err = (l - nearest(&dense.values, l)).abs();
+        assert!(err <= bound + 1e-12 * (1.0 + l.abs()), "λ = {l}: error {err:e} > bound {bound:e}");
+    }
+}

@@ -14,6 +14,7 @@ pub mod hierarchy;
 pub mod hodge;
 pub mod mesh_spectrum;
 pub mod octo_period;
+pub mod schwarz_p;
 pub mod sleep;
 pub mod spectrum_export;
 pub mod spectrum_options;
@@ -31,6 +32,7 @@ pub fn catalogue() -> Catalogue {
         entry::<harmonic_conjugate::HarmonicConjugate>(), // ch. 3
         entry::<conjugation::Conjugation>(),              // ch. 4–5
         entry::<octo_period::OctoPeriod>(),               // ch. 5.6
+        entry::<schwarz_p::SchwarzPKind>(),               // ch. 4.6, Alg. 104
         entry::<square_spectrum::SquareSpectrum>(),       // ch. 6.5
         entry::<catenoid_spectrum::CatenoidSpectrum>(),   // ch. 6.5
         entry::<gallery::Gallery>(),                      // ch. 5.1, 6.5

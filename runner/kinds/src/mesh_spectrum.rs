@@ -82,7 +82,7 @@ impl ExperimentKind for MeshSpectrum {
                 &[
                     ("mode", "", "rank from the lowest eigenvalue, from 0"),
                     ("lambda", "", "eigenvalue of the Jacobi operator"),
-                    ("error_bound", "", "residual bound on the eigenvalue"),
+                    ("error_bound", "", "bound on |λ − nearest eigenvalue| from the recomputed Ritz residual"),
                     ("normal_fraction", "", "normal share of the eigenvector"),
                 ],
             ),

@@ -244,10 +244,14 @@ fn thesis_figures_show_the_thesis_data() {
     let run = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
     assert!(run.status.success(), "{}", run.stderr_text());
     let dir = out.join("ci_figures");
-    for (folder, png) in
-        [("000-figure=6.4", "fig-6.4.png"), ("001-figure=6.5", "fig-6.5.png"), ("002-figure=6.6", "fig-6.6.png")]
-    {
-        let bytes = std::fs::read(dir.join(folder).join(png)).unwrap();
+    for figure in ["6.4", "6.5", "6.6"] {
+        // Point folders are `NNN-figure=…`; other chapters' figures come before these in the sweep.
+        let folder = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .find(|p| p.file_name().unwrap().to_string_lossy().ends_with(&format!("-figure={figure}")))
+            .unwrap();
+        let bytes = std::fs::read(folder.join(format!("fig-{figure}.png"))).unwrap();
         assert_eq!(&bytes[1..4], b"PNG");
     }
     let csv = std::fs::read_to_string(dir.join("panels.csv")).unwrap();

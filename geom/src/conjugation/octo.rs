@@ -208,28 +208,33 @@ pub fn solve_octo_root(setup: &OctoSetup, family: OctoFamily, tolerance: f64) ->
     Ok(OctoRoot { tau: root.x, evaluation, evaluations: root.evaluations })
 }
 
-/// The conjugate patch as a triangle mesh (dual cells with centres, Remark 138), boundary cell
-/// centres projected onto their symmetry planes (corner centres onto the line of both).
+/// The conjugate patch as a triangle mesh (dual cells with centres, Remark 138): its boundary is
+/// the polygon of the conjugate boundary points X*(m_e), which lie in the arc planes (Thm 141 (3)),
+/// and at each of the five corners the point of the line of the two arc planes nearest to the
+/// midpoint of the corner cell's two boundary points m_in, m_out.
+///
+/// Why not the cell mean projected onto the planes (this function's first version, issue 13): a
+/// boundary cell's centre is a drawing device, not a point of the conjugate (Thm 137 gives only
+/// X*(T) and X*(m_e)); put on the rim, it makes the rim zigzag between X*(m_e) and the centres
+/// (the saw-tooth), and at the corners the projection of the whole cell's mean onto the line of
+/// the two planes lands up to half a rim segment off the rim, partly outside the patch — after
+/// the 48 reflections, spikes at the rims of the handle openings (arcs 2 and 4, not mirrors of the
+/// cube cell).
 pub fn octo_patch_mesh(eval: &OctoEvaluation) -> (Vec<DVec3>, Vec<[usize; 3]>) {
     let patch = &eval.patch;
     let planes = &eval.planes;
     let n = planes.len();
     let project = |x: DVec3, p: &ArcPlane| x - (x.dot(p.normal) - p.height) * p.normal;
-    let centre = |v: usize, mean: DVec3| -> DVec3 {
-        match patch.labels[v] {
-            BoundaryLabel::Interior => mean,
-            BoundaryLabel::Side(k, _) => project(mean, &planes[k]),
-            BoundaryLabel::Corner(k) => {
-                let (a, b) = (&planes[(k + n - 1) % n], &planes[k]);
-                // alternate projections converge to the intersection line; 60 rounds suffice for
-                // the angles ≥ π/4 here (contraction cos²(π/4) = ½ per round).
-                let mut x = mean;
-                for _ in 0..60 {
-                    x = project(project(x, a), b);
-                }
-                x
-            }
+    let corner = |v: usize, m_in: DVec3, m_out: DVec3| -> Option<DVec3> {
+        let BoundaryLabel::Corner(k) = patch.labels[v] else { return None };
+        let (a, b) = (&planes[(k + n - 1) % n], &planes[k]);
+        // alternate projections converge to the nearest point of the intersection line; 60 rounds
+        // suffice for the angles ≥ π/4 here (contraction cos²(π/4) = ½ per round).
+        let mut x = 0.5 * (m_in + m_out);
+        for _ in 0..60 {
+            x = project(project(x, a), b);
         }
+        Some(x)
     };
-    eval.conjugate.triangulated_dual(&patch.mesh, &centre)
+    eval.conjugate.triangulated_dual(&patch.mesh, &corner)
 }

@@ -94,15 +94,19 @@ fn vertex_closedness(mesh: &SurfaceMesh, weights: &[f64], image: &[DVec4], v: Ve
 }
 
 impl SphericalConjugate {
-    /// The dual cells triangulated with one centre vertex each (Remark 138). Vertices: the face
-    /// points, then the boundary points, then one centre per primal vertex, `centre(v, mean)`
-    /// mapping the mean of the cell's points to the centre (e.g. projecting boundary cells' centres
-    /// onto their symmetry planes). Interior cells are closed fans; boundary cells are fans over
-    /// the chain m_out, X*(T₀), …, X*(T_n), m_in.
+    /// The dual cells triangulated with one centre vertex each (Remark 138), the centre at the
+    /// mean of the cell's polygon. Vertices: the face points X*(T), then the boundary points
+    /// X*(m_e), then the extra corner points, then one centre per primal vertex. Interior cells are
+    /// closed fans over X*(T₀), …, X*(T_n). The cell of a boundary vertex v is the polygon m_out,
+    /// X*(T₀), …, X*(T_n), m_in closed through `corner(v, m_in, m_out)` when that is `Some` (a
+    /// corner point between two symmetry planes) and by the chord m_in → m_out otherwise, so the
+    /// patch's boundary runs through the conjugate boundary points X*(m_e) (and the corner points)
+    /// only: it lies in the symmetry planes exactly where Thm 141 (3) puts X*(m_e), and copies
+    /// reflected in those planes share it vertex for vertex.
     pub fn triangulated_dual(
         &self,
         mesh: &SurfaceMesh,
-        centre: &dyn Fn(VertexId, DVec3) -> DVec3,
+        corner: &dyn Fn(VertexId, DVec3, DVec3) -> Option<DVec3>,
     ) -> (Vec<DVec3>, Vec<[usize; 3]>) {
         let mut positions = self.face_points.clone();
         let mut boundary_index = vec![usize::MAX; mesh.edge_count()];
@@ -112,27 +116,30 @@ impl SphericalConjugate {
                 positions.push(*p);
             }
         }
+        let cells: Vec<Vec<usize>> = (0..mesh.vertex_count())
+            .map(|v| {
+                let fan: Vec<usize> = mesh.outgoing(v).collect();
+                let mut chain: Vec<usize> = fan.iter().map(|&h| mesh.he_face(h)).collect();
+                if mesh.is_boundary_vertex(v) {
+                    let last = *fan.last().unwrap_or(&fan[0]);
+                    let (m_out, m_in) =
+                        (boundary_index[mesh.he_edge(fan[0])], boundary_index[mesh.he_edge(mesh.prev(last))]);
+                    chain.insert(0, m_out);
+                    chain.push(m_in);
+                    if let Some(k) = corner(v, positions[m_in], positions[m_out]) {
+                        chain.push(positions.len());
+                        positions.push(k);
+                    }
+                }
+                chain
+            })
+            .collect();
         let mut faces = Vec::new();
-        for v in 0..mesh.vertex_count() {
-            let fan: Vec<usize> = mesh.outgoing(v).collect();
-            let mut chain: Vec<usize> = Vec::with_capacity(fan.len() + 2);
-            let boundary = mesh.is_boundary_vertex(v);
-            if boundary {
-                chain.push(boundary_index[mesh.he_edge(fan[0])]);
-            }
-            chain.extend(fan.iter().map(|&h| mesh.he_face(h)));
-            if boundary {
-                let last = *fan.last().unwrap_or(&fan[0]);
-                chain.push(boundary_index[mesh.he_edge(mesh.prev(last))]);
-            }
-            let mean = chain.iter().map(|&i| positions[i]).fold(DVec3::ZERO, |a, b| a + b) / chain.len() as f64;
-            let c = positions.len();
-            positions.push(centre(v, mean));
+        for chain in &cells {
             let n = chain.len();
-            let pairs = if boundary { n - 1 } else { n };
-            for i in 0..pairs {
-                faces.push([c, chain[i], chain[(i + 1) % n]]);
-            }
+            let c = positions.len();
+            positions.push(chain.iter().map(|&i| positions[i]).fold(DVec3::ZERO, |a, b| a + b) / n as f64);
+            faces.extend((0..n).map(|i| [c, chain[i], chain[(i + 1) % n]]));
         }
         (positions, faces)
     }

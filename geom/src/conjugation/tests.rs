@@ -275,3 +275,36 @@ fn octo_reflection_group_has_order_48() {
     let g = reflection_group(&[d[0], d[2], d[4]], 200).unwrap();
     assert_eq!(g.len(), 48);
 }
+
+/// The written O,C-TO patch (issue 13's saw-tooth): its boundary is one closed polygon through the
+/// conjugate boundary points X*(m_e) and the five corner points only — no cell centre — and each
+/// of them lies in its arc plane(s) to 1e-9 (`OctoSetup::plane_tolerance`, Thm 141 (3)); corner
+/// points lie on both planes of their corner.
+#[test]
+fn octo_patch_boundary_is_the_conjugate_boundary_polygon() {
+    let setup = OctoSetup::new(0.3, Branch::Plus, 31, 5).unwrap();
+    let e = evaluate_octo(&setup, 0.11).unwrap();
+    let (pos, faces) = octo_patch_mesh(&e);
+    let nf = e.conjugate.face_points.len();
+    let nb = e.conjugate.boundary_points.iter().flatten().count();
+    let mut count = std::collections::BTreeMap::new();
+    for f in &faces {
+        for i in 0..3 {
+            let (a, b) = (f[i], f[(i + 1) % 3]);
+            *count.entry((a.min(b), a.max(b))).or_insert(0) += 1;
+        }
+    }
+    let rim: Vec<(usize, usize)> = count.iter().filter(|(_, &c)| c == 1).map(|(&e, _)| e).collect();
+    assert_eq!(rim.len(), nb + 5, "one rim edge per boundary point and per corner point");
+    let mut on_rim: Vec<usize> = rim.iter().flat_map(|&(a, b)| [a, b]).collect();
+    on_rim.sort_unstable();
+    on_rim.dedup();
+    assert_eq!(on_rim, (nf..nf + nb + 5).collect::<Vec<_>>(), "rim = boundary points and corner points");
+    let dist = |x: DVec3, k: usize| (x.dot(e.planes[k].normal) - e.planes[k].height).abs();
+    for &v in &on_rim {
+        let mut d: Vec<f64> = (0..5).map(|k| dist(pos[v], k)).collect();
+        d.sort_by(f64::total_cmp);
+        let planes_needed = if v < nf + nb { 1 } else { 2 };
+        assert!(d[planes_needed - 1] < 1e-9, "rim vertex {v}: plane distances {d:?}");
+    }
+}

@@ -141,7 +141,7 @@ fn platonic(p: &ConjugationParams, out: &mut PointOutput) -> Result<(), KindErro
     row(out, h, "circumradius_min", rmin, radius, refr);
     row(out, h, "max_closedness", c.closedness.iter().cloned().fold(0.0, f64::max), 0.0, "Thm 137");
     if p.artefacts {
-        let (pos, faces) = c.triangulated_dual(&s.mesh, &|_, m| m);
+        let (pos, faces) = c.triangulated_dual(&s.mesh, &|_, _, _| None);
         out.artefact(mesh("conjugate", &pos, faces));
     }
     Ok(())
@@ -207,7 +207,7 @@ fn spherical_patch(p: &ConjugationParams, out: &mut PointOutput) -> Result<(), K
         }
     }
     if p.artefacts {
-        let (pos, faces) = c.triangulated_dual(&patch.mesh, &|_, m| m);
+        let (pos, faces) = c.triangulated_dual(&patch.mesh, &|_, _, _| None);
         out.artefact(mesh("conjugate", &pos, faces));
     }
     Ok(())

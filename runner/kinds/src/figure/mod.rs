@@ -16,6 +16,7 @@ use polycmc_engine::kind::{in_range, ExperimentKind, KindError, PointContext, Po
 use polycmc_engine::render::{Mesh, RenderOptions};
 use polycmc_engine::{choice, params};
 
+mod ch4_5;
 mod ch6;
 
 choice! {
@@ -23,6 +24,12 @@ choice! {
     pub enum Figure {
         // ── chapter 2 (ch2.rs) ──
         // ── chapters 4–5 (ch4_5.rs) ──
+        /// Two complete discrete catenoids: growth depends on the dihedral symmetry.
+        Fig4_1 = "4.1",
+        /// The period problem: O,C-TO key frames τ = 0, 0.5, 1 as cube cells.
+        Fig5_9 = "5.9",
+        /// O,C-TO patches with 7, 31, 105 triangles and the 48-fold cube cell.
+        Fig5_10 = "5.10",
         // ── chapter 6 (ch6.rs) ──
         /// Six first positive eigenvectors of the n = 15 square.
         Fig6_4 = "6.4",
@@ -43,6 +50,22 @@ params! {
         size: u32 = 320,
         // ── chapter 2 ──
         // ── chapters 4–5 ──
+        /// Meridians k of the coarser catenoid (4.1; the other has 16).
+        growth_k: usize = 4,
+        /// Ring spacing δ of the catenoids (4.1).
+        growth_delta: f64 = 0.25,
+        /// Rings above the waist (4.1).
+        growth_rings: usize = 6,
+        /// Length l1 of arc 1 of the O,C-TO contour (5.10).
+        octo_l1: f64 = 0.3,
+        /// Harmonic-map steps per O,C-TO evaluation (5.10).
+        octo_steps: usize = 5,
+        /// Handle ratio at τ = 0 of the root search (5.10).
+        octo_t0: f64 = 0.05,
+        /// Handle ratio at τ = 1 of the root search (5.10).
+        octo_t1: f64 = 0.35,
+        /// Triangles per fundamental patch of the key frames (5.9; the thesis: 291).
+        keyframe_triangles: usize = 291,
         // ── chapter 6 ──
         /// Squares per side of the square (6.4).
         n: usize = 15,
@@ -101,6 +124,7 @@ impl ExperimentKind for FigureKind {
 
     fn validate(p: &FigureParams) -> Result<(), Rejection> {
         in_range("size", p.size, 64..=2048)?;
+        ch4_5::validate(p)?;
         in_range("n", p.n, 4..=40)?;
         in_range("meridians", p.meridians, 3..=64)?;
         in_range("rings", p.rings, 3..=64)?;
@@ -115,6 +139,7 @@ impl ExperimentKind for FigureKind {
         let image = match p.figure {
             // ── chapter 2 ──
             // ── chapters 4–5 ──
+            Figure::Fig4_1 | Figure::Fig5_9 | Figure::Fig5_10 => ch4_5::draw(p, &mut out)?,
             Figure::Fig6_4 | Figure::Fig6_5 | Figure::Fig6_6 => ch6::draw(p, &mut out)?,
             // ── chapters 7–8 ──
         };
@@ -124,7 +149,6 @@ impl ExperimentKind for FigureKind {
 }
 
 /// One row of the `data` table: `quantity` of `panel` is `value`, against `reference` from `source`.
-#[allow(dead_code)] // used by the chapter modules as they land
 fn check(out: &mut PointOutput, panel: usize, quantity: &str, value: f64, reference: f64, source: &str) {
     out.push(
         "data",

@@ -1,0 +1,364 @@
+//! Figures of chapters 4–5 with the numbers each shows (`data` table):
+//!
+//! - 4.1: two complete discrete minimal catenoids (Thm 107) with the same ring spacing δ and
+//!   waist r = 1 but different dihedral symmetry k, grown ring by ring from the waist by the
+//!   recursion (4.17) of Lemma 105 (start (1, 0), (1 + δ̂², δ), Remark 108) and reflected in the
+//!   waist plane. Their growth x(z) = cosh(a z) differs with k: a = (1/δ) arccosh(1 + δ̂²),
+//!   δ̂² = δ²/(1 + cos 2π/k) (Thm 107 item 2), a → √2/√(1 + cos θ) as δ → 0 (Cor. 110). Checked:
+//!   the growth exponent arccosh(x_N)/z_N of the recursion's top ring against Thm 107's closed
+//!   form a, and minimality, max |∇_p area| over interior vertices relative to Σ_{T∋p} ½|opposite
+//!   edge| (Lemma 105), against 0.
+//! - 5.9: the key frames τ = 0, 0.5, 1 of table 1 (l1 = 0.3, branch +, t = 0.05 + 0.25 τ, 10
+//!   harmonic-map steps; the thesis uses 291 triangles) as cube cells inside the cube of the outer
+//!   symmetry planes (the 48 images of arc 4's plane, half-size a about O*): the handle tops (arc
+//!   2's planes) fall short of the cube faces at τ = 0 (period < 0) and overshoot them at τ = 0.5
+//!   and 1. Checked: the plane spread against 0 (Thm 141 (3)) and, at 31 triangles, the periods
+//!   against the `octo_period` kind's table-1 baseline.
+//! - 5.10: the discrete CMC O,C-TO patches with 7, 31 and 105 triangles at their period-free
+//!   point (Alg. 144, Brent root in τ) and the cube cell of the 105-triangle patch (48 copies under
+//!   the reflections in the planes of arcs 1, 3, 5). The patch is the conjugate of Thm 137 drawn as
+//!   its dual cells (Remark 138; the lines are the edges of the dual graph, X*(T_L)–X*(T_R), and
+//!   the rim). Checked: the period at the root against 0, the plane spread against 0 (Thm 141
+//!   (3)), t* of the 31-triangle patch against the `octo_period` kind's root baseline, and the
+//!   issue-13 diagnosis below.
+//!
+//! **Saw-tooth and spikes (issue 13).** The conjugate of a harmonic map into S³ has one point
+//! X*(T) per triangle and X*(m_e) per boundary edge (Thm 137); its boundary points lie in the arc
+//! planes (Thm 141 (3), spread ≤ 1e-15 here). The cell centres of Remark 138 are a drawing device.
+//! The first writer closed boundary cells by their centre projected onto the arc plane, so the rim
+//! ran X*(m), centre, X*(m), centre, … — the saw-tooth — and at the five corners it put the centre
+//! at the projection of the whole cell's mean onto the line of the two planes, up to 0.54 rim
+//! segments off the rim and partly outside (measured at 291 triangles, τ = 0.5): after the 48
+//! reflections, spikes at the rims of the handle openings (arcs 2 and 4, which are not mirrors of
+//! the cube cell). Both were the writer, not the geometry. The writer now closes boundary cells
+//! through X*(m_e) and one corner point per corner (`geom::conjugation::octo_patch_mesh`); checked
+//! here: no rim vertex is a centre, every rim vertex lies in its plane(s), and the reflected cube
+//! cell is closed along every mirror plane (its only open edges are the 48 copies of the rims on
+//! arcs 2 and 4).
+
+use glam::{DMat3, DVec3};
+
+use geom::conjugation::{octo_patch_mesh, reflect_patch, reflection_group, solve_octo_root, OctoFamily, OctoSetup};
+use geom::operators::area_gradient;
+use geom::s3::Branch;
+use geom::surfaces::discrete_catenoid_from_rings;
+use geom::Surface;
+
+use super::{check, options, render_mesh, Figure, FigureParams, BACKGROUND, SURFACE};
+use polycmc_engine::kind::{KindError, PointOutput, Rejection};
+use polycmc_engine::render::{
+    compose, draw_scene, reflection, Camera, Image, Mesh, Panel, Polyline, Scene, View, Wireframe,
+};
+
+/// Draws figure 4.1 or 5.10.
+pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    match p.figure {
+        Figure::Fig4_1 => catenoid_growth(p, out),
+        Figure::Fig5_9 => octo_keyframes(p, out),
+        _ => octo_patches(p, out),
+    }
+}
+
+/// Checks the chapter 4–5 parameters.
+pub(super) fn validate(p: &FigureParams) -> Result<(), Rejection> {
+    polycmc_engine::kind::in_range("growth_k", p.growth_k, 3..=64)?;
+    polycmc_engine::kind::in_range("growth_rings", p.growth_rings, 2..=40)?;
+    polycmc_engine::kind::in_range("octo_steps", p.octo_steps, 1..=50)?;
+    polycmc_engine::kind::in_range("keyframe_triangles", p.keyframe_triangles, 7..=1000)?;
+    if !(p.growth_delta > 0.0 && p.growth_delta <= 1.0) {
+        return Err(Rejection::new("growth_delta", "must lie in (0, 1]"));
+    }
+    if !(p.octo_l1 > 0.0 && p.octo_l1 < 1.0) {
+        return Err(Rejection::new("octo_l1", "must lie in (0, 1)"));
+    }
+    Ok(())
+}
+
+// ── Figure 4.1 ──
+
+/// Meridians of the second catenoid of 4.1 (the first has `growth_k`).
+const FINE_MERIDIANS: usize = 16;
+
+/// The symmetric complete catenoid portion with k meridians, δ and `rings` rings above the waist,
+/// grown by (4.17) from (1, 0), (1 + δ̂², δ) (Remark 108): the upper half as a surface.
+fn grown_half(k: usize, delta: f64, rings: usize) -> Result<Surface, KindError> {
+    let hat2 = delta * delta / (1.0 + (std::f64::consts::TAU / k as f64).cos());
+    Ok(discrete_catenoid_from_rings(k, (1.0, 0.0), (1.0 + hat2, delta), rings + 1)?)
+}
+
+/// max over interior vertices of |∇_p area| / Σ_{T∋p} ½|edge of T opposite p|.
+fn relative_area_gradient(s: &Surface) -> f64 {
+    let g = area_gradient(&s.mesh, &s.positions);
+    let mut scale = vec![0.0; s.positions.len()];
+    for f in s.mesh.faces() {
+        for i in 0..3 {
+            scale[f[i]] += 0.5 * (s.positions[f[(i + 1) % 3]] - s.positions[f[(i + 2) % 3]]).length();
+        }
+    }
+    (0..s.positions.len())
+        .filter(|&v| !s.mesh.is_boundary_vertex(v))
+        .map(|v| g[v].length() / scale[v])
+        .fold(0.0, f64::max)
+}
+
+/// Figure 4.1.
+fn catenoid_growth(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let mirror = [DMat3::IDENTITY, reflection(DVec3::Z)];
+    let mut meshes = Vec::new();
+    let mut captions = Vec::new();
+    for (panel, k) in [p.growth_k, FINE_MERIDIANS].into_iter().enumerate() {
+        let half = grown_half(k, p.growth_delta, p.growth_rings)?;
+        let theta = std::f64::consts::TAU / k as f64;
+        let a = (1.0 + p.growth_delta * p.growth_delta / (1.0 + theta.cos())).acosh() / p.growth_delta;
+        // Meridian vertex (x_j, 0, z_j) has index j·k (geom::surfaces::discrete_catenoid_from_rings).
+        let top = half.positions[p.growth_rings * k];
+        check(out, panel, "growth_exponent", top.x.acosh() / top.z, a, "Thm 107 item 2: a = arccosh(1 + δ̂²)/δ (r = 1)");
+        check(
+            out,
+            panel,
+            "limit_exponent",
+            a,
+            2f64.sqrt() / (1.0 + theta.cos()).sqrt(),
+            "Cor. 110: δ → 0 limit (not equal at δ > 0)",
+        );
+        check(
+            out,
+            panel,
+            "max_relative_area_gradient",
+            relative_area_gradient(&half),
+            0.0,
+            "Lemma 105 / Thm 107: minimal",
+        );
+        meshes.push(render_mesh(&half).replicate(&mirror));
+        captions.push(format!("k = {k}: a = {a:.3}"));
+    }
+    // One camera for both, so the sizes compare.
+    let all: Vec<DVec3> = meshes.iter().flat_map(|m| m.positions.iter().copied()).collect();
+    let camera = View::new(20.0, 8.0, "").camera(&all);
+    let panels: Vec<Panel> = meshes
+        .iter()
+        .zip(captions)
+        .map(|(m, caption)| {
+            let scene = Scene { colour: SURFACE, ..Scene::new(m) }.wireframe(Wireframe::default());
+            Panel { image: draw_scene(&scene, &camera, &options(p)), caption }
+        })
+        .collect();
+    let title = format!("Fig. 4.1: catenoid growth, δ = {}", p.growth_delta);
+    Ok(compose(&panels, 2, Some(&title), None, BACKGROUND))
+}
+
+// ── Figure 5.10 ──
+
+/// Triangles per fundamental patch of Figure 5.10.
+const OCTO_TRIANGLES: [usize; 3] = [7, 31, 105];
+
+/// t* of the 31-triangle patch at l1 = 0.3, branch +, 5 steps, t ∈ [0.05, 0.35] from the
+/// `octo_period` kind (results/baselines/ci_octo_period_root/root.csv, point 1).
+const OCTO_PERIOD_T_STAR_31: f64 = 0.10906144894837178;
+
+/// Brent tolerance in τ of the period root (the `octo_period` root experiments' value).
+const ROOT_TOLERANCE: f64 = 1e-10;
+
+/// Distance of rim points from the planes that should hold them (Thm 141 (3)); 1e-9 is
+/// `OctoSetup::plane_tolerance`.
+const ON_PLANE: f64 = 1e-9;
+
+/// Figure 5.10.
+fn octo_patches(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let family = OctoFamily { t0: p.octo_t0, t1: p.octo_t1 };
+    let mut panels = Vec::new();
+    let mut cell = None;
+    for (panel, &triangles) in OCTO_TRIANGLES.iter().enumerate() {
+        let setup = OctoSetup::new(p.octo_l1, Branch::Plus, triangles, p.octo_steps)?;
+        let root = solve_octo_root(&setup, family, ROOT_TOLERANCE)?;
+        let e = &root.evaluation;
+        check(out, panel, "period_at_root", e.period.period, 0.0, "Alg. 144 (5): Brent root of the period in τ");
+        check(out, panel, "max_plane_spread", e.period.max_plane_spread, 0.0, "Thm 141 (3): planar symmetry arcs");
+        if triangles == 31 && p.octo_steps == 5 && p.octo_l1 == 0.3 && family == (OctoFamily { t0: 0.05, t1: 0.35 }) {
+            check(out, panel, "t_star", e.t, OCTO_PERIOD_T_STAR_31, "octo_period kind: ci_octo_period_root baseline");
+        }
+        let (pos, faces) = octo_patch_mesh(e);
+        let planes: Vec<(DVec3, f64)> = e.planes.iter().map(|q| (q.normal, q.height)).collect();
+        let nf = e.conjugate.face_points.len();
+        let nb = e.conjugate.boundary_points.iter().flatten().count();
+        let rim = open_edges(&faces);
+        let centres_on_rim = rim.iter().flatten().filter(|&&v| v >= nf + nb + planes.len()).count();
+        check(out, panel, "rim_centre_vertices", centres_on_rim as f64, 0.0, "Remark 138 centres are not on the rim");
+        let off = rim.iter().flatten().map(|&v| plane_distance(pos[v], &planes, v >= nf + nb)).fold(0.0, f64::max);
+        check(out, panel, "rim_plane_distance", off, 0.0, "Thm 141 (3): X*(m_e) in the arc planes");
+        let mesh = Mesh::new(pos.clone(), faces.clone());
+        let lines = dual_graph(e, &pos, &rim);
+        let scene = Scene { colour: SURFACE, ..Scene::new(&mesh) }.curves(&lines);
+        panels.push(Panel {
+            image: draw_scene(&scene, &facing(&mesh), &options(p)),
+            caption: format!("{triangles} triangles"),
+        });
+        if panel + 1 == OCTO_TRIANGLES.len() {
+            let normals = [e.planes[0].normal, e.planes[2].normal, e.planes[4].normal];
+            let group = reflection_group(&normals, 48)?;
+            let free = rim_edges_on(&rim, &pos, &planes, &[1, 3]);
+            let (cell_p, cell_f) = reflect_patch(&pos, &faces, e.period.centre, &group);
+            let open = open_edges(&weld(&cell_p, &cell_f, pos.len(), &rim));
+            check(
+                out,
+                panel,
+                "cube_cell_open_edges",
+                open.len() as f64,
+                (group.len() * free) as f64,
+                "48 copies closed along the mirrors of arcs 1/3/5: open only on arcs 2 and 4",
+            );
+            cell = Some(Mesh::new(cell_p, cell_f));
+        }
+    }
+    let cell = cell.ok_or_else(|| KindError("no patch".into()))?;
+    let scene = Scene { colour: SURFACE, ..Scene::new(&cell) };
+    let camera = Camera::orbit(&cell.positions, -35.0, 25.0, 3.9, 30.0);
+    panels.push(Panel { image: draw_scene(&scene, &camera, &options(p)), caption: "48 × 105".into() });
+    let title = "Fig. 5.10: O,C-TO patches and cube cell";
+    Ok(compose(&panels, 4, Some(title), None, BACKGROUND))
+}
+
+/// Periods of table 1 at 31 triangles (τ = 0, 0.5, 1; l1 = 0.3, branch +, t ∈ [0.05, 0.3], 10
+/// steps) from the `octo_period` kind (results/baselines/ci_octo_period/period.csv, points 3–5).
+const TABLE1_PERIODS_31: [f64; 3] = [-0.07101212304478388, 0.07136386961799457, 0.19308021834110967];
+
+/// Figure 5.9.
+fn octo_keyframes(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let family = OctoFamily { t0: 0.05, t1: 0.3 };
+    let setup = OctoSetup::new(0.3, Branch::Plus, p.keyframe_triangles, 10)?;
+    let mut panels = Vec::new();
+    for (panel, tau) in [0.0, 0.5, 1.0].into_iter().enumerate() {
+        let e = family.evaluate(&setup, tau)?;
+        check(out, panel, "max_plane_spread", e.period.max_plane_spread, 0.0, "Thm 141 (3): planar symmetry arcs");
+        if p.keyframe_triangles == 31 {
+            check(
+                out,
+                panel,
+                "period",
+                e.period.period,
+                TABLE1_PERIODS_31[panel],
+                "octo_period kind: ci_octo_period baseline",
+            );
+        }
+        let (pos, faces) = octo_patch_mesh(&e);
+        let normals = [e.planes[0].normal, e.planes[2].normal, e.planes[4].normal];
+        let group = reflection_group(&normals, 48)?;
+        let (cell_p, cell_f) = reflect_patch(&pos, &faces, e.period.centre, &group);
+        let cell = Mesh::new(cell_p, cell_f);
+        let cube = cube_edges(e.period.centre, e.period.half_size, e.planes[3].normal, &group);
+        let scene = Scene { colour: SURFACE, ..Scene::new(&cell) }.curves(&cube);
+        let mut all = cell.positions.clone();
+        all.extend(cube.iter().flat_map(|l| l.points.iter().copied()));
+        let camera = Camera::orbit(&all, -35.0, 25.0, 3.9, 30.0);
+        panels.push(Panel {
+            image: draw_scene(&scene, &camera, &options(p)),
+            caption: format!("τ = {tau}: {:+.4}", e.period.period),
+        });
+    }
+    let title = format!("Fig. 5.9: period problem, {} triangles", p.keyframe_triangles);
+    Ok(compose(&panels, 3, Some(&title), None, BACKGROUND))
+}
+
+/// The 12 edges of the cube with centre `c`, half-size `a` and face normals the images g·n of
+/// `n` (the outer plane's normal) under `group`.
+fn cube_edges(c: DVec3, a: f64, n: DVec3, group: &[DMat3]) -> Vec<Polyline> {
+    let mut axes: Vec<DVec3> = Vec::new();
+    for g in group {
+        let d = *g * n;
+        if !axes.iter().any(|u| u.cross(d).length() < 1e-9) {
+            axes.push(d);
+        }
+    }
+    let mut lines = Vec::new();
+    for i in 0..axes.len().min(3) {
+        let (u, v, w) = (axes[i], axes[(i + 1) % 3], axes[(i + 2) % 3]);
+        for (s, t) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
+            let mid = c + a * (s * v + t * w);
+            lines.push(Polyline::new(vec![mid - a * u, mid + a * u], [0.75, 0.1, 0.1]));
+        }
+    }
+    lines
+}
+
+/// A camera looking at the mesh along its area-weighted mean normal (the patch seen face on).
+fn facing(mesh: &Mesh) -> Camera {
+    let n = mesh.face_normals().iter().zip(&mesh.faces).fold(DVec3::ZERO, |acc, (n, f)| {
+        let p = &mesh.positions;
+        acc + *n * 0.5 * (p[f[1]] - p[f[0]]).cross(p[f[2]] - p[f[0]]).length()
+    });
+    let n = n.normalize_or(DVec3::Z);
+    let elevation = n.z.clamp(-1.0, 1.0).asin().to_degrees().clamp(-80.0, 80.0);
+    Camera::orbit(&mesh.positions, n.y.atan2(n.x).to_degrees(), elevation, 3.9, 30.0)
+}
+
+/// Edges used by one face, as (smaller, larger) index pairs, sorted.
+fn open_edges(faces: &[[usize; 3]]) -> Vec<[usize; 2]> {
+    let mut e: Vec<[usize; 2]> =
+        faces.iter().flat_map(|&[a, b, c]| [[a, b], [b, c], [c, a]]).map(|[i, j]| [i.min(j), i.max(j)]).collect();
+    e.sort_unstable();
+    let mut open = Vec::new();
+    let mut i = 0;
+    while i < e.len() {
+        let j = (i..e.len()).find(|&j| e[j] != e[i]).unwrap_or(e.len());
+        if j - i == 1 {
+            open.push(e[i]);
+        }
+        i = j;
+    }
+    open
+}
+
+/// Distance of x from its nearest plane, or (corner point) from its second nearest.
+fn plane_distance(x: DVec3, planes: &[(DVec3, f64)], corner: bool) -> f64 {
+    let mut d: Vec<f64> = planes.iter().map(|(n, h)| (x.dot(*n) - h).abs()).collect();
+    d.sort_by(f64::total_cmp);
+    d[usize::from(corner)]
+}
+
+/// Number of rim edges with both ends in one of the planes `which`.
+fn rim_edges_on(rim: &[[usize; 2]], pos: &[DVec3], planes: &[(DVec3, f64)], which: &[usize]) -> usize {
+    let on = |v: usize, k: usize| (pos[v].dot(planes[k].0) - planes[k].1).abs() < ON_PLANE;
+    rim.iter().filter(|&&[a, b]| which.iter().any(|&k| on(a, k) && on(b, k))).count()
+}
+
+/// The faces of the reflected cell with coincident rim vertices (closer than 1e-9 ·
+/// diameter) identified, copies of `per_copy` patch vertices each.
+fn weld(pos: &[DVec3], faces: &[[usize; 3]], per_copy: usize, rim: &[[usize; 2]]) -> Vec<[usize; 3]> {
+    let mut rim_vertices: Vec<usize> = rim.iter().flatten().copied().collect();
+    rim_vertices.sort_unstable();
+    rim_vertices.dedup();
+    let (lo, hi) = pos
+        .iter()
+        .fold((DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)), |(l, h), &q| (l.min(q), h.max(q)));
+    let tol = ON_PLANE * (hi - lo).length();
+    let copies = pos.len() / per_copy;
+    let candidates: Vec<usize> =
+        (0..copies).flat_map(|c| rim_vertices.iter().map(move |&v| c * per_copy + v)).collect();
+    let mut rep: Vec<usize> = (0..pos.len()).collect();
+    for (i, &a) in candidates.iter().enumerate() {
+        if let Some(&b) = candidates[..i].iter().find(|&&b| rep[b] == b && (pos[a] - pos[b]).length() < tol) {
+            rep[a] = b;
+        }
+    }
+    faces.iter().map(|f| f.map(|v| rep[v])).collect()
+}
+
+/// The edges of the dual graph (X*(T_L)–X*(T_R) across interior edges, X*(T)–X*(m_e) at boundary
+/// edges) and the rim, as polylines.
+fn dual_graph(e: &geom::conjugation::OctoEvaluation, pos: &[DVec3], rim: &[[usize; 2]]) -> Vec<Polyline> {
+    const INK: [f32; 3] = [0.15, 0.15, 0.2];
+    let (mesh, c) = (&e.patch.mesh, &e.conjugate);
+    let mut lines: Vec<Polyline> = (0..mesh.halfedge_count())
+        .filter_map(|h| {
+            let a = c.face_points[mesh.he_face(h)];
+            match mesh.twin(h) {
+                Some(t) if h < t => Some(vec![a, c.face_points[mesh.he_face(t)]]),
+                None => c.boundary_points[mesh.he_edge(h)].map(|m| vec![a, m]),
+                _ => None,
+            }
+        })
+        .map(|pts| Polyline { width: 1.0, ..Polyline::new(pts, INK) })
+        .collect();
+    lines.extend(rim.iter().map(|&[a, b]| Polyline { width: 1.5, ..Polyline::new(vec![pos[a], pos[b]], INK) }));
+    lines
+}

@@ -1,0 +1,88 @@
+//! Figures 4.1, 5.9 and 5.10 (chapters 4–5): `experiments/ci/figures.toml` restricted to them. The
+//! data each picture draws is checked against references computed here — Thm 107's growth
+//! exponent a = arccosh(1 + δ²/(1 + cos 2π/k))/δ, zero period at the root (Alg. 144), the issue-13
+//! rim diagnosis — and the images decode, have their size, show the surfaces, and are the same
+//! bytes on a second run.
+
+mod common;
+use common::{polycmc, OutputText, Sandbox};
+
+const FIGURES: &str = "sweep.figure=[\"4.1\", \"5.9\", \"5.10\"]";
+
+/// Runs the two figures into `out` and returns (data rows by column name, the two PNGs).
+fn run(sb: &Sandbox, out: &str) -> (Vec<std::collections::BTreeMap<String, String>>, [Vec<u8>; 3]) {
+    let file = common::project_root().join("experiments/ci/figures.toml");
+    let out = sb.path(out);
+    let r = polycmc(&["run", file.to_str().unwrap(), "--set", FIGURES, "--out", out.to_str().unwrap(), "-q"]);
+    assert!(r.status.success(), "{}", r.stderr_text());
+    let dir = out.join("ci_figures");
+    let csv = std::fs::read_to_string(dir.join("data.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    assert_eq!(header.last().map(String::as_str), Some("source"), "source is the only free-text column, last");
+    let rows =
+        lines.map(|l| header.iter().cloned().zip(l.splitn(header.len(), ',').map(String::from)).collect()).collect();
+    let png = |folder: &str, name: &str| std::fs::read(dir.join(folder).join(name)).unwrap();
+    (
+        rows,
+        [
+            png("000-figure=4.1", "fig-4.1.png"),
+            png("001-figure=5.9", "fig-5.9.png"),
+            png("002-figure=5.10", "fig-5.10.png"),
+        ],
+    )
+}
+
+fn values(rows: &[std::collections::BTreeMap<String, String>], figure: &str, quantity: &str, col: &str) -> Vec<f64> {
+    rows.iter()
+        .filter(|r| r["figure"] == figure && r["quantity"] == quantity)
+        .map(|r| r[col].parse::<f64>().unwrap())
+        .collect()
+}
+
+/// Share of pixels differing from the white background.
+fn ink(png: &[u8], width: u32) -> f64 {
+    let img = image::load_from_memory(png).unwrap().to_rgba8();
+    assert!(img.width() > width, "several panels side by side");
+    img.pixels().filter(|p| p.0 != [255, 255, 255, 255]).count() as f64 / (img.width() * img.height()) as f64
+}
+
+#[test]
+fn chapter_4_and_5_figures_draw_their_data() {
+    let sb = Sandbox::new("figures-fig45");
+    let (rows, pngs) = run(&sb, "a");
+
+    // 4.1: k = 4 and k = 16 at δ = 0.25 (experiments/ci/figures.toml defaults).
+    let delta: f64 = 0.25;
+    let a = |k: f64| (1.0 + delta * delta / (1.0 + (std::f64::consts::TAU / k).cos())).acosh() / delta;
+    let growth = values(&rows, "4.1", "growth_exponent", "value");
+    assert_eq!(growth.len(), 2);
+    // 1e-12: twelve ring steps of the recursion (4.17) in f64, measured ~1e-15.
+    assert!((growth[0] - a(4.0)).abs() < 1e-12 && (growth[1] - a(16.0)).abs() < 1e-12, "{growth:?}");
+    assert!(growth[0] > growth[1] + 0.35, "k = 4 grows faster than k = 16: {growth:?}");
+    assert!(values(&rows, "4.1", "max_relative_area_gradient", "value").iter().all(|g| *g < 1e-12));
+
+    // 5.9: the key frames' periods change sign between τ = 0 and 0.5 (thesis §5.6: the handle top
+    // moves from below to above the outer plane) and equal the octo_period kind's (31 triangles).
+    let p = values(&rows, "5.9", "period", "value");
+    assert!(p.len() == 3 && p[0] < 0.0 && 0.0 < p[1] && p[1] < p[2], "{p:?}");
+    assert!(values(&rows, "5.9", "period", "error").iter().all(|e| *e < 1e-10));
+
+    // 5.10: three period-free patches, rims of conjugate points in their planes, closed cube cell.
+    let periods = values(&rows, "5.10", "period_at_root", "value");
+    assert!(periods.len() == 3 && periods.iter().all(|p| p.abs() < 1e-9), "{periods:?}");
+    assert_eq!(values(&rows, "5.10", "rim_centre_vertices", "value"), [0.0; 3]);
+    assert!(values(&rows, "5.10", "rim_plane_distance", "value").iter().all(|d| *d < 1e-9));
+    let open = values(&rows, "5.10", "cube_cell_open_edges", "value");
+    let expected = values(&rows, "5.10", "cube_cell_open_edges", "reference");
+    assert!(open.len() == 1 && open == expected && open[0] > 0.0 && open[0] % 48.0 == 0.0, "{open:?} vs {expected:?}");
+
+    // Images: PNG, several 160-pixel panels, surfaces drawn (> 5 % ink), deterministic.
+    for png in &pngs {
+        assert_eq!(&png[1..4], b"PNG");
+        let share = ink(png, 2 * 160);
+        assert!(share > 0.05 && share < 0.9, "ink share {share}");
+    }
+    let (_, again) = run(&sb, "b");
+    assert!(pngs == again, "same bytes on a second run");
+}

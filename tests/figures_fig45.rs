@@ -77,6 +77,14 @@ fn chapter_4_and_5_figures_draw_their_data() {
     let expected = values(&rows, "5.10", "cube_cell_open_edges", "reference");
     assert!(open.len() == 1 && open == expected && open[0] > 0.0 && open[0] % 48.0 == 0.0, "{open:?} vs {expected:?}");
 
+    // Issue 13: the remaining rim teeth are obtuse angles (reversed dual edges), counted two ways.
+    let reversed = values(&rows, "5.10", "rim_edges_reversed", "value");
+    let obtuse = values(&rows, "5.10", "rim_edges_reversed", "reference");
+    assert!(
+        reversed.iter().zip(&obtuse).all(|(r, o)| (r - o).abs() <= 1.0) && reversed[2] > 0.0,
+        "{reversed:?} {obtuse:?}"
+    );
+
     // Images: PNG, several 160-pixel panels, surfaces drawn (> 5 % ink), deterministic.
     for png in &pngs {
         assert_eq!(&png[1..4], b"PNG");

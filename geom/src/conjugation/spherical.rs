@@ -94,6 +94,25 @@ fn vertex_closedness(mesh: &SurfaceMesh, weights: &[f64], image: &[DVec4], v: Ve
 }
 
 impl SphericalConjugate {
+    /// The edge weights the conjugate realises, read back from its points: for the half-edge
+    /// h = p → q of edge e with face T_L, w_e = ⟨X*(T_L) − X*(T_R), L⟩/|L|² with L = Im(P⁻¹Q), and
+    /// X*(m_e) in place of X*(T_R) on a boundary edge (the defining relations of [`conjugate_s3`]).
+    /// w_e < 0 (an obtuse domain angle, cot < 0) reverses the dual edge: on a boundary edge X*(m_e)
+    /// then lies behind X*(T_L), a tooth of the conjugate rim; inside, the dual cell folds.
+    pub fn realised_weights(&self, mesh: &SurfaceMesh, image: &[DVec4]) -> Vec<f64> {
+        (0..mesh.edge_count())
+            .map(|e| {
+                let h = mesh.edge_halfedge(e);
+                let other = match mesh.twin(h) {
+                    Some(t) => self.face_points[mesh.he_face(t)],
+                    None => self.boundary_points[e].unwrap_or(self.face_points[mesh.he_face(h)]),
+                };
+                let l = lie_edge(image[mesh.tail(h)], image[mesh.head(h)]);
+                (self.face_points[mesh.he_face(h)] - other).dot(l) / l.length_squared()
+            })
+            .collect()
+    }
+
     /// The dual cells triangulated with one centre vertex each (Remark 138), the centre at the
     /// mean of the cell's polygon. Vertices: the face points X*(T), then the boundary points
     /// X*(m_e), then the extra corner points, then one centre per primal vertex. Interior cells are

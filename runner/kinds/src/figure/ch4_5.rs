@@ -26,19 +26,29 @@
 //! X*(T) per triangle and X*(m_e) per boundary edge (Thm 137); its boundary points lie in the arc
 //! planes (Thm 141 (3), spread ≤ 1e-15 here). The cell centres of Remark 138 are a drawing device.
 //! The first writer closed boundary cells by their centre projected onto the arc plane, so the rim
-//! ran X*(m), centre, X*(m), centre, … — the saw-tooth — and at the five corners it put the centre
+//! ran X*(m), centre, X*(m), centre, … — part of the saw-tooth — and at the five corners it put the centre
 //! at the projection of the whole cell's mean onto the line of the two planes, up to 0.54 rim
 //! segments off the rim and partly outside (measured at 291 triangles, τ = 0.5): after the 48
 //! reflections, spikes at the rims of the handle openings (arcs 2 and 4, which are not mirrors of
-//! the cube cell). Both were the writer, not the geometry. The writer now closes boundary cells
+//! the cube cell). Those were the writer, not the geometry. The writer now closes boundary cells
 //! through X*(m_e) and one corner point per corner (`geom::conjugation::octo_patch_mesh`); checked
 //! here: no rim vertex is a centre, every rim vertex lies in its plane(s), and the reflected cube
 //! cell is closed along every mirror plane (its only open edges are the 48 copies of the rims on
 //! arcs 2 and 4).
+//!
+//! What stays rough is the geometry: an edge opposite an obtuse domain angle has a negative cot
+//! weight (Def. 135), so its dual edge is reversed — on the rim X*(m_e) lies behind X*(T), a tooth
+//! of the discrete conjugate itself; inside, the dual cell folds. `rim_edges_reversed` and
+//! `interior_edges_reversed` count the reversed dual edges read back from the conjugate points
+//! ([`geom::conjugation::SphericalConjugate::realised_weights`]) against the obtuse angles of
+//! M_{n+1} (±1 where an angle near 90° differs on the last domain M_n).
 
 use glam::{DMat3, DVec3};
 
-use geom::conjugation::{octo_patch_mesh, reflect_patch, reflection_group, solve_octo_root, OctoFamily, OctoSetup};
+use geom::conjugation::{
+    octo_patch_mesh, reflect_patch, reflection_group, solve_octo_root, OctoEvaluation, OctoFamily, OctoSetup,
+};
+use geom::harmonic::domain_weights;
 use geom::operators::area_gradient;
 use geom::s3::Branch;
 use geom::surfaces::discrete_catenoid_from_rings;
@@ -174,6 +184,7 @@ fn octo_patches(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindEr
         let e = &root.evaluation;
         check(out, panel, "period_at_root", e.period.period, 0.0, "Alg. 144 (5): Brent root of the period in τ");
         check(out, panel, "max_plane_spread", e.period.max_plane_spread, 0.0, "Thm 141 (3): planar symmetry arcs");
+        reversal_checks(out, panel, e)?;
         if triangles == 31 && p.octo_steps == 5 && p.octo_l1 == 0.3 && family == (OctoFamily { t0: 0.05, t1: 0.35 }) {
             check(out, panel, "t_star", e.t, OCTO_PERIOD_T_STAR_31, "octo_period kind: ci_octo_period_root baseline");
         }
@@ -230,6 +241,7 @@ fn octo_keyframes(p: &FigureParams, out: &mut PointOutput) -> Result<Image, Kind
     for (panel, tau) in [0.0, 0.5, 1.0].into_iter().enumerate() {
         let e = family.evaluate(&setup, tau)?;
         check(out, panel, "max_plane_spread", e.period.max_plane_spread, 0.0, "Thm 141 (3): planar symmetry arcs");
+        reversal_checks(out, panel, &e)?;
         if p.keyframe_triangles == 31 {
             check(
                 out,
@@ -291,6 +303,29 @@ fn facing(mesh: &Mesh) -> Camera {
     Camera::orbit(&mesh.positions, n.y.atan2(n.x).to_degrees(), elevation, 3.9, 30.0)
 }
 
+/// The dual edges the conjugate reverses (realised weight w_e < 0, read back from its points) on
+/// the rim and inside, against the edges whose cot weight is negative on M_{n+1} (the image of
+/// the last harmonic map; its domain M_n is within the iteration's last step of it).
+fn reversal_checks(out: &mut PointOutput, panel: usize, e: &OctoEvaluation) -> Result<(), KindError> {
+    let mesh = &e.patch.mesh;
+    let realised = e.conjugate.realised_weights(mesh, &e.image);
+    let cot = domain_weights(mesh, &e.image)?;
+    let negative = |w: &[f64], rim: bool| {
+        (0..mesh.edge_count()).filter(|&k| mesh.is_boundary_edge(k) == rim && w[k] < 0.0).count()
+    };
+    let source = "Def. 135: w = cot sum < 0 at obtuse angles of M_{n+1}";
+    check(out, panel, "rim_edges_reversed", negative(&realised, true) as f64, negative(&cot, true) as f64, source);
+    check(
+        out,
+        panel,
+        "interior_edges_reversed",
+        negative(&realised, false) as f64,
+        negative(&cot, false) as f64,
+        source,
+    );
+    Ok(())
+}
+
 /// Edges used by one face, as (smaller, larger) index pairs, sorted.
 fn open_edges(faces: &[[usize; 3]]) -> Vec<[usize; 2]> {
     let mut e: Vec<[usize; 2]> =
@@ -345,7 +380,7 @@ fn weld(pos: &[DVec3], faces: &[[usize; 3]], per_copy: usize, rim: &[[usize; 2]]
 
 /// The edges of the dual graph (X*(T_L)–X*(T_R) across interior edges, X*(T)–X*(m_e) at boundary
 /// edges) and the rim, as polylines.
-fn dual_graph(e: &geom::conjugation::OctoEvaluation, pos: &[DVec3], rim: &[[usize; 2]]) -> Vec<Polyline> {
+fn dual_graph(e: &OctoEvaluation, pos: &[DVec3], rim: &[[usize; 2]]) -> Vec<Polyline> {
     const INK: [f32; 3] = [0.15, 0.15, 0.2];
     let (mesh, c) = (&e.patch.mesh, &e.conjugate);
     let mut lines: Vec<Polyline> = (0..mesh.halfedge_count())

@@ -1,4 +1,5 @@
-//! Figures 4.1, 5.9 and 5.10 (chapters 4–5): `experiments/ci/figures.toml` restricted to them. The
+//! Figures 4.1, 5.9 and 5.10 (chapters 4–5) of `experiments/ci/figures.toml` (the whole file runs,
+//! ~1.5 s: restricting the sweep would leave the other chapters' expectations without rows). The
 //! data each picture draws is checked against references computed here — Thm 107's growth
 //! exponent a = arccosh(1 + δ²/(1 + cos 2π/k))/δ, zero period at the root (Alg. 144), the issue-13
 //! rim diagnosis — and the images decode, have their size, show the surfaces, and are the same
@@ -7,13 +8,11 @@
 mod common;
 use common::{polycmc, OutputText, Sandbox};
 
-const FIGURES: &str = "sweep.figure=[\"4.1\", \"5.9\", \"5.10\"]";
-
-/// Runs the two figures into `out` and returns (data rows by column name, the two PNGs).
+/// Runs the file into `out` and returns (data rows by column name, the three PNGs).
 fn run(sb: &Sandbox, out: &str) -> (Vec<std::collections::BTreeMap<String, String>>, [Vec<u8>; 3]) {
     let file = common::project_root().join("experiments/ci/figures.toml");
     let out = sb.path(out);
-    let r = polycmc(&["run", file.to_str().unwrap(), "--set", FIGURES, "--out", out.to_str().unwrap(), "-q"]);
+    let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
     assert!(r.status.success(), "{}", r.stderr_text());
     let dir = out.join("ci_figures");
     let csv = std::fs::read_to_string(dir.join("data.csv")).unwrap();
@@ -22,15 +21,15 @@ fn run(sb: &Sandbox, out: &str) -> (Vec<std::collections::BTreeMap<String, Strin
     assert_eq!(header.last().map(String::as_str), Some("source"), "source is the only free-text column, last");
     let rows =
         lines.map(|l| header.iter().cloned().zip(l.splitn(header.len(), ',').map(String::from)).collect()).collect();
-    let png = |folder: &str, name: &str| std::fs::read(dir.join(folder).join(name)).unwrap();
-    (
-        rows,
-        [
-            png("000-figure=4.1", "fig-4.1.png"),
-            png("001-figure=5.9", "fig-5.9.png"),
-            png("002-figure=5.10", "fig-5.10.png"),
-        ],
-    )
+    let png = |figure: &str| {
+        let folder = std::fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .find(|p| p.file_name().unwrap().to_string_lossy().ends_with(&format!("-figure={figure}")))
+            .unwrap();
+        std::fs::read(folder.join(format!("fig-{figure}.png"))).unwrap()
+    };
+    (rows, [png("4.1"), png("5.9"), png("5.10")])
 }
 
 fn values(rows: &[std::collections::BTreeMap<String, String>], figure: &str, quantity: &str, col: &str) -> Vec<f64> {

@@ -22,7 +22,7 @@ fn run(text: &str, name: &str, jobs: usize) -> f64 {
     let file = dir.join("experiments/bench.toml");
     std::fs::write(&file, text).unwrap();
     let exps = config::load(&polycmc_kinds::catalogue(), &file, &[]).unwrap();
-    let opts = RunOptions { jobs, force: true, shard: None, quiet: true };
+    let opts = RunOptions { jobs, force: true, shard: None, quiet: true, ..RunOptions::default() };
     let dirs = Dirs { out: Some(dir.join("out")), baselines: None };
     let t = Instant::now();
     let outcome = app::run(&exps[0], &dirs, &opts).unwrap();

@@ -4,7 +4,9 @@
 
 use std::marker::PhantomData;
 
-use crate::kind::{ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput, Rejection, TableDoc};
+use crate::kind::{
+    Estimate, ExperimentKind, KindError, ParamDoc, Params, PointContext, PointOutput, Rejection, TableDoc,
+};
 
 /// Every kind the binary knows, in the order `polycmc list` shows them.
 pub struct Catalogue {
@@ -78,7 +80,11 @@ pub trait DynKind: Send + Sync {
     fn tables(&self) -> Vec<TableDoc>;
     /// Parses and validates a point's parameters and returns them canonicalized (defaults filled
     /// in, typed values re-serialized) — the form that is hashed and recorded.
-    fn canonicalize(&self, table: &toml::Table) -> Result<toml::Table, Rejection>;
+    fn canonicalize(&self, table: &toml::Table) -> Result<toml::Table, Rejection> {
+        self.canonicalize_estimated(table).map(|(t, _)| t)
+    }
+    /// [`DynKind::canonicalize`] and the point's [`ExperimentKind::estimate`], from one parse.
+    fn canonicalize_estimated(&self, table: &toml::Table) -> Result<(toml::Table, Estimate), Rejection>;
     /// Input files of a point (see [`ExperimentKind::input_files`]).
     fn input_files(&self, canonical: &toml::Table) -> Vec<String>;
     /// Runs a point from canonical parameters.
@@ -125,10 +131,10 @@ impl<K: ExperimentKind> DynKind for Adapter<K> {
     fn tables(&self) -> Vec<TableDoc> {
         K::tables()
     }
-    fn canonicalize(&self, table: &toml::Table) -> Result<toml::Table, Rejection> {
+    fn canonicalize_estimated(&self, table: &toml::Table) -> Result<(toml::Table, Estimate), Rejection> {
         let params = Self::parse(table)?;
         match toml::Value::try_from(&params) {
-            Ok(toml::Value::Table(t)) => Ok(t),
+            Ok(toml::Value::Table(t)) => Ok((t, K::estimate(&params))),
             Ok(_) | Err(_) => Err(Rejection { key: None, reason: "parameters do not serialize to a table".into() }),
         }
     }

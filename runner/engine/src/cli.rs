@@ -10,6 +10,7 @@ use crate::app::{self, Dirs, Outcome};
 use crate::catalogue::{Catalogue, DynKind};
 use crate::config::{self, Experiment, Override};
 use crate::error::{Error, Result};
+use crate::exec::isolate::Isolation;
 use crate::exec::RunOptions;
 
 /// `println!` that ends the process quietly when stdout is closed (`polycmc show FILE | head`).
@@ -65,6 +66,27 @@ enum Command {
     Slurm(SlurmArgs),
     /// Write the HTML report of a finished run: results/out/<name>/index.html (and an index page for a file with `include`).
     Report(ReportArgs),
+    /// Internal: run one point in this (child) process for an isolating parent `run`.
+    #[command(name = "__point", hide = true)]
+    Point(PointArgs),
+}
+
+#[derive(Args)]
+struct PointArgs {
+    #[command(flatten)]
+    file: FileArgs,
+    /// Experiment name (of the file's experiments).
+    #[arg(long)]
+    name: String,
+    /// Sweep index of the point.
+    #[arg(long)]
+    index: usize,
+    /// The experiment's output directory (its cache receives the record).
+    #[arg(long)]
+    out: PathBuf,
+    /// Address-space limit of this process (bytes, setrlimit RLIMIT_AS).
+    #[arg(long)]
+    address_space: Option<u64>,
 }
 
 #[derive(Args)]
@@ -88,6 +110,24 @@ struct FileArgs {
     /// of an aggregate file (otherwise an override applies to every included file).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     sets: Vec<String>,
+    /// Reject (before any work) a point whose estimated peak memory exceeds this: `8G`, `512M`,
+    /// bytes (default: half of this machine's RAM).
+    #[arg(long, value_name = "SIZE")]
+    max_memory: Option<String>,
+    /// Reject (before any work) a point whose estimated work exceeds this many elementary
+    /// operations (default: 1e13).
+    #[arg(long, value_name = "OPS")]
+    max_work: Option<String>,
+}
+
+impl FileArgs {
+    /// The `--max-memory` / `--max-work` arguments as given, to pass on to another polycmc.
+    fn limit_args(&self) -> Vec<String> {
+        let flag = |name: &str, v: &Option<String>| -> Vec<String> {
+            v.iter().flat_map(|v| [name.to_string(), v.clone()]).collect()
+        };
+        [flag("--max-memory", &self.max_memory), flag("--max-work", &self.max_work)].concat()
+    }
 }
 
 #[derive(Args)]
@@ -112,6 +152,10 @@ struct RunArgs {
     /// Also write the HTML report (as `polycmc report`).
     #[arg(long)]
     report: bool,
+    /// Run every point in its own child process under an address-space limit (by default only
+    /// points estimated above 1 GiB are), so that an allocation failure fails its point alone.
+    #[arg(long)]
+    isolate: bool,
 }
 
 #[derive(Args)]
@@ -225,6 +269,7 @@ fn dispatch(cat: &Catalogue, cmd: Command) -> Result<u8> {
             Ok(code)
         }
         Command::Slurm(a) => slurm(cat, &a),
+        Command::Point(a) => point(cat, &a),
         Command::Report(a) => {
             let exps = load(cat, &a.file)?;
             let dirs = Dirs { out: a.out.clone(), baselines: a.baselines.clone() };
@@ -243,7 +288,8 @@ enum Mode {
 
 fn load(cat: &Catalogue, a: &FileArgs) -> Result<Vec<Experiment>> {
     let overrides: Vec<Override> = a.sets.iter().map(|s| config::parse_override(s)).collect::<Result<_>>()?;
-    config::load(cat, &a.file, &overrides)
+    let limits = config::Limits::from_flags(a.max_memory.as_deref(), a.max_work.as_deref())?;
+    config::load_limited(cat, &a.file, &overrides, &limits)
 }
 
 fn parse_shard(s: &str) -> Result<(usize, usize)> {
@@ -266,7 +312,9 @@ fn run(cat: &Catalogue, a: &RunArgs, mode: Option<(Mode, Option<PathBuf>)>) -> R
     if jobs == 0 {
         return Err(Error::Usage("--jobs must be at least 1".into()));
     }
-    let opts = RunOptions { jobs, force: a.force, shard, quiet: a.quiet };
+    let limits = config::Limits::from_flags(a.file.max_memory.as_deref(), a.file.max_work.as_deref())?;
+    let isolation = Isolation { all: a.isolate, limits, ..Isolation::default() };
+    let opts = RunOptions { jobs, force: a.force, shard, quiet: a.quiet, isolation };
     let dirs = Dirs { out: a.out.clone(), baselines: mode.as_ref().and_then(|m| m.1.clone()) };
     let mut code = 0u8;
     for e in &exps {
@@ -305,6 +353,21 @@ fn run(cat: &Catalogue, a: &RunArgs, mode: Option<(Mode, Option<PathBuf>)>) -> R
         println!("report: {}", crate::report::write(&a.file.file, &exps, &dirs)?.display());
     }
     Ok(code)
+}
+
+/// `__point`: the child side of process isolation (see [`crate::exec::isolate`]); prints one
+/// JSON report line.
+fn point(cat: &Catalogue, a: &PointArgs) -> Result<u8> {
+    if let Some(bytes) = a.address_space {
+        crate::exec::isolate::limit_address_space(bytes)
+            .map_err(|e| Error::Other(format!("setrlimit(RLIMIT_AS, {bytes}): {e}")))?;
+    }
+    let exps = load(cat, &a.file)?;
+    let exp =
+        exps.iter().find(|e| e.name == a.name).ok_or_else(|| Error::Usage(format!("no experiment `{}`", a.name)))?;
+    let report = crate::exec::run_child_point(exp, &a.out, a.index)?;
+    say!("{}", serde_json::to_string(&report).map_err(|e| Error::Other(e.to_string()))?);
+    Ok(0)
 }
 
 fn expectation_code(o: &Outcome) -> u8 {
@@ -403,6 +466,7 @@ fn slurm(cat: &Catalogue, a: &SlurmArgs) -> Result<u8> {
             partition: a.partition.clone(),
             time: a.time.clone(),
             sets: a.file.sets.clone(),
+            limits: a.file.limit_args(),
         };
         let submit = crate::slurm::write_scripts(&spec, &out_parent.join(&e.name).join("slurm"))?;
         say!("{}", submit.display());

@@ -351,6 +351,50 @@ pub trait ExperimentKind: Send + Sync + 'static {
     }
     /// Computes one point.
     fn run(params: &Self::Params, ctx: &PointContext) -> Result<PointOutput, KindError>;
+    /// The point's peak memory and work, from its parameters alone (see [`Estimate`]); the
+    /// default, [`Estimate::small`], means "far below any limit". `validate` and `run` reject a
+    /// point above `--max-memory` / `--max-work` before any work.
+    fn estimate(_params: &Self::Params) -> Estimate {
+        Estimate::small()
+    }
+}
+
+/// What one point will cost, estimated from its parameters before it runs: peak resident memory
+/// in bytes and work in elementary operations (flops, particle steps…), each with the parameters
+/// that drive it (named in a rejection). Kinds derive both from what they allocate and loop
+/// over, calibrated against measured peak RSS (VmHWM) so that the estimate is within a factor
+/// ~2 and not below. Both are f64: a hostile parameter may ask for more than 2⁶⁴ bytes.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Estimate {
+    /// Peak resident memory (bytes).
+    pub bytes: f64,
+    /// Elementary operations.
+    pub work: f64,
+    /// The parameter keys the estimate grows with (as written in the kind's parameters).
+    pub drivers: Vec<&'static str>,
+}
+
+impl Estimate {
+    /// A point far below any limit (the default of a kind without an estimate).
+    pub fn small() -> Self {
+        Estimate { bytes: 0.0, work: 0.0, drivers: Vec::new() }
+    }
+    /// `bytes` of memory and `work` operations, driven by `drivers`.
+    pub fn new(bytes: f64, work: f64, drivers: &[&'static str]) -> Self {
+        Estimate { bytes, work, drivers: drivers.to_vec() }
+    }
+    /// Two phases of a point run one after the other: the larger memory (the first phase's
+    /// buffers are freed), the summed work; drivers of both.
+    pub fn then(mut self, other: Estimate) -> Self {
+        self.bytes = self.bytes.max(other.bytes);
+        self.work += other.work;
+        for d in other.drivers {
+            if !self.drivers.contains(&d) {
+                self.drivers.push(d);
+            }
+        }
+        self
+    }
 }
 
 /// Declares a kind's parameter struct with serde (unknown keys rejected), defaults and docs.

@@ -29,6 +29,8 @@ pub struct SlurmSpec {
     pub time: Option<String>,
     /// `--set` overrides, passed through verbatim.
     pub sets: Vec<String>,
+    /// Resource-limit arguments (`--max-memory 8G`, `--max-work 1e14`), passed through verbatim.
+    pub limits: Vec<String>,
 }
 
 /// Writes `task.sh`, `merge.sh` and `submit.sh` into `dir`; returns the path of `submit.sh`.
@@ -38,7 +40,8 @@ pub fn write_scripts(spec: &SlurmSpec, dir: &Path) -> Result<PathBuf> {
     }
     validate(spec, dir)?;
     let q = |p: &Path| shell_quote(&p.display().to_string());
-    let sets: String = spec.sets.iter().map(|s| format!(" --set {}", shell_quote(s))).collect();
+    let sets: String = spec.sets.iter().map(|s| format!(" --set {}", shell_quote(s))).collect::<String>()
+        + &spec.limits.iter().map(|s| format!(" {}", shell_quote(s))).collect::<String>();
     let mut header = format!("#!/bin/bash\n#SBATCH --job-name=polycmc-{}\n", spec.name);
     if let Some(p) = &spec.partition {
         header.push_str(&format!("#SBATCH --partition={p}\n"));
@@ -91,6 +94,9 @@ fn validate(spec: &SlurmSpec, dir: &Path) -> Result<()> {
     no_control("the experiment name", &spec.name)?;
     for s in &spec.sets {
         no_control("--set", s)?;
+    }
+    for s in &spec.limits {
+        no_control("a resource limit", s)?;
     }
     if let Some(p) = &spec.partition {
         no_control("--partition", p)?;

@@ -2,10 +2,12 @@
 
 use std::path::{Path, PathBuf};
 
+use super::limits::{human_bytes, Limits};
 use super::model::RawFile;
 use super::spans::SpanIndex;
 use crate::catalogue::{Catalogue, DynKind};
 use crate::error::{Error, Result};
+use crate::kind::Estimate;
 use crate::sweep;
 
 /// One `--set key=value`.
@@ -44,6 +46,8 @@ pub struct ResolvedPoint {
     pub canonical: toml::Table,
     /// Swept and derived values in column order.
     pub varying: Vec<(String, toml::Value)>,
+    /// The kind's estimate of the point's memory and work (within the load's [`Limits`]).
+    pub estimate: Estimate,
 }
 
 /// A fully loaded single experiment.
@@ -80,8 +84,20 @@ impl Experiment {
 /// experiment named `NAME` (`square.n=25`, `square.sweep.n=[15, 30]`); every other override
 /// applies to every experiment of the run.
 pub fn load(catalogue: &Catalogue, path: &Path, overrides: &[Override]) -> Result<Vec<Experiment>> {
+    load_limited(catalogue, path, overrides, &Limits::default())
+}
+
+/// [`load`], rejecting every point whose estimate exceeds `limits` (naming the file, the point,
+/// the parameters that drive the estimate with their position, the estimate and the limit).
+pub fn load_limited(
+    catalogue: &Catalogue,
+    path: &Path,
+    overrides: &[Override],
+    limits: &Limits,
+) -> Result<Vec<Experiment>> {
     let mut out = Vec::new();
-    load_into(catalogue, path, overrides, &mut Vec::new(), &mut out)?;
+    let mut ctx = LoadContext { catalogue, overrides, limits, stack: Vec::new() };
+    load_into(&mut ctx, path, &mut out)?;
     let mut names = std::collections::HashSet::new();
     for e in &out {
         if !names.insert(e.name.clone()) {
@@ -132,13 +148,17 @@ fn overrides_for(name: Option<&str>, overrides: &[Override]) -> Vec<Override> {
         .collect()
 }
 
-fn load_into(
-    catalogue: &Catalogue,
-    path: &Path,
-    overrides: &[Override],
-    stack: &mut Vec<PathBuf>,
-    out: &mut Vec<Experiment>,
-) -> Result<()> {
+/// What every file of one load shares.
+struct LoadContext<'a> {
+    catalogue: &'a Catalogue,
+    overrides: &'a [Override],
+    limits: &'a Limits,
+    /// The files being included (for cycles).
+    stack: Vec<PathBuf>,
+}
+
+fn load_into(ctx: &mut LoadContext, path: &Path, out: &mut Vec<Experiment>) -> Result<()> {
+    let overrides = ctx.overrides;
     let canonical = path.canonicalize().map_err(|e| Error::io(path, e))?;
     let text = read_text(path)?;
     let spans = SpanIndex::new(&text);
@@ -157,7 +177,7 @@ fn load_into(
                 "a file with `include` may not also define kind, params or sweep",
             ));
         }
-        stack.push(canonical);
+        ctx.stack.push(canonical);
         let dir = path.parent().unwrap_or(Path::new("."));
         for (i, inc) in includes.iter().enumerate() {
             let key = format!("include[{i}]");
@@ -166,19 +186,19 @@ fn load_into(
             let resolved = target
                 .canonicalize()
                 .map_err(|e| at(format!("cannot read included file `{}`: {e}", target.display())))?;
-            if let Some(first) = stack.iter().position(|p| *p == resolved) {
-                let chain: Vec<String> = stack[first..].iter().map(|p| p.display().to_string()).collect();
+            if let Some(first) = ctx.stack.iter().position(|p| *p == resolved) {
+                let chain: Vec<String> = ctx.stack[first..].iter().map(|p| p.display().to_string()).collect();
                 return Err(at(format!("include cycle: {} → {}", chain.join(" → "), resolved.display())));
             }
             if !resolved.is_file() {
                 return Err(at(format!("included `{}` is not a regular file", target.display())));
             }
-            load_into(catalogue, &target, overrides, stack, out)?;
+            load_into(ctx, &target, out)?;
         }
-        stack.pop();
+        ctx.stack.pop();
         return Ok(());
     }
-    let mut exp = resolve(catalogue, path, raw, &spans, &mine)?;
+    let mut exp = resolve(ctx.catalogue, ctx.limits, path, raw, &spans, &mine)?;
     exp.overrides = mine.iter().map(|o| o.arg.clone()).collect();
     out.push(exp);
     Ok(())
@@ -347,6 +367,7 @@ fn step<'t>(t: &'t mut toml::Table, seg: &str) -> std::result::Result<&'t mut to
 
 fn resolve(
     catalogue: &Catalogue,
+    limits: &Limits,
     path: &Path,
     raw: RawFile,
     spans: &SpanIndex,
@@ -373,13 +394,19 @@ fn resolve(
     let mut resolved = Vec::with_capacity(sweep::count(&spec).map_err(|(k, m)| err(&k, m))?);
     for p in sweep::points(&spec, &raw.params, &is_param).map_err(|(k, m)| err(&k, m))? {
         let p = p.map_err(|(k, m)| err(&k, m))?;
-        let canonical = kind.canonicalize(&p.params).map_err(|e| {
+        let at = if p.varying.is_empty() { String::new() } else { format!(" (at sweep point {})", p.index) };
+        let (canonical, estimate) = kind.canonicalize_estimated(&p.params).map_err(|e| {
             let key = e.key.as_deref().map(|k| param_location(&spec, spans, k, p.index)).unwrap_or("params".into());
-            let at = if p.varying.is_empty() { String::new() } else { format!(" (at sweep point {})", p.index) };
             err(&key, format!("{}{at}", e.reason))
         })?;
+        if let Some(why) = over_limit(&estimate, limits, &canonical) {
+            let keys: Vec<String> = estimate.drivers.iter().map(|k| param_location(&spec, spans, k, p.index)).collect();
+            let key = keys.first().cloned().unwrap_or_else(|| "params".into());
+            let more = keys.iter().skip(1).map(|k| format!(", {k}{}", position(spans, k))).collect::<String>();
+            return Err(err(&key, format!("point {}{at}: {why}{more}", p.index)));
+        }
         let id = point_id(kind.name(), &canonical);
-        resolved.push(ResolvedPoint { index: p.index, id, canonical, varying: p.varying });
+        resolved.push(ResolvedPoint { index: p.index, id, canonical, varying: p.varying, estimate });
     }
     let root = project_root(path);
     validate_outputs(path, &raw, spans)?;
@@ -394,6 +421,33 @@ fn resolve(
         source_hash: catalogue.source_hash(),
         overrides: Vec::new(),
     })
+}
+
+/// Why `e` exceeds `limits` (naming the estimate, the limit, the flag and the driving parameters
+/// with their values), or `None` if it is within them.
+fn over_limit(e: &Estimate, limits: &Limits, canonical: &toml::Table) -> Option<String> {
+    let drivers: Vec<String> =
+        e.drivers.iter().map(|k| canonical.get(*k).map_or(k.to_string(), |v| format!("{k} = {v}"))).collect();
+    let from = if drivers.is_empty() { String::new() } else { format!(" (from {})", drivers.join(", ")) };
+    if !(e.bytes <= limits.max_memory) {
+        return Some(format!(
+            "estimated peak memory {}{from} exceeds the limit {} (raise it with --max-memory)",
+            human_bytes(e.bytes),
+            human_bytes(limits.max_memory)
+        ));
+    }
+    if !(e.work <= limits.max_work) {
+        return Some(format!(
+            "estimated work {:.3e} operations{from} exceeds the limit {:.3e} (raise it with --max-work)",
+            e.work, limits.max_work
+        ));
+    }
+    None
+}
+
+/// ` (line:col)` of a dotted key, if the file has it.
+fn position(spans: &SpanIndex, key: &str) -> String {
+    spans.line_col(key).map_or(String::new(), |(l, c)| format!(" (at {l}:{c})"))
 }
 
 /// The override that set `key` (a dotted path of the overridden file), if any.

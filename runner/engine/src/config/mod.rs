@@ -3,8 +3,10 @@
 //! anything runs.
 
 pub mod columns;
+pub mod limits;
 mod load;
 pub mod model;
 pub mod spans;
 
-pub use load::{load, parse_override, Experiment, Override, ResolvedPoint};
+pub use limits::Limits;
+pub use load::{load, load_limited, parse_override, Experiment, Override, ResolvedPoint};

@@ -1,7 +1,9 @@
 //! Running points: a rayon pool of `--jobs` threads, cache look-up, failure isolation (errors and
-//! panics become per-point failures), and progress reporting.
+//! panics become per-point failures; big points run in a child process, see [`isolate`], so an
+//! allocation failure fails its point alone), and progress reporting.
 
 pub mod cache;
+pub mod isolate;
 pub mod lock;
 mod progress;
 
@@ -29,6 +31,15 @@ pub struct RunOptions {
     pub shard: Option<(usize, usize)>,
     /// Suppress progress output (otherwise a bar on a terminal, periodic lines elsewhere).
     pub quiet: bool,
+    /// Which points run in a child process.
+    pub isolation: isolate::Isolation,
+}
+
+impl Default for RunOptions {
+    /// One thread, cached points reused, all points, progress shown, default isolation.
+    fn default() -> Self {
+        RunOptions { jobs: 1, force: false, shard: None, quiet: false, isolation: isolate::Isolation::default() }
+    }
 }
 
 /// How a point ended, written as `ok`, `cached` or `failed` in manifest.json.
@@ -94,7 +105,7 @@ pub fn run_points(exp: &Experiment, out: &Path, opts: &RunOptions) -> Result<(Ve
         selected
             .par_iter()
             .map(|p| {
-                let r = run_point(exp, out, p, opts.force);
+                let r = run_point(exp, out, p, opts);
                 progress.tick(r.0.status == PointOutcome::Failed);
                 r
             })
@@ -112,7 +123,7 @@ pub fn run_points(exp: &Experiment, out: &Path, opts: &RunOptions) -> Result<(Ve
     Ok((statuses, records))
 }
 
-fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, force: bool) -> (PointStatus, Option<PointRecord>) {
+fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, opts: &RunOptions) -> (PointStatus, Option<PointRecord>) {
     let key = cache::point_key(exp, p);
     let status = |s: PointOutcome, message: Option<String>, seconds: f64| PointStatus {
         index: p.index,
@@ -122,26 +133,62 @@ fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, force: bool) -> (P
         message,
         seconds,
     };
-    if !force {
+    if !opts.force {
         if let Some(rec) = cache::load(out, &key) {
             return (status(PointOutcome::Cached, None, rec.seconds), Some(rec));
         }
     }
+    if opts.isolation.applies(p) {
+        return match isolate::run_in_child(exp, out, p, &opts.isolation) {
+            Ok(seconds) => match cache::load(out, &key) {
+                Some(rec) => (status(PointOutcome::Ok, None, seconds), Some(rec)),
+                None => {
+                    (status(PointOutcome::Failed, Some("the child process stored no record".into()), seconds), None)
+                }
+            },
+            Err((message, seconds)) => (status(PointOutcome::Failed, Some(message), seconds), None),
+        };
+    }
+    match compute_and_store(exp, out, p, &key) {
+        Ok((rec, seconds)) => (status(PointOutcome::Ok, None, seconds), Some(rec)),
+        Err((message, seconds)) => (status(PointOutcome::Failed, Some(message), seconds), None),
+    }
+}
+
+/// Runs point `p` in this process and stores its record: the record and the computation's wall
+/// time, or the failure message (kind error, panic, write error) and the time.
+fn compute_and_store(
+    exp: &Experiment,
+    out: &Path,
+    p: &ResolvedPoint,
+    key: &str,
+) -> std::result::Result<(PointRecord, f64), (String, f64)> {
     let ctx = PointContext { point_id: p.id.clone(), index: p.index, inputs: crate::input::read_inputs(exp, p) };
     let start = Instant::now();
     let outcome = catch_unwind(AssertUnwindSafe(|| exp.kind.run(&p.canonical, &ctx)));
     let seconds = start.elapsed().as_secs_f64();
     let output = match outcome {
         Ok(Ok(o)) => o,
-        Ok(Err(e)) => return (status(PointOutcome::Failed, Some(e.0), seconds), None),
-        Err(panic) => {
-            return (status(PointOutcome::Failed, Some(format!("panic: {}", panic_message(&panic))), seconds), None)
-        }
+        Ok(Err(e)) => return Err((e.0, seconds)),
+        Err(panic) => return Err((format!("panic: {}", panic_message(&panic)), seconds)),
     };
-    match persist(out, p, exp.points.len(), &key, seconds, output) {
-        Ok(rec) => (status(PointOutcome::Ok, None, seconds), Some(rec)),
-        Err(e) => (status(PointOutcome::Failed, Some(format!("writing results: {e}")), seconds), None),
+    match persist(out, p, exp.points.len(), key, seconds, output) {
+        Ok(rec) => Ok((rec, seconds)),
+        Err(e) => Err((format!("writing results: {e}"), seconds)),
     }
+}
+
+/// The child side of [`isolate::run_in_child`]: computes point `index` of `exp` into `out`'s
+/// cache and returns the report the child prints.
+pub fn run_child_point(exp: &Experiment, out: &Path, index: usize) -> Result<isolate::ChildReport> {
+    let p = exp.points.get(index).ok_or_else(|| {
+        Error::Usage(format!("{}: there is no point {index} ({} points)", exp.name, exp.points.len()))
+    })?;
+    let key = cache::point_key(exp, p);
+    Ok(match compute_and_store(exp, out, p, &key) {
+        Ok((_, seconds)) => isolate::ChildReport { error: None, seconds },
+        Err((message, seconds)) => isolate::ChildReport { error: Some(message), seconds },
+    })
 }
 
 fn persist(

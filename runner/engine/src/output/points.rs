@@ -71,6 +71,7 @@ mod tests {
             id: "abc".into(),
             canonical: toml::Table::new(),
             varying: varying.iter().map(|(k, v)| (k.to_string(), v.clone())).collect(),
+            estimate: crate::kind::Estimate::small(),
         }
     }
 

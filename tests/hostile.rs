@@ -393,3 +393,149 @@ fn overrides_can_target_one_experiment_of_an_aggregate() {
     assert_eq!(unknown.status.code(), Some(1));
     assert!(unknown.stderr_text().contains("experiments: a, b"), "{}", unknown.stderr_text());
 }
+
+// ---- Resource limits (issue 11, "sizes that pass validation and kill the run") ----
+
+/// `validate` of a one-point experiment `kind` with `params` (TOML lines) and extra arguments.
+fn validate_point(sb: &Sandbox, kind: &str, params: &str, extra: &[&str]) -> std::process::Output {
+    let f = sb.write("experiments/big.toml", &format!("name = \"big\"\nkind = \"{kind}\"\n[params]\n{params}\n"));
+    let mut args = vec!["validate", f.to_str().unwrap()];
+    args.extend_from_slice(extra);
+    polycmc(&args)
+}
+
+/// Rejected before any work (`validate` is instant), with file:line:col, the dotted key of the
+/// driving parameter, its value, the estimate, the limit and the flag; accepted once the flag
+/// raises the limit (validate only — these points are never run).
+fn assert_rejected_then_accepted(kind: &str, params: &str, expected: &[&str], raise: &[&str]) {
+    let sb = Sandbox::new("hostile-limit");
+    let start = Instant::now();
+    let out = validate_point(&sb, kind, params, &[]);
+    let err = out.stderr_text();
+    assert_eq!(out.status.code(), Some(1), "{kind} {params}: {err}");
+    for e in expected {
+        assert!(err.contains(e), "{kind} {params}: `{e}` missing from: {err}");
+    }
+    assert!(start.elapsed() < Duration::from_secs(5), "rejected before any work: {:?}", start.elapsed());
+    let ok = validate_point(&sb, kind, params, raise);
+    assert!(ok.status.success(), "{kind} {params} with {raise:?}: {}", ok.stderr_text());
+}
+
+#[test]
+fn oversized_topology_points_are_rejected_naming_the_estimate() {
+    // v = 6n² + 2, f = 12n² for the cube: at n = 3000, 1.08·10⁸ faces × 200 B ≈ 20 GiB, above
+    // half of a 24 GiB machine (the limit in force on any machine with < 40 GiB).
+    let need = ["big.toml:5:1: key `params.resolution`", "resolution = 3000", "estimated peak memory", "--max-memory"];
+    assert_rejected_then_accepted("topology", "surface = \"cube\"\nresolution = 3000", &need, &["--max-memory", "64G"]);
+    // resolution = 10⁹ never reaches the estimate: the registry's range rejects it.
+    let sb = Sandbox::new("hostile-limit-1e9");
+    let out = validate_point(&sb, "topology", "surface = \"cube\"\nresolution = 1000000000", &["--max-memory", "1T"]);
+    assert!(out.stderr_text().contains("must be in 1..=4096 for cube"), "{}", out.stderr_text());
+}
+
+#[test]
+fn oversized_spectrum_points_are_rejected_naming_the_estimate() {
+    let raise = ["--max-memory", "1e18", "--max-work", "1e30"];
+    let need = ["key `params.n`", "n = 100000", "estimated peak memory"];
+    assert_rejected_then_accepted("square_spectrum", "n = 100000", &need, &raise);
+    // The smooth reference's Chebyshev collocation (geom::spectra::catenoid_eigenvalues):
+    // P = 60 + 12L(1 + L/2) + 4(⌈modes/2⌉ + 1) points, L = 2·height, ~6 P² f64 at once.
+    let collocation = |modes: f64, height: f64| {
+        let (per_m, l) = ((modes / 2.0).ceil() + 1.0, 2.0 * height);
+        let p = 60.0 + 12.0 * l * (1.0 + 0.5 * l) + 4.0 * per_m;
+        (64.0 * 1048576.0 + 48.0 * p * p) / 1073741824.0
+    };
+    let gib = format!("estimated peak memory {:.3} GiB", collocation(10000.0, 1.91));
+    let need = ["key `params.modes`", "modes = 10000", gib.as_str()];
+    assert_rejected_then_accepted("catenoid_spectrum", "modes = 10000", &need, &raise);
+    let gib = format!("estimated peak memory {:.3} GiB", collocation(8.0, 50.0));
+    let need = ["key `params.modes`", "height = 50.0", gib.as_str()];
+    assert_rejected_then_accepted("catenoid_spectrum", "height = 50.0", &need, &raise);
+    let need = ["key `params.resolution`", "resolution = 4096", "estimated peak memory"];
+    assert_rejected_then_accepted("hodge", "resolution = 4096", &need, &raise);
+}
+
+#[test]
+fn oversized_wave_points_are_rejected_naming_the_estimate() {
+    let raise = ["--max-memory", "1e18", "--max-work", "1e30"];
+    let need = ["key `params.initial_particles`", "initial_particles = 100000000", "estimated peak memory"];
+    assert_rejected_then_accepted("wave_textures", "initial_particles = 100000000", &need, &raise);
+    // 2·10⁶ particles (geom's cap) inserted one by one into the front: ~4·(2·10⁶)² moves.
+    let need =
+        ["key `params.spacing`", "spacing = 1e-12", "estimated work", "exceeds the limit 1.000e13", "--max-work"];
+    assert_rejected_then_accepted("wave_textures", "spacing = 1e-12", &need, &raise);
+}
+
+#[test]
+fn limits_are_flags_of_every_loading_command_and_reach_slurm_scripts() {
+    let sb = Sandbox::new("hostile-limit-flags");
+    let f = sb.write("experiments/s.toml", "name = \"s\"\nkind = \"sleep\"\n[params]\nestimate_bytes = 2e9\n");
+    let f = f.to_str().unwrap();
+    for cmd in ["validate", "show", "run"] {
+        let out = polycmc(&[cmd, f, "--max-memory", "1G", "--out", sb.path("out").to_str().unwrap()]);
+        let err = out.stderr_text();
+        assert!(err.contains("estimated peak memory 1.863 GiB") && err.contains("limit 1.000 GiB"), "{cmd}: {err}");
+    }
+    let bad = polycmc(&["validate", f, "--max-memory", "8X"]);
+    assert!(bad.stderr_text().contains("--max-memory `8X`: unknown unit"), "{}", bad.stderr_text());
+    let out = polycmc(&["slurm", f, "--array", "2", "--max-memory", "3G", "--out", sb.path("out").to_str().unwrap()]);
+    assert!(out.status.success(), "{}", out.stderr_text());
+    let task = fs::read_to_string(sb.path("out/s/slurm/task.sh")).unwrap();
+    assert!(task.contains(" '--max-memory' '3G'") || task.contains(" --max-memory 3G"), "{task}");
+}
+
+/// The sweep x = 1, 2, 3 of the sleep kind; `extra` adds parameters.
+fn three_points(sb: &Sandbox, extra: &str) -> String {
+    let text = format!("name = \"iso\"\nkind = \"sleep\"\n[params]\n{extra}\n[sweep]\nx = [1.0, 2.0, 3.0]\n");
+    sb.write("experiments/iso.toml", &text).to_str().unwrap().to_string()
+}
+
+#[test]
+fn an_allocation_failure_fails_its_point_alone() {
+    // x = 2 allocates 8 GiB, which its estimate does not announce; each point runs in a child
+    // whose address space is limited to --max-memory + 1 GiB = 1.25 GiB, so that allocation
+    // fails (SIGABRT from the allocator) instead of exhausting the machine.
+    let sb = Sandbox::new("hostile-oom");
+    let f = three_points(&sb, "allocate = 8589934592\nallocate_at = 2.0");
+    let out_dir = sb.path("out");
+    let out = polycmc(&["run", &f, "--isolate", "--max-memory", "256M", "--out", out_dir.to_str().unwrap(), "-q"]);
+    let err = out.stderr_text();
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("point 1 aborted (signal 6, SIGABRT): out of memory"), "{err}");
+    assert!(err.contains("child address-space limit 1.250 GiB"), "{err}");
+    let values = fs::read_to_string(out_dir.join("iso/values.csv")).unwrap();
+    assert!(err.contains("it said: memory allocation of 8589934592 bytes failed"), "{err}");
+    let xs: Vec<&str> = values.lines().skip(1).map(|l| l.split(',').nth(1).unwrap()).collect();
+    assert_eq!(xs, ["1.0", "3.0"], "the good points are written: {values}");
+}
+
+#[test]
+fn points_estimated_above_a_gibibyte_are_isolated_by_default() {
+    // estimate_bytes = 1.5 GiB > 1 GiB: isolated without --isolate; the child's limit is
+    // 2 GiB + 1 GiB, and x = 2 asks for 16 GiB.
+    let sb = Sandbox::new("hostile-oom-default");
+    let f = three_points(&sb, "estimate_bytes = 1610612736.0\nallocate = 17179869184\nallocate_at = 2.0");
+    let out_dir = sb.path("out");
+    let out = polycmc(&["run", &f, "--max-memory", "2G", "--out", out_dir.to_str().unwrap(), "-q"]);
+    let err = out.stderr_text();
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("point 1 aborted (signal 6, SIGABRT): out of memory (estimate 1.500 GiB"), "{err}");
+    assert_eq!(fs::read_to_string(out_dir.join("iso/values.csv")).unwrap().lines().count(), 3);
+}
+
+#[test]
+fn isolated_points_write_byte_identical_tables() {
+    let sb = Sandbox::new("hostile-iso-identical");
+    let f = three_points(&sb, "work = 1000");
+    let run = |dir: &str, isolate: bool| {
+        let out_dir = sb.path(dir);
+        let mut args = vec!["run", f.as_str(), "--out", out_dir.to_str().unwrap(), "-q"];
+        if isolate {
+            args.push("--isolate");
+        }
+        let out = polycmc(&args);
+        assert!(out.status.success(), "{}", out.stderr_text());
+        fs::read(out_dir.join("iso/values.csv")).unwrap()
+    };
+    assert_eq!(run("in-process", false), run("isolated", true));
+}

@@ -384,16 +384,12 @@ impl Estimate {
         Estimate { bytes, work, drivers: drivers.to_vec() }
     }
     /// Two phases of a point run one after the other: the larger memory (the first phase's
-    /// buffers are freed), the summed work; drivers of both.
-    pub fn then(mut self, other: Estimate) -> Self {
-        self.bytes = self.bytes.max(other.bytes);
-        self.work += other.work;
-        for d in other.drivers {
-            if !self.drivers.contains(&d) {
-                self.drivers.push(d);
-            }
-        }
-        self
+    /// buffers are freed) with the drivers of that phase, and the summed work.
+    pub fn then(self, other: Estimate) -> Self {
+        let work = self.work + other.work;
+        let mut bigger = if other.bytes > self.bytes { other } else { self };
+        bigger.work = work;
+        bigger
     }
 }
 

@@ -223,4 +223,30 @@ impl ExperimentKind for CatenoidSpectrum {
         out.artefacts.extend(spectrum_exports(&surface, &p.export, p.modes, p.sigma, count)?);
         Ok(out)
     }
+
+    /// Two phases: the discrete eigensolve (meridians × (rings − 2) interior vertices, ×3 for the
+    /// full operator, on the solver's path) and the smooth reference — per angular number
+    /// m ≤ ⌈modes/2⌉ + 1 a dense Chebyshev collocation of P = 60 + 12L(1 + L/2) + 4(⌈modes/2⌉ + 1)
+    /// points (L = 2·height; see `geom::spectra::catenoid_eigenvalues`): the differentiation
+    /// matrix, its square, the operator and the nonsymmetric eigensolver's Hessenberg and Schur
+    /// workspaces, ~6 P² f64 at once, ~25 P³ flops each.
+    fn estimate(p: &CatenoidSpectrumParams) -> polycmc_engine::kind::Estimate {
+        let per_vertex = if p.operator == Operator::Full { 3.0 } else { 1.0 };
+        let dim = per_vertex * p.meridians as f64 * (p.rings as f64 - 2.0).max(1.0);
+        let (bytes, work) = if p.index_only || p.solver == Solver::Certified {
+            (crate::estimates::sparse_eigen(dim), crate::estimates::sparse_eigen_work(dim))
+        } else {
+            crate::estimates::eigen(dim, p.solver == Solver::Dense)
+        };
+        let discrete = polycmc_engine::kind::Estimate::new(bytes, work, &["meridians", "rings"]);
+        let per_m = (p.modes as f64 / 2.0).ceil() + 1.0;
+        let l = 2.0 * p.height.abs();
+        let points = 60.0 + 12.0 * l * (1.0 + 0.5 * l) + 4.0 * per_m;
+        let smooth = polycmc_engine::kind::Estimate::new(
+            crate::estimates::BASE + 6.0 * 8.0 * points * points,
+            (per_m + 1.0) * 25.0 * points.powi(3),
+            &["modes", "height"],
+        );
+        discrete.then(smooth)
+    }
 }

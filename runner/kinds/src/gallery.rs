@@ -314,4 +314,21 @@ impl ExperimentKind for Gallery {
         }
         Ok(out)
     }
+
+    /// The eigensolve on the path the solver takes: cylinder k sectors × k·L/(2πa) rings,
+    /// Enneper ~4·rings² vertices (×3 for the full operator); plus the Enneper planar reference
+    /// (a sparse solve on ~4·reference_rings² vertices).
+    fn estimate(p: &GalleryParams) -> polycmc_engine::kind::Estimate {
+        let k = p.resolution as f64;
+        let vertices = match p.surface {
+            GallerySurface::Cylinder => k * (k * length(p) / (2.0 * PI * p.radius)).max(1.0),
+            GallerySurface::Enneper => 4.0 * k * k,
+        };
+        let per_vertex = if p.operator == Operator::Full { 3.0 } else { 1.0 };
+        let (bytes, work) = crate::estimates::eigen(per_vertex * vertices, p.solver == Solver::Dense);
+        let reference = 4.0 * (p.reference_rings as f64).powi(2);
+        let bytes = bytes.max(crate::estimates::sparse_eigen(reference));
+        let work = work + crate::estimates::sparse_eigen_work(reference);
+        polycmc_engine::kind::Estimate::new(bytes, work, &["resolution", "reference_rings"])
+    }
 }

@@ -159,6 +159,14 @@ impl ExperimentKind for Geodesics {
         }
         Ok(out)
     }
+
+    /// The mesh, and per traced polygon or line a walk across at most every face.
+    fn estimate(p: &GeodesicsParams) -> polycmc_engine::kind::Estimate {
+        let faces = p.surface.size(p.resolution).1 as f64;
+        let traces = (p.polygons * p.corners + p.lines) as f64 + p.steps as f64;
+        let work = 2000.0 * faces + 200.0 * traces * faces.sqrt();
+        polycmc_engine::kind::Estimate::new(crate::estimates::mesh(faces), work, &["resolution"])
+    }
 }
 
 fn gauss_bonnet(p: &GeodesicsParams, s: &FaceCharts, out: &mut PointOutput) -> Result<(), KindError> {

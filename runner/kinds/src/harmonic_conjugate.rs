@@ -95,6 +95,13 @@ impl ExperimentKind for HarmonicConjugate {
         );
         Ok(out)
     }
+
+    /// The disk of `sectors` sectors and sectors/3 rings and its sparse Dirichlet solve.
+    fn estimate(p: &HarmonicConjugateParams) -> polycmc_engine::kind::Estimate {
+        let v = p.sectors as f64 * (p.sectors as f64 / 3.0).max(2.0);
+        let bytes = crate::estimates::mesh(2.0 * v).max(crate::estimates::sparse_eigen(v));
+        polycmc_engine::kind::Estimate::new(bytes, crate::estimates::sparse_eigen_work(v), &["sectors"])
+    }
 }
 
 /// The constant c with u** = −u + c: the mean of u + u** (u** has mean zero, u need not).

@@ -178,6 +178,15 @@ impl ExperimentKind for Hodge {
         }
         Ok(out)
     }
+
+    /// The mesh and the sparse factorizations of the potentials: vertex unknowns (exact part)
+    /// and edge-midpoint unknowns (~1.5 f, non-conforming co-exact part), one after the other.
+    fn estimate(p: &HodgeParams) -> polycmc_engine::kind::Estimate {
+        let (v, f) = p.surface.size(p.resolution);
+        let unknowns = (v as f64).max(1.5 * f as f64);
+        let bytes = crate::estimates::mesh(f as f64) + crate::estimates::sparse_eigen(unknowns);
+        polycmc_engine::kind::Estimate::new(bytes, 2.0 * crate::estimates::sparse_eigen_work(unknowns), &["resolution"])
+    }
 }
 
 /// Potentials in a diverging colour map (symmetric about 0), |v| in viridis, Lambert shaded.

@@ -6,6 +6,7 @@ use polycmc_engine::catalogue::{entry, Catalogue};
 
 pub mod catenoid_spectrum;
 pub mod conjugation;
+pub mod estimates;
 pub mod figure;
 pub mod gallery;
 pub mod geodesics;

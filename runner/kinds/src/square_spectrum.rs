@@ -204,4 +204,19 @@ impl ExperimentKind for SquareSpectrum {
         out.artefacts.extend(spectrum_exports(&surface, &p.export, p.modes, 0.0, 3 * p.modes)?);
         Ok(out)
     }
+
+    /// The eigensolve of the (n−1)² interior vertices (×3 for the full operator) on the path the
+    /// solver takes ([`crate::estimates::eigen`]; `index_only` and `certified` factor sparsely),
+    /// then the ⌊n/2⌋ grid for observed orders (smaller, after the first).
+    fn estimate(p: &SquareSpectrumParams) -> polycmc_engine::kind::Estimate {
+        let per_vertex = if p.operator == Operator::Full { 3.0 } else { 1.0 };
+        let dim = per_vertex * ((p.n as f64) - 1.0).powi(2);
+        let (bytes, work) = if p.index_only || p.solver == Solver::Certified {
+            (crate::estimates::sparse_eigen(dim), crate::estimates::sparse_eigen_work(dim))
+        } else {
+            crate::estimates::eigen(dim, p.solver == Solver::Dense || p.full_spectrum)
+        };
+        let bytes = bytes.max(crate::estimates::mesh(2.0 * (p.n as f64).powi(2)));
+        polycmc_engine::kind::Estimate::new(bytes, 1.25 * work, &["n"])
+    }
 }

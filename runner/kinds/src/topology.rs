@@ -142,6 +142,18 @@ impl ExperimentKind for Topology {
         out.push("topology", row);
         Ok(out)
     }
+
+    /// A named surface: its mesh ([`crate::estimates::mesh`]) and ~2000 operations per face
+    /// (connectivity, angles, components); an OBJ point is bounded by the input size limit.
+    fn estimate(p: &TopologyParams) -> polycmc_engine::kind::Estimate {
+        match p.surface {
+            TopologySurface::Named(s) => {
+                let faces = s.size(p.resolution).1 as f64;
+                polycmc_engine::kind::Estimate::new(crate::estimates::mesh(faces), 2000.0 * faces, &["resolution"])
+            }
+            TopologySurface::Obj => polycmc_engine::kind::Estimate::small(),
+        }
+    }
 }
 
 fn build_surface(p: &TopologyParams, ctx: &PointContext) -> Result<Surface, KindError> {

@@ -204,6 +204,33 @@ impl ExperimentKind for WaveTextures {
         }
         Ok(out)
     }
+
+    /// Particles: the front holds P = max(initial_particles, L / spacing) particles, L ≤ 2π·t_max·4
+    /// the longest front (a circle of radius t_max, with room for the folds of branched fronts),
+    /// capped at geom's 2·10⁶ only once refinement starts; each costs ~200 bytes with its traced
+    /// path. Work per step: every inserted particle is retraced from its origin (~100·steps
+    /// operations) and inserted into the front vector (P/2 moves of 8 words), so refinement to
+    /// R = min(L / spacing, 2·10⁶) particles costs ~100·steps·P + 4R². Plus the mesh, the atlas (4 f32 per texel per
+    /// frame, atlas_width² texels at most) and the rendered views.
+    fn estimate(p: &WaveTexturesParams) -> polycmc_engine::kind::Estimate {
+        let faces = p.surface.size(p.resolution).1 as f64;
+        let spacing = if p.spacing > 0.0 { p.spacing } else { 0.5 * p.texel };
+        let steps = (p.t_max / p.dt).ceil();
+        let refined = (8.0 * std::f64::consts::PI * p.t_max / spacing).min(2e6);
+        let particles = (p.initial_particles as f64).max(refined);
+        let atlas = 16.0 * (p.atlas_width as f64).powi(2) * (1.0 + p.frames as f64);
+        let image = 16.0 * (p.image_size as f64).powi(2) * 4.0;
+        let bytes = crate::estimates::mesh(faces) + 200.0 * particles + atlas + image;
+        let work = 2000.0 * faces + particles * 100.0 * steps + 4.0 * refined * refined + atlas;
+        let mut drivers = vec!["initial_particles"];
+        if refined > p.initial_particles as f64 {
+            drivers = vec!["spacing"];
+        }
+        if crate::estimates::mesh(faces) > 200.0 * particles {
+            drivers.insert(0, "resolution");
+        }
+        polycmc_engine::kind::Estimate { bytes, work, drivers }
+    }
 }
 
 fn locate_source(s: &FaceCharts, p: &WaveTexturesParams) -> SurfacePoint {

@@ -403,7 +403,7 @@ fn resolve(
             let keys: Vec<String> = estimate.drivers.iter().map(|k| param_location(&spec, spans, k, p.index)).collect();
             let key = keys.first().cloned().unwrap_or_else(|| "params".into());
             let more = keys.iter().skip(1).map(|k| format!(", {k}{}", position(spans, k))).collect::<String>();
-            return Err(err(&key, format!("point {}{at}: {why}{more}", p.index)));
+            return Err(err(&key, format!("sweep point {}: {why}{more}", p.index)));
         }
         let id = point_id(kind.name(), &canonical);
         resolved.push(ResolvedPoint { index: p.index, id, canonical, varying: p.varying, estimate });

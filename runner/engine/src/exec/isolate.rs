@@ -107,7 +107,8 @@ fn death_message(p: &ResolvedPoint, iso: &Isolation, status: std::process::ExitS
         None => format!("exited with status {} without a result", status.code().unwrap_or(-1)),
     };
     let cause = if oom { ": out of memory" } else { "" };
-    let last = stderr.lines().rev().find(|l| !l.trim().is_empty()).unwrap_or("").trim();
+    let lines = || stderr.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with("note:"));
+    let last = lines().find(|l| l.contains("memory allocation of")).or_else(|| lines().last()).unwrap_or("");
     let said = if last.is_empty() { String::new() } else { format!("; it said: {last}") };
     format!(
         "point {} {how}{cause} (estimate {}, child address-space limit {}){said}",

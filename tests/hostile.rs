@@ -408,7 +408,9 @@ fn validate_point(sb: &Sandbox, kind: &str, params: &str, extra: &[&str]) -> std
 /// driving parameter, its value, the estimate, the limit and the flag; accepted once the flag
 /// raises the limit (validate only — these points are never run).
 fn assert_rejected_then_accepted(kind: &str, params: &str, expected: &[&str], raise: &[&str]) {
-    let sb = Sandbox::new("hostile-limit");
+    static CASE: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let case = CASE.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let sb = Sandbox::new(&format!("hostile-limit-{case}"));
     let start = Instant::now();
     let out = validate_point(&sb, kind, params, &[]);
     let err = out.stderr_text();
@@ -461,8 +463,13 @@ fn oversized_wave_points_are_rejected_naming_the_estimate() {
     let need = ["key `params.initial_particles`", "initial_particles = 100000000", "estimated peak memory"];
     assert_rejected_then_accepted("wave_textures", "initial_particles = 100000000", &need, &raise);
     // 2·10⁶ particles (geom's cap) inserted one by one into the front: ~4·(2·10⁶)² moves.
-    let need =
-        ["key `params.spacing`", "spacing = 1e-12", "estimated work", "exceeds the limit 1.000e13", "--max-work"];
+    let need = [
+        "key `params.spacing`",
+        "from spacing = 0.000000000001",
+        "estimated work",
+        "exceeds the limit 1.000e13",
+        "--max-work",
+    ];
     assert_rejected_then_accepted("wave_textures", "spacing = 1e-12", &need, &raise);
 }
 
@@ -471,8 +478,10 @@ fn limits_are_flags_of_every_loading_command_and_reach_slurm_scripts() {
     let sb = Sandbox::new("hostile-limit-flags");
     let f = sb.write("experiments/s.toml", "name = \"s\"\nkind = \"sleep\"\n[params]\nestimate_bytes = 2e9\n");
     let f = f.to_str().unwrap();
-    for cmd in ["validate", "show", "run"] {
-        let out = polycmc(&[cmd, f, "--max-memory", "1G", "--out", sb.path("out").to_str().unwrap()]);
+    let out_dir = sb.path("out");
+    for args in [vec!["validate", f], vec!["show", f], vec!["run", f, "--out", out_dir.to_str().unwrap()]] {
+        let cmd = args[0];
+        let out = polycmc(&[args.as_slice(), &["--max-memory", "1G"]].concat());
         let err = out.stderr_text();
         assert!(err.contains("estimated peak memory 1.863 GiB") && err.contains("limit 1.000 GiB"), "{cmd}: {err}");
     }

@@ -54,13 +54,12 @@ pub fn machine_memory() -> Option<u64> {
     kb.parse::<u64>().ok()?.checked_mul(1024)
 }
 
-/// `8G`, `512M`, `1.5T`, `64K`, `1000000` (bytes); binary units (K = 1024). Finite and > 0.
+/// `8G`, `512M`, `1.5T`, `64K`, `1000000`, `1e12` (bytes); binary units (K = 1024). Finite and > 0.
 pub fn parse_bytes(s: &str) -> std::result::Result<f64, String> {
     let t = s.trim();
-    let (number, unit) = match t.char_indices().find(|(_, c)| c.is_ascii_alphabetic()) {
-        Some((i, _)) => t.split_at(i),
-        None => (t, ""),
-    };
+    // The unit is the trailing run of letters, so `1e18` stays a number.
+    let split = t.trim_end_matches(|c: char| c.is_ascii_alphabetic()).len();
+    let (number, unit) = t.split_at(split);
     let scale = match unit.trim_end_matches(['B', 'b', 'i']).to_ascii_uppercase().as_str() {
         "" => 1u64,
         "K" => 1 << 10,
@@ -104,6 +103,7 @@ mod tests {
         assert_eq!(parse_bytes("512M"), Ok(536870912.0));
         assert_eq!(parse_bytes("1.5GiB"), Ok(1.5 * 1073741824.0));
         assert_eq!(parse_bytes("1000"), Ok(1000.0));
+        assert_eq!(parse_bytes("1e18"), Ok(1e18));
         assert!(parse_bytes("8X").is_err());
         assert!(parse_bytes("-1G").is_err());
         assert!(parse_bytes("nanG").is_err());

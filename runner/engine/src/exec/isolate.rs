@@ -108,7 +108,7 @@ fn death_message(p: &ResolvedPoint, iso: &Isolation, status: std::process::ExitS
     };
     let cause = if oom { ": out of memory" } else { "" };
     let lines = || stderr.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with("note:"));
-    let last = lines().find(|l| l.contains("memory allocation of")).or_else(|| lines().last()).unwrap_or("");
+    let last = lines().find(|l| l.contains("memory allocation of")).or_else(|| lines().next_back()).unwrap_or("");
     let said = if last.is_empty() { String::new() } else { format!("; it said: {last}") };
     format!(
         "point {} {how}{cause} (estimate {}, child address-space limit {}){said}",

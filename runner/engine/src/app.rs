@@ -274,7 +274,7 @@ pub fn merge(exp: &Experiment, dirs: &Dirs, from: &[PathBuf]) -> Result<Outcome>
     }
     // The merged directory reads like an unsharded run's: manifest.json (points loaded from the
     // shards' records, hence `cached`) and points.csv, so `report` works after a sharded run.
-    let opts = RunOptions { jobs: 1, force: false, shard: None, quiet: true };
+    let opts = RunOptions { jobs: 1, quiet: true, ..RunOptions::default() };
     write_manifest(exp, &out.join("manifest.json"), &statuses, &opts, &started)?;
     crate::output::points::write_points_csv(exp, &out, &statuses)?;
     let mut outcome = finalize(exp, &out, &outputs)?;

@@ -12,6 +12,13 @@
 //! ∫ V φ_i φ_j, ∫ Λ² φ_i φ_j by the edge-midpoint rule (exact for quadratics, so the quadrature
 //! error is O(h²) like the P1 error). Eigenvalues converge at O(h²) from the planar mesh alone —
 //! independent of any discrete surface in ℝ³.
+//!
+//! Mixed conditions: boundary vertices flagged free are unknowns like interior ones, which imposes
+//! the natural (Neumann) condition ∂φ/∂ν = 0 there. A surface that is the double of X(Ω) across
+//! a mirror curve X(Γ), Γ ⊂ ∂Ω (the n-noid portions), has eigenfunctions even or odd under the
+//! mirror (it commutes with the Jacobi operator); restricted to Ω they are the Neumann-on-Γ and
+//! the Dirichlet-on-Γ eigenfunctions, so the doubled spectrum is the union of the two
+//! ([`planar_jacobi_spectrum_doubled`]).
 
 use crate::error::{GeomError, Result};
 use crate::geometry::IntrinsicGeometry;
@@ -22,13 +29,47 @@ use crate::surfaces::{ParameterDomain, WeierstrassData};
 
 /// The lowest `count` Dirichlet eigenvalues μ of −Δ₀ − V = μ Λ² on `domain`, ascending.
 pub fn planar_jacobi_spectrum(data: WeierstrassData, domain: &ParameterDomain, count: usize) -> Result<Vec<f64>> {
+    planar_jacobi_spectrum_mixed(data, domain, &vec![false; domain.points.len()], count)
+}
+
+/// The lowest `count` eigenvalues of the doubled domain Ω ∪_Γ Ω (Γ = the boundary vertices
+/// flagged in `mirror`, Dirichlet on the rest of ∂Ω): the union of the Neumann-on-Γ (even) and
+/// Dirichlet-on-Γ (odd) spectra, ascending.
+pub fn planar_jacobi_spectrum_doubled(
+    data: WeierstrassData,
+    domain: &ParameterDomain,
+    mirror: &[bool],
+    count: usize,
+) -> Result<Vec<f64>> {
+    let mut all = planar_jacobi_spectrum_mixed(data, domain, mirror, count)?;
+    all.extend(planar_jacobi_spectrum(data, domain, count)?);
+    all.sort_by(f64::total_cmp);
+    all.truncate(count);
+    Ok(all)
+}
+
+/// The lowest `count` eigenvalues μ of −Δ₀ − V = μ Λ² on `domain`, Dirichlet on the boundary
+/// vertices except those flagged in `free` (natural condition there), ascending.
+pub fn planar_jacobi_spectrum_mixed(
+    data: WeierstrassData,
+    domain: &ParameterDomain,
+    free: &[bool],
+    count: usize,
+) -> Result<Vec<f64>> {
     data.validate()?;
     crate::error::require_at_least("count", count, 1)?;
+    if free.len() != domain.points.len() {
+        return Err(GeomError::InvalidParameter {
+            name: "free",
+            value: free.len().to_string(),
+            reason: format!("needs one flag per domain vertex ({})", domain.points.len()),
+        });
+    }
     if let Some(i) = domain.points.iter().position(|&w| !data.conformal_factor(w).is_finite()) {
         return Err(GeomError::NonFinite { what: "Weierstrass data at a domain vertex (an end?)", index: i });
     }
     let flat = domain.flat_surface()?;
-    let interior = InteriorVertices::of(&flat.mesh);
+    let interior = unknown_vertices(&flat.mesh, free);
     if interior.len() < count {
         return Err(GeomError::InvalidParameter {
             name: "count",
@@ -70,4 +111,17 @@ pub fn planar_jacobi_spectrum(data: WeierstrassData, domain: &ParameterDomain, c
     let sigma = -max_v / min_weight - 1.0;
     let pairs = shift_invert_eigen(&q, &s, interior.len(), sigma, count, &LanczosOptions::default())?;
     Ok(pairs.values)
+}
+
+/// The unknowns: interior vertices and the boundary vertices flagged free.
+fn unknown_vertices(mesh: &crate::mesh::SurfaceMesh, free: &[bool]) -> InteriorVertices {
+    let mut index = vec![None; mesh.vertex_count()];
+    let mut vertices = Vec::new();
+    for (v, slot) in index.iter_mut().enumerate() {
+        if free[v] || !mesh.is_boundary_vertex(v) {
+            *slot = Some(vertices.len());
+            vertices.push(v);
+        }
+    }
+    InteriorVertices { index, vertices }
 }

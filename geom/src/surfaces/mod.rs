@@ -3,20 +3,24 @@
 
 mod discrete_catenoid;
 mod grid;
+mod noid;
 mod parameter_domain;
 mod platonic;
 mod revolution;
 mod sphere;
 mod voxel;
 mod weierstrass;
+mod weierstrass_p;
 
 pub use discrete_catenoid::{
     discrete_catenoid, discrete_catenoid_from_rings, unit_catenoid_spacing, DiscreteCatenoidParams,
 };
 pub use grid::{rectangle_grid, DiagonalPattern};
+pub use noid::{noid_portion, NoidPortion};
 pub use parameter_domain::ParameterDomain;
 pub use platonic::{icosahedron, octahedron, tetrahedron};
 pub use revolution::{catenoid_annulus, cylinder, disk, torus};
 pub use sphere::icosphere;
 pub use voxel::{cube, pretzel, voxel_surface};
 pub use weierstrass::{weierstrass_surface, WeierstrassData};
+pub use weierstrass_p::{square_lattice_g2, weierstrass_p, weierstrass_zeta};

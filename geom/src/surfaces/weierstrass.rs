@@ -21,10 +21,10 @@
 //! Data:
 //! - Enneper: f = 2, g = w, in the classical scale X = (u − u³/3 + uv², −v + v³/3 − u²v, u² − v²),
 //!   Λ = 1 + |w|². Closed form.
-//! - Jorge–Meeks n-noid: f = 1/(wⁿ − 1)², g = w^{n−1}, ends at the n-th roots of unity. X by
-//!   composite Gauss–Legendre quadrature along the segment [0, w] (64 panels of 8 points), so the
-//!   domain must be star-shaped about 0 and keep away from the ends; the quadrature error is
-//!   ~(|w|/(64·d))¹⁶ for an end at distance d from the segment.
+//! - Jorge–Meeks n-noid: f = 1/(wⁿ − 1)², g = w^{n−1}, ends at the n-th roots of unity. X in
+//!   closed form (partial fractions, real residues: see [`crate::surfaces::noid_portion`]'s
+//!   module), valid on the whole sphere minus the ends; [`WeierstrassData::integrate_form`]
+//!   (Gauss–Legendre along [0, w]) is the independent check.
 
 use glam::DVec3;
 use nalgebra::Complex;
@@ -109,15 +109,14 @@ impl WeierstrassData {
         DVec3::new(2.0 * g.re / d, 2.0 * g.im / d, (g.norm_sqr() - 1.0) / d)
     }
 
-    /// X(w) = Re ∫_0^w Φ: closed form for Enneper, otherwise composite 8-point Gauss–Legendre on
-    /// `panels` equal panels of [0, w] (see [`integrate_form`]).
+    /// X(w) = Re ∫_0^w Φ in closed form (Enneper: polynomial; n-noid: partial fractions).
     pub fn point(&self, w: C) -> DVec3 {
         match *self {
             WeierstrassData::Enneper => {
                 let (u, v) = (w.re, w.im);
                 DVec3::new(u - u * u * u / 3.0 + u * v * v, -v + v * v * v / 3.0 - u * u * v, u * u - v * v)
             }
-            _ => self.integrate_form(w, 64),
+            WeierstrassData::JorgeMeeks { ends } => super::noid::jorge_meeks_point(ends, w),
         }
     }
 

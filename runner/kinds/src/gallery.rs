@@ -8,6 +8,10 @@
 //! - `enneper`: Enneper's disk |w| < r (classical scale) moved to a discrete minimal surface by
 //!   normal-gauge Newton, against the planar reference Λ⁻²(−Δ₀ − V) on the parameter disk
 //!   (Richardson extrapolation of two fine P1 solutions). r = 1 is exactly critical.
+//! - `trinoid`: the symmetric Jorge–Meeks trinoid portion (geom::surfaces::noid_portion, ends cut
+//!   off by circles orthogonal to |w| = 1 of radius `cutoff`), normal-gauge Newton, against the
+//!   planar reference on the doubled parameter domain (Neumann ∪ Dirichlet on the mirror arcs),
+//!   with the split of the double eigenvalue λ₁ = λ₂ forced by the 3-fold symmetry.
 //!
 //! Observed orders compare with the mesh of half the resolution.
 
@@ -15,8 +19,10 @@ use std::f64::consts::{PI, TAU};
 use std::time::Instant;
 
 use geom::minimal::{normal_gauge_critical_point, CmcFit, NewtonOptions};
-use geom::spectra::{cylinder_eigenvalues, planar_jacobi_spectrum, JacobiPencil, OperatorChoice};
-use geom::surfaces::{cylinder, weierstrass_surface, ParameterDomain, WeierstrassData};
+use geom::spectra::{
+    cylinder_eigenvalues, planar_jacobi_spectrum, planar_jacobi_spectrum_doubled, JacobiPencil, OperatorChoice,
+};
+use geom::surfaces::{cylinder, noid_portion, weierstrass_surface, ParameterDomain, WeierstrassData};
 use geom::Surface;
 
 use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
@@ -32,6 +38,8 @@ choice! {
         Cylinder = "cylinder",
         /// Enneper's disk |w| < r, normal-gauge Newton critical point.
         Enneper = "enneper",
+        /// The symmetric Jorge–Meeks trinoid portion, normal-gauge Newton critical point.
+        Trinoid = "trinoid",
     }
 }
 
@@ -42,6 +50,8 @@ choice! {
         Convergence = "convergence",
         /// Enneper radii across the critical radius r = 1.
         Critical = "critical",
+        /// Trinoid cut-off radii: where each negative eigenvalue appears.
+        Cutoff = "cutoff",
     }
 }
 
@@ -51,11 +61,14 @@ params! {
         /// cylinder or enneper.
         surface: GallerySurface = GallerySurface::Enneper,
         /// Cylinder: sectors k (≥ 4, even with observed_order). Enneper: rings of the disk.
+        /// Trinoid: grid intervals per side of the fundamental region (12·res² triangles per sheet).
         resolution: usize = 16,
         /// Cylinder radius a, or the Enneper parameter-disk radius r.
         radius: f64 = 1.2,
         /// Cylinder length L (0: the thesis' 5π/4).
         length: f64 = 0.0,
+        /// Trinoid: radius ρ of the cut-off circles |w − cω_k| = ρ, c = √(1 + ρ²), ρ < √3.
+        cutoff: f64 = 0.3,
         /// Number of normal eigenvalues reported.
         modes: usize = 6,
         /// Operator: normal (n × n) or full (3n × 3n, its normal modes are read).
@@ -66,11 +79,14 @@ params! {
         sigma: f64 = -1.0,
         /// Also solve the mesh of half the resolution for observed orders.
         observed_order: bool = false,
-        /// Enneper planar reference: Richardson of the P1 solutions on reference_rings/2 and
-        /// reference_rings rings (ring disk, base 8).
+        /// Planar reference: Richardson of the P1 solutions on reference_rings/2 and
+        /// reference_rings rings (Enneper: ring disk, base 8; trinoid: grid intervals).
         reference_rings: usize = 64,
         /// Write the discrete surface as a mesh artefact `surface` (OBJ + PLY).
         export_mesh: bool = false,
+        /// Write the lowest `modes` normal eigenvectors φ_k (normal-only operator, S-normalized)
+        /// as the field mesh `modes` (PLY: scalars phi_k, vectors phi_k·N).
+        export_modes: bool = false,
         /// Study label.
         study: GalleryStudy = GalleryStudy::Convergence,
     }
@@ -117,9 +133,12 @@ fn prepare(p: &GalleryParams, resolution: usize) -> Result<Prepared, KindError> 
             let expected_h = 1.0 / (p.radius * (PI / resolution as f64).cos());
             Ok(Prepared { surface, h, expected_h, newton_steps: 0, tangential_residual: 0.0 })
         }
-        GallerySurface::Enneper => {
-            let domain = ParameterDomain::disk(p.radius, resolution, 8)?;
-            let start = weierstrass_surface(WeierstrassData::Enneper, &domain)?;
+        GallerySurface::Enneper | GallerySurface::Trinoid => {
+            let start = if p.surface == GallerySurface::Enneper {
+                weierstrass_surface(WeierstrassData::Enneper, &ParameterDomain::disk(p.radius, resolution, 8)?)?
+            } else {
+                noid_portion(3, p.cutoff, resolution)?.surface
+            };
             let c = normal_gauge_critical_point(&start, 0.0, &NewtonOptions::default())?;
             Ok(Prepared {
                 surface: c.surface,
@@ -132,11 +151,13 @@ fn prepare(p: &GalleryParams, resolution: usize) -> Result<Prepared, KindError> 
     }
 }
 
-/// Mesh size: cylinder 2πa/k, Enneper r/rings (parameter units).
+/// Mesh size: cylinder 2πa/k, Enneper r/rings, trinoid 1/resolution (parameter units: the
+/// fundamental region's straight side has length 1).
 fn mesh_size(p: &GalleryParams, resolution: usize) -> f64 {
     match p.surface {
         GallerySurface::Cylinder => TAU * p.radius / resolution as f64,
         GallerySurface::Enneper => p.radius / resolution as f64,
+        GallerySurface::Trinoid => 1.0 / resolution as f64,
     }
 }
 
@@ -156,13 +177,15 @@ fn references(p: &GalleryParams) -> Result<Vec<Reference>, KindError> {
             list.truncate(p.modes);
             Ok(list)
         }
-        GallerySurface::Enneper => {
+        GallerySurface::Enneper | GallerySurface::Trinoid => {
             let planar = |rings: usize| -> Result<Vec<f64>, KindError> {
-                Ok(planar_jacobi_spectrum(
-                    WeierstrassData::Enneper,
-                    &ParameterDomain::disk(p.radius, rings, 8)?,
-                    p.modes,
-                )?)
+                if p.surface == GallerySurface::Enneper {
+                    let disk = ParameterDomain::disk(p.radius, rings, 8)?;
+                    return Ok(planar_jacobi_spectrum(WeierstrassData::Enneper, &disk, p.modes)?);
+                }
+                let portion = noid_portion(3, p.cutoff, rings)?;
+                let data = WeierstrassData::JorgeMeeks { ends: 3 };
+                Ok(planar_jacobi_spectrum_doubled(data, &portion.lower, &portion.mirror, p.modes)?)
             };
             let (coarse, fine) = (planar(p.reference_rings / 2)?, planar(p.reference_rings)?);
             // P1 eigenvalues converge at O(h²) (measured ratios 4.1–4.5): Richardson b + (b − a)/3.
@@ -204,6 +227,7 @@ impl ExperimentKind for Gallery {
                     ("abs_error", "", "|lambda − reference|"),
                     ("normal_fraction", "", "normal share of the eigenvector"),
                     ("order", "", "observed order against the mesh at half resolution (if computed)"),
+                    ("over_lambda0", "", "trinoid: lambda / |lambda0| (scale-free, compares with the thesis)"),
                 ],
             ),
             TableDoc::new(
@@ -224,6 +248,7 @@ impl ExperimentKind for Gallery {
                     ("reference_index", "", "index of the reference problem"),
                     ("lambda0", "", "lowest normal eigenvalue"),
                     ("reference_lambda0", "", "lowest reference eigenvalue"),
+                    ("double_split", "", "trinoid: |λ₂ − λ₁| / |λ₁| of normal modes 1, 2 (0 by the 3-fold symmetry)"),
                 ],
             ),
             TableDoc::new("lambda0", &[("source", "", "discrete or reference"), ("lambda0", "", "lowest eigenvalue")]),
@@ -243,7 +268,12 @@ impl ExperimentKind for Gallery {
         in_range("modes", p.modes, 1..=200)?;
         require(p.sigma.is_finite(), "sigma", "must be finite")?;
         require(
-            p.surface != GallerySurface::Enneper || p.reference_rings >= 8,
+            p.surface != GallerySurface::Trinoid || (p.cutoff > 0.0 && p.cutoff < 3f64.sqrt()),
+            "cutoff",
+            "must be in (0, √3) (the cut-off disks of the trinoid overlap beyond tan(π/3))",
+        )?;
+        require(
+            p.surface == GallerySurface::Cylinder || p.reference_rings >= 8,
             "reference_rings",
             "must be ≥ 8 (the coarse reference has half as many)",
         )
@@ -265,6 +295,9 @@ impl ExperimentKind for Gallery {
         let reference = references(p)?;
         let seconds = start.elapsed().as_secs_f64();
         let mut out = PointOutput::default();
+        if p.export_modes {
+            out.artefact(crate::gallery_modes::normal_mode_mesh(&s.surface, s.h, p.modes, p.sigma)?);
+        }
         if p.export_mesh {
             out.artefact(Artefact::Mesh {
                 name: "surface".into(),
@@ -288,11 +321,14 @@ impl ExperimentKind for Gallery {
             if let Some(&(_, lc, _)) = coarse.as_ref().and_then(|c| c.get(k)) {
                 row = row.float("order", ((lc - r.lambda).abs() / error.abs()).log2());
             }
+            if let (GallerySurface::Trinoid, Some(first)) = (p.surface, normal.first()) {
+                row = row.float("over_lambda0", lambda / first.1.abs());
+            }
             out.push("spectrum", row);
         }
         let lambda0 = normal.first().map_or(f64::NAN, |n| n.1);
         let reference0 = reference.first().map_or(f64::NAN, |r| r.lambda);
-        let summary = Row::new()
+        let mut summary = Row::new()
             .count("interior_vertices", interior)
             .count("dim", dim)
             .float("mean_curvature", s.h)
@@ -308,6 +344,9 @@ impl ExperimentKind for Gallery {
             .float("lambda0", lambda0)
             .float("reference_lambda0", reference0)
             .float("seconds", seconds);
+        if let (GallerySurface::Trinoid, Some(a), Some(b)) = (p.surface, normal.get(1), normal.get(2)) {
+            summary = summary.float("double_split", (b.1 - a.1).abs() / a.1.abs());
+        }
         out.push("summary", summary);
         for (source, value) in [("discrete", lambda0), ("reference", reference0)] {
             out.push("lambda0", Row::new().text("source", source).float("lambda0", value));

@@ -8,6 +8,7 @@ pub mod catenoid_spectrum;
 pub mod conjugation;
 pub mod figure;
 pub mod gallery;
+pub mod gallery_modes;
 pub mod geodesics;
 pub mod harmonic_conjugate;
 pub mod hierarchy;

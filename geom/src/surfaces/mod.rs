@@ -1,6 +1,7 @@
 //! Explicit surfaces: each generator takes typed parameters, validates them and returns a
 //! [`Surface`](crate::mesh::Surface) (connectivity + positions in ℝ³).
 
+mod costa;
 mod discrete_catenoid;
 mod grid;
 mod noid;

@@ -25,11 +25,14 @@
 //!   closed form (partial fractions, real residues: see [`crate::surfaces::noid_portion`]'s
 //!   module), valid on the whole sphere minus the ends; [`WeierstrassData::integrate_form`]
 //!   (Gauss–Legendre along [0, w]) is the independent check.
+//! - Costa: f = ℘, g = A/℘′ on the square torus, X in closed form by ζ and ℘ (`costa.rs`).
 
 use glam::DVec3;
 use nalgebra::Complex;
 
+use super::costa::costa_a;
 use super::parameter_domain::ParameterDomain;
+use super::weierstrass_p::{square_lattice_g2, weierstrass_p};
 use crate::error::{GeomError, Result};
 use crate::mesh::Surface;
 
@@ -45,6 +48,9 @@ pub enum WeierstrassData {
         /// Number of catenoidal ends n.
         ends: usize,
     },
+    /// Costa's surface on the unit square torus: f = ℘, g = A/℘′, A = 2√(2π) ℘(½)
+    /// (see `costa.rs`; z is taken modulo ℤ + iℤ).
+    Costa,
 }
 
 impl WeierstrassData {
@@ -64,6 +70,7 @@ impl WeierstrassData {
                 let d = w.powu(ends as u32) - C::new(1.0, 0.0);
                 (d * d).inv()
             }
+            WeierstrassData::Costa => weierstrass_p(w).0,
         }
     }
 
@@ -72,6 +79,7 @@ impl WeierstrassData {
         match *self {
             WeierstrassData::Enneper => w,
             WeierstrassData::JorgeMeeks { ends } => w.powu(ends as u32 - 1),
+            WeierstrassData::Costa => costa_a() / weierstrass_p(w).1,
         }
     }
 
@@ -81,6 +89,11 @@ impl WeierstrassData {
             WeierstrassData::Enneper => C::new(1.0, 0.0),
             WeierstrassData::JorgeMeeks { ends: 2 } => C::new(1.0, 0.0),
             WeierstrassData::JorgeMeeks { ends } => (ends - 1) as f64 * w.powu(ends as u32 - 2),
+            WeierstrassData::Costa => {
+                // g′ = −A℘″/℘′², ℘″ = 6℘² − g₂/2.
+                let (p, dp) = weierstrass_p(w);
+                -costa_a() * (6.0 * p * p - 0.5 * square_lattice_g2()) / (dp * dp)
+            }
         }
     }
 
@@ -117,6 +130,7 @@ impl WeierstrassData {
                 DVec3::new(u - u * u * u / 3.0 + u * v * v, -v + v * v * v / 3.0 - u * u * v, u * u - v * v)
             }
             WeierstrassData::JorgeMeeks { ends } => super::noid::jorge_meeks_point(ends, w),
+            WeierstrassData::Costa => super::costa::costa_point(w),
         }
     }
 
@@ -141,7 +155,7 @@ impl WeierstrassData {
 }
 
 /// Nodes and weights of 8-point Gauss–Legendre quadrature on [−1, 1].
-const GAUSS_LEGENDRE_8: [(f64, f64); 8] = [
+pub(crate) const GAUSS_LEGENDRE_8: [(f64, f64); 8] = [
     (-0.960_289_856_497_536_2, 0.101_228_536_290_376_26),
     (-0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
     (-0.525_532_409_916_329, 0.313_706_645_877_887_3),
@@ -197,11 +211,12 @@ mod tests {
     }
 
     /// Gauss curvature from the normal: K = det(dN)/det(dX) by central differences equals −V/(2Λ²)
-    /// (1e-6 relative: ε = 1e-5 truncation), checking the potential of the planar Jacobi operator.
+    /// (1e-6 relative: ε = 1e-5 truncation), checking the potential of the planar Jacobi operator
+    /// (and, for Costa, g′ = −A℘″/℘′²).
     #[test]
     fn potential_is_twice_curvature_times_metric() {
         let w = C::new(0.2, 0.5);
-        for data in [WeierstrassData::Enneper, WeierstrassData::JorgeMeeks { ends: 3 }] {
+        for data in [WeierstrassData::Enneper, WeierstrassData::JorgeMeeks { ends: 3 }, WeierstrassData::Costa] {
             let eps = 1e-5;
             let d = |f: &dyn Fn(C) -> DVec3, dz: C| (f(w + dz) - f(w - dz)) / (2.0 * eps);
             let nu = d(&|z| data.normal(z), C::new(eps, 0.0));

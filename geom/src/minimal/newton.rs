@@ -76,15 +76,7 @@ pub fn normal_gauge_critical_point(
     mean_curvature: f64,
     options: &NewtonOptions,
 ) -> Result<GaugeCriticalPoint> {
-    if !mean_curvature.is_finite() {
-        return Err(GeomError::InvalidParameter {
-            name: "mean_curvature",
-            value: mean_curvature.to_string(),
-            reason: "must be finite".into(),
-        });
-    }
-    crate::error::require_positive("tolerance", options.tolerance)?;
-    let interior = free_vertices(start)?;
+    let interior = checked_free_vertices(start, mean_curvature, options)?;
     let all_normals = vertex_normals_angle_weighted(&start.mesh, &start.positions);
     let gauge = Gauge {
         start,
@@ -115,6 +107,23 @@ pub fn normal_gauge_critical_point(
     }
     let tangential_residual = gauge.tangential_residual(&surface);
     Ok(GaugeCriticalPoint { surface, displacement: phi, residuals, tangential_residual, scale })
+}
+
+/// The interior vertices of `start` after checking H (finite) and the tolerance (> 0).
+pub(crate) fn checked_free_vertices(
+    start: &Surface,
+    mean_curvature: f64,
+    options: &NewtonOptions,
+) -> Result<InteriorVertices> {
+    if !mean_curvature.is_finite() {
+        return Err(GeomError::InvalidParameter {
+            name: "mean_curvature",
+            value: mean_curvature.to_string(),
+            reason: "must be finite".into(),
+        });
+    }
+    crate::error::require_positive("tolerance", options.tolerance)?;
+    free_vertices(start)
 }
 
 struct Gauge<'a> {

@@ -118,3 +118,25 @@ fn trinoid_index_grows_with_the_portion() {
     let r = richardson(3, 0.05, 8, 4);
     assert!(r[3] > 0.0 && r[3] < 0.2, "{r:?}");
 }
+
+/// Levenberg–Marquardt with every vertex free (geom::minimal::full_critical_point), started at
+/// the normal-gauge critical point of the trinoid portion ρ = 0.3 on 6 intervals: converges to
+/// max|∇area| ≤ 1e-12 × scale (the bar; measured 2.4e-15 after 22 steps; the normal
+/// gauge alone leaves ~1e-3 × scale), the vertices sliding tangentially by ≤ 0.1 (measured
+/// 0.084, half an edge), and on that fully critical surface the *full* 3n operator has
+/// certified index 3 with λ₁ = λ₂ (1e-8 relative) and its tangential cluster ≥ 0 (lowest
+/// measured +0.068). Not reached: on 12 intervals the same iteration is still at 1.4e-5 after
+/// 60 steps (the tangential cluster flattens like h²), so the experiments use it on coarse meshes.
+#[test]
+fn full_newton_reaches_a_fully_critical_trinoid() {
+    let p = noid_portion(3, 0.3, 6).unwrap();
+    let opts = NewtonOptions { tolerance: 1e-12, max_steps: 40 };
+    let c = normal_gauge_critical_point(&p.surface, 0.0, &opts).unwrap();
+    let f = crate::minimal::full_critical_point(&c.surface, 0.0, &opts).unwrap();
+    assert!(*f.residuals.last().unwrap() <= 1e-12 * f.scale && f.max_displacement < 0.1, "{:?}", f.residuals);
+    let index = JacobiPencil::new(&f.surface, 0.0, OperatorChoice::Full).unwrap().index(1e-9).unwrap();
+    assert!(index.certified && index.below == 3, "{index:?}");
+    let solver = SolverChoice::Sparse { sigma: -30.0, count: 6 };
+    let v = compute_spectrum(&f.surface, 0.0, OperatorChoice::Full, solver).unwrap().values;
+    assert!((v[1] - v[2]).abs() < 1e-8 * v[1].abs() && v[3] > 0.0, "{v:?}");
+}

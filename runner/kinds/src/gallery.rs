@@ -18,7 +18,7 @@
 use std::f64::consts::{PI, TAU};
 use std::time::Instant;
 
-use geom::minimal::{normal_gauge_critical_point, CmcFit, NewtonOptions};
+use geom::minimal::{full_critical_point, normal_gauge_critical_point, CmcFit, NewtonOptions};
 use geom::spectra::{
     cylinder_eigenvalues, planar_jacobi_spectrum, planar_jacobi_spectrum_doubled, JacobiPencil, OperatorChoice,
 };
@@ -40,6 +40,17 @@ choice! {
         Enneper = "enneper",
         /// The symmetric Jorge–Meeks trinoid portion, normal-gauge Newton critical point.
         Trinoid = "trinoid",
+    }
+}
+
+choice! {
+    /// How the sampled Weierstrass surface is made critical.
+    pub enum Relaxation {
+        /// Newton in the normal gauge (critical for normal variations; a tangential residual
+        /// of the sampling error's size remains).
+        NormalGauge = "normal_gauge",
+        /// Then Levenberg–Marquardt with every vertex free, to max|∇area| ≤ 1e-12 × scale.
+        Full = "full",
     }
 }
 
@@ -82,6 +93,9 @@ params! {
         /// Planar reference: Richardson of the P1 solutions on reference_rings/2 and
         /// reference_rings rings (Enneper: ring disk, base 8; trinoid: grid intervals).
         reference_rings: usize = 64,
+        /// Enneper/trinoid: normal_gauge, or full (every vertex free; the certified index is
+        /// then that of the full 3n operator, which is at a critical point).
+        relaxation: Relaxation = Relaxation::NormalGauge,
         /// Write the discrete surface as a mesh artefact `surface` (OBJ + PLY).
         export_mesh: bool = false,
         /// Write the lowest `modes` normal eigenvectors φ_k (normal-only operator, S-normalized)
@@ -140,13 +154,21 @@ fn prepare(p: &GalleryParams, resolution: usize) -> Result<Prepared, KindError> 
                 noid_portion(3, p.cutoff, resolution)?.surface
             };
             let c = normal_gauge_critical_point(&start, 0.0, &NewtonOptions::default())?;
-            Ok(Prepared {
+            let mut prepared = Prepared {
                 surface: c.surface,
                 h: 0.0,
                 expected_h: 0.0,
                 newton_steps: c.residuals.len() - 1,
                 tangential_residual: c.tangential_residual,
-            })
+            };
+            if p.relaxation == Relaxation::Full {
+                let f =
+                    full_critical_point(&prepared.surface, 0.0, &NewtonOptions { tolerance: 1e-12, max_steps: 80 })?;
+                prepared.newton_steps += f.residuals.len() - 1;
+                prepared.tangential_residual = *f.residuals.last().unwrap_or(&0.0);
+                prepared.surface = f.surface;
+            }
+            Ok(prepared)
         }
     }
 }
@@ -240,10 +262,10 @@ impl ExperimentKind for Gallery {
                     ("expected_mean_curvature", "", "H the construction predicts"),
                     ("residual", "", "max |∇area − H ∇vol| over interior vertices"),
                     ("residual_over_scale", "", "residual / (mean edge length)"),
-                    ("newton_steps", "", "steps of the normal-gauge Newton iteration (0 if none)"),
-                    ("tangential_residual", "", "tangential part of the area gradient left by the normal gauge"),
+                    ("newton_steps", "", "Newton (+ Levenberg–Marquardt with relaxation = full) steps (0 if none)"),
+                    ("tangential_residual", "", "tangential part of the area gradient left by the normal gauge (relaxation = full: the final max|∇area|)"),
                     ("index", "", "negative normal eigenvalues among those computed"),
-                    ("certified_index", "", "index from the inertia of one LBLᵀ factorization"),
+                    ("certified_index", "", "index from the inertia of one LBLᵀ factorization (normal pencil; full 3n with relaxation = full)"),
                     ("index_certified", "", "whether that inertia count is certified"),
                     ("reference_index", "", "index of the reference problem"),
                     ("lambda0", "", "lowest normal eigenvalue"),
@@ -289,7 +311,8 @@ impl ExperimentKind for Gallery {
         } else {
             None
         };
-        let index = JacobiPencil::new(&s.surface, s.h, OperatorChoice::Normal)?.index(ZERO)?;
+        let pencil = if p.relaxation == Relaxation::Full { OperatorChoice::Full } else { OperatorChoice::Normal };
+        let index = JacobiPencil::new(&s.surface, s.h, pencil)?.index(ZERO)?;
         let fit = CmcFit::of(&s.surface)?;
         let residual = CmcFit::residual_for(&s.surface, s.h);
         let reference = references(p)?;

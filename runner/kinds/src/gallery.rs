@@ -8,15 +8,21 @@
 //! - `enneper`: Enneper's disk |w| < r (classical scale) moved to a discrete minimal surface by
 //!   normal-gauge Newton, against the planar reference Λ⁻²(−Δ₀ − V) on the parameter disk
 //!   (Richardson extrapolation of two fine P1 solutions). r = 1 is exactly critical.
+//! - `trinoid`: the symmetric Jorge–Meeks trinoid portion (geom::surfaces::noid_portion, ends cut
+//!   off by circles orthogonal to |w| = 1 of radius `cutoff`), normal-gauge Newton, against the
+//!   planar reference on the doubled parameter domain (Neumann ∪ Dirichlet on the mirror arcs),
+//!   with the split of the double eigenvalue λ₁ = λ₂ forced by the 3-fold symmetry.
 //!
 //! Observed orders compare with the mesh of half the resolution.
 
 use std::f64::consts::{PI, TAU};
 use std::time::Instant;
 
-use geom::minimal::{normal_gauge_critical_point, CmcFit, NewtonOptions};
-use geom::spectra::{cylinder_eigenvalues, planar_jacobi_spectrum, JacobiPencil, OperatorChoice};
-use geom::surfaces::{cylinder, weierstrass_surface, ParameterDomain, WeierstrassData};
+use geom::minimal::{full_critical_point, normal_gauge_critical_point, CmcFit, NewtonOptions};
+use geom::spectra::{
+    cylinder_eigenvalues, planar_jacobi_spectrum, planar_jacobi_spectrum_doubled, JacobiPencil, OperatorChoice,
+};
+use geom::surfaces::{cylinder, noid_portion, weierstrass_surface, ParameterDomain, WeierstrassData};
 use geom::Surface;
 
 use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
@@ -32,6 +38,19 @@ choice! {
         Cylinder = "cylinder",
         /// Enneper's disk |w| < r, normal-gauge Newton critical point.
         Enneper = "enneper",
+        /// The symmetric Jorge–Meeks trinoid portion, normal-gauge Newton critical point.
+        Trinoid = "trinoid",
+    }
+}
+
+choice! {
+    /// How the sampled Weierstrass surface is made critical.
+    pub enum Relaxation {
+        /// Newton in the normal gauge (critical for normal variations; a tangential residual
+        /// of the sampling error's size remains).
+        NormalGauge = "normal_gauge",
+        /// Then Levenberg–Marquardt with every vertex free, to max|∇area| ≤ 1e-12 × scale.
+        Full = "full",
     }
 }
 
@@ -42,6 +61,8 @@ choice! {
         Convergence = "convergence",
         /// Enneper radii across the critical radius r = 1.
         Critical = "critical",
+        /// Trinoid cut-off radii: where each negative eigenvalue appears.
+        Cutoff = "cutoff",
     }
 }
 
@@ -51,11 +72,14 @@ params! {
         /// cylinder or enneper.
         surface: GallerySurface = GallerySurface::Enneper,
         /// Cylinder: sectors k (≥ 4, even with observed_order). Enneper: rings of the disk.
+        /// Trinoid: grid intervals per side of the fundamental region (12·res² triangles per sheet).
         resolution: usize = 16,
         /// Cylinder radius a, or the Enneper parameter-disk radius r.
         radius: f64 = 1.2,
         /// Cylinder length L (0: the thesis' 5π/4).
         length: f64 = 0.0,
+        /// Trinoid: radius ρ of the cut-off circles |w − cω_k| = ρ, c = √(1 + ρ²), ρ < √3.
+        cutoff: f64 = 0.3,
         /// Number of normal eigenvalues reported.
         modes: usize = 6,
         /// Operator: normal (n × n) or full (3n × 3n, its normal modes are read).
@@ -66,11 +90,17 @@ params! {
         sigma: f64 = -1.0,
         /// Also solve the mesh of half the resolution for observed orders.
         observed_order: bool = false,
-        /// Enneper planar reference: Richardson of the P1 solutions on reference_rings/2 and
-        /// reference_rings rings (ring disk, base 8).
+        /// Planar reference: Richardson of the P1 solutions on reference_rings/2 and
+        /// reference_rings rings (Enneper: ring disk, base 8; trinoid: grid intervals).
         reference_rings: usize = 64,
+        /// Enneper/trinoid: normal_gauge, or full (every vertex free; the certified index is
+        /// then that of the full 3n operator, which is at a critical point).
+        relaxation: Relaxation = Relaxation::NormalGauge,
         /// Write the discrete surface as a mesh artefact `surface` (OBJ + PLY).
         export_mesh: bool = false,
+        /// Write the lowest `modes` normal eigenvectors φ_k (normal-only operator, S-normalized)
+        /// as the field mesh `modes` (PLY: scalars phi_k, vectors phi_k·N).
+        export_modes: bool = false,
         /// Study label.
         study: GalleryStudy = GalleryStudy::Convergence,
     }
@@ -117,26 +147,39 @@ fn prepare(p: &GalleryParams, resolution: usize) -> Result<Prepared, KindError> 
             let expected_h = 1.0 / (p.radius * (PI / resolution as f64).cos());
             Ok(Prepared { surface, h, expected_h, newton_steps: 0, tangential_residual: 0.0 })
         }
-        GallerySurface::Enneper => {
-            let domain = ParameterDomain::disk(p.radius, resolution, 8)?;
-            let start = weierstrass_surface(WeierstrassData::Enneper, &domain)?;
+        GallerySurface::Enneper | GallerySurface::Trinoid => {
+            let start = if p.surface == GallerySurface::Enneper {
+                weierstrass_surface(WeierstrassData::Enneper, &ParameterDomain::disk(p.radius, resolution, 8)?)?
+            } else {
+                noid_portion(3, p.cutoff, resolution)?.surface
+            };
             let c = normal_gauge_critical_point(&start, 0.0, &NewtonOptions::default())?;
-            Ok(Prepared {
+            let mut prepared = Prepared {
                 surface: c.surface,
                 h: 0.0,
                 expected_h: 0.0,
                 newton_steps: c.residuals.len() - 1,
                 tangential_residual: c.tangential_residual,
-            })
+            };
+            if p.relaxation == Relaxation::Full {
+                let f =
+                    full_critical_point(&prepared.surface, 0.0, &NewtonOptions { tolerance: 1e-12, max_steps: 80 })?;
+                prepared.newton_steps += f.residuals.len() - 1;
+                prepared.tangential_residual = *f.residuals.last().unwrap_or(&0.0);
+                prepared.surface = f.surface;
+            }
+            Ok(prepared)
         }
     }
 }
 
-/// Mesh size: cylinder 2πa/k, Enneper r/rings (parameter units).
+/// Mesh size: cylinder 2πa/k, Enneper r/rings, trinoid 1/resolution (parameter units: the
+/// fundamental region's straight side has length 1).
 fn mesh_size(p: &GalleryParams, resolution: usize) -> f64 {
     match p.surface {
         GallerySurface::Cylinder => TAU * p.radius / resolution as f64,
         GallerySurface::Enneper => p.radius / resolution as f64,
+        GallerySurface::Trinoid => 1.0 / resolution as f64,
     }
 }
 
@@ -156,13 +199,15 @@ fn references(p: &GalleryParams) -> Result<Vec<Reference>, KindError> {
             list.truncate(p.modes);
             Ok(list)
         }
-        GallerySurface::Enneper => {
+        GallerySurface::Enneper | GallerySurface::Trinoid => {
             let planar = |rings: usize| -> Result<Vec<f64>, KindError> {
-                Ok(planar_jacobi_spectrum(
-                    WeierstrassData::Enneper,
-                    &ParameterDomain::disk(p.radius, rings, 8)?,
-                    p.modes,
-                )?)
+                if p.surface == GallerySurface::Enneper {
+                    let disk = ParameterDomain::disk(p.radius, rings, 8)?;
+                    return Ok(planar_jacobi_spectrum(WeierstrassData::Enneper, &disk, p.modes)?);
+                }
+                let portion = noid_portion(3, p.cutoff, rings)?;
+                let data = WeierstrassData::JorgeMeeks { ends: 3 };
+                Ok(planar_jacobi_spectrum_doubled(data, &portion.lower, &portion.mirror, p.modes)?)
             };
             let (coarse, fine) = (planar(p.reference_rings / 2)?, planar(p.reference_rings)?);
             // P1 eigenvalues converge at O(h²) (measured ratios 4.1–4.5): Richardson b + (b − a)/3.
@@ -204,6 +249,7 @@ impl ExperimentKind for Gallery {
                     ("abs_error", "", "|lambda − reference|"),
                     ("normal_fraction", "", "normal share of the eigenvector"),
                     ("order", "", "observed order against the mesh at half resolution (if computed)"),
+                    ("over_lambda0", "", "trinoid: lambda / |lambda0| (scale-free, compares with the thesis)"),
                 ],
             ),
             TableDoc::new(
@@ -216,14 +262,15 @@ impl ExperimentKind for Gallery {
                     ("expected_mean_curvature", "", "H the construction predicts"),
                     ("residual", "", "max |∇area − H ∇vol| over interior vertices"),
                     ("residual_over_scale", "", "residual / (mean edge length)"),
-                    ("newton_steps", "", "steps of the normal-gauge Newton iteration (0 if none)"),
-                    ("tangential_residual", "", "tangential part of the area gradient left by the normal gauge"),
+                    ("newton_steps", "", "Newton (+ Levenberg–Marquardt with relaxation = full) steps (0 if none)"),
+                    ("tangential_residual", "", "tangential part of the area gradient left by the normal gauge (relaxation = full: the final max|∇area|)"),
                     ("index", "", "negative normal eigenvalues among those computed"),
-                    ("certified_index", "", "index from the inertia of one LBLᵀ factorization"),
+                    ("certified_index", "", "index from the inertia of one LBLᵀ factorization (normal pencil; full 3n with relaxation = full)"),
                     ("index_certified", "", "whether that inertia count is certified"),
                     ("reference_index", "", "index of the reference problem"),
                     ("lambda0", "", "lowest normal eigenvalue"),
                     ("reference_lambda0", "", "lowest reference eigenvalue"),
+                    ("double_split", "", "trinoid: |λ₂ − λ₁| / |λ₁| of normal modes 1, 2 (0 by the 3-fold symmetry)"),
                 ],
             ),
             TableDoc::new("lambda0", &[("source", "", "discrete or reference"), ("lambda0", "", "lowest eigenvalue")]),
@@ -243,7 +290,12 @@ impl ExperimentKind for Gallery {
         in_range("modes", p.modes, 1..=200)?;
         require(p.sigma.is_finite(), "sigma", "must be finite")?;
         require(
-            p.surface != GallerySurface::Enneper || p.reference_rings >= 8,
+            p.surface != GallerySurface::Trinoid || (p.cutoff > 0.0 && p.cutoff < 3f64.sqrt()),
+            "cutoff",
+            "must be in (0, √3) (the cut-off disks of the trinoid overlap beyond tan(π/3))",
+        )?;
+        require(
+            p.surface == GallerySurface::Cylinder || p.reference_rings >= 8,
             "reference_rings",
             "must be ≥ 8 (the coarse reference has half as many)",
         )
@@ -259,12 +311,16 @@ impl ExperimentKind for Gallery {
         } else {
             None
         };
-        let index = JacobiPencil::new(&s.surface, s.h, OperatorChoice::Normal)?.index(ZERO)?;
+        let pencil = if p.relaxation == Relaxation::Full { OperatorChoice::Full } else { OperatorChoice::Normal };
+        let index = JacobiPencil::new(&s.surface, s.h, pencil)?.index(ZERO)?;
         let fit = CmcFit::of(&s.surface)?;
         let residual = CmcFit::residual_for(&s.surface, s.h);
         let reference = references(p)?;
         let seconds = start.elapsed().as_secs_f64();
         let mut out = PointOutput::default();
+        if p.export_modes {
+            out.artefact(crate::gallery_modes::normal_mode_mesh(&s.surface, s.h, p.modes, p.sigma)?);
+        }
         if p.export_mesh {
             out.artefact(Artefact::Mesh {
                 name: "surface".into(),
@@ -288,11 +344,14 @@ impl ExperimentKind for Gallery {
             if let Some(&(_, lc, _)) = coarse.as_ref().and_then(|c| c.get(k)) {
                 row = row.float("order", ((lc - r.lambda).abs() / error.abs()).log2());
             }
+            if let (GallerySurface::Trinoid, Some(first)) = (p.surface, normal.first()) {
+                row = row.float("over_lambda0", lambda / first.1.abs());
+            }
             out.push("spectrum", row);
         }
         let lambda0 = normal.first().map_or(f64::NAN, |n| n.1);
         let reference0 = reference.first().map_or(f64::NAN, |r| r.lambda);
-        let summary = Row::new()
+        let mut summary = Row::new()
             .count("interior_vertices", interior)
             .count("dim", dim)
             .float("mean_curvature", s.h)
@@ -308,6 +367,9 @@ impl ExperimentKind for Gallery {
             .float("lambda0", lambda0)
             .float("reference_lambda0", reference0)
             .float("seconds", seconds);
+        if let (GallerySurface::Trinoid, Some(a), Some(b)) = (p.surface, normal.get(1), normal.get(2)) {
+            summary = summary.float("double_split", (b.1 - a.1).abs() / a.1.abs());
+        }
         out.push("summary", summary);
         for (source, value) in [("discrete", lambda0), ("reference", reference0)] {
             out.push("lambda0", Row::new().text("source", source).float("lambda0", value));
@@ -316,13 +378,15 @@ impl ExperimentKind for Gallery {
     }
 
     /// The eigensolve on the path the solver takes: cylinder k sectors × k·L/(2πa) rings,
-    /// Enneper ~4·rings² vertices (×3 for the full operator); plus the Enneper planar reference
+    /// Enneper ~4·rings² vertices, trinoid ~12·(intervals + 1)² (×3 for the full operator); plus the Enneper planar reference
     /// (a sparse solve on ~4·reference_rings² vertices).
     fn estimate(p: &GalleryParams) -> polycmc_engine::kind::Estimate {
         let k = p.resolution as f64;
         let vertices = match p.surface {
             GallerySurface::Cylinder => k * (k * length(p) / (2.0 * PI * p.radius)).max(1.0),
             GallerySurface::Enneper => 4.0 * k * k,
+            // 2n Coons patches of k × k intervals, doubled across the mirror (n = 3).
+            GallerySurface::Trinoid => 12.0 * (k + 1.0) * (k + 1.0),
         };
         let per_vertex = if p.operator == Operator::Full { 3.0 } else { 1.0 };
         let (bytes, work) = crate::estimates::eigen(per_vertex * vertices, p.solver == Solver::Dense);

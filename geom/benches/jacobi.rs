@@ -42,6 +42,16 @@ fn peak_memory_mb() -> f64 {
         .unwrap_or(f64::NAN)
 }
 
+/// CPU seconds of this process so far (/proc/self/schedstat), steadier than wall time on a
+/// loaded machine.
+fn cpu_seconds() -> f64 {
+    std::fs::read_to_string("/proc/self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next().and_then(|ns| ns.parse::<f64>().ok()))
+        .map(|ns| ns * 1e-9)
+        .unwrap_or(f64::NAN)
+}
+
 fn env_usize(name: &str, default: usize) -> usize {
     std::env::var(name).ok().and_then(|v| v.parse().ok()).unwrap_or(default)
 }
@@ -137,6 +147,61 @@ fn run_stage(stage: &str) {
                     ("factor_nnz", pencil.factor_nnz().to_string()),
                 ],
             );
+        }
+        "profile-full" | "profile-normal" => {
+            let surface = big();
+            let (n, q, s) = if stage == "profile-full" {
+                let f = JacobiOperator::new(&surface, 0.0).expect("full");
+                (f.dim(), f.q, f.s)
+            } else {
+                let f = assemble_normal_operator(&surface, 0.0).expect("normal");
+                (f.dim(), f.q, f.s)
+            };
+            let lap = |t: &mut Instant| {
+                let e = t.elapsed().as_secs_f64();
+                *t = Instant::now();
+                format!("{e:.3}")
+            };
+            let mut t = Instant::now();
+            let pencil = SymmetricPencil::from_triplets(n, &q, &s).expect("pencil");
+            let mut f = vec![("pencil", lap(&mut t))];
+            let lblt = pencil.factor_at(-INDEX_EPSILON).expect("lblt");
+            f.push(("lblt", lap(&mut t)));
+            let c = lblt.checked_count().expect("count");
+            f.push(("lblt_check", lap(&mut t)));
+            let mut b = vec![1.0; n];
+            lblt.solve_in_place(&mut b);
+            f.push(("lblt_solve", lap(&mut t)));
+            drop(lblt);
+            let llt = pencil.factor_spd_at(-1.0).expect("llt").expect("spd");
+            f.push(("llt", lap(&mut t)));
+            let _ = llt.checked_count().expect("count");
+            f.push(("llt_check", lap(&mut t)));
+            llt.solve_in_place(&mut b);
+            f.push(("llt_solve", lap(&mut t)));
+            let mut b4 = vec![1.0; 4 * n];
+            llt.solve_in_place(&mut b4);
+            f.push(("llt_solve4", lap(&mut t)));
+            let mut y = vec![0.0; n];
+            pencil.s_mul(&b, &mut y);
+            f.push(("s_mul", lap(&mut t)));
+            drop(llt);
+            let cpu0 = cpu_seconds();
+            let mut options = options;
+            options.krylov.block = env_usize("BENCH_BLOCK", options.krylov.block);
+            options.krylov.max_dim = env_usize("BENCH_MAXDIM", options.krylov.max_dim);
+            let r = if stage == "profile-full" {
+                eigenpairs_below_count(&pencil, -1.0, c, &options).expect("λ₀")
+            } else {
+                lowest_eigenpairs_above(&pencil, -1.0, 20, &options).expect("pairs")
+            };
+            f.push(("eigenpairs", lap(&mut t)));
+            f.push(("eigenpairs_cpu", format!("{:.3}", cpu_seconds() - cpu0)));
+            f.push(("applications", r.applications.to_string()));
+            f.push(("lambda0", format!("{:.10}", r.pairs.values[0])));
+            f.push(("index", c.below.to_string()));
+            f.push(("factor_nnz", pencil.factor_nnz().to_string()));
+            emit(stage, &f.iter().map(|(k, v)| (*k, v.clone())).collect::<Vec<_>>());
         }
         "normal-cholesky40" => {
             let normal = assemble_normal_operator(&big(), 0.0).expect("normal");

@@ -54,22 +54,48 @@ pub(crate) struct RitzPairs {
     pub residual: Vec<f64>,
     /// S-orthonormal Ritz vectors, column-major n × len.
     pub vectors: Vec<f64>,
+    /// Columns B was applied to (solves with the shifted factor, one per column of every block).
+    pub applications: usize,
 }
 
-/// The operator: `apply(x, y)` sets the block y = B x and `s_mul(x, y)` the block y = S x (both
-/// column-major with columns of length n).
+/// The operator B = F⁻¹ S: `solve(y)` overwrites the block y by F⁻¹ y and `s_mul(x, y)` sets the
+/// block y = S x (both column-major with columns of length n). B is applied to a basis block as
+/// F⁻¹ (S V) with the stored S-image S V, so a step costs one block solve and one block S-product.
 pub(crate) struct SelfAdjointOperator<'a> {
     pub n: usize,
-    pub apply: &'a dyn Fn(&[f64], &mut [f64]),
+    pub solve: &'a dyn Fn(&mut [f64]),
     pub s_mul: &'a dyn Fn(&[f64], &mut [f64]),
 }
 
-/// The `want` algebraically largest eigenpairs of B, all converged.
+/// Relative residual to which the `rough` pairs after the wanted ones are converged (they only
+/// place the upper end of a window in a gap of the spectrum, see the slicing module).
+pub(crate) const ROUGH_TOLERANCE: f64 = 1e-8;
+
+/// Which Ritz pairs are wanted: the `accurate` largest to the options' tolerance, then `rough`
+/// more to [`ROUGH_TOLERANCE`] (or the tolerance, if looser) — except those within the relative
+/// distance `cluster` of the last accurate one, which are held to the tolerance too (a window's
+/// end never splits a cluster, so they are returned with it).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Wanted {
+    pub accurate: usize,
+    pub rough: usize,
+    pub cluster: f64,
+}
+
+impl Wanted {
+    /// `count` pairs, all to the tolerance.
+    pub(crate) fn accurate(count: usize) -> Self {
+        Wanted { accurate: count, rough: 0, cluster: 0.0 }
+    }
+}
+
+/// The `accurate + rough` algebraically largest eigenpairs of B, converged as [`Wanted`] says.
 pub(crate) fn largest_eigenpairs(
     op: &SelfAdjointOperator,
-    want: usize,
+    wanted: Wanted,
     options: &BlockKrylovOptions,
 ) -> Result<RitzPairs> {
+    let want = wanted.accurate + wanted.rough;
     let n = op.n;
     let p = options.block.max(1);
     let auto = (2 * want + 4 * p).max(want + 40);
@@ -82,18 +108,23 @@ pub(crate) fn largest_eigenpairs(
             reason: format!("block Krylov–Schur with block {p} needs n = {n} ≫ want; use the dense solver"),
         });
     }
-    let mut basis = Basis { n, v: vec![0.0; n * m], len: 0 };
+    let mut basis = Basis { n, v: vec![0.0; n * m], sv: vec![0.0; n * m], len: 0 };
     let mut h = Mat::<f64>::zeros(m, m);
-    // Pending block W and its coupling E (p × len).
+    // Pending block W, its S-image SW and its coupling E (p × len).
     let mut w = deterministic_vector(n * p, options.seed);
+    let mut sw = vec![0.0; n * p];
+    (op.s_mul)(&w, &mut sw);
     let mut r = Mat::<f64>::zeros(p, p);
-    basis.orthonormalize_block(&mut w, &mut r, op, options.seed);
+    basis.orthonormalize_block(&mut w, &mut sw, &mut r, op, options.seed);
     let mut e = Mat::<f64>::zeros(p, m);
     let mut x = vec![0.0; n * p];
+    let mut sx = vec![0.0; n * p];
+    let mut applications = 0;
     for _restart in 0..=options.max_restarts {
         while basis.len + p <= m {
             let last = basis.len;
             basis.v[n * last..n * (last + p)].copy_from_slice(&w);
+            basis.sv[n * last..n * (last + p)].copy_from_slice(&sw);
             for i in 0..p {
                 for j in 0..last {
                     h[(last + i, j)] = e[(i, j)];
@@ -101,8 +132,10 @@ pub(crate) fn largest_eigenpairs(
                 }
             }
             basis.len += p;
-            (op.apply)(&basis.v[n * last..n * (last + p)], &mut x);
-            let c = basis.orthogonalize_block(&mut x, op);
+            x.copy_from_slice(&basis.sv[n * last..n * (last + p)]);
+            (op.solve)(&mut x);
+            applications += p;
+            let c = basis.orthogonalize_block(&mut x, &mut sx, op);
             for i in 0..basis.len {
                 for j in 0..p {
                     h[(i, last + j)] = c[(i, j)];
@@ -119,8 +152,9 @@ pub(crate) fn largest_eigenpairs(
                     h[(last + j, last + i)] = avg;
                 }
             }
-            basis.orthonormalize_block(&mut x, &mut r, op, options.seed.wrapping_add(basis.len as u64));
+            basis.orthonormalize_block(&mut x, &mut sx, &mut r, op, options.seed.wrapping_add(basis.len as u64));
             std::mem::swap(&mut w, &mut x);
+            std::mem::swap(&mut sw, &mut sx);
             e.fill(0.0);
             for i in 0..p {
                 for j in 0..p {
@@ -128,13 +162,13 @@ pub(crate) fn largest_eigenpairs(
                 }
             }
             // Early exit: a Rayleigh–Ritz check after every block (len × len, cheap next to a solve).
-            if basis.len >= want + p && rayleigh_ritz(&h, &e, basis.len, want, options.tolerance)?.converged {
+            if basis.len >= want + p && rayleigh_ritz(&h, &e, basis.len, wanted, options.tolerance)?.converged {
                 break;
             }
         }
         let len = basis.len;
         let RayleighRitz { theta, y, order, residuals, ey, converged } =
-            rayleigh_ritz(&h, &e, len, want, options.tolerance)?;
+            rayleigh_ritz(&h, &e, len, wanted, options.tolerance)?;
         let residual = |i: usize| residuals[i];
         let keep = if converged { want } else { (want + (m - want) / 2).min(len - 1).max(want) };
         let chosen = &order[..keep];
@@ -142,15 +176,18 @@ pub(crate) fn largest_eigenpairs(
         for (c, &i) in chosen.iter().enumerate() {
             ys.col_mut(c).copy_from(y.col(i));
         }
-        let ritz = basis.times(&ys);
+        let ritz = basis.times(&basis.v, &ys);
         if converged {
             return Ok(RitzPairs {
                 nu: chosen.iter().map(|&i| theta[i]).collect(),
                 residual: chosen.iter().map(|&i| residual(i)).collect(),
                 vectors: ritz,
+                applications,
             });
         }
+        let s_ritz = basis.times(&basis.sv, &ys);
         basis.v[..n * keep].copy_from_slice(&ritz);
+        basis.sv[..n * keep].copy_from_slice(&s_ritz);
         basis.len = keep;
         h.fill(0.0);
         let mut e_new = Mat::<f64>::zeros(p, m);
@@ -179,7 +216,7 @@ struct RayleighRitz {
     converged: bool,
 }
 
-fn rayleigh_ritz(h: &Mat<f64>, e: &Mat<f64>, len: usize, want: usize, tolerance: f64) -> Result<RayleighRitz> {
+fn rayleigh_ritz(h: &Mat<f64>, e: &Mat<f64>, len: usize, wanted: Wanted, tolerance: f64) -> Result<RayleighRitz> {
     let p = e.nrows();
     let (theta, y) = symmetric_eigen(h.as_ref().submatrix(0, 0, len, len))?;
     // Descending θ (ties by index, deterministic).
@@ -188,82 +225,108 @@ fn rayleigh_ritz(h: &Mat<f64>, e: &Mat<f64>, len: usize, want: usize, tolerance:
     let mut ey = Mat::<f64>::zeros(p, len);
     matmul(ey.as_mut(), Accum::Replace, e.as_ref().subcols(0, len), y.as_ref(), 1.0, Par::Seq);
     let residuals: Vec<f64> = (0..len).map(|i| (0..p).map(|r| ey[(r, i)] * ey[(r, i)]).sum::<f64>().sqrt()).collect();
-    let converged = order[..want.min(len)].iter().all(|&i| residuals[i] <= tolerance * theta[i].abs());
+    let rough = tolerance.max(ROUGH_TOLERANCE);
+    let last_accurate = order.get(wanted.accurate.min(len).saturating_sub(1)).map_or(0.0, |&i| theta[i]);
+    let converged = order.iter().take((wanted.accurate + wanted.rough).min(len)).enumerate().all(|(rank, &i)| {
+        let clustered = (theta[i] - last_accurate).abs() <= wanted.cluster * last_accurate.abs();
+        let tol = if rank < wanted.accurate || clustered { tolerance } else { rough };
+        residuals[i] <= tol * theta[i].abs()
+    });
     Ok(RayleighRitz { theta, y, order, residuals, ey, converged })
 }
 
-/// The first `len` columns of `v` (n × capacity, column-major) are S-orthonormal.
+/// The first `len` columns of `v` (n × capacity, column-major) are S-orthonormal; `sv` holds
+/// their S-images S V (kept in step by the same linear combinations, so no S-product is repeated).
 struct Basis {
     n: usize,
     v: Vec<f64>,
+    sv: Vec<f64>,
     len: usize,
 }
 
+/// Relative norm left after Gram–Schmidt below which the linearly updated S-image of a column is
+/// recomputed by an S-product (its rounding error grows like u · (norm before)/(norm after)).
+const RECOMPUTE_BELOW: f64 = 1e-3;
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
 impl Basis {
-    fn view(&self) -> MatRef<'_, f64> {
-        MatRef::from_column_major_slice(&self.v[..self.n * self.len], self.n, self.len)
+    fn view<'a>(&self, data: &'a [f64]) -> MatRef<'a, f64> {
+        MatRef::from_column_major_slice(&data[..self.n * self.len], self.n, self.len)
     }
 
-    /// V Y as a column-major n × ncols(Y) block.
-    fn times(&self, y: &Mat<f64>) -> Vec<f64> {
+    /// `data` (V or S V) times Y as a column-major n × ncols(Y) block.
+    fn times(&self, data: &[f64], y: &Mat<f64>) -> Vec<f64> {
         let mut out = vec![0.0; self.n * y.ncols()];
         let out_mat = MatMut::from_column_major_slice_mut(&mut out, self.n, y.ncols());
-        matmul(out_mat, Accum::Replace, self.view(), y.as_ref(), 1.0, Par::Seq);
+        matmul(out_mat, Accum::Replace, self.view(data), y.as_ref(), 1.0, Par::Seq);
         out
     }
 
-    /// X ← X − V C twice with C = Vᵀ S X (block classical Gram–Schmidt); returns the summed C.
-    fn orthogonalize_block(&self, x: &mut [f64], op: &SelfAdjointOperator) -> Mat<f64> {
+    /// X ← X − V C twice with C = Vᵀ S X (block classical Gram–Schmidt); sets SX = S X (an
+    /// S-product before each pass, the second one's correction applied linearly) and returns the
+    /// summed C.
+    fn orthogonalize_block(&self, x: &mut [f64], sx: &mut [f64], op: &SelfAdjointOperator) -> Mat<f64> {
         let (n, k) = (self.n, x.len() / self.n);
         let mut total = Mat::<f64>::zeros(self.len, k);
-        let mut sx = vec![0.0; x.len()];
-        for _ in 0..2 {
-            (op.s_mul)(x, &mut sx);
+        for pass in 0..2 {
+            (op.s_mul)(x, sx);
             let mut c = Mat::<f64>::zeros(self.len, k);
-            matmul(
-                c.as_mut(),
-                Accum::Replace,
-                self.view().transpose(),
-                MatRef::from_column_major_slice(&sx, n, k),
-                1.0,
-                Par::Seq,
-            );
-            matmul(MatMut::from_column_major_slice_mut(x, n, k), Accum::Add, self.view(), c.as_ref(), -1.0, Par::Seq);
+            let sx_mat = MatRef::from_column_major_slice(sx, n, k);
+            matmul(c.as_mut(), Accum::Replace, self.view(&self.v).transpose(), sx_mat, 1.0, Par::Seq);
+            let x_mat = MatMut::from_column_major_slice_mut(x, n, k);
+            matmul(x_mat, Accum::Add, self.view(&self.v), c.as_ref(), -1.0, Par::Seq);
+            if pass == 1 {
+                let sx_mat = MatMut::from_column_major_slice_mut(sx, n, k);
+                matmul(sx_mat, Accum::Add, self.view(&self.sv), c.as_ref(), -1.0, Par::Seq);
+            }
             total += &c;
         }
         total
     }
 
-    /// S-orthonormalizes the block `x` (already ⟂_S V) in place by modified Gram–Schmidt, twice
-    /// per column, so that x_in = x_out R; a column that vanishes (relative 1e-10) is replaced by a
-    /// random vector ⟂_S V and the previous columns, with a zero column in R.
-    fn orthonormalize_block(&self, x: &mut [f64], r: &mut Mat<f64>, op: &SelfAdjointOperator, seed: u64) {
+    /// S-orthonormalizes the block `x` (already ⟂_S V, with S-image `sx`) in place by modified
+    /// Gram–Schmidt, twice per column, so that x_in = x_out R, updating `sx` alongside; a column
+    /// that vanishes (relative 1e-10) is replaced by a random vector ⟂_S V and the previous
+    /// columns, with a zero column in R.
+    fn orthonormalize_block(
+        &self,
+        x: &mut [f64],
+        sx: &mut [f64],
+        r: &mut Mat<f64>,
+        op: &SelfAdjointOperator,
+        seed: u64,
+    ) {
         let (n, k) = (self.n, x.len() / self.n);
         r.fill(0.0);
-        let mut sx = vec![0.0; n];
-        let s_dot = |a: &[f64], b: &[f64], sb: &mut [f64]| -> f64 {
-            (op.s_mul)(b, sb);
-            a.iter().zip(sb.iter()).map(|(u, v)| u * v).sum()
-        };
         for c in 0..k {
             let mut replaced = false;
             for attempt in 0..3 {
                 let (done, rest) = x.split_at_mut(n * c);
-                let col = &mut rest[..n];
-                let before = s_dot(col, col, &mut sx).max(0.0).sqrt();
+                let (s_done, s_rest) = sx.split_at_mut(n * c);
+                let (col, s_col) = (&mut rest[..n], &mut s_rest[..n]);
+                let before = dot(col, s_col).max(0.0).sqrt();
                 for _ in 0..2 {
                     for q in 0..c {
-                        let qc = &done[n * q..n * (q + 1)];
-                        let coef = s_dot(qc, col, &mut sx);
+                        let (qc, sqc) = (&done[n * q..n * (q + 1)], &s_done[n * q..n * (q + 1)]);
+                        let coef = dot(sqc, col);
                         col.iter_mut().zip(qc).for_each(|(a, b)| *a -= coef * b);
+                        s_col.iter_mut().zip(sqc).for_each(|(a, b)| *a -= coef * b);
                         if !replaced {
                             r[(q, c)] += coef;
                         }
                     }
                 }
-                let norm = s_dot(col, col, &mut sx).max(0.0).sqrt();
+                let mut norm = dot(col, s_col).max(0.0).sqrt();
+                if norm < RECOMPUTE_BELOW * before {
+                    (op.s_mul)(col, s_col);
+                    norm = dot(col, s_col).max(0.0).sqrt();
+                }
                 if norm > 1e-10 * before && norm > 0.0 && norm.is_finite() {
                     col.iter_mut().for_each(|a| *a /= norm);
+                    s_col.iter_mut().for_each(|a| *a /= norm);
                     if !replaced {
                         r[(c, c)] = norm;
                     }
@@ -275,8 +338,10 @@ impl Basis {
                     r[(q, c)] = 0.0;
                 }
                 let mut fresh = deterministic_vector(n, seed.wrapping_mul(31).wrapping_add((c + 7 * attempt) as u64));
-                self.orthogonalize_block(&mut fresh, op);
+                let mut s_fresh = vec![0.0; n];
+                self.orthogonalize_block(&mut fresh, &mut s_fresh, op);
                 col.copy_from_slice(&fresh);
+                s_col.copy_from_slice(&s_fresh);
             }
         }
     }

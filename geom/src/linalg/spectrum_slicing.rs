@@ -14,7 +14,7 @@
 //! ν ∈ [θ − ρ, θ + ρ], i.e. an eigenvalue λ ∈ [lo + 1/(θ + ρ), lo + 1/(θ − ρ)]; the bound reported
 //! is the larger distance of λ = lo + 1/θ to these ends, 1/(θ − ρ) − 1/θ.
 
-use super::block_krylov_schur::{largest_eigenpairs, BlockKrylovOptions, SelfAdjointOperator};
+use super::block_krylov_schur::{largest_eigenpairs, BlockKrylovOptions, SelfAdjointOperator, Wanted};
 use super::inertia::{EigenvalueCount, ShiftedLblt, SymmetricPencil};
 use super::EigenPairs;
 use crate::error::{GeomError, Result};
@@ -50,6 +50,9 @@ pub struct CertifiedEigenPairs {
     pub upper: EigenvalueCount,
     /// Both counts certified and `pairs` holds exactly upper.below − lower.below eigenpairs.
     pub certified: bool,
+    /// Columns the shift-invert operator was applied to (one solve with the factor at lo each;
+    /// the counts' checks not included).
+    pub applications: usize,
 }
 
 impl CertifiedEigenPairs {
@@ -114,7 +117,12 @@ pub fn lowest_eigenpairs_above(
     }
     let (lower, factor) = reliable_lower_count(pencil, lo)?;
     let extra = options.krylov.block.max(1) + 2;
-    let found = shift_invert(pencil, &factor, k + extra, &options.krylov)?;
+    let found = shift_invert(
+        pencil,
+        &factor,
+        Wanted { accurate: k, rough: extra, cluster: options.cluster_tolerance },
+        &options.krylov,
+    )?;
     let values = &found.pairs.values;
     // First gap after the k-th value; hi at its midpoint.
     let gap_after = (k..values.len()).find(|&j| {
@@ -131,11 +139,14 @@ pub fn lowest_eigenpairs_above(
     drop(f_hi);
     if upper.below >= lower.below && upper.below - lower.below == j {
         let certified = lower.certified && upper.certified;
+        let applications = found.applications;
         let (pairs, error_bounds) = truncate(found.pairs, found.error_bounds, j);
-        return Ok(CertifiedEigenPairs { pairs, error_bounds, lower, upper, certified });
+        return Ok(CertifiedEigenPairs { pairs, error_bounds, lower, upper, certified, applications });
     }
     // The first search missed part of a multiple eigenvalue: search the counted window again.
-    solve_counted_window(pencil, &factor, lower, upper, options)
+    let mut again = solve_counted_window(pencil, &factor, lower, upper, options)?;
+    again.applications += found.applications;
+    Ok(again)
 }
 
 /// The count and factor at the shift-invert shift lo; an uncertain count there means lo is within
@@ -182,14 +193,23 @@ fn solve_counted_window(
     }
     if want == 0 {
         let empty = EigenPairs { values: Vec::new(), vectors: Vec::new() };
-        return Ok(CertifiedEigenPairs { pairs: empty, error_bounds: Vec::new(), lower, upper, certified: counts_ok });
+        return Ok(CertifiedEigenPairs {
+            pairs: empty,
+            error_bounds: Vec::new(),
+            lower,
+            upper,
+            certified: counts_ok,
+            applications: 0,
+        });
     }
     // No multiplicity in the window exceeds its count: a block wider than `want` only costs solves.
     let mut krylov = options.krylov;
     krylov.block = krylov.block.min(want);
     let mut last = None;
+    let mut applications = 0;
     for _attempt in 0..3 {
-        let found = shift_invert(pencil, factor, want, &krylov)?;
+        let found = shift_invert(pencil, factor, Wanted::accurate(want), &krylov)?;
+        applications += found.applications;
         let inside = found.pairs.values.iter().filter(|&&v| v < hi).count();
         if inside == want {
             return Ok(CertifiedEigenPairs {
@@ -198,6 +218,7 @@ fn solve_counted_window(
                 lower,
                 upper,
                 certified: counts_ok,
+                applications,
             });
         }
         last = Some(found);
@@ -207,29 +228,28 @@ fn solve_counted_window(
     let found = last.expect("three attempts ran");
     let inside = found.pairs.values.iter().filter(|&&v| v < hi).count();
     let (pairs, error_bounds) = truncate(found.pairs, found.error_bounds, inside);
-    Ok(CertifiedEigenPairs { pairs, error_bounds, lower, upper, certified: false })
+    Ok(CertifiedEigenPairs { pairs, error_bounds, lower, upper, certified: false, applications })
 }
 
 struct Found {
     pairs: EigenPairs,
     error_bounds: Vec<f64>,
+    applications: usize,
 }
 
-/// The `want` eigenpairs just above the factor's shift (largest ν of (Q − σS)⁻¹S), ascending λ.
+/// The wanted eigenpairs just above the factor's shift (largest ν of (Q − σS)⁻¹S), ascending λ.
 fn shift_invert(
     pencil: &SymmetricPencil,
     factor: &ShiftedLblt,
-    want: usize,
+    wanted: Wanted,
     options: &BlockKrylovOptions,
 ) -> Result<Found> {
+    let want = wanted.accurate + wanted.rough;
     let n = pencil.dim();
-    let apply = |x: &[f64], y: &mut [f64]| {
-        pencil.s_mul(x, y);
-        factor.solve_in_place(y);
-    };
+    let solve = |y: &mut [f64]| factor.solve_in_place(y);
     let s_mul = |x: &[f64], y: &mut [f64]| pencil.s_mul(x, y);
-    let op = SelfAdjointOperator { n, apply: &apply, s_mul: &s_mul };
-    let ritz = largest_eigenpairs(&op, want, options)?;
+    let op = SelfAdjointOperator { n, solve: &solve, s_mul: &s_mul };
+    let ritz = largest_eigenpairs(&op, wanted, options)?;
     let sigma = factor.shift();
     let mut out: Vec<(f64, f64, Vec<f64>)> = Vec::with_capacity(want);
     for (c, (&theta, &rho)) in ritz.nu.iter().zip(&ritz.residual).enumerate() {
@@ -244,5 +264,5 @@ fn shift_invert(
     let error_bounds = out.iter().map(|o| o.1).collect();
     let values = out.iter().map(|o| o.0).collect();
     let vectors = out.into_iter().map(|o| o.2).collect();
-    Ok(Found { pairs: EigenPairs { values, vectors }, error_bounds })
+    Ok(Found { pairs: EigenPairs { values, vectors }, error_bounds, applications: ritz.applications })
 }

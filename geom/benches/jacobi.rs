@@ -145,6 +145,7 @@ fn run_stage(stage: &str) {
                     ("index", w.upper.below.to_string()),
                     ("certified", w.certified.to_string()),
                     ("factor_nnz", pencil.factor_nnz().to_string()),
+                    ("solves", w.applications.to_string()),
                 ],
             );
         }
@@ -222,6 +223,7 @@ fn run_stage(stage: &str) {
                     ("seconds", format!("{secs:.3}")),
                     ("count", v.len().to_string()),
                     ("certified", r.certified.to_string()),
+                    ("solves", r.applications.to_string()),
                     ("lambda0", format!("{:.10}", v[0])),
                     ("lambda19", format!("{:.10}", v[19.min(v.len() - 1)])),
                     ("factor_nnz", pencil.factor_nnz().to_string()),
@@ -349,6 +351,17 @@ fn main() {
     let dense = spawn("dense");
     let lapack = python("scipy_dense_eigh.py", &[p("dense_Q.mtx"), p("dense_S.mtx")]);
 
+    // Peak memory against what must be stored: one factor (8 bytes per entry; the counts' second
+    // factor and the Krylov basis come on top, so peak/factor over-states the ratio to
+    // "factor + stored vectors").
+    let memory = |what: &str, m: &std::collections::BTreeMap<String, String>| {
+        let factor_mb = num(m, "factor_nnz") * 8.0 / (1024.0 * 1024.0);
+        println!(
+            "| 4. memory {what}: peak {} MB, one factor {factor_mb:.0} MB, peak/factor {:.2} (target ≤ 3 × (factor + vectors)) | | | | |",
+            m.get("peak_mb").map(String::as_str).unwrap_or("?"),
+            num(m, "peak_mb") / factor_mb
+        );
+    };
     let row = |what: &str, ours: &std::collections::BTreeMap<String, String>, base: f64, base_name: &str| {
         let t = num(ours, "seconds");
         println!(
@@ -368,9 +381,11 @@ fn main() {
         );
     }
     println!(
-        "|   λ₀ = {}, index = {} (certified {}; its LBLᵀ count at −ε {} s, the rest: LLᵀ at −1 + check + Krylov), factor nnz {} vs Cholesky {} | | | | Cholesky peak {} MB |",
-        ours["lambda0"], ours["index"], ours["certified"], ours["index_seconds"], ours["factor_nnz"], chol["factor_nnz"], chol["peak_mb"]
+        "|   λ₀ = {}, index = {} (certified {}; its LBLᵀ count at −ε {} s, the rest: LLᵀ at −1 + check + Krylov with {} solves), factor nnz {} vs Cholesky {} | | | | Cholesky peak {} MB |",
+        ours["lambda0"], ours["index"], ours["certified"], ours["index_seconds"], ours["solves"], ours["factor_nnz"], chol["factor_nnz"], chol["peak_mb"]
     );
+    memory("full λ₀ + index", &ours);
+    memory("full Cholesky baseline", &chol);
     row("2. normal-only 20 lowest (certified)", &n20, num(&nchol, "seconds"), "Cholesky + 40 solves");
     if let Some(s) = &scipy20 {
         println!(
@@ -380,9 +395,11 @@ fn main() {
         );
     }
     println!(
-        "|   {} pairs, certified {}, λ₀ = {}, λ₁₉ = {} | | | | Cholesky+40 peak {} MB |",
-        n20["count"], n20["certified"], n20["lambda0"], n20["lambda19"], nchol["peak_mb"]
+        "|   {} pairs, certified {}, {} Krylov solves, λ₀ = {}, λ₁₉ = {} | | | | Cholesky+40 peak {} MB |",
+        n20["count"], n20["certified"], n20["solves"], n20["lambda0"], n20["lambda19"], nchol["peak_mb"]
     );
+    memory("normal 20 lowest", &n20);
+    memory("normal Cholesky + 40 solves baseline", &nchol);
     println!(
         "| 3. full: λ₀ (window) + 4 certified counts | {:.2} s (+ assembly {} s) | | | peak {} MB |",
         num(&fnormal, "seconds"),

@@ -13,6 +13,13 @@
 //! and E ← E Y (Stewart's Krylov–Schur restart). A block of p ≥ the multiplicity finds every copy
 //! of a multiple eigenvalue (a single vector sequence only sees one vector per eigenspace).
 //!
+//! The basis keeps its S-images S V beside V (updated by the same linear combinations, restarts
+//! included), so B V_last = F⁻¹ (S V_last) needs no S-product and the Gram–Schmidt coefficients
+//! are plain dot products: a step costs one block solve and two block S-products (one before each
+//! classical Gram–Schmidt pass), whatever the block size — the issue-10 profile had one S-product
+//! per coefficient. A column whose norm drops below [`RECOMPUTE_BELOW`] of its value before
+//! Gram–Schmidt gets its S-image recomputed (the linear update's rounding grows with that ratio).
+//!
 //! Every Ritz value θ with residual ρ has an eigenvalue of B in [θ − ρ, θ + ρ] (B is S-self-adjoint).
 
 use faer::diag::Diag;

@@ -10,6 +10,11 @@
 //! inside the window: no verification passes. The result is *certified* when both counts are
 //! certified and the converged pairs inside the window are exactly `want`.
 //!
+//! For the lowest k eigenpairs above lo, the search asks for k + block + 2 Ritz pairs; the extra
+//! ones only place hi in a gap after the k-th (the count at hi then certifies it), so they converge
+//! to a relative residual of 1e-8, not the tolerance — except those clustered with the k-th, which
+//! are returned with it.
+//!
 //! Error bound: a converged Ritz pair (θ, x) with residual ρ = ‖Bx − θx‖_S < θ has an eigenvalue
 //! ν ∈ [θ − ρ, θ + ρ], i.e. an eigenvalue λ ∈ [lo + 1/(θ + ρ), lo + 1/(θ − ρ)]; the bound reported
 //! is the larger distance of λ = lo + 1/θ to these ends, 1/(θ − ρ) − 1/θ.

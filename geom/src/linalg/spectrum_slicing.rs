@@ -10,6 +10,11 @@
 //! inside the window: no verification passes. The result is *certified* when both counts are
 //! certified and the converged pairs inside the window are exactly `want`.
 //!
+//! For the lowest k eigenpairs above lo, the search asks for k + block + 2 Ritz pairs; the extra
+//! ones only place hi in a gap after the k-th (the count at hi then certifies it), so they converge
+//! to a relative residual of 1e-8, not the tolerance — except those clustered with the k-th, which
+//! are returned with it.
+//!
 //! Error bound: a converged Ritz pair (θ, x) with residual ρ = ‖Bx − θx‖_S < θ has an eigenvalue
 //! ν ∈ [θ − ρ, θ + ρ], i.e. an eigenvalue λ ∈ [lo + 1/(θ + ρ), lo + 1/(θ − ρ)]; the bound reported
 //! is the larger distance of λ = lo + 1/θ to these ends, 1/(θ − ρ) − 1/θ = ρ / (θ(θ − ρ)) (the
@@ -18,7 +23,7 @@
 //! or the Krylov estimate ‖E y‖ if larger: that estimate is exact only in exact arithmetic and
 //! falls far below the rounding floor of the computed vector once the Ritz pair has converged.
 
-use super::block_krylov_schur::{largest_eigenpairs, BlockKrylovOptions, SelfAdjointOperator};
+use super::block_krylov_schur::{largest_eigenpairs, BlockKrylovOptions, SelfAdjointOperator, Wanted};
 use super::inertia::{EigenvalueCount, ShiftedLblt, SymmetricPencil};
 use super::EigenPairs;
 use crate::error::{GeomError, Result};
@@ -54,6 +59,9 @@ pub struct CertifiedEigenPairs {
     pub upper: EigenvalueCount,
     /// Both counts certified and `pairs` holds exactly upper.below − lower.below eigenpairs.
     pub certified: bool,
+    /// Columns the shift-invert operator was applied to (one solve with the factor at lo each;
+    /// the counts' checks not included).
+    pub applications: usize,
 }
 
 impl CertifiedEigenPairs {
@@ -118,7 +126,12 @@ pub fn lowest_eigenpairs_above(
     }
     let (lower, factor) = reliable_lower_count(pencil, lo)?;
     let extra = options.krylov.block.max(1) + 2;
-    let found = shift_invert(pencil, &factor, k + extra, &options.krylov)?;
+    let found = shift_invert(
+        pencil,
+        &factor,
+        Wanted { accurate: k, rough: extra, cluster: options.cluster_tolerance },
+        &options.krylov,
+    )?;
     let values = &found.pairs.values;
     // First gap after the k-th value; hi at its midpoint.
     let gap_after = (k..values.len()).find(|&j| {
@@ -135,11 +148,14 @@ pub fn lowest_eigenpairs_above(
     drop(f_hi);
     if upper.below >= lower.below && upper.below - lower.below == j {
         let certified = lower.certified && upper.certified;
+        let applications = found.applications;
         let (pairs, error_bounds) = truncate(found.pairs, found.error_bounds, j);
-        return Ok(CertifiedEigenPairs { pairs, error_bounds, lower, upper, certified });
+        return Ok(CertifiedEigenPairs { pairs, error_bounds, lower, upper, certified, applications });
     }
     // The first search missed part of a multiple eigenvalue: search the counted window again.
-    solve_counted_window(pencil, &factor, lower, upper, options)
+    let mut again = solve_counted_window(pencil, &factor, lower, upper, options)?;
+    again.applications += found.applications;
+    Ok(again)
 }
 
 /// The count and factor at the shift-invert shift lo; an uncertain count there means lo is within
@@ -186,14 +202,23 @@ fn solve_counted_window(
     }
     if want == 0 {
         let empty = EigenPairs { values: Vec::new(), vectors: Vec::new() };
-        return Ok(CertifiedEigenPairs { pairs: empty, error_bounds: Vec::new(), lower, upper, certified: counts_ok });
+        return Ok(CertifiedEigenPairs {
+            pairs: empty,
+            error_bounds: Vec::new(),
+            lower,
+            upper,
+            certified: counts_ok,
+            applications: 0,
+        });
     }
     // No multiplicity in the window exceeds its count: a block wider than `want` only costs solves.
     let mut krylov = options.krylov;
     krylov.block = krylov.block.min(want);
     let mut last = None;
+    let mut applications = 0;
     for _attempt in 0..3 {
-        let found = shift_invert(pencil, factor, want, &krylov)?;
+        let found = shift_invert(pencil, factor, Wanted::accurate(want), &krylov)?;
+        applications += found.applications;
         let inside = found.pairs.values.iter().filter(|&&v| v < hi).count();
         if inside == want {
             return Ok(CertifiedEigenPairs {
@@ -202,6 +227,7 @@ fn solve_counted_window(
                 lower,
                 upper,
                 certified: counts_ok,
+                applications,
             });
         }
         last = Some(found);
@@ -211,29 +237,33 @@ fn solve_counted_window(
     let found = last.expect("three attempts ran");
     let inside = found.pairs.values.iter().filter(|&&v| v < hi).count();
     let (pairs, error_bounds) = truncate(found.pairs, found.error_bounds, inside);
-    Ok(CertifiedEigenPairs { pairs, error_bounds, lower, upper, certified: false })
+    Ok(CertifiedEigenPairs { pairs, error_bounds, lower, upper, certified: false, applications })
 }
 
 struct Found {
     pairs: EigenPairs,
     error_bounds: Vec<f64>,
+    applications: usize,
 }
 
-/// The `want` eigenpairs just above the factor's shift (largest ν of (Q − σS)⁻¹S), ascending λ.
+/// The wanted eigenpairs just above the factor's shift (largest ν of (Q − σS)⁻¹S), ascending λ.
 fn shift_invert(
     pencil: &SymmetricPencil,
     factor: &ShiftedLblt,
-    want: usize,
+    wanted: Wanted,
     options: &BlockKrylovOptions,
 ) -> Result<Found> {
+    let want = wanted.accurate + wanted.rough;
     let n = pencil.dim();
+    let solve = |y: &mut [f64]| factor.solve_in_place(y);
+    let s_mul = |x: &[f64], y: &mut [f64]| pencil.s_mul(x, y);
+    let op = SelfAdjointOperator { n, solve: &solve, s_mul: &s_mul };
+    let ritz = largest_eigenpairs(&op, wanted, options)?;
+    // B = (Q − σS)⁻¹ S on the whole block of Ritz vectors: one block solve.
     let apply = |x: &[f64], y: &mut [f64]| {
         pencil.s_mul(x, y);
         factor.solve_in_place(y);
     };
-    let s_mul = |x: &[f64], y: &mut [f64]| pencil.s_mul(x, y);
-    let op = SelfAdjointOperator { n, apply: &apply, s_mul: &s_mul };
-    let ritz = largest_eigenpairs(&op, want, options)?;
     let explicit = explicit_residuals(pencil, &apply, &ritz.nu, &ritz.vectors);
     let sigma = factor.shift();
     let mut out: Vec<(f64, f64, Vec<f64>)> = Vec::with_capacity(want);
@@ -250,7 +280,7 @@ fn shift_invert(
     let error_bounds = out.iter().map(|o| o.1).collect();
     let values = out.iter().map(|o| o.0).collect();
     let vectors = out.into_iter().map(|o| o.2).collect();
-    Ok(Found { pairs: EigenPairs { values, vectors }, error_bounds })
+    Ok(Found { pairs: EigenPairs { values, vectors }, error_bounds, applications: ritz.applications })
 }
 
 /// ‖B x_c − θ_c x_c‖_S for every Ritz pair (column-major vectors), B applied to the whole block.

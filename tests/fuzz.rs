@@ -305,3 +305,36 @@ fn obj_reader_survives_mutated_meshes() {
         },
     );
 }
+
+/// The PLY reader on mutated ASCII and binary files (the committed PLY meshes, and the octahedron
+/// in binary little-endian): never a panic, and never more vertices or faces than the bytes hold
+/// (every element takes at least one byte).
+#[test]
+fn ply_reader_survives_mutated_meshes() {
+    let mut seeds = seeds(&common::project_root().join("experiments/data"), "ply");
+    let mut binary = b"ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\n\
+        property double z\nelement face 1\nproperty list uchar uint vertex_indices\nend_header\n"
+        .to_vec();
+    for c in [0.0f64, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0] {
+        binary.extend(c.to_le_bytes());
+    }
+    binary.push(3);
+    for v in [0u32, 1, 2] {
+        binary.extend(v.to_le_bytes());
+    }
+    seeds.push(binary);
+    fuzz(
+        "ply",
+        0x5eed_0917,
+        Duration::from_secs(2),
+        |rng| {
+            let seed = rng.pick(&seeds).clone();
+            mutate(rng, &seed)
+        },
+        |bytes| {
+            if let Ok(s) = geom::io::parse_ply(bytes) {
+                assert!(s.positions.len() + s.mesh.face_count() <= bytes.len());
+            }
+        },
+    );
+}

@@ -175,20 +175,25 @@ fn failing_and_panicking_points_are_isolated() {
 fn obj_errors_name_the_offending_element() {
     let sb = Sandbox::new("obj");
     let data = project_root().join("experiments/data");
-    for (obj, msg) in [
-        ("bad_nonmanifold.obj", "non-manifold edge (0, 1): it belongs to 3 faces"),
-        ("bad_quad.obj", "face 0 has 4 corners"),
-        ("missing.obj", "missing.obj`: No such file or directory"),
-        (".", "is not a regular file"),
+    let directory = sb.path("a_directory.obj");
+    std::fs::create_dir_all(&directory).unwrap();
+    // Exit 2: the point fails (the file is read when the point runs); exit 1: rejected when the
+    // file is loaded, before any point (the extension names no mesh format).
+    for (path, code, msg) in [
+        (data.join("bad_nonmanifold.obj"), 2, "non-manifold edge (0, 1): it belongs to 3 faces"),
+        (data.join("bad_quad.obj"), 2, "face 0 has 4 corners"),
+        (data.join("missing.obj"), 2, "missing.obj`: No such file or directory"),
+        (directory, 2, "is not a regular file"),
+        (data.join("."), 1, "unknown mesh format (expected a .obj or .ply file)"),
     ] {
         let text = format!(
             "name = \"o\"\nkind = \"topology\"\n[params]\nsurface = \"obj\"\npath = {:?}\n",
-            data.join(obj).to_str().unwrap()
+            path.to_str().unwrap()
         );
         let file = sb.write("experiments/o.toml", &text);
         let out = polycmc(&["run", file.to_str().unwrap(), "--out", sb.path("out").to_str().unwrap(), "-q"]);
-        assert_eq!(out.status.code(), Some(2));
-        assert!(out.stderr_text().contains(msg), "{obj}: {}", out.stderr_text());
+        assert_eq!(out.status.code(), Some(code), "{path:?}: {}", out.stderr_text());
+        assert!(out.stderr_text().contains(msg), "{path:?}: {}", out.stderr_text());
     }
 }
 

@@ -1,4 +1,4 @@
-//! Figures 4.1, 5.9 and 5.10 (chapters 4–5) of `experiments/ci/figures.toml` (the whole file runs,
+//! Figures 4.1, 5.8, 5.9 and 5.10 (chapters 4–5) of `experiments/ci/figures.toml` (the whole file runs,
 //! ~1.5 s: restricting the sweep would leave the other chapters' expectations without rows). The
 //! data each picture draws is checked against references computed here — Thm 107's growth
 //! exponent a = arccosh(1 + δ²/(1 + cos 2π/k))/δ, zero period at the root (Alg. 144), the issue-13
@@ -8,8 +8,8 @@
 mod common;
 use common::{polycmc, OutputText, Sandbox};
 
-/// Runs the file into `out` and returns (data rows by column name, the three PNGs).
-fn run(sb: &Sandbox, out: &str) -> (Vec<std::collections::BTreeMap<String, String>>, [Vec<u8>; 3]) {
+/// Runs the file into `out` and returns (data rows by column name, the four PNGs).
+fn run(sb: &Sandbox, out: &str) -> (Vec<std::collections::BTreeMap<String, String>>, [Vec<u8>; 4]) {
     let file = common::project_root().join("experiments/ci/figures.toml");
     let out = sb.path(out);
     let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
@@ -29,7 +29,7 @@ fn run(sb: &Sandbox, out: &str) -> (Vec<std::collections::BTreeMap<String, Strin
             .unwrap();
         std::fs::read(folder.join(format!("fig-{figure}.png"))).unwrap()
     };
-    (rows, [png("4.1"), png("5.9"), png("5.10")])
+    (rows, [png("4.1"), png("5.9"), png("5.10"), png("5.8")])
 }
 
 fn values(rows: &[std::collections::BTreeMap<String, String>], figure: &str, quantity: &str, col: &str) -> Vec<f64> {
@@ -75,6 +75,22 @@ fn chapter_4_and_5_figures_draw_their_data() {
     let open = values(&rows, "5.10", "cube_cell_open_edges", "value");
     let expected = values(&rows, "5.10", "cube_cell_open_edges", "reference");
     assert!(open.len() == 1 && open == expected && open[0] > 0.0 && open[0] % 48.0 == 0.0, "{open:?} vs {expected:?}");
+
+    // 5.8: the closed contour Γ ⊂ S³ carries ∂M, its stereographic image is five circle arcs
+    // (references: 0 — closing, incidence and circle-preservation are identities, rounding ~1e-16,
+    // bound 1e-12), and the conjugate patch keeps Γ's corner angles (Thm 141 (1), 1e-8 rad, the
+    // bound evaluate_octo enforces), has planar arcs (Thm 141 (3), 1e-9) and no period (Brent, 1e-9).
+    for (quantity, bound) in [
+        ("contour_closing_residual", 1e-12),
+        ("boundary_on_contour", 1e-12),
+        ("projected_arc_circle_deviation", 1e-12),
+        ("max_angle_error", 1e-8),
+        ("max_plane_spread", 1e-9),
+        ("period_at_root", 1e-9),
+    ] {
+        let v = values(&rows, "5.8", quantity, "value");
+        assert!(v.len() == 1 && v[0].abs() < bound, "5.8 {quantity}: {v:?}");
+    }
 
     // Issue 13: the remaining rim teeth are obtuse angles (reversed dual edges), counted two ways.
     let reversed = values(&rows, "5.10", "rim_edges_reversed", "value");

@@ -8,6 +8,19 @@
 //!   the growth exponent arccosh(x_N)/z_N of the recursion's top ring against Thm 107's closed
 //!   form a, and minimality, max |∇_p area| over interior vertices relative to Σ_{T∋p} ½|opposite
 //!   edge| (Lemma 105), against 0.
+//! - 5.8: the two isometric fundamental patches of the conjugate surface construction at the
+//!   period-free point of the 105-triangle O,C-TO patch (l1, branch +, Alg. 144 root in τ): left
+//!   the five-arc contour Γ ⊂ S³ (red) and the discrete minimal patch M_{n+1} spanning it,
+//!   stereographically projected from the antipode −c of the patch's normalised vertex mean c,
+//!   σ(x) = (⟨x, b_k⟩)_k / (1 + ⟨x, c⟩) with (b_1, b_2, b_3) an orthonormal basis of c^⊥ (so c
+//!   goes to the origin); right the conjugate CMC patch M*_{n+1} ⊂ ℝ³ (Thm 137) as its dual cells
+//!   with its planar boundary arcs. Checked: Γ closes (contour residual against 0), the boundary
+//!   vertices of M_{n+1} lie on Γ (distance from the nearest arc's great-circle 2-plane against
+//!   0), σ maps each great-circle arc to a circle arc (max relative deviation of the projected arc
+//!   samples from the circle through its two ends and midpoint, and from that circle's plane,
+//!   against 0 — stereographic projection maps circles of S³ to circles), Thm 141 (1) (conjugate
+//!   corner angles against the contour's), Thm 141 (3) (plane spread against 0) and the period at
+//!   the root against 0.
 //! - 5.9: the key frames τ = 0, 0.5, 1 of table 1 (l1 = 0.3, branch +, t = 0.05 + 0.25 τ, 10
 //!   harmonic-map steps; the thesis uses 291 triangles) as cube cells inside the cube of the outer
 //!   symmetry planes (the 48 images of arc 4's plane, half-size a about O*): the handle tops (arc
@@ -43,7 +56,7 @@
 //! ([`geom::conjugation::SphericalConjugate::realised_weights`]) against the obtuse angles of
 //! M_{n+1} (±1 where an angle near 90° differs on the last domain M_n).
 
-use glam::{DMat3, DVec3};
+use glam::{DMat3, DVec3, DVec4};
 
 use geom::conjugation::{
     octo_patch_mesh, reflect_patch, reflection_group, solve_octo_root, OctoEvaluation, OctoFamily, OctoSetup,
@@ -60,10 +73,11 @@ use polycmc_engine::render::{
     compose, draw_scene, reflection, Camera, Image, Mesh, Panel, Polyline, Scene, View, Wireframe,
 };
 
-/// Draws figure 4.1 or 5.10.
+/// Draws figure 4.1, 5.8, 5.9 or 5.10.
 pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
     match p.figure {
         Figure::Fig4_1 => catenoid_growth(p, out),
+        Figure::Fig5_8 => octo_contour_and_patch(p, out),
         Figure::Fig5_9 => octo_keyframes(p, out),
         _ => octo_patches(p, out),
     }
@@ -227,6 +241,93 @@ fn octo_patches(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindEr
     panels.push(Panel { image: draw_scene(&scene, &camera, &options(p)), caption: "48 × 105".into() });
     let title = "Fig. 5.10: O,C-TO patches and cube cell";
     Ok(compose(&panels, 4, Some(title), None, BACKGROUND))
+}
+
+// ── Figure 5.8 ──
+
+/// Samples per contour arc of Figure 5.8.
+const ARC_SAMPLES: usize = 48;
+
+/// Stereographic projection S³ \ {−c} → ℝ³ from the antipode of the unit vector c (c ↦ 0).
+struct Stereographic {
+    c: DVec4,
+    basis: [DVec4; 3],
+}
+
+impl Stereographic {
+    /// The projection from −c; the basis of c^⊥ is Gram–Schmidt on the unit vectors other than
+    /// the one most aligned with c.
+    fn new(c: DVec4) -> Stereographic {
+        let units = [DVec4::X, DVec4::Y, DVec4::Z, DVec4::W];
+        let drop = (0..4).max_by(|&i, &j| c[i].abs().total_cmp(&c[j].abs())).unwrap_or(3);
+        let mut basis: Vec<DVec4> = Vec::new();
+        for e in units.iter().enumerate().filter(|(i, _)| *i != drop).map(|(_, e)| *e) {
+            let v = basis.iter().fold(e - e.dot(c) * c, |v, b| v - v.dot(*b) * *b);
+            basis.push(v.normalize());
+        }
+        Stereographic { c, basis: [basis[0], basis[1], basis[2]] }
+    }
+    fn project(&self, x: DVec4) -> DVec3 {
+        let s = 1.0 + x.dot(self.c);
+        DVec3::new(x.dot(self.basis[0]), x.dot(self.basis[1]), x.dot(self.basis[2])) / s
+    }
+}
+
+/// max over samples of the relative distance from the circle through the first, middle and last
+/// sample, and of the distance from its plane (relative to its radius).
+fn circle_deviation(pts: &[DVec3]) -> f64 {
+    let (a, b, c) = (pts[0], pts[pts.len() / 2], pts[pts.len() - 1]);
+    let (u, v) = (b - a, c - a);
+    let n = u.cross(v);
+    // Circumcentre of a, b, c.
+    let centre = a + (u.length_squared() * v.cross(n) + v.length_squared() * n.cross(u)) / (2.0 * n.length_squared());
+    let r = (a - centre).length();
+    let n = n.normalize();
+    pts.iter().map(|p| (((*p - centre).length() - r).abs() / r).max((*p - centre).dot(n).abs() / r)).fold(0.0, f64::max)
+}
+
+/// Figure 5.8.
+fn octo_contour_and_patch(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    const CONTOUR: [f32; 3] = [0.75, 0.1, 0.1];
+    let family = OctoFamily { t0: p.octo_t0, t1: p.octo_t1 };
+    let triangles = OCTO_TRIANGLES[OCTO_TRIANGLES.len() - 1];
+    let setup = OctoSetup::new(p.octo_l1, Branch::Plus, triangles, p.octo_steps)?;
+    let e = solve_octo_root(&setup, family, ROOT_TOLERANCE)?.evaluation;
+    let arcs = &e.contour.arcs;
+    check(out, 0, "contour_closing_residual", e.contour.closing_residual(), 0.0, "Alg. 144 (1): Γ closes");
+    let mesh = &e.patch.mesh;
+    let on_contour = (0..e.image.len())
+        .filter(|&v| mesh.is_boundary_vertex(v))
+        .map(|v| arcs.iter().map(|a| a.distance_from_circle_plane(e.image[v])).fold(f64::INFINITY, f64::min))
+        .fold(0.0, f64::max);
+    check(out, 0, "boundary_on_contour", on_contour, 0.0, "Thm 141: the vertices of ∂M lie on Γ");
+    let c = e.image.iter().fold(DVec4::ZERO, |acc, x| acc + *x).normalize();
+    let sigma = Stereographic::new(c);
+    let curves: Vec<Vec<DVec3>> = arcs
+        .iter()
+        .map(|a| (0..=ARC_SAMPLES).map(|i| sigma.project(a.point(a.length * i as f64 / ARC_SAMPLES as f64))).collect())
+        .collect();
+    let circle = curves.iter().map(|c| circle_deviation(c)).fold(0.0, f64::max);
+    check(out, 0, "projected_arc_circle_deviation", circle, 0.0, "stereographic projection maps circles to circles");
+    check(out, 1, "max_angle_error", e.max_angle_error(), 0.0, "Thm 141 (1): conjugate corner angles = contour's");
+    check(out, 1, "max_plane_spread", e.period.max_plane_spread, 0.0, "Thm 141 (3): planar symmetry arcs");
+    check(out, 1, "period_at_root", e.period.period, 0.0, "Alg. 144 (5): Brent root of the period in τ");
+    let sphere = Mesh::new(e.image.iter().map(|x| sigma.project(*x)).collect(), mesh.faces().to_vec());
+    let lines: Vec<Polyline> =
+        curves.into_iter().map(|pts| Polyline { width: 2.5, ..Polyline::new(pts, CONTOUR) }).collect();
+    let scene = Scene { colour: SURFACE, ..Scene::new(&sphere) }.curves(&lines).wireframe(Wireframe::default());
+    let left =
+        Panel { image: draw_scene(&scene, &facing(&sphere), &options(p)), caption: "Γ ⊂ S³, projected".into() };
+    let (pos, faces) = octo_patch_mesh(&e);
+    let patch = Mesh::new(pos.clone(), faces.clone());
+    let graph = dual_graph(&e, &pos, &open_edges(&faces));
+    let scene = Scene { colour: SURFACE, ..Scene::new(&patch) }.curves(&graph);
+    let right = Panel {
+        image: draw_scene(&scene, &facing(&patch), &options(p)),
+        caption: format!("M* ⊂ R³, t* = {:.4}", e.t),
+    };
+    let title = format!("Fig. 5.8: O,C-TO contour and CMC patch, {triangles} triangles");
+    Ok(compose(&[left, right], 2, Some(&title), None, BACKGROUND))
 }
 
 /// Periods of table 1 at 31 triangles (τ = 0, 0.5, 1; l1 = 0.3, branch +, t ∈ [0.05, 0.3], 10

@@ -40,6 +40,8 @@ choice! {
         // ── chapters 4–5 (ch4_5.rs) ──
         /// Two complete discrete catenoids: growth depends on the dihedral symmetry.
         Fig4_1 = "4.1",
+        /// The O,C-TO contour in S³ (stereographically projected) beside its conjugate CMC patch.
+        Fig5_8 = "5.8",
         /// The period problem: O,C-TO key frames τ = 0, 0.5, 1 as cube cells.
         Fig5_9 = "5.9",
         /// O,C-TO patches with 7, 31, 105 triangles and the 48-fold cube cell.
@@ -227,7 +229,7 @@ impl ExperimentKind for FigureKind {
                 ch2::draw(p, &mut out)?
             }
             // ── chapters 4–5 ──
-            Figure::Fig4_1 | Figure::Fig5_9 | Figure::Fig5_10 => ch4_5::draw(p, &mut out)?,
+            Figure::Fig4_1 | Figure::Fig5_8 | Figure::Fig5_9 | Figure::Fig5_10 => ch4_5::draw(p, &mut out)?,
             Figure::Fig6_4 | Figure::Fig6_5 | Figure::Fig6_6 => ch6::draw(p, &mut out)?,
             // ── chapters 7–8 ──
             Figure::Fig7_1 | Figure::Fig7_2 | Figure::Fig7_3 | Figure::Fig7_6 => ch7_8::draw(p, &mut out)?,

@@ -1,4 +1,4 @@
-//! Figures 4.1, 5.8, 5.9 and 5.10 (chapters 4–5) of `experiments/ci/figures.toml` (the whole file runs,
+//! Figures 4.1, 5.8, 5.9, 5.10 and 5.11 (chapters 4–5) of `experiments/ci/figures.toml` (the whole file runs,
 //! ~1.5 s: restricting the sweep would leave the other chapters' expectations without rows). The
 //! data each picture draws is checked against references computed here — Thm 107's growth
 //! exponent a = arccosh(1 + δ²/(1 + cos 2π/k))/δ, zero period at the root (Alg. 144), the issue-13
@@ -9,7 +9,7 @@ mod common;
 use common::{polycmc, OutputText, Sandbox};
 
 /// Runs the file into `out` and returns (data rows by column name, the four PNGs).
-fn run(sb: &Sandbox, out: &str) -> (Vec<std::collections::BTreeMap<String, String>>, [Vec<u8>; 4]) {
+fn run(sb: &Sandbox, out: &str) -> (Vec<std::collections::BTreeMap<String, String>>, [Vec<u8>; 5]) {
     let file = common::project_root().join("experiments/ci/figures.toml");
     let out = sb.path(out);
     let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
@@ -29,7 +29,7 @@ fn run(sb: &Sandbox, out: &str) -> (Vec<std::collections::BTreeMap<String, Strin
             .unwrap();
         std::fs::read(folder.join(format!("fig-{figure}.png"))).unwrap()
     };
-    (rows, [png("4.1"), png("5.9"), png("5.10"), png("5.8")])
+    (rows, [png("4.1"), png("5.9"), png("5.10"), png("5.8"), png("5.11")])
 }
 
 fn values(rows: &[std::collections::BTreeMap<String, String>], figure: &str, quantity: &str, col: &str) -> Vec<f64> {
@@ -91,6 +91,19 @@ fn chapter_4_and_5_figures_draw_their_data() {
         let v = values(&rows, "5.8", quantity, "value");
         assert!(v.len() == 1 && v[0].abs() < bound, "5.8 {quantity}: {v:?}");
     }
+
+    // 5.11: six period-free members, H·a signed by the branch and growing in |H·a| with l1 (the
+    // conjugate has H = 1, so H·a = a ≈ 1.634 l1 near the minimal surface), the l1 = 0.03 members
+    // within 0.015 of the minimal O,C-TO's t ≈ 0.208 (Brakke's octoadj; thesis: the minimal
+    // surface is in the middle of the sequence), the ends equal to the octo_period roots (1e-10).
+    let periods = values(&rows, "5.11", "period_at_root", "value");
+    assert!(periods.len() == 6 && periods.iter().all(|p| p.abs() < 1e-9), "{periods:?}");
+    let t_min = values(&rows, "5.11", "t_star_minimal", "value");
+    assert!(t_min.len() == 2 && t_min.iter().all(|t| (t - 0.208).abs() < 0.015), "{t_min:?}");
+    let h = values(&rows, "5.11", "signed_h_a", "value");
+    assert!(h.len() == 4 && h[0] < h[1] && h[1] < 0.0 && 0.0 < h[2] && h[2] < h[3], "{h:?}");
+    assert!((h[1] / 0.03 + 1.634).abs() < 0.06 && (h[2] / 0.03 - 1.634).abs() < 0.06, "{h:?}");
+    assert!(values(&rows, "5.11", "t_star", "error").iter().all(|e| *e < 1e-10));
 
     // Issue 13: the remaining rim teeth are obtuse angles (reversed dual edges), counted two ways.
     let reversed = values(&rows, "5.10", "rim_edges_reversed", "value");

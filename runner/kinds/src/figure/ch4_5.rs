@@ -34,6 +34,15 @@
 //!   the rim). Checked: the period at the root against 0, the plane spread against 0 (Thm 141
 //!   (3)), t* of the 31-triangle patch against the `octo_period` kind's root baseline, and the
 //!   issue-13 diagnosis below.
+//! - 5.11: the period-free CMC O,C-TO family along the contour size l1 for both branches (l1 =
+//!   0.3, 0.1, 0.03 on branch −, then 0.03, 0.1, 0.3 on branch +; `keyframe_triangles`
+//!   triangles, `octo_steps` steps, Brent root in τ) as 48-copy cube cells rescaled to cube
+//!   half-size a = 1, so the conjugate's H = 1 becomes the dimensionless mean curvature H·a, signed
+//!   by the branch (the minimal O,C-TO, H = 0, would sit between the two middle panels). Checked:
+//!   the period at the root and the plane spread against 0; at l1 = 0.03 (nearly minimal) t*
+//!   and a/l1 against Schoen's minimal O,C-TO (t ≈ 0.208, a ≈ 1.634 l1, K. Brakke's octoadj data,
+//!   as in experiments/octo_period/family.toml); at 31 triangles and 5 steps t* and H·a against
+//!   the `octo_period` kind's ci_octo_period_root baseline.
 //!
 //! **Saw-tooth and spikes (issue 13).** The conjugate of a harmonic map into S³ has one point
 //! X*(T) per triangle and X*(m_e) per boundary edge (Thm 137); its boundary points lie in the arc
@@ -73,12 +82,13 @@ use polycmc_engine::render::{
     compose, draw_scene, reflection, Camera, Image, Mesh, Panel, Polyline, Scene, View, Wireframe,
 };
 
-/// Draws figure 4.1, 5.8, 5.9 or 5.10.
+/// Draws figure 4.1, 5.8, 5.9, 5.10 or 5.11.
 pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
     match p.figure {
         Figure::Fig4_1 => catenoid_growth(p, out),
         Figure::Fig5_8 => octo_contour_and_patch(p, out),
         Figure::Fig5_9 => octo_keyframes(p, out),
+        Figure::Fig5_11 => octo_family(p, out),
         _ => octo_patches(p, out),
     }
 }
@@ -328,6 +338,75 @@ fn octo_contour_and_patch(p: &FigureParams, out: &mut PointOutput) -> Result<Ima
     };
     let title = format!("Fig. 5.8: O,C-TO contour and CMC patch, {triangles} triangles");
     Ok(compose(&[left, right], 2, Some(&title), None, BACKGROUND))
+}
+
+// ── Figure 5.11 ──
+
+/// (branch, l1) of the panels of Figure 5.11: from the branch − end through the minimal surface
+/// (between the middle two) to the branch + end.
+const FAMILY: [(Branch, f64); 6] = [
+    (Branch::Minus, 0.3),
+    (Branch::Minus, 0.1),
+    (Branch::Minus, 0.03),
+    (Branch::Plus, 0.03),
+    (Branch::Plus, 0.1),
+    (Branch::Plus, 0.3),
+];
+
+/// (branch, l1, t*, H·a) of the `octo_period` kind at 31 triangles, 5 steps, t ∈ [0.05, 0.35]
+/// (results/baselines/ci_octo_period_root/root.csv, points 0–3).
+const FAMILY_ROOTS_31: [(Branch, f64, f64, f64); 4] = [
+    (Branch::Plus, 0.03, 0.2047281242069831, 0.05008122579311325),
+    (Branch::Plus, 0.3, 0.10906144894837178, 0.46694571415444813),
+    (Branch::Minus, 0.03, 0.22127702044522868, -0.05068872920278802),
+    (Branch::Minus, 0.3, 0.2518814140291571, -0.5166585344140017),
+];
+
+/// Schoen's minimal O,C-TO: t = l2/l1 ≈ 0.208 and cube half-size a ≈ 1.634 l1 (K. Brakke's
+/// octoadj data, as in experiments/octo_period/family.toml).
+const MINIMAL_T: f64 = 0.208;
+const MINIMAL_A_OVER_L1: f64 = 1.634;
+
+/// Figure 5.11.
+fn octo_family(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let family = OctoFamily { t0: p.octo_t0, t1: p.octo_t1 };
+    let baseline = p.keyframe_triangles == 31 && p.octo_steps == 5 && family == (OctoFamily { t0: 0.05, t1: 0.35 });
+    let mut cells = Vec::new();
+    for (panel, &(branch, l1)) in FAMILY.iter().enumerate() {
+        let setup = OctoSetup::new(l1, branch, p.keyframe_triangles, p.octo_steps)?;
+        let e = solve_octo_root(&setup, family, ROOT_TOLERANCE)?.evaluation;
+        let (a, h_a) = (e.period.half_size, branch.sign() * e.period.half_size);
+        check(out, panel, "period_at_root", e.period.period, 0.0, "Alg. 144 (5): Brent root of the period in τ");
+        check(out, panel, "max_plane_spread", e.period.max_plane_spread, 0.0, "Thm 141 (3): planar symmetry arcs");
+        if l1 == 0.03 {
+            check(out, panel, "t_star_minimal", e.t, MINIMAL_T, "minimal O,C-TO t ≈ 0.208 (Brakke's octoadj)");
+            check(out, panel, "a_over_l1_minimal", a / l1, MINIMAL_A_OVER_L1, "minimal O,C-TO a ≈ 1.634 l1 (octoadj)");
+        }
+        if let Some(&(_, _, t, h)) = FAMILY_ROOTS_31.iter().find(|r| baseline && r.0 == branch && r.1 == l1) {
+            let source = "octo_period kind: ci_octo_period_root baseline";
+            check(out, panel, "t_star", e.t, t, source);
+            check(out, panel, "signed_h_a", h_a, h, source);
+        }
+        let (pos, faces) = octo_patch_mesh(&e);
+        let normals = [e.planes[0].normal, e.planes[2].normal, e.planes[4].normal];
+        let group = reflection_group(&normals, 48)?;
+        let (cell_p, cell_f) = reflect_patch(&pos, &faces, e.period.centre, &group);
+        let unit: Vec<DVec3> = cell_p.iter().map(|x| (*x - e.period.centre) / a).collect();
+        let cube = cube_edges(DVec3::ZERO, 1.0, e.planes[3].normal, &group);
+        cells.push((Mesh::new(unit, cell_f), cube, format!("l1 = {l1}: H·a = {h_a:+.3}")));
+    }
+    // One camera for all: every cell is rescaled to the unit cube, so the handles compare.
+    let all: Vec<DVec3> = cells.iter().flat_map(|(m, _, _)| m.positions.iter().copied()).collect();
+    let camera = Camera::orbit(&all, -35.0, 25.0, 3.9, 30.0);
+    let panels: Vec<Panel> = cells
+        .iter()
+        .map(|(m, cube, caption)| {
+            let scene = Scene { colour: SURFACE, ..Scene::new(m) }.curves(cube);
+            Panel { image: draw_scene(&scene, &camera, &options(p)), caption: caption.clone() }
+        })
+        .collect();
+    let title = format!("Fig. 5.11: CMC O,C-TO family, {} triangles", p.keyframe_triangles);
+    Ok(compose(&panels, 3, Some(&title), None, BACKGROUND))
 }
 
 /// Periods of table 1 at 31 triangles (τ = 0, 0.5, 1; l1 = 0.3, branch +, t ∈ [0.05, 0.3], 10

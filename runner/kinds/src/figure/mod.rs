@@ -46,6 +46,8 @@ choice! {
         Fig5_9 = "5.9",
         /// O,C-TO patches with 7, 31, 105 triangles and the 48-fold cube cell.
         Fig5_10 = "5.10",
+        /// The period-free CMC O,C-TO family along l1, both branches, as unit cube cells.
+        Fig5_11 = "5.11",
         // ── chapter 6 (ch6.rs) ──
         /// Six first positive eigenvectors of the n = 15 square.
         Fig6_4 = "6.4",
@@ -115,13 +117,13 @@ params! {
         growth_rings: usize = 6,
         /// Length l1 of arc 1 of the O,C-TO contour (5.10).
         octo_l1: f64 = 0.3,
-        /// Harmonic-map steps per O,C-TO evaluation (5.10).
+        /// Harmonic-map steps per O,C-TO evaluation (5.8, 5.10, 5.11).
         octo_steps: usize = 5,
         /// Handle ratio at τ = 0 of the root search (5.10).
         octo_t0: f64 = 0.05,
         /// Handle ratio at τ = 1 of the root search (5.10).
         octo_t1: f64 = 0.35,
-        /// Triangles per fundamental patch of the key frames (5.9; the thesis: 291).
+        /// Triangles per fundamental patch of the key frames (5.9; the thesis: 291) and the family (5.11).
         keyframe_triangles: usize = 291,
         // ── chapter 6 ──
         /// Squares per side of the square (6.4).
@@ -229,7 +231,9 @@ impl ExperimentKind for FigureKind {
                 ch2::draw(p, &mut out)?
             }
             // ── chapters 4–5 ──
-            Figure::Fig4_1 | Figure::Fig5_8 | Figure::Fig5_9 | Figure::Fig5_10 => ch4_5::draw(p, &mut out)?,
+            Figure::Fig4_1 | Figure::Fig5_8 | Figure::Fig5_9 | Figure::Fig5_10 | Figure::Fig5_11 => {
+                ch4_5::draw(p, &mut out)?
+            }
             Figure::Fig6_4 | Figure::Fig6_5 | Figure::Fig6_6 => ch6::draw(p, &mut out)?,
             // ── chapters 7–8 ──
             Figure::Fig7_1 | Figure::Fig7_2 | Figure::Fig7_3 | Figure::Fig7_6 => ch7_8::draw(p, &mut out)?,

@@ -1,4 +1,4 @@
-//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.11), run alone:
+//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11), run alone:
 //! every image decodes, has its panels and its curves (pixels of the straightest-geodesic crimson
 //! and the comparison blue; 2.11 its three stack-height colours), 2.1 its colour bar, the same bytes on a second run; and every number
 //! the figures draw equals its independent reference, recomputed here (cone angles, √2, sin(3π/8),
@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 mod common;
 use common::{polycmc, OutputText, Sandbox};
 
-const FIGURES: [&str; 6] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.11"];
+const FIGURES: [&str; 7] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.10", "2.11"];
 
 /// Runs the CI figure file restricted to the chapter 2 figures (their expectations are checked by
 /// `polycmc check` on the whole file; here the numbers are asserted directly).
@@ -78,6 +78,10 @@ fn chapter_2_figures_show_their_data() {
             // scales a face's colour).
             let layers = [[0.35, 0.60, 0.85], [0.95, 0.65, 0.20], [0.85, 0.25, 0.25]].map(|c| count_hue(&img, c));
             assert!(layers.iter().all(|&n| n > 40), "fig 2.11: layer pixels {layers:?}");
+        } else if *fig == "2.10" {
+            // One and two layers (the band along the bottom circle behind the self-hit).
+            let layers = [[0.35, 0.60, 0.85], [0.95, 0.65, 0.20]].map(|c| count_hue(&img, c));
+            assert!(layers.iter().all(|&n| n > 40), "fig 2.10: layer pixels {layers:?}");
         } else {
             let (crimson, blue) = (count(&img, [0.8, 0.1, 0.2]), count(&img, [0.1, 0.3, 0.85]));
             assert!(crimson > 40 && blue > 40, "fig {fig}: curve pixels crimson {crimson}, blue {blue}");
@@ -126,6 +130,12 @@ fn chapter_2_figures_show_their_data() {
     // Orders: Euler 1 (observed 0.98), RK4 4 before the polyhedral error floor (observed 4.3).
     near("2.9", "euler_order", &[1.0], 0.05);
     near("2.9", "rk4_order", &[4.0], 0.5);
+    // Torus R = 3, r = 1, 24 tube segments: the halves of the polygonal meridian, 24 sin(π/24),
+    // meet at the bottom point (hit distance 0.1, step 0.05: 0.03; measured 3.5e-4); the hit
+    // point within 1 − cos 0.1 = 0.005 of z = −1 (0.01), y = 0 by mirror symmetry.
+    near("2.10", "first_self_hit_time", &[24.0 * (PI / 24.0).sin()], 0.03);
+    near("2.10", "first_self_hit_z", &[-1.0], 0.01);
+    near("2.10", "first_self_hit_y", &[0.0], 1e-9);
     near("2.11", "branch_events", &[4.0], 0.0);
     near("2.11", "first_branch_time", &[SQRT_2], 1e-9);
     // π(T − √2)², T = 2.8: texels of 0.05 on the region boundaries, 6 % (measured 0.6 %).
@@ -141,9 +151,12 @@ fn chapter_2_figures_show_their_data() {
 #[test]
 fn chapter_2_parameters_are_validated() {
     let file = common::project_root().join("experiments/ci/figures.toml");
-    for (set, name) in
-        [("params.grid=15", "grid"), ("params.steps=18", "steps"), ("params.sphere_level=9", "sphere_level")]
-    {
+    for (set, name) in [
+        ("params.grid=15", "grid"),
+        ("params.steps=18", "steps"),
+        ("params.sphere_level=9", "sphere_level"),
+        ("params.torus_t_max=2.0", "torus_t_max"),
+    ] {
         let sb = Sandbox::new(&format!("figures-fig2-bad-{name}"));
         let out = sb.path("out");
         let r = polycmc(&[

@@ -1,4 +1,4 @@
-//! Figures 2.1, 2.4, 2.5, 2.8 and 2.9: straightest geodesics (thesis §2.2–2.4) drawn on the
+//! Figures 2.1, 2.4, 2.5, 2.8, 2.9, 2.10 and 2.11: straightest geodesics (thesis §2.2–2.4) drawn on the
 //! surface, with a row of the `data` table for every number a picture shows:
 //!
 //! - 2.1: combinatorial distance circles (Dijkstra in the edge graph) beside the geodesic flow
@@ -26,6 +26,15 @@
 //!   revolution, beside the smooth flow line. Drawn are the straightest step segments δ(h, y_i,
 //!   v_i) themselves (their ends are the integrators' points, checked to 1e-12); the data are the
 //!   end-point errors at h and h/2 and the observed orders.
+//! - 2.10: a point wave from a vertex of the top circle of the torus R = 3, r = 1 (n tube
+//!   segments, 3n axial; fronts every 0.05 up to T = 4, texel 0.08), drawn from below as one
+//!   animation frame of the interfering sheets and as stack heights. Checked: the first self-hit
+//!   of the front against the half length n·sin(π/n)·r of the polygonal meridian (→ πr; the
+//!   meridian through the source is a straightest geodesic along edges by the mesh's mirror
+//!   symmetry in y = 0), at the bottom point z = −r, y = 0 where the halves over the outside and
+//!   the inside of the tube meet. Behind it the bottom circle is covered by two layers. Not
+//!   reproduced: the swallow's tail itself — up to T = 4 the wave reports no conjugate point (the
+//!   fold of the thesis' picture lies further on) and there is no closed-form reference for it.
 //! - 2.11 (with 2.14's right picture): a point wave from the top-face centre of the cube of edge 2
 //!   (§2.5, the `wave_textures` computation: distance circles with branching at the corners, the
 //!   branched texture map), drawn as the interfering sheets of one animation frame and as the
@@ -64,7 +73,7 @@ const SHORTEST: [f32; 3] = [0.1, 0.3, 0.85];
 const FLOW: [f32; 3] = [0.35, 0.35, 0.35];
 const GRID: Wireframe = Wireframe { colour: [0.55, 0.57, 0.62], width: 0.5 };
 
-/// Draws figure 2.1, 2.4, 2.5, 2.8, 2.9 or 2.11.
+/// Draws figure 2.1, 2.4, 2.5, 2.8, 2.9, 2.10 or 2.11.
 pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
     match p.figure {
         Figure::Fig2_1 => distance_circles(p, out),
@@ -72,6 +81,7 @@ pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, Kin
         Figure::Fig2_5 => shortest_at_vertices(p, out),
         Figure::Fig2_8 => parallel_translation(p, out),
         Figure::Fig2_9 => euler_and_runge_kutta(p, out),
+        Figure::Fig2_10 => torus_wave(p, out),
         _ => cube_wave(p, out),
     }
 }
@@ -628,6 +638,53 @@ fn euler_and_runge_kutta(p: &FigureParams, out: &mut PointOutput) -> Result<Imag
         panel(p, &scene, &mesh.positions, (150.0, 30.0), "the back; grey: the flow line".into()),
     ];
     Ok(compose(&panels, 2, Some("Figure 2.9: geodesic Euler vs Runge–Kutta"), None, BACKGROUND))
+}
+
+// ── Figure 2.10 ──
+
+/// Figure 2.10: the point wave from a vertex of the top circle of the torus R = 3, r = 1: the
+/// two halves of the front running over the outside and the inside of the tube meet on the
+/// bottom circle, and the front folds in swallow's tails; drawn as interfering texture layers
+/// (one animation frame) and as stack heights.
+fn torus_wave(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let n = p.torus_resolution;
+    let surface = NamedSurface::Torus.build(n)?;
+    let s = FaceCharts::new(&surface)?;
+    let source = nearest_vertex(&surface, DVec3::new(3.0, 0.0, 1.0));
+    let (dt, t_max, texel) = (0.05, p.torus_t_max, 0.08);
+    let params = wave_params(dt, t_max, 32, 0.5 * texel, 1.0, 2.0 * dt);
+    let mut wave = DistanceCircles::new(&s, SurfacePoint::Vertex(source), params)?;
+    let tex = build_wave_texture(&s, &mut wave, TextureAtlas::new(&s, texel, 512)?)?;
+    let hit = wave.first_self_hit.unwrap_or(f64::NAN);
+    let at = wave.first_self_hit_point.unwrap_or(DVec3::splat(f64::NAN));
+    // The meridian through the source is a straightest geodesic along edges (mirror symmetry of
+    // the mesh in the plane y = 0): each half of the polygonal tube circle has length n·sin(π/n)·r.
+    check(
+        out,
+        0,
+        "first_self_hit_time",
+        hit,
+        n as f64 * (PI / n as f64).sin(),
+        "the two halves of the polygonal meridian, n·sin(π/n)·r (→ πr)",
+    );
+    check(out, 0, "first_self_hit_z", at.z, -1.0, "the halves meet on the bottom circle z = −r");
+    check(out, 0, "first_self_hit_y", at.y, 0.0, "in the meridian plane of the source");
+    let heights = tex.stack_heights();
+    let frame = tex.wave_frame(0.0, 0.5);
+    let camera = Camera::orbit(&surface.positions, 20.0, -45.0, 3.2, 40.0);
+    let opts = options(p);
+    let (w, h) = (opts.width, opts.height);
+    let faces = surface.mesh.faces();
+    let image = |rgba| Image { width: w, height: h, rgba };
+    let waves =
+        render(&surface.positions, faces, &camera, &opts, |f, b| wave_frame_colour(&s, &tex, &heights, &frame, f, b));
+    let stacks =
+        render(&surface.positions, faces, &camera, &opts, |f, b| stack_height_colour(&s, &tex, &heights, f, b));
+    let panels = [
+        Panel { image: image(waves), caption: "interfering layers".into() },
+        Panel { image: image(stacks), caption: "from below: blue 1, orange 2 layers".into() },
+    ];
+    Ok(compose(&panels, 2, Some("Figure 2.10: point wave on the torus"), None, BACKGROUND))
 }
 
 // ── Figure 2.11 ──

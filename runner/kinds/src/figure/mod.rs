@@ -35,6 +35,8 @@ choice! {
         Fig2_8 = "2.8",
         /// Geodesic Euler (step h) vs Runge–Kutta (step 4h) on the sphere's rotation field.
         Fig2_9 = "2.9",
+        /// A point wave on the torus from the top circle: self-hit and swallow's tail.
+        Fig2_10 = "2.10",
         /// A point wave on the cube branching at its corners: texture layers and stack heights.
         Fig2_11 = "2.11",
         // ── chapters 4–5 (ch4_5.rs) ──
@@ -104,6 +106,10 @@ params! {
         wave_texel: f64 = 0.05,
         /// Radius of the last front of the point wave (2.11).
         wave_t_max: f64 = 2.8,
+        /// Tube segments n of the torus R = 3, r = 1 (3n axial) of the point wave (2.10).
+        torus_resolution: usize = 24,
+        /// Radius of the last front of the torus wave (2.10).
+        torus_t_max: f64 = 4.0,
         // ── chapters 4–5 ──
         /// Meridians k of the coarser catenoid (4.1; the other has 16).
         growth_k: usize = 4,
@@ -205,6 +211,10 @@ impl ExperimentKind for FigureKind {
                 "must lie in (1.5, 3.5]: past the corners, before the fronts meet",
             ));
         }
+        in_range("torus_resolution", p.torus_resolution, 6..=96)?;
+        if !(p.torus_t_max > 3.5 && p.torus_t_max <= 8.0) {
+            return Err(Rejection::new("torus_t_max", "must lie in (3.5, 8]: past the self-hit at πr"));
+        }
         ch4_5::validate(p)?;
         in_range("n", p.n, 4..=40)?;
         in_range("meridians", p.meridians, 3..=64)?;
@@ -223,9 +233,13 @@ impl ExperimentKind for FigureKind {
         let mut out = PointOutput::default();
         let image = match p.figure {
             // ── chapter 2 ──
-            Figure::Fig2_1 | Figure::Fig2_4 | Figure::Fig2_5 | Figure::Fig2_8 | Figure::Fig2_9 | Figure::Fig2_11 => {
-                ch2::draw(p, &mut out)?
-            }
+            Figure::Fig2_1
+            | Figure::Fig2_4
+            | Figure::Fig2_5
+            | Figure::Fig2_8
+            | Figure::Fig2_9
+            | Figure::Fig2_10
+            | Figure::Fig2_11 => ch2::draw(p, &mut out)?,
             // ── chapters 4–5 ──
             Figure::Fig4_1 | Figure::Fig5_9 | Figure::Fig5_10 => ch4_5::draw(p, &mut out)?,
             Figure::Fig6_4 | Figure::Fig6_5 | Figure::Fig6_6 => ch6::draw(p, &mut out)?,

@@ -1,4 +1,4 @@
-//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11), run alone:
+//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13), run alone:
 //! every image decodes, has its panels and its curves (pixels of the straightest-geodesic crimson
 //! and the comparison blue; 2.11 its three stack-height colours), 2.1 its colour bar, the same bytes on a second run; and every number
 //! the figures draw equals its independent reference, recomputed here (cone angles, √2, sin(3π/8),
@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 mod common;
 use common::{polycmc, OutputText, Sandbox};
 
-const FIGURES: [&str; 7] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.10", "2.11"];
+const FIGURES: [&str; 8] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.10", "2.11", "2.13"];
 
 /// Runs the CI figure file restricted to the chapter 2 figures (their expectations are checked by
 /// `polycmc check` on the whole file; here the numbers are asserted directly).
@@ -73,11 +73,11 @@ fn chapter_2_figures_show_their_data() {
         let img = image::load_from_memory(&bytes).unwrap().to_rgba8();
         // Two 160-pixel panels side by side (2.9 as well), plus the colour bar for 2.1.
         assert!(img.width() >= 2 * 160 && img.height() >= 160, "fig {fig}: {}×{}", img.width(), img.height());
-        if *fig == "2.11" {
+        if *fig == "2.11" || *fig == "2.13" {
             // Stack heights 1, 2, 3 in the categorical colours, compared by hue (Lambert shading
             // scales a face's colour).
             let layers = [[0.35, 0.60, 0.85], [0.95, 0.65, 0.20], [0.85, 0.25, 0.25]].map(|c| count_hue(&img, c));
-            assert!(layers.iter().all(|&n| n > 40), "fig 2.11: layer pixels {layers:?}");
+            assert!(layers.iter().all(|&n| n > 40), "fig {fig}: layer pixels {layers:?}");
         } else if *fig == "2.10" {
             // One and two layers (the band along the bottom circle behind the self-hit).
             let layers = [[0.35, 0.60, 0.85], [0.95, 0.65, 0.20]].map(|c| count_hue(&img, c));
@@ -141,6 +141,10 @@ fn chapter_2_figures_show_their_data() {
     // π(T − √2)², T = 2.8: texels of 0.05 on the region boundaries, 6 % (measured 0.6 %).
     let sector = PI * (2.8 - SQRT_2).powi(2);
     near("2.11", "three_sheet_area", &[sector], 0.06 * sector);
+    // One corner's wedge, (π/4)(T − √2)²: 6 % as for 2.11 (measured 1.4 %).
+    near("2.13", "corner_branch_time", &[SQRT_2], 1e-9);
+    near("2.13", "corner_curvature", &[FRAC_PI_2], 1e-12);
+    near("2.13", "corner_three_sheet_area", &[sector / 4.0], 0.06 * sector / 4.0);
     let ratio = value("2.9", "rk4_over_euler_error")[0];
     assert!(ratio > 0.0 && ratio < 1.0, "RK4 at 4h beats Euler at h: {ratio}");
     // Every row's stored error is |value − reference|, all finite.

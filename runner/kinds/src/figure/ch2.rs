@@ -1,4 +1,4 @@
-//! Figures 2.1, 2.4, 2.5, 2.8, 2.9, 2.10 and 2.11: straightest geodesics (thesis §2.2–2.4) drawn on the
+//! Figures 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11 and 2.13: straightest geodesics (thesis §2.2–2.4) drawn on the
 //! surface, with a row of the `data` table for every number a picture shows:
 //!
 //! - 2.1: combinatorial distance circles (Dijkstra in the edge graph) beside the geodesic flow
@@ -43,6 +43,11 @@
 //!   `wave_textures` reference 4 · (K/2)(T − √2)² = π(T − √2)²: behind each corner the front
 //!   splits in two layers and the corner emits a third (Fig. 2.13), and the thrice-covered region
 //!   is a sector of angle K = π/2 and radius T − √2.
+//! - 2.13: the wave of 2.11 zoomed at the corner (1, 1, 1): behind it the front splits in two
+//!   layers and the corner emits a third. Checked: that corner's branch time √2 and curvature
+//!   π/2, and the three-layer area of the texels of the faces in the quadrant x, y > 0 against
+//!   the wedge (K/2)(T − √2)² = (π/4)(T − √2)² behind this corner alone. The swallow's tail of
+//!   the front's shape (the thesis' line drawing) is not drawn, only its layers.
 
 use std::f64::consts::{FRAC_PI_2, PI, SQRT_2, TAU};
 
@@ -60,7 +65,7 @@ use geom::Surface;
 use super::{check, options, render_mesh, Figure, FigureParams, BACKGROUND};
 use crate::surfaces::NamedSurface;
 use crate::wave_textures::{stack_height_colour, wave_frame_colour, wave_params};
-use geom::waves::{build_wave_texture, DistanceCircles, TextureAtlas};
+use geom::waves::{build_wave_texture, BranchedTexture, DistanceCircles, TextureAtlas};
 use polycmc_engine::kind::{KindError, PointOutput};
 use polycmc_engine::render::{
     compose, draw_scene, render, Arrows, Camera, ColourMap, Image, Mesh, Panel, Polyline, ScalarField, Scene, Values,
@@ -73,7 +78,7 @@ const SHORTEST: [f32; 3] = [0.1, 0.3, 0.85];
 const FLOW: [f32; 3] = [0.35, 0.35, 0.35];
 const GRID: Wireframe = Wireframe { colour: [0.55, 0.57, 0.62], width: 0.5 };
 
-/// Draws figure 2.1, 2.4, 2.5, 2.8, 2.9, 2.10 or 2.11.
+/// Draws figure 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11 or 2.13.
 pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
     match p.figure {
         Figure::Fig2_1 => distance_circles(p, out),
@@ -82,6 +87,7 @@ pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, Kin
         Figure::Fig2_8 => parallel_translation(p, out),
         Figure::Fig2_9 => euler_and_runge_kutta(p, out),
         Figure::Fig2_10 => torus_wave(p, out),
+        Figure::Fig2_13 => corner_layers(p, out),
         _ => cube_wave(p, out),
     }
 }
@@ -689,27 +695,61 @@ fn torus_wave(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindErro
 
 // ── Figure 2.11 ──
 
+/// The point wave of Figs. 2.11/2.13 from the top-face centre of the cube of edge 2, fronts every
+/// 0.1 up to `wave_t_max`, its branched texture at texel `wave_texel`.
+struct CubeWave {
+    surface: Surface,
+    s: FaceCharts,
+    wave: DistanceCircles,
+    tex: BranchedTexture,
+}
+
+impl CubeWave {
+    fn new(p: &FigureParams) -> Result<CubeWave, KindError> {
+        let surface = NamedSurface::Cube.build(p.wave_resolution)?;
+        let s = FaceCharts::new(&surface)?;
+        let source = nearest_vertex(&surface, DVec3::Z);
+        let dt = 0.1;
+        let params = wave_params(dt, p.wave_t_max, 32, 0.5 * p.wave_texel, 0.5, 2.0 * dt);
+        let mut wave = DistanceCircles::new(&s, SurfacePoint::Vertex(source), params)?;
+        let tex = build_wave_texture(&s, &mut wave, TextureAtlas::new(&s, p.wave_texel, 512)?)?;
+        Ok(CubeWave { surface, s, wave, tex })
+    }
+
+    /// The two panels: one animation frame of the interfering sheets and the stack heights.
+    fn panels(&self, p: &FigureParams, camera: &Camera, captions: [&str; 2]) -> [Panel; 2] {
+        let (s, tex) = (&self.s, &self.tex);
+        let heights = tex.stack_heights();
+        let frame = tex.wave_frame(0.0, 0.25);
+        let opts = options(p);
+        let (w, h) = (opts.width, opts.height);
+        let (positions, faces) = (&self.surface.positions, self.surface.mesh.faces());
+        let image = |rgba| Image { width: w, height: h, rgba };
+        let waves = render(positions, faces, camera, &opts, |f, b| wave_frame_colour(s, tex, &heights, &frame, f, b));
+        let stacks = render(positions, faces, camera, &opts, |f, b| stack_height_colour(s, tex, &heights, f, b));
+        [
+            Panel { image: image(waves), caption: captions[0].into() },
+            Panel { image: image(stacks), caption: captions[1].into() },
+        ]
+    }
+}
+
 /// Figure 2.11: the point wave from the top-face centre of the cube branching at its corners,
 /// as interfering texture layers (one animation frame) and as stack heights (Fig. 2.14, right).
 fn cube_wave(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
-    let surface = NamedSurface::Cube.build(p.wave_resolution)?;
-    let s = FaceCharts::new(&surface)?;
-    let source = nearest_vertex(&surface, DVec3::Z);
-    let (dt, t_max) = (0.1, p.wave_t_max);
-    let params = wave_params(dt, t_max, 32, 0.5 * p.wave_texel, 0.5, 2.0 * dt);
-    let mut wave = DistanceCircles::new(&s, SurfacePoint::Vertex(source), params)?;
-    let tex = build_wave_texture(&s, &mut wave, TextureAtlas::new(&s, p.wave_texel, 512)?)?;
-    let first = wave.branches.iter().map(|b| b.time).fold(f64::NAN, f64::min);
+    let cw = CubeWave::new(p)?;
+    let t_max = p.wave_t_max;
+    let first = cw.wave.branches.iter().map(|b| b.time).fold(f64::NAN, f64::min);
     check(
         out,
         0,
         "branch_events",
-        wave.branches.len() as f64,
+        cw.wave.branches.len() as f64,
         4.0,
         "the four top corners (K = π/2 > 0.5) branch the wave",
     );
     check(out, 0, "first_branch_time", first, SQRT_2, "the top corners lie at distance √2 from the top-face centre");
-    let areas = tex.area_by_height();
+    let areas = cw.tex.area_by_height();
     let three = areas.get(3).copied().unwrap_or(0.0);
     check(
         out,
@@ -719,20 +759,43 @@ fn cube_wave(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError
         PI * (t_max - SQRT_2).powi(2),
         "§2.5.3: 4 · (K/2)(T − √2)² = π(T − √2)² behind the corners",
     );
-    let heights = tex.stack_heights();
-    let frame = tex.wave_frame(0.0, 0.25);
-    let camera = Camera::orbit(&surface.positions, 35.0, 30.0, 3.2, 40.0);
-    let opts = options(p);
-    let (w, h) = (opts.width, opts.height);
-    let faces = surface.mesh.faces();
-    let image = |rgba| Image { width: w, height: h, rgba };
-    let waves =
-        render(&surface.positions, faces, &camera, &opts, |f, b| wave_frame_colour(&s, &tex, &heights, &frame, f, b));
-    let stacks =
-        render(&surface.positions, faces, &camera, &opts, |f, b| stack_height_colour(&s, &tex, &heights, f, b));
-    let panels = [
-        Panel { image: image(waves), caption: "interfering layers".into() },
-        Panel { image: image(stacks), caption: "layers: blue 1, orange 2, red 3".into() },
-    ];
+    let camera = Camera::orbit(&cw.surface.positions, 35.0, 30.0, 3.2, 40.0);
+    let panels = cw.panels(p, &camera, ["interfering layers", "layers: blue 1, orange 2, red 3"]);
     Ok(compose(&panels, 2, Some("Figure 2.11: point wave on the cube"), None, BACKGROUND))
+}
+
+// ── Figure 2.13 ──
+
+/// Figure 2.13: the same wave zoomed at the corner (1, 1, 1): behind it the front splits in two
+/// layers and the corner emits a third; the three-layer wedge of this corner alone.
+fn corner_layers(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let cw = CubeWave::new(p)?;
+    let corner = nearest_vertex(&cw.surface, DVec3::ONE);
+    let time = cw.wave.branches.iter().find(|b| b.vertex == corner).map_or(f64::NAN, |b| b.time);
+    check(out, 0, "corner_branch_time", time, SQRT_2, "the corner (1, 1, 1) lies at distance √2 from (0, 0, 1)");
+    // Texels of the faces in the quadrant x, y > 0 (the side faces x = 1, y = 1 near the corner).
+    let atlas = &cw.tex.atlas;
+    let d2 = atlas.delta * atlas.delta;
+    let quadrant = |f: u32| {
+        let c = cw.s.mesh.face(f as usize).map(|v| cw.surface.positions[v]).iter().sum::<DVec3>() / 3.0;
+        c.x > 0.0 && c.y > 0.0
+    };
+    let three: f64 = (atlas.owner.iter().zip(&cw.tex.stacks))
+        .filter(|&(&f, st)| f != u32::MAX && st.len() == 3 && quadrant(f))
+        .map(|_| d2)
+        .sum();
+    let k = cw.s.angle_excess(corner);
+    check(out, 0, "corner_curvature", k, FRAC_PI_2, "cube corner: K = 2π − 3π/2");
+    check(
+        out,
+        1,
+        "corner_three_sheet_area",
+        three,
+        0.5 * FRAC_PI_2 * (p.wave_t_max - SQRT_2).powi(2),
+        "§2.5.3: the wedge of angle K = π/2, radius T − √2 behind one corner: (K/2)(T − √2)²",
+    );
+    let near: Vec<DVec3> = cw.surface.positions.iter().copied().filter(|x| x.distance(DVec3::ONE) < 1.2).collect();
+    let camera = Camera::orbit(&near, 45.0, 25.0, 4.5, 40.0);
+    let panels = cw.panels(p, &camera, ["behind the corner (1, 1, 1)", "blue 1, orange 2, red 3 layers"]);
+    Ok(compose(&panels, 2, Some("Figure 2.13: three layers behind a cube vertex"), None, BACKGROUND))
 }

@@ -39,6 +39,8 @@ choice! {
         Fig2_10 = "2.10",
         /// A point wave on the cube branching at its corners: texture layers and stack heights.
         Fig2_11 = "2.11",
+        /// Three layers behind a cube vertex: the split front and the corner's new sheet.
+        Fig2_13 = "2.13",
         // ── chapters 4–5 (ch4_5.rs) ──
         /// Two complete discrete catenoids: growth depends on the dihedral symmetry.
         Fig4_1 = "4.1",
@@ -239,7 +241,8 @@ impl ExperimentKind for FigureKind {
             | Figure::Fig2_8
             | Figure::Fig2_9
             | Figure::Fig2_10
-            | Figure::Fig2_11 => ch2::draw(p, &mut out)?,
+            | Figure::Fig2_11
+            | Figure::Fig2_13 => ch2::draw(p, &mut out)?,
             // ── chapters 4–5 ──
             Figure::Fig4_1 | Figure::Fig5_9 | Figure::Fig5_10 => ch4_5::draw(p, &mut out)?,
             Figure::Fig6_4 | Figure::Fig6_5 | Figure::Fig6_6 => ch6::draw(p, &mut out)?,

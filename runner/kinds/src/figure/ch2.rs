@@ -675,21 +675,9 @@ fn torus_wave(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindErro
     );
     check(out, 0, "first_self_hit_z", at.z, -1.0, "the halves meet on the bottom circle z = −r");
     check(out, 0, "first_self_hit_y", at.y, 0.0, "in the meridian plane of the source");
-    let heights = tex.stack_heights();
-    let frame = tex.wave_frame(0.0, 0.5);
     let camera = Camera::orbit(&surface.positions, 20.0, -45.0, 3.2, 40.0);
-    let opts = options(p);
-    let (w, h) = (opts.width, opts.height);
-    let faces = surface.mesh.faces();
-    let image = |rgba| Image { width: w, height: h, rgba };
-    let waves =
-        render(&surface.positions, faces, &camera, &opts, |f, b| wave_frame_colour(&s, &tex, &heights, &frame, f, b));
-    let stacks =
-        render(&surface.positions, faces, &camera, &opts, |f, b| stack_height_colour(&s, &tex, &heights, f, b));
-    let panels = [
-        Panel { image: image(waves), caption: "interfering layers".into() },
-        Panel { image: image(stacks), caption: "from below: blue 1, orange 2 layers".into() },
-    ];
+    let captions = ["interfering layers", "from below: blue 1, orange 2 layers"];
+    let panels = wave_panels(p, &surface, &s, &tex, 0.5, &camera, captions);
     Ok(compose(&panels, 2, Some("Figure 2.10: point wave on the torus"), None, BACKGROUND))
 }
 
@@ -715,23 +703,31 @@ impl CubeWave {
         let tex = build_wave_texture(&s, &mut wave, TextureAtlas::new(&s, p.wave_texel, 512)?)?;
         Ok(CubeWave { surface, s, wave, tex })
     }
+}
 
-    /// The two panels: one animation frame of the interfering sheets and the stack heights.
-    fn panels(&self, p: &FigureParams, camera: &Camera, captions: [&str; 2]) -> [Panel; 2] {
-        let (s, tex) = (&self.s, &self.tex);
-        let heights = tex.stack_heights();
-        let frame = tex.wave_frame(0.0, 0.25);
-        let opts = options(p);
-        let (w, h) = (opts.width, opts.height);
-        let (positions, faces) = (&self.surface.positions, self.surface.mesh.faces());
-        let image = |rgba| Image { width: w, height: h, rgba };
-        let waves = render(positions, faces, camera, &opts, |f, b| wave_frame_colour(s, tex, &heights, &frame, f, b));
-        let stacks = render(positions, faces, camera, &opts, |f, b| stack_height_colour(s, tex, &heights, f, b));
-        [
-            Panel { image: image(waves), caption: captions[0].into() },
-            Panel { image: image(stacks), caption: captions[1].into() },
-        ]
-    }
+/// The two panels of a wave figure seen by `camera`: one animation frame of the interfering
+/// sheets (wavelength λ) and the stack heights.
+fn wave_panels(
+    p: &FigureParams,
+    surface: &Surface,
+    s: &FaceCharts,
+    tex: &BranchedTexture,
+    wavelength: f64,
+    camera: &Camera,
+    captions: [&str; 2],
+) -> [Panel; 2] {
+    let heights = tex.stack_heights();
+    let frame = tex.wave_frame(0.0, wavelength);
+    let opts = options(p);
+    let (w, h) = (opts.width, opts.height);
+    let (positions, faces) = (&surface.positions, surface.mesh.faces());
+    let image = |rgba| Image { width: w, height: h, rgba };
+    let waves = render(positions, faces, camera, &opts, |f, b| wave_frame_colour(s, tex, &heights, &frame, f, b));
+    let stacks = render(positions, faces, camera, &opts, |f, b| stack_height_colour(s, tex, &heights, f, b));
+    [
+        Panel { image: image(waves), caption: captions[0].into() },
+        Panel { image: image(stacks), caption: captions[1].into() },
+    ]
 }
 
 /// Figure 2.11: the point wave from the top-face centre of the cube branching at its corners,
@@ -760,7 +756,8 @@ fn cube_wave(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError
         "§2.5.3: 4 · (K/2)(T − √2)² = π(T − √2)² behind the corners",
     );
     let camera = Camera::orbit(&cw.surface.positions, 35.0, 30.0, 3.2, 40.0);
-    let panels = cw.panels(p, &camera, ["interfering layers", "layers: blue 1, orange 2, red 3"]);
+    let captions = ["interfering layers", "layers: blue 1, orange 2, red 3"];
+    let panels = wave_panels(p, &cw.surface, &cw.s, &cw.tex, 0.25, &camera, captions);
     Ok(compose(&panels, 2, Some("Figure 2.11: point wave on the cube"), None, BACKGROUND))
 }
 
@@ -796,6 +793,7 @@ fn corner_layers(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindE
     );
     let near: Vec<DVec3> = cw.surface.positions.iter().copied().filter(|x| x.distance(DVec3::ONE) < 1.2).collect();
     let camera = Camera::orbit(&near, 45.0, 25.0, 4.5, 40.0);
-    let panels = cw.panels(p, &camera, ["behind the corner (1, 1, 1)", "blue 1, orange 2, red 3 layers"]);
+    let captions = ["behind the corner (1, 1, 1)", "blue 1, orange 2, red 3 layers"];
+    let panels = wave_panels(p, &cw.surface, &cw.s, &cw.tex, 0.25, &camera, captions);
     Ok(compose(&panels, 2, Some("Figure 2.13: three layers behind a cube vertex"), None, BACKGROUND))
 }

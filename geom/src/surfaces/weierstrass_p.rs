@@ -111,7 +111,7 @@ mod tests {
     use super::*;
 
     /// Γ(¼) = 3.6256099082219083119… (to f64 precision).
-    const GAMMA_QUARTER: f64 = 3.625_609_908_221_908_3;
+    const GAMMA_QUARTER: f64 = 3.625_609_908_221_908;
 
     /// g₂ from the theta constants equals Γ(¼)⁸/(16π²) = 189.0727… (1e-13 relative: both are
     /// closed forms, rounding only), and e₁ = ℘(½) = Γ(¼)⁴/(8π) = 6.8751858…, ℘(i/2) = −e₁,

@@ -457,6 +457,16 @@ fn oversized_spectrum_points_are_rejected_naming_the_estimate() {
     assert_rejected_then_accepted("hodge", "resolution = 4096", &need, &raise);
 }
 
+/// O,C-TO's `triangles` has no upper range, so only its estimate
+/// (mesh + one sparse factor of the harmonic-map step) stops 10⁸ triangles: ≥ 200 B per face alone
+/// is 18.6 GiB, above half of this 24 GiB machine.
+#[test]
+fn oversized_conjugation_points_are_rejected_naming_the_estimate() {
+    let raise = ["--max-memory", "1e18", "--max-work", "1e30"];
+    let need = ["key `params.triangles`", "triangles = 100000000", "estimated peak memory"];
+    assert_rejected_then_accepted("octo_period", "triangles = 100000000", &need, &raise);
+}
+
 #[test]
 fn oversized_wave_points_are_rejected_naming_the_estimate() {
     let raise = ["--max-memory", "1e18", "--max-work", "1e30"];

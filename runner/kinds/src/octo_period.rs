@@ -149,6 +149,13 @@ impl ExperimentKind for OctoPeriod {
         require(p.tolerance > 0.0 && p.tolerance < 0.1, "tolerance", "must lie in (0, 0.1)")
     }
 
+    /// `steps` harmonic-map steps on the patch of `triangles` triangles per period evaluation; a
+    /// root solve takes ~10 evaluations (Brent to the tolerance, 7–8 measured).
+    fn estimate(p: &OctoPeriodParams) -> polycmc_engine::kind::Estimate {
+        let (bytes, work) = crate::estimates::harmonic_steps(p.triangles as f64, p.steps as f64);
+        polycmc_engine::kind::Estimate::new(bytes, 10.0 * work, &["triangles", "steps"])
+    }
+
     fn run(p: &OctoPeriodParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
         let branch = Branch::from(p.branch);
         let setup = OctoSetup::new(p.l1, branch, p.triangles, p.steps)?;

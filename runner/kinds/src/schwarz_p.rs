@@ -92,6 +92,14 @@ impl ExperimentKind for SchwarzPKind {
         Ok(())
     }
 
+    /// The finest level has (resolution · 2^(levels−1))² squares, two triangles each, and takes
+    /// `steps` harmonic-map steps; the coarser levels add at most a third of its work.
+    fn estimate(p: &SchwarzPParams) -> polycmc_engine::kind::Estimate {
+        let side = p.resolution as f64 * 2f64.powi(p.levels.saturating_sub(1) as i32);
+        let (bytes, work) = crate::estimates::harmonic_steps(2.0 * side * side, p.steps as f64);
+        polycmc_engine::kind::Estimate::new(bytes, 4.0 / 3.0 * work, &["resolution", "levels", "steps"])
+    }
+
     fn run(p: &SchwarzPParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
         let sides = match p.sides {
             Sides::Sliding => SideVertices::Sliding,

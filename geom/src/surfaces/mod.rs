@@ -1,6 +1,7 @@
 //! Explicit surfaces: each generator takes typed parameters, validates them and returns a
 //! [`Surface`](crate::mesh::Surface) (connectivity + positions in ℝ³).
 
+mod alternating_cylinder;
 mod costa;
 mod discrete_catenoid;
 mod grid;
@@ -13,6 +14,7 @@ mod voxel;
 mod weierstrass;
 mod weierstrass_p;
 
+pub use alternating_cylinder::AlternatingCylinder;
 pub use discrete_catenoid::{
     discrete_catenoid, discrete_catenoid_from_rings, unit_catenoid_spacing, DiscreteCatenoidParams,
 };

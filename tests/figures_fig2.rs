@@ -1,4 +1,4 @@
-//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13), run alone:
+//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.17), run alone:
 //! every image decodes, has its panels and its curves (pixels of the straightest-geodesic crimson
 //! and the comparison blue; 2.11 its three stack-height colours), 2.1 its colour bar, the same bytes on a second run; and every number
 //! the figures draw equals its independent reference, recomputed here (cone angles, √2, sin(3π/8),
@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 mod common;
 use common::{polycmc, OutputText, Sandbox};
 
-const FIGURES: [&str; 8] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.10", "2.11", "2.13"];
+const FIGURES: [&str; 9] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.10", "2.11", "2.13", "2.17"];
 
 /// Runs the CI figure file restricted to the chapter 2 figures (their expectations are checked by
 /// `polycmc check` on the whole file; here the numbers are asserted directly).
@@ -145,6 +145,14 @@ fn chapter_2_figures_show_their_data() {
     near("2.13", "corner_branch_time", &[SQRT_2], 1e-9);
     near("2.13", "corner_curvature", &[FRAC_PI_2], 1e-12);
     near("2.13", "corner_three_sheet_area", &[sector / 4.0], 0.06 * sector / 4.0);
+    // Fig. 2.17: front lengths against the flat circle 2πt up to the chord error (s/t)²/24 of
+    // chords ≤ s = 0.04 (pretzel t = 0.45: 9.3e-4, measured 2.8e-4; torus t = 0.25: 1.7e-3,
+    // measured 1.05e-3 — the source on the top circle is flat to rounding); Gauss–Bonnet 2πχ.
+    near("2.17", "pretzel_front_length_t0.45", &[TAU * 0.45], 1e-3);
+    near("2.17", "torus_front_length_t0.25", &[TAU * 0.25], 2e-3);
+    near("2.17", "pretzel_total_curvature", &[-2.0 * TAU], 1e-11);
+    near("2.17", "torus_total_curvature", &[0.0], 1e-11);
+    near("2.17", "torus_first_self_hit_time", &[24.0 * (PI / 24.0).sin()], 0.03);
     let ratio = value("2.9", "rk4_over_euler_error")[0];
     assert!(ratio > 0.0 && ratio < 1.0, "RK4 at 4h beats Euler at h: {ratio}");
     // Every row's stored error is |value − reference|, all finite.

@@ -1,4 +1,4 @@
-//! Figures 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11 and 2.13: straightest geodesics (thesis §2.2–2.4) drawn on the
+//! Figures 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13 and 2.17: straightest geodesics (thesis §2.2–2.4) drawn on the
 //! surface, with a row of the `data` table for every number a picture shows:
 //!
 //! - 2.1: combinatorial distance circles (Dijkstra in the edge graph) beside the geodesic flow
@@ -48,6 +48,17 @@
 //!   π/2, and the three-layer area of the texels of the faces in the quadrant x, y > 0 against
 //!   the wedge (K/2)(T − √2)² = (π/4)(T − √2)² behind this corner alone. The swallow's tail of
 //!   the front's shape (the thesis' line drawing) is not drawn, only its layers.
+//! - 2.17: the evolution of distance circles σ(t_j) (§2.5.2, eq. 2.19: every particle moves
+//!   along its straightest geodesic by Δt, the front refined and coarsened) on the voxel pretzel
+//!   (genus 2, source the centre of the top face between the holes) and on the torus R = 3, r = 1
+//!   (source a vertex of the top circle, as in 2.10), every fourth front drawn. Checked: the
+//!   pretzel front's length at t = 0.45 against the flat circle 2πt (the disk stays inside the
+//!   flat top face, the holes' rims are at distance 1/2), the torus front's length at t = 0.25
+//!   (no vertex but the source within the disk) against the cone circle θ_p·t, θ_p the source's
+//!   total angle (both up to the chord error: chords of length ≤ s on a circle of radius t are
+//!   shorter than the arcs by a relative (s/t)²/24 at most); Gauss–Bonnet Σ K = 2πχ (−4π on the pretzel, 0 on the torus, exact for any polyhedral
+//!   surface); and the torus front's first self-hit at the half polygonal meridian n·sin(π/n)·r
+//!   (→ πr, as in 2.10).
 
 use std::f64::consts::{FRAC_PI_2, PI, SQRT_2, TAU};
 
@@ -78,7 +89,7 @@ const SHORTEST: [f32; 3] = [0.1, 0.3, 0.85];
 const FLOW: [f32; 3] = [0.35, 0.35, 0.35];
 const GRID: Wireframe = Wireframe { colour: [0.55, 0.57, 0.62], width: 0.5 };
 
-/// Draws figure 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11 or 2.13.
+/// Draws figure 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13 or 2.17.
 pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
     match p.figure {
         Figure::Fig2_1 => distance_circles(p, out),
@@ -88,6 +99,7 @@ pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, Kin
         Figure::Fig2_9 => euler_and_runge_kutta(p, out),
         Figure::Fig2_10 => torus_wave(p, out),
         Figure::Fig2_13 => corner_layers(p, out),
+        Figure::Fig2_17 => circle_evolution(p, out),
         _ => cube_wave(p, out),
     }
 }
@@ -796,4 +808,89 @@ fn corner_layers(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindE
     let captions = ["behind the corner (1, 1, 1)", "blue 1, orange 2, red 3 layers"];
     let panels = wave_panels(p, &cw.surface, &cw.s, &cw.tex, 0.25, &camera, captions);
     Ok(compose(&panels, 2, Some("Figure 2.13: three layers behind a cube vertex"), None, BACKGROUND))
+}
+
+// ── Figure 2.17 ──
+
+/// A wave's fronts every `every` steps as polylines (split at torn links), with the front length
+/// (Σ of unbroken chords, `FrontStats::length`) at the step whose time is nearest `t_check`.
+fn front_curves(
+    s: &FaceCharts,
+    wave: &mut DistanceCircles,
+    every: usize,
+    t_check: f64,
+    colour: [f32; 3],
+) -> Result<(Vec<Polyline>, f64), KindError> {
+    let mut curves = Vec::new();
+    for j in 1..=wave.params.steps {
+        wave.step(s, |_| {})?;
+        if j % every != 0 {
+            continue;
+        }
+        let n = wave.front.len();
+        let Some(cut) = wave.front.iter().position(|q| q.link_broken) else {
+            let points = wave.front.iter().map(|q| q.x).collect();
+            curves.push(Polyline { width: 1.0, closed: true, ..Polyline::new(points, colour) });
+            continue;
+        };
+        let mut piece = Vec::new();
+        for k in 1..=n {
+            let q = wave.front[(cut + k) % n];
+            piece.push(q.x);
+            if q.link_broken {
+                curves.push(Polyline { width: 1.0, ..Polyline::new(std::mem::take(&mut piece), colour) });
+            }
+        }
+    }
+    let at = |st: &&geom::waves::FrontStats| (st.t - t_check).abs();
+    let length = wave.stats.iter().min_by(|a, b| at(a).total_cmp(&at(b))).map_or(f64::NAN, |st| st.length);
+    Ok((curves, length))
+}
+
+/// Figure 2.17: distance circles under the geodesic flow on the voxel pretzel and the torus.
+fn circle_evolution(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let dt = 0.05;
+    let pretzel = NamedSurface::Pretzel.build(2 * p.pretzel)?;
+    let sp = FaceCharts::new(&pretzel)?;
+    let source = nearest_vertex(&pretzel, DVec3::new(0.0, 0.0, 0.5));
+    let params = wave_params(dt, 2.4, 32, 0.04, 0.5, 2.0 * dt);
+    let mut wave = DistanceCircles::new(&sp, SurfacePoint::Vertex(source), params)?;
+    let (pc, lp) = front_curves(&sp, &mut wave, 4, 0.45, STRAIGHTEST)?;
+    check(
+        out,
+        0,
+        "pretzel_front_length_t0.45",
+        lp,
+        TAU * 0.45,
+        "flat disk of radius 0.45 < 1/2 (the holes' rims): 2πt",
+    );
+    let kp: f64 = (0..pretzel.positions.len()).map(|v| sp.angle_excess(v)).sum();
+    check(out, 0, "pretzel_total_curvature", kp, -2.0 * TAU, "Gauss–Bonnet: 2πχ, χ = −2 (genus 2)");
+
+    let n = p.torus_resolution;
+    let torus = NamedSurface::Torus.build(n)?;
+    let st = FaceCharts::new(&torus)?;
+    let source = nearest_vertex(&torus, DVec3::new(3.0, 0.0, 1.0));
+    let params = wave_params(dt, 4.0, 32, 0.04, 1.0, 2.0 * dt);
+    let mut wave = DistanceCircles::new(&st, SurfacePoint::Vertex(source), params)?;
+    let (tc, lt) = front_curves(&st, &mut wave, 4, 0.25, SHORTEST)?;
+    let theta = st.total_angle(source);
+    check(out, 1, "torus_front_length_t0.25", lt, theta * 0.25, "cone circle θ_p·t (no other vertex within t)");
+    let kt: f64 = (0..torus.positions.len()).map(|v| st.angle_excess(v)).sum();
+    check(out, 1, "torus_total_curvature", kt, 0.0, "Gauss–Bonnet: 2πχ, χ = 0");
+    check(
+        out,
+        1,
+        "torus_first_self_hit_time",
+        wave.first_self_hit.unwrap_or(f64::NAN),
+        n as f64 * (PI / n as f64).sin(),
+        "the two halves of the polygonal meridian, n·sin(π/n)·r (→ πr)",
+    );
+
+    let (mp, mt) = (render_mesh(&pretzel), render_mesh(&torus));
+    let panels = [
+        panel(p, &Scene::new(&mp).curves(&pc), &mp.positions, (-60.0, 50.0), "pretzel, Δt = 0.2".into()),
+        panel(p, &Scene::new(&mt).curves(&tc), &mt.positions, (-60.0, 45.0), "torus, Δt = 0.2".into()),
+    ];
+    Ok(compose(&panels, 2, Some("Figure 2.17: distance circles"), None, BACKGROUND))
 }

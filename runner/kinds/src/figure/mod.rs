@@ -41,6 +41,8 @@ choice! {
         Fig2_11 = "2.11",
         /// Three layers behind a cube vertex: the split front and the corner's new sheet.
         Fig2_13 = "2.13",
+        /// Distance circles under the geodesic flow on the polyhedral pretzel and the torus.
+        Fig2_17 = "2.17",
         // ── chapters 4–5 (ch4_5.rs) ──
         /// Two complete discrete catenoids: growth depends on the dihedral symmetry.
         Fig4_1 = "4.1",
@@ -246,7 +248,8 @@ impl ExperimentKind for FigureKind {
             | Figure::Fig2_9
             | Figure::Fig2_10
             | Figure::Fig2_11
-            | Figure::Fig2_13 => ch2::draw(p, &mut out)?,
+            | Figure::Fig2_13
+            | Figure::Fig2_17 => ch2::draw(p, &mut out)?,
             // ── chapters 4–5 ──
             Figure::Fig4_1 | Figure::Fig5_8 | Figure::Fig5_9 | Figure::Fig5_10 | Figure::Fig5_11 => {
                 ch4_5::draw(p, &mut out)?

@@ -1,4 +1,4 @@
-//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.17), run alone:
+//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.17, 2.15), run alone:
 //! every image decodes, has its panels and its curves (pixels of the straightest-geodesic crimson
 //! and the comparison blue; 2.11 its three stack-height colours), 2.1 its colour bar, the same bytes on a second run; and every number
 //! the figures draw equals its independent reference, recomputed here (cone angles, √2, sin(3π/8),
@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 mod common;
 use common::{polycmc, OutputText, Sandbox};
 
-const FIGURES: [&str; 9] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.10", "2.11", "2.13", "2.17"];
+const FIGURES: [&str; 10] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.10", "2.11", "2.13", "2.17", "2.15"];
 
 /// Runs the CI figure file restricted to the chapter 2 figures (their expectations are checked by
 /// `polycmc check` on the whole file; here the numbers are asserted directly).
@@ -153,6 +153,9 @@ fn chapter_2_figures_show_their_data() {
     near("2.17", "pretzel_total_curvature", &[-2.0 * TAU], 1e-11);
     near("2.17", "torus_total_curvature", &[0.0], 1e-11);
     near("2.17", "torus_first_self_hit_time", &[24.0 * (PI / 24.0).sin()], 0.03);
+    // Fig. 2.15 on the flat grid: straight geodesics (Lemma 37.1), exact to rounding.
+    near("2.15", "particle_radius_error", &[0.0], exact);
+    near("2.15", "direction_radial_error", &[0.0], exact);
     let ratio = value("2.9", "rk4_over_euler_error")[0];
     assert!(ratio > 0.0 && ratio < 1.0, "RK4 at 4h beats Euler at h: {ratio}");
     // Every row's stored error is |value − reference|, all finite.

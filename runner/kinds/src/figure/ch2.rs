@@ -1,4 +1,4 @@
-//! Figures 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13 and 2.17: straightest geodesics (thesis §2.2–2.4) drawn on the
+//! Figures 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.15 and 2.17: straightest geodesics (thesis §2.2–2.4) drawn on the
 //! surface, with a row of the `data` table for every number a picture shows:
 //!
 //! - 2.1: combinatorial distance circles (Dijkstra in the edge graph) beside the geodesic flow
@@ -48,6 +48,11 @@
 //!   π/2, and the three-layer area of the texels of the faces in the quadrant x, y > 0 against
 //!   the wedge (K/2)(T − √2)² = (π/4)(T − √2)² behind this corner alone. The swallow's tail of
 //!   the front's shape (the thesis' line drawing) is not drawn, only its layers.
+//! - 2.15: distance circles σ(t_j), t_j = 0.1 j ≤ 0.8, from the centre of the flat grid of 2.1
+//!   with the direction of movement v_{i,j} of every particle drawn as an arrow (right), and one
+//!   step t → t + Δt of eq. 2.19 (left): the segments of length Δt from each particle of σ(t)
+//!   along v to σ(t + Δt). Checked (exact on a flat surface, Lemma 37.1: straightest geodesics
+//!   are straight lines): every particle at distance t_j from the source, every direction radial.
 //! - 2.17: the evolution of distance circles σ(t_j) (§2.5.2, eq. 2.19: every particle moves
 //!   along its straightest geodesic by Δt, the front refined and coarsened) on the voxel pretzel
 //!   (genus 2, source the centre of the top face between the holes) and on the torus R = 3, r = 1
@@ -89,7 +94,7 @@ const SHORTEST: [f32; 3] = [0.1, 0.3, 0.85];
 const FLOW: [f32; 3] = [0.35, 0.35, 0.35];
 const GRID: Wireframe = Wireframe { colour: [0.55, 0.57, 0.62], width: 0.5 };
 
-/// Draws figure 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13 or 2.17.
+/// Draws figure 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.15 or 2.17.
 pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
     match p.figure {
         Figure::Fig2_1 => distance_circles(p, out),
@@ -99,6 +104,7 @@ pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, Kin
         Figure::Fig2_9 => euler_and_runge_kutta(p, out),
         Figure::Fig2_10 => torus_wave(p, out),
         Figure::Fig2_13 => corner_layers(p, out),
+        Figure::Fig2_15 => circles_with_directions(p, out),
         Figure::Fig2_17 => circle_evolution(p, out),
         _ => cube_wave(p, out),
     }
@@ -893,4 +899,51 @@ fn circle_evolution(p: &FigureParams, out: &mut PointOutput) -> Result<Image, Ki
         panel(p, &Scene::new(&mt).curves(&tc), &mt.positions, (-60.0, 45.0), "torus, Δt = 0.2".into()),
     ];
     Ok(compose(&panels, 2, Some("Figure 2.17: distance circles"), None, BACKGROUND))
+}
+
+// ── Figure 2.15 ──
+
+/// Figure 2.15: distance circles with their directions of movement on the flat grid, and one
+/// step of eq. 2.19.
+fn circles_with_directions(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let n = p.grid;
+    let surface = rectangle_grid(2.0, 2.0, n, n, DiagonalPattern::LowerLeftUpperRight)?;
+    let s = FaceCharts::new(&surface)?;
+    let c = (n / 2) * (n + 1) + n / 2;
+    let centre = surface.positions[c];
+    let dt = 0.1;
+    let mut wave = DistanceCircles::new(&s, SurfacePoint::Vertex(c), wave_params(dt, 0.8, 16, 0.15, 0.5, 2.0 * dt))?;
+    let (mut fronts, mut step, mut arrows) = (Vec::new(), Vec::new(), [Vec::new(), Vec::new(), Vec::new()]);
+    let (mut radius_error, mut radial_error) = (0.0f64, 0.0f64);
+    for j in 1..=wave.params.steps {
+        wave.step(&s, |_| {})?;
+        for q in &wave.front {
+            let dir = chart_to_ambient(&s, q.face, q.d);
+            radius_error = radius_error.max((q.x.distance(centre) - wave.t).abs());
+            radial_error = radial_error.max(dir.distance((q.x - centre).normalize()));
+            arrows[0].push(q.x);
+            arrows[1].push(0.06 * dir);
+            arrows[2].push(DVec3::Z);
+            if j == 4 {
+                step.push(Polyline { width: 1.0, ..Polyline::new(vec![q.x, q.x + dt * dir], FLOW) });
+            }
+        }
+        let points = wave.front.iter().map(|q| q.x).collect();
+        let colour = if j == 4 || j == 5 { STRAIGHTEST } else { SHORTEST };
+        fronts.push(Polyline { width: 1.0, closed: true, ..Polyline::new(points, colour) });
+    }
+    check(out, 0, "particle_radius_error", radius_error, 0.0, "flat grid: σ(t_j) lies on the circle of radius t_j");
+    check(out, 0, "direction_radial_error", radial_error, 0.0, "flat grid: v_{i,j} is the radial unit vector");
+    let mesh = render_mesh(&surface);
+    let [base, vector, normal] = arrows;
+    let arr = Arrows::new(base, vector, normal, 2.0);
+    let mut left: Vec<Polyline> = fronts[3..5].to_vec();
+    left.extend(step);
+    let top = (-90.0, 90.0);
+    let near: Vec<DVec3> = mesh.positions.iter().copied().filter(|x| x.distance(centre) < 0.6).collect();
+    let panels = [
+        panel(p, &Scene::new(&mesh).wireframe(GRID).curves(&left), &near, top, "σ(t) → σ(t + Δt)".into()),
+        panel(p, &Scene::new(&mesh).wireframe(GRID).curves(&fronts).arrows(&arr), &near, top, "σ(t_j) and v".into()),
+    ];
+    Ok(compose(&panels, 2, Some("Figure 2.15: distance circles"), None, BACKGROUND))
 }

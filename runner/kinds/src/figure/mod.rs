@@ -41,6 +41,8 @@ choice! {
         Fig2_11 = "2.11",
         /// Three layers behind a cube vertex: the split front and the corner's new sheet.
         Fig2_13 = "2.13",
+        /// A set of distance circles with the direction of movement; one step t → t + Δt.
+        Fig2_15 = "2.15",
         /// Distance circles under the geodesic flow on the polyhedral pretzel and the torus.
         Fig2_17 = "2.17",
         // ── chapters 4–5 (ch4_5.rs) ──
@@ -249,6 +251,7 @@ impl ExperimentKind for FigureKind {
             | Figure::Fig2_10
             | Figure::Fig2_11
             | Figure::Fig2_13
+            | Figure::Fig2_15
             | Figure::Fig2_17 => ch2::draw(p, &mut out)?,
             // ── chapters 4–5 ──
             Figure::Fig4_1 | Figure::Fig5_8 | Figure::Fig5_9 | Figure::Fig5_10 | Figure::Fig5_11 => {

@@ -72,6 +72,16 @@ pub fn eigen(dim: f64, dense: bool) -> (f64, f64) {
     }
 }
 
+/// (Memory, work) of `steps` harmonic-map (Pinkall–Polthier, Alg. 98) steps on a mesh of
+/// `triangles` triangles, ~triangles/2 vertices: each step one sparse Dirichlet solve of the
+/// cotan Laplacian, so the mesh plus one sparse factor at a time, and `steps` factorizations.
+/// (Not calibrated against timings; the factor model is [`sparse_eigen`]'s, an upper bound for
+/// the scalar Laplacian.)
+pub fn harmonic_steps(triangles: f64, steps: f64) -> (f64, f64) {
+    let vertices = 0.5 * triangles + 2.0;
+    (mesh(triangles).max(sparse_eigen(vertices)), steps * sparse_eigen_work(vertices))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -96,14 +106,4 @@ mod tests {
             assert!((1.0..2.0).contains(&ratio), "{what}: model {:.0} MiB, measured {measured} MiB", model / MIB);
         }
     }
-}
-
-/// (Memory, work) of `steps` harmonic-map (Pinkall–Polthier, Alg. 98) steps on a mesh of
-/// `triangles` triangles, ~triangles/2 vertices: each step one sparse Dirichlet solve of the
-/// cotan Laplacian, so the mesh plus one sparse factor at a time, and `steps` factorizations.
-/// (Not calibrated against timings; the factor model is [`sparse_eigen`]'s, an upper bound for
-/// the scalar Laplacian.)
-pub fn harmonic_steps(triangles: f64, steps: f64) -> (f64, f64) {
-    let vertices = 0.5 * triangles + 2.0;
-    (mesh(triangles).max(sparse_eigen(vertices)), steps * sparse_eigen_work(vertices))
 }

@@ -1,4 +1,4 @@
-//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.17, 2.15), run alone:
+//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.17, 2.15, 2.14), run alone:
 //! every image decodes, has its panels and its curves (pixels of the straightest-geodesic crimson
 //! and the comparison blue; 2.11 its three stack-height colours), 2.1 its colour bar, the same bytes on a second run; and every number
 //! the figures draw equals its independent reference, recomputed here (cone angles, √2, sin(3π/8),
@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 mod common;
 use common::{polycmc, OutputText, Sandbox};
 
-const FIGURES: [&str; 10] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.10", "2.11", "2.13", "2.17", "2.15"];
+const FIGURES: [&str; 11] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.10", "2.11", "2.13", "2.17", "2.15", "2.14"];
 
 /// Runs the CI figure file restricted to the chapter 2 figures (their expectations are checked by
 /// `polycmc check` on the whole file; here the numbers are asserted directly).
@@ -78,6 +78,23 @@ fn chapter_2_figures_show_their_data() {
             // scales a face's colour).
             let layers = [[0.35, 0.60, 0.85], [0.95, 0.65, 0.20], [0.85, 0.25, 0.25]].map(|c| count_hue(&img, c));
             assert!(layers.iter().all(|&n| n > 40), "fig {fig}: layer pixels {layers:?}");
+        } else if *fig == "2.14" {
+            // Left the fronts (blue source sheet, crimson corner sheets); right the stack heights
+            // 1, 2, 3 in viridis at 1/3, 2/3, 1 of the colour bar's range 0 … 3 (hues, left of the
+            // 128-pixel bar), and the bar itself.
+            let (crimson, blue) = (count(&img, [0.8, 0.1, 0.2]), count(&img, [0.1, 0.3, 0.85]));
+            assert!(crimson > 40 && blue > 40, "fig 2.14: front pixels crimson {crimson}, blue {blue}");
+            let panels = image::imageops::crop_imm(&img, 0, 0, img.width() - 128, img.height()).to_image();
+            let layers = [[0.2227, 0.3364, 0.5453], [0.1303, 0.5977, 0.5400], [0.993, 0.906, 0.144]]
+                .map(|c| count_hue(&panels, c));
+            assert!(layers.iter().all(|&n| n > 40), "fig 2.14: height pixels {layers:?}");
+            let w = img.width();
+            let strip = (w - 128..w).flat_map(|x| (0..img.height()).map(move |y| (x, y)));
+            let dark = strip.filter(|&(x, y)| {
+                let p = img.get_pixel(x, y).0;
+                p[0] < 90 && p[1] < 30 && p[2] > 60
+            });
+            assert!(dark.count() > 20, "fig 2.14 has its colour bar");
         } else if *fig == "2.10" {
             // One and two layers (the band along the bottom circle behind the self-hit).
             let layers = [[0.35, 0.60, 0.85], [0.95, 0.65, 0.20]].map(|c| count_hue(&img, c));
@@ -156,6 +173,20 @@ fn chapter_2_figures_show_their_data() {
     // Fig. 2.15 on the flat grid: straight geodesics (Lemma 37.1), exact to rounding.
     near("2.15", "particle_radius_error", &[0.0], exact);
     near("2.15", "direction_radial_error", &[0.0], exact);
+    // Fig. 2.14 on the cube of edge 2 (T = 2.8, texel δ = 0.05): front particles at their
+    // unfolded distances (rounding); heights 1 off the wedges and 2 + 1 = 3 behind a corner of
+    // cone angle 3π/2; the exact height at every texel off the region borders; the source's
+    // sheets cover πT² up to the texels cut by the last front, π(√2Tδ + δ²/2).
+    near("2.14", "source_front_distance_error", &[0.0], exact);
+    near("2.14", "corner_front_distance_error", &[0.0], exact);
+    near("2.14", "stack_height_off_shadow", &[1.0], 0.0);
+    near("2.14", "stack_height_behind_corner", &[3.0], 0.0);
+    near("2.14", "height_mismatches", &[0.0], 0.0);
+    near("2.14", "three_sheet_fraction_of_sector", &[1.0], 0.03);
+    let (t, delta) = (2.8f64, 0.05f64);
+    near("2.14", "source_sheet_area", &[PI * t * t], PI * (SQRT_2 * t * delta + delta * delta / 2.0));
+    assert_eq!(value("2.14", "heights_identity").len(), 1);
+    assert!(d[&("2.14".to_string(), "heights_identity".to_string())][0].1 == 0.0, "Σ heights identity");
     let ratio = value("2.9", "rk4_over_euler_error")[0];
     assert!(ratio > 0.0 && ratio < 1.0, "RK4 at 4h beats Euler at h: {ratio}");
     // Every row's stored error is |value − reference|, all finite.

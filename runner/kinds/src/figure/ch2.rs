@@ -104,6 +104,7 @@ pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, Kin
         Figure::Fig2_9 => euler_and_runge_kutta(p, out),
         Figure::Fig2_10 => torus_wave(p, out),
         Figure::Fig2_13 => corner_layers(p, out),
+        Figure::Fig2_14 => corner_stacks(p, out),
         Figure::Fig2_15 => circles_with_directions(p, out),
         Figure::Fig2_17 => circle_evolution(p, out),
         _ => cube_wave(p, out),
@@ -711,13 +712,19 @@ struct CubeWave {
 }
 
 impl CubeWave {
-    fn new(p: &FigureParams) -> Result<CubeWave, KindError> {
+    /// The cube, its charts and the wave at t = 0.
+    fn start(p: &FigureParams) -> Result<(Surface, FaceCharts, DistanceCircles), KindError> {
         let surface = NamedSurface::Cube.build(p.wave_resolution)?;
         let s = FaceCharts::new(&surface)?;
         let source = nearest_vertex(&surface, DVec3::Z);
         let dt = 0.1;
         let params = wave_params(dt, p.wave_t_max, 32, 0.5 * p.wave_texel, 0.5, 2.0 * dt);
-        let mut wave = DistanceCircles::new(&s, SurfacePoint::Vertex(source), params)?;
+        let wave = DistanceCircles::new(&s, SurfacePoint::Vertex(source), params)?;
+        Ok((surface, s, wave))
+    }
+
+    fn new(p: &FigureParams) -> Result<CubeWave, KindError> {
+        let (surface, s, mut wave) = CubeWave::start(p)?;
         let tex = build_wave_texture(&s, &mut wave, TextureAtlas::new(&s, p.wave_texel, 512)?)?;
         Ok(CubeWave { surface, s, wave, tex })
     }
@@ -946,4 +953,275 @@ fn circles_with_directions(p: &FigureParams, out: &mut PointOutput) -> Result<Im
         panel(p, &Scene::new(&mesh).wireframe(GRID).curves(&fronts).arrows(&arr), &near, top, "σ(t_j) and v".into()),
     ];
     Ok(compose(&panels, 2, Some("Figure 2.15: distance circles"), None, BACKGROUND))
+}
+
+// ── Figures 2.14, 2.16 and the zoom of 2.11: the exact sheets of the cube wave ──
+
+/// A sheet of the cube wave of Figs. 2.11–2.16 (source p = (0, 0, 1), the top-face centre of the
+/// cube of edge 2) over a point of the top or a side face.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Sheet {
+    /// The source's sheet over the top face and straight across a top edge onto a side face.
+    Direct,
+    /// The source's sheet around the top corner on side σ = ±1 of a side face: it crossed the
+    /// neighbouring side face first.
+    Around(i8),
+    /// The sheet the top corner on side σ emits when the wave reaches it at t = √2 (Fig. 2.13).
+    Corner(i8),
+}
+
+/// Every sheet over the cube point q (top or side face; `None` on the bottom face) with its exact
+/// distance from p, by unfolding (the faces are flat, straightest geodesics are straight lines in
+/// the unfolded faces, Lemma 37.1). On the side face with outward normal n, write s = ⟨q, Z × n⟩,
+/// z = q_z ∈ [−1, 1]:
+/// - Direct: unfolded across the top edge q ↦ (2 − z, s) from p, d = |(2 − z, s)|;
+/// - Around(σ): unfolded across the top edge of the neighbour face σ(Z × n) and then across the
+///   vertical edge, q ↦ (2 − σs, 2 − z); the straight line from p stays inside the top face and
+///   the neighbour until it reaches the vertical edge iff z ≤ σs, d = |(2 − σs, 2 − z)|;
+/// - Corner(σ): the corner c_σ = n + σ Z × n + Z has θ = 3π/2. A geodesic passing c on one side
+///   leaves it at curve angle π (Def. 34) from the back direction, one on the other side at
+///   θ − π: the two source-sheet continuations overlap in the wedge of angle 2π − θ = K = π/2
+///   between these rays (its half on this face is z ≤ σs again, bisected by the vertical edge),
+///   and the corner's own sheet fills the same wedge, d = √2 + |q − c|. Behind the corner the
+///   height is 2 + 1 = 3, elsewhere 1.
+///
+/// Exact for T ≤ 2√2: then the Around sheets stay in their half-faces (2(2 − |s|)² ≤ T²) and the
+/// bottom face (distance ≥ 3) is not reached. The wedge test z ≤ σs has a slack of 1e-6: the
+/// wave's limiting geodesics run along the wedge lines to ~1e-9 (its `min_angle`).
+fn cube_sheets(q: DVec3) -> Option<Vec<(Sheet, f64)>> {
+    const ON: f64 = 1e-9;
+    const WEDGE: f64 = 1e-6;
+    if q.z > 1.0 - ON {
+        return Some(vec![(Sheet::Direct, q.x.hypot(q.y))]);
+    }
+    if q.z < -1.0 + ON {
+        return None;
+    }
+    let n = if q.x.abs() >= q.y.abs() { DVec3::X * q.x.signum() } else { DVec3::Y * q.y.signum() };
+    let u = DVec3::Z.cross(n);
+    let (s, z) = (q.dot(u), q.z);
+    let mut sheets = vec![(Sheet::Direct, (2.0 - z).hypot(s))];
+    for sigma in [1i8, -1] {
+        let ss = f64::from(sigma) * s;
+        if z <= ss + WEDGE {
+            let c = n + f64::from(sigma) * u + DVec3::Z;
+            sheets.push((Sheet::Around(sigma), (2.0 - ss).hypot(2.0 - z)));
+            sheets.push((Sheet::Corner(sigma), SQRT_2 + q.distance(c)));
+        }
+    }
+    Some(sheets)
+}
+
+/// Smallest distance of q from a boundary between regions of different exact height at time T
+/// (the circles d = T of every sheet, the wedge lines z = ±s of side faces), or 0 within `near`
+/// of a top corner.
+fn height_boundary_distance(q: DVec3, t: f64, near: f64) -> f64 {
+    let Some(sheets) = cube_sheets(q) else { return 0.0 };
+    let corner = DVec3::new(q.x.signum(), q.y.signum(), 1.0);
+    if q.distance(corner) <= near {
+        return 0.0;
+    }
+    let circles = sheets.iter().map(|&(_, d)| (d - t).abs()).fold(f64::INFINITY, f64::min);
+    if q.z > 1.0 - 1e-9 {
+        return circles;
+    }
+    let s = if q.x.abs() >= q.y.abs() { q.y } else { q.x };
+    circles.min((q.z - s.abs()).abs() / SQRT_2)
+}
+
+/// The exact stack height at q at time T: the sheets that reached q.
+fn exact_height(q: DVec3, t: f64) -> Option<usize> {
+    cube_sheets(q).map(|sh| sh.iter().filter(|&&(_, d)| d <= t).count())
+}
+
+/// Ambient centre of texel k (owned by a face).
+fn texel_centre(s: &FaceCharts, tex: &BranchedTexture, k: usize) -> Option<DVec3> {
+    let atlas = &tex.atlas;
+    let f = atlas.owner[k];
+    if f == u32::MAX {
+        return None;
+    }
+    let r = &atlas.rects[f as usize];
+    let (i, j) = ((k as u32 % atlas.width - r.x0) as f64, (k as u32 / atlas.width - r.y0) as f64);
+    Some(s.ambient(f as usize, r.min + DVec2::new(i + 0.5, j + 0.5) * atlas.delta))
+}
+
+/// Texel containing the ambient point x (of a face of the cube).
+fn texel_at(s: &FaceCharts, tex: &BranchedTexture, x: DVec3) -> Option<usize> {
+    match locate(s, x)? {
+        SurfacePoint::Face { face, bary } => Some(tex.atlas.texel(face, s.chart_point(face, bary))),
+        _ => None,
+    }
+}
+
+/// Largest |t − d| over the particles of one sheet type of a front at time t, d the exact
+/// distance of the nearest-matching sheet of that type (`cube_sheets`); 0 if none.
+fn front_distance_error(front: &[geom::waves::Particle], t: f64, corner: bool) -> f64 {
+    let mut worst = 0.0f64;
+    for q in front.iter().filter(|q| (q.origin > 0) == corner) {
+        let Some(sheets) = cube_sheets(q.x) else { continue };
+        let of_type = |sh: &Sheet| matches!(sh, Sheet::Corner(_)) == corner;
+        let err =
+            sheets.iter().filter(|(sh, _)| of_type(sh)).map(|&(_, d)| (d - t).abs()).fold(f64::INFINITY, f64::min);
+        worst = worst.max(err);
+    }
+    worst
+}
+
+/// A front as polylines split at torn links and where it passes from the source's sheet (blue)
+/// to a corner's sheet (crimson).
+fn sheet_polylines(front: &[geom::waves::Particle]) -> Vec<Polyline> {
+    let n = front.len();
+    let mut out = Vec::new();
+    let mut piece: Vec<DVec3> = Vec::new();
+    let mut corner = false;
+    let mut flush = |piece: &mut Vec<DVec3>, corner: bool| {
+        if piece.len() > 1 {
+            let colour = if corner { STRAIGHTEST } else { SHORTEST };
+            out.push(Polyline { width: 1.0, ..Polyline::new(std::mem::take(piece), colour) });
+        }
+        piece.clear();
+    };
+    for k in 0..=n {
+        let q = &front[k % n];
+        let prev = &front[(k + n - 1) % n];
+        let joined = k > 0 && !prev.link_broken && (prev.origin > 0) == (q.origin > 0);
+        if !joined {
+            flush(&mut piece, corner);
+            corner = q.origin > 0;
+        }
+        piece.push(q.x);
+    }
+    flush(&mut piece, corner);
+    out
+}
+
+/// The fronts of a fresh cube wave every `every` steps as polylines, with the largest deviation
+/// of a source-sheet and of a corner-sheet particle from its exact distance over all steps.
+fn cube_fronts(p: &FigureParams, every: usize) -> Result<(Vec<Polyline>, f64, f64), KindError> {
+    let (_, s, mut wave) = CubeWave::start(p)?;
+    let (mut curves, mut source_err, mut corner_err) = (Vec::new(), 0.0f64, 0.0f64);
+    for j in 1..=wave.params.steps {
+        wave.step(&s, |_| {})?;
+        source_err = source_err.max(front_distance_error(&wave.front, wave.t, false));
+        corner_err = corner_err.max(front_distance_error(&wave.front, wave.t, true));
+        if j % every == 0 {
+            curves.extend(sheet_polylines(&wave.front));
+        }
+    }
+    Ok((curves, source_err, corner_err))
+}
+
+/// The cube's points near the corner (1, 1, 1) (the framing of the corner zooms).
+fn near_corner(surface: &Surface, radius: f64) -> Vec<DVec3> {
+    surface.positions.iter().copied().filter(|x| x.distance(DVec3::ONE) < radius).collect()
+}
+
+/// Number of base texels of each stack height.
+fn heights_histogram(heights: &[u32], owner: &[u32]) -> Vec<usize> {
+    let mut counts = Vec::new();
+    for (&h, _) in heights.iter().zip(owner).filter(|&(_, &o)| o != u32::MAX) {
+        if counts.len() <= h as usize {
+            counts.resize(h as usize + 1, 0);
+        }
+        counts[h as usize] += 1;
+    }
+    counts
+}
+
+/// The stack height of every texel as a viridis colour over [0, max height] and that key.
+fn height_key(tex: &BranchedTexture) -> (Vec<u32>, ScalarField) {
+    let heights = tex.stack_heights();
+    let top = heights.iter().copied().max().unwrap_or(0).max(3);
+    let key =
+        ScalarField::new(Values::Face(Vec::new()), ColourMap::Viridis, "stack height").with_range(0.0, top.into());
+    (heights, key)
+}
+
+/// Figure 2.14: the wave at the corner (1, 1, 1) as fronts (left) and the stack height of every
+/// texel with its integer colour key (right).
+fn corner_stacks(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let cw = CubeWave::new(p)?;
+    let t = p.wave_t_max;
+    let (fronts, source_err, corner_err) = cube_fronts(p, 2)?;
+    check(
+        out,
+        0,
+        "source_front_distance_error",
+        source_err,
+        0.0,
+        "unfolded distance |(2 − z, s)| or |(2 − |s|, 2 − z)|",
+    );
+    check(out, 0, "corner_front_distance_error", corner_err, 0.0, "√2 + |x − c|: the corner's circle of radius t − √2");
+    let (heights, key) = height_key(&cw.tex);
+    let atlas = &cw.tex.atlas;
+    let height_at = |x: DVec3| texel_at(&cw.s, &cw.tex, x).map_or(f64::NAN, |k| f64::from(heights[k]));
+    // Points inside triangles (the mesh lines are at multiples of 1/4).
+    let off = DVec3::new(1.0, 0.06, 0.43);
+    let behind = DVec3::new(1.0, 0.93, 1.0 - 0.5 * (t - SQRT_2));
+    check(out, 1, "stack_height_off_shadow", height_at(off), 1.0, "one sheet outside the corners' wedges");
+    check(
+        out,
+        1,
+        "stack_height_behind_corner",
+        height_at(behind),
+        3.0,
+        "θ = 3π/2: the continuations on both sides overlap in the wedge K = π/2 (2), plus the corner's sheet (1)",
+    );
+    let (mut compared, mut mismatched, mut sector, mut three_in_sector) = (0usize, 0usize, 0usize, 0usize);
+    let (mut sources, mut sum) = (0usize, 0usize);
+    // Near a corner the two continuations' images are √2ρ apart (ρ the distance from the corner):
+    // within ~2.4δ their (α, t) fall inside the merge radius 2δ of the texel criterion and they
+    // share one abstract texel; such texels are left out of the comparison.
+    let near = 3.0 * atlas.delta;
+    for (k, stack) in cw.tex.stacks.iter().enumerate() {
+        let Some(x) = texel_centre(&cw.s, &cw.tex, k) else { continue };
+        sources += stack.iter().filter(|a| a.origin == 0).count();
+        sum += stack.len();
+        let Some(h) = exact_height(x, t) else { continue };
+        if h == 3 {
+            sector += 1;
+            three_in_sector += usize::from(stack.len() == 3);
+        }
+        // A texel whose square (half diagonal δ/√2) lies inside one region of constant height.
+        if height_boundary_distance(x, t, near) > atlas.delta / SQRT_2 {
+            compared += 1;
+            mismatched += usize::from(stack.len() != h);
+        }
+    }
+    let what = format!("exact heights by unfolding at the {compared} texels farther than δ/√2 from region borders");
+    check(out, 1, "height_mismatches", mismatched as f64, 0.0, &what);
+    check(
+        out,
+        1,
+        "three_sheet_fraction_of_sector",
+        three_in_sector as f64 / sector as f64,
+        1.0,
+        "texels of height 3 among the texels centred in the exact sectors (√2 + |x − c| ≤ T)",
+    );
+    // Texel counts as areas: the share of all base texels times the cube's area 24 (the atlas'
+    // texels cover each triangle only up to its lattice error, 4 % short in total).
+    let base = atlas.base_texel_count() as f64;
+    check(
+        out,
+        1,
+        "source_sheet_area",
+        24.0 * sources as f64 / base,
+        PI * t * t,
+        "exp_p maps the disk of radius T isometrically onto the source's sheets: πT²",
+    );
+    let by_height: usize = heights_histogram(&heights, &atlas.owner).iter().enumerate().map(|(h, n)| h * n).sum();
+    check(out, 1, "heights_identity", sum as f64, by_height as f64, "Σ_texels height = Σ_h h·#(texels of height h)");
+    let opts = options(p);
+    let camera = Camera::orbit(&near_corner(&cw.surface, 1.2), 45.0, 25.0, 4.0, 40.0);
+    let mesh = render_mesh(&cw.surface);
+    let left = draw_scene(&Scene::new(&mesh).curves(&fronts), &camera, &opts);
+    let rgba = render(&cw.surface.positions, cw.surface.mesh.faces(), &camera, &opts, |f, b| {
+        key.map.at(key.t(f64::from(heights[atlas.texel(f, cw.s.chart_point(f, b))])))
+    });
+    let panels = [
+        Panel { image: left, caption: "fronts".into() },
+        Panel { image: Image { width: opts.width, height: opts.height, rgba }, caption: "stack heights".into() },
+    ];
+    Ok(compose(&panels, 2, Some("Figure 2.14: layers at a vertex"), Some(&key), BACKGROUND))
 }

@@ -41,6 +41,8 @@ choice! {
         Fig2_11 = "2.11",
         /// Three layers behind a cube vertex: the split front and the corner's new sheet.
         Fig2_13 = "2.13",
+        /// Texture layers at a cube vertex: the fronts and the stack height of every texel.
+        Fig2_14 = "2.14",
         /// A set of distance circles with the direction of movement; one step t → t + Δt.
         Fig2_15 = "2.15",
         /// Distance circles under the geodesic flow on the polyhedral pretzel and the torus.
@@ -251,6 +253,7 @@ impl ExperimentKind for FigureKind {
             | Figure::Fig2_10
             | Figure::Fig2_11
             | Figure::Fig2_13
+            | Figure::Fig2_14
             | Figure::Fig2_15
             | Figure::Fig2_17 => ch2::draw(p, &mut out)?,
             // ── chapters 4–5 ──

@@ -1,4 +1,4 @@
-//! Figures 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.15 and 2.17: straightest geodesics (thesis §2.2–2.4) drawn on the
+//! Figures 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.14, 2.15 and 2.17: straightest geodesics (thesis §2.2–2.4) drawn on the
 //! surface, with a row of the `data` table for every number a picture shows:
 //!
 //! - 2.1: combinatorial distance circles (Dijkstra in the edge graph) beside the geodesic flow
@@ -48,6 +48,14 @@
 //!   π/2, and the three-layer area of the texels of the faces in the quadrant x, y > 0 against
 //!   the wedge (K/2)(T − √2)² = (π/4)(T − √2)² behind this corner alone. The swallow's tail of
 //!   the front's shape (the thesis' line drawing) is not drawn, only its layers.
+//! - 2.14: the wave of 2.11 at the corner (1, 1, 1) as fronts (source sheet blue, corner sheets
+//!   crimson) and as texels coloured by stack height (viridis, colour bar 0 … 3). Checked against
+//!   the exact sheets by unfolding (`cube_sheets`: the source's sheet straight across a top edge,
+//!   around a corner via the neighbouring side face, and the corner's own sheet; derivation of the
+//!   three layers from θ = 3π/2 there): every particle at its exact distance, the heights 1 and 3
+//!   at two points, every texel off the region borders at the exact height, the height-3 texels
+//!   filling the exact sectors, and the source sheets' area πT² (exp_p is an isometry on flat
+//!   faces, Def. 50).
 //! - 2.15: distance circles σ(t_j), t_j = 0.1 j ≤ 0.8, from the centre of the flat grid of 2.1
 //!   with the direction of movement v_{i,j} of every particle drawn as an arrow (right), and one
 //!   step t → t + Δt of eq. 2.19 (left): the segments of length Δt from each particle of σ(t)
@@ -94,7 +102,7 @@ const SHORTEST: [f32; 3] = [0.1, 0.3, 0.85];
 const FLOW: [f32; 3] = [0.35, 0.35, 0.35];
 const GRID: Wireframe = Wireframe { colour: [0.55, 0.57, 0.62], width: 0.5 };
 
-/// Draws figure 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.15 or 2.17.
+/// Draws figure 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.14, 2.15 or 2.17.
 pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
     match p.figure {
         Figure::Fig2_1 => distance_circles(p, out),

@@ -1,4 +1,4 @@
-//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.17, 2.15, 2.14), run alone:
+//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.17, 2.15, 2.14, 2.16), run alone:
 //! every image decodes, has its panels and its curves (pixels of the straightest-geodesic crimson
 //! and the comparison blue; 2.11 its three stack-height colours), 2.1 its colour bar, the same bytes on a second run; and every number
 //! the figures draw equals its independent reference, recomputed here (cone angles, √2, sin(3π/8),
@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 mod common;
 use common::{polycmc, OutputText, Sandbox};
 
-const FIGURES: [&str; 11] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.10", "2.11", "2.13", "2.17", "2.15", "2.14"];
+const FIGURES: [&str; 12] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.10", "2.11", "2.13", "2.17", "2.15", "2.14", "2.16"];
 
 /// Runs the CI figure file restricted to the chapter 2 figures (their expectations are checked by
 /// `polycmc check` on the whole file; here the numbers are asserted directly).
@@ -95,6 +95,11 @@ fn chapter_2_figures_show_their_data() {
                 p[0] < 90 && p[1] < 30 && p[2] > 60
             });
             assert!(dark.count() > 20, "fig 2.14 has its colour bar");
+        } else if *fig == "2.16" {
+            // Fronts and the stack's squares in blue and crimson, the black texel marker.
+            let (crimson, blue) = (count(&img, [0.8, 0.1, 0.2]), count(&img, [0.1, 0.3, 0.85]));
+            assert!(crimson > 200 && blue > 200, "fig 2.16: crimson {crimson}, blue {blue}");
+            assert!(count(&img, [0.0, 0.0, 0.0]) > 10, "fig 2.16: the marked texel");
         } else if *fig == "2.10" {
             // One and two layers (the band along the bottom circle behind the self-hit).
             let layers = [[0.35, 0.60, 0.85], [0.95, 0.65, 0.20]].map(|c| count_hue(&img, c));
@@ -187,6 +192,22 @@ fn chapter_2_figures_show_their_data() {
     near("2.14", "source_sheet_area", &[PI * t * t], PI * (SQRT_2 * t * delta + delta * delta / 2.0));
     assert_eq!(value("2.14", "heights_identity").len(), 1);
     assert!(d[&("2.14".to_string(), "heights_identity".to_string())][0].1 == 0.0, "Σ heights identity");
+    // Fig. 2.16: the stack of the texel behind the corner holds the three layers; each mean t̄
+    // within δ/√2 of the exact distance at the texel centre (hits lie in the texel, distances are
+    // 1-Lipschitz), each mean ᾱ within asin(δ/(√2 d)) of the direction to the centre's image at
+    // distance d (d = 1.81 and 2.14 from the source, 0.75 from the corner).
+    near("2.16", "stack_entries", &[3.0], 0.0);
+    let half_diagonal = delta / SQRT_2;
+    for q in ["t_direct", "t_around", "t_corner"] {
+        let e = d[&("2.16".to_string(), q.to_string())][0].1;
+        assert!(e <= half_diagonal, "2.16 {q}: |t̄ − d| = {e} > δ/√2");
+    }
+    let e = d[&("2.16".to_string(), "alpha_around_minus_direct".to_string())][0].1;
+    assert!(e <= (half_diagonal / 1.8).asin() + (half_diagonal / 2.13).asin(), "2.16 Δα error {e}");
+    let e = d[&("2.16".to_string(), "alpha_corner_from_back".to_string())][0].1;
+    assert!(e <= (half_diagonal / 0.74).asin(), "2.16 corner α error {e}");
+    let t = value("2.16", "t_direct")[0];
+    assert!(t < value("2.16", "t_around")[0] && t < value("2.16", "t_corner")[0], "the direct sheet arrives first");
     let ratio = value("2.9", "rk4_over_euler_error")[0];
     assert!(ratio > 0.0 && ratio < 1.0, "RK4 at 4h beats Euler at h: {ratio}");
     // Every row's stored error is |value − reference|, all finite.

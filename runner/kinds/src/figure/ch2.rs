@@ -1,4 +1,4 @@
-//! Figures 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.14, 2.15 and 2.17: straightest geodesics (thesis §2.2–2.4) drawn on the
+//! Figures 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.14, 2.15, 2.16 and 2.17: straightest geodesics (thesis §2.2–2.4) drawn on the
 //! surface, with a row of the `data` table for every number a picture shows:
 //!
 //! - 2.1: combinatorial distance circles (Dijkstra in the edge graph) beside the geodesic flow
@@ -56,6 +56,12 @@
 //!   at two points, every texel off the region borders at the exact height, the height-3 texels
 //!   filling the exact sectors, and the source sheets' area πT² (exp_p is an isometry on flat
 //!   faces, Def. 50).
+//! - 2.16: the cube wave branching at its corners (conjugate points of the polyhedral surface)
+//!   with one base texel behind (1, 1, 1) marked, and that texel's stack of abstract texels drawn
+//!   as labelled squares. Checked: three entries; each t̄ against the exact distance of its sheet
+//!   at the texel centre m (`cube_sheets`), within δ/√2 since every hit lies in the texel and
+//!   distances are 1-Lipschitz; the source sheets' ᾱ difference against the angle between the
+//!   two unfolded images of m, the corner sheet's ᾱ against the direction of m in the cone at c.
 //! - 2.15: distance circles σ(t_j), t_j = 0.1 j ≤ 0.8, from the centre of the flat grid of 2.1
 //!   with the direction of movement v_{i,j} of every particle drawn as an arrow (right), and one
 //!   step t → t + Δt of eq. 2.19 (left): the segments of length Δt from each particle of σ(t)
@@ -92,17 +98,18 @@ use crate::wave_textures::{stack_height_colour, wave_frame_colour, wave_params};
 use geom::waves::{build_wave_texture, BranchedTexture, DistanceCircles, TextureAtlas};
 use polycmc_engine::kind::{KindError, PointOutput};
 use polycmc_engine::render::{
-    compose, draw_scene, render, Arrows, Camera, ColourMap, Image, Mesh, Panel, Polyline, ScalarField, Scene, Values,
-    Wireframe,
+    compose, draw_scene, draw_text, render, rgba8, Arrows, Camera, ColourMap, Image, Mesh, Panel, Polyline,
+    ScalarField, Scene, Values, Wireframe,
 };
 
 /// Straightest geodesics drawn in crimson, shortest / comparison curves in blue.
 const STRAIGHTEST: [f32; 3] = [0.8, 0.1, 0.2];
 const SHORTEST: [f32; 3] = [0.1, 0.3, 0.85];
 const FLOW: [f32; 3] = [0.35, 0.35, 0.35];
+const SURFACE_GREY: [f32; 3] = [0.7, 0.72, 0.76];
 const GRID: Wireframe = Wireframe { colour: [0.55, 0.57, 0.62], width: 0.5 };
 
-/// Draws figure 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.14, 2.15 or 2.17.
+/// Draws figure 2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.14, 2.15, 2.16 or 2.17.
 pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
     match p.figure {
         Figure::Fig2_1 => distance_circles(p, out),
@@ -113,6 +120,7 @@ pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, Kin
         Figure::Fig2_10 => torus_wave(p, out),
         Figure::Fig2_13 => corner_layers(p, out),
         Figure::Fig2_14 => corner_stacks(p, out),
+        Figure::Fig2_16 => texel_stack(p, out),
         Figure::Fig2_15 => circles_with_directions(p, out),
         Figure::Fig2_17 => circle_evolution(p, out),
         _ => cube_wave(p, out),
@@ -1232,4 +1240,100 @@ fn corner_stacks(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindE
         Panel { image: Image { width: opts.width, height: opts.height, rgba }, caption: "stack heights".into() },
     ];
     Ok(compose(&panels, 2, Some("Figure 2.14: layers at a vertex"), Some(&key), BACKGROUND))
+}
+
+/// Figure 2.16: the cube wave branching at the corner (1, 1, 1), a conjugate point (left: fronts,
+/// the base texel marked), and that base texel's stack of abstract texels (α, t) (right).
+fn texel_stack(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+    let cw = CubeWave::new(p)?;
+    let delta = cw.tex.atlas.delta;
+    // Behind the corner c = (1, 1, 1) on the face x = 1, inside a triangle, 0.25 from the wedge
+    // line and 0.72 from c: covered by all three sheets.
+    let q = DVec3::new(1.0, 0.7, 0.35);
+    let missing = || KindError(format!("no base texel at {q}"));
+    let k = texel_at(&cw.s, &cw.tex, q).ok_or_else(missing)?;
+    let m = texel_centre(&cw.s, &cw.tex, k).ok_or_else(missing)?;
+    let stack = cw.tex.stacks[k].clone();
+    check(out, 1, "stack_entries", stack.len() as f64, 3.0, "behind the corner: two source continuations + its sheet");
+    let sheets = cube_sheets(m).unwrap_or_default();
+    let exact = |want: fn(&Sheet) -> bool| sheets.iter().find(|(sh, _)| want(sh)).map_or(f64::NAN, |&(_, d)| d);
+    let (direct, around, corner) =
+        (exact(|sh| *sh == Sheet::Direct), exact(|sh| *sh == Sheet::Around(1)), exact(|sh| *sh == Sheet::Corner(1)));
+    // Each hit of the texel lies in its square, within δ/√2 of its centre m; distances are
+    // 1-Lipschitz, so every mean t̄ is within δ/√2 of the exact distance at m.
+    let nearest = |d: f64, corner_sheet: bool| {
+        let of_sheet = stack.iter().filter(|a| (a.origin > 0) == corner_sheet);
+        of_sheet.min_by(|a, b| (a.t - d).abs().total_cmp(&(b.t - d).abs())).copied()
+    };
+    let (e_direct, e_around, e_corner) = (nearest(direct, false), nearest(around, false), nearest(corner, true));
+    let t_of = |e: Option<geom::waves::AbstractTexel>| e.map_or(f64::NAN, |a| a.t);
+    check(
+        out,
+        1,
+        "t_direct",
+        t_of(e_direct),
+        direct,
+        "|(2 − z, s)| at the texel centre (straight across the top edge)",
+    );
+    check(out, 1, "t_around", t_of(e_around), around, "|(2 − s, 2 − z)| at the texel centre (via the face y = 1)");
+    check(out, 1, "t_corner", t_of(e_corner), corner, "√2 + |m − c| (the corner's sheet)");
+    // α of the source's sheets: the initial directions at p, i.e. the directions of the unfolded
+    // images (2 − z)X + sY and (2 − s)X + (2 − z)Y of m in the top face (counter-clockwise from Z).
+    let (dx, ax) = (DVec2::new(2.0 - m.z, m.y), DVec2::new(2.0 - m.y, 2.0 - m.z));
+    let turn = |a: f64| (a + PI).rem_euclid(TAU) - PI;
+    let alpha_of = |e: Option<geom::waves::AbstractTexel>| e.map_or(f64::NAN, |a| a.alpha);
+    check(
+        out,
+        1,
+        "alpha_around_minus_direct",
+        turn(alpha_of(e_around) - alpha_of(e_direct)),
+        dx.angle_to(ax),
+        "angle between the two unfolded images of the texel centre seen from p",
+    );
+    // α of the corner's sheet: the angle coordinate at c. From the back direction (towards p,
+    // bisecting the top face's corner) the faces x = 1 and y = 1 follow counter-clockwise, seen
+    // from outside, over [π/4, 3π/4] and [3π/4, 5π/4]: m at angle β from the vertical edge −Z
+    // in the face x = 1 lies at 3π/4 − β.
+    let c = DVec3::ONE;
+    let beta = (-DVec3::Z).angle_between(m - c);
+    let from_back = e_corner
+        .and_then(|e| cw.wave.branches.iter().find(|b| b.origin == e.origin).map(|b| (e, b)))
+        .map_or(f64::NAN, |(e, b)| (e.alpha - b.back).rem_euclid(cw.s.total_angle(b.vertex)));
+    check(out, 1, "alpha_corner_from_back", from_back, 0.75 * PI - beta, "3π/4 − β in the cone of angle 3π/2 at c");
+    let (fronts, _, _) = cube_fronts(p, 2)?;
+    let mut curves = fronts;
+    let r = 1.5 * delta;
+    let marker = [DVec3::new(0.0, -r, -r), DVec3::new(0.0, r, -r), DVec3::new(0.0, r, r), DVec3::new(0.0, -r, r)];
+    curves.push(Polyline { width: 2.5, closed: true, ..Polyline::new(marker.map(|d| m + d).to_vec(), [0.0; 3]) });
+    let mesh = render_mesh(&cw.surface);
+    let camera = Camera::orbit(&cw.surface.positions, 35.0, 30.0, 3.2, 40.0);
+    let left = draw_scene(&Scene::new(&mesh).curves(&curves), &camera, &options(p));
+    let panels = [
+        Panel { image: left, caption: "branching at a corner".into() },
+        Panel { image: stack_picture(p.size, &stack), caption: "one texel's stack".into() },
+    ];
+    Ok(compose(&panels, 2, Some("Figure 2.16: a stack of texels"), None, BACKGROUND))
+}
+
+/// The stack of abstract texels over one base texel as squares stacked over the (grey) base
+/// texel, bottom to top in the order the wave reached them, each labelled with its (ᾱ, t̄);
+/// the source's sheets blue, a corner's sheet crimson.
+fn stack_picture(size: u32, stack: &[geom::waves::AbstractTexel]) -> Image {
+    let mut img = Image::new(size, size, BACKGROUND);
+    let a = size / 6;
+    let (x0, label) = (size as i64 / 16, (size / 13).max(9));
+    let step = a as i64 * 5 / 4;
+    let base_y = size as i64 - step - size as i64 / 16;
+    let ink = [20, 20, 20, 255];
+    img.fill_rect(x0, base_y, a, a, rgba8(SURFACE_GREY));
+    draw_text(&mut img, x0 + a as i64 + 6, base_y + a as i64 / 4, "base texel", label, ink);
+    for (i, e) in stack.iter().enumerate() {
+        let y = base_y - (i as i64 + 1) * step;
+        let colour = if e.origin > 0 { STRAIGHTEST } else { SHORTEST };
+        img.fill_rect(x0 + (i as i64 + 1) * 2, y, a, a, rgba8(colour));
+        let text = format!("({:.3}, {:.3})", e.alpha, e.t);
+        draw_text(&mut img, x0 + a as i64 + 6, y + a as i64 / 4, &text, label, ink);
+    }
+    draw_text(&mut img, x0, size as i64 / 24, "(α, t) per layer", label, ink);
+    img
 }

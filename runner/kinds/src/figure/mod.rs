@@ -43,6 +43,8 @@ choice! {
         Fig2_13 = "2.13",
         /// Texture layers at a cube vertex: the fronts and the stack height of every texel.
         Fig2_14 = "2.14",
+        /// A point wave branching at a conjugate point and one stack of abstract texels (α, t).
+        Fig2_16 = "2.16",
         /// A set of distance circles with the direction of movement; one step t → t + Δt.
         Fig2_15 = "2.15",
         /// Distance circles under the geodesic flow on the polyhedral pretzel and the torus.
@@ -254,6 +256,7 @@ impl ExperimentKind for FigureKind {
             | Figure::Fig2_11
             | Figure::Fig2_13
             | Figure::Fig2_14
+            | Figure::Fig2_16
             | Figure::Fig2_15
             | Figure::Fig2_17 => ch2::draw(p, &mut out)?,
             // ── chapters 4–5 ──

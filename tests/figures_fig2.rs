@@ -1,6 +1,6 @@
 //! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.17, 2.15, 2.14, 2.16), run alone:
 //! every image decodes, has its panels and its curves (pixels of the straightest-geodesic crimson
-//! and the comparison blue; 2.11 its three stack-height colours), 2.1 its colour bar, the same bytes on a second run; and every number
+//! and the comparison blue; 2.11 its three stack-height colours and its zoom panel), 2.1 its colour bar, the same bytes on a second run; and every number
 //! the figures draw equals its independent reference, recomputed here (cone angles, √2, sin(3π/8),
 //! the enclosed curvature π/2) rather than read from the `reference` column.
 
@@ -73,6 +73,14 @@ fn chapter_2_figures_show_their_data() {
         let img = image::load_from_memory(&bytes).unwrap().to_rgba8();
         // Two 160-pixel panels side by side (2.9 as well), plus the colour bar for 2.1.
         assert!(img.width() >= 2 * 160 && img.height() >= 160, "fig {fig}: {}×{}", img.width(), img.height());
+        if *fig == "2.11" {
+            // Third panel: the zoom with the triangles outlined (near-black) and the texel grid.
+            assert!(img.width() >= 3 * 160, "fig 2.11 has its zoom panel: {}", img.width());
+            // (the panel without its caption line)
+            let zoom = image::imageops::crop_imm(&img, 2 * img.width() / 3, 0, img.width() / 3, img.height() - 24);
+            let outline = count(&zoom.to_image(), [0.1, 0.1, 0.12]);
+            assert!(outline > 1000, "fig 2.11: the zoom's triangle outlines ({outline} pixels)");
+        }
         if *fig == "2.11" || *fig == "2.13" {
             // Stack heights 1, 2, 3 in the categorical colours, compared by hue (Lambert shading
             // scales a face's colour).
@@ -163,6 +171,13 @@ fn chapter_2_figures_show_their_data() {
     // π(T − √2)², T = 2.8: texels of 0.05 on the region boundaries, 6 % (measured 0.6 %).
     let sector = PI * (2.8 - SQRT_2).powi(2);
     near("2.11", "three_sheet_area", &[sector], 0.06 * sector);
+    // The zoom window: 2 × 2 grid squares (of 0.25) on the 3 faces at the corner, 2 triangles
+    // each; its texels against the area 0.75/δ² = 300 up to the ties on the triangles' diagonals
+    // that the atlas gives to neither face (5 %, measured 12); the charts are isometric.
+    near("2.11", "zoom_triangles", &[24.0], 0.0);
+    near("2.11", "zoom_texels", &[0.75 / (0.05f64 * 0.05)], 15.0);
+    near("2.11", "zoom_texels_outside_lattice_bounds", &[0.0], 0.0);
+    near("2.11", "zoom_texel_edge_error", &[0.0], exact);
     // One corner's wedge, (π/4)(T − √2)²: 6 % as for 2.11 (measured 1.4 %).
     near("2.13", "corner_branch_time", &[SQRT_2], 1e-9);
     near("2.13", "corner_curvature", &[FRAC_PI_2], 1e-12);

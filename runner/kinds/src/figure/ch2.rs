@@ -42,7 +42,12 @@
 //!   at t = √2 (their distance from the source), and the three-sheet area against the
 //!   `wave_textures` reference 4 · (K/2)(T − √2)² = π(T − √2)²: behind each corner the front
 //!   splits in two layers and the corner emits a third (Fig. 2.13), and the thrice-covered region
-//!   is a sector of angle K = π/2 and radius T − √2.
+//!   is a sector of angle K = π/2 and radius T − √2. Third panel, the thesis' zoom: the k × k
+//!   grid squares of each face at the corner (1, 1, 1) with their triangles outlined and every
+//!   triangle's texel grid. Checked: 6k² triangles; the window's base texels against its area
+//!   (texel centres on the diagonals are ties of the atlas' barycentric test that rounding gives
+//!   to neither face: 12 of 300 here) and between the open and the closed triangles' texel centres
+//!   counted row by row (`lattice_count`); texel edges of length δ on the surface.
 //! - 2.13: the wave of 2.11 zoomed at the corner (1, 1, 1): behind it the front splits in two
 //!   layers and the corner emits a third. Checked: that corner's branch time √2 and curvature
 //!   π/2, and the three-layer area of the texels of the faces in the quadrant x, y > 0 against
@@ -798,8 +803,99 @@ fn cube_wave(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError
     );
     let camera = Camera::orbit(&cw.surface.positions, 35.0, 30.0, 3.2, 40.0);
     let captions = ["interfering layers", "layers: blue 1, orange 2, red 3"];
-    let panels = wave_panels(p, &cw.surface, &cw.s, &cw.tex, 0.25, &camera, captions);
-    Ok(compose(&panels, 2, Some("Figure 2.11: point wave on the cube"), None, BACKGROUND))
+    let [waves, stacks] = wave_panels(p, &cw.surface, &cw.s, &cw.tex, 0.25, &camera, captions);
+    let zoom = texel_zoom(p, &cw, out);
+    Ok(compose(&[waves, stacks, zoom], 3, Some("Figure 2.11: point wave on the cube"), None, BACKGROUND))
+}
+
+/// The zoom of Fig. 2.11: the k × k squares (k = max(1, n/4)) of each face at the corner
+/// (1, 1, 1), their triangles outlined and the texel grid of every triangle drawn over the stack
+/// heights. Data: the window's triangles (6k²), its base texels against an independent row-by-row
+/// count of the texel centres in each closed triangle, and the texels' edge lengths on the surface
+/// (δ: the atlas is isometric, §2.5).
+fn texel_zoom(p: &FigureParams, cw: &CubeWave, out: &mut PointOutput) -> Panel {
+    let n = p.wave_resolution;
+    let k = (n / 4).max(1);
+    let side = 2.0 * k as f64 / n as f64;
+    let inside = |x: DVec3| (x - DVec3::ONE).abs().max_element() < side + 1e-9;
+    let faces: Vec<usize> = (0..cw.s.mesh.face_count())
+        .filter(|&f| inside(cw.s.mesh.face(f).map(|v| cw.surface.positions[v]).iter().sum::<DVec3>() / 3.0))
+        .collect();
+    check(out, 2, "zoom_triangles", faces.len() as f64, (6 * k * k) as f64, "3 faces × k² squares × 2 triangles");
+    let atlas = &cw.tex.atlas;
+    let owned = |f: usize| atlas.owner.iter().filter(|&&o| o == f as u32).count();
+    let texels: usize = faces.iter().map(|&f| owned(f)).sum();
+    let count = |tie: f64| -> usize {
+        faces.iter().map(|&f| lattice_count(cw.s.chart(f), &atlas.rects[f], atlas.delta, tie)).sum()
+    };
+    // Texel centres exactly on a triangle's edge (the diagonals) are ties of the atlas'
+    // barycentric test: rounding gives them to either face or to neither.
+    let (open, closed) = (count(1e-9), count(-1e-9));
+    let window_area = 3.0 * side * side;
+    let what = format!("window area 3(2k/n)²/δ²; {} texel centres lie on triangle edges", closed - open);
+    check(out, 2, "zoom_texels", texels as f64, window_area / atlas.delta.powi(2), &what);
+    let outside = open.saturating_sub(texels) + texels.saturating_sub(closed);
+    check(
+        out,
+        2,
+        "zoom_texels_outside_lattice_bounds",
+        outside as f64,
+        0.0,
+        "between the open and the closed triangles' texel centres, counted row by row",
+    );
+    let mut edge_error = 0.0f64;
+    for &f in &faces {
+        let r = &atlas.rects[f];
+        for (i, j) in (0..r.w).flat_map(|i| (0..r.h).map(move |j| (i, j))) {
+            let at = |a: u32, b: u32| cw.s.ambient(f, r.min + DVec2::new(a as f64, b as f64) * atlas.delta);
+            let (o, x, y) = (at(i, j), at(i + 1, j), at(i, j + 1));
+            edge_error = edge_error.max((o.distance(x) - atlas.delta).abs()).max((o.distance(y) - atlas.delta).abs());
+        }
+    }
+    check(out, 2, "zoom_texel_edge_error", edge_error, 0.0, "isometric face charts: a texel is a δ × δ square");
+    let heights = cw.tex.stack_heights();
+    let window: Vec<DVec3> = cw.surface.positions.iter().copied().filter(|&x| inside(x)).collect();
+    let camera = Camera::orbit(&window, 45.0, 35.0, 2.4, 40.0);
+    let opts = options(p);
+    let rgba = render(&cw.surface.positions, cw.surface.mesh.faces(), &camera, &opts, |f, b| {
+        if b.iter().fold(1.0f64, |a, &c| a.min(c)) < 0.02 {
+            return [0.1, 0.1, 0.12];
+        }
+        let c = stack_height_colour(&cw.s, &cw.tex, &heights, f, b);
+        let g = (cw.s.chart_point(f, b) - atlas.rects[f].min) / atlas.delta;
+        let line = |v: f64| v.fract().min(1.0 - v.fract()) < 0.06;
+        if line(g.x) || line(g.y) {
+            c.map(|v| 0.6 * v)
+        } else {
+            c
+        }
+    });
+    Panel { image: Image { width: opts.width, height: opts.height, rgba }, caption: "zoom: triangles, texels".into() }
+}
+
+/// The texel centres min + (i + ½, j + ½)δ of `rect` inside the chart triangle `c`, counted row
+/// by row from the triangle's x-extent on each row (independent of the atlas' barycentric
+/// test); each row's extent shrunk by `shrink` texels at both ends (> 0: the open triangle, < 0:
+/// the closed one, to a tolerance far below δ and far above the rounding of the extents).
+fn lattice_count(c: &[DVec2; 3], rect: &geom::waves::ChartRect, delta: f64, shrink: f64) -> usize {
+    let mut count = 0;
+    for j in 0..rect.h {
+        let y = rect.min.y + (j as f64 + 0.5) * delta;
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for e in 0..3 {
+            let (a, b) = (c[e], c[(e + 1) % 3]);
+            if a.y != b.y && (a.y - y) * (b.y - y) <= 0.0 {
+                let x = a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x);
+                (lo, hi) = (lo.min(x), hi.max(x));
+            }
+        }
+        let first = ((lo - rect.min.x) / delta - 0.5 + shrink).ceil().max(0.0);
+        let last = ((hi - rect.min.x) / delta - 0.5 - shrink).floor().min(f64::from(rect.w) - 1.0);
+        if lo <= hi && last >= first {
+            count += (last - first) as usize + 1;
+        }
+    }
+    count
 }
 
 // ── Figure 2.13 ──

@@ -62,6 +62,17 @@ fn count_hue(img: &image::RgbaImage, rgb: [f32; 3]) -> usize {
         .count()
 }
 
+/// Whether the image has a colour bar (120 px wide at the right): viridis' dark purple end.
+fn has_colour_bar(img: &image::RgbaImage) -> bool {
+    let w = img.width();
+    let strip = (w - 128..w).flat_map(|x| (0..img.height()).map(move |y| (x, y)));
+    let dark = strip.filter(|&(x, y)| {
+        let p = img.get_pixel(x, y).0;
+        p[0] < 90 && p[1] < 30 && p[2] > 60
+    });
+    dark.count() > 20
+}
+
 #[test]
 fn chapter_2_figures_show_their_data() {
     let sb = Sandbox::new("figures-fig2");
@@ -96,13 +107,7 @@ fn chapter_2_figures_show_their_data() {
             let layers = [[0.2227, 0.3364, 0.5453], [0.1303, 0.5977, 0.5400], [0.993, 0.906, 0.144]]
                 .map(|c| count_hue(&panels, c));
             assert!(layers.iter().all(|&n| n > 40), "fig 2.14: height pixels {layers:?}");
-            let w = img.width();
-            let strip = (w - 128..w).flat_map(|x| (0..img.height()).map(move |y| (x, y)));
-            let dark = strip.filter(|&(x, y)| {
-                let p = img.get_pixel(x, y).0;
-                p[0] < 90 && p[1] < 30 && p[2] > 60
-            });
-            assert!(dark.count() > 20, "fig 2.14 has its colour bar");
+            assert!(has_colour_bar(&img), "fig 2.14 has its colour bar");
         } else if *fig == "2.16" {
             // Fronts and the stack's squares in blue and crimson, the black texel marker.
             let (crimson, blue) = (count(&img, [0.8, 0.1, 0.2]), count(&img, [0.1, 0.3, 0.85]));
@@ -117,14 +122,7 @@ fn chapter_2_figures_show_their_data() {
             assert!(crimson > 40 && blue > 40, "fig {fig}: curve pixels crimson {crimson}, blue {blue}");
         }
         if *fig == "2.1" {
-            // Colour bar (120 px wide at the right): viridis' dark purple end.
-            let w = img.width();
-            let strip = (w - 128..w).flat_map(|x| (0..img.height()).map(move |y| (x, y)));
-            let dark = strip.filter(|&(x, y)| {
-                let p = img.get_pixel(x, y).0;
-                p[0] < 90 && p[1] < 30 && p[2] > 60
-            });
-            assert!(dark.count() > 20, "fig 2.1 has its colour bar");
+            assert!(has_colour_bar(&img), "fig 2.1 has its colour bar");
         }
     }
     let d = data(&a);
@@ -172,8 +170,8 @@ fn chapter_2_figures_show_their_data() {
     let sector = PI * (2.8 - SQRT_2).powi(2);
     near("2.11", "three_sheet_area", &[sector], 0.06 * sector);
     // The zoom window: 2 × 2 grid squares (of 0.25) on the 3 faces at the corner, 2 triangles
-    // each; its texels against the area 0.75/δ² = 300 up to the ties on the triangles' diagonals
-    // that the atlas gives to neither face (5 %, measured 12); the charts are isometric.
+    // each; its texels against the area 0.75/δ² = 300 up to the lattice error of every triangle's
+    // own texel grid, many centres exactly on edges (5 %, measured 12); the charts are isometric.
     near("2.11", "zoom_triangles", &[24.0], 0.0);
     near("2.11", "zoom_texels", &[0.75 / (0.05f64 * 0.05)], 15.0);
     near("2.11", "zoom_texels_outside_lattice_bounds", &[0.0], 0.0);
@@ -229,17 +227,20 @@ fn chapter_2_figures_show_their_data() {
     assert!(d.values().flatten().all(|(v, e)| v.is_finite() && e.is_finite()));
 }
 
-/// Bad chapter 2 parameters are rejected with the parameter's name, before any work.
+/// Bad chapter 2 parameters are rejected with the parameter's name, before any work (and
+/// 2.14/2.16 beyond the range of their exact sheets, T ≤ 2√2, with a typed error of the point).
 #[test]
 fn chapter_2_parameters_are_validated() {
     let file = common::project_root().join("experiments/ci/figures.toml");
-    for (set, name) in [
-        ("params.grid=15", "grid"),
-        ("params.steps=18", "steps"),
-        ("params.sphere_level=9", "sphere_level"),
-        ("params.torus_t_max=2.0", "torus_t_max"),
+    for (set, fig, name) in [
+        ("params.grid=15", "2.1", "grid"),
+        ("params.steps=18", "2.1", "steps"),
+        ("params.sphere_level=9", "2.1", "sphere_level"),
+        ("params.torus_t_max=2.0", "2.1", "torus_t_max"),
+        ("params.wave_t_max=3.0", "2.14", "wave_t_max"),
+        ("params.wave_t_max=3.0", "2.16", "wave_t_max"),
     ] {
-        let sb = Sandbox::new(&format!("figures-fig2-bad-{name}"));
+        let sb = Sandbox::new(&format!("figures-fig2-bad-{name}-{fig}"));
         let out = sb.path("out");
         let r = polycmc(&[
             "run",
@@ -247,7 +248,7 @@ fn chapter_2_parameters_are_validated() {
             "--set",
             set,
             "--set",
-            "sweep.figure=[\"2.1\"]",
+            &format!("sweep.figure=[\"{fig}\"]"),
             "--set",
             "expect=[]",
             "--out",

@@ -35,7 +35,7 @@
 //!   the inside of the tube meet. Behind it the bottom circle is covered by two layers. Not
 //!   reproduced: the swallow's tail itself — up to T = 4 the wave reports no conjugate point (the
 //!   fold of the thesis' picture lies further on) and there is no closed-form reference for it.
-//! - 2.11 (with 2.14's right picture): a point wave from the top-face centre of the cube of edge 2
+//! - 2.11: a point wave from the top-face centre of the cube of edge 2
 //!   (§2.5, the `wave_textures` computation: distance circles with branching at the corners, the
 //!   branched texture map), drawn as the interfering sheets of one animation frame and as the
 //!   stack height of each texel. Checked: four branchings (the top corners, K = π/2 > threshold)
@@ -45,8 +45,8 @@
 //!   is a sector of angle K = π/2 and radius T − √2. Third panel, the thesis' zoom: the k × k
 //!   grid squares of each face at the corner (1, 1, 1) with their triangles outlined and every
 //!   triangle's texel grid. Checked: 6k² triangles; the window's base texels against its area
-//!   (texel centres on the diagonals are ties of the atlas' barycentric test that rounding gives
-//!   to neither face: 12 of 300 here) and between the open and the closed triangles' texel centres
+//!   (a lattice count of every triangle's own texel grid, with many centres exactly on triangle
+//!   edges where rounding decides: 288 for 300 here) and between the open and the closed triangles' texel centres
 //!   counted row by row (`lattice_count`); texel edges of length δ on the surface.
 //! - 2.13: the wave of 2.11 zoomed at the corner (1, 1, 1): behind it the front splits in two
 //!   layers and the corner emits a third. Checked: that corner's branch time √2 and curvature
@@ -828,8 +828,8 @@ fn texel_zoom(p: &FigureParams, cw: &CubeWave, out: &mut PointOutput) -> Panel {
     let count = |tie: f64| -> usize {
         faces.iter().map(|&f| lattice_count(cw.s.chart(f), &atlas.rects[f], atlas.delta, tie)).sum()
     };
-    // Texel centres exactly on a triangle's edge (the diagonals) are ties of the atlas'
-    // barycentric test: rounding gives them to either face or to neither.
+    // Texel centres exactly on a triangle's edge are ties of the atlas' barycentric test, decided
+    // by rounding.
     let (open, closed) = (count(1e-9), count(-1e-9));
     let window_area = 3.0 * side * side;
     let what = format!("window area 3(2k/n)²/δ²; {} texel centres lie on triangle edges", closed - open);
@@ -1124,6 +1124,15 @@ fn cube_sheets(q: DVec3) -> Option<Vec<(Sheet, f64)>> {
     Some(sheets)
 }
 
+/// The wave of `p` within the range where `cube_sheets` is exact (T ≤ 2√2).
+fn exact_sheets_wave(p: &FigureParams) -> Result<CubeWave, KindError> {
+    if p.wave_t_max > 2.0 * SQRT_2 {
+        let t = p.wave_t_max;
+        return Err(KindError(format!("figures 2.14 and 2.16 need wave_t_max ≤ 2√2 (their exact sheets), not {t}")));
+    }
+    CubeWave::new(p)
+}
+
 /// Smallest distance of q from a boundary between regions of different exact height at time T
 /// (the circles d = T of every sheet, the wedge lines z = ±s of side faces), or 0 within `near`
 /// of a top corner.
@@ -1253,7 +1262,7 @@ fn height_key(tex: &BranchedTexture) -> (Vec<u32>, ScalarField) {
 /// Figure 2.14: the wave at the corner (1, 1, 1) as fronts (left) and the stack height of every
 /// texel with its integer colour key (right).
 fn corner_stacks(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
-    let cw = CubeWave::new(p)?;
+    let cw = exact_sheets_wave(p)?;
     let t = p.wave_t_max;
     let (fronts, source_err, corner_err) = cube_fronts(p, 2)?;
     check(
@@ -1341,7 +1350,7 @@ fn corner_stacks(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindE
 /// Figure 2.16: the cube wave branching at the corner (1, 1, 1), a conjugate point (left: fronts,
 /// the base texel marked), and that base texel's stack of abstract texels (α, t) (right).
 fn texel_stack(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
-    let cw = CubeWave::new(p)?;
+    let cw = exact_sheets_wave(p)?;
     let delta = cw.tex.atlas.delta;
     // Behind the corner c = (1, 1, 1) on the face x = 1, inside a triangle, 0.25 from the wedge
     // line and 0.72 from c: covered by all three sheets.
@@ -1417,18 +1426,19 @@ fn texel_stack(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindErr
 fn stack_picture(size: u32, stack: &[geom::waves::AbstractTexel]) -> Image {
     let mut img = Image::new(size, size, BACKGROUND);
     let a = size / 6;
-    let (x0, label) = (size as i64 / 16, (size / 13).max(9));
+    let (x0, label) = (size as i64 / 16, (size / 16).max(9));
+    let text_x = x0 + a as i64 + 2 * stack.len() as i64 + 8;
     let step = a as i64 * 5 / 4;
     let base_y = size as i64 - step - size as i64 / 16;
     let ink = [20, 20, 20, 255];
     img.fill_rect(x0, base_y, a, a, rgba8(SURFACE_GREY));
-    draw_text(&mut img, x0 + a as i64 + 6, base_y + a as i64 / 4, "base texel", label, ink);
+    draw_text(&mut img, text_x, base_y + a as i64 / 4, "base texel", label, ink);
     for (i, e) in stack.iter().enumerate() {
         let y = base_y - (i as i64 + 1) * step;
         let colour = if e.origin > 0 { STRAIGHTEST } else { SHORTEST };
         img.fill_rect(x0 + (i as i64 + 1) * 2, y, a, a, rgba8(colour));
         let text = format!("({:.3}, {:.3})", e.alpha, e.t);
-        draw_text(&mut img, x0 + a as i64 + 6, y + a as i64 / 4, &text, label, ink);
+        draw_text(&mut img, text_x, y + a as i64 / 4, &text, label, ink);
     }
     draw_text(&mut img, x0, size as i64 / 24, "(α, t) per layer", label, ink);
     img

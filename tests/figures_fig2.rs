@@ -209,6 +209,7 @@ fn chapter_2_figures_show_their_data() {
     // within δ/√2 of the exact distance at the texel centre (hits lie in the texel, distances are
     // 1-Lipschitz), each mean ᾱ within asin(δ/(√2 d)) of the direction to the centre's image at
     // distance d (d = 1.81 and 2.14 from the source, 0.75 from the corner).
+    near("2.16", "front_distance_error", &[0.0], exact);
     near("2.16", "stack_entries", &[3.0], 0.0);
     let half_diagonal = delta / SQRT_2;
     for q in ["t_direct", "t_around", "t_corner"] {

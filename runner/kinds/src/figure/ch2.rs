@@ -1405,8 +1405,9 @@ fn texel_stack(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindErr
         .and_then(|e| cw.wave.branches.iter().find(|b| b.origin == e.origin).map(|b| (e, b)))
         .map_or(f64::NAN, |(e, b)| (e.alpha - b.back).rem_euclid(cw.s.total_angle(b.vertex)));
     check(out, 1, "alpha_corner_from_back", from_back, 0.75 * PI - beta, "3π/4 − β in the cone of angle 3π/2 at c");
-    let (fronts, _, _) = cube_fronts(p, 2)?;
-    let mut curves = fronts;
+    let (mut curves, source_err, corner_err) = cube_fronts(p, 2)?;
+    let what = "every drawn particle at its sheet's exact distance (as fig. 2.14)";
+    check(out, 0, "front_distance_error", source_err.max(corner_err), 0.0, what);
     let r = 1.5 * delta;
     let marker = [DVec3::new(0.0, -r, -r), DVec3::new(0.0, r, -r), DVec3::new(0.0, r, r), DVec3::new(0.0, -r, r)];
     curves.push(Polyline { width: 2.5, closed: true, ..Polyline::new(marker.map(|d| m + d).to_vec(), [0.0; 3]) });

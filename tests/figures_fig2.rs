@@ -1,6 +1,6 @@
-//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.17, 2.15), run alone:
+//! The chapter 2 figures of `experiments/ci/figures.toml` (2.1, 2.4, 2.5, 2.8, 2.9, 2.10, 2.11, 2.13, 2.17, 2.15, 2.14, 2.16), run alone:
 //! every image decodes, has its panels and its curves (pixels of the straightest-geodesic crimson
-//! and the comparison blue; 2.11 its three stack-height colours), 2.1 its colour bar, the same bytes on a second run; and every number
+//! and the comparison blue; 2.11 its three stack-height colours and its zoom panel), 2.1 its colour bar, the same bytes on a second run; and every number
 //! the figures draw equals its independent reference, recomputed here (cone angles, √2, sin(3π/8),
 //! the enclosed curvature π/2) rather than read from the `reference` column.
 
@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 mod common;
 use common::{polycmc, OutputText, Sandbox};
 
-const FIGURES: [&str; 10] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.10", "2.11", "2.13", "2.17", "2.15"];
+const FIGURES: [&str; 12] = ["2.1", "2.4", "2.5", "2.8", "2.9", "2.10", "2.11", "2.13", "2.17", "2.15", "2.14", "2.16"];
 
 /// Runs the CI figure file restricted to the chapter 2 figures (their expectations are checked by
 /// `polycmc check` on the whole file; here the numbers are asserted directly).
@@ -62,6 +62,17 @@ fn count_hue(img: &image::RgbaImage, rgb: [f32; 3]) -> usize {
         .count()
 }
 
+/// Whether the image has a colour bar (120 px wide at the right): viridis' dark purple end.
+fn has_colour_bar(img: &image::RgbaImage) -> bool {
+    let w = img.width();
+    let strip = (w - 128..w).flat_map(|x| (0..img.height()).map(move |y| (x, y)));
+    let dark = strip.filter(|&(x, y)| {
+        let p = img.get_pixel(x, y).0;
+        p[0] < 90 && p[1] < 30 && p[2] > 60
+    });
+    dark.count() > 20
+}
+
 #[test]
 fn chapter_2_figures_show_their_data() {
     let sb = Sandbox::new("figures-fig2");
@@ -73,11 +84,35 @@ fn chapter_2_figures_show_their_data() {
         let img = image::load_from_memory(&bytes).unwrap().to_rgba8();
         // Two 160-pixel panels side by side (2.9 as well), plus the colour bar for 2.1.
         assert!(img.width() >= 2 * 160 && img.height() >= 160, "fig {fig}: {}×{}", img.width(), img.height());
+        if *fig == "2.11" {
+            // Third panel: the zoom with the triangles outlined (near-black) and the texel grid.
+            assert!(img.width() >= 3 * 160, "fig 2.11 has its zoom panel: {}", img.width());
+            // (the panel without its caption line)
+            let zoom = image::imageops::crop_imm(&img, 2 * img.width() / 3, 0, img.width() / 3, img.height() - 24);
+            let outline = count(&zoom.to_image(), [0.1, 0.1, 0.12]);
+            assert!(outline > 1000, "fig 2.11: the zoom's triangle outlines ({outline} pixels)");
+        }
         if *fig == "2.11" || *fig == "2.13" {
             // Stack heights 1, 2, 3 in the categorical colours, compared by hue (Lambert shading
             // scales a face's colour).
             let layers = [[0.35, 0.60, 0.85], [0.95, 0.65, 0.20], [0.85, 0.25, 0.25]].map(|c| count_hue(&img, c));
             assert!(layers.iter().all(|&n| n > 40), "fig {fig}: layer pixels {layers:?}");
+        } else if *fig == "2.14" {
+            // Left the fronts (blue source sheet, crimson corner sheets); right the stack heights
+            // 1, 2, 3 in viridis at 1/3, 2/3, 1 of the colour bar's range 0 … 3 (hues, left of the
+            // 128-pixel bar), and the bar itself.
+            let (crimson, blue) = (count(&img, [0.8, 0.1, 0.2]), count(&img, [0.1, 0.3, 0.85]));
+            assert!(crimson > 40 && blue > 40, "fig 2.14: front pixels crimson {crimson}, blue {blue}");
+            let panels = image::imageops::crop_imm(&img, 0, 0, img.width() - 128, img.height()).to_image();
+            let layers = [[0.2227, 0.3364, 0.5453], [0.1303, 0.5977, 0.5400], [0.993, 0.906, 0.144]]
+                .map(|c| count_hue(&panels, c));
+            assert!(layers.iter().all(|&n| n > 40), "fig 2.14: height pixels {layers:?}");
+            assert!(has_colour_bar(&img), "fig 2.14 has its colour bar");
+        } else if *fig == "2.16" {
+            // Fronts and the stack's squares in blue and crimson, the black texel marker.
+            let (crimson, blue) = (count(&img, [0.8, 0.1, 0.2]), count(&img, [0.1, 0.3, 0.85]));
+            assert!(crimson > 200 && blue > 200, "fig 2.16: crimson {crimson}, blue {blue}");
+            assert!(count(&img, [0.0, 0.0, 0.0]) > 10, "fig 2.16: the marked texel");
         } else if *fig == "2.10" {
             // One and two layers (the band along the bottom circle behind the self-hit).
             let layers = [[0.35, 0.60, 0.85], [0.95, 0.65, 0.20]].map(|c| count_hue(&img, c));
@@ -87,14 +122,7 @@ fn chapter_2_figures_show_their_data() {
             assert!(crimson > 40 && blue > 40, "fig {fig}: curve pixels crimson {crimson}, blue {blue}");
         }
         if *fig == "2.1" {
-            // Colour bar (120 px wide at the right): viridis' dark purple end.
-            let w = img.width();
-            let strip = (w - 128..w).flat_map(|x| (0..img.height()).map(move |y| (x, y)));
-            let dark = strip.filter(|&(x, y)| {
-                let p = img.get_pixel(x, y).0;
-                p[0] < 90 && p[1] < 30 && p[2] > 60
-            });
-            assert!(dark.count() > 20, "fig 2.1 has its colour bar");
+            assert!(has_colour_bar(&img), "fig 2.1 has its colour bar");
         }
     }
     let d = data(&a);
@@ -141,6 +169,13 @@ fn chapter_2_figures_show_their_data() {
     // π(T − √2)², T = 2.8: texels of 0.05 on the region boundaries, 6 % (measured 0.6 %).
     let sector = PI * (2.8 - SQRT_2).powi(2);
     near("2.11", "three_sheet_area", &[sector], 0.06 * sector);
+    // The zoom window: 2 × 2 grid squares (of 0.25) on the 3 faces at the corner, 2 triangles
+    // each; its texels against the area 0.75/δ² = 300 up to the lattice error of every triangle's
+    // own texel grid, many centres exactly on edges (5 %, measured 12); the charts are isometric.
+    near("2.11", "zoom_triangles", &[24.0], 0.0);
+    near("2.11", "zoom_texels", &[0.75 / (0.05f64 * 0.05)], 15.0);
+    near("2.11", "zoom_texels_outside_lattice_bounds", &[0.0], 0.0);
+    near("2.11", "zoom_texel_edge_error", &[0.0], exact);
     // One corner's wedge, (π/4)(T − √2)²: 6 % as for 2.11 (measured 1.4 %).
     near("2.13", "corner_branch_time", &[SQRT_2], 1e-9);
     near("2.13", "corner_curvature", &[FRAC_PI_2], 1e-12);
@@ -156,23 +191,57 @@ fn chapter_2_figures_show_their_data() {
     // Fig. 2.15 on the flat grid: straight geodesics (Lemma 37.1), exact to rounding.
     near("2.15", "particle_radius_error", &[0.0], exact);
     near("2.15", "direction_radial_error", &[0.0], exact);
+    // Fig. 2.14 on the cube of edge 2 (T = 2.8, texel δ = 0.05): front particles at their
+    // unfolded distances (rounding); heights 1 off the wedges and 2 + 1 = 3 behind a corner of
+    // cone angle 3π/2; the exact height at every texel off the region borders; the source's
+    // sheets cover πT² up to the texels cut by the last front, π(√2Tδ + δ²/2).
+    near("2.14", "source_front_distance_error", &[0.0], exact);
+    near("2.14", "corner_front_distance_error", &[0.0], exact);
+    near("2.14", "stack_height_off_shadow", &[1.0], 0.0);
+    near("2.14", "stack_height_behind_corner", &[3.0], 0.0);
+    near("2.14", "height_mismatches", &[0.0], 0.0);
+    near("2.14", "three_sheet_fraction_of_sector", &[1.0], 0.03);
+    let (t, delta) = (2.8f64, 0.05f64);
+    near("2.14", "source_sheet_area", &[PI * t * t], PI * (SQRT_2 * t * delta + delta * delta / 2.0));
+    assert_eq!(value("2.14", "heights_identity").len(), 1);
+    assert!(d[&("2.14".to_string(), "heights_identity".to_string())][0].1 == 0.0, "Σ heights identity");
+    // Fig. 2.16: the stack of the texel behind the corner holds the three layers; each mean t̄
+    // within δ/√2 of the exact distance at the texel centre (hits lie in the texel, distances are
+    // 1-Lipschitz), each mean ᾱ within asin(δ/(√2 d)) of the direction to the centre's image at
+    // distance d (d = 1.81 and 2.14 from the source, 0.75 from the corner).
+    near("2.16", "front_distance_error", &[0.0], exact);
+    near("2.16", "stack_entries", &[3.0], 0.0);
+    let half_diagonal = delta / SQRT_2;
+    for q in ["t_direct", "t_around", "t_corner"] {
+        let e = d[&("2.16".to_string(), q.to_string())][0].1;
+        assert!(e <= half_diagonal, "2.16 {q}: |t̄ − d| = {e} > δ/√2");
+    }
+    let e = d[&("2.16".to_string(), "alpha_around_minus_direct".to_string())][0].1;
+    assert!(e <= (half_diagonal / 1.8).asin() + (half_diagonal / 2.13).asin(), "2.16 Δα error {e}");
+    let e = d[&("2.16".to_string(), "alpha_corner_from_back".to_string())][0].1;
+    assert!(e <= (half_diagonal / 0.74).asin(), "2.16 corner α error {e}");
+    let t = value("2.16", "t_direct")[0];
+    assert!(t < value("2.16", "t_around")[0] && t < value("2.16", "t_corner")[0], "the direct sheet arrives first");
     let ratio = value("2.9", "rk4_over_euler_error")[0];
     assert!(ratio > 0.0 && ratio < 1.0, "RK4 at 4h beats Euler at h: {ratio}");
     // Every row's stored error is |value − reference|, all finite.
     assert!(d.values().flatten().all(|(v, e)| v.is_finite() && e.is_finite()));
 }
 
-/// Bad chapter 2 parameters are rejected with the parameter's name, before any work.
+/// Bad chapter 2 parameters are rejected with the parameter's name, before any work (and
+/// 2.14/2.16 beyond the range of their exact sheets, T ≤ 2√2, with a typed error of the point).
 #[test]
 fn chapter_2_parameters_are_validated() {
     let file = common::project_root().join("experiments/ci/figures.toml");
-    for (set, name) in [
-        ("params.grid=15", "grid"),
-        ("params.steps=18", "steps"),
-        ("params.sphere_level=9", "sphere_level"),
-        ("params.torus_t_max=2.0", "torus_t_max"),
+    for (set, fig, name) in [
+        ("params.grid=15", "2.1", "grid"),
+        ("params.steps=18", "2.1", "steps"),
+        ("params.sphere_level=9", "2.1", "sphere_level"),
+        ("params.torus_t_max=2.0", "2.1", "torus_t_max"),
+        ("params.wave_t_max=3.0", "2.14", "wave_t_max"),
+        ("params.wave_t_max=3.0", "2.16", "wave_t_max"),
     ] {
-        let sb = Sandbox::new(&format!("figures-fig2-bad-{name}"));
+        let sb = Sandbox::new(&format!("figures-fig2-bad-{name}-{fig}"));
         let out = sb.path("out");
         let r = polycmc(&[
             "run",
@@ -180,7 +249,7 @@ fn chapter_2_parameters_are_validated() {
             "--set",
             set,
             "--set",
-            "sweep.figure=[\"2.1\"]",
+            &format!("sweep.figure=[\"{fig}\"]"),
             "--set",
             "expect=[]",
             "--out",

@@ -28,6 +28,27 @@ pub fn area_gradient(mesh: &SurfaceMesh, positions: &[DVec3]) -> Vec<DVec3> {
     grad
 }
 
+/// Eq. 4.3's residual made scale-free, per vertex: |∇_p area| / Σ_{T∋p} ½|edge of T opposite p|,
+/// the length of the sum over the total length of its terms (≤ 1; 0 where the star is minimal).
+pub fn relative_area_gradient(mesh: &SurfaceMesh, positions: &[DVec3]) -> Vec<f64> {
+    let grad = area_gradient(mesh, positions);
+    let mut scale = vec![0.0; mesh.vertex_count()];
+    for f in 0..mesh.face_count() {
+        let pts = face_points(mesh, positions, f);
+        for (i, &v) in mesh.face(f).iter().enumerate() {
+            scale[v] += 0.5 * (pts[(i + 2) % 3] - pts[(i + 1) % 3]).length();
+        }
+    }
+    grad.iter().zip(scale).map(|(g, s)| g.length() / s).collect()
+}
+
+/// The largest [`relative_area_gradient`] over interior vertices: 0 up to rounding for a discrete
+/// minimal surface (§4.2: ∇_p area = 0 at every interior vertex).
+pub fn max_relative_area_gradient(mesh: &SurfaceMesh, positions: &[DVec3]) -> f64 {
+    let rel = relative_area_gradient(mesh, positions);
+    (0..mesh.vertex_count()).filter(|&v| !mesh.is_boundary_vertex(v)).map(|v| rel[v]).fold(0.0, f64::max)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -16,7 +16,7 @@ mod second_variation;
 pub(crate) mod test_support;
 mod volume_gradient;
 
-pub use area_gradient::{area, area_gradient};
+pub use area_gradient::{area, area_gradient, max_relative_area_gradient, relative_area_gradient};
 pub use cotan_laplacian::cotan_stiffness_triplets;
 pub use interior_vertices::InteriorVertices;
 pub use mass_matrix::{mass_matrix_triplets, scalar_mass_triplets};

@@ -198,24 +198,12 @@ fn catenoid_from_meridian(k: usize, meridian: &[(f64, f64)]) -> Result<Surface> 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::geometry::face_points;
-    use crate::operators::area_gradient;
+    use crate::operators::max_relative_area_gradient;
 
-    /// Largest |∇_p area| over interior vertices divided by the local scale Σ_{T∋p} ½|r − q| (the
+    /// Largest |∇_p area| over interior vertices relative to the local scale Σ_{T∋p} ½|r − q| (the
     /// size of the terms that cancel).
     fn max_relative_gradient(s: &Surface) -> f64 {
-        let g = area_gradient(&s.mesh, &s.positions);
-        let mut scale = vec![0.0; s.mesh.vertex_count()];
-        for f in 0..s.mesh.face_count() {
-            let pts = face_points(&s.mesh, &s.positions, f);
-            for (i, &v) in s.mesh.face(f).iter().enumerate() {
-                scale[v] += 0.5 * (pts[(i + 2) % 3] - pts[(i + 1) % 3]).length();
-            }
-        }
-        (0..s.mesh.vertex_count())
-            .filter(|&v| !s.mesh.is_boundary_vertex(v))
-            .map(|v| g[v].length() / scale[v])
-            .fold(0.0, f64::max)
+        max_relative_area_gradient(&s.mesh, &s.positions)
     }
 
     /// Thm 107: every interior vertex is critical for area, |∇area| < 1e-12·(local scale), for a

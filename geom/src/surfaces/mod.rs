@@ -4,6 +4,7 @@
 mod alternating_cylinder;
 mod costa;
 mod discrete_catenoid;
+mod discrete_helicoid;
 mod grid;
 mod noid;
 mod parameter_domain;
@@ -18,6 +19,7 @@ pub use alternating_cylinder::AlternatingCylinder;
 pub use discrete_catenoid::{
     discrete_catenoid, discrete_catenoid_from_rings, unit_catenoid_spacing, DiscreteCatenoidParams,
 };
+pub use discrete_helicoid::{discrete_helicoid, lemma111_outer_radius, DiscreteHelicoid, DiscreteHelicoidParams};
 pub use grid::{rectangle_grid, DiagonalPattern};
 pub use noid::{noid_portion, NoidPortion};
 pub use parameter_domain::ParameterDomain;

@@ -1,7 +1,8 @@
-//! Figures 4.1, 5.8, 5.9, 5.10 and 5.11 (chapters 4–5) of `experiments/ci/figures.toml` (the whole file runs,
+//! Figures 4.1, 4.4, 4.5, 5.8, 5.9, 5.10 and 5.11 (chapters 4–5) of `experiments/ci/figures.toml` (the whole file runs,
 //! ~1.5 s: restricting the sweep would leave the other chapters' expectations without rows). The
 //! data each picture draws is checked against references computed here — Thm 107's growth
-//! exponent a = arccosh(1 + δ²/(1 + cos 2π/k))/δ, zero period at the root (Alg. 144), the issue-13
+//! exponent a = arccosh(1 + δ²/(1 + cos 2π/k))/δ, Lemma 105's and Lemma 111's next vertices against Thm 107's
+//! cosh meridian and Thm 112's sinh spacing, zero period at the root (Alg. 144), the issue-13
 //! rim diagnosis — and the images decode, have their size, show the surfaces, and are the same
 //! bytes on a second run.
 
@@ -9,7 +10,7 @@ mod common;
 use common::{polycmc, OutputText, Sandbox};
 
 /// Runs the file into `out` and returns (data rows by column name, the four PNGs).
-fn run(sb: &Sandbox, out: &str) -> (Vec<std::collections::BTreeMap<String, String>>, [Vec<u8>; 5]) {
+fn run(sb: &Sandbox, out: &str) -> (Vec<std::collections::BTreeMap<String, String>>, [Vec<u8>; 7]) {
     let file = common::project_root().join("experiments/ci/figures.toml");
     let out = sb.path(out);
     let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
@@ -29,7 +30,7 @@ fn run(sb: &Sandbox, out: &str) -> (Vec<std::collections::BTreeMap<String, Strin
             .unwrap();
         std::fs::read(folder.join(format!("fig-{figure}.png"))).unwrap()
     };
-    (rows, [png("4.1"), png("5.9"), png("5.10"), png("5.8"), png("5.11")])
+    (rows, [png("4.1"), png("5.9"), png("5.10"), png("5.8"), png("5.11"), png("4.4"), png("4.5")])
 }
 
 fn values(rows: &[std::collections::BTreeMap<String, String>], figure: &str, quantity: &str, col: &str) -> Vec<f64> {
@@ -60,6 +61,38 @@ fn chapter_4_and_5_figures_draw_their_data() {
     assert!((growth[0] - a(4.0)).abs() < 1e-12 && (growth[1] - a(16.0)).abs() < 1e-12, "{growth:?}");
     assert!(growth[0] > growth[1] + 0.35, "k = 4 grows faster than k = 16: {growth:?}");
     assert!(values(&rows, "4.1", "max_relative_area_gradient", "value").iter().all(|g| *g < 1e-12));
+
+    // 4.4: Lemma 105's closed-form q4 is the next vertex of Thm 107's meridian x = cosh(a z) of the
+    // drawn catenoid (12 meridians, 9 rings over |z| ≤ 1.2, so δ = 0.3; p on ring 5, q4 at z = 0.6),
+    // a = arccosh(1 + δ²/(1 + cos 30°))/δ — computed here; 1e-12: closed forms, rounding ~1e-16.
+    let d: f64 = 0.3;
+    let a = (1.0 + d * d / (1.0 + (std::f64::consts::PI / 6.0).cos())).acosh() / d;
+    let x = values(&rows, "4.4", "lemma105_x", "value");
+    assert!(x.len() == 1 && (x[0] - (a * 0.6).cosh()).abs() < 1e-12, "{x:?}");
+    assert!(values(&rows, "4.4", "lemma105_y", "value").iter().all(|y| (y - 0.6).abs() < 1e-12));
+    // 4.5: Lemma 111's t from (s_1, s_2) is s_3 = r sinh(x0 + 3δ)/sin θ (θ = π/8, δ = r = 0.3, x0 = 0.15).
+    let s3 = 0.3 * (0.15f64 + 0.9).sinh() / (std::f64::consts::PI / 8.0).sin();
+    let t = values(&rows, "4.5", "lemma111_outer_radius", "value");
+    assert!(t.len() == 1 && (t[0] - s3).abs() < 1e-12, "{t:?} vs {s3}");
+    assert_eq!(values(&rows, "4.5", "z_axis_edges", "value"), [10.0]);
+    // Identities (stencils area-critical, coplanar, helicoids minimal before and after moving every
+    // p', vertices on the smooth helicoid): rounding ~1e-16 … 1e-15, bounds 1e-12 (1e-13 for planarity).
+    for (figure, quantity, bound, count) in [
+        ("4.4", "stencil_relative_area_gradient", 1e-12, 1),
+        ("4.4", "stencil_coplanarity", 1e-13, 1),
+        ("4.4", "max_relative_area_gradient", 1e-12, 1),
+        ("4.4", "smooth_helicoid_distance", 1e-13, 1),
+        ("4.5", "star_p_relative_area_gradient", 1e-12, 1),
+        ("4.5", "star_p_prime_relative_area_gradient", 1e-12, 1),
+        ("4.5", "star_p_prime_planarity", 1e-13, 1),
+        ("4.5", "moved_p_prime_relative_area_gradient", 1e-12, 1),
+        ("4.5", "moved_centres_max_relative_area_gradient", 1e-12, 1),
+        ("4.5", "max_relative_area_gradient", 1e-12, 1),
+        ("4.5", "smooth_helicoid_distance", 1e-13, 1),
+    ] {
+        let v = values(&rows, figure, quantity, "value");
+        assert!(v.len() == count && v.iter().all(|x| x.abs() < bound), "{figure} {quantity}: {v:?}");
+    }
 
     // 5.9: the key frames' periods change sign between τ = 0 and 0.5 (thesis §5.6: the handle top
     // moves from below to above the outer plane) and equal the octo_period kind's (31 triangles).

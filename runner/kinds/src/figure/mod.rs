@@ -48,6 +48,10 @@ choice! {
         // ── chapters 4–5 (ch4_5.rs) ──
         /// Two complete discrete catenoids: growth depends on the dihedral symmetry.
         Fig4_1 = "4.1",
+        /// A discrete catenoid with its essential stencil (Lemma 105) beside a discrete helicoid.
+        Fig4_4 = "4.4",
+        /// The helicoid's essential stencils star(p) (Lemma 111) and star(p'), and a helicoid with x₀ = 0.
+        Fig4_5 = "4.5",
         /// The O,C-TO contour in S³ (stereographically projected) beside its conjugate CMC patch.
         Fig5_8 = "5.8",
         /// The period problem: O,C-TO key frames τ = 0, 0.5, 1 as cube cells.
@@ -257,6 +261,7 @@ impl ExperimentKind for FigureKind {
             Figure::Fig4_1 | Figure::Fig5_8 | Figure::Fig5_9 | Figure::Fig5_10 | Figure::Fig5_11 => {
                 ch4_5::draw(p, &mut out)?
             }
+            Figure::Fig4_4 | Figure::Fig4_5 => ch4_5::draw(p, &mut out)?,
             Figure::Fig6_4 | Figure::Fig6_5 | Figure::Fig6_6 => ch6::draw(p, &mut out)?,
             // ── chapters 7–8 ──
             Figure::Fig7_1 | Figure::Fig7_2 | Figure::Fig7_3 | Figure::Fig7_6 => ch7_8::draw(p, &mut out)?,

@@ -48,6 +48,7 @@ pub mod random;
 pub mod s3;
 pub mod spectra;
 pub mod surfaces;
+mod symmetry;
 pub mod waves;
 
 pub use error::{GeomError, Result};

@@ -5,7 +5,10 @@
 
 mod catenoid_patch;
 mod euclidean;
+mod flux_mean_curvature;
+mod mirror_tiles;
 mod octo;
+mod patch_mesh;
 mod pentagon;
 mod period;
 mod polygon_patch;
@@ -18,10 +21,13 @@ pub use catenoid_patch::half_catenoid;
 pub use euclidean::{
     conjugate_conforming, conjugate_harmonic_map, conjugate_nonconforming, ConformingConjugate, NonConformingConjugate,
 };
+pub use flux_mean_curvature::{flux_mean_curvature, FluxMeanCurvature};
+pub use mirror_tiles::{copy_patch, mirror_tiles, AffineIsometry};
 pub use octo::{
     evaluate_octo, octo_patch_mesh, octo_period_per_step, solve_octo_root, OctoEvaluation, OctoFamily, OctoRoot,
     OctoSetup,
 };
+pub use patch_mesh::conjugate_patch_mesh;
 pub use pentagon::{pentagon_mesh, THESIS_PENTAGON_SIZES};
 pub use period::{arc_planes, conjugate_corner_angles, octo_period, ArcPlane, OctoPeriod};
 pub use polygon_patch::{
@@ -34,6 +40,8 @@ pub use schwarz::{
 };
 pub use spherical::{conjugate_s3, SphericalConjugate};
 
+#[cfg(test)]
+mod lawson_tests;
 #[cfg(test)]
 mod schwarz_tests;
 #[cfg(test)]

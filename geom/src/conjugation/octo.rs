@@ -5,10 +5,11 @@
 
 use glam::DVec3;
 
+use super::patch_mesh::conjugate_patch_mesh;
 use super::period::{arc_planes, conjugate_corner_angles, octo_period, ArcPlane, OctoPeriod};
 use super::root_bracket::brent_root;
 use super::spherical::{conjugate_s3, SphericalConjugate};
-use super::{pentagon_mesh, BoundaryLabel, ContourPatch, PlanarPolygonMesh};
+use super::{pentagon_mesh, ContourPatch, PlanarPolygonMesh};
 use crate::error::{GeomError, Result};
 use crate::harmonic::{pinkall_polthier_s3, HarmonicOptions, StepLog};
 use crate::s3::{close_octo_contour, Branch, SphericalContour};
@@ -221,20 +222,5 @@ pub fn solve_octo_root(setup: &OctoSetup, family: OctoFamily, tolerance: f64) ->
 /// the 48 reflections, spikes at the rims of the handle openings (arcs 2 and 4, not mirrors of the
 /// cube cell).
 pub fn octo_patch_mesh(eval: &OctoEvaluation) -> (Vec<DVec3>, Vec<[usize; 3]>) {
-    let patch = &eval.patch;
-    let planes = &eval.planes;
-    let n = planes.len();
-    let project = |x: DVec3, p: &ArcPlane| x - (x.dot(p.normal) - p.height) * p.normal;
-    let corner = |v: usize, m_in: DVec3, m_out: DVec3| -> Option<DVec3> {
-        let BoundaryLabel::Corner(k) = patch.labels[v] else { return None };
-        let (a, b) = (&planes[(k + n - 1) % n], &planes[k]);
-        // alternate projections converge to the nearest point of the intersection line; 60 rounds
-        // suffice for the angles ≥ π/4 here (contraction cos²(π/4) = ½ per round).
-        let mut x = 0.5 * (m_in + m_out);
-        for _ in 0..60 {
-            x = project(project(x, a), b);
-        }
-        Some(x)
-    };
-    eval.conjugate.triangulated_dual(&patch.mesh, &corner)
+    conjugate_patch_mesh(&eval.patch, &eval.conjugate, &eval.planes)
 }

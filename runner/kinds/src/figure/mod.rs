@@ -48,6 +48,8 @@ choice! {
         // ── chapters 4–5 (ch4_5.rs) ──
         /// Two complete discrete catenoids: growth depends on the dihedral symmetry.
         Fig4_1 = "4.1",
+        /// Lawson's ξ₂,₂ in S³ stereographically projected, and its CMC conjugate on the hexagonal grid.
+        Fig5_5 = "5.5",
         /// The O,C-TO contour in S³ (stereographically projected) beside its conjugate CMC patch.
         Fig5_8 = "5.8",
         /// The period problem: O,C-TO key frames τ = 0, 0.5, 1 as cube cells.
@@ -137,6 +139,10 @@ params! {
         octo_t1: f64 = 0.35,
         /// Triangles per fundamental patch of the key frames (5.9; the thesis: 291) and the family (5.11).
         keyframe_triangles: usize = 291,
+        /// Squares per side of the Lawson quadrilateral's grid (5.5; even, the order uses grid/2).
+        lawson_grid: usize = 16,
+        /// Harmonic-map steps of the Lawson Plateau solution (5.5).
+        lawson_steps: usize = 10,
         // ── chapter 6 ──
         /// Squares per side of the square (6.4).
         n: usize = 15,
@@ -254,7 +260,7 @@ impl ExperimentKind for FigureKind {
             | Figure::Fig2_15
             | Figure::Fig2_17 => ch2::draw(p, &mut out)?,
             // ── chapters 4–5 ──
-            Figure::Fig4_1 | Figure::Fig5_8 | Figure::Fig5_9 | Figure::Fig5_10 | Figure::Fig5_11 => {
+            Figure::Fig4_1 | Figure::Fig5_5 | Figure::Fig5_8 | Figure::Fig5_9 | Figure::Fig5_10 | Figure::Fig5_11 => {
                 ch4_5::draw(p, &mut out)?
             }
             Figure::Fig6_4 | Figure::Fig6_5 | Figure::Fig6_6 => ch6::draw(p, &mut out)?,

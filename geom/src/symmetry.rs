@@ -12,12 +12,21 @@ pub(crate) struct Word<T> {
     pub length: usize,
 }
 
+/// Why a closure failed.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum ClosureError {
+    /// More than the allowed number of elements.
+    TooMany,
+    /// s_j · g_i is stored with a word length of the same parity as g_i's.
+    Parity(usize, usize),
+}
+
 /// All elements `s · g` reachable from `identity` by left-multiplying with `generators`, in
 /// breadth-first order (deterministic), identified by `same`; an element for which `keep` is false
 /// is neither stored nor expanded (a finite window of an infinite group). `None` if more than `max`
-/// elements are kept. Every stored element is checked against every generator: `Err((i, j))`
-/// when s_j · g_i is stored with a word length of the same parity as g_i's (the parity, hence the
-/// orientation of a reflected copy, would be ill-defined).
+/// elements are kept ([`ClosureError::TooMany`]). Every stored element is checked against every
+/// generator: [`ClosureError::Parity`] when s_j · g_i is stored with a word length of the same
+/// parity as g_i's (the parity, hence the orientation of a reflected copy, would be ill-defined).
 pub(crate) fn closure<T: Copy>(
     identity: T,
     generators: &[T],
@@ -25,7 +34,7 @@ pub(crate) fn closure<T: Copy>(
     same: impl Fn(&T, &T) -> bool,
     keep: impl Fn(&T) -> bool,
     max: usize,
-) -> Option<Result<Vec<Word<T>>, (usize, usize)>> {
+) -> Result<Vec<Word<T>>, ClosureError> {
     let mut words = vec![Word { element: identity, length: 0 }];
     let mut next = 0;
     while next < words.len() {
@@ -35,7 +44,7 @@ pub(crate) fn closure<T: Copy>(
             let h = compose(s, &g.element);
             if keep(&h) && !words.iter().any(|w| same(&w.element, &h)) {
                 if words.len() == max {
-                    return None;
+                    return Err(ClosureError::TooMany);
                 }
                 words.push(Word { element: h, length: g.length + 1 });
             }
@@ -46,10 +55,10 @@ pub(crate) fn closure<T: Copy>(
             let h = compose(s, &g.element);
             if let Some(w) = words.iter().find(|w| same(&w.element, &h)) {
                 if w.length % 2 == g.length % 2 {
-                    return Some(Err((i, j)));
+                    return Err(ClosureError::Parity(i, j));
                 }
             }
         }
     }
-    Some(Ok(words))
+    Ok(words)
 }

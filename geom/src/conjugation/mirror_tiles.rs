@@ -5,8 +5,9 @@
 
 use glam::{DMat3, DVec3};
 
+use super::reflection::copy_mesh;
 use crate::error::{GeomError, Result};
-use crate::symmetry::closure;
+use crate::symmetry::{closure, ClosureError};
 
 /// The isometry x ↦ linear · x + shift of ℝ³.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -67,14 +68,16 @@ pub fn mirror_tiles(
         |g| (g.apply(reference) - centre).length() <= radius,
         max,
     )
-    .ok_or_else(|| GeomError::InvalidParameter {
-        name: "radius",
-        value: radius.to_string(),
-        reason: format!("more than {max} mirror images of the reference point within the radius"),
-    })?
-    .map_err(|(i, j)| GeomError::Degenerate {
-        what: "mirror group",
-        reason: format!("element {i} times mirror {j} has words of both parities"),
+    .map_err(|e| match e {
+        ClosureError::TooMany => GeomError::InvalidParameter {
+            name: "radius",
+            value: radius.to_string(),
+            reason: format!("more than {max} mirror images of the reference point within the radius"),
+        },
+        ClosureError::Parity(i, j) => GeomError::Degenerate {
+            what: "mirror group",
+            reason: format!("element {i} times mirror {j} has words of both parities"),
+        },
     })?;
     Ok(words.into_iter().map(|w| w.element).collect())
 }
@@ -86,20 +89,6 @@ pub fn copy_patch(
     faces: &[[usize; 3]],
     isometries: &[AffineIsometry],
 ) -> (Vec<DVec3>, Vec<[usize; 3]>) {
-    let mut out_p = Vec::with_capacity(positions.len() * isometries.len());
-    let mut out_f = Vec::with_capacity(faces.len() * isometries.len());
-    for g in isometries {
-        let offset = out_p.len();
-        out_p.extend(positions.iter().map(|&x| g.apply(x)));
-        let flip = g.linear.determinant() < 0.0;
-        out_f.extend(faces.iter().map(|f| {
-            let h = f.map(|v| v + offset);
-            if flip {
-                [h[0], h[2], h[1]]
-            } else {
-                h
-            }
-        }));
-    }
-    (out_p, out_f)
+    let n = isometries.len();
+    copy_mesh(positions, faces, n, |i, x| isometries[i].apply(x), |i| isometries[i].linear.determinant() < 0.0)
 }

@@ -41,12 +41,24 @@ pub fn reflect_patch(
     centre: DVec3,
     group: &[DMat3],
 ) -> (Vec<DVec3>, Vec<[usize; 3]>) {
-    let mut out_p = Vec::with_capacity(positions.len() * group.len());
-    let mut out_f = Vec::with_capacity(faces.len() * group.len());
-    for r in group {
+    copy_mesh(positions, faces, group.len(), |i, x| centre + group[i] * (x - centre), |i| group[i].determinant() < 0.0)
+}
+
+/// `copies` copies of the mesh, vertex x of copy i at `place(i, x)`, the faces of copies with
+/// `flipped(i)` reversed.
+pub(crate) fn copy_mesh(
+    positions: &[DVec3],
+    faces: &[[usize; 3]],
+    copies: usize,
+    place: impl Fn(usize, DVec3) -> DVec3,
+    flipped: impl Fn(usize) -> bool,
+) -> (Vec<DVec3>, Vec<[usize; 3]>) {
+    let mut out_p = Vec::with_capacity(positions.len() * copies);
+    let mut out_f = Vec::with_capacity(faces.len() * copies);
+    for i in 0..copies {
         let offset = out_p.len();
-        out_p.extend(positions.iter().map(|&x| centre + *r * (x - centre)));
-        let flip = r.determinant() < 0.0;
+        out_p.extend(positions.iter().map(|&x| place(i, x)));
+        let flip = flipped(i);
         out_f.extend(faces.iter().map(|f| {
             let g = f.map(|v| v + offset);
             if flip {

@@ -35,7 +35,7 @@ use super::great_circle::GreatCircleArc;
 use super::quaternion::{from_imag, qconj, qmul};
 use crate::error::{GeomError, Result};
 use crate::mesh::SurfaceMesh;
-use crate::symmetry::closure;
+use crate::symmetry::{closure, ClosureError};
 
 /// The half-turn R_C = 2·proj_Π − id of ℝ⁴ about the great circle of `arc` (module doc).
 pub fn great_circle_half_turn(arc: &GreatCircleArc) -> DMat4 {
@@ -68,14 +68,16 @@ pub fn half_turn_group(arcs: &[GreatCircleArc], max_order: usize) -> Result<Half
     // elements of a group of moderate order from generators exact to rounding.
     let gens: Vec<DMat4> = arcs.iter().map(great_circle_half_turn).collect();
     let words = closure(DMat4::IDENTITY, &gens, |s, g| *s * *g, |a, b| a.abs_diff_eq(*b, 1e-9), |_| true, max_order)
-        .ok_or_else(|| GeomError::InvalidParameter {
-            name: "arcs",
-            value: arcs.len().to_string(),
-            reason: format!("the half-turns generate more than {max_order} elements"),
-        })?
-        .map_err(|(i, j)| GeomError::Degenerate {
-            what: "half-turn group",
-            reason: format!("element {i} times generator {j} has words of both parities: not an orientable tiling"),
+        .map_err(|e| match e {
+            ClosureError::TooMany => GeomError::InvalidParameter {
+                name: "arcs",
+                value: arcs.len().to_string(),
+                reason: format!("the half-turns generate more than {max_order} elements"),
+            },
+            ClosureError::Parity(i, j) => GeomError::Degenerate {
+                what: "half-turn group",
+                reason: format!("element {i} times generator {j} has words of both parities: not an orientable tiling"),
+            },
         })?;
     Ok(HalfTurnGroup {
         elements: words.iter().map(|w| w.element).collect(),

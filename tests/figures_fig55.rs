@@ -104,3 +104,25 @@ fn lawson_surface_and_its_conjugate_draw_their_data() {
     let (_, again) = run(&sb, "b");
     assert!(png == again, "same bytes on a second run");
 }
+
+/// Bad parameters of 5.5 are typed rejections naming the key, not panics.
+#[test]
+fn bad_lawson_parameters_are_rejected() {
+    let sb = Sandbox::new("figures-fig55-bad");
+    for (key, value, says) in [
+        ("lawson_grid", "5", "must be even"),
+        ("lawson_grid", "2", "lawson_grid"),
+        ("lawson_steps", "0", "lawson_steps"),
+    ] {
+        let file = sb.path(&format!("{key}-{value}.toml"));
+        let text = format!(
+            "name = \"bad55\"\nkind = \"figure\"\ndescription = \"bad\"\n[params]\nfigure = \"5.5\"\n{key} = {value}\n"
+        );
+        std::fs::write(&file, text).unwrap();
+        let out = sb.path("out");
+        let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
+        assert!(!r.status.success(), "{key} = {value} accepted");
+        let err = r.stderr_text();
+        assert!(err.contains(key) && err.contains(says) && !err.contains("panicked"), "{err}");
+    }
+}

@@ -772,7 +772,7 @@ mod lawson {
         let camera = Camera::orbit(&surface.positions, 30.0, 45.0, 3.6, 30.0);
         let left = Panel {
             image: draw_scene(&scene, &camera, &options(p)),
-            caption: format!("ξ₂,₂: 18 × {} triangles", fine.patch.mesh.face_count()),
+            caption: format!("ξ₂,₂: {} pieces", group.elements.len()),
         };
 
         // Panel 1: the conjugate CMC patch (Thm 137) reflected on the hexagonal grid.
@@ -869,9 +869,9 @@ mod lawson {
         let camera = Camera::orbit(&hexagon.positions, -60.0, 35.0, 3.6, 30.0);
         let right = Panel {
             image: draw_scene(&scene, &camera, &options(p)),
-            caption: format!("CMC: {} patches, H = {:.4}", tiles.len(), h_fine.mean_curvature),
+            caption: format!("CMC: H = {:.4}", h_fine.mean_curvature),
         };
-        let title = "Fig. 5.5: Lawson ξ₂,₂ in S³ (projected) and its CMC conjugate";
+        let title = "Fig. 5.5: Lawson ξ₂,₂";
         Ok(compose(&[left, right], 2, Some(title), None, BACKGROUND))
     }
 

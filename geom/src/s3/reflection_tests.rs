@@ -63,3 +63,12 @@ fn lawson_quadrilaterals_reflect_to_closed_surfaces_of_genus_mk() {
     assert!(half_turn_group(&lawson(2, 2).arcs, 17).is_err(), "order cap is an error");
     let _ = DVec3::ZERO;
 }
+
+/// Bad input: a position list of the wrong length is a typed error.
+#[test]
+fn reflect_patch_s3_rejects_mismatched_positions() {
+    let contour = lawson(2, 2);
+    let g = half_turn_group(&contour.arcs, 100).unwrap();
+    let patch = ContourPatch::place(&quadrilateral_polygon_mesh(2).unwrap(), &contour).unwrap();
+    assert!(reflect_patch_s3(&patch.mesh, &patch.positions[1..], &g, 1e-10).is_err());
+}

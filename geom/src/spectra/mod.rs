@@ -12,6 +12,7 @@ mod planar_reference;
 mod smooth_catenoid;
 mod smooth_cylinder;
 mod smooth_rectangle;
+mod smooth_unduloid;
 mod sturm_liouville;
 
 pub use certified::{certified_index, CertifiedSpectrum, JacobiPencil};
@@ -24,6 +25,7 @@ pub use planar_reference::{planar_jacobi_spectrum, planar_jacobi_spectrum_double
 pub use smooth_catenoid::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode};
 pub use smooth_cylinder::{cylinder_eigenvalue_list, cylinder_eigenvalues, CylinderMode};
 pub use smooth_rectangle::{rectangle_eigenvalues, rectangle_eigenvalues_numeric, RectangleMode};
+pub use smooth_unduloid::{unduloid_eigenvalues, UnduloidMode};
 pub use sturm_liouville::{chebyshev_eigenvalues, shooting_eigenvalues, SturmLiouville};
 #[cfg(test)]
 mod certified_tests;
@@ -35,3 +37,5 @@ mod enneper_tests;
 mod noid_tests;
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod unduloid_tests;

@@ -11,7 +11,7 @@ use crate::mesh::Surface;
 /// closes the v direction too (torus). Vertex (i, j) has index `j·nu + i`. Each quad
 /// (i,j),(i+1,j),(i+1,j+1),(i,j+1) is split along its (i,j)–(i+1,j+1) diagonal, keeping the
 /// orientation of p_u × p_v.
-fn periodic_grid(nu: usize, nv: usize, wrap_v: bool, point: impl Fn(f64, f64) -> DVec3) -> Result<Surface> {
+pub(crate) fn periodic_grid(nu: usize, nv: usize, wrap_v: bool, point: impl Fn(f64, f64) -> DVec3) -> Result<Surface> {
     let rows = if wrap_v { nv } else { nv + 1 };
     let positions = (0..rows)
         .flat_map(|j| (0..nu).map(move |i| (i, j)))

@@ -12,6 +12,9 @@
 //!   off by circles orthogonal to |w| = 1 of radius `cutoff`), normal-gauge Newton, against the
 //!   planar reference on the doubled parameter domain (Neumann ∪ Dirichlet on the mirror arcs),
 //!   with the split of the double eigenvalue λ₁ = λ₂ forced by the 3-fold symmetry.
+//! - `alternating_cylinder`: §5.1's second example (Fig. 5.2), against the smooth cylinder of
+//!   radius a; `unduloid`: a discrete Delaunay surface against the smooth unduloid's
+//!   Sturm–Liouville spectrum per angular mode (both in `gallery_delaunay.rs`).
 //!
 //! Observed orders compare with the mesh of half the resolution.
 
@@ -26,6 +29,9 @@ use geom::surfaces::{cylinder, noid_portion, weierstrass_surface, ParameterDomai
 use geom::Surface;
 
 use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
+
+#[path = "gallery_delaunay.rs"]
+mod delaunay;
 use polycmc_engine::kind::{
     in_range, require, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc,
 };
@@ -40,6 +46,10 @@ choice! {
         Enneper = "enneper",
         /// The symmetric Jorge–Meeks trinoid portion, normal-gauge Newton critical point.
         Trinoid = "trinoid",
+        /// §5.1's second example: radii a, b alternating with j + ℓ (b solved, Def. 113 exact).
+        AlternatingCylinder = "alternating_cylinder",
+        /// A discrete unduloid (Delaunay surface): smooth sample made discrete CMC at fixed H.
+        Unduloid = "unduloid",
     }
 }
 
@@ -74,10 +84,14 @@ params! {
         /// Cylinder: sectors k (≥ 4, even with observed_order). Enneper: rings of the disk.
         /// Trinoid: grid intervals per side of the fundamental region (12·res² triangles per sheet).
         resolution: usize = 16,
-        /// Cylinder radius a, or the Enneper parameter-disk radius r.
+        /// Cylinder radius a (unduloid: bulge radius B), or the Enneper parameter-disk radius r.
         radius: f64 = 1.2,
         /// Cylinder length L (0: the thesis' 5π/4).
         length: f64 = 0.0,
+        /// Unduloid: neck radius n (≤ radius, the bulge radius B; n = B is the cylinder).
+        neck: f64 = 0.5,
+        /// Unduloid: portion t ∈ [−τ, τ] of the conformal meridian, τ = periods·T/2 (bulge at 0).
+        periods: f64 = 0.8,
         /// Trinoid: radius ρ of the cut-off circles |w − cω_k| = ρ, c = √(1 + ρ²), ρ < √3.
         cutoff: f64 = 0.3,
         /// Number of normal eigenvalues reported.
@@ -147,6 +161,7 @@ fn prepare(p: &GalleryParams, resolution: usize) -> Result<Prepared, KindError> 
             let expected_h = 1.0 / (p.radius * (PI / resolution as f64).cos());
             Ok(Prepared { surface, h, expected_h, newton_steps: 0, tangential_residual: 0.0 })
         }
+        GallerySurface::AlternatingCylinder | GallerySurface::Unduloid => delaunay::prepare(p, resolution),
         GallerySurface::Enneper | GallerySurface::Trinoid => {
             let start = if p.surface == GallerySurface::Enneper {
                 weierstrass_surface(WeierstrassData::Enneper, &ParameterDomain::disk(p.radius, resolution, 8)?)?
@@ -177,7 +192,9 @@ fn prepare(p: &GalleryParams, resolution: usize) -> Result<Prepared, KindError> 
 /// fundamental region's straight side has length 1).
 fn mesh_size(p: &GalleryParams, resolution: usize) -> f64 {
     match p.surface {
-        GallerySurface::Cylinder => TAU * p.radius / resolution as f64,
+        GallerySurface::Cylinder | GallerySurface::AlternatingCylinder | GallerySurface::Unduloid => {
+            TAU * p.radius / resolution as f64
+        }
         GallerySurface::Enneper => p.radius / resolution as f64,
         GallerySurface::Trinoid => 1.0 / resolution as f64,
     }
@@ -185,7 +202,7 @@ fn mesh_size(p: &GalleryParams, resolution: usize) -> f64 {
 
 fn references(p: &GalleryParams) -> Result<Vec<Reference>, KindError> {
     match p.surface {
-        GallerySurface::Cylinder => {
+        GallerySurface::Cylinder | GallerySurface::AlternatingCylinder => {
             let modes = cylinder_eigenvalues(p.radius, length(p), p.modes)?;
             let mut list: Vec<Reference> = modes
                 .iter()
@@ -199,6 +216,7 @@ fn references(p: &GalleryParams) -> Result<Vec<Reference>, KindError> {
             list.truncate(p.modes);
             Ok(list)
         }
+        GallerySurface::Unduloid => delaunay::unduloid_references(p),
         GallerySurface::Enneper | GallerySurface::Trinoid => {
             let planar = |rings: usize| -> Result<Vec<f64>, KindError> {
                 if p.surface == GallerySurface::Enneper {
@@ -278,7 +296,11 @@ impl ExperimentKind for Gallery {
     }
 
     fn validate(p: &GalleryParams) -> Result<(), Rejection> {
-        let min_resolution = if p.surface == GallerySurface::Cylinder { 4 } else { 2 };
+        let cylindrical = matches!(
+            p.surface,
+            GallerySurface::Cylinder | GallerySurface::AlternatingCylinder | GallerySurface::Unduloid
+        );
+        let min_resolution = if cylindrical { 4 } else { 2 };
         require(p.resolution >= min_resolution, "resolution", "cylinder needs ≥ 4 sectors, Enneper ≥ 2 rings")?;
         require(
             !p.observed_order || p.resolution >= 2 * min_resolution,
@@ -295,10 +317,11 @@ impl ExperimentKind for Gallery {
             "must be in (0, √3) (the cut-off disks of the trinoid overlap beyond tan(π/3))",
         )?;
         require(
-            p.surface == GallerySurface::Cylinder || p.reference_rings >= 8,
+            cylindrical || p.reference_rings >= 8,
             "reference_rings",
             "must be ≥ 8 (the coarse reference has half as many)",
-        )
+        )?;
+        delaunay::validate(p)
     }
 
     fn run(p: &GalleryParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
@@ -311,7 +334,11 @@ impl ExperimentKind for Gallery {
         } else {
             None
         };
-        let pencil = if p.relaxation == Relaxation::Full { OperatorChoice::Full } else { OperatorChoice::Normal };
+        // The full 3n pencil only on minimal surfaces: with H ≠ 0 its tangential cluster has
+        // negative eigenvalues of no smooth meaning (geom's cylinder tests), so CMC surfaces count
+        // normal modes.
+        let full = p.relaxation == Relaxation::Full && s.h == 0.0;
+        let pencil = if full { OperatorChoice::Full } else { OperatorChoice::Normal };
         let index = JacobiPencil::new(&s.surface, s.h, pencil)?.index(ZERO)?;
         let fit = CmcFit::of(&s.surface)?;
         let residual = CmcFit::residual_for(&s.surface, s.h);
@@ -383,10 +410,13 @@ impl ExperimentKind for Gallery {
     fn estimate(p: &GalleryParams) -> polycmc_engine::kind::Estimate {
         let k = p.resolution as f64;
         let vertices = match p.surface {
-            GallerySurface::Cylinder => k * (k * length(p) / (2.0 * PI * p.radius)).max(1.0),
+            GallerySurface::Cylinder | GallerySurface::AlternatingCylinder => {
+                k * (k * length(p) / (2.0 * PI * p.radius)).max(1.0)
+            }
             GallerySurface::Enneper => 4.0 * k * k,
             // 2n Coons patches of k × k intervals, doubled across the mirror (n = 3).
             GallerySurface::Trinoid => 12.0 * (k + 1.0) * (k + 1.0),
+            GallerySurface::Unduloid => delaunay::unduloid_vertices(p),
         };
         let per_vertex = if p.operator == Operator::Full { 3.0 } else { 1.0 };
         let (bytes, work) = crate::estimates::eigen(per_vertex * vertices, p.solver == Solver::Dense);

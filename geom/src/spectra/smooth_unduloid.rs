@@ -30,18 +30,19 @@ pub struct UnduloidMode {
     pub multiplicity: usize,
     /// Eigenvalue by Chebyshev collocation.
     pub lambda: f64,
-    /// Eigenvalue by shooting (independent).
-    pub lambda_shooting: f64,
+    /// Eigenvalue by shooting (independent; `None` unless requested).
+    pub lambda_shooting: Option<f64>,
 }
 
 /// All modes with m ≤ `max_m` and j < `per_m` of the portion [t0, t1], sorted by λ (ties by
-/// (m, j)), by both methods.
+/// (m, j)), by collocation and, with `shooting`, also by shooting (about 100× slower).
 pub fn unduloid_eigenvalues(
     surface: &Unduloid,
     t0: f64,
     t1: f64,
     max_m: usize,
     per_m: usize,
+    shooting: bool,
 ) -> Result<Vec<UnduloidMode>> {
     if per_m == 0 {
         return Err(GeomError::InvalidParameter { name: "per_m", value: "0".into(), reason: "must be ≥ 1".into() });
@@ -59,14 +60,14 @@ pub fn unduloid_eigenvalues(
         let points = (60.0 + 40.0 * periods + 4.0 * (t1 - t0)) as usize + 4 * per_m;
         let cheb = chebyshev_eigenvalues(&problem, per_m, points)?;
         let steps = (600.0 * (t1 - t0)) as usize + 200 * per_m + 100 * m;
-        let shot = shooting_eigenvalues(&problem, per_m, steps)?;
+        let shot = if shooting { Some(shooting_eigenvalues(&problem, per_m, steps)?) } else { None };
         for j in 0..per_m {
             modes.push(UnduloidMode {
                 m,
                 j,
                 multiplicity: if m == 0 { 1 } else { 2 },
                 lambda: cheb[j],
-                lambda_shooting: shot[j],
+                lambda_shooting: shot.as_ref().map(|s| s[j]),
             });
         }
     }
@@ -87,11 +88,11 @@ mod tests {
         let u = Unduloid::new(a, a).unwrap();
         let (t0, t1) = (-1.1, 1.9);
         let length = a * (t1 - t0);
-        for mode in unduloid_eigenvalues(&u, t0, t1, 3, 3).unwrap() {
+        for mode in unduloid_eigenvalues(&u, t0, t1, 3, 3, true).unwrap() {
             let axial = PI * (mode.j + 1) as f64 / length;
             let exact = axial * axial + ((mode.m * mode.m) as f64 - 1.0) / (a * a);
             assert!((mode.lambda - exact).abs() < 1e-9, "{mode:?} vs {exact}");
-            assert!((mode.lambda_shooting - exact).abs() < 1e-9, "{mode:?} vs {exact}");
+            assert!((mode.lambda_shooting.unwrap() - exact).abs() < 1e-9, "{mode:?} vs {exact}");
         }
     }
 
@@ -102,10 +103,11 @@ mod tests {
     fn unduloid_reference_methods_agree_and_translation_is_a_zero_mode() {
         let u = Unduloid::new(0.4, 1.0).unwrap();
         let t = u.period();
-        for mode in unduloid_eigenvalues(&u, -0.4 * t, 0.4 * t, 3, 3).unwrap() {
-            assert!((mode.lambda - mode.lambda_shooting).abs() < 1e-9 * (1.0 + mode.lambda.abs()), "{mode:?}");
+        for mode in unduloid_eigenvalues(&u, -0.4 * t, 0.4 * t, 3, 3, true).unwrap() {
+            let shot = mode.lambda_shooting.unwrap();
+            assert!((mode.lambda - shot).abs() < 1e-9 * (1.0 + mode.lambda.abs()), "{mode:?}");
         }
-        let half = unduloid_eigenvalues(&u, 0.0, 0.5 * t, 0, 1).unwrap();
-        assert!(half[0].lambda.abs() < 1e-9 && half[0].lambda_shooting.abs() < 1e-9, "{:?}", half[0]);
+        let half = unduloid_eigenvalues(&u, 0.0, 0.5 * t, 0, 1, true).unwrap();
+        assert!(half[0].lambda.abs() < 1e-9 && half[0].lambda_shooting.unwrap().abs() < 1e-9, "{:?}", half[0]);
     }
 }

@@ -30,7 +30,7 @@ fn normal_values(s: &Surface, h: f64, count: usize) -> Vec<f64> {
 
 /// The smooth reference list, multiplicity expanded.
 fn reference(u: &Unduloid, tau: f64, count: usize) -> Vec<f64> {
-    let modes = unduloid_eigenvalues(u, -tau, tau, 4, 4).unwrap();
+    let modes = unduloid_eigenvalues(u, -tau, tau, 4, 4, false).unwrap();
     modes.iter().flat_map(|m| std::iter::repeat_n(m.lambda, m.multiplicity)).take(count).collect()
 }
 

@@ -15,7 +15,8 @@
 //!   with the same boundary and the smooth H = 2/(n + B) of Def. 113 held fixed: normal-gauge
 //!   Newton, and with `relaxation = "full"` Levenberg–Marquardt with every vertex free
 //!   (∇area = H∇vol to 1e-12·scale). Reference: the Sturm–Liouville spectrum of −Δ − |A|² per
-//!   angular mode m with Dirichlet ends (geom::spectra::unduloid_eigenvalues). Portions ending at
+//!   angular mode m with Dirichlet ends (geom::spectra::unduloid_eigenvalues by Chebyshev
+//!   collocation; geom's tests check it against shooting and the cylinder). Portions ending at
 //!   a neck or a bulge (`periods` a multiple of ½ … of 1 for this symmetric portion) carry the
 //!   translation's Jacobi field ⟨e_z, N⟩ as a zero mode; avoid them (Newton's Jacobian is
 //!   singular there).
@@ -73,7 +74,9 @@ fn discrete_unduloid(p: &GalleryParams, k: usize) -> Result<Prepared, KindError>
         tangential_residual: c.tangential_residual,
     };
     if p.relaxation == Relaxation::Full {
-        let f = full_critical_point(&prepared.surface, h, &NewtonOptions { tolerance: 1e-12, max_steps: 80 })?;
+        // Measured: 24 accepted steps at k = 16, 80 at k = 32 (the vertices slide along the
+        // meridian through the slow tangential cluster); 300 leaves room.
+        let f = full_critical_point(&prepared.surface, h, &NewtonOptions { tolerance: 1e-12, max_steps: 300 })?;
         prepared.newton_steps += f.residuals.len() - 1;
         prepared.tangential_residual = *f.residuals.last().unwrap_or(&0.0);
         prepared.surface = f.surface;
@@ -88,7 +91,7 @@ pub(super) fn unduloid_references(p: &GalleryParams) -> Result<Vec<Reference>, K
     // m ≤ modes/2 + 1 and j ≤ modes/2 + 1 contain the lowest `modes` (each m ≥ 1 counts twice, λ
     // grows in both j and m).
     let reach = p.modes / 2 + 2;
-    let modes = unduloid_eigenvalues(&u, -tau, tau, reach, reach)?;
+    let modes = unduloid_eigenvalues(&u, -tau, tau, reach, reach, false)?;
     let mut list: Vec<Reference> = modes
         .iter()
         .flat_map(|m| {

@@ -106,13 +106,13 @@ impl TrapezoidDelaunay {
 fn trapezoid_grid(a: f64, b: f64, k: usize, rings: usize, x: DVec4) -> Result<Surface> {
     let (e, rho, delta) = (x.x, x.y, x.z);
     let ring = |j: usize, l: usize| {
-        let r = if l % 2 == 0 { a } else { b };
+        let r = if l.is_multiple_of(2) { a } else { b };
         let t = TAU * j as f64 / k as f64;
         DVec3::new(r * t.cos(), r * t.sin(), e * l as f64)
     };
     let centre = |j: usize, l: usize| {
         let t = TAU * (j as f64 + 0.5) / k as f64;
-        let dz = if l % 2 == 0 { delta } else { -delta };
+        let dz = if l.is_multiple_of(2) { delta } else { -delta };
         DVec3::new(rho * t.cos(), rho * t.sin(), e * (l as f64 + 0.5) + dz)
     };
     let mut positions: Vec<DVec3> =

@@ -16,10 +16,10 @@
 //!   Newton, and with `relaxation = "full"` Levenberg–Marquardt with every vertex free
 //!   (∇area = H∇vol to 1e-12·scale). Reference: the Sturm–Liouville spectrum of −Δ − |A|² per
 //!   angular mode m with Dirichlet ends (geom::spectra::unduloid_eigenvalues by Chebyshev
-//!   collocation; geom's tests check it against shooting and the cylinder). Portions ending at
-//!   a neck or a bulge (`periods` a multiple of ½ … of 1 for this symmetric portion) carry the
-//!   translation's Jacobi field ⟨e_z, N⟩ as a zero mode; avoid them (Newton's Jacobian is
-//!   singular there).
+//!   collocation; geom's tests check it against shooting and the cylinder). An integer
+//!   `periods` puts both ends at necks or bulges, where the axial translation's Jacobi field
+//!   ⟨e_z, N⟩ (odd in t, vanishing where r′ = 0) is a Dirichlet zero mode: the index is not
+//!   defined and the reference's λ = ±1e-13 would count at random, so such portions are rejected.
 
 use std::f64::consts::TAU;
 
@@ -118,9 +118,41 @@ pub(super) fn validate(p: &GalleryParams) -> Result<(), Rejection> {
         "unduloid: portion length in conformal periods, in (0, 4]",
     )?;
     require(
+        p.surface != GallerySurface::Unduloid || (p.periods - p.periods.round()).abs() > 1e-3,
+        "periods",
+        "unduloid: an integer number of periods ends at necks/bulges, where the translation ⟨e_z, N⟩ is a zero mode",
+    )?;
+    require(
         p.surface != GallerySurface::AlternatingCylinder
             || (p.resolution.is_multiple_of(2) && (!p.observed_order || p.resolution.is_multiple_of(4))),
         "resolution",
         "alternating_cylinder needs an even number of sectors (and of the half resolution with observed_order)",
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::Gallery;
+    use super::*;
+    use polycmc_engine::kind::ExperimentKind;
+
+    fn params(text: &str) -> GalleryParams {
+        toml::from_str(text).unwrap()
+    }
+
+    /// Each bad Delaunay-type parameter is rejected naming its key; good ones pass.
+    #[test]
+    fn delaunay_parameters_are_validated() {
+        let key = |t: &str| Gallery::validate(&params(t)).err().and_then(|r| r.key);
+        assert_eq!(
+            key("surface = \"alternating_cylinder\"\nresolution = 10\nobserved_order = true").as_deref(),
+            Some("resolution")
+        );
+        assert_eq!(key("surface = \"alternating_cylinder\"\nresolution = 9").as_deref(), Some("resolution"));
+        assert_eq!(key("surface = \"unduloid\"\nneck = 1.5\nradius = 1.0").as_deref(), Some("neck"));
+        assert_eq!(key("surface = \"unduloid\"\nperiods = 1.0").as_deref(), Some("periods"));
+        assert_eq!(key("surface = \"unduloid\"\nperiods = 0.0").as_deref(), Some("periods"));
+        assert_eq!(key("surface = \"unduloid\"\nperiods = 0.8\nneck = 0.5"), None);
+        assert_eq!(key("surface = \"alternating_cylinder\"\nresolution = 16\nobserved_order = true"), None);
+    }
 }

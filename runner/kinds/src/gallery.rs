@@ -30,12 +30,14 @@ use geom::Surface;
 
 use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
 
-#[path = "gallery_delaunay.rs"]
-mod delaunay;
 use polycmc_engine::kind::{
     in_range, require, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc,
 };
 use polycmc_engine::{choice, params};
+
+/// §5.1's Delaunay-type surfaces (a child module: it fills `Prepared` and reads the parameters).
+#[path = "gallery_delaunay.rs"]
+mod delaunay;
 
 choice! {
     /// Which surface of the gallery.

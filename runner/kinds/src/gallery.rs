@@ -29,7 +29,6 @@ use geom::surfaces::{cylinder, noid_portion, weierstrass_surface, ParameterDomai
 use geom::Surface;
 
 use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
-
 use polycmc_engine::kind::{
     in_range, require, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc,
 };

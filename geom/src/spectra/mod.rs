@@ -20,13 +20,17 @@ pub use diagnostics::{index_of, normal_fraction, NORMAL_THRESHOLD};
 pub use jacobi_operator::JacobiOperator;
 pub use normal_assembly::assemble_normal_operator;
 pub use normal_operator::NormalJacobiOperator;
-pub use planar_reference::{planar_jacobi_spectrum, planar_jacobi_spectrum_doubled, planar_jacobi_spectrum_mixed};
+pub use planar_reference::{
+    planar_jacobi_spectrum, planar_jacobi_spectrum_doubled, planar_jacobi_spectrum_mixed, planar_jacobi_spectrum_torus,
+};
 pub use smooth_catenoid::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode};
 pub use smooth_cylinder::{cylinder_eigenvalue_list, cylinder_eigenvalues, CylinderMode};
 pub use smooth_rectangle::{rectangle_eigenvalues, rectangle_eigenvalues_numeric, RectangleMode};
 pub use sturm_liouville::{chebyshev_eigenvalues, shooting_eigenvalues, SturmLiouville};
 #[cfg(test)]
 mod certified_tests;
+#[cfg(test)]
+mod costa_tests;
 #[cfg(test)]
 mod cylinder_tests;
 #[cfg(test)]

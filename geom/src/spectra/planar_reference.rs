@@ -19,13 +19,23 @@
 //! mirror (it commutes with the Jacobi operator); restricted to Ω they are the Neumann-on-Γ and
 //! the Dirichlet-on-Γ eigenfunctions, so the doubled spectrum is the union of the two
 //! ([`planar_jacobi_spectrum_doubled`]).
+//!
+//! Torus domains (Costa's portion, [`planar_jacobi_spectrum_torus`]): the same P1 problem on a
+//! triangulated domain of ℂ/(ℤ + iℤ). The planar formula needs each triangle in the plane, so
+//! the stiffness takes the flat torus metric (edge lengths |wrap(w_q − w_p)|, the nearest lattice
+//! translate) and the mass quadrature each triangle's unwrapped corners ([`TorusDomain`]); V and Λ²
+//! are Λ-periodic, so evaluating them at unwrapped midpoints is exact. Interior vertices on the
+//! cell's sides are ordinary unknowns: periodicity is the mesh's connectivity.
+
+use nalgebra::Complex;
 
 use crate::error::{GeomError, Result};
 use crate::geometry::IntrinsicGeometry;
 use crate::linalg::Triplet;
 use crate::linalg::{shift_invert_eigen, LanczosOptions};
 use crate::operators::{cotan_stiffness_triplets, InteriorVertices};
-use crate::surfaces::{ParameterDomain, WeierstrassData};
+use crate::mesh::SurfaceMesh;
+use crate::surfaces::{ParameterDomain, TorusDomain, WeierstrassData};
 
 /// The lowest `count` Dirichlet eigenvalues μ of −Δ₀ − V = μ Λ² on `domain`, ascending.
 pub fn planar_jacobi_spectrum(data: WeierstrassData, domain: &ParameterDomain, count: usize) -> Result<Vec<f64>> {
@@ -69,7 +79,35 @@ pub fn planar_jacobi_spectrum_mixed(
         return Err(GeomError::NonFinite { what: "Weierstrass data at a domain vertex (an end?)", index: i });
     }
     let flat = domain.flat_surface()?;
-    let interior = unknown_vertices(&flat.mesh, free);
+    let geometry = IntrinsicGeometry::from_positions(&flat.mesh, &flat.positions)?;
+    let corners = |f: usize| domain.faces[f].map(|v| domain.points[v]);
+    weighted_p1_spectrum(data, &flat.mesh, &geometry, &corners, free, count)
+}
+
+/// The lowest `count` Dirichlet eigenvalues μ of −Δ₀ − V = μ Λ² on a domain of the unit square
+/// torus (Costa's portion: Dirichlet on the cut-off circles, periodic elsewhere), ascending. The
+/// stiffness is the cotan matrix of the flat torus metric and the mass quadrature runs on each
+/// triangle's unwrapped copy ([`TorusDomain`]); the data must be ℤ + iℤ-periodic (Costa's is).
+pub fn planar_jacobi_spectrum_torus(data: WeierstrassData, domain: &TorusDomain, count: usize) -> Result<Vec<f64>> {
+    data.validate()?;
+    crate::error::require_at_least("count", count, 1)?;
+    let mesh = domain.mesh()?;
+    let geometry = domain.flat_geometry(&mesh)?;
+    let corners = |f: usize| domain.corners(f);
+    weighted_p1_spectrum(data, &mesh, &geometry, &corners, &vec![false; domain.points.len()], count)
+}
+
+/// (K − M_V) φ = μ M_Λ φ on `mesh` with the flat metric `geometry` and the planar corners of each
+/// face (for the edge-midpoint quadrature), unknowns: interior vertices and those flagged `free`.
+fn weighted_p1_spectrum(
+    data: WeierstrassData,
+    mesh: &SurfaceMesh,
+    geometry: &IntrinsicGeometry,
+    corners: &dyn Fn(usize) -> [Complex<f64>; 3],
+    free: &[bool],
+    count: usize,
+) -> Result<Vec<f64>> {
+    let interior = unknown_vertices(mesh, free);
     if interior.len() < count {
         return Err(GeomError::InvalidParameter {
             name: "count",
@@ -77,14 +115,12 @@ pub fn planar_jacobi_spectrum_mixed(
             reason: format!("the domain mesh has only {} interior vertices", interior.len()),
         });
     }
-    let geometry = IntrinsicGeometry::from_positions(&flat.mesh, &flat.positions)?;
     let restrict = |(i, j, w): Triplet| Some((interior.index[i]?, interior.index[j]?, w));
-    let mut q: Vec<Triplet> =
-        cotan_stiffness_triplets(&flat.mesh, &geometry).into_iter().filter_map(restrict).collect();
+    let mut q: Vec<Triplet> = cotan_stiffness_triplets(mesh, geometry).into_iter().filter_map(restrict).collect();
     let mut s = Vec::new();
     let (mut max_v, mut min_weight) = (0.0f64, f64::INFINITY);
-    for face in &domain.faces {
-        let w = face.map(|v| domain.points[v]);
+    for (f, face) in mesh.faces().iter().enumerate() {
+        let w = corners(f);
         let area = 0.5 * ((w[1] - w[0]).conj() * (w[2] - w[0])).im.abs();
         for e in 0..3 {
             // Midpoint of the edge opposite corner e: basis values ½ at the edge's ends, 0 at e.
@@ -114,7 +150,7 @@ pub fn planar_jacobi_spectrum_mixed(
 }
 
 /// The unknowns: interior vertices and the boundary vertices flagged free.
-fn unknown_vertices(mesh: &crate::mesh::SurfaceMesh, free: &[bool]) -> InteriorVertices {
+fn unknown_vertices(mesh: &SurfaceMesh, free: &[bool]) -> InteriorVertices {
     let mut index = vec![None; mesh.vertex_count()];
     let mut vertices = Vec::new();
     for (v, slot) in index.iter_mut().enumerate() {

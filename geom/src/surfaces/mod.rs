@@ -3,6 +3,7 @@
 
 mod alternating_cylinder;
 mod costa;
+mod costa_portion;
 mod discrete_catenoid;
 mod grid;
 mod noid;
@@ -10,11 +11,13 @@ mod parameter_domain;
 mod platonic;
 mod revolution;
 mod sphere;
+mod torus_domain;
 mod voxel;
 mod weierstrass;
 mod weierstrass_p;
 
 pub use alternating_cylinder::AlternatingCylinder;
+pub use costa_portion::{costa_portion, CostaPortion, CostaSymmetry};
 pub use discrete_catenoid::{
     discrete_catenoid, discrete_catenoid_from_rings, unit_catenoid_spacing, DiscreteCatenoidParams,
 };
@@ -24,6 +27,7 @@ pub use parameter_domain::ParameterDomain;
 pub use platonic::{icosahedron, octahedron, tetrahedron};
 pub use revolution::{catenoid_annulus, cylinder, disk, torus};
 pub use sphere::icosphere;
+pub use torus_domain::TorusDomain;
 pub use voxel::{cube, pretzel, voxel_surface};
 pub use weierstrass::{weierstrass_surface, WeierstrassData};
 pub use weierstrass_p::{square_lattice_g2, weierstrass_p, weierstrass_zeta};

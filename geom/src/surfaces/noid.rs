@@ -188,8 +188,8 @@ fn fundamental_grid(n: usize, rho: f64, m: usize) -> Vec<C> {
 
 /// Points merged when they coincide to 1e-10 (the copies of F share their straight sides).
 #[derive(Default)]
-struct MergedPoints {
-    points: Vec<C>,
+pub(crate) struct MergedPoints {
+    pub(crate) points: Vec<C>,
     cells: HashMap<(i64, i64), Vec<usize>>,
 }
 
@@ -197,7 +197,7 @@ impl MergedPoints {
     const TOLERANCE: f64 = 1e-10;
     const CELL: f64 = 1e-8;
 
-    fn insert(&mut self, w: C) -> usize {
+    pub(crate) fn insert(&mut self, w: C) -> usize {
         let key = ((w.re / Self::CELL).floor() as i64, (w.im / Self::CELL).floor() as i64);
         for dx in -1..=1 {
             for dy in -1..=1 {

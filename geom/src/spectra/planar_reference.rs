@@ -33,8 +33,8 @@ use crate::error::{GeomError, Result};
 use crate::geometry::IntrinsicGeometry;
 use crate::linalg::Triplet;
 use crate::linalg::{shift_invert_eigen, LanczosOptions};
-use crate::operators::{cotan_stiffness_triplets, InteriorVertices};
 use crate::mesh::SurfaceMesh;
+use crate::operators::{cotan_stiffness_triplets, InteriorVertices};
 use crate::surfaces::{ParameterDomain, TorusDomain, WeierstrassData};
 
 /// The lowest `count` Dirichlet eigenvalues μ of −Δ₀ − V = μ Λ² on `domain`, ascending.
@@ -81,7 +81,7 @@ pub fn planar_jacobi_spectrum_mixed(
     let flat = domain.flat_surface()?;
     let geometry = IntrinsicGeometry::from_positions(&flat.mesh, &flat.positions)?;
     let corners = |f: usize| domain.faces[f].map(|v| domain.points[v]);
-    weighted_p1_spectrum(data, &flat.mesh, &geometry, &corners, free, count)
+    weighted_p1_spectrum(data, &flat.mesh, &geometry, &corners, free, count, Shift::GlobalRatio)
 }
 
 /// The lowest `count` Dirichlet eigenvalues μ of −Δ₀ − V = μ Λ² on a domain of the unit square
@@ -94,7 +94,20 @@ pub fn planar_jacobi_spectrum_torus(data: WeierstrassData, domain: &TorusDomain,
     let mesh = domain.mesh()?;
     let geometry = domain.flat_geometry(&mesh)?;
     let corners = |f: usize| domain.corners(f);
-    weighted_p1_spectrum(data, &mesh, &geometry, &corners, &vec![false; domain.points.len()], count)
+    let free = vec![false; domain.points.len()];
+    weighted_p1_spectrum(data, &mesh, &geometry, &corners, &free, count, Shift::PointwiseRatio)
+}
+
+/// The lower bound σ of the spectrum used as the shift-invert pole.
+#[derive(Clone, Copy, PartialEq)]
+enum Shift {
+    /// −max V / min Λ² − 1 (the original bound; kept for the disk and doubled domains, whose
+    /// baselines are byte-identical with it).
+    GlobalRatio,
+    /// −max (V/Λ²) − 1 over the quadrature points: also a bound (each quadrature term of
+    /// Q − σS is K-part + (−V − σΛ²) b ≥ Λ² b > 0), much tighter when V and Λ² peak in different
+    /// places (Costa: Λ² ~ |z|⁻⁴ at the planar end), so Lanczos converges in far fewer steps.
+    PointwiseRatio,
 }
 
 /// (K − M_V) φ = μ M_Λ φ on `mesh` with the flat metric `geometry` and the planar corners of each
@@ -106,6 +119,7 @@ fn weighted_p1_spectrum(
     corners: &dyn Fn(usize) -> [Complex<f64>; 3],
     free: &[bool],
     count: usize,
+    shift: Shift,
 ) -> Result<Vec<f64>> {
     let interior = unknown_vertices(mesh, free);
     if interior.len() < count {
@@ -118,7 +132,7 @@ fn weighted_p1_spectrum(
     let restrict = |(i, j, w): Triplet| Some((interior.index[i]?, interior.index[j]?, w));
     let mut q: Vec<Triplet> = cotan_stiffness_triplets(mesh, geometry).into_iter().filter_map(restrict).collect();
     let mut s = Vec::new();
-    let (mut max_v, mut min_weight) = (0.0f64, f64::INFINITY);
+    let (mut max_v, mut min_weight, mut max_ratio) = (0.0f64, f64::INFINITY, 0.0f64);
     for (f, face) in mesh.faces().iter().enumerate() {
         let w = corners(f);
         let area = 0.5 * ((w[1] - w[0]).conj() * (w[2] - w[0])).im.abs();
@@ -135,6 +149,7 @@ fn weighted_p1_spectrum(
             }
             max_v = max_v.max(v);
             min_weight = min_weight.min(weight);
+            max_ratio = max_ratio.max(v / weight);
             for (i, j) in [(a, a), (a, b), (b, a), (b, b)] {
                 let (Some(ri), Some(rj)) = (interior.index[face[i]], interior.index[face[j]]) else { continue };
                 let basis = 0.25 * area / 3.0;
@@ -144,7 +159,10 @@ fn weighted_p1_spectrum(
         }
     }
     // σ below the spectrum (K ≥ 0 and V ≤ max V·Λ²/min Λ²), so Q − σS is positive definite.
-    let sigma = -max_v / min_weight - 1.0;
+    let sigma = match shift {
+        Shift::GlobalRatio => -max_v / min_weight - 1.0,
+        Shift::PointwiseRatio => -max_ratio - 1.0,
+    };
     let pairs = shift_invert_eigen(&q, &s, interior.len(), sigma, count, &LanczosOptions::default())?;
     Ok(pairs.values)
 }

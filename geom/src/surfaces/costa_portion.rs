@@ -111,6 +111,17 @@ pub struct CostaPortion {
     pub surface: Surface,
 }
 
+impl CostaPortion {
+    /// The vertex permutation of σ: vertex v goes to the vertex at σ(w_v) (the mesh is exactly
+    /// symmetric, so the lookup is bitwise).
+    pub fn vertex_permutation(&self, sigma: CostaSymmetry) -> Vec<usize> {
+        let key = |w: C| (w.re.to_bits(), w.im.to_bits());
+        let index: std::collections::HashMap<(u64, u64), usize> =
+            self.domain.points.iter().enumerate().map(|(i, &w)| (key(w), i)).collect();
+        self.domain.points.iter().map(|&w| index[&key(representative(sigma.apply(w)))]).collect()
+    }
+}
+
 /// The Costa portion with cut-off radius `hole_radius` ∈ (0, ¼) and `resolution` m ≥ 1 grid
 /// intervals per patch side (2m per side of the fundamental pentagon, 10m² triangles per copy of
 /// T, 80m² in all). Errors: resolution < 1, ρ ∉ (0, ¼), or a folded patch (ρ too close to ¼).
@@ -236,11 +247,6 @@ fn representative(w: C) -> C {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::collections::HashMap;
-
-    fn key(w: C) -> (u64, u64) {
-        (w.re.to_bits(), w.im.to_bits())
-    }
 
     /// Topology: the parameter mesh is the torus minus three disks (χ = 0 − 3 = −3) with three
     /// boundary loops, each on one cut-off circle |z − e| = ρ (distance measured on the torus, to
@@ -257,7 +263,11 @@ mod tests {
             let w0 = p.domain.points[l[0]];
             let end = [C::new(0.0, 0.0), C::new(0.5, 0.0), C::new(0.0, 0.5)]
                 .into_iter()
-                .min_by(|a, b| super::super::torus_domain::wrap(w0 - a).norm().total_cmp(&super::super::torus_domain::wrap(w0 - b).norm()))
+                .min_by(|a, b| {
+                    super::super::torus_domain::wrap(w0 - a)
+                        .norm()
+                        .total_cmp(&super::super::torus_domain::wrap(w0 - b).norm())
+                })
                 .unwrap();
             for &v in l {
                 let r = super::super::torus_domain::wrap(p.domain.points[v] - end).norm();
@@ -283,12 +293,11 @@ mod tests {
     #[test]
     fn symmetries_are_isometries_of_the_sampled_surface() {
         let p = costa_portion(0.15, 4).unwrap();
-        let index: HashMap<(u64, u64), usize> =
-            p.domain.points.iter().enumerate().map(|(i, &w)| (key(w), i)).collect();
         let data = super::super::WeierstrassData::Costa;
         for sigma in CostaSymmetry::all() {
+            let map = p.vertex_permutation(sigma);
             for (v, &w) in p.domain.points.iter().enumerate() {
-                let u = index[&key(representative(sigma.apply(w)))];
+                let u = map[v];
                 let (x, y) = (p.surface.positions[v], p.surface.positions[u]);
                 assert!((y - sigma.isometry(x)).length() < 1e-12, "{sigma:?} {w}: {y} vs {x}");
                 if (w - C::new(0.5, 0.5)).norm() > 0.05 && (w - C::new(-0.5, -0.5)).norm() > 0.05 {

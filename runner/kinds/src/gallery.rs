@@ -12,6 +12,8 @@
 //!   off by circles orthogonal to |w| = 1 of radius `cutoff`), normal-gauge Newton, against the
 //!   planar reference on the doubled parameter domain (Neumann ∪ Dirichlet on the mirror arcs),
 //!   with the split of the double eigenvalue λ₁ = λ₂ forced by the 3-fold symmetry.
+//! - `costa`: the symmetric Costa portion (torus minus three parameter disks of radius `cutoff`;
+//!   see gallery_costa.rs), normal-gauge Newton, against the planar reference on the torus domain.
 //!
 //! Observed orders compare with the mesh of half the resolution.
 
@@ -40,6 +42,8 @@ choice! {
         Enneper = "enneper",
         /// The symmetric Jorge–Meeks trinoid portion, normal-gauge Newton critical point.
         Trinoid = "trinoid",
+        /// The symmetric Costa portion (gallery_costa.rs), normal-gauge Newton critical point.
+        Costa = "costa",
     }
 }
 
@@ -147,11 +151,13 @@ fn prepare(p: &GalleryParams, resolution: usize) -> Result<Prepared, KindError> 
             let expected_h = 1.0 / (p.radius * (PI / resolution as f64).cos());
             Ok(Prepared { surface, h, expected_h, newton_steps: 0, tangential_residual: 0.0 })
         }
-        GallerySurface::Enneper | GallerySurface::Trinoid => {
-            let start = if p.surface == GallerySurface::Enneper {
-                weierstrass_surface(WeierstrassData::Enneper, &ParameterDomain::disk(p.radius, resolution, 8)?)?
-            } else {
-                noid_portion(3, p.cutoff, resolution)?.surface
+        GallerySurface::Enneper | GallerySurface::Trinoid | GallerySurface::Costa => {
+            let start = match p.surface {
+                GallerySurface::Enneper => {
+                    weierstrass_surface(WeierstrassData::Enneper, &ParameterDomain::disk(p.radius, resolution, 8)?)?
+                }
+                GallerySurface::Costa => crate::gallery_costa::start_surface(p.cutoff, resolution)?,
+                _ => noid_portion(3, p.cutoff, resolution)?.surface,
             };
             let c = normal_gauge_critical_point(&start, 0.0, &NewtonOptions::default())?;
             let mut prepared = Prepared {
@@ -180,6 +186,7 @@ fn mesh_size(p: &GalleryParams, resolution: usize) -> f64 {
         GallerySurface::Cylinder => TAU * p.radius / resolution as f64,
         GallerySurface::Enneper => p.radius / resolution as f64,
         GallerySurface::Trinoid => 1.0 / resolution as f64,
+        GallerySurface::Costa => crate::gallery_costa::mesh_size(resolution),
     }
 }
 
@@ -199,6 +206,11 @@ fn references(p: &GalleryParams) -> Result<Vec<Reference>, KindError> {
             list.truncate(p.modes);
             Ok(list)
         }
+        GallerySurface::Costa => Ok(crate::gallery_costa::reference_values(p.cutoff, p.reference_rings, p.modes)?
+            .into_iter()
+            .enumerate()
+            .map(|(i, lambda)| Reference { label: format!("mu{i}"), lambda })
+            .collect()),
         GallerySurface::Enneper | GallerySurface::Trinoid => {
             let planar = |rings: usize| -> Result<Vec<f64>, KindError> {
                 if p.surface == GallerySurface::Enneper {
@@ -295,6 +307,11 @@ impl ExperimentKind for Gallery {
             "must be in (0, √3) (the cut-off disks of the trinoid overlap beyond tan(π/3))",
         )?;
         require(
+            p.surface != GallerySurface::Costa || crate::gallery_costa::cutoff_ok(p.cutoff),
+            "cutoff",
+            "must be in (0, ¼) (Costa: the parameter disks around 0 and ½ overlap beyond)",
+        )?;
+        require(
             p.surface == GallerySurface::Cylinder || p.reference_rings >= 8,
             "reference_rings",
             "must be ≥ 8 (the coarse reference has half as many)",
@@ -344,7 +361,7 @@ impl ExperimentKind for Gallery {
             if let Some(&(_, lc, _)) = coarse.as_ref().and_then(|c| c.get(k)) {
                 row = row.float("order", ((lc - r.lambda).abs() / error.abs()).log2());
             }
-            if let (GallerySurface::Trinoid, Some(first)) = (p.surface, normal.first()) {
+            if let (GallerySurface::Trinoid | GallerySurface::Costa, Some(first)) = (p.surface, normal.first()) {
                 row = row.float("over_lambda0", lambda / first.1.abs());
             }
             out.push("spectrum", row);
@@ -367,7 +384,9 @@ impl ExperimentKind for Gallery {
             .float("lambda0", lambda0)
             .float("reference_lambda0", reference0)
             .float("seconds", seconds);
-        if let (GallerySurface::Trinoid, Some(a), Some(b)) = (p.surface, normal.get(1), normal.get(2)) {
+        if let (GallerySurface::Trinoid | GallerySurface::Costa, Some(a), Some(b)) =
+            (p.surface, normal.get(1), normal.get(2))
+        {
             summary = summary.float("double_split", (b.1 - a.1).abs() / a.1.abs());
         }
         out.push("summary", summary);
@@ -387,6 +406,7 @@ impl ExperimentKind for Gallery {
             GallerySurface::Enneper => 4.0 * k * k,
             // 2n Coons patches of k × k intervals, doubled across the mirror (n = 3).
             GallerySurface::Trinoid => 12.0 * (k + 1.0) * (k + 1.0),
+            GallerySurface::Costa => crate::gallery_costa::vertices(p.resolution),
         };
         let per_vertex = if p.operator == Operator::Full { 3.0 } else { 1.0 };
         let (bytes, work) = crate::estimates::eigen(per_vertex * vertices, p.solver == Solver::Dense);

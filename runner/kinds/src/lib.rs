@@ -9,6 +9,7 @@ pub mod conjugation;
 pub mod estimates;
 pub mod figure;
 pub mod gallery;
+mod gallery_costa;
 pub mod gallery_modes;
 pub mod geodesics;
 pub mod harmonic_conjugate;

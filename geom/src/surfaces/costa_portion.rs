@@ -175,29 +175,14 @@ fn pentagon_mesh(rho: f64, m: usize) -> (Vec<C>, Vec<[usize; 3]>) {
     let mut merged = MergedPoints::default();
     let mut faces = Vec::with_capacity(10 * m * m);
     for k in 0..5 {
-        let (p, mk, ml) = (corners[k], mid(k), mid(k + 4));
+        let (mk, ml) = (mid(k), mid(k + 4));
         let bottom = |u: f64| pentagon_side(rho, k, 0.5 * u);
         let top = |u: f64| ml + u * (o - ml);
         let left = |v: f64| pentagon_side(rho, (k + 4) % 5, 1.0 - 0.5 * v);
         let right = |v: f64| mk + v * (o - mk);
-        let mut ids = Vec::with_capacity((m + 1) * (m + 1));
-        for j in 0..=m {
-            for i in 0..=m {
-                let (u, v) = (i as f64 / m as f64, j as f64 / m as f64);
-                // Exact values on the four sides (shared with the neighbours and the mirrors).
-                let w = match (i, j) {
-                    (_, 0) => bottom(u),
-                    (_, _) if j == m => top(u),
-                    (0, _) => left(v),
-                    (_, _) if i == m => right(v),
-                    _ => {
-                        (1.0 - v) * bottom(u) + v * top(u) + (1.0 - u) * left(v) + u * right(v)
-                            - ((1.0 - u) * (1.0 - v) * p + u * (1.0 - v) * mk + (1.0 - u) * v * ml + u * v * o)
-                    }
-                };
-                ids.push(merged.insert(w));
-            }
-        }
+        // Exact values on the four sides (shared with the neighbours and the mirrors).
+        let ids: Vec<usize> =
+            super::coons_patch::coons_grid(m, bottom, right, top, left).into_iter().map(|w| merged.insert(w)).collect();
         let idx = |i: usize, j: usize| ids[j * (m + 1) + i];
         for j in 0..m {
             for i in 0..m {

@@ -2,6 +2,7 @@
 //! [`Surface`](crate::mesh::Surface) (connectivity + positions in ℝ³).
 
 mod alternating_cylinder;
+mod coons_patch;
 mod costa;
 mod costa_portion;
 mod discrete_catenoid;

@@ -164,26 +164,7 @@ fn fundamental_grid(n: usize, rho: f64, m: usize) -> Vec<C> {
     let right = |v: f64| C::new(c, 0.0) + C::from_polar(rho, PI - v * (0.5 * PI - theta));
     let top = |u: f64| C::from_polar(1.0, beta + u * (theta - beta));
     let left = |v: f64| C::from_polar(v, beta);
-    let (p00, p10, p01, p11) = (bottom(0.0), bottom(1.0), top(0.0), top(1.0));
-    let mut points = Vec::with_capacity((m + 1) * (m + 1));
-    for j in 0..=m {
-        for i in 0..=m {
-            let (u, v) = (i as f64 / m as f64, j as f64 / m as f64);
-            // Exact boundary values on the four sides (the blend reproduces them up to rounding).
-            let w = match (i, j) {
-                (_, 0) => bottom(u),
-                (_, _) if j == m => top(u),
-                (0, _) => left(v),
-                (_, _) if i == m => right(v),
-                _ => {
-                    (1.0 - v) * bottom(u) + v * top(u) + (1.0 - u) * left(v) + u * right(v)
-                        - ((1.0 - u) * (1.0 - v) * p00 + u * (1.0 - v) * p10 + (1.0 - u) * v * p01 + u * v * p11)
-                }
-            };
-            points.push(w);
-        }
-    }
-    points
+    super::coons_patch::coons_grid(m, bottom, right, top, left)
 }
 
 /// Points merged when they coincide to 1e-10 (the copies of F share their straight sides).

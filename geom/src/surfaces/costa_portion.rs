@@ -92,7 +92,7 @@ impl CostaSymmetry {
 
     /// ε(σ) with N(σz) = ε M_σ N(z): (−1)^k.
     pub fn normal_sign(&self) -> f64 {
-        if self.quarter_turns % 2 == 0 {
+        if self.quarter_turns.is_multiple_of(2) {
             1.0
         } else {
             -1.0

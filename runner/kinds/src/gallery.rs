@@ -261,7 +261,7 @@ impl ExperimentKind for Gallery {
                     ("abs_error", "", "|lambda − reference|"),
                     ("normal_fraction", "", "normal share of the eigenvector"),
                     ("order", "", "observed order against the mesh at half resolution (if computed)"),
-                    ("over_lambda0", "", "trinoid: lambda / |lambda0| (scale-free, compares with the thesis)"),
+                    ("over_lambda0", "", "trinoid, costa: lambda / |lambda0| (scale-free, compares with the thesis)"),
                 ],
             ),
             TableDoc::new(
@@ -282,7 +282,7 @@ impl ExperimentKind for Gallery {
                     ("reference_index", "", "index of the reference problem"),
                     ("lambda0", "", "lowest normal eigenvalue"),
                     ("reference_lambda0", "", "lowest reference eigenvalue"),
-                    ("double_split", "", "trinoid: |λ₂ − λ₁| / |λ₁| of normal modes 1, 2 (0 by the 3-fold symmetry)"),
+                    ("double_split", "", "trinoid, costa: |λ₂ − λ₁| / |λ₁| of normal modes 1, 2 (0 by the 3-fold / D4 symmetry)"),
                 ],
             ),
             TableDoc::new("lambda0", &[("source", "", "discrete or reference"), ("lambda0", "", "lowest eigenvalue")]),

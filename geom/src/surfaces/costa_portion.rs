@@ -16,7 +16,7 @@
 //!
 //! up to translations, which vanish after centring X at X((1+i)/2): that point is fixed by the
 //! whole group (−(1+i)/2 ≡ (1+i)/2, i(1+i)/2 ≡ (1+i)/2), and it is a regular point (℘ = ℘′ = 0
-//! there, f g² finite), the point where the surface crosses the x₃-axis... (X₃ = 0 there). So the
+//! there, f g² finite; X₃ = 0 there): the centred surface passes through the origin. So the
 //! eight isometries M_r^k M_s^j are: the identity, the half-turn about the x₃-axis (r², z ↦ −z),
 //! the two rotoreflections by ±π/2 (r, r³), the mirrors x₂ = 0 (s) and x₁ = 0 (r²s: z ↦ −z̄),
 //! and the half-turns about the horizontal lines x₁ = ±x₂, x₃ = 0 (rs: z ↦ iz̄ fixes y = x, the

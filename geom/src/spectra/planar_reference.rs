@@ -19,13 +19,23 @@
 //! mirror (it commutes with the Jacobi operator); restricted to Ω they are the Neumann-on-Γ and
 //! the Dirichlet-on-Γ eigenfunctions, so the doubled spectrum is the union of the two
 //! ([`planar_jacobi_spectrum_doubled`]).
+//!
+//! Torus domains (Costa's portion, [`planar_jacobi_spectrum_torus`]): the same P1 problem on a
+//! triangulated domain of ℂ/(ℤ + iℤ). The planar formula needs each triangle in the plane, so
+//! the stiffness takes the flat torus metric (edge lengths |wrap(w_q − w_p)|, the nearest lattice
+//! translate) and the mass quadrature each triangle's unwrapped corners ([`TorusDomain`]); V and Λ²
+//! are Λ-periodic, so evaluating them at unwrapped midpoints is exact. Interior vertices on the
+//! cell's sides are ordinary unknowns: periodicity is the mesh's connectivity.
+
+use nalgebra::Complex;
 
 use crate::error::{GeomError, Result};
 use crate::geometry::IntrinsicGeometry;
 use crate::linalg::Triplet;
 use crate::linalg::{shift_invert_eigen, LanczosOptions};
+use crate::mesh::SurfaceMesh;
 use crate::operators::{cotan_stiffness_triplets, InteriorVertices};
-use crate::surfaces::{ParameterDomain, WeierstrassData};
+use crate::surfaces::{ParameterDomain, TorusDomain, WeierstrassData};
 
 /// The lowest `count` Dirichlet eigenvalues μ of −Δ₀ − V = μ Λ² on `domain`, ascending.
 pub fn planar_jacobi_spectrum(data: WeierstrassData, domain: &ParameterDomain, count: usize) -> Result<Vec<f64>> {
@@ -69,7 +79,49 @@ pub fn planar_jacobi_spectrum_mixed(
         return Err(GeomError::NonFinite { what: "Weierstrass data at a domain vertex (an end?)", index: i });
     }
     let flat = domain.flat_surface()?;
-    let interior = unknown_vertices(&flat.mesh, free);
+    let geometry = IntrinsicGeometry::from_positions(&flat.mesh, &flat.positions)?;
+    let corners = |f: usize| domain.faces[f].map(|v| domain.points[v]);
+    weighted_p1_spectrum(data, &flat.mesh, &geometry, &corners, free, count, Shift::GlobalRatio)
+}
+
+/// The lowest `count` Dirichlet eigenvalues μ of −Δ₀ − V = μ Λ² on a domain of the unit square
+/// torus (Costa's portion: Dirichlet on the cut-off circles, periodic elsewhere), ascending. The
+/// stiffness is the cotan matrix of the flat torus metric and the mass quadrature runs on each
+/// triangle's unwrapped copy ([`TorusDomain`]); the data must be ℤ + iℤ-periodic (Costa's is).
+pub fn planar_jacobi_spectrum_torus(data: WeierstrassData, domain: &TorusDomain, count: usize) -> Result<Vec<f64>> {
+    data.validate()?;
+    crate::error::require_at_least("count", count, 1)?;
+    let mesh = domain.mesh()?;
+    let geometry = domain.flat_geometry(&mesh)?;
+    let corners = |f: usize| domain.corners(f);
+    let free = vec![false; domain.points.len()];
+    weighted_p1_spectrum(data, &mesh, &geometry, &corners, &free, count, Shift::PointwiseRatio)
+}
+
+/// The lower bound σ of the spectrum used as the shift-invert pole.
+#[derive(Clone, Copy, PartialEq)]
+enum Shift {
+    /// −max V / min Λ² − 1 (the original bound; kept for the disk and doubled domains, whose
+    /// baselines are byte-identical with it).
+    GlobalRatio,
+    /// −max (V/Λ²) − 1 over the quadrature points: also a bound (each quadrature term of
+    /// Q − σS is K-part + (−V − σΛ²) b ≥ Λ² b > 0), much tighter when V and Λ² peak in different
+    /// places (Costa: Λ² ~ |z|⁻⁴ at the planar end), so Lanczos converges in far fewer steps.
+    PointwiseRatio,
+}
+
+/// (K − M_V) φ = μ M_Λ φ on `mesh` with the flat metric `geometry` and the planar corners of each
+/// face (for the edge-midpoint quadrature), unknowns: interior vertices and those flagged `free`.
+fn weighted_p1_spectrum(
+    data: WeierstrassData,
+    mesh: &SurfaceMesh,
+    geometry: &IntrinsicGeometry,
+    corners: &dyn Fn(usize) -> [Complex<f64>; 3],
+    free: &[bool],
+    count: usize,
+    shift: Shift,
+) -> Result<Vec<f64>> {
+    let interior = unknown_vertices(mesh, free);
     if interior.len() < count {
         return Err(GeomError::InvalidParameter {
             name: "count",
@@ -77,14 +129,12 @@ pub fn planar_jacobi_spectrum_mixed(
             reason: format!("the domain mesh has only {} interior vertices", interior.len()),
         });
     }
-    let geometry = IntrinsicGeometry::from_positions(&flat.mesh, &flat.positions)?;
     let restrict = |(i, j, w): Triplet| Some((interior.index[i]?, interior.index[j]?, w));
-    let mut q: Vec<Triplet> =
-        cotan_stiffness_triplets(&flat.mesh, &geometry).into_iter().filter_map(restrict).collect();
+    let mut q: Vec<Triplet> = cotan_stiffness_triplets(mesh, geometry).into_iter().filter_map(restrict).collect();
     let mut s = Vec::new();
-    let (mut max_v, mut min_weight) = (0.0f64, f64::INFINITY);
-    for face in &domain.faces {
-        let w = face.map(|v| domain.points[v]);
+    let (mut max_v, mut min_weight, mut max_ratio) = (0.0f64, f64::INFINITY, 0.0f64);
+    for (f, face) in mesh.faces().iter().enumerate() {
+        let w = corners(f);
         let area = 0.5 * ((w[1] - w[0]).conj() * (w[2] - w[0])).im.abs();
         for e in 0..3 {
             // Midpoint of the edge opposite corner e: basis values ½ at the edge's ends, 0 at e.
@@ -99,6 +149,7 @@ pub fn planar_jacobi_spectrum_mixed(
             }
             max_v = max_v.max(v);
             min_weight = min_weight.min(weight);
+            max_ratio = max_ratio.max(v / weight);
             for (i, j) in [(a, a), (a, b), (b, a), (b, b)] {
                 let (Some(ri), Some(rj)) = (interior.index[face[i]], interior.index[face[j]]) else { continue };
                 let basis = 0.25 * area / 3.0;
@@ -108,13 +159,16 @@ pub fn planar_jacobi_spectrum_mixed(
         }
     }
     // σ below the spectrum (K ≥ 0 and V ≤ max V·Λ²/min Λ²), so Q − σS is positive definite.
-    let sigma = -max_v / min_weight - 1.0;
+    let sigma = match shift {
+        Shift::GlobalRatio => -max_v / min_weight - 1.0,
+        Shift::PointwiseRatio => -max_ratio - 1.0,
+    };
     let pairs = shift_invert_eigen(&q, &s, interior.len(), sigma, count, &LanczosOptions::default())?;
     Ok(pairs.values)
 }
 
 /// The unknowns: interior vertices and the boundary vertices flagged free.
-fn unknown_vertices(mesh: &crate::mesh::SurfaceMesh, free: &[bool]) -> InteriorVertices {
+fn unknown_vertices(mesh: &SurfaceMesh, free: &[bool]) -> InteriorVertices {
     let mut index = vec![None; mesh.vertex_count()];
     let mut vertices = Vec::new();
     for (v, slot) in index.iter_mut().enumerate() {

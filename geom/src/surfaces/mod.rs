@@ -2,7 +2,9 @@
 //! [`Surface`](crate::mesh::Surface) (connectivity + positions in ℝ³).
 
 mod alternating_cylinder;
+mod coons_patch;
 mod costa;
+mod costa_portion;
 mod discrete_catenoid;
 mod discrete_helicoid;
 mod elliptic;
@@ -12,6 +14,7 @@ mod parameter_domain;
 mod platonic;
 mod revolution;
 mod sphere;
+mod torus_domain;
 mod trapezoid_delaunay;
 mod unduloid;
 mod voxel;
@@ -19,6 +22,7 @@ mod weierstrass;
 mod weierstrass_p;
 
 pub use alternating_cylinder::AlternatingCylinder;
+pub use costa_portion::{costa_portion, CostaPortion, CostaSymmetry};
 pub use discrete_catenoid::{
     discrete_catenoid, discrete_catenoid_from_rings, unit_catenoid_spacing, DiscreteCatenoidParams,
 };
@@ -29,6 +33,7 @@ pub use parameter_domain::ParameterDomain;
 pub use platonic::{icosahedron, octahedron, tetrahedron};
 pub use revolution::{catenoid_annulus, cylinder, disk, torus};
 pub use sphere::icosphere;
+pub use torus_domain::TorusDomain;
 pub use trapezoid_delaunay::TrapezoidDelaunay;
 pub use unduloid::Unduloid;
 pub use voxel::{cube, pretzel, voxel_surface};

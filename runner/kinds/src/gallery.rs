@@ -15,6 +15,8 @@
 //! - `alternating_cylinder`: §5.1's second example (Fig. 5.2), against the smooth cylinder of
 //!   radius a; `unduloid`: a discrete Delaunay surface against the smooth unduloid's
 //!   Sturm–Liouville spectrum per angular mode (both in `gallery_delaunay.rs`).
+//! - `costa`: the symmetric Costa portion (torus minus three parameter disks of radius `cutoff`;
+//!   see gallery_costa.rs), normal-gauge Newton, against the planar reference on the torus domain.
 //!
 //! Observed orders compare with the mesh of half the resolution.
 
@@ -51,6 +53,8 @@ choice! {
         AlternatingCylinder = "alternating_cylinder",
         /// A discrete unduloid (Delaunay surface): smooth sample made discrete CMC at fixed H.
         Unduloid = "unduloid",
+        /// The symmetric Costa portion (gallery_costa.rs), normal-gauge Newton critical point.
+        Costa = "costa",
     }
 }
 
@@ -163,11 +167,13 @@ fn prepare(p: &GalleryParams, resolution: usize) -> Result<Prepared, KindError> 
             Ok(Prepared { surface, h, expected_h, newton_steps: 0, tangential_residual: 0.0 })
         }
         GallerySurface::AlternatingCylinder | GallerySurface::Unduloid => delaunay::prepare(p, resolution),
-        GallerySurface::Enneper | GallerySurface::Trinoid => {
-            let start = if p.surface == GallerySurface::Enneper {
-                weierstrass_surface(WeierstrassData::Enneper, &ParameterDomain::disk(p.radius, resolution, 8)?)?
-            } else {
-                noid_portion(3, p.cutoff, resolution)?.surface
+        GallerySurface::Enneper | GallerySurface::Trinoid | GallerySurface::Costa => {
+            let start = match p.surface {
+                GallerySurface::Enneper => {
+                    weierstrass_surface(WeierstrassData::Enneper, &ParameterDomain::disk(p.radius, resolution, 8)?)?
+                }
+                GallerySurface::Costa => crate::gallery_costa::start_surface(p.cutoff, resolution)?,
+                _ => noid_portion(3, p.cutoff, resolution)?.surface,
             };
             let c = normal_gauge_critical_point(&start, 0.0, &NewtonOptions::default())?;
             let mut prepared = Prepared {
@@ -198,6 +204,7 @@ fn mesh_size(p: &GalleryParams, resolution: usize) -> f64 {
         }
         GallerySurface::Enneper => p.radius / resolution as f64,
         GallerySurface::Trinoid => 1.0 / resolution as f64,
+        GallerySurface::Costa => crate::gallery_costa::mesh_size(resolution),
     }
 }
 
@@ -218,6 +225,11 @@ fn references(p: &GalleryParams) -> Result<Vec<Reference>, KindError> {
             Ok(list)
         }
         GallerySurface::Unduloid => delaunay::unduloid_references(p),
+        GallerySurface::Costa => Ok(crate::gallery_costa::reference_values(p.cutoff, p.reference_rings, p.modes)?
+            .into_iter()
+            .enumerate()
+            .map(|(i, lambda)| Reference { label: format!("mu{i}"), lambda })
+            .collect()),
         GallerySurface::Enneper | GallerySurface::Trinoid => {
             let planar = |rings: usize| -> Result<Vec<f64>, KindError> {
                 if p.surface == GallerySurface::Enneper {
@@ -268,7 +280,7 @@ impl ExperimentKind for Gallery {
                     ("abs_error", "", "|lambda − reference|"),
                     ("normal_fraction", "", "normal share of the eigenvector"),
                     ("order", "", "observed order against the mesh at half resolution (if computed)"),
-                    ("over_lambda0", "", "trinoid: lambda / |lambda0| (scale-free, compares with the thesis)"),
+                    ("over_lambda0", "", "trinoid, costa: lambda / |lambda0| (scale-free, compares with the thesis)"),
                 ],
             ),
             TableDoc::new(
@@ -289,7 +301,7 @@ impl ExperimentKind for Gallery {
                     ("reference_index", "", "index of the reference problem"),
                     ("lambda0", "", "lowest normal eigenvalue"),
                     ("reference_lambda0", "", "lowest reference eigenvalue"),
-                    ("double_split", "", "trinoid: |λ₂ − λ₁| / |λ₁| of normal modes 1, 2 (0 by the 3-fold symmetry)"),
+                    ("double_split", "", "trinoid, costa: |λ₂ − λ₁| / |λ₁| of normal modes 1, 2 (0 by the 3-fold / D4 symmetry)"),
                 ],
             ),
             TableDoc::new("lambda0", &[("source", "", "discrete or reference"), ("lambda0", "", "lowest eigenvalue")]),
@@ -316,6 +328,11 @@ impl ExperimentKind for Gallery {
             p.surface != GallerySurface::Trinoid || (p.cutoff > 0.0 && p.cutoff < 3f64.sqrt()),
             "cutoff",
             "must be in (0, √3) (the cut-off disks of the trinoid overlap beyond tan(π/3))",
+        )?;
+        require(
+            p.surface != GallerySurface::Costa || crate::gallery_costa::cutoff_ok(p.cutoff),
+            "cutoff",
+            "must be in (0, ¼) (Costa: the parameter disks around 0 and ½ overlap beyond)",
         )?;
         require(
             cylindrical || p.reference_rings >= 8,
@@ -372,7 +389,7 @@ impl ExperimentKind for Gallery {
             if let Some(&(_, lc, _)) = coarse.as_ref().and_then(|c| c.get(k)) {
                 row = row.float("order", ((lc - r.lambda).abs() / error.abs()).log2());
             }
-            if let (GallerySurface::Trinoid, Some(first)) = (p.surface, normal.first()) {
+            if let (GallerySurface::Trinoid | GallerySurface::Costa, Some(first)) = (p.surface, normal.first()) {
                 row = row.float("over_lambda0", lambda / first.1.abs());
             }
             out.push("spectrum", row);
@@ -395,7 +412,9 @@ impl ExperimentKind for Gallery {
             .float("lambda0", lambda0)
             .float("reference_lambda0", reference0)
             .float("seconds", seconds);
-        if let (GallerySurface::Trinoid, Some(a), Some(b)) = (p.surface, normal.get(1), normal.get(2)) {
+        if let (GallerySurface::Trinoid | GallerySurface::Costa, Some(a), Some(b)) =
+            (p.surface, normal.get(1), normal.get(2))
+        {
             summary = summary.float("double_split", (b.1 - a.1).abs() / a.1.abs());
         }
         out.push("summary", summary);
@@ -418,6 +437,7 @@ impl ExperimentKind for Gallery {
             // 2n Coons patches of k × k intervals, doubled across the mirror (n = 3).
             GallerySurface::Trinoid => 12.0 * (k + 1.0) * (k + 1.0),
             GallerySurface::Unduloid => delaunay::unduloid_vertices(p),
+            GallerySurface::Costa => crate::gallery_costa::vertices(p.resolution),
         };
         let per_vertex = if p.operator == Operator::Full { 3.0 } else { 1.0 };
         let (bytes, work) = crate::estimates::eigen(per_vertex * vertices, p.solver == Solver::Dense);

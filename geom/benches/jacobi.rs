@@ -21,8 +21,8 @@ use std::time::Instant;
 
 use geom::linalg::Triplet;
 use geom::linalg::{
-    dense_from_triplets, eigenpairs_below_count, generalized_eigen_dense, lowest_eigenpairs_above, SliceOptions,
-    SparseCholesky, SparseMatrix, SymmetricPencil,
+    dense_from_triplets, eigenpairs_below_count, generalized_eigen_dense, lowest_eigenpairs_above,
+    lowest_eigenpairs_uncertified, SliceOptions, SparseCholesky, SparseMatrix, SymmetricPencil,
 };
 use geom::spectra::{assemble_normal_operator, JacobiOperator, JacobiPencil, OperatorChoice};
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
@@ -158,10 +158,14 @@ fn run_stage(stage: &str) {
                 let f = assemble_normal_operator(&surface, 0.0).expect("normal");
                 (f.dim(), f.q, f.s)
             };
+            // Wall seconds / CPU seconds since the previous lap (CPU time is steadier under load).
+            let cpu_mark = std::cell::Cell::new(cpu_seconds());
             let lap = |t: &mut Instant| {
                 let e = t.elapsed().as_secs_f64();
                 *t = Instant::now();
-                format!("{e:.3}")
+                let c = cpu_seconds();
+                let dc = c - cpu_mark.replace(c);
+                format!("{e:.3}/{dc:.3}")
             };
             let mut t = Instant::now();
             let pencil = SymmetricPencil::from_triplets(n, &q, &s).expect("pencil");
@@ -170,19 +174,41 @@ fn run_stage(stage: &str) {
             f.push(("lblt", lap(&mut t)));
             let c = lblt.checked_count().expect("count");
             f.push(("lblt_check", lap(&mut t)));
+            f.push(("lblt_gap_eta", format!("{:.3e}/{:.3e}", c.gap, c.backward_error)));
+            let old = lblt.checked_count_with(1, 8).expect("count");
+            f.push(("lblt_check_1x8", lap(&mut t)));
+            f.push(("lblt_1x8_gap_eta", format!("{:.3e}/{:.3e}", old.gap, old.backward_error)));
             let mut b = vec![1.0; n];
             lblt.solve_in_place(&mut b);
             f.push(("lblt_solve", lap(&mut t)));
             drop(lblt);
+            if let Some(ldlt) = pencil.factor_ldlt_at(-INDEX_EPSILON).expect("ldlt") {
+                f.push(("ldlt", lap(&mut t)));
+                let cd = ldlt.checked_count().expect("count");
+                f.push(("ldlt_check", lap(&mut t)));
+                f.push((
+                    "ldlt_count_gap_eta",
+                    format!("{}:{}:{:.3e}/{:.3e}", cd.below, cd.certified, cd.gap, cd.backward_error),
+                ));
+            } else {
+                f.push(("ldlt", "zero-pivot".to_string()));
+            }
             let llt = pencil.factor_spd_at(-1.0).expect("llt").expect("spd");
             f.push(("llt", lap(&mut t)));
-            let _ = llt.checked_count().expect("count");
+            let cl = llt.checked_count().expect("count");
             f.push(("llt_check", lap(&mut t)));
+            f.push(("llt_gap_eta", format!("{:.3e}/{:.3e}", cl.gap, cl.backward_error)));
+            let old = llt.checked_count_with(1, 8).expect("count");
+            f.push(("llt_check_1x8", lap(&mut t)));
+            f.push(("llt_1x8_gap_eta", format!("{:.3e}/{:.3e}", old.gap, old.backward_error)));
             llt.solve_in_place(&mut b);
             f.push(("llt_solve", lap(&mut t)));
-            let mut b4 = vec![1.0; 4 * n];
-            llt.solve_in_place(&mut b4);
-            f.push(("llt_solve4", lap(&mut t)));
+            for (name, cols) in [("llt_solve2", 2), ("llt_solve4", 4), ("llt_solve8", 8)] {
+                let mut bk = vec![1.0; cols * n];
+                let _ = lap(&mut t);
+                llt.solve_in_place(&mut bk);
+                f.push((name, lap(&mut t)));
+            }
             let mut y = vec![0.0; n];
             pencil.s_mul(&b, &mut y);
             f.push(("s_mul", lap(&mut t)));
@@ -200,6 +226,14 @@ fn run_stage(stage: &str) {
             f.push(("eigenpairs_cpu", format!("{:.3}", cpu_seconds() - cpu0)));
             f.push(("applications", r.applications.to_string()));
             f.push(("lambda0", format!("{:.10}", r.pairs.values[0])));
+            let cpu0 = cpu_seconds();
+            let k = if stage == "profile-full" { 1 } else { 20 };
+            options.krylov.block = env_usize("BENCH_UBLOCK", options.krylov.block);
+            let u = lowest_eigenpairs_uncertified(&pencil, -1.0, k, &options).expect("uncertified");
+            f.push(("uncertified", lap(&mut t)));
+            f.push(("uncertified_cpu", format!("{:.3}", cpu_seconds() - cpu0)));
+            f.push(("uncertified_applications", u.applications.to_string()));
+            f.push(("uncertified_last", format!("{:.10}", u.pairs.values[u.pairs.values.len() - 1])));
             f.push(("index", c.below.to_string()));
             f.push(("factor_nnz", pencil.factor_nnz().to_string()));
             emit(stage, &f.iter().map(|(k, v)| (*k, v.clone())).collect::<Vec<_>>());

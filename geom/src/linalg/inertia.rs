@@ -19,8 +19,10 @@
 //! Â = A + E, with ‖E‖ small only when growth was modest, and the count is *checked*, not assumed.
 //!
 //! **Check (Weyl).** inertia(A) = inertia(Â) whenever ‖E‖₂ < min |μᵢ(Â)|, the smallest eigenvalue
-//! modulus of the (standard) matrix Â. Both sides are estimated from a few Lanczos steps on Â⁻¹ in
-//! the Euclidean inner product: every step computes x = Â⁻¹v for a unit v, and
+//! modulus of the (standard) matrix Â. Both sides are estimated from a few block Lanczos steps on
+//! Â⁻¹ in the Euclidean inner product ([`CHECK_STEPS`] blocks of [`CHECK_BLOCK`] columns: one
+//! multi-column solve per step, which costs little more than a single one because the solve is
+//! bound by reading the factor): every column computes x = Â⁻¹v for a unit v, and
 //! ‖v − A x‖/‖x‖ = ‖E x‖/‖x‖ + O(u‖A‖) probes E in the directions Â⁻¹ amplifies, i.e. along the
 //! eigenvectors of small |μ| that decide the count; the largest Ritz value θ of Â⁻¹ gives the
 //! estimate 1/θ ≥ min|μ| (exact for the converged extreme Ritz value). The count is reported
@@ -28,6 +30,13 @@
 //! in floating point with estimated norms, not interval arithmetic: it turns a shift at (or within
 //! rounding of) an eigenvalue, or a factorization with large growth, into an *uncertain* count,
 //! and it does not claim more.
+//!
+//! **LDLᵀ shortcut.** Bunch–Kaufman costs ≈ 1.7 supernodal LLᵀ here (measured on the 3·10⁵-unknown
+//! catenoid). [`SymmetricPencil::count_below`] therefore first factors Q − σS = L D Lᵀ *without*
+//! pivoting (faer's supernodal LDLᵀ, the cost of an LLᵀ) and reads the inertia off D. Without
+//! pivoting the element growth is unbounded, so this factor is only used when it passes the very
+//! same Weyl check (its backward error is probed, not assumed); otherwise — or on a zero pivot — the
+//! LBLᵀ is computed and checked as before. The count is that of a factor that passed the check.
 //!
 //! **SPD shortcut.** Where Q − σS is expected to be positive definite (σ below the spectrum, e.g.
 //! the lower end of a window), [`SymmetricPencil::count_below_prefer_spd`] first tries a plain
@@ -41,7 +50,7 @@ use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigenvectors};
 use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
-    factorize_symbolic_cholesky, CholeskySymbolicParams, IntranodeLbltRef, LltRef, SymbolicCholesky,
+    factorize_symbolic_cholesky, CholeskySymbolicParams, IntranodeLbltRef, LdltRef, LltRef, SymbolicCholesky,
     SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::sparse::linalg::SupernodalThreshold;
@@ -57,8 +66,14 @@ use crate::linalg::Triplet;
 /// factor by which its direction misses E's dominant singular vector, which rounding makes random).
 pub const SAFETY: f64 = 100.0;
 
-/// Lanczos steps on Â⁻¹ used by the check (each one triangular solve and one product with A).
-pub const CHECK_STEPS: usize = 8;
+/// Block Lanczos steps on Â⁻¹ used by the check (each one block triangular solve of
+/// [`CHECK_BLOCK`] columns and one block product with A).
+pub const CHECK_STEPS: usize = 2;
+
+/// Columns per block of the check: a solve with the large factor is memory-bound (it reads the
+/// factor twice whatever the number of columns), so 2 solves of 4 columns cost far less than 8
+/// single ones and probe E in as many directions.
+pub const CHECK_BLOCK: usize = 4;
 
 /// Numbers of negative, zero and positive eigenvalues of a symmetric matrix.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -202,8 +217,8 @@ impl SymmetricPencil {
             params,
         );
         drop(vals);
-        let pivots = Some(Pivots { subdiag, fwd, inv });
-        Ok(ShiftedLblt { pencil: self, sigma, values, pivots })
+        let kind = Kind::Lblt(Pivots { subdiag, fwd, inv });
+        Ok(ShiftedLblt { pencil: self, sigma, values, kind })
     }
 
     /// LLᵀ of Q − σS, or `None` when a pivot is not positive (Q − σS numerically not SPD).
@@ -214,7 +229,34 @@ impl SymmetricPencil {
         let vals = self.shifted_values(sigma);
         let a = SparseColMatRef::new(self.pattern(), &vals);
         let values = super::sparse::numeric_llt(&self.symbolic, a);
-        Ok(values.map(|values| ShiftedLblt { pencil: self, sigma, values, pivots: None }))
+        Ok(values.map(|values| ShiftedLblt { pencil: self, sigma, values, kind: Kind::Llt }))
+    }
+
+    /// LDLᵀ of Q − σS without pivoting (supernodal, as cheap as LLᵀ), or `None` on a zero pivot.
+    /// Not backward stable for an indefinite matrix in general: use it only with the check
+    /// ([`SymmetricPencil::count_below`] falls back to LBLᵀ when the check fails).
+    pub fn factor_ldlt_at(&self, sigma: f64) -> Result<Option<ShiftedLblt<'_>>> {
+        if !sigma.is_finite() {
+            return self.factor_at(sigma).map(Some);
+        }
+        let vals = self.shifted_values(sigma);
+        let a = SparseColMatRef::new(self.pattern(), &vals);
+        let mut values = vec![0.0; self.symbolic.len_val()];
+        let par = Par::Seq;
+        let mut buf = MemBuffer::new(self.symbolic.factorize_numeric_ldlt_scratch::<f64>(par, Default::default()));
+        let ok = self
+            .symbolic
+            .factorize_numeric_ldlt(
+                &mut values,
+                a,
+                Side::Lower,
+                Default::default(),
+                par,
+                MemStack::new(&mut buf),
+                Default::default(),
+            )
+            .is_ok();
+        Ok(ok.then(|| ShiftedLblt { pencil: self, sigma, values, kind: Kind::Ldlt }))
     }
 
     /// Like [`SymmetricPencil::count_below`], trying LLᵀ first (see the module doc's SPD shortcut).
@@ -229,7 +271,21 @@ impl SymmetricPencil {
     }
 
     /// #{λ < σ} with the check of the module doc; also returns the factor (for shift-invert at σ).
+    /// An LDLᵀ without pivoting is tried first (see the module doc's LDLᵀ shortcut); when it meets
+    /// a zero or non-finite pivot or its count fails the check, the LBLᵀ is computed and checked.
     pub fn count_below(&self, sigma: f64) -> Result<(EigenvalueCount, ShiftedLblt<'_>)> {
+        if let Some(factor) = self.factor_ldlt_at(sigma)? {
+            if let Ok(count) = factor.checked_count() {
+                if count.certified {
+                    return Ok((count, factor));
+                }
+            }
+        }
+        self.count_below_lblt(sigma)
+    }
+
+    /// #{λ < σ} from the Bunch–Kaufman LBLᵀ and the check (no LDLᵀ attempt).
+    pub fn count_below_lblt(&self, sigma: f64) -> Result<(EigenvalueCount, ShiftedLblt<'_>)> {
         let factor = self.factor_at(sigma)?;
         let count = factor.checked_count()?;
         Ok((count, factor))
@@ -271,8 +327,18 @@ pub struct ShiftedLblt<'p> {
     pencil: &'p SymmetricPencil,
     sigma: f64,
     values: Vec<f64>,
-    /// B's subdiagonal and the intranodal pivoting permutation; `None` for an LLᵀ.
-    pivots: Option<Pivots>,
+    kind: Kind,
+}
+
+/// Which factorization the values hold.
+#[derive(Debug)]
+enum Kind {
+    /// L Lᵀ (B = I).
+    Llt,
+    /// L D Lᵀ without pivoting (B = D diagonal, on L's diagonal).
+    Ldlt,
+    /// Bunch–Kaufman: B's subdiagonal and the intranodal pivoting permutation.
+    Lblt(Pivots),
 }
 
 #[derive(Debug)]
@@ -290,8 +356,11 @@ impl ShiftedLblt<'_> {
 
     /// Inertia of B (= of the factored matrix P L B Lᵀ Pᵀ), or an error when a pivot is not finite.
     pub fn inertia(&self) -> Result<Inertia> {
-        let Some(pivots) = &self.pivots else {
-            return Ok(Inertia { negative: 0, zero: 0, positive: self.pencil.n });
+        let no_subdiag = vec![0.0; self.pencil.n];
+        let subdiag = match &self.kind {
+            Kind::Llt => return Ok(Inertia { negative: 0, zero: 0, positive: self.pencil.n }),
+            Kind::Ldlt => &no_subdiag,
+            Kind::Lblt(pivots) => &pivots.subdiag,
         };
         let SymbolicCholeskyRaw::Supernodal(sym) = self.pencil.symbolic.raw() else {
             return Err(GeomError::LinearAlgebra("LBLᵀ needs a supernodal structure".into()));
@@ -310,7 +379,7 @@ impl ShiftedLblt<'_> {
             let d = |j: usize| self.values[offset + j * nrows + j];
             let mut j = 0;
             while j < ncols {
-                let e = pivots.subdiag[start + j];
+                let e = subdiag[start + j];
                 if !(d(j).is_finite() && e.is_finite()) {
                     return Err(GeomError::LinearAlgebra(format!(
                         "LBLᵀ of Q − σS (σ = {}) produced a non-finite pivot",
@@ -346,33 +415,37 @@ impl ShiftedLblt<'_> {
         let par = Par::Seq;
         let mut buf = MemBuffer::new(symbolic.solve_in_place_scratch::<f64>(k, par));
         let rhs = MatMut::from_column_major_slice_mut(b, n, k);
-        match &self.pivots {
-            Some(p) => {
+        let stack = MemStack::new(&mut buf);
+        match &self.kind {
+            Kind::Lblt(p) => {
                 let perm = PermRef::new_checked(&p.fwd, &p.inv, n);
                 let lblt = IntranodeLbltRef::new(symbolic, &self.values, &p.subdiag, perm);
-                lblt.solve_in_place_with_conj(Conj::No, rhs, par, MemStack::new(&mut buf));
+                lblt.solve_in_place_with_conj(Conj::No, rhs, par, stack);
             }
-            None => {
-                LltRef::new(symbolic, &self.values).solve_in_place_with_conj(
-                    Conj::No,
-                    rhs,
-                    par,
-                    MemStack::new(&mut buf),
-                );
-            }
+            Kind::Ldlt => LdltRef::new(symbolic, &self.values).solve_in_place_with_conj(Conj::No, rhs, par, stack),
+            Kind::Llt => LltRef::new(symbolic, &self.values).solve_in_place_with_conj(Conj::No, rhs, par, stack),
         }
     }
 
     /// The count #{λ < σ} with the Weyl check of the module doc.
     pub fn checked_count(&self) -> Result<EigenvalueCount> {
+        self.checked_count_with(CHECK_BLOCK, CHECK_STEPS)
+    }
+
+    /// [`ShiftedLblt::checked_count`] with a check of `steps` block Lanczos steps of `block`
+    /// columns instead of the default [`CHECK_STEPS`] × [`CHECK_BLOCK`] (e.g. to compare the
+    /// estimates of a longer check).
+    pub fn checked_count_with(&self, block: usize, steps: usize) -> Result<EigenvalueCount> {
         let inertia = self.inertia()?;
-        let (backward_error, gap) = self.probe()?;
+        let (backward_error, gap) = self.probe_with(block, steps)?;
         let certified = inertia.zero == 0 && gap.is_finite() && gap > SAFETY * backward_error;
         Ok(EigenvalueCount { shift: self.sigma, below: inertia.negative, certified, backward_error, gap })
     }
 
-    /// (estimated ‖E‖, estimated min|μ(Â)|) from [`CHECK_STEPS`] Lanczos steps on Â⁻¹.
-    fn probe(&self) -> Result<(f64, f64)> {
+    /// (estimated ‖E‖, estimated min|μ(Â)|) from `steps` block Lanczos steps of `block` columns
+    /// on Â⁻¹ (module doc): `steps` block solves probe E in `block · steps` directions and give a
+    /// Krylov space of that dimension.
+    fn probe_with(&self, block: usize, steps: usize) -> Result<(f64, f64)> {
         let p = self.pencil;
         let n = p.n;
         let vals = p.shifted_values(self.sigma);
@@ -380,41 +453,58 @@ impl ShiftedLblt<'_> {
             .map(|j| vals[p.pattern.col_ptr()[j]..p.pattern.col_ptr()[j + 1]].iter().map(|v| v.abs()).sum::<f64>())
             .fold(0.0, f64::max);
         let mut eta = (n as f64).sqrt() * f64::EPSILON * norm1;
-        let steps = CHECK_STEPS.min(n);
-        let mut basis: Vec<Vec<f64>> = Vec::with_capacity(steps + 1);
-        let mut v = deterministic_vector(n, 0x5DEE_CE66_D1CE_4E5B);
-        normalize(&mut v);
-        let mut t = Mat::<f64>::zeros(steps, steps);
-        let mut ax = vec![0.0; n];
+        let b = block.clamp(1, n);
+        let steps = steps.max(1).min(n / b).max(1);
+        let dim = b * steps;
+        // Orthonormal basis columns; the first block random (orthonormalized like the later ones).
+        let mut basis: Vec<Vec<f64>> = Vec::with_capacity(dim + b);
+        let start = deterministic_vector(n * b, 0x5DEE_CE66_D1CE_4E5B);
+        let mut t = Mat::<f64>::zeros(dim + b, dim + b);
+        let mut block_cols: Vec<Vec<f64>> = start.chunks_exact(n).map(<[f64]>::to_vec).collect();
+        if !orthonormalize_new(&mut basis, &mut block_cols, &mut t, 0) {
+            return Ok((eta, f64::INFINITY));
+        }
         let mut used = 0;
-        for j in 0..steps {
-            let mut x = v.clone();
+        let (mut x, mut ax) = (vec![0.0; n * b], vec![0.0; n * b]);
+        for step in 0..steps {
+            let first = step * b;
+            for (c, col) in x.chunks_exact_mut(n).enumerate() {
+                col.copy_from_slice(&basis[first + c]);
+            }
             self.solve_in_place(&mut x);
-            let xnorm = dot(&x, &x).sqrt();
-            if !xnorm.is_finite() {
-                return Ok((f64::INFINITY, 0.0));
-            }
             p.mul(&vals, &x, &mut ax);
-            let r = v.iter().zip(&ax).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt();
-            eta = eta.max(r / xnorm);
-            basis.push(std::mem::take(&mut v));
-            // x ⟂ basis (twice), the coefficients fill T.
-            for _ in 0..2 {
-                for (i, b) in basis.iter().enumerate() {
-                    let c = dot(b, &x);
-                    t[(i, j)] += c;
-                    x.iter_mut().zip(b).for_each(|(xv, bv)| *xv -= c * bv);
+            for c in 0..b {
+                let (xc, axc, v) = (&x[n * c..n * (c + 1)], &ax[n * c..n * (c + 1)], &basis[first + c]);
+                let xnorm = dot(xc, xc).sqrt();
+                if !xnorm.is_finite() {
+                    return Ok((f64::INFINITY, 0.0));
+                }
+                let r = v.iter().zip(axc).map(|(a, b)| (a - b) * (a - b)).sum::<f64>().sqrt();
+                eta = eta.max(r / xnorm);
+            }
+            used = first + b;
+            if step + 1 == steps {
+                // The last block's projection coefficients: T[i, first + c] = v_iᵀ x_c.
+                for c in 0..b {
+                    for i in 0..used {
+                        t[(i, first + c)] = dot(&basis[i], &x[n * c..n * (c + 1)]);
+                    }
+                }
+                break;
+            }
+            let mut cols: Vec<Vec<f64>> = x.chunks_exact(n).map(<[f64]>::to_vec).collect();
+            // X ⟂ basis (twice), the coefficients fill T's columns of this block.
+            for (c, col) in cols.iter_mut().enumerate() {
+                for _ in 0..2 {
+                    for (i, v) in basis.iter().enumerate() {
+                        let coef = dot(v, col);
+                        t[(i, first + c)] += coef;
+                        col.iter_mut().zip(v).for_each(|(a, b)| *a -= coef * b);
+                    }
                 }
             }
-            used = j + 1;
-            let beta = dot(&x, &x).sqrt();
-            if j + 1 < steps {
-                if beta <= 1e-14 * xnorm {
-                    break; // invariant subspace: T is exact on it
-                }
-                t[(j + 1, j)] = beta;
-                x.iter_mut().for_each(|xv| *xv /= beta);
-                v = x;
+            if !orthonormalize_new(&mut basis, &mut cols, &mut t, first) {
+                break; // (numerically) invariant subspace: T is exact on it
             }
         }
         let mut ts = Mat::<f64>::zeros(used, used);
@@ -428,13 +518,39 @@ impl ShiftedLblt<'_> {
     }
 }
 
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
+/// Orthonormalizes `cols` (already ⟂ `basis`) among themselves by modified Gram–Schmidt (twice)
+/// and appends them to `basis`; the coupling R (cols = new · R) goes to T[len + q, first + c].
+/// False, with nothing appended, when a column vanishes (relative 1e-14): the space is invariant.
+fn orthonormalize_new(basis: &mut Vec<Vec<f64>>, cols: &mut [Vec<f64>], t: &mut Mat<f64>, first: usize) -> bool {
+    let len = basis.len();
+    for c in 0..cols.len() {
+        let before = dot(&cols[c], &cols[c]).sqrt();
+        let (done, rest) = cols.split_at_mut(c);
+        let col = &mut rest[0];
+        for _ in 0..2 {
+            for (q, v) in done.iter().enumerate() {
+                let coef = dot(v, col);
+                if len > 0 {
+                    t[(len + q, first + c)] += coef;
+                }
+                col.iter_mut().zip(v).for_each(|(a, b)| *a -= coef * b);
+            }
+        }
+        let norm = dot(col, col).sqrt();
+        if !(norm > 1e-14 * before && norm.is_finite()) {
+            return false;
+        }
+        col.iter_mut().for_each(|a| *a /= norm);
+        if len > 0 {
+            t[(len + c, first + c)] = norm;
+        }
+    }
+    basis.extend(cols.iter().cloned());
+    true
 }
 
-fn normalize(v: &mut [f64]) {
-    let norm = dot(v, v).sqrt();
-    v.iter_mut().for_each(|x| *x /= norm);
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
 /// Eigenvalues of a small symmetric matrix (faer, sequential).

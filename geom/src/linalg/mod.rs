@@ -12,7 +12,9 @@
 //!   [`SymmetricPencil::count_below`] counts the eigenvalues below σ by Sylvester's law of inertia
 //!   (checked, see the `inertia` module doc), without an eigensolve.
 //! - [`eigenpairs_in_window`] / [`lowest_eigenpairs_above`]: certified eigenpairs by spectrum
-//!   slicing (two counts) and block Krylov–Schur on (Q − lo·S)⁻¹ S.
+//!   slicing (two counts) and block Krylov–Schur on (Q − lo·S)⁻¹ S;
+//!   [`lowest_eigenpairs_uncertified`]: the same search from one factorization, no count (what
+//!   ARPACK's shift-invert `eigsh` computes).
 //!
 //! Every faer call runs with `Par::Seq`, so results do not depend on the thread count.
 
@@ -29,7 +31,8 @@ pub use inertia::{EigenvalueCount, Inertia, ShiftedLblt, SymmetricPencil};
 pub use lanczos::{shift_invert_eigen, LanczosOptions};
 pub use sparse::{ShiftedFactor, SparseCholesky, SparseLu, SparseMatrix};
 pub use spectrum_slicing::{
-    eigenpairs_below_count, eigenpairs_in_window, lowest_eigenpairs_above, CertifiedEigenPairs, SliceOptions,
+    eigenpairs_below_count, eigenpairs_in_window, lowest_eigenpairs_above, lowest_eigenpairs_uncertified,
+    ApproximateEigenPairs, CertifiedEigenPairs, SliceOptions,
 };
 
 /// A sparse matrix entry (row, column, value); duplicates are to be summed.

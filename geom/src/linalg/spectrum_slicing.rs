@@ -158,6 +158,49 @@ pub fn lowest_eigenpairs_above(
     Ok(again)
 }
 
+/// The `k` lowest eigenpairs with λ ≥ lo from one factorization and no count: what ARPACK's
+/// shift-invert `eigsh(k, sigma = lo)` computes. Q − lo·S is factored once (LLᵀ when it is
+/// positive definite, else LBLᵀ) and block Krylov–Schur converges the k largest ν = 1/(λ − lo)
+/// to the tolerance; nothing is checked by inertia, so — unlike [`lowest_eigenpairs_above`] — no
+/// count proves that no eigenvalue in [lo, λ_k] was missed (a copy of a multiple eigenvalue beyond
+/// the block size, or an eigenvalue below lo when Q − lo·S is indefinite). The error bounds are
+/// those of the certified variant (explicit residuals). The certified variant costs one more
+/// factorization (the count at the window's end), both counts' checks and the few extra Ritz
+/// pairs that place the window's end in a gap.
+pub fn lowest_eigenpairs_uncertified(
+    pencil: &SymmetricPencil,
+    lo: f64,
+    k: usize,
+    options: &SliceOptions,
+) -> Result<ApproximateEigenPairs> {
+    if k == 0 || k > options.max_window {
+        return Err(GeomError::InvalidParameter {
+            name: "k",
+            value: k.to_string(),
+            reason: format!("must be in 1..={} (SliceOptions::max_window)", options.max_window),
+        });
+    }
+    let factor = match pencil.factor_spd_at(lo)? {
+        Some(f) => f,
+        None => pencil.factor_at(lo)?,
+    };
+    let found = shift_invert(pencil, &factor, Wanted::accurate(k), &options.krylov)?;
+    let len = found.pairs.values.len().min(k);
+    let (pairs, error_bounds) = truncate(found.pairs, found.error_bounds, len);
+    Ok(ApproximateEigenPairs { pairs, error_bounds, applications: found.applications })
+}
+
+/// Eigenpairs without certified counts (from [`lowest_eigenpairs_uncertified`]).
+#[derive(Debug, Clone)]
+pub struct ApproximateEigenPairs {
+    /// Eigenvalues ascending, S-orthonormal vectors.
+    pub pairs: EigenPairs,
+    /// A posteriori bound on |λᵢ − (nearest true eigenvalue)| from the Ritz residual.
+    pub error_bounds: Vec<f64>,
+    /// Columns the shift-invert operator was applied to.
+    pub applications: usize,
+}
+
 /// The count and factor at the shift-invert shift lo; an uncertain count there means lo is within
 /// rounding of an eigenvalue (or the factorization lost accuracy), so shift-invert at lo is
 /// meaningless: an error that asks to move lo.

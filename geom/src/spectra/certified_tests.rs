@@ -65,6 +65,40 @@ fn inertia_counts_match_dense_solver() {
     }
 }
 
+/// The LDLᵀ shortcut on its own (no LBLᵀ fallback): at the gap midpoints of
+/// `inertia_counts_match_dense_solver` the unpivoted LDLᵀ exists and passes the check at most
+/// shifts, and every count it certifies is the dense count (so D is read correctly); the LBLᵀ
+/// count agrees with it. At least 3/4 of the shifts must be certified by LDLᵀ alone, else the
+/// shortcut would be a second factorization most of the time.
+#[test]
+fn ldlt_counts_match_dense_solver() {
+    for (name, pencil, dense) in cases() {
+        let v = &dense.values;
+        let stride = (v.len() / 40).max(1);
+        let shifts: Vec<f64> = (1..v.len())
+            .step_by(stride)
+            .filter(|&i| v[i] - v[i - 1] > 1e-6 * (1.0 + v[i].abs()))
+            .map(|i| 0.5 * (v[i - 1] + v[i]))
+            .collect();
+        let mut certified = 0;
+        for &sigma in &shifts {
+            let Some(factor) = pencil.factor_ldlt_at(sigma).unwrap() else { continue };
+            let Ok(count) = factor.checked_count() else { continue };
+            if count.certified {
+                certified += 1;
+                assert_eq!(count.below, dense_count(v, sigma), "{name} n = {}: LDLᵀ at σ = {sigma}", pencil.dim());
+                assert_eq!(count.below, pencil.count_below_lblt(sigma).unwrap().0.below);
+            }
+        }
+        assert!(
+            4 * certified >= 3 * shifts.len(),
+            "{name} n = {}: {certified}/{} certified",
+            pencil.dim(),
+            shifts.len()
+        );
+    }
+}
+
 /// A shift at an eigenvalue (to the dense solver's rounding) — simple (catenoid λ₀), double
 /// (the first catenoid pair) or 392-fold (the square's 0) — never gives a certified count: either
 /// an error (a pivot overflowed) or a count flagged uncertain.
@@ -81,6 +115,9 @@ fn inertia_at_an_eigenvalue_is_not_certified() {
             shifts.push(0.0);
         }
         for sigma in shifts {
+            if let Some(Ok(count)) = pencil.factor_ldlt_at(sigma).unwrap().map(|f| f.checked_count()) {
+                assert!(!count.certified, "{name} n = {}: LDLᵀ at σ = {sigma} certified: {count:?}", pencil.dim());
+            }
             if let Ok((count, _)) = pencil.count_below(sigma) {
                 assert!(
                     !count.certified,

@@ -134,7 +134,9 @@ fn run_stage(stage: &str) {
             let (upper, factor) = pencil.count_below(-INDEX_EPSILON).expect("index");
             drop(factor);
             let index_secs = t_index.elapsed().as_secs_f64();
-            let w = eigenpairs_below_count(&pencil, -1.0, upper, &options).expect("λ₀");
+            // λ₀'s value is wanted (as from eigsh(return_eigenvectors=False)): Kato–Temple stop.
+            let values_only = SliceOptions { values_only: true, ..options };
+            let w = eigenpairs_below_count(&pencil, -1.0, upper, &values_only).expect("λ₀");
             let secs = t.elapsed().as_secs_f64();
             emit(
                 stage,
@@ -146,6 +148,7 @@ fn run_stage(stage: &str) {
                     ("certified", w.certified.to_string()),
                     ("factor_nnz", pencil.factor_nnz().to_string()),
                     ("solves", w.applications.to_string()),
+                    ("bound", format!("{:.1e}", w.error_bounds.first().copied().unwrap_or(f64::NAN))),
                 ],
             );
         }
@@ -218,6 +221,7 @@ fn run_stage(stage: &str) {
             options.krylov.block = env_usize("BENCH_BLOCK", options.krylov.block);
             options.krylov.max_dim = env_usize("BENCH_MAXDIM", options.krylov.max_dim);
             let r = if stage == "profile-full" {
+                options.values_only = std::env::var("BENCH_VALUES_ONLY").is_ok_and(|v| v == "1");
                 eigenpairs_below_count(&pencil, -1.0, c, &options).expect("λ₀")
             } else {
                 lowest_eigenpairs_above(&pencil, -1.0, 20, &options).expect("pairs")
@@ -257,6 +261,26 @@ fn run_stage(stage: &str) {
                     ("seconds", format!("{secs:.3}")),
                     ("count", v.len().to_string()),
                     ("certified", r.certified.to_string()),
+                    ("solves", r.applications.to_string()),
+                    ("lambda0", format!("{:.10}", v[0])),
+                    ("lambda19", format!("{:.10}", v[19.min(v.len() - 1)])),
+                    ("factor_nnz", pencil.factor_nnz().to_string()),
+                ],
+            );
+        }
+        "normal-20-uncertified" => {
+            let normal = assemble_normal_operator(&big(), 0.0).expect("normal");
+            let t = Instant::now();
+            let pencil = SymmetricPencil::from_triplets(normal.dim(), &normal.q, &normal.s).expect("pencil");
+            drop(normal);
+            let r = lowest_eigenpairs_uncertified(&pencil, -1.0, 20, &options).expect("20 lowest");
+            let secs = t.elapsed().as_secs_f64();
+            let v = &r.pairs.values;
+            emit(
+                stage,
+                &[
+                    ("seconds", format!("{secs:.3}")),
+                    ("count", v.len().to_string()),
                     ("solves", r.applications.to_string()),
                     ("lambda0", format!("{:.10}", v[0])),
                     ("lambda19", format!("{:.10}", v[19.min(v.len() - 1)])),
@@ -380,6 +404,7 @@ fn main() {
     let scipy1 = python("scipy_eigsh.py", &[p("full_Q.mtx"), p("full_S.mtx"), "-1".into(), "1".into()]);
     let nchol = spawn("normal-cholesky40");
     let n20 = spawn("normal-20");
+    let n20u = spawn("normal-20-uncertified");
     let scipy20 = python("scipy_eigsh.py", &[p("normal_Q.mtx"), p("normal_S.mtx"), "-1".into(), "20".into()]);
     let fnormal = spawn("full-normal20");
     let dense = spawn("dense");
@@ -432,7 +457,20 @@ fn main() {
         "|   {} pairs, certified {}, {} Krylov solves, λ₀ = {}, λ₁₉ = {} | | | | Cholesky+40 peak {} MB |",
         n20["count"], n20["certified"], n20["solves"], n20["lambda0"], n20["lambda19"], nchol["peak_mb"]
     );
+    row("2. normal-only 20 lowest (uncertified, like eigsh)", &n20u, num(&nchol, "seconds"), "Cholesky + 40 solves");
+    if let Some(s) = &scipy20 {
+        println!(
+            "|   vs scipy eigsh(k=20, σ=−1) | | scipy {:.2} s | scipy/ours {:.1} | |",
+            num(s, "seconds"),
+            num(s, "seconds") / num(&n20u, "seconds")
+        );
+    }
+    println!(
+        "|   {} pairs, one factorization, no counts, {} Krylov solves, λ₀ = {}, λ₁₉ = {} | | | | |",
+        n20u["count"], n20u["solves"], n20u["lambda0"], n20u["lambda19"]
+    );
     memory("normal 20 lowest", &n20);
+    memory("normal 20 lowest uncertified", &n20u);
     memory("normal Cholesky + 40 solves baseline", &nchol);
     println!(
         "| 3. full: λ₀ (window) + 4 certified counts | {:.2} s (+ assembly {} s) | | | peak {} MB |",

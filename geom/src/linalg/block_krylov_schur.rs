@@ -82,18 +82,32 @@ pub(crate) const ROUGH_TOLERANCE: f64 = 1e-8;
 /// more to [`ROUGH_TOLERANCE`] (or the tolerance, if looser) — except those within the relative
 /// distance `cluster` of the last accurate one, which are held to the tolerance too (a window's
 /// end never splits a cluster, so they are returned with it).
+///
+/// `separation`: a certified upper bound α on every eigenvalue of B other than the single wanted
+/// one (`accurate = 1`, `rough = 0`), e.g. from two inertia counts. Then only the eigenvalue is
+/// converged, by the Kato–Temple bound ν − θ ≤ ρ²/(θ − α) (for the largest eigenvalue ν and a
+/// Ritz value θ > α + ρ with residual ρ): it stops when ρ²/(θ − α) ≤ tolerance · θ, i.e. at a
+/// residual ≈ √tolerance, and the Ritz vector is accurate only to ρ/(θ − α).
 #[derive(Debug, Clone, Copy)]
 pub(crate) struct Wanted {
     pub accurate: usize,
     pub rough: usize,
     pub cluster: f64,
+    pub separation: Option<f64>,
 }
 
 impl Wanted {
     /// `count` pairs, all to the tolerance.
     pub(crate) fn accurate(count: usize) -> Self {
-        Wanted { accurate: count, rough: 0, cluster: 0.0 }
+        Wanted { accurate: count, rough: 0, cluster: 0.0, separation: None }
     }
+}
+
+/// The Kato–Temple bound ρ²/(θ − α) on ν − θ for the largest eigenvalue ν of B when every other
+/// eigenvalue is ≤ α; `None` unless θ − α > ρ.
+pub(crate) fn kato_temple(theta: f64, rho: f64, alpha: f64) -> Option<f64> {
+    let d = theta - alpha;
+    (d > rho).then(|| rho * rho / d)
 }
 
 /// The `accurate + rough` algebraically largest eigenpairs of B, converged as [`Wanted`] says.
@@ -237,7 +251,12 @@ fn rayleigh_ritz(h: &Mat<f64>, e: &Mat<f64>, len: usize, wanted: Wanted, toleran
     let converged = order.iter().take((wanted.accurate + wanted.rough).min(len)).enumerate().all(|(rank, &i)| {
         let clustered = (theta[i] - last_accurate).abs() <= wanted.cluster * last_accurate.abs();
         let tol = if rank < wanted.accurate || clustered { tolerance } else { rough };
-        residuals[i] <= tol * theta[i].abs()
+        match wanted.separation {
+            Some(alpha) if wanted.accurate == 1 && wanted.rough == 0 => {
+                kato_temple(theta[i], residuals[i], alpha).is_some_and(|d| d <= tol * theta[i].abs())
+            }
+            _ => residuals[i] <= tol * theta[i].abs(),
+        }
     });
     Ok(RayleighRitz { theta, y, order, residuals, ey, converged })
 }

@@ -109,6 +109,9 @@ pub struct SymmetricPencil {
     pattern: SymbolicSparseColMat<usize>,
     q: Vec<f64>,
     s: Vec<f64>,
+    /// S on its own pattern (for S-products: the full operator's S = M ⊗ I₃ has a ninth of the
+    /// union pattern's entries; the nonzero terms are summed in the same order either way).
+    s_own: SparseMatrix,
     symbolic: SymbolicCholesky<usize>,
 }
 
@@ -132,7 +135,7 @@ impl SymmetricPencil {
         };
         let symbolic = factorize_symbolic_cholesky(pattern.as_ref(), Side::Lower, SymmetricOrdering::Amd, params)
             .map_err(|e| GeomError::LinearAlgebra(format!("symbolic LBLᵀ: {e:?}")))?;
-        Ok(SymmetricPencil { n, pattern, q: qv, s: sv, symbolic })
+        Ok(SymmetricPencil { n, pattern, q: qv, s: sv, s_own: s, symbolic })
     }
 
     /// Dimension n.
@@ -178,7 +181,9 @@ impl SymmetricPencil {
 
     /// Y = S X for a block X of columns (column-major, length n each); sequential, deterministic.
     pub fn s_mul(&self, x: &[f64], y: &mut [f64]) {
-        self.mul(&self.s, x, y);
+        for (xc, yc) in x.chunks_exact(self.n).zip(y.chunks_exact_mut(self.n)) {
+            self.s_own.mul_vec(xc, yc);
+        }
     }
 
     /// Y = Q X likewise.

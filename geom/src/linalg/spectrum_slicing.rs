@@ -15,6 +15,13 @@
 //! to a relative residual of 1e-8, not the tolerance — except those clustered with the k-th, which
 //! are returned with it.
 //!
+//! Values only ([`SliceOptions::values_only`]): when the two certified counts say the window holds
+//! exactly one eigenvalue λ, every other eigenvalue has ν = 1/(λ' − lo) ≤ α = 1/(hi − lo) (or
+//! ν < 0 below lo), so the Kato–Temple inequality bounds the largest ν by θ ≤ ν ≤ θ + ρ²/(θ − α):
+//! the eigenvalue converges quadratically in the residual and the search stops at ρ ≈ √tolerance
+//! (about half the solves for λ₀ of the full operator); the reported bound is then
+//! 1/θ − 1/(θ + ρ²/(θ − α)).
+//!
 //! Error bound: a converged Ritz pair (θ, x) with residual ρ = ‖Bx − θx‖_S < θ has an eigenvalue
 //! ν ∈ [θ − ρ, θ + ρ], i.e. an eigenvalue λ ∈ [lo + 1/(θ + ρ), lo + 1/(θ − ρ)]; the bound reported
 //! is the larger distance of λ = lo + 1/θ to these ends, 1/(θ − ρ) − 1/θ = ρ / (θ(θ − ρ)) (the
@@ -23,7 +30,7 @@
 //! or the Krylov estimate ‖E y‖ if larger: that estimate is exact only in exact arithmetic and
 //! falls far below the rounding floor of the computed vector once the Ritz pair has converged.
 
-use super::block_krylov_schur::{largest_eigenpairs, BlockKrylovOptions, SelfAdjointOperator, Wanted};
+use super::block_krylov_schur::{kato_temple, largest_eigenpairs, BlockKrylovOptions, SelfAdjointOperator, Wanted};
 use super::inertia::{EigenvalueCount, ShiftedLblt, SymmetricPencil};
 use super::EigenPairs;
 use crate::error::{GeomError, Result};
@@ -38,11 +45,21 @@ pub struct SliceOptions {
     /// Relative separation below which neighbouring Ritz values count as one cluster when the
     /// upper end of a window is placed (`hi` never splits a cluster).
     pub cluster_tolerance: f64,
+    /// Only the eigenvalues are wanted: a certified window holding exactly one eigenvalue (e.g.
+    /// λ₀ below the index shift) stops on the Kato–Temple bound (module doc), at a residual
+    /// ≈ √tolerance instead of the tolerance; its vector is then accurate only to that residual
+    /// over the gap. No effect on other windows.
+    pub values_only: bool,
 }
 
 impl Default for SliceOptions {
     fn default() -> Self {
-        SliceOptions { krylov: BlockKrylovOptions::default(), max_window: 200, cluster_tolerance: 1e-6 }
+        SliceOptions {
+            krylov: BlockKrylovOptions::default(),
+            max_window: 200,
+            cluster_tolerance: 1e-6,
+            values_only: false,
+        }
     }
 }
 
@@ -129,7 +146,7 @@ pub fn lowest_eigenpairs_above(
     let found = shift_invert(
         pencil,
         &factor,
-        Wanted { accurate: k, rough: extra, cluster: options.cluster_tolerance },
+        Wanted { accurate: k, rough: extra, cluster: options.cluster_tolerance, separation: None },
         &options.krylov,
     )?;
     let values = &found.pairs.values;
@@ -259,8 +276,13 @@ fn solve_counted_window(
     krylov.block = krylov.block.min(want);
     let mut last = None;
     let mut applications = 0;
+    // A certified window with one eigenvalue: every other positive ν = 1/(λ − lo) has λ ≥ hi.
+    let mut wanted = Wanted::accurate(want);
+    if options.values_only && counts_ok && want == 1 {
+        wanted.separation = Some(1.0 / (hi - lower.shift));
+    }
     for _attempt in 0..3 {
-        let found = shift_invert(pencil, factor, Wanted::accurate(want), &krylov)?;
+        let found = shift_invert(pencil, factor, wanted, &krylov)?;
         applications += found.applications;
         let inside = found.pairs.values.iter().filter(|&&v| v < hi).count();
         if inside == want {
@@ -316,7 +338,13 @@ fn shift_invert(
             continue;
         }
         let rho = krylov_rho.max(explicit_rho);
-        let bound = if theta > rho { rho / (theta * (theta - rho)) } else { f64::INFINITY };
+        let kato = wanted.separation.and_then(|alpha| kato_temple(theta, rho, alpha));
+        let bound = match kato {
+            // ν ∈ [θ, θ + δ], λ = σ + 1/ν: |λ − (σ + 1/θ)| ≤ 1/θ − 1/(θ + δ).
+            Some(delta) => delta / (theta * (theta + delta)),
+            None if theta > rho => rho / (theta * (theta - rho)),
+            None => f64::INFINITY,
+        };
         out.push((sigma + 1.0 / theta, bound, ritz.vectors[n * c..n * (c + 1)].to_vec()));
     }
     out.sort_by(|a, b| a.0.total_cmp(&b.0));

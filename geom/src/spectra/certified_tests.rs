@@ -7,7 +7,8 @@ use std::f64::consts::PI;
 use super::*;
 use crate::error::GeomError;
 use crate::linalg::{
-    eigenpairs_in_window, lowest_eigenpairs_above, BlockKrylovOptions, EigenPairs, SliceOptions, SymmetricPencil,
+    eigenpairs_below_count, eigenpairs_in_window, lowest_eigenpairs_above, BlockKrylovOptions, EigenPairs,
+    SliceOptions, SymmetricPencil,
 };
 use crate::surfaces::{discrete_catenoid, rectangle_grid, DiagonalPattern, DiscreteCatenoidParams};
 
@@ -302,4 +303,25 @@ fn error_bounds_are_positive_and_hold() {
         let err = (l - nearest(&dense.values, l)).abs();
         assert!(err <= bound + 1e-12 * (1.0 + l.abs()), "λ = {l}: error {err:e} > bound {bound:e}");
     }
+}
+
+/// Values only (Kato–Temple stop): λ₀ of the thesis catenoid's full operator from the certified
+/// window [−1, −10⁻⁶) (one eigenvalue; the next ones are ≥ −10⁻⁶, see
+/// `index_from_one_factorization`) agrees with the dense λ₀ within the reported bound plus the
+/// dense solver's rounding (1e-12), the bound is positive and below 1e-9 (tolerance 1e-11 on ν
+/// times (λ₀ + 1)² < 1), and it takes fewer solves than the residual stop.
+#[test]
+fn values_only_lambda0_by_kato_temple() {
+    let op = catenoid();
+    let dense = op.dense_spectrum().unwrap();
+    let pencil = SymmetricPencil::from_triplets(op.dim(), &op.q, &op.s).unwrap();
+    let (upper, _) = pencil.count_below(-1e-6).unwrap();
+    let strict = eigenpairs_below_count(&pencil, -1.0, upper, &SliceOptions::default()).unwrap();
+    let values_only = SliceOptions { values_only: true, ..Default::default() };
+    let fast = eigenpairs_below_count(&pencil, -1.0, upper, &values_only).unwrap();
+    assert!(fast.certified && fast.pairs.values.len() == 1, "{fast:?}");
+    let (l, bound) = (fast.pairs.values[0], fast.error_bounds[0]);
+    assert!(bound > 0.0 && bound < 1e-9, "bound {bound:e}");
+    assert!((l - dense.values[0]).abs() <= bound + 1e-12, "λ₀ {l} vs dense {}: bound {bound:e}", dense.values[0]);
+    assert!(fast.applications < strict.applications, "{} vs {} solves", fast.applications, strict.applications);
 }

@@ -85,7 +85,9 @@ fn shifted(q: &[Triplet], s: &[Triplet], sigma: f64) -> Vec<Triplet> {
     q.iter().copied().chain(s.iter().map(|&(i, j, v)| (i, j, -sigma * v))).collect()
 }
 
-fn cholesky_seconds(q: &[Triplet], s: &[Triplet], n: usize, solves: usize) -> (f64, f64, usize) {
+/// (factor seconds, solve seconds, factor nnz, CPU seconds of both).
+fn cholesky_seconds(q: &[Triplet], s: &[Triplet], n: usize, solves: usize) -> (f64, f64, usize, f64) {
+    let cpu0 = cpu_seconds();
     let t = Instant::now();
     let a = SparseMatrix::from_triplets(n, &shifted(q, s, -1.0)).expect("matrix");
     let f = SparseCholesky::factor(&a).expect("Cholesky");
@@ -95,7 +97,7 @@ fn cholesky_seconds(q: &[Triplet], s: &[Triplet], n: usize, solves: usize) -> (f
     for _ in 0..solves {
         f.solve_in_place(&mut b);
     }
-    (factor, t.elapsed().as_secs_f64(), f.factor_nnz())
+    (factor, t.elapsed().as_secs_f64(), f.factor_nnz(), cpu_seconds() - cpu0)
 }
 
 fn write_mtx(name: &str, n: usize, t: &[Triplet]) -> std::path::PathBuf {
@@ -122,12 +124,16 @@ fn run_stage(stage: &str) {
         }
         "full-cholesky" => {
             let full = JacobiOperator::new(&big(), 0.0).expect("full");
-            let (factor, _, nnz) = cholesky_seconds(&full.q, &full.s, full.dim(), 0);
-            emit(stage, &[("seconds", format!("{factor:.3}")), ("factor_nnz", nnz.to_string())]);
+            let (factor, _, nnz, cpu) = cholesky_seconds(&full.q, &full.s, full.dim(), 0);
+            emit(
+                stage,
+                &[("seconds", format!("{factor:.3}")), ("cpu", format!("{cpu:.3}")), ("factor_nnz", nnz.to_string())],
+            );
         }
         "full-l0-index" => {
             let full = JacobiOperator::new(&big(), 0.0).expect("full");
             let t = Instant::now();
+            let cpu0 = cpu_seconds();
             let pencil = SymmetricPencil::from_triplets(full.dim(), &full.q, &full.s).expect("pencil");
             drop(full);
             let t_index = Instant::now();
@@ -142,6 +148,7 @@ fn run_stage(stage: &str) {
                 stage,
                 &[
                     ("seconds", format!("{secs:.3}")),
+                    ("cpu", format!("{:.3}", cpu_seconds() - cpu0)),
                     ("lambda0", format!("{:.10}", w.pairs.values.first().copied().unwrap_or(f64::NAN))),
                     ("index_seconds", format!("{index_secs:.3}")),
                     ("index", w.upper.below.to_string()),
@@ -244,12 +251,20 @@ fn run_stage(stage: &str) {
         }
         "normal-cholesky40" => {
             let normal = assemble_normal_operator(&big(), 0.0).expect("normal");
-            let (factor, solves, nnz) = cholesky_seconds(&normal.q, &normal.s, normal.dim(), 40);
-            emit(stage, &[("seconds", format!("{:.3}", factor + solves)), ("factor_nnz", nnz.to_string())]);
+            let (factor, solves, nnz, cpu) = cholesky_seconds(&normal.q, &normal.s, normal.dim(), 40);
+            emit(
+                stage,
+                &[
+                    ("seconds", format!("{:.3}", factor + solves)),
+                    ("cpu", format!("{cpu:.3}")),
+                    ("factor_nnz", nnz.to_string()),
+                ],
+            );
         }
         "normal-20" => {
             let normal = assemble_normal_operator(&big(), 0.0).expect("normal");
             let t = Instant::now();
+            let cpu0 = cpu_seconds();
             let pencil = SymmetricPencil::from_triplets(normal.dim(), &normal.q, &normal.s).expect("pencil");
             drop(normal);
             let r = lowest_eigenpairs_above(&pencil, -1.0, 20, &options).expect("20 lowest");
@@ -259,6 +274,7 @@ fn run_stage(stage: &str) {
                 stage,
                 &[
                     ("seconds", format!("{secs:.3}")),
+                    ("cpu", format!("{:.3}", cpu_seconds() - cpu0)),
                     ("count", v.len().to_string()),
                     ("certified", r.certified.to_string()),
                     ("solves", r.applications.to_string()),
@@ -271,6 +287,7 @@ fn run_stage(stage: &str) {
         "normal-20-uncertified" => {
             let normal = assemble_normal_operator(&big(), 0.0).expect("normal");
             let t = Instant::now();
+            let cpu0 = cpu_seconds();
             let pencil = SymmetricPencil::from_triplets(normal.dim(), &normal.q, &normal.s).expect("pencil");
             drop(normal);
             let r = lowest_eigenpairs_uncertified(&pencil, -1.0, 20, &options).expect("20 lowest");
@@ -280,6 +297,7 @@ fn run_stage(stage: &str) {
                 stage,
                 &[
                     ("seconds", format!("{secs:.3}")),
+                    ("cpu", format!("{:.3}", cpu_seconds() - cpu0)),
                     ("count", v.len().to_string()),
                     ("solves", r.applications.to_string()),
                     ("lambda0", format!("{:.10}", v[0])),
@@ -429,14 +447,28 @@ fn main() {
             ours.get("peak_mb").map(String::as_str).unwrap_or("?")
         );
     };
+    // The same ratio in CPU seconds (one thread each, so steadier than wall time on a shared machine).
+    let cpu_row = |what: &str,
+                   ours: &std::collections::BTreeMap<String, String>,
+                   base: &std::collections::BTreeMap<String, String>| {
+        println!(
+            "|   {what} in CPU seconds | {:.2} s | {:.2} s | ratio ours/base {:.2} | |",
+            num(ours, "cpu"),
+            num(base, "cpu"),
+            num(ours, "cpu") / num(base, "cpu")
+        );
+    };
     println!("| stage | polycmc | baseline (same run) | ratio | peak memory |");
     println!("|---|---|---|---|---|");
     row("1. full λ₀ + certified index", &ours, num(&chol, "seconds"), "one Cholesky of Q + S");
+    cpu_row("1.", &ours, &chol);
     if let Some(s) = &scipy1 {
         println!(
-            "|   vs scipy eigsh(k=1, σ=−1) | | scipy {:.2} s | scipy/ours {:.1} | |",
+            "|   vs scipy eigsh(k=1, σ=−1) | | scipy {:.2} s (CPU {:.2} s) | scipy/ours {:.1} (CPU {:.1}) | |",
             num(s, "seconds"),
-            num(s, "seconds") / num(&ours, "seconds")
+            num(s, "cpu"),
+            num(s, "seconds") / num(&ours, "seconds"),
+            num(s, "cpu") / num(&ours, "cpu")
         );
     }
     println!(
@@ -446,11 +478,14 @@ fn main() {
     memory("full λ₀ + index", &ours);
     memory("full Cholesky baseline", &chol);
     row("2. normal-only 20 lowest (certified)", &n20, num(&nchol, "seconds"), "Cholesky + 40 solves");
+    cpu_row("2. certified", &n20, &nchol);
     if let Some(s) = &scipy20 {
         println!(
-            "|   vs scipy eigsh(k=20, σ=−1) | | scipy {:.2} s | scipy/ours {:.1} | |",
+            "|   vs scipy eigsh(k=20, σ=−1) | | scipy {:.2} s (CPU {:.2} s) | scipy/ours {:.1} (CPU {:.1}) | |",
             num(s, "seconds"),
-            num(s, "seconds") / num(&n20, "seconds")
+            num(s, "cpu"),
+            num(s, "seconds") / num(&n20, "seconds"),
+            num(s, "cpu") / num(&n20, "cpu")
         );
     }
     println!(
@@ -458,11 +493,14 @@ fn main() {
         n20["count"], n20["certified"], n20["solves"], n20["lambda0"], n20["lambda19"], nchol["peak_mb"]
     );
     row("2. normal-only 20 lowest (uncertified, like eigsh)", &n20u, num(&nchol, "seconds"), "Cholesky + 40 solves");
+    cpu_row("2. uncertified", &n20u, &nchol);
     if let Some(s) = &scipy20 {
         println!(
-            "|   vs scipy eigsh(k=20, σ=−1) | | scipy {:.2} s | scipy/ours {:.1} | |",
+            "|   vs scipy eigsh(k=20, σ=−1) | | scipy {:.2} s (CPU {:.2} s) | scipy/ours {:.1} (CPU {:.1}) | |",
             num(s, "seconds"),
-            num(s, "seconds") / num(&n20u, "seconds")
+            num(s, "cpu"),
+            num(s, "seconds") / num(&n20u, "seconds"),
+            num(s, "cpu") / num(&n20u, "cpu")
         );
     }
     println!(

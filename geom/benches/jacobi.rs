@@ -156,6 +156,7 @@ fn run_stage(stage: &str) {
                     ("factor_nnz", pencil.factor_nnz().to_string()),
                     ("solves", w.applications.to_string()),
                     ("bound", format!("{:.1e}", w.error_bounds.first().copied().unwrap_or(f64::NAN))),
+                    ("lower_gap_eta", format!("{:.3e}/{:.3e}", w.lower.gap, w.lower.backward_error)),
                 ],
             );
         }
@@ -472,8 +473,8 @@ fn main() {
         );
     }
     println!(
-        "|   λ₀ = {}, index = {} (certified {}; its LBLᵀ count at −ε {} s, the rest: LLᵀ at −1 + check + Krylov with {} solves), factor nnz {} vs Cholesky {} | | | | Cholesky peak {} MB |",
-        ours["lambda0"], ours["index"], ours["certified"], ours["index_seconds"], ours["solves"], ours["factor_nnz"], chol["factor_nnz"], chol["peak_mb"]
+        "|   λ₀ = {} (bound {}), index = {} (certified {}; its count at −ε (LDLᵀ, LBLᵀ fallback) + check {} s, the rest: LLᵀ at −1 + Krylov with {} solves, its first 8 the LLᵀ count's probes: gap/backward error {}), factor nnz {} vs Cholesky {} | | | | Cholesky peak {} MB |",
+        ours["lambda0"], ours["bound"], ours["index"], ours["certified"], ours["index_seconds"], ours["solves"], ours["lower_gap_eta"], ours["factor_nnz"], chol["factor_nnz"], chol["peak_mb"]
     );
     memory("full λ₀ + index", &ours);
     memory("full Cholesky baseline", &chol);

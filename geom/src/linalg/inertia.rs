@@ -223,7 +223,7 @@ impl SymmetricPencil {
         );
         drop(vals);
         let kind = Kind::Lblt(Pivots { subdiag, fwd, inv });
-        Ok(ShiftedLblt { pencil: self, sigma, values, kind })
+        Ok(ShiftedLblt { pencil: self, sigma, values, kind, log: Default::default() })
     }
 
     /// LLᵀ of Q − σS, or `None` when a pivot is not positive (Q − σS numerically not SPD).
@@ -234,7 +234,7 @@ impl SymmetricPencil {
         let vals = self.shifted_values(sigma);
         let a = SparseColMatRef::new(self.pattern(), &vals);
         let values = super::sparse::numeric_llt(&self.symbolic, a);
-        Ok(values.map(|values| ShiftedLblt { pencil: self, sigma, values, kind: Kind::Llt }))
+        Ok(values.map(|values| ShiftedLblt { pencil: self, sigma, values, kind: Kind::Llt, log: Default::default() }))
     }
 
     /// LDLᵀ of Q − σS without pivoting (supernodal, as cheap as LLᵀ), or `None` on a zero pivot.
@@ -261,7 +261,7 @@ impl SymmetricPencil {
                 Default::default(),
             )
             .is_ok();
-        Ok(ok.then(|| ShiftedLblt { pencil: self, sigma, values, kind: Kind::Ldlt }))
+        Ok(ok.then(|| ShiftedLblt { pencil: self, sigma, values, kind: Kind::Ldlt, log: Default::default() }))
     }
 
     /// Like [`SymmetricPencil::count_below`], trying LLᵀ first (see the module doc's SPD shortcut).
@@ -333,6 +333,22 @@ pub struct ShiftedLblt<'p> {
     sigma: f64,
     values: Vec<f64>,
     kind: Kind,
+    /// Probes recorded by the solves themselves (see [`ShiftedLblt::probe_solves`]).
+    log: std::sync::Mutex<SolveLog>,
+}
+
+/// Evidence for the check gathered from solves the caller does anyway: the largest
+/// ‖b − A x‖/‖x‖ (backward-error probe) and the largest ‖x‖/‖b‖ (≤ ‖Â⁻¹‖ = 1/min|μ(Â)|).
+#[derive(Debug, Default)]
+struct SolveLog {
+    /// [`ShiftedLblt::probe_solves`] was called.
+    enabled: bool,
+    /// Columns still to be probed.
+    left: usize,
+    /// Columns probed.
+    probed: usize,
+    eta: f64,
+    inverse_norm: f64,
 }
 
 /// Which factorization the values hold.
@@ -412,8 +428,77 @@ impl ShiftedLblt<'_> {
         Ok(out)
     }
 
+    /// Makes the next `columns` solved columns double as the check's probes (each one product
+    /// with Q and one with S on top of its solve), for [`ShiftedLblt::count_from_solves`].
+    pub(crate) fn probe_solves(&self, columns: usize) {
+        let mut log = self.log.lock().expect("solve log");
+        *log = SolveLog { enabled: true, left: columns, ..Default::default() };
+    }
+
+    /// The count with the check of the module doc, its evidence taken from the probed solves of
+    /// the caller (e.g. the shift-invert Krylov search, whose right-hand sides S v converge to
+    /// the directions Â⁻¹ amplifies) instead of a Lanczos run of its own: backward error = the
+    /// largest probe ‖b − A x‖/‖x‖ (floor included), gap = 1/max ‖x‖/‖b‖. With no probed
+    /// column it is [`ShiftedLblt::checked_count`]; `None` when probing was never asked for.
+    pub(crate) fn count_from_solves(&self) -> Result<Option<EigenvalueCount>> {
+        let (enabled, probed, eta, inverse_norm) = {
+            let log = self.log.lock().expect("solve log");
+            (log.enabled, log.probed, log.eta, log.inverse_norm)
+        };
+        if !enabled {
+            return Ok(None);
+        }
+        if probed == 0 {
+            return self.checked_count().map(Some);
+        }
+        let inertia = self.inertia()?;
+        let backward_error = eta.max(self.rounding_floor());
+        let gap = if inverse_norm > 0.0 { 1.0 / inverse_norm } else { f64::INFINITY };
+        let certified = inertia.zero == 0 && gap.is_finite() && gap > SAFETY * backward_error;
+        Ok(Some(EigenvalueCount { shift: self.sigma, below: inertia.negative, certified, backward_error, gap }))
+    }
+
+    /// √n · u · ‖A‖₁: the backward error no probe can resolve.
+    fn rounding_floor(&self) -> f64 {
+        let p = self.pencil;
+        let cp = p.pattern.col_ptr();
+        let norm1 = (0..p.n)
+            .map(|j| (cp[j]..cp[j + 1]).map(|k| (p.q[k] - self.sigma * p.s[k]).abs()).sum::<f64>())
+            .fold(0.0, f64::max);
+        (p.n as f64).sqrt() * f64::EPSILON * norm1
+    }
+
+    /// Records the probes of the solved columns `x` of right-hand sides `b`.
+    fn record(&self, b: &[f64], x: &[f64]) {
+        let n = self.pencil.n;
+        let mut log = self.log.lock().expect("solve log");
+        let (mut qx, mut sx) = (vec![0.0; n], vec![0.0; n]);
+        for (bc, xc) in b.chunks_exact(n).zip(x.chunks_exact(n)).take(log.left) {
+            self.pencil.q_mul(xc, &mut qx);
+            self.pencil.s_mul(xc, &mut sx);
+            let r = (0..n).map(|i| (bc[i] - (qx[i] - self.sigma * sx[i])).powi(2)).sum::<f64>().sqrt();
+            let (xn, bn) = (dot(xc, xc).sqrt(), dot(bc, bc).sqrt());
+            log.eta = log.eta.max(if xn > 0.0 { r / xn } else { f64::INFINITY });
+            log.inverse_norm = log.inverse_norm.max(if bn > 0.0 { xn / bn } else { 0.0 });
+            if !xn.is_finite() {
+                log.inverse_norm = f64::INFINITY;
+            }
+            log.left -= 1;
+            log.probed += 1;
+        }
+    }
+
     /// Solves (Q − σS) X = B in place for a block of columns (column-major, length n each).
     pub fn solve_in_place(&self, b: &mut [f64]) {
+        let probing = self.log.lock().expect("solve log").left > 0;
+        let rhs = probing.then(|| b.to_vec());
+        self.solve_unprobed(b);
+        if let Some(rhs) = rhs {
+            self.record(&rhs, b);
+        }
+    }
+
+    fn solve_unprobed(&self, b: &mut [f64]) {
         let n = self.pencil.n;
         let k = b.len() / n;
         let symbolic = &self.pencil.symbolic;
@@ -454,10 +539,7 @@ impl ShiftedLblt<'_> {
         let p = self.pencil;
         let n = p.n;
         let vals = p.shifted_values(self.sigma);
-        let norm1 = (0..n)
-            .map(|j| vals[p.pattern.col_ptr()[j]..p.pattern.col_ptr()[j + 1]].iter().map(|v| v.abs()).sum::<f64>())
-            .fold(0.0, f64::max);
-        let mut eta = (n as f64).sqrt() * f64::EPSILON * norm1;
+        let mut eta = self.rounding_floor();
         let b = block.clamp(1, n);
         let steps = steps.max(1).min(n / b).max(1);
         let dim = b * steps;

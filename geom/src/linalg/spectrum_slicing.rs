@@ -31,7 +31,7 @@
 //! falls far below the rounding floor of the computed vector once the Ritz pair has converged.
 
 use super::block_krylov_schur::{kato_temple, largest_eigenpairs, BlockKrylovOptions, SelfAdjointOperator, Wanted};
-use super::inertia::{EigenvalueCount, ShiftedLblt, SymmetricPencil};
+use super::inertia::{EigenvalueCount, ShiftedLblt, SymmetricPencil, CHECK_BLOCK, CHECK_STEPS};
 use super::EigenPairs;
 use crate::error::{GeomError, Result};
 
@@ -123,7 +123,9 @@ pub fn eigenpairs_below_count(
         });
     }
     let (lower, factor) = reliable_lower_count(pencil, lo)?;
-    solve_counted_window(pencil, &factor, lower, upper, options)
+    let mut w = solve_counted_window(pencil, &factor, lower, upper, options)?;
+    w.lower = certify_lower(&factor, w.lower)?;
+    Ok(w)
 }
 
 /// The lowest eigenpairs with λ ≥ lo: at least `k` of them, more when the k-th belongs to a cluster
@@ -149,6 +151,7 @@ pub fn lowest_eigenpairs_above(
         Wanted { accurate: k, rough: extra, cluster: options.cluster_tolerance, separation: None },
         &options.krylov,
     )?;
+    let lower = certify_lower(&factor, lower)?;
     let values = &found.pairs.values;
     // First gap after the k-th value; hi at its midpoint.
     let gap_after = (k..values.len()).find(|&j| {
@@ -221,9 +224,30 @@ pub struct ApproximateEigenPairs {
 /// The count and factor at the shift-invert shift lo; an uncertain count there means lo is within
 /// rounding of an eigenvalue (or the factorization lost accuracy), so shift-invert at lo is
 /// meaningless: an error that asks to move lo.
-/// LLᵀ is tried first: the lower end is usually below the spectrum.
+/// LLᵀ is tried first: the lower end is usually below the spectrum. When it succeeds its count
+/// (0) is returned provisionally and checked by [`certify_lower`] after the search, from the
+/// search's own first solves (the check's evidence without the check's solves).
 fn reliable_lower_count(pencil: &SymmetricPencil, lo: f64) -> Result<(EigenvalueCount, ShiftedLblt<'_>)> {
-    let (lower, factor) = pencil.count_below_prefer_spd(lo)?;
+    if let Some(factor) = pencil.factor_spd_at(lo)? {
+        factor.probe_solves(CHECK_BLOCK * CHECK_STEPS);
+        let provisional =
+            EigenvalueCount { shift: lo, below: 0, certified: true, backward_error: f64::NAN, gap: f64::NAN };
+        return Ok((provisional, factor));
+    }
+    let (lower, factor) = pencil.count_below(lo)?;
+    check_lower(lower)?;
+    Ok((lower, factor))
+}
+
+/// The checked count at lo after the search (see [`reliable_lower_count`]).
+fn certify_lower(factor: &ShiftedLblt, provisional: EigenvalueCount) -> Result<EigenvalueCount> {
+    let Some(lower) = factor.count_from_solves()? else { return Ok(provisional) };
+    check_lower(lower)?;
+    Ok(lower)
+}
+
+fn check_lower(lower: EigenvalueCount) -> Result<()> {
+    let lo = lower.shift;
     if !lower.certified {
         return Err(GeomError::LinearAlgebra(format!(
             "the count below lo = {lo} is not certified (estimated gap {:.1e} vs backward error {:.1e}): lo is \
@@ -231,7 +255,7 @@ fn reliable_lower_count(pencil: &SymmetricPencil, lo: f64) -> Result<(Eigenvalue
             lower.gap, lower.backward_error
         )));
     }
-    Ok((lower, factor))
+    Ok(())
 }
 
 fn truncate(mut pairs: EigenPairs, mut bounds: Vec<f64>, len: usize) -> (EigenPairs, Vec<f64>) {

@@ -325,3 +325,17 @@ fn values_only_lambda0_by_kato_temple() {
     assert!((l - dense.values[0]).abs() <= bound + 1e-12, "λ₀ {l} vs dense {}: bound {bound:e}", dense.values[0]);
     assert!(fast.applications < strict.applications, "{} vs {} solves", fast.applications, strict.applications);
 }
+
+/// The lower end of a window at an eigenvalue (the dense λ₀, to its rounding) never gives a
+/// certified result: the LLᵀ at lo either fails (then the LDLᵀ/LBLᵀ count is uncertain) or
+/// succeeds on a numerically singular matrix, and then the count checked from the Krylov solves'
+/// probes (‖x‖/‖b‖ ~ 1/rounding) is uncertain: both are the "move lo" error.
+#[test]
+fn window_starting_at_an_eigenvalue_is_an_error() {
+    for (name, pencil, dense) in cases() {
+        let lo = dense.values[0];
+        if let Ok(w) = lowest_eigenpairs_above(&pencil, lo, 2, &SliceOptions::default()) {
+            assert!(!w.certified, "{name} n = {}: window from λ₀ = {lo} certified: {:?}", pencil.dim(), w.lower);
+        }
+    }
+}

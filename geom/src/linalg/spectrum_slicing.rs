@@ -1,8 +1,11 @@
 //! Certified eigenpairs of Q x = λ S x in a window [lo, hi) by spectrum slicing (thesis Def. 159;
 //! used for §6.5's spectra at sizes where the dense solver is out of reach).
 //!
-//! Two LBLᵀ factorizations give the counts #{λ < lo} and #{λ < hi} (Sylvester, [`super::inertia`]),
-//! so the window holds exactly `want` = difference eigenvalues. The Krylov search runs on
+//! Two factorizations give the counts #{λ < lo} and #{λ < hi} (Sylvester, [`super::inertia`]),
+//! so the window holds exactly `want` = difference eigenvalues. At lo an LLᵀ is tried first (lo is
+//! usually below the spectrum); its count 0 is then checked from the search's own first solves
+//! (their residuals probe the backward error, their amplification ‖x‖/‖b‖ the gap), not by a
+//! check of its own. [`lowest_eigenpairs_uncertified`] skips both counts (what `eigsh` computes). The Krylov search runs on
 //! B = (Q − lo·S)⁻¹ S — the shift is placed just below the targets, so the wanted eigenvalues are
 //! the `want` algebraically largest ν = 1/(λ − lo) and everything below `lo` (e.g. the tangential
 //! cluster of the full operator, with large *negative* ν) is never wanted — by block Krylov–Schur

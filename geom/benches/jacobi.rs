@@ -262,45 +262,29 @@ fn run_stage(stage: &str) {
                 ],
             );
         }
-        "normal-20" => {
+        "normal-20" | "normal-20-uncertified" => {
             let normal = assemble_normal_operator(&big(), 0.0).expect("normal");
             let t = Instant::now();
             let cpu0 = cpu_seconds();
             let pencil = SymmetricPencil::from_triplets(normal.dim(), &normal.q, &normal.s).expect("pencil");
             drop(normal);
-            let r = lowest_eigenpairs_above(&pencil, -1.0, 20, &options).expect("20 lowest");
+            let (pairs, certified, solves) = if stage == "normal-20" {
+                let r = lowest_eigenpairs_above(&pencil, -1.0, 20, &options).expect("20 lowest");
+                (r.pairs, r.certified, r.applications)
+            } else {
+                let r = lowest_eigenpairs_uncertified(&pencil, -1.0, 20, &options).expect("20 lowest");
+                (r.pairs, false, r.applications)
+            };
             let secs = t.elapsed().as_secs_f64();
-            let v = &r.pairs.values;
+            let v = &pairs.values;
             emit(
                 stage,
                 &[
                     ("seconds", format!("{secs:.3}")),
                     ("cpu", format!("{:.3}", cpu_seconds() - cpu0)),
                     ("count", v.len().to_string()),
-                    ("certified", r.certified.to_string()),
-                    ("solves", r.applications.to_string()),
-                    ("lambda0", format!("{:.10}", v[0])),
-                    ("lambda19", format!("{:.10}", v[19.min(v.len() - 1)])),
-                    ("factor_nnz", pencil.factor_nnz().to_string()),
-                ],
-            );
-        }
-        "normal-20-uncertified" => {
-            let normal = assemble_normal_operator(&big(), 0.0).expect("normal");
-            let t = Instant::now();
-            let cpu0 = cpu_seconds();
-            let pencil = SymmetricPencil::from_triplets(normal.dim(), &normal.q, &normal.s).expect("pencil");
-            drop(normal);
-            let r = lowest_eigenpairs_uncertified(&pencil, -1.0, 20, &options).expect("20 lowest");
-            let secs = t.elapsed().as_secs_f64();
-            let v = &r.pairs.values;
-            emit(
-                stage,
-                &[
-                    ("seconds", format!("{secs:.3}")),
-                    ("cpu", format!("{:.3}", cpu_seconds() - cpu0)),
-                    ("count", v.len().to_string()),
-                    ("solves", r.applications.to_string()),
+                    ("certified", certified.to_string()),
+                    ("solves", solves.to_string()),
                     ("lambda0", format!("{:.10}", v[0])),
                     ("lambda19", format!("{:.10}", v[19.min(v.len() - 1)])),
                     ("factor_nnz", pencil.factor_nnz().to_string()),

@@ -246,22 +246,8 @@ impl SymmetricPencil {
         }
         let vals = self.shifted_values(sigma);
         let a = SparseColMatRef::new(self.pattern(), &vals);
-        let mut values = vec![0.0; self.symbolic.len_val()];
-        let par = Par::Seq;
-        let mut buf = MemBuffer::new(self.symbolic.factorize_numeric_ldlt_scratch::<f64>(par, Default::default()));
-        let ok = self
-            .symbolic
-            .factorize_numeric_ldlt(
-                &mut values,
-                a,
-                Side::Lower,
-                Default::default(),
-                par,
-                MemStack::new(&mut buf),
-                Default::default(),
-            )
-            .is_ok();
-        Ok(ok.then(|| ShiftedLblt { pencil: self, sigma, values, kind: Kind::Ldlt, log: Default::default() }))
+        let values = super::sparse::numeric_ldlt(&self.symbolic, a);
+        Ok(values.map(|values| ShiftedLblt { pencil: self, sigma, values, kind: Kind::Ldlt, log: Default::default() }))
     }
 
     /// Like [`SymmetricPencil::count_below`], trying LLᵀ first (see the module doc's SPD shortcut).

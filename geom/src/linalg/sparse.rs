@@ -32,6 +32,22 @@ pub(crate) fn numeric_llt(
     ok.then_some(values)
 }
 
+/// The numeric LDLᵀ (no pivoting) factor values of `a` (lower triangle read) on `symbolic`'s
+/// structure, one thread; `None` on a zero pivot.
+pub(crate) fn numeric_ldlt(
+    symbolic: &SymbolicCholesky<usize>,
+    a: faer::sparse::SparseColMatRef<'_, usize, f64>,
+) -> Option<Vec<f64>> {
+    let mut values = vec![0.0; symbolic.len_val()];
+    let par = Par::Seq;
+    let mut buf = MemBuffer::new(symbolic.factorize_numeric_ldlt_scratch::<f64>(par, Default::default()));
+    let stack = MemStack::new(&mut buf);
+    let ok = symbolic
+        .factorize_numeric_ldlt(&mut values, a, Side::Lower, Default::default(), par, stack, Default::default())
+        .is_ok();
+    ok.then_some(values)
+}
+
 /// A square sparse matrix in compressed sparse column form.
 #[derive(Debug, Clone)]
 pub struct SparseMatrix {

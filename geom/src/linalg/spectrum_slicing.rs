@@ -139,13 +139,7 @@ pub fn lowest_eigenpairs_above(
     k: usize,
     options: &SliceOptions,
 ) -> Result<CertifiedEigenPairs> {
-    if k == 0 || k > options.max_window {
-        return Err(GeomError::InvalidParameter {
-            name: "k",
-            value: k.to_string(),
-            reason: format!("must be in 1..={} (SliceOptions::max_window)", options.max_window),
-        });
-    }
+    check_k(k, options)?;
     let (lower, factor) = reliable_lower_count(pencil, lo)?;
     let extra = options.krylov.block.max(1) + 2;
     let found = shift_invert(
@@ -196,13 +190,7 @@ pub fn lowest_eigenpairs_uncertified(
     k: usize,
     options: &SliceOptions,
 ) -> Result<ApproximateEigenPairs> {
-    if k == 0 || k > options.max_window {
-        return Err(GeomError::InvalidParameter {
-            name: "k",
-            value: k.to_string(),
-            reason: format!("must be in 1..={} (SliceOptions::max_window)", options.max_window),
-        });
-    }
+    check_k(k, options)?;
     let factor = match pencil.factor_spd_at(lo)? {
         Some(f) => f,
         None => pencil.factor_at(lo)?,
@@ -222,6 +210,18 @@ pub struct ApproximateEigenPairs {
     pub error_bounds: Vec<f64>,
     /// Columns the shift-invert operator was applied to.
     pub applications: usize,
+}
+
+/// k must be in 1..=max_window.
+fn check_k(k: usize, options: &SliceOptions) -> Result<()> {
+    if k == 0 || k > options.max_window {
+        return Err(GeomError::InvalidParameter {
+            name: "k",
+            value: k.to_string(),
+            reason: format!("must be in 1..={} (SliceOptions::max_window)", options.max_window),
+        });
+    }
+    Ok(())
 }
 
 /// The count and factor at the shift-invert shift lo; an uncertain count there means lo is within

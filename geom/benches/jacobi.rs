@@ -443,19 +443,24 @@ fn main() {
             num(ours, "cpu") / num(base, "cpu")
         );
     };
+    // scipy's wall and CPU seconds against ours (`None`: the peer is missing, no row).
+    type Fields = std::collections::BTreeMap<String, String>;
+    let scipy_row = |k: &str, scipy: &Option<Fields>, ours: &Fields| {
+        if let Some(s) = scipy {
+            println!(
+                "|   vs scipy eigsh(k={k}, σ=−1) | | scipy {:.2} s (CPU {:.2} s) | scipy/ours {:.1} (CPU {:.1}) | |",
+                num(s, "seconds"),
+                num(s, "cpu"),
+                num(s, "seconds") / num(ours, "seconds"),
+                num(s, "cpu") / num(ours, "cpu")
+            );
+        }
+    };
     println!("| stage | polycmc | baseline (same run) | ratio | peak memory |");
     println!("|---|---|---|---|---|");
     row("1. full λ₀ + certified index", &ours, num(&chol, "seconds"), "one Cholesky of Q + S");
     cpu_row("1.", &ours, &chol);
-    if let Some(s) = &scipy1 {
-        println!(
-            "|   vs scipy eigsh(k=1, σ=−1) | | scipy {:.2} s (CPU {:.2} s) | scipy/ours {:.1} (CPU {:.1}) | |",
-            num(s, "seconds"),
-            num(s, "cpu"),
-            num(s, "seconds") / num(&ours, "seconds"),
-            num(s, "cpu") / num(&ours, "cpu")
-        );
-    }
+    scipy_row("1", &scipy1, &ours);
     println!(
         "|   λ₀ = {} (bound {}), index = {} (certified {}; its count at −ε (LDLᵀ, LBLᵀ fallback) + check {} s, the rest: LLᵀ at −1 + Krylov with {} solves, its first 8 the LLᵀ count's probes: gap/backward error {}), factor nnz {} vs Cholesky {} | | | | Cholesky peak {} MB |",
         ours["lambda0"], ours["bound"], ours["index"], ours["certified"], ours["index_seconds"], ours["solves"], ours["lower_gap_eta"], ours["factor_nnz"], chol["factor_nnz"], chol["peak_mb"]
@@ -464,30 +469,14 @@ fn main() {
     memory("full Cholesky baseline", &chol);
     row("2. normal-only 20 lowest (certified)", &n20, num(&nchol, "seconds"), "Cholesky + 40 solves");
     cpu_row("2. certified", &n20, &nchol);
-    if let Some(s) = &scipy20 {
-        println!(
-            "|   vs scipy eigsh(k=20, σ=−1) | | scipy {:.2} s (CPU {:.2} s) | scipy/ours {:.1} (CPU {:.1}) | |",
-            num(s, "seconds"),
-            num(s, "cpu"),
-            num(s, "seconds") / num(&n20, "seconds"),
-            num(s, "cpu") / num(&n20, "cpu")
-        );
-    }
+    scipy_row("20", &scipy20, &n20);
     println!(
         "|   {} pairs, certified {}, {} Krylov solves, λ₀ = {}, λ₁₉ = {} | | | | Cholesky+40 peak {} MB |",
         n20["count"], n20["certified"], n20["solves"], n20["lambda0"], n20["lambda19"], nchol["peak_mb"]
     );
     row("2. normal-only 20 lowest (uncertified, like eigsh)", &n20u, num(&nchol, "seconds"), "Cholesky + 40 solves");
     cpu_row("2. uncertified", &n20u, &nchol);
-    if let Some(s) = &scipy20 {
-        println!(
-            "|   vs scipy eigsh(k=20, σ=−1) | | scipy {:.2} s (CPU {:.2} s) | scipy/ours {:.1} (CPU {:.1}) | |",
-            num(s, "seconds"),
-            num(s, "cpu"),
-            num(s, "seconds") / num(&n20u, "seconds"),
-            num(s, "cpu") / num(&n20u, "cpu")
-        );
-    }
+    scipy_row("20", &scipy20, &n20u);
     println!(
         "|   {} pairs, one factorization, no counts, {} Krylov solves, λ₀ = {}, λ₁₉ = {} | | | | |",
         n20u["count"], n20u["solves"], n20u["lambda0"], n20u["lambda19"]

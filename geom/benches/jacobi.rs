@@ -21,8 +21,8 @@ use std::time::Instant;
 
 use geom::linalg::Triplet;
 use geom::linalg::{
-    dense_from_triplets, eigenpairs_below_count, generalized_eigen_dense, lowest_eigenpairs_above, SliceOptions,
-    SparseCholesky, SparseMatrix, SymmetricPencil,
+    dense_from_triplets, eigenpairs_below_count, generalized_eigen_dense, lowest_eigenpairs_above,
+    lowest_eigenpairs_uncertified, SliceOptions, SparseCholesky, SparseMatrix, SymmetricPencil,
 };
 use geom::spectra::{assemble_normal_operator, JacobiOperator, JacobiPencil, OperatorChoice};
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
@@ -85,7 +85,9 @@ fn shifted(q: &[Triplet], s: &[Triplet], sigma: f64) -> Vec<Triplet> {
     q.iter().copied().chain(s.iter().map(|&(i, j, v)| (i, j, -sigma * v))).collect()
 }
 
-fn cholesky_seconds(q: &[Triplet], s: &[Triplet], n: usize, solves: usize) -> (f64, f64, usize) {
+/// (factor seconds, solve seconds, factor nnz, CPU seconds of both).
+fn cholesky_seconds(q: &[Triplet], s: &[Triplet], n: usize, solves: usize) -> (f64, f64, usize, f64) {
+    let cpu0 = cpu_seconds();
     let t = Instant::now();
     let a = SparseMatrix::from_triplets(n, &shifted(q, s, -1.0)).expect("matrix");
     let f = SparseCholesky::factor(&a).expect("Cholesky");
@@ -95,7 +97,7 @@ fn cholesky_seconds(q: &[Triplet], s: &[Triplet], n: usize, solves: usize) -> (f
     for _ in 0..solves {
         f.solve_in_place(&mut b);
     }
-    (factor, t.elapsed().as_secs_f64(), f.factor_nnz())
+    (factor, t.elapsed().as_secs_f64(), f.factor_nnz(), cpu_seconds() - cpu0)
 }
 
 fn write_mtx(name: &str, n: usize, t: &[Triplet]) -> std::path::PathBuf {
@@ -122,30 +124,39 @@ fn run_stage(stage: &str) {
         }
         "full-cholesky" => {
             let full = JacobiOperator::new(&big(), 0.0).expect("full");
-            let (factor, _, nnz) = cholesky_seconds(&full.q, &full.s, full.dim(), 0);
-            emit(stage, &[("seconds", format!("{factor:.3}")), ("factor_nnz", nnz.to_string())]);
+            let (factor, _, nnz, cpu) = cholesky_seconds(&full.q, &full.s, full.dim(), 0);
+            emit(
+                stage,
+                &[("seconds", format!("{factor:.3}")), ("cpu", format!("{cpu:.3}")), ("factor_nnz", nnz.to_string())],
+            );
         }
         "full-l0-index" => {
             let full = JacobiOperator::new(&big(), 0.0).expect("full");
             let t = Instant::now();
+            let cpu0 = cpu_seconds();
             let pencil = SymmetricPencil::from_triplets(full.dim(), &full.q, &full.s).expect("pencil");
             drop(full);
             let t_index = Instant::now();
             let (upper, factor) = pencil.count_below(-INDEX_EPSILON).expect("index");
             drop(factor);
             let index_secs = t_index.elapsed().as_secs_f64();
-            let w = eigenpairs_below_count(&pencil, -1.0, upper, &options).expect("λ₀");
+            // λ₀'s value is wanted (as from eigsh(return_eigenvectors=False)): Kato–Temple stop.
+            let values_only = SliceOptions { values_only: true, ..options };
+            let w = eigenpairs_below_count(&pencil, -1.0, upper, &values_only).expect("λ₀");
             let secs = t.elapsed().as_secs_f64();
             emit(
                 stage,
                 &[
                     ("seconds", format!("{secs:.3}")),
+                    ("cpu", format!("{:.3}", cpu_seconds() - cpu0)),
                     ("lambda0", format!("{:.10}", w.pairs.values.first().copied().unwrap_or(f64::NAN))),
                     ("index_seconds", format!("{index_secs:.3}")),
                     ("index", w.upper.below.to_string()),
                     ("certified", w.certified.to_string()),
                     ("factor_nnz", pencil.factor_nnz().to_string()),
                     ("solves", w.applications.to_string()),
+                    ("bound", format!("{:.1e}", w.error_bounds.first().copied().unwrap_or(f64::NAN))),
+                    ("lower_gap_eta", format!("{:.3e}/{:.3e}", w.lower.gap, w.lower.backward_error)),
                 ],
             );
         }
@@ -158,10 +169,14 @@ fn run_stage(stage: &str) {
                 let f = assemble_normal_operator(&surface, 0.0).expect("normal");
                 (f.dim(), f.q, f.s)
             };
+            // Wall seconds / CPU seconds since the previous lap (CPU time is steadier under load).
+            let cpu_mark = std::cell::Cell::new(cpu_seconds());
             let lap = |t: &mut Instant| {
                 let e = t.elapsed().as_secs_f64();
                 *t = Instant::now();
-                format!("{e:.3}")
+                let c = cpu_seconds();
+                let dc = c - cpu_mark.replace(c);
+                format!("{e:.3}/{dc:.3}")
             };
             let mut t = Instant::now();
             let pencil = SymmetricPencil::from_triplets(n, &q, &s).expect("pencil");
@@ -170,19 +185,41 @@ fn run_stage(stage: &str) {
             f.push(("lblt", lap(&mut t)));
             let c = lblt.checked_count().expect("count");
             f.push(("lblt_check", lap(&mut t)));
+            f.push(("lblt_gap_eta", format!("{:.3e}/{:.3e}", c.gap, c.backward_error)));
+            let old = lblt.checked_count_with(1, 8).expect("count");
+            f.push(("lblt_check_1x8", lap(&mut t)));
+            f.push(("lblt_1x8_gap_eta", format!("{:.3e}/{:.3e}", old.gap, old.backward_error)));
             let mut b = vec![1.0; n];
             lblt.solve_in_place(&mut b);
             f.push(("lblt_solve", lap(&mut t)));
             drop(lblt);
+            if let Some(ldlt) = pencil.factor_ldlt_at(-INDEX_EPSILON).expect("ldlt") {
+                f.push(("ldlt", lap(&mut t)));
+                let cd = ldlt.checked_count().expect("count");
+                f.push(("ldlt_check", lap(&mut t)));
+                f.push((
+                    "ldlt_count_gap_eta",
+                    format!("{}:{}:{:.3e}/{:.3e}", cd.below, cd.certified, cd.gap, cd.backward_error),
+                ));
+            } else {
+                f.push(("ldlt", "zero-pivot".to_string()));
+            }
             let llt = pencil.factor_spd_at(-1.0).expect("llt").expect("spd");
             f.push(("llt", lap(&mut t)));
-            let _ = llt.checked_count().expect("count");
+            let cl = llt.checked_count().expect("count");
             f.push(("llt_check", lap(&mut t)));
+            f.push(("llt_gap_eta", format!("{:.3e}/{:.3e}", cl.gap, cl.backward_error)));
+            let old = llt.checked_count_with(1, 8).expect("count");
+            f.push(("llt_check_1x8", lap(&mut t)));
+            f.push(("llt_1x8_gap_eta", format!("{:.3e}/{:.3e}", old.gap, old.backward_error)));
             llt.solve_in_place(&mut b);
             f.push(("llt_solve", lap(&mut t)));
-            let mut b4 = vec![1.0; 4 * n];
-            llt.solve_in_place(&mut b4);
-            f.push(("llt_solve4", lap(&mut t)));
+            for (name, cols) in [("llt_solve2", 2), ("llt_solve4", 4), ("llt_solve8", 8)] {
+                let mut bk = vec![1.0; cols * n];
+                let _ = lap(&mut t);
+                llt.solve_in_place(&mut bk);
+                f.push((name, lap(&mut t)));
+            }
             let mut y = vec![0.0; n];
             pencil.s_mul(&b, &mut y);
             f.push(("s_mul", lap(&mut t)));
@@ -192,6 +229,7 @@ fn run_stage(stage: &str) {
             options.krylov.block = env_usize("BENCH_BLOCK", options.krylov.block);
             options.krylov.max_dim = env_usize("BENCH_MAXDIM", options.krylov.max_dim);
             let r = if stage == "profile-full" {
+                options.values_only = std::env::var("BENCH_VALUES_ONLY").is_ok_and(|v| v == "1");
                 eigenpairs_below_count(&pencil, -1.0, c, &options).expect("λ₀")
             } else {
                 lowest_eigenpairs_above(&pencil, -1.0, 20, &options).expect("pairs")
@@ -200,30 +238,53 @@ fn run_stage(stage: &str) {
             f.push(("eigenpairs_cpu", format!("{:.3}", cpu_seconds() - cpu0)));
             f.push(("applications", r.applications.to_string()));
             f.push(("lambda0", format!("{:.10}", r.pairs.values[0])));
+            let cpu0 = cpu_seconds();
+            let k = if stage == "profile-full" { 1 } else { 20 };
+            options.krylov.block = env_usize("BENCH_UBLOCK", options.krylov.block);
+            let u = lowest_eigenpairs_uncertified(&pencil, -1.0, k, &options).expect("uncertified");
+            f.push(("uncertified", lap(&mut t)));
+            f.push(("uncertified_cpu", format!("{:.3}", cpu_seconds() - cpu0)));
+            f.push(("uncertified_applications", u.applications.to_string()));
+            f.push(("uncertified_last", format!("{:.10}", u.pairs.values[u.pairs.values.len() - 1])));
             f.push(("index", c.below.to_string()));
             f.push(("factor_nnz", pencil.factor_nnz().to_string()));
             emit(stage, &f.iter().map(|(k, v)| (*k, v.clone())).collect::<Vec<_>>());
         }
         "normal-cholesky40" => {
             let normal = assemble_normal_operator(&big(), 0.0).expect("normal");
-            let (factor, solves, nnz) = cholesky_seconds(&normal.q, &normal.s, normal.dim(), 40);
-            emit(stage, &[("seconds", format!("{:.3}", factor + solves)), ("factor_nnz", nnz.to_string())]);
+            let (factor, solves, nnz, cpu) = cholesky_seconds(&normal.q, &normal.s, normal.dim(), 40);
+            emit(
+                stage,
+                &[
+                    ("seconds", format!("{:.3}", factor + solves)),
+                    ("cpu", format!("{cpu:.3}")),
+                    ("factor_nnz", nnz.to_string()),
+                ],
+            );
         }
-        "normal-20" => {
+        "normal-20" | "normal-20-uncertified" => {
             let normal = assemble_normal_operator(&big(), 0.0).expect("normal");
             let t = Instant::now();
+            let cpu0 = cpu_seconds();
             let pencil = SymmetricPencil::from_triplets(normal.dim(), &normal.q, &normal.s).expect("pencil");
             drop(normal);
-            let r = lowest_eigenpairs_above(&pencil, -1.0, 20, &options).expect("20 lowest");
+            let (pairs, certified, solves) = if stage == "normal-20" {
+                let r = lowest_eigenpairs_above(&pencil, -1.0, 20, &options).expect("20 lowest");
+                (r.pairs, r.certified, r.applications)
+            } else {
+                let r = lowest_eigenpairs_uncertified(&pencil, -1.0, 20, &options).expect("20 lowest");
+                (r.pairs, false, r.applications)
+            };
             let secs = t.elapsed().as_secs_f64();
-            let v = &r.pairs.values;
+            let v = &pairs.values;
             emit(
                 stage,
                 &[
                     ("seconds", format!("{secs:.3}")),
+                    ("cpu", format!("{:.3}", cpu_seconds() - cpu0)),
                     ("count", v.len().to_string()),
-                    ("certified", r.certified.to_string()),
-                    ("solves", r.applications.to_string()),
+                    ("certified", certified.to_string()),
+                    ("solves", solves.to_string()),
                     ("lambda0", format!("{:.10}", v[0])),
                     ("lambda19", format!("{:.10}", v[19.min(v.len() - 1)])),
                     ("factor_nnz", pencil.factor_nnz().to_string()),
@@ -346,6 +407,7 @@ fn main() {
     let scipy1 = python("scipy_eigsh.py", &[p("full_Q.mtx"), p("full_S.mtx"), "-1".into(), "1".into()]);
     let nchol = spawn("normal-cholesky40");
     let n20 = spawn("normal-20");
+    let n20u = spawn("normal-20-uncertified");
     let scipy20 = python("scipy_eigsh.py", &[p("normal_Q.mtx"), p("normal_S.mtx"), "-1".into(), "20".into()]);
     let fnormal = spawn("full-normal20");
     let dense = spawn("dense");
@@ -370,35 +432,57 @@ fn main() {
             ours.get("peak_mb").map(String::as_str).unwrap_or("?")
         );
     };
+    // The same ratio in CPU seconds (one thread each, so steadier than wall time on a shared machine).
+    let cpu_row = |what: &str,
+                   ours: &std::collections::BTreeMap<String, String>,
+                   base: &std::collections::BTreeMap<String, String>| {
+        println!(
+            "|   {what} in CPU seconds | {:.2} s | {:.2} s | ratio ours/base {:.2} | |",
+            num(ours, "cpu"),
+            num(base, "cpu"),
+            num(ours, "cpu") / num(base, "cpu")
+        );
+    };
+    // scipy's wall and CPU seconds against ours (`None`: the peer is missing, no row).
+    type Fields = std::collections::BTreeMap<String, String>;
+    let scipy_row = |k: &str, scipy: &Option<Fields>, ours: &Fields| {
+        if let Some(s) = scipy {
+            println!(
+                "|   vs scipy eigsh(k={k}, σ=−1) | | scipy {:.2} s (CPU {:.2} s) | scipy/ours {:.1} (CPU {:.1}) | |",
+                num(s, "seconds"),
+                num(s, "cpu"),
+                num(s, "seconds") / num(ours, "seconds"),
+                num(s, "cpu") / num(ours, "cpu")
+            );
+        }
+    };
     println!("| stage | polycmc | baseline (same run) | ratio | peak memory |");
     println!("|---|---|---|---|---|");
     row("1. full λ₀ + certified index", &ours, num(&chol, "seconds"), "one Cholesky of Q + S");
-    if let Some(s) = &scipy1 {
-        println!(
-            "|   vs scipy eigsh(k=1, σ=−1) | | scipy {:.2} s | scipy/ours {:.1} | |",
-            num(s, "seconds"),
-            num(s, "seconds") / num(&ours, "seconds")
-        );
-    }
+    cpu_row("1.", &ours, &chol);
+    scipy_row("1", &scipy1, &ours);
     println!(
-        "|   λ₀ = {}, index = {} (certified {}; its LBLᵀ count at −ε {} s, the rest: LLᵀ at −1 + check + Krylov with {} solves), factor nnz {} vs Cholesky {} | | | | Cholesky peak {} MB |",
-        ours["lambda0"], ours["index"], ours["certified"], ours["index_seconds"], ours["solves"], ours["factor_nnz"], chol["factor_nnz"], chol["peak_mb"]
+        "|   λ₀ = {} (bound {}), index = {} (certified {}; its count at −ε (LDLᵀ, LBLᵀ fallback) + check {} s, the rest: LLᵀ at −1 + Krylov with {} solves, its first 8 the LLᵀ count's probes: gap/backward error {}), factor nnz {} vs Cholesky {} | | | | Cholesky peak {} MB |",
+        ours["lambda0"], ours["bound"], ours["index"], ours["certified"], ours["index_seconds"], ours["solves"], ours["lower_gap_eta"], ours["factor_nnz"], chol["factor_nnz"], chol["peak_mb"]
     );
     memory("full λ₀ + index", &ours);
     memory("full Cholesky baseline", &chol);
     row("2. normal-only 20 lowest (certified)", &n20, num(&nchol, "seconds"), "Cholesky + 40 solves");
-    if let Some(s) = &scipy20 {
-        println!(
-            "|   vs scipy eigsh(k=20, σ=−1) | | scipy {:.2} s | scipy/ours {:.1} | |",
-            num(s, "seconds"),
-            num(s, "seconds") / num(&n20, "seconds")
-        );
-    }
+    cpu_row("2. certified", &n20, &nchol);
+    scipy_row("20", &scipy20, &n20);
     println!(
         "|   {} pairs, certified {}, {} Krylov solves, λ₀ = {}, λ₁₉ = {} | | | | Cholesky+40 peak {} MB |",
         n20["count"], n20["certified"], n20["solves"], n20["lambda0"], n20["lambda19"], nchol["peak_mb"]
     );
+    row("2. normal-only 20 lowest (uncertified, like eigsh)", &n20u, num(&nchol, "seconds"), "Cholesky + 40 solves");
+    cpu_row("2. uncertified", &n20u, &nchol);
+    scipy_row("20", &scipy20, &n20u);
+    println!(
+        "|   {} pairs, one factorization, no counts, {} Krylov solves, λ₀ = {}, λ₁₉ = {} | | | | |",
+        n20u["count"], n20u["solves"], n20u["lambda0"], n20u["lambda19"]
+    );
     memory("normal 20 lowest", &n20);
+    memory("normal 20 lowest uncertified", &n20u);
     memory("normal Cholesky + 40 solves baseline", &nchol);
     println!(
         "| 3. full: λ₀ (window) + 4 certified counts | {:.2} s (+ assembly {} s) | | | peak {} MB |",

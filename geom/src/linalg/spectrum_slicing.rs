@@ -1,8 +1,11 @@
 //! Certified eigenpairs of Q x = λ S x in a window [lo, hi) by spectrum slicing (thesis Def. 159;
 //! used for §6.5's spectra at sizes where the dense solver is out of reach).
 //!
-//! Two LBLᵀ factorizations give the counts #{λ < lo} and #{λ < hi} (Sylvester, [`super::inertia`]),
-//! so the window holds exactly `want` = difference eigenvalues. The Krylov search runs on
+//! Two factorizations give the counts #{λ < lo} and #{λ < hi} (Sylvester, [`super::inertia`]),
+//! so the window holds exactly `want` = difference eigenvalues. At lo an LLᵀ is tried first (lo is
+//! usually below the spectrum); its count 0 is then checked from the search's own first solves
+//! (their residuals probe the backward error, their amplification ‖x‖/‖b‖ the gap), not by a
+//! check of its own. [`lowest_eigenpairs_uncertified`] skips both counts (what `eigsh` computes). The Krylov search runs on
 //! B = (Q − lo·S)⁻¹ S — the shift is placed just below the targets, so the wanted eigenvalues are
 //! the `want` algebraically largest ν = 1/(λ − lo) and everything below `lo` (e.g. the tangential
 //! cluster of the full operator, with large *negative* ν) is never wanted — by block Krylov–Schur
@@ -15,6 +18,13 @@
 //! to a relative residual of 1e-8, not the tolerance — except those clustered with the k-th, which
 //! are returned with it.
 //!
+//! Values only ([`SliceOptions::values_only`]): when the two certified counts say the window holds
+//! exactly one eigenvalue λ, every other eigenvalue has ν = 1/(λ' − lo) ≤ α = 1/(hi − lo) (or
+//! ν < 0 below lo), so the Kato–Temple inequality bounds the largest ν by θ ≤ ν ≤ θ + ρ²/(θ − α):
+//! the eigenvalue converges quadratically in the residual and the search stops at ρ ≈ √tolerance
+//! (about half the solves for λ₀ of the full operator); the reported bound is then
+//! 1/θ − 1/(θ + ρ²/(θ − α)).
+//!
 //! Error bound: a converged Ritz pair (θ, x) with residual ρ = ‖Bx − θx‖_S < θ has an eigenvalue
 //! ν ∈ [θ − ρ, θ + ρ], i.e. an eigenvalue λ ∈ [lo + 1/(θ + ρ), lo + 1/(θ − ρ)]; the bound reported
 //! is the larger distance of λ = lo + 1/θ to these ends, 1/(θ − ρ) − 1/θ = ρ / (θ(θ − ρ)) (the
@@ -23,8 +33,8 @@
 //! or the Krylov estimate ‖E y‖ if larger: that estimate is exact only in exact arithmetic and
 //! falls far below the rounding floor of the computed vector once the Ritz pair has converged.
 
-use super::block_krylov_schur::{largest_eigenpairs, BlockKrylovOptions, SelfAdjointOperator, Wanted};
-use super::inertia::{EigenvalueCount, ShiftedLblt, SymmetricPencil};
+use super::block_krylov_schur::{kato_temple, largest_eigenpairs, BlockKrylovOptions, SelfAdjointOperator, Wanted};
+use super::inertia::{EigenvalueCount, ShiftedLblt, SymmetricPencil, CHECK_BLOCK, CHECK_STEPS};
 use super::EigenPairs;
 use crate::error::{GeomError, Result};
 
@@ -38,11 +48,21 @@ pub struct SliceOptions {
     /// Relative separation below which neighbouring Ritz values count as one cluster when the
     /// upper end of a window is placed (`hi` never splits a cluster).
     pub cluster_tolerance: f64,
+    /// Only the eigenvalues are wanted: a certified window holding exactly one eigenvalue (e.g.
+    /// λ₀ below the index shift) stops on the Kato–Temple bound (module doc), at a residual
+    /// ≈ √tolerance instead of the tolerance; its vector is then accurate only to that residual
+    /// over the gap. No effect on other windows.
+    pub values_only: bool,
 }
 
 impl Default for SliceOptions {
     fn default() -> Self {
-        SliceOptions { krylov: BlockKrylovOptions::default(), max_window: 200, cluster_tolerance: 1e-6 }
+        SliceOptions {
+            krylov: BlockKrylovOptions::default(),
+            max_window: 200,
+            cluster_tolerance: 1e-6,
+            values_only: false,
+        }
     }
 }
 
@@ -106,7 +126,9 @@ pub fn eigenpairs_below_count(
         });
     }
     let (lower, factor) = reliable_lower_count(pencil, lo)?;
-    solve_counted_window(pencil, &factor, lower, upper, options)
+    let mut w = solve_counted_window(pencil, &factor, lower, upper, options)?;
+    w.lower = certify_lower(&factor, w.lower)?;
+    Ok(w)
 }
 
 /// The lowest eigenpairs with λ ≥ lo: at least `k` of them, more when the k-th belongs to a cluster
@@ -117,21 +139,16 @@ pub fn lowest_eigenpairs_above(
     k: usize,
     options: &SliceOptions,
 ) -> Result<CertifiedEigenPairs> {
-    if k == 0 || k > options.max_window {
-        return Err(GeomError::InvalidParameter {
-            name: "k",
-            value: k.to_string(),
-            reason: format!("must be in 1..={} (SliceOptions::max_window)", options.max_window),
-        });
-    }
+    check_k(k, options)?;
     let (lower, factor) = reliable_lower_count(pencil, lo)?;
     let extra = options.krylov.block.max(1) + 2;
     let found = shift_invert(
         pencil,
         &factor,
-        Wanted { accurate: k, rough: extra, cluster: options.cluster_tolerance },
+        Wanted { accurate: k, rough: extra, cluster: options.cluster_tolerance, separation: None },
         &options.krylov,
     )?;
+    let lower = certify_lower(&factor, lower)?;
     let values = &found.pairs.values;
     // First gap after the k-th value; hi at its midpoint.
     let gap_after = (k..values.len()).find(|&j| {
@@ -158,12 +175,82 @@ pub fn lowest_eigenpairs_above(
     Ok(again)
 }
 
+/// The `k` lowest eigenpairs with λ ≥ lo from one factorization and no count: what ARPACK's
+/// shift-invert `eigsh(k, sigma = lo)` computes. Q − lo·S is factored once (LLᵀ when it is
+/// positive definite, else LBLᵀ) and block Krylov–Schur converges the k largest ν = 1/(λ − lo)
+/// to the tolerance; nothing is checked by inertia, so — unlike [`lowest_eigenpairs_above`] — no
+/// count proves that no eigenvalue in [lo, λ_k] was missed (a copy of a multiple eigenvalue beyond
+/// the block size, or an eigenvalue below lo when Q − lo·S is indefinite). The error bounds are
+/// those of the certified variant (explicit residuals). The certified variant costs one more
+/// factorization (the count at the window's end), both counts' checks and the few extra Ritz
+/// pairs that place the window's end in a gap.
+pub fn lowest_eigenpairs_uncertified(
+    pencil: &SymmetricPencil,
+    lo: f64,
+    k: usize,
+    options: &SliceOptions,
+) -> Result<ApproximateEigenPairs> {
+    check_k(k, options)?;
+    let factor = match pencil.factor_spd_at(lo)? {
+        Some(f) => f,
+        None => pencil.factor_at(lo)?,
+    };
+    let found = shift_invert(pencil, &factor, Wanted::accurate(k), &options.krylov)?;
+    let len = found.pairs.values.len().min(k);
+    let (pairs, error_bounds) = truncate(found.pairs, found.error_bounds, len);
+    Ok(ApproximateEigenPairs { pairs, error_bounds, applications: found.applications })
+}
+
+/// Eigenpairs without certified counts (from [`lowest_eigenpairs_uncertified`]).
+#[derive(Debug, Clone)]
+pub struct ApproximateEigenPairs {
+    /// Eigenvalues ascending, S-orthonormal vectors.
+    pub pairs: EigenPairs,
+    /// A posteriori bound on |λᵢ − (nearest true eigenvalue)| from the Ritz residual.
+    pub error_bounds: Vec<f64>,
+    /// Columns the shift-invert operator was applied to.
+    pub applications: usize,
+}
+
+/// k must be in 1..=max_window.
+fn check_k(k: usize, options: &SliceOptions) -> Result<()> {
+    if k == 0 || k > options.max_window {
+        return Err(GeomError::InvalidParameter {
+            name: "k",
+            value: k.to_string(),
+            reason: format!("must be in 1..={} (SliceOptions::max_window)", options.max_window),
+        });
+    }
+    Ok(())
+}
+
 /// The count and factor at the shift-invert shift lo; an uncertain count there means lo is within
 /// rounding of an eigenvalue (or the factorization lost accuracy), so shift-invert at lo is
 /// meaningless: an error that asks to move lo.
-/// LLᵀ is tried first: the lower end is usually below the spectrum.
+/// LLᵀ is tried first: the lower end is usually below the spectrum. When it succeeds its count
+/// (0) is returned provisionally and checked by [`certify_lower`] after the search, from the
+/// search's own first solves (the check's evidence without the check's solves).
 fn reliable_lower_count(pencil: &SymmetricPencil, lo: f64) -> Result<(EigenvalueCount, ShiftedLblt<'_>)> {
-    let (lower, factor) = pencil.count_below_prefer_spd(lo)?;
+    if let Some(factor) = pencil.factor_spd_at(lo)? {
+        factor.probe_solves(CHECK_BLOCK * CHECK_STEPS);
+        let provisional =
+            EigenvalueCount { shift: lo, below: 0, certified: true, backward_error: f64::NAN, gap: f64::NAN };
+        return Ok((provisional, factor));
+    }
+    let (lower, factor) = pencil.count_below(lo)?;
+    check_lower(lower)?;
+    Ok((lower, factor))
+}
+
+/// The checked count at lo after the search (see [`reliable_lower_count`]).
+fn certify_lower(factor: &ShiftedLblt, provisional: EigenvalueCount) -> Result<EigenvalueCount> {
+    let Some(lower) = factor.count_from_solves()? else { return Ok(provisional) };
+    check_lower(lower)?;
+    Ok(lower)
+}
+
+fn check_lower(lower: EigenvalueCount) -> Result<()> {
+    let lo = lower.shift;
     if !lower.certified {
         return Err(GeomError::LinearAlgebra(format!(
             "the count below lo = {lo} is not certified (estimated gap {:.1e} vs backward error {:.1e}): lo is \
@@ -171,7 +258,7 @@ fn reliable_lower_count(pencil: &SymmetricPencil, lo: f64) -> Result<(Eigenvalue
             lower.gap, lower.backward_error
         )));
     }
-    Ok((lower, factor))
+    Ok(())
 }
 
 fn truncate(mut pairs: EigenPairs, mut bounds: Vec<f64>, len: usize) -> (EigenPairs, Vec<f64>) {
@@ -216,8 +303,13 @@ fn solve_counted_window(
     krylov.block = krylov.block.min(want);
     let mut last = None;
     let mut applications = 0;
+    // A certified window with one eigenvalue: every other positive ν = 1/(λ − lo) has λ ≥ hi.
+    let mut wanted = Wanted::accurate(want);
+    if options.values_only && counts_ok && want == 1 {
+        wanted.separation = Some(1.0 / (hi - lower.shift));
+    }
     for _attempt in 0..3 {
-        let found = shift_invert(pencil, factor, Wanted::accurate(want), &krylov)?;
+        let found = shift_invert(pencil, factor, wanted, &krylov)?;
         applications += found.applications;
         let inside = found.pairs.values.iter().filter(|&&v| v < hi).count();
         if inside == want {
@@ -273,7 +365,13 @@ fn shift_invert(
             continue;
         }
         let rho = krylov_rho.max(explicit_rho);
-        let bound = if theta > rho { rho / (theta * (theta - rho)) } else { f64::INFINITY };
+        let kato = wanted.separation.and_then(|alpha| kato_temple(theta, rho, alpha));
+        let bound = match kato {
+            // ν ∈ [θ, θ + δ], λ = σ + 1/ν: |λ − (σ + 1/θ)| ≤ 1/θ − 1/(θ + δ).
+            Some(delta) => delta / (theta * (theta + delta)),
+            None if theta > rho => rho / (theta * (theta - rho)),
+            None => f64::INFINITY,
+        };
         out.push((sigma + 1.0 / theta, bound, ritz.vectors[n * c..n * (c + 1)].to_vec()));
     }
     out.sort_by(|a, b| a.0.total_cmp(&b.0));

@@ -7,7 +7,8 @@ use std::f64::consts::PI;
 use super::*;
 use crate::error::GeomError;
 use crate::linalg::{
-    eigenpairs_in_window, lowest_eigenpairs_above, BlockKrylovOptions, EigenPairs, SliceOptions, SymmetricPencil,
+    eigenpairs_below_count, eigenpairs_in_window, lowest_eigenpairs_above, BlockKrylovOptions, EigenPairs,
+    SliceOptions, SymmetricPencil,
 };
 use crate::surfaces::{discrete_catenoid, rectangle_grid, DiagonalPattern, DiscreteCatenoidParams};
 
@@ -65,6 +66,40 @@ fn inertia_counts_match_dense_solver() {
     }
 }
 
+/// The LDLᵀ shortcut on its own (no LBLᵀ fallback): at the gap midpoints of
+/// `inertia_counts_match_dense_solver` the unpivoted LDLᵀ exists and passes the check at most
+/// shifts, and every count it certifies is the dense count (so D is read correctly); the LBLᵀ
+/// count agrees with it. At least 3/4 of the shifts must be certified by LDLᵀ alone, else the
+/// shortcut would be a second factorization most of the time.
+#[test]
+fn ldlt_counts_match_dense_solver() {
+    for (name, pencil, dense) in cases() {
+        let v = &dense.values;
+        let stride = (v.len() / 40).max(1);
+        let shifts: Vec<f64> = (1..v.len())
+            .step_by(stride)
+            .filter(|&i| v[i] - v[i - 1] > 1e-6 * (1.0 + v[i].abs()))
+            .map(|i| 0.5 * (v[i - 1] + v[i]))
+            .collect();
+        let mut certified = 0;
+        for &sigma in &shifts {
+            let Some(factor) = pencil.factor_ldlt_at(sigma).unwrap() else { continue };
+            let Ok(count) = factor.checked_count() else { continue };
+            if count.certified {
+                certified += 1;
+                assert_eq!(count.below, dense_count(v, sigma), "{name} n = {}: LDLᵀ at σ = {sigma}", pencil.dim());
+                assert_eq!(count.below, pencil.count_below_lblt(sigma).unwrap().0.below);
+            }
+        }
+        assert!(
+            4 * certified >= 3 * shifts.len(),
+            "{name} n = {}: {certified}/{} certified",
+            pencil.dim(),
+            shifts.len()
+        );
+    }
+}
+
 /// A shift at an eigenvalue (to the dense solver's rounding) — simple (catenoid λ₀), double
 /// (the first catenoid pair) or 392-fold (the square's 0) — never gives a certified count: either
 /// an error (a pivot overflowed) or a count flagged uncertain.
@@ -81,6 +116,9 @@ fn inertia_at_an_eigenvalue_is_not_certified() {
             shifts.push(0.0);
         }
         for sigma in shifts {
+            if let Some(Ok(count)) = pencil.factor_ldlt_at(sigma).unwrap().map(|f| f.checked_count()) {
+                assert!(!count.certified, "{name} n = {}: LDLᵀ at σ = {sigma} certified: {count:?}", pencil.dim());
+            }
             if let Ok((count, _)) = pencil.count_below(sigma) {
                 assert!(
                     !count.certified,
@@ -264,5 +302,40 @@ fn error_bounds_are_positive_and_hold() {
         assert!(bound > 0.0 && bound < 1e-8, "bound {bound} at λ = {l}");
         let err = (l - nearest(&dense.values, l)).abs();
         assert!(err <= bound + 1e-12 * (1.0 + l.abs()), "λ = {l}: error {err:e} > bound {bound:e}");
+    }
+}
+
+/// Values only (Kato–Temple stop): λ₀ of the thesis catenoid's full operator from the certified
+/// window [−1, −10⁻⁶) (one eigenvalue; the next ones are ≥ −10⁻⁶, see
+/// `index_from_one_factorization`) agrees with the dense λ₀ within the reported bound plus the
+/// dense solver's rounding (1e-12), the bound is positive and below 1e-9 (tolerance 1e-11 on ν
+/// times (λ₀ + 1)² < 1), and it takes fewer solves than the residual stop.
+#[test]
+fn values_only_lambda0_by_kato_temple() {
+    let op = catenoid();
+    let dense = op.dense_spectrum().unwrap();
+    let pencil = SymmetricPencil::from_triplets(op.dim(), &op.q, &op.s).unwrap();
+    let (upper, _) = pencil.count_below(-1e-6).unwrap();
+    let strict = eigenpairs_below_count(&pencil, -1.0, upper, &SliceOptions::default()).unwrap();
+    let values_only = SliceOptions { values_only: true, ..Default::default() };
+    let fast = eigenpairs_below_count(&pencil, -1.0, upper, &values_only).unwrap();
+    assert!(fast.certified && fast.pairs.values.len() == 1, "{fast:?}");
+    let (l, bound) = (fast.pairs.values[0], fast.error_bounds[0]);
+    assert!(bound > 0.0 && bound < 1e-9, "bound {bound:e}");
+    assert!((l - dense.values[0]).abs() <= bound + 1e-12, "λ₀ {l} vs dense {}: bound {bound:e}", dense.values[0]);
+    assert!(fast.applications < strict.applications, "{} vs {} solves", fast.applications, strict.applications);
+}
+
+/// The lower end of a window at an eigenvalue (the dense λ₀, to its rounding) never gives a
+/// certified result: the LLᵀ at lo either fails (then the LDLᵀ/LBLᵀ count is uncertain) or
+/// succeeds on a numerically singular matrix, and then the count checked from the Krylov solves'
+/// probes (‖x‖/‖b‖ ~ 1/rounding) is uncertain: both are the "move lo" error.
+#[test]
+fn window_starting_at_an_eigenvalue_is_an_error() {
+    for (name, pencil, dense) in cases() {
+        let lo = dense.values[0];
+        if let Ok(w) = lowest_eigenpairs_above(&pencil, lo, 2, &SliceOptions::default()) {
+            assert!(!w.certified, "{name} n = {}: window from λ₀ = {lo} certified: {:?}", pencil.dim(), w.lower);
+        }
     }
 }

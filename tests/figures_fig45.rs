@@ -7,29 +7,12 @@
 //! bytes on a second run.
 
 mod common;
-use common::{polycmc, OutputText, Sandbox};
+use common::Sandbox;
 
-/// Runs the file into `out` and returns (data rows by column name, the four PNGs).
-fn run(sb: &Sandbox, out: &str) -> (Vec<std::collections::BTreeMap<String, String>>, [Vec<u8>; 7]) {
-    let file = common::project_root().join("experiments/ci/figures.toml");
-    let out = sb.path(out);
-    let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
-    assert!(r.status.success(), "{}", r.stderr_text());
-    let dir = out.join("ci_figures");
-    let csv = std::fs::read_to_string(dir.join("data.csv")).unwrap();
-    let mut lines = csv.lines();
-    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
-    assert_eq!(header.last().map(String::as_str), Some("source"), "source is the only free-text column, last");
-    let rows =
-        lines.map(|l| header.iter().cloned().zip(l.splitn(header.len(), ',').map(String::from)).collect()).collect();
-    let png = |figure: &str| {
-        let folder = std::fs::read_dir(&dir)
-            .unwrap()
-            .map(|e| e.unwrap().path())
-            .find(|p| p.file_name().unwrap().to_string_lossy().ends_with(&format!("-figure={figure}")))
-            .unwrap();
-        std::fs::read(folder.join(format!("fig-{figure}.png"))).unwrap()
-    };
+/// Runs the file into `out` and returns (data rows by column name, the seven PNGs).
+fn run(sb: &Sandbox, out: &str) -> (Vec<common::FigureRow>, [Vec<u8>; 7]) {
+    let (dir, rows) = common::run_ci_figures(sb, out);
+    let png = |figure: &str| common::figure_png(&dir, figure);
     (rows, [png("4.1"), png("5.9"), png("5.10"), png("5.8"), png("5.11"), png("4.4"), png("4.5")])
 }
 

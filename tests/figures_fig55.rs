@@ -8,28 +8,13 @@
 mod common;
 use common::{polycmc, OutputText, Sandbox};
 
-type Rows = Vec<std::collections::BTreeMap<String, String>>;
+type Rows = Vec<common::FigureRow>;
 
 /// Runs the file into `out` and returns the data rows of figure 5.5 and its PNG.
 fn run(sb: &Sandbox, out: &str) -> (Rows, Vec<u8>) {
-    let file = common::project_root().join("experiments/ci/figures.toml");
-    let out = sb.path(out);
-    let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
-    assert!(r.status.success(), "{}", r.stderr_text());
-    let dir = out.join("ci_figures");
-    let csv = std::fs::read_to_string(dir.join("data.csv")).unwrap();
-    let mut lines = csv.lines();
-    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
-    let rows: Rows = lines
-        .map(|l| header.iter().cloned().zip(l.splitn(header.len(), ',').map(String::from)).collect())
-        .filter(|r: &std::collections::BTreeMap<String, String>| r["figure"] == "5.5")
-        .collect();
-    let folder = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .find(|p| p.file_name().unwrap().to_string_lossy().ends_with("-figure=5.5"))
-        .unwrap();
-    (rows, std::fs::read(folder.join("fig-5.5.png")).unwrap())
+    let (dir, rows) = common::run_ci_figures(sb, out);
+    let rows = rows.into_iter().filter(|r| r["figure"] == "5.5").collect();
+    (rows, common::figure_png(&dir, "5.5"))
 }
 
 fn value(rows: &Rows, quantity: &str) -> f64 {

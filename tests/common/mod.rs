@@ -61,3 +61,32 @@ impl Drop for Sandbox {
         let _ = std::fs::remove_dir_all(&self.root);
     }
 }
+
+/// One row of a figure `data.csv`, by column name.
+pub type FigureRow = std::collections::BTreeMap<String, String>;
+
+/// Runs `experiments/ci/figures.toml` into `sb/out` and returns the experiment folder and all rows
+/// of its long `data` table (`source`, the only free-text column, is last, so `splitn` keeps it whole).
+pub fn run_ci_figures(sb: &Sandbox, out: &str) -> (PathBuf, Vec<FigureRow>) {
+    let file = project_root().join("experiments/ci/figures.toml");
+    let out = sb.path(out);
+    let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q"]);
+    assert!(r.status.success(), "{}", r.stderr_text());
+    let dir = out.join("ci_figures");
+    let csv = std::fs::read_to_string(dir.join("data.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<String> = lines.next().unwrap().split(',').map(String::from).collect();
+    assert_eq!(header.last().map(String::as_str), Some("source"), "source is the only free-text column, last");
+    let rows = lines.map(|l| header.iter().cloned().zip(l.splitn(header.len(), ',').map(String::from)).collect());
+    (dir, rows.collect())
+}
+
+/// The bytes of `fig-<figure>.png` in the point folder of `figure` under an experiment folder.
+pub fn figure_png(dir: &Path, figure: &str) -> Vec<u8> {
+    let folder = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .find(|p| p.file_name().unwrap().to_string_lossy().ends_with(&format!("-figure={figure}")))
+        .unwrap();
+    std::fs::read(folder.join(format!("fig-{figure}.png"))).unwrap()
+}

@@ -199,3 +199,81 @@ fn cube_stack_heights_match_unfolding() {
     let wedge = PI * (t_max - SQRT_2).powi(2);
     eprintln!("cube: area of height 3 = {} (four wedges π(T−√2)² = {wedge})", areas[3]);
 }
+
+/// Texel centres of every face's chart that lie in the closed triangle (barycentric ≥ −1e-9, a
+/// rounding margin), mapped to ℝ³ and grouped by point (keys on a 1e-7 grid: two charts place one
+/// point within ~1e-15, distinct centres are far apart): per point the number of charts sampling
+/// it and the number of those that own it.
+fn sampled_points(s: &FaceCharts, atlas: &TextureAtlas) -> std::collections::HashMap<[i64; 3], (u32, u32)> {
+    let mut points = std::collections::HashMap::new();
+    for (f, r) in atlas.rects.iter().enumerate() {
+        for j in 0..r.h {
+            for i in 0..r.w {
+                let p = r.min + glam::DVec2::new((i as f64 + 0.5) * atlas.delta, (j as f64 + 0.5) * atlas.delta);
+                if s.barycentric(f, p).iter().any(|&b| b < -1e-9) {
+                    continue;
+                }
+                let q = s.ambient(f, p);
+                let key = [q.x, q.y, q.z].map(|x| (x * 1e7).round() as i64);
+                let e = points.entry(key).or_insert((0, 0));
+                e.0 += 1;
+                e.1 += (atlas.owner[((r.y0 + j) * atlas.width + r.x0 + i) as usize] == f as u32) as u32;
+            }
+        }
+    }
+    points
+}
+
+/// Flat 1 × 1 square, 4 × 4 grid squares with alternating diagonals, δ = 1/40 (10 texels per grid
+/// square). Where two charts' lattices coincide (80 centres on diagonals, sampled by both
+/// triangles of a square) the point has exactly one owner, and no point is owned twice. The count
+/// lies between the open triangles' and the closed triangles' lattice counts (each face owns its
+/// strict interior and a subset of its ties); each chart is its own lattice, so the count is a
+/// lattice count per triangle, off by O(1) texel per triangle: 6 % tolerance (one texel per
+/// triangle over 32 triangles is 2 %, measured 2.9 %).
+#[test]
+fn atlas_owns_each_lattice_point_of_a_flat_grid_once() {
+    let sq = surfaces::rectangle_grid(1.0, 1.0, 4, 4, DiagonalPattern::Alternating).unwrap();
+    let s = FaceCharts::new(&sq).unwrap();
+    let delta = 1.0 / 40.0;
+    let atlas = TextureAtlas::new(&s, delta, 256).unwrap();
+    let points = sampled_points(&s, &atlas);
+    let shared: Vec<_> = points.values().filter(|v| v.0 > 1).collect();
+    let twice = points.values().filter(|v| v.1 > 1).count();
+    let n = atlas.base_texel_count();
+    let ratio = n as f64 * delta * delta;
+    eprintln!(
+        "flat grid: {} sampled points, {} in two charts, owned twice {twice}, {n} base texels, count·δ²/area {ratio}",
+        points.len(),
+        shared.len()
+    );
+    assert_eq!(shared.len(), 80);
+    assert!(shared.iter().all(|v| v.1 == 1), "a shared diagonal centre without exactly one owner");
+    assert_eq!(twice, 0);
+    assert!(n <= points.len());
+    assert!((ratio - 1.0).abs() < 0.06, "count·δ² = {ratio} vs area 1");
+}
+
+/// Cube of edge 2, 8 × 8 squares per face, δ = 0.05 (5 texels per grid square of 25 δ²). The lower
+/// triangle of a square has a leg on its chart's x-axis, the upper one the diagonal, so no two
+/// charts sample the same point (checked) and every tie is a centre on an edge of its own chart
+/// (7 per square): rounding decided
+/// them all "outside" (24 texels per square, count·δ²/A = 0.96); the tie rule gives an edge's
+/// ties to the lower face id. No point is owned twice, and the count is within 2 % of the area:
+/// this tolerance is the measured 1 % doubled, not a derived bound (the rigorous lattice bound,
+/// one texel per row cut by a triangle's border, is of the order of the area itself here).
+#[test]
+fn atlas_owns_each_sampled_point_of_the_cube_once() {
+    let cube = surfaces::cube(2.0, 8).unwrap();
+    let s = FaceCharts::new(&cube).unwrap();
+    let delta = 0.05;
+    let atlas = TextureAtlas::new(&s, delta, 1024).unwrap();
+    let points = sampled_points(&s, &atlas);
+    let twice = points.values().filter(|v| v.1 > 1).count();
+    let shared = points.values().filter(|v| v.0 > 1).count();
+    let n = atlas.base_texel_count();
+    let ratio = n as f64 * delta * delta / s.total_area();
+    eprintln!("cube: {} sampled points ({shared} in several charts), owned twice {twice}; {n} base texels, count·δ²/area {ratio}", points.len());
+    assert_eq!(twice, 0);
+    assert!((ratio - 1.0).abs() < 0.02, "count·δ²/area = {ratio}");
+}

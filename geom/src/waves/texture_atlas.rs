@@ -2,7 +2,14 @@
 //!
 //! [`TextureAtlas`]: an isometric atlas — every face's chart is rasterized with square base
 //! texels of world size δ and the face rectangles are shelf-packed into one image; a texel
-//! belongs to the face whose triangle contains its centre. [`BranchedTexture`]: above each base
+//! belongs to the face whose triangle contains its centre. Centres within ε·δ of an edge or a
+//! vertex (ties: on regular meshes whole rows of centres lie exactly on edges) are not decided
+//! by the sign of a rounded barycentric coordinate but by a rule every chart applies alike: an
+//! interior edge's band belongs to the lower of its two face ids, a vertex's disk to the lowest
+//! face of its star, a boundary edge's band to its face. The owned regions then partition the
+//! surface (no point has two owners, also where two charts' lattices meet on an edge). Each face
+//! keeps its own texel lattice, so the base-texel area Σ δ² is a lattice count per triangle, off
+//! by O(1) texel per triangle. [`BranchedTexture`]: above each base
 //! texel a stack of abstract texels (ᾱ, t̄), one per wave sheet that covered it. The wave paths
 //! are sampled several times per texel (spacing δ/4 along every particle path, particles at most
 //! δ/2 apart) and each hit (origin, α, t) joins the abstract texel of the same origin (front
@@ -11,6 +18,17 @@
 //! otherwise it opens a new abstract texel. Animation frames evaluate
 //!   w(T, τ) = Σ_{sheets} cos(2π (t̄ − τ)/λ)
 //! over the stacks without recomputing the flow.
+//!
+//! Merge radius. The thesis (§2.5.3) joins a hit q to an abstract texel if
+//! dist_M(m_T, q) ≈ ((σ_α (α − ᾱ))² + (t − t̄)²)^{1/2} ≤ δ/√2, i.e. it compares the hit with the
+//! texel MIDPOINT m_T: every point of a δ × δ texel lies within δ/√2 (half the diagonal) of m_T.
+//! Here the reference is the running average (ᾱ, t̄) of the earlier hits of the same sheet, not
+//! m_T: two hits of one sheet in one texel can each lie up to δ/√2 from m_T on opposite sides, so
+//! their (α, t) distance reaches δ√2, and the average drifts with the hits; moreover J = t − t₀ is
+//! the flat estimate of |∂σ/∂α|, exact only where the sheet is unbent. The threshold 2δ (> δ√2)
+//! keeps all hits of one sheet in one texel together; distinct sheets over one texel come from
+//! different origins or differ in t or in J·α by far more than 2δ except within a few δ of a
+//! branch point (tested in `cube_stack_heights_match_unfolding`).
 
 use std::f64::consts::{PI, TAU};
 
@@ -88,11 +106,12 @@ impl TextureAtlas {
             });
         }
         let mut owner = vec![u32::MAX; (width * height) as usize];
+        let star_min = lowest_star_faces(s);
         for (f, r) in rects.iter().enumerate() {
             for j in 0..r.h {
                 for i in 0..r.w {
                     let p = r.min + DVec2::new((i as f64 + 0.5) * delta, (j as f64 + 0.5) * delta);
-                    if s.barycentric(f, p).iter().all(|&b| b >= 0.0) {
+                    if owns_point(s, &star_min, f, p, TIE_EPS * delta) {
                         owner[((r.y0 + j) * width + r.x0 + i) as usize] = f as u32;
                     }
                 }
@@ -114,6 +133,52 @@ impl TextureAtlas {
     /// Number of base texels (texels owned by a face).
     pub fn base_texel_count(&self) -> usize {
         self.owner.iter().filter(|&&o| o != u32::MAX).count()
+    }
+}
+
+/// Relative width ε of the tie band: a texel centre within ε·δ of a face's edge (or of two edges,
+/// at a corner) is a tie, decided by [`owns_point`] without looking at the sign of rounding.
+/// Chart coordinates of one surface point in two charts differ by rounding only (≲ 1e-15 ×
+/// chart size, i.e. ≲ 1e-11·δ for faces up to 10⁴ texels across), far below ε·δ, and the bands
+/// are a partition of the surface whatever ε is, so ε only has to exceed rounding.
+pub(crate) const TIE_EPS: f64 = 1e-6;
+
+/// The lowest face id of every vertex star (owner of the texel centres on that vertex).
+fn lowest_star_faces(s: &FaceCharts) -> Vec<u32> {
+    (0..s.mesh.vertex_count())
+        .map(|v| s.mesh.outgoing(v).map(|h| s.mesh.he_face(h) as u32).min().unwrap_or(u32::MAX))
+        .collect()
+}
+
+/// Whether face `f` owns chart point `p` (a texel centre): signed distances dₖ to the three edge
+/// lines (positive inside); some dₖ < −eps: outside; all dₖ > eps: inside; exactly one dₖ in
+/// [−eps, eps] (on an edge): the face with the lower id of the two sharing the edge, or `f` on a
+/// boundary edge (the closed surface owns its boundary); two (on a vertex): the lowest face of
+/// the vertex star. Every point of the surface is thereby owned by exactly one face, also where
+/// two charts' texel centres meet on an edge or vertex.
+fn owns_point(s: &FaceCharts, star_min: &[u32], f: FaceId, p: DVec2, eps: f64) -> bool {
+    let c = s.chart(f);
+    let b = s.barycentric(f, p);
+    let area2 = (c[1] - c[0]).perp_dot(c[2] - c[0]);
+    // bₖ belongs to corner k; its edge runs from corner k + 1 to corner k + 2 (half-edge 3f + k + 1).
+    let d: [f64; 3] = std::array::from_fn(|k| b[k] * area2 / c[(k + 1) % 3].distance(c[(k + 2) % 3]));
+    if d.iter().any(|&x| x < -eps) {
+        return false;
+    }
+    let near: Vec<usize> = (0..3).filter(|&k| d[k] <= eps).collect();
+    match near.as_slice() {
+        [] => true,
+        &[k] => match s.mesh.twin(3 * f + (k + 1) % 3) {
+            None => true,
+            Some(t) => f < s.mesh.he_face(t),
+        },
+        _ => {
+            // On a corner: the one not opposite to the two nearest edges.
+            let mut k = [0, 1, 2];
+            k.sort_by(|&x, &y| d[x].total_cmp(&d[y]));
+            let corner = 3 - k[0] - k[1];
+            f as u32 == star_min[s.mesh.face(f)[corner]]
+        }
     }
 }
 

@@ -2,14 +2,16 @@
 //!
 //! [`TextureAtlas`]: an isometric atlas — every face's chart is rasterized with square base
 //! texels of world size δ and the face rectangles are shelf-packed into one image; a texel
-//! belongs to the face whose triangle contains its centre. Centres within ε·δ of an edge or a
-//! vertex (ties: on regular meshes whole rows of centres lie exactly on edges) are not decided
-//! by the sign of a rounded barycentric coordinate but by a rule every chart applies alike: an
-//! interior edge's band belongs to the lower of its two face ids, a vertex's disk to the lowest
-//! face of its star, a boundary edge's band to its face. The owned regions then partition the
-//! surface (no point has two owners, also where two charts' lattices meet on an edge). Each face
-//! keeps its own texel lattice, so the base-texel area Σ δ² is a lattice count per triangle, off
-//! by O(1) texel per triangle. [`BranchedTexture`]: above each base
+//! belongs to the face whose triangle contains its centre. Where two charts' lattices meet on a
+//! shared edge (a texel centre of both charts at one surface point, within ε·δ), the lower face
+//! id owns it, so such a point never has zero or two owners by rounding. A centre on an edge of
+//! its own chart that no other chart samples (on the cube: 9 per grid square, no two charts
+//! share any centre) is no ownership conflict but a lattice-count choice, left to the sign of
+//! the barycentric coordinate: open triangles give 22 texels per grid square of 25 δ², closed
+//! 31, the barycentric sign 24, and giving each edge's ties wholesale to its lower face 24.75 on
+//! average but +8 % in a 2 × 2-square window at a corner. No binary rule makes the count exact:
+//! each face keeps its own texel lattice, so the base-texel area Σ δ² is a lattice count per
+//! triangle, off O(1) texel per triangle. [`BranchedTexture`]: above each base
 //! texel a stack of abstract texels (ᾱ, t̄), one per wave sheet that covered it. The wave paths
 //! are sampled several times per texel (spacing δ/4 along every particle path, particles at most
 //! δ/2 apart) and each hit (origin, α, t) joins the abstract texel of the same origin (front
@@ -106,12 +108,11 @@ impl TextureAtlas {
             });
         }
         let mut owner = vec![u32::MAX; (width * height) as usize];
-        let star_min = lowest_star_faces(s);
         for (f, r) in rects.iter().enumerate() {
             for j in 0..r.h {
                 for i in 0..r.w {
                     let p = r.min + DVec2::new((i as f64 + 0.5) * delta, (j as f64 + 0.5) * delta);
-                    if owns_point(s, &star_min, f, p, TIE_EPS * delta) {
+                    if owns_point(s, &rects, f, p, delta) {
                         owner[((r.y0 + j) * width + r.x0 + i) as usize] = f as u32;
                     }
                 }
@@ -143,43 +144,41 @@ impl TextureAtlas {
 /// are a partition of the surface whatever ε is, so ε only has to exceed rounding.
 pub(crate) const TIE_EPS: f64 = 1e-6;
 
-/// The lowest face id of every vertex star (owner of the texel centres on that vertex).
-fn lowest_star_faces(s: &FaceCharts) -> Vec<u32> {
-    (0..s.mesh.vertex_count())
-        .map(|v| s.mesh.outgoing(v).map(|h| s.mesh.he_face(h) as u32).min().unwrap_or(u32::MAX))
-        .collect()
-}
-
-/// Whether face `f` owns chart point `p` (a texel centre): signed distances dₖ to the three edge
-/// lines (positive inside); some dₖ < −eps: outside; all dₖ > eps: inside; exactly one dₖ in
-/// [−eps, eps] (on an edge): the face with the lower id of the two sharing the edge, or `f` on a
-/// boundary edge (the closed surface owns its boundary); two (on a vertex): the lowest face of
-/// the vertex star. Every point of the surface is thereby owned by exactly one face, also where
-/// two charts' texel centres meet on an edge or vertex.
-fn owns_point(s: &FaceCharts, star_min: &[u32], f: FaceId, p: DVec2, eps: f64) -> bool {
+/// Whether face `f` owns chart point `p` (a texel centre): with eps = ε·δ and dₖ the signed
+/// distances to the three edge lines (positive inside), a centre within eps of exactly one
+/// interior edge that the neighbour's chart samples too belongs to the lower of the two face ids;
+/// every other centre to `f` iff its barycentric coordinates are ≥ 0 (for a tie only one chart
+/// samples, this sign is a lattice-count choice, not an ownership conflict; see the module doc).
+fn owns_point(s: &FaceCharts, rects: &[ChartRect], f: FaceId, p: DVec2, delta: f64) -> bool {
+    let eps = TIE_EPS * delta;
     let c = s.chart(f);
     let b = s.barycentric(f, p);
     let area2 = (c[1] - c[0]).perp_dot(c[2] - c[0]);
     // bₖ belongs to corner k; its edge runs from corner k + 1 to corner k + 2 (half-edge 3f + k + 1).
     let d: [f64; 3] = std::array::from_fn(|k| b[k] * area2 / c[(k + 1) % 3].distance(c[(k + 2) % 3]));
-    if d.iter().any(|&x| x < -eps) {
-        return false;
-    }
-    let near: Vec<usize> = (0..3).filter(|&k| d[k] <= eps).collect();
-    match near.as_slice() {
-        [] => true,
-        &[k] => match s.mesh.twin(3 * f + (k + 1) % 3) {
-            None => true,
-            Some(t) => f < s.mesh.he_face(t),
-        },
-        _ => {
-            // On a corner: the one not opposite to the two nearest edges.
-            let mut k = [0, 1, 2];
-            k.sort_by(|&x, &y| d[x].total_cmp(&d[y]));
-            let corner = 3 - k[0] - k[1];
-            f as u32 == star_min[s.mesh.face(f)[corner]]
+    let near: Vec<usize> = (0..3).filter(|&k| d[k].abs() <= eps).collect();
+    if let &[k] = near.as_slice() {
+        if let Some(t) = s.mesh.twin(3 * f + (k + 1) % 3) {
+            let others_inside = (0..3).all(|i| i == k || d[i] > eps);
+            if others_inside && twin_samples(s, rects, f, k, t, p, delta) {
+                return f < s.mesh.he_face(t);
+            }
         }
     }
+    b.iter().all(|&x| x >= 0.0)
+}
+
+/// Whether the chart of face(t) has a texel centre at the point `p` of face `f`'s edge opposite
+/// to corner `k` (t is that edge's twin half-edge): `p` is carried over by its edge parameter μ.
+fn twin_samples(s: &FaceCharts, rects: &[ChartRect], f: FaceId, k: usize, t: usize, p: DVec2, delta: f64) -> bool {
+    let c = s.chart(f);
+    let (a, b) = (c[(k + 1) % 3], c[(k + 2) % 3]);
+    let mu = (p - a).dot(b - a) / (b - a).length_squared();
+    let (g, ct) = (s.mesh.he_face(t), s.chart(s.mesh.he_face(t)));
+    // The twin runs from f's corner k + 2 (its tail) to f's corner k + 1 (its head).
+    let (ta, tb) = (ct[(t % 3 + 1) % 3], ct[t % 3]);
+    let u = (ta + mu * (tb - ta) - rects[g].min) / delta - DVec2::splat(0.5);
+    (u - u.round()).abs().max_element() <= TIE_EPS
 }
 
 /// One layer of the wave above a base texel: averages of the hits of one sheet.

@@ -11,7 +11,7 @@
 //! 31, the barycentric sign 24, and giving each edge's ties wholesale to its lower face 24.75 on
 //! average but +8 % in a 2 × 2-square window at a corner. No binary rule makes the count exact:
 //! each face keeps its own texel lattice, so the base-texel area Σ δ² is a lattice count per
-//! triangle, off O(1) texel per triangle. [`BranchedTexture`]: above each base
+//! triangle, off by O(1) texel per triangle (exact areas would need coverage weights). [`BranchedTexture`]: above each base
 //! texel a stack of abstract texels (ᾱ, t̄), one per wave sheet that covered it. The wave paths
 //! are sampled several times per texel (spacing δ/4 along every particle path, particles at most
 //! δ/2 apart) and each hit (origin, α, t) joins the abstract texel of the same origin (front
@@ -137,12 +137,11 @@ impl TextureAtlas {
     }
 }
 
-/// Relative width ε of the tie band: a texel centre within ε·δ of a face's edge (or of two edges,
-/// at a corner) is a tie, decided by [`owns_point`] without looking at the sign of rounding.
-/// Chart coordinates of one surface point in two charts differ by rounding only (≲ 1e-15 ×
-/// chart size, i.e. ≲ 1e-11·δ for faces up to 10⁴ texels across), far below ε·δ, and the bands
-/// are a partition of the surface whatever ε is, so ε only has to exceed rounding.
-pub(crate) const TIE_EPS: f64 = 1e-6;
+/// Relative tolerance ε of a tie: a texel centre within ε·δ of an edge line, and a lattice
+/// offset within ε texel of the neighbour's lattice. Chart coordinates of one surface point in two
+/// charts differ by rounding only (≲ 1e-15 × chart size, i.e. ≲ 1e-11·δ for faces up to 10⁴
+/// texels across), far below ε·δ; distinct lattice points are δ apart, far above it.
+const TIE_EPS: f64 = 1e-6;
 
 /// Whether face `f` owns chart point `p` (a texel centre): with eps = ε·δ and dₖ the signed
 /// distances to the three edge lines (positive inside), a centre within eps of exactly one

@@ -2,7 +2,16 @@
 //!
 //! [`TextureAtlas`]: an isometric atlas — every face's chart is rasterized with square base
 //! texels of world size δ and the face rectangles are shelf-packed into one image; a texel
-//! belongs to the face whose triangle contains its centre. [`BranchedTexture`]: above each base
+//! belongs to the face whose triangle contains its centre. Where two charts' lattices meet on a
+//! shared edge (a texel centre of both charts at one surface point, within ε·δ), the lower face
+//! id owns it, so such a point never has zero or two owners by rounding. A centre on an edge of
+//! its own chart that no other chart samples (on the cube: 9 per grid square, no two charts
+//! share any centre) is no ownership conflict but a lattice-count choice, left to the sign of
+//! the barycentric coordinate: open triangles give 22 texels per grid square of 25 δ², closed
+//! 31, the barycentric sign 24, and giving each edge's ties wholesale to its lower face 24.75 on
+//! average but +8 % in a 2 × 2-square window at a corner. No binary rule makes the count exact:
+//! each face keeps its own texel lattice, so the base-texel area Σ δ² is a lattice count per
+//! triangle, off by O(1) texel per triangle (exact areas would need coverage weights). [`BranchedTexture`]: above each base
 //! texel a stack of abstract texels (ᾱ, t̄), one per wave sheet that covered it. The wave paths
 //! are sampled several times per texel (spacing δ/4 along every particle path, particles at most
 //! δ/2 apart) and each hit (origin, α, t) joins the abstract texel of the same origin (front
@@ -11,6 +20,17 @@
 //! otherwise it opens a new abstract texel. Animation frames evaluate
 //!   w(T, τ) = Σ_{sheets} cos(2π (t̄ − τ)/λ)
 //! over the stacks without recomputing the flow.
+//!
+//! Merge radius. The thesis (§2.5.3) joins a hit q to an abstract texel if
+//! dist_M(m_T, q) ≈ ((σ_α (α − ᾱ))² + (t − t̄)²)^{1/2} ≤ δ/√2, i.e. it compares the hit with the
+//! texel MIDPOINT m_T: every point of a δ × δ texel lies within δ/√2 (half the diagonal) of m_T.
+//! Here the reference is the running average (ᾱ, t̄) of the earlier hits of the same sheet, not
+//! m_T: two hits of one sheet in one texel can each lie up to δ/√2 from m_T on opposite sides, so
+//! their (α, t) distance reaches δ√2, and the average drifts with the hits; moreover J = t − t₀ is
+//! the flat estimate of |∂σ/∂α|, exact only where the sheet is unbent. The threshold 2δ (> δ√2)
+//! keeps all hits of one sheet in one texel together; distinct sheets over one texel come from
+//! different origins or differ in t or in J·α by far more than 2δ except within a few δ of a
+//! branch point (tested in `cube_stack_heights_match_unfolding`).
 
 use std::f64::consts::{PI, TAU};
 
@@ -92,7 +112,7 @@ impl TextureAtlas {
             for j in 0..r.h {
                 for i in 0..r.w {
                     let p = r.min + DVec2::new((i as f64 + 0.5) * delta, (j as f64 + 0.5) * delta);
-                    if s.barycentric(f, p).iter().all(|&b| b >= 0.0) {
+                    if owns_point(s, &rects, f, p, delta) {
                         owner[((r.y0 + j) * width + r.x0 + i) as usize] = f as u32;
                     }
                 }
@@ -115,6 +135,49 @@ impl TextureAtlas {
     pub fn base_texel_count(&self) -> usize {
         self.owner.iter().filter(|&&o| o != u32::MAX).count()
     }
+}
+
+/// Relative tolerance ε of a tie: a texel centre within ε·δ of an edge line, and a lattice
+/// offset within ε texel of the neighbour's lattice. Chart coordinates of one surface point in two
+/// charts differ by rounding only (≲ 1e-15 × chart size, i.e. ≲ 1e-11·δ for faces up to 10⁴
+/// texels across), far below ε·δ; distinct lattice points are δ apart, far above it.
+const TIE_EPS: f64 = 1e-6;
+
+/// Whether face `f` owns chart point `p` (a texel centre): with eps = ε·δ and dₖ the signed
+/// distances to the three edge lines (positive inside), a centre within eps of exactly one
+/// interior edge that the neighbour's chart samples too belongs to the lower of the two face ids;
+/// every other centre to `f` iff its barycentric coordinates are ≥ 0 (for a tie only one chart
+/// samples, this sign is a lattice-count choice, not an ownership conflict; see the module doc).
+fn owns_point(s: &FaceCharts, rects: &[ChartRect], f: FaceId, p: DVec2, delta: f64) -> bool {
+    let eps = TIE_EPS * delta;
+    let c = s.chart(f);
+    let b = s.barycentric(f, p);
+    let area2 = (c[1] - c[0]).perp_dot(c[2] - c[0]);
+    // bₖ belongs to corner k; its edge runs from corner k + 1 to corner k + 2 (half-edge 3f + k + 1).
+    let d: [f64; 3] = std::array::from_fn(|k| b[k] * area2 / c[(k + 1) % 3].distance(c[(k + 2) % 3]));
+    let near: Vec<usize> = (0..3).filter(|&k| d[k].abs() <= eps).collect();
+    if let &[k] = near.as_slice() {
+        if let Some(t) = s.mesh.twin(3 * f + (k + 1) % 3) {
+            let others_inside = (0..3).all(|i| i == k || d[i] > eps);
+            if others_inside && twin_samples(s, rects, f, k, t, p, delta) {
+                return f < s.mesh.he_face(t);
+            }
+        }
+    }
+    b.iter().all(|&x| x >= 0.0)
+}
+
+/// Whether the chart of face(t) has a texel centre at the point `p` of face `f`'s edge opposite
+/// to corner `k` (t is that edge's twin half-edge): `p` is carried over by its edge parameter μ.
+fn twin_samples(s: &FaceCharts, rects: &[ChartRect], f: FaceId, k: usize, t: usize, p: DVec2, delta: f64) -> bool {
+    let c = s.chart(f);
+    let (a, b) = (c[(k + 1) % 3], c[(k + 2) % 3]);
+    let mu = (p - a).dot(b - a) / (b - a).length_squared();
+    let (g, ct) = (s.mesh.he_face(t), s.chart(s.mesh.he_face(t)));
+    // The twin runs from f's corner k + 2 (its tail) to f's corner k + 1 (its head).
+    let (ta, tb) = (ct[(t % 3 + 1) % 3], ct[t % 3]);
+    let u = (ta + mu * (tb - ta) - rects[g].min) / delta - DVec2::splat(0.5);
+    (u - u.round()).abs().max_element() <= TIE_EPS
 }
 
 /// One layer of the wave above a base texel: averages of the hits of one sheet.

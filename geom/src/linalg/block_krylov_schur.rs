@@ -15,10 +15,11 @@
 //!
 //! The basis keeps its S-images S V beside V (updated by the same linear combinations, restarts
 //! included), so B V_last = F⁻¹ (S V_last) needs no S-product and the Gram–Schmidt coefficients
-//! are plain dot products: a step costs one block solve and two block S-products (one before each
-//! classical Gram–Schmidt pass), whatever the block size — the issue-10 profile had one S-product
-//! per coefficient. A column whose norm drops below [`RECOMPUTE_BELOW`] of its value before
-//! Gram–Schmidt gets its S-image recomputed (the linear update's rounding grows with that ratio).
+//! are plain dot products: a step costs one block solve, two block S-products (‖x‖_S and the
+//! first pass's Vᵀ(S X); S X after Gram–Schmidt) and two or four reads of the basis (a second
+//! classical pass, with coefficients (S V)ᵀ X, only when a column lost more than half its squared
+//! norm — Kahan–Parlett's "twice is enough"). A column whose norm drops below [`RECOMPUTE_BELOW`]
+//! of its value in the in-block modified Gram–Schmidt gets its S-image recomputed.
 //!
 //! Every Ritz value θ with residual ρ has an eigenvalue of B in [θ − ρ, θ + ρ] (B is S-self-adjoint).
 
@@ -291,26 +292,41 @@ impl Basis {
         out
     }
 
-    /// X ← X − V C twice with C = Vᵀ S X (block classical Gram–Schmidt); sets SX = S X (an
-    /// S-product before each pass, the second one's correction applied linearly) and returns the
-    /// summed C.
+    /// X ← X − V C with C = Vᵀ S X (block classical Gram–Schmidt), repeated once when some
+    /// column lost more than half its squared S-norm (Kahan–Parlett "twice is enough", Parlett,
+    /// *The Symmetric Eigenvalue Problem*, §6-9: ‖x − V c‖²_S = ‖x‖²_S − ‖c‖² for S-orthonormal V).
+    /// The second pass takes its coefficients from the stored S-images, (S V)ᵀ X, so it needs no
+    /// S-product; SX = S X is then recomputed once. Returns the summed C. The products run on
+    /// views of the stored columns (no copy): a pass reads the basis twice.
     fn orthogonalize_block(&self, x: &mut [f64], sx: &mut [f64], op: &SelfAdjointOperator) -> Mat<f64> {
         let (n, k) = (self.n, x.len() / self.n);
-        let mut total = Mat::<f64>::zeros(self.len, k);
-        for pass in 0..2 {
-            (op.s_mul)(x, sx);
-            let mut c = Mat::<f64>::zeros(self.len, k);
-            let sx_mat = MatRef::from_column_major_slice(sx, n, k);
-            matmul(c.as_mut(), Accum::Replace, self.view(&self.v).transpose(), sx_mat, 1.0, Par::Seq);
-            let x_mat = MatMut::from_column_major_slice_mut(x, n, k);
-            matmul(x_mat, Accum::Add, self.view(&self.v), c.as_ref(), -1.0, Par::Seq);
-            if pass == 1 {
-                let sx_mat = MatMut::from_column_major_slice_mut(sx, n, k);
-                matmul(sx_mat, Accum::Add, self.view(&self.sv), c.as_ref(), -1.0, Par::Seq);
-            }
-            total += &c;
+        (op.s_mul)(x, sx);
+        let mut c = Mat::<f64>::zeros(self.len, k);
+        if self.len == 0 {
+            return c;
         }
-        total
+        let before: Vec<f64> = (0..k).map(|q| dot(&x[n * q..n * (q + 1)], &sx[n * q..n * (q + 1)])).collect();
+        let sx_mat = MatRef::from_column_major_slice(sx, n, k);
+        matmul(c.as_mut().transpose_mut(), Accum::Replace, sx_mat.transpose(), self.view(&self.v), 1.0, Par::Seq);
+        self.subtract(x, &c);
+        // ‖c‖² ≤ ½ ‖x‖²_S in every column: the norm dropped by at most 1/√2, one pass is enough.
+        let enough = (0..k).all(|q| (0..self.len).map(|j| c[(j, q)] * c[(j, q)]).sum::<f64>() <= 0.5 * before[q]);
+        if !enough {
+            let mut c2 = Mat::<f64>::zeros(self.len, k);
+            let x_mat = MatRef::from_column_major_slice(x, n, k);
+            matmul(c2.as_mut().transpose_mut(), Accum::Replace, x_mat.transpose(), self.view(&self.sv), 1.0, Par::Seq);
+            self.subtract(x, &c2);
+            c += &c2;
+        }
+        (op.s_mul)(x, sx);
+        c
+    }
+
+    /// X ← X − V C for a block X (n × k, column-major), on a view of the stored columns.
+    fn subtract(&self, x: &mut [f64], c: &Mat<f64>) {
+        let (n, k) = (self.n, x.len() / self.n);
+        let x_mat = MatMut::from_column_major_slice_mut(x, n, k);
+        matmul(x_mat, Accum::Add, self.view(&self.v), c.as_ref(), -1.0, Par::Seq);
     }
 
     /// S-orthonormalizes the block `x` (already ⟂_S V, with S-image `sx`) in place by modified

@@ -182,7 +182,7 @@ impl SymmetricPencil {
     /// Y = S X for a block X of columns (column-major, length n each); sequential, deterministic.
     pub fn s_mul(&self, x: &[f64], y: &mut [f64]) {
         for (xc, yc) in x.chunks_exact(self.n).zip(y.chunks_exact_mut(self.n)) {
-            self.s_own.mul_vec(xc, yc);
+            self.s_own.mul_vec_symmetric(xc, yc);
         }
     }
 

@@ -129,6 +129,19 @@ impl SparseMatrix {
         }
     }
 
+    /// y = A x for a symmetric A (full storage), as y_j = Σᵢ A_ij x_i over column j (a gather:
+    /// Aᵀ x = A x). The terms are summed in the same order as by [`SparseMatrix::mul_vec`], so the
+    /// result is the same when the stored values are exactly symmetric; about twice as fast (no
+    /// scattered writes).
+    pub fn mul_vec_symmetric(&self, x: &[f64], y: &mut [f64]) {
+        let a = self.inner.as_ref();
+        let (col_ptr, row_idx, val) = (a.col_ptr(), a.row_idx(), a.val());
+        for (j, yj) in y.iter_mut().enumerate().take(self.dim()) {
+            let range = col_ptr[j]..col_ptr[j + 1];
+            *yj = row_idx[range.clone()].iter().zip(&val[range]).fold(0.0, |acc, (&i, &v)| acc + v * x[i]);
+        }
+    }
+
     /// The entries (row, column, value) in storage order.
     pub fn triplets(&self) -> Vec<Triplet> {
         let a = self.inner.as_ref();
@@ -267,6 +280,22 @@ mod tests {
         let mut y = vec![0.0; 3];
         a.mul_vec(&[1.0, 2.0, 3.0], &mut y);
         assert_eq!(y, vec![7.0, 4.0, 4.0]);
+        // The gather product of the symmetric A: the same hand-computed A x = (5·1 + 1·2, …).
+        let mut y_sym = vec![f64::NAN; 3];
+        a.mul_vec_symmetric(&[1.0, 2.0, 3.0], &mut y_sym);
+        assert_eq!(y_sym, vec![7.0, 4.0, 4.0]);
+        // Non-integer symmetric values: the same terms in the same order, so bit-identical.
+        let n = 40;
+        let val = |i: usize, j: usize| ((i * 7 + j * 7 + i * j) % 13) as f64 / 3.0 + 0.1;
+        let t: Vec<Triplet> = (0..n)
+            .flat_map(|i| (0..n).filter(move |j| (i * j + i + j) % 5 == 0).map(move |j| (i, j, val(i, j))))
+            .collect();
+        let b = SparseMatrix::from_triplets(n, &t).unwrap();
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
+        let (mut y1, mut y2) = (vec![0.0; n], vec![0.0; n]);
+        b.mul_vec(&x, &mut y1);
+        b.mul_vec_symmetric(&x, &mut y2);
+        assert_eq!(y1, y2);
         for solver in [ShiftedFactor::factor(&a).unwrap(), ShiftedFactor::Lu(SparseLu::factor(&a).unwrap())] {
             let mut b = y.clone();
             solver.solve_in_place(&mut b);

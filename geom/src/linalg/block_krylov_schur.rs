@@ -6,8 +6,9 @@
 //! The basis V (S-orthonormal, p columns added per step) satisfies the Krylov–Schur relation
 //! B V = V H + W E with H = Vᵀ S B V symmetric, W the next S-orthonormal block and E its p × len
 //! coupling. A step computes X = B V_last for the whole last block at once (one multi-right-hand-side
-//! solve), removes its S-components along V twice (block classical Gram–Schmidt, matrix products),
-//! and S-orthonormalizes it by modified Gram–Schmidt into W R (a rank-deficient column is replaced
+//! solve), removes its S-components along V (block classical Gram–Schmidt, matrix products; a
+//! second pass after cancellation), and S-orthonormalizes it into W R by Cholesky QR
+//! (or, for a nearly dependent block, modified Gram–Schmidt, where a vanishing column is replaced
 //! by a random one, with a zero column in R). When V is full, the Ritz pairs (θ, V y) of H have
 //! residual ‖B V y − θ V y‖_S = ‖E y‖₂ exactly; the kept Ritz vectors become the new V, H = diag θ
 //! and E ← E Y (Stewart's Krylov–Schur restart). A block of p ≥ the multiplicity finds every copy
@@ -15,11 +16,14 @@
 //!
 //! The basis keeps its S-images S V beside V (updated by the same linear combinations, restarts
 //! included), so B V_last = F⁻¹ (S V_last) needs no S-product and the Gram–Schmidt coefficients
-//! are plain dot products: a step costs one block solve, two block S-products (‖x‖_S and the
-//! first pass's Vᵀ(S X); S X after Gram–Schmidt) and two or four reads of the basis (a second
-//! classical pass, with coefficients (S V)ᵀ X, only when a column lost more than half its squared
-//! norm — Kahan–Parlett's "twice is enough"). A column whose norm drops below [`RECOMPUTE_BELOW`]
-//! of its value in the in-block modified Gram–Schmidt gets its S-image recomputed.
+//! are plain dot products (S V)ᵀ X. The step is memory-bound (the factor and the basis are read
+//! from memory, ≈ 5–10 GB/s on one core here), so it is shaped to read little: one block solve
+//! (the factor is read twice whatever the block width), one read of S V for the coefficients, V
+//! read only over the columns whose coefficient is not negligible ([`NEGLIGIBLE`]: in exact
+//! arithmetic only the last blocks couple), one block S-product (S read once for the block), and
+//! a second classical pass when a column lost more than half its squared norm (Kahan–Parlett).
+//! A column whose norm drops below [`RECOMPUTE_BELOW`] in the in-block modified Gram–Schmidt gets
+//! its S-image recomputed.
 //!
 //! Every Ritz value θ with residual ρ has an eigenvalue of B in [θ − ρ, θ + ρ] (B is S-self-adjoint).
 
@@ -198,8 +202,8 @@ pub(crate) fn largest_eigenpairs(
         for (c, &i) in chosen.iter().enumerate() {
             ys.col_mut(c).copy_from(y.col(i));
         }
-        let ritz = basis.times(&basis.v, &ys);
         if converged {
+            let ritz = basis.times(&basis.v, &ys);
             return Ok(RitzPairs {
                 nu: chosen.iter().map(|&i| theta[i]).collect(),
                 residual: chosen.iter().map(|&i| residual(i)).collect(),
@@ -207,10 +211,7 @@ pub(crate) fn largest_eigenpairs(
                 applications,
             });
         }
-        let s_ritz = basis.times(&basis.sv, &ys);
-        basis.v[..n * keep].copy_from_slice(&ritz);
-        basis.sv[..n * keep].copy_from_slice(&s_ritz);
-        basis.len = keep;
+        basis.restart(&ys);
         h.fill(0.0);
         let mut e_new = Mat::<f64>::zeros(p, m);
         for (c, &i) in chosen.iter().enumerate() {
@@ -271,6 +272,16 @@ struct Basis {
     len: usize,
 }
 
+/// A Gram–Schmidt coefficient c_jq with |c_jq| < NEGLIGIBLE · ‖c_q‖ (≤ NEGLIGIBLE · ‖x_q‖_S, by
+/// Bessel) is not subtracted: the step it saves would change x_q by less than 1e-14 of its norm,
+/// the rounding level of the Gram–Schmidt itself. Every coefficient is still computed (from the
+/// stored S V) in every step, so a component that grows past the threshold is removed as soon as
+/// it does: the basis stays S-orthonormal to ~1e-14, and H records every coefficient. On the
+/// catenoid's 20 lowest normal modes all but the 7 local coefficients of a step are below 1e-14
+/// (most below 1e-15), so V is read over the last two blocks (and the kept Ritz vectors right
+/// after a restart) instead of in full.
+const NEGLIGIBLE: f64 = 1e-14;
+
 /// Relative norm left after Gram–Schmidt below which the linearly updated S-image of a column is
 /// recomputed by an S-product (its rounding error grows like u · (norm before)/(norm after)).
 const RECOMPUTE_BELOW: f64 = 1e-3;
@@ -292,41 +303,85 @@ impl Basis {
         out
     }
 
-    /// X ← X − V C with C = Vᵀ S X (block classical Gram–Schmidt), repeated once when some
-    /// column lost more than half its squared S-norm (Kahan–Parlett "twice is enough", Parlett,
-    /// *The Symmetric Eigenvalue Problem*, §6-9: ‖x − V c‖²_S = ‖x‖²_S − ‖c‖² for S-orthonormal V).
-    /// The second pass takes its coefficients from the stored S-images, (S V)ᵀ X, so it needs no
-    /// S-product; SX = S X is then recomputed once. Returns the summed C. The products run on
-    /// views of the stored columns (no copy): a pass reads the basis twice.
+    /// V ← V Y and S V ← (S V) Y in place (len × keep Y: the kept Ritz vectors), by chunks of
+    /// rows (a chunk's new rows depend only on its old rows), so no n × keep copy is allocated.
+    fn restart(&mut self, y: &Mat<f64>) {
+        const ROWS: usize = 2048;
+        let (n, len, keep) = (self.n, self.len, y.ncols());
+        let mut chunk = Mat::<f64>::zeros(ROWS, keep);
+        for data in [&mut self.v, &mut self.sv] {
+            for start in (0..n).step_by(ROWS) {
+                let rows = ROWS.min(n - start);
+                let old = MatRef::from_column_major_slice(&data[..n * len], n, len).subrows(start, rows);
+                matmul(chunk.as_mut().subrows_mut(0, rows), Accum::Replace, old, y.as_ref(), 1.0, Par::Seq);
+                for c in 0..keep {
+                    data[c * n + start..c * n + start + rows].copy_from_slice(
+                        &chunk.col(c).try_as_col_major().expect("contiguous column").as_slice()[..rows],
+                    );
+                }
+            }
+        }
+        self.len = keep;
+    }
+
+    /// X ← X − V C with C = (S V)ᵀ X = Vᵀ S X (block classical Gram–Schmidt with the stored
+    /// S-images, so no S-product before the pass), repeated once when some column's S-norm fell
+    /// below 1/√2 of its value (Kahan–Parlett's "twice is enough": Parlett, *The Symmetric
+    /// Eigenvalue Problem*, §6-9). For S-orthonormal V, ‖x − V c‖²_S = ‖x‖²_S − ‖c‖², so the
+    /// norm before the pass is known from the fresh S X after it. Sets SX = S X (one block
+    /// S-product per pass) and returns the summed C. (On the bench's catenoid the second pass
+    /// runs in almost every step: the new direction is typically 0.1–0.7 of B v. Looser rules —
+    /// repeat below 0.3 of the norm, or below a bound from the wanted accuracy — kept the bench's
+    /// results but stopped converging on the small test meshes with block 1 and on a window
+    /// [3, 7) of the full catenoid, so Kahan–Parlett's rule stays.)
     fn orthogonalize_block(&self, x: &mut [f64], sx: &mut [f64], op: &SelfAdjointOperator) -> Mat<f64> {
         let (n, k) = (self.n, x.len() / self.n);
-        (op.s_mul)(x, sx);
         let mut c = Mat::<f64>::zeros(self.len, k);
         if self.len == 0 {
+            (op.s_mul)(x, sx);
             return c;
         }
-        let before: Vec<f64> = (0..k).map(|q| dot(&x[n * q..n * (q + 1)], &sx[n * q..n * (q + 1)])).collect();
-        let sx_mat = MatRef::from_column_major_slice(sx, n, k);
-        matmul(c.as_mut().transpose_mut(), Accum::Replace, sx_mat.transpose(), self.view(&self.v), 1.0, Par::Seq);
-        self.subtract(x, &c);
-        // ‖c‖² ≤ ½ ‖x‖²_S in every column: the norm dropped by at most 1/√2, one pass is enough.
-        let enough = (0..k).all(|q| (0..self.len).map(|j| c[(j, q)] * c[(j, q)]).sum::<f64>() <= 0.5 * before[q]);
-        if !enough {
-            let mut c2 = Mat::<f64>::zeros(self.len, k);
-            let x_mat = MatRef::from_column_major_slice(x, n, k);
-            matmul(c2.as_mut().transpose_mut(), Accum::Replace, x_mat.transpose(), self.view(&self.sv), 1.0, Par::Seq);
-            self.subtract(x, &c2);
-            c += &c2;
-        }
+        self.project_out(x, &mut c);
         (op.s_mul)(x, sx);
+        let cancelled = |c: &Mat<f64>, x: &[f64], sx: &[f64]| {
+            (0..k).any(|q| {
+                let after = dot(&x[n * q..n * (q + 1)], &sx[n * q..n * (q + 1)]);
+                let removed = (0..self.len).map(|j| c[(j, q)] * c[(j, q)]).sum::<f64>();
+                !(after >= 0.5 * (after + removed))
+            })
+        };
+        if cancelled(&c, x, sx) {
+            let mut c2 = Mat::<f64>::zeros(self.len, k);
+            self.project_out(x, &mut c2);
+            c += &c2;
+            (op.s_mul)(x, sx);
+        }
         c
     }
 
-    /// X ← X − V C for a block X (n × k, column-major), on a view of the stored columns.
-    fn subtract(&self, x: &mut [f64], c: &Mat<f64>) {
+    /// One classical pass: C = (S V)ᵀ X (reads S V once), X ← X − V C over the columns of V
+    /// whose coefficients matter (see [`NEGLIGIBLE`]): in exact arithmetic B V_last couples only
+    /// to the last blocks (and, after a restart, the kept Ritz vectors), so V is read only there.
+    fn project_out(&self, x: &mut [f64], c: &mut Mat<f64>) {
         let (n, k) = (self.n, x.len() / self.n);
-        let x_mat = MatMut::from_column_major_slice_mut(x, n, k);
-        matmul(x_mat, Accum::Add, self.view(&self.v), c.as_ref(), -1.0, Par::Seq);
+        let x_ref = MatRef::from_column_major_slice(x, n, k);
+        matmul(c.as_mut().transpose_mut(), Accum::Replace, x_ref.transpose(), self.view(&self.sv), 1.0, Par::Seq);
+        let scale: Vec<f64> = (0..k).map(|q| NEGLIGIBLE * c.col(q).norm_l2()).collect();
+        let significant = |j: usize| (0..k).any(|q| !(c[(j, q)].abs() < scale[q]));
+        let mut j = 0;
+        while j < self.len {
+            if !significant(j) {
+                j += 1;
+                continue;
+            }
+            let start = j;
+            while j < self.len && significant(j) {
+                j += 1;
+            }
+            let run = MatRef::from_column_major_slice(&self.v[n * start..n * j], n, j - start);
+            let x_mat = MatMut::from_column_major_slice_mut(x, n, k);
+            matmul(x_mat, Accum::Add, run, c.as_ref().subrows(start, j - start), -1.0, Par::Seq);
+        }
     }
 
     /// S-orthonormalizes the block `x` (already ⟂_S V, with S-image `sx`) in place by modified
@@ -342,6 +397,9 @@ impl Basis {
         seed: u64,
     ) {
         let (n, k) = (self.n, x.len() / self.n);
+        if cholesky_qr(x, sx, r, n, op) {
+            return;
+        }
         r.fill(0.0);
         for c in 0..k {
             let mut replaced = false;
@@ -385,6 +443,107 @@ impl Basis {
                 col.copy_from_slice(&fresh);
                 s_col.copy_from_slice(&s_fresh);
             }
+        }
+    }
+}
+
+/// Largest condition number of the Gram matrix G = Xᵀ S X for which the block is orthonormalized
+/// by Cholesky QR; worse-conditioned blocks (nearly dependent columns) go to modified
+/// Gram–Schmidt, which replaces a vanishing column. One pass leaves an S-orthogonality error
+/// ≈ u·cond(G), a second pass brings it to rounding (CholQR2: Yamamoto, Nakatsukasa, Yanagisawa,
+/// Fukaya 2015, stable for cond(X) = √cond(G) ≲ u^(-1/2)).
+const CHOLQR_MAX_CONDITION: f64 = 1e10;
+
+/// Condition of G up to which one Cholesky QR pass is enough: its orthogonality error
+/// ≈ u·cond(G) ≤ 2e-14, the level a second pass would leave anyway.
+const CHOLQR_ONE_PASS: f64 = 1e2;
+
+/// Above this condition of G the S-image updated by R⁻¹ (error ≈ u·cond(R) = u·√cond(G)) is
+/// recomputed by an S-product, as [`RECOMPUTE_BELOW`] does for a single column (1e-3 ↔ 1e6).
+const CHOLQR_RECOMPUTE_ABOVE: f64 = 1e6;
+
+/// S-orthonormalizes the block X (⟂_S V already, with S-image SX) as X = X' R by Cholesky QR
+/// (G = Xᵀ S X = RᵀR, X ← X R⁻¹, SX ← SX R⁻¹), twice unless G is within [`CHOLQR_ONE_PASS`] of
+/// the identity's condition: one read of the block per pass instead of k² column operations.
+/// `false` (nothing changed) when G is too ill-conditioned for it.
+fn cholesky_qr(x: &mut [f64], sx: &mut [f64], r: &mut Mat<f64>, n: usize, op: &SelfAdjointOperator) -> bool {
+    let k = x.len() / n;
+    let g = gram(x, sx, n);
+    let Ok((eig, _)) = symmetric_eigen(g.as_ref()) else { return false };
+    let (lo, hi) = eig.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), &e| (lo.min(e), hi.max(e)));
+    if !(lo > 0.0 && hi.is_finite() && hi <= CHOLQR_MAX_CONDITION * lo) {
+        return false;
+    }
+    let Some(r1) = upper_cholesky(&g) else { return false };
+    right_solve_upper(x, n, &r1);
+    right_solve_upper(sx, n, &r1);
+    if hi <= CHOLQR_ONE_PASS * lo {
+        r.copy_from(&r1);
+        return true;
+    }
+    if hi > CHOLQR_RECOMPUTE_ABOVE * lo {
+        (op.s_mul)(x, sx);
+    }
+    let Some(r2) = upper_cholesky(&gram(x, sx, n)) else { return false };
+    right_solve_upper(x, n, &r2);
+    right_solve_upper(sx, n, &r2);
+    debug_assert_eq!(r.nrows(), k);
+    matmul(r.as_mut(), Accum::Replace, r2.as_ref(), r1.as_ref(), 1.0, Par::Seq);
+    true
+}
+
+/// G = Xᵀ (S X) for a block (n × k, column-major) and its S-image, symmetrized.
+fn gram(x: &[f64], sx: &[f64], n: usize) -> Mat<f64> {
+    let k = x.len() / n;
+    let mut g = Mat::<f64>::zeros(k, k);
+    let (xm, sxm) = (MatRef::from_column_major_slice(x, n, k), MatRef::from_column_major_slice(sx, n, k));
+    matmul(g.as_mut(), Accum::Replace, xm.transpose(), sxm, 1.0, Par::Seq);
+    for i in 0..k {
+        for j in 0..i {
+            let avg = 0.5 * (g[(i, j)] + g[(j, i)]);
+            g[(i, j)] = avg;
+            g[(j, i)] = avg;
+        }
+    }
+    g
+}
+
+/// The upper-triangular R with G = RᵀR (G symmetric positive definite, small), or `None`.
+fn upper_cholesky(g: &Mat<f64>) -> Option<Mat<f64>> {
+    let k = g.nrows();
+    let mut r = Mat::<f64>::zeros(k, k);
+    for j in 0..k {
+        for i in 0..=j {
+            let s = g[(i, j)] - (0..i).map(|l| r[(l, i)] * r[(l, j)]).sum::<f64>();
+            if i == j {
+                if !(s > 0.0) {
+                    return None;
+                }
+                r[(j, j)] = s.sqrt();
+            } else {
+                r[(i, j)] = s / r[(i, i)];
+            }
+        }
+    }
+    Some(r)
+}
+
+/// X ← X R⁻¹ in place for a column-major block X (n × k) and upper-triangular R (X = X' R:
+/// x'_c = (x_c − Σ_{l<c} r_lc x'_l) / r_cc), by chunks of rows that stay in cache.
+fn right_solve_upper(x: &mut [f64], n: usize, r: &Mat<f64>) {
+    const ROWS: usize = 1024;
+    let k = r.nrows();
+    for start in (0..n).step_by(ROWS) {
+        let end = (start + ROWS).min(n);
+        for c in 0..k {
+            let (done, rest) = x.split_at_mut(c * n);
+            let col = &mut rest[start..end];
+            for l in 0..c {
+                let rl = r[(l, c)];
+                col.iter_mut().zip(&done[l * n + start..l * n + end]).for_each(|(a, b)| *a -= rl * b);
+            }
+            let rc = r[(c, c)];
+            col.iter_mut().for_each(|a| *a /= rc);
         }
     }
 }

@@ -162,28 +162,26 @@ impl SymmetricPencil {
         self.q.iter().zip(&self.s).map(|(q, s)| q - sigma * s).collect()
     }
 
-    /// Y = M X for M with values `vals` on the pattern, X with columns of length n (column-major).
+    /// Y = M X for the symmetric M with values `vals` on the (symmetric) pattern, X with columns
+    /// of length n (column-major): y_j = Σᵢ M_ij x_i over column j (a gather, Mᵀ = M), the
+    /// pattern read once for the whole block (as [`SparseMatrix::mul_block_symmetric`]).
     fn mul(&self, vals: &[f64], x: &[f64], y: &mut [f64]) {
         let n = self.n;
         let (col_ptr, row_idx) = (self.pattern.col_ptr(), self.pattern.row_idx());
-        y.iter_mut().for_each(|v| *v = 0.0);
-        for (xc, yc) in x.chunks_exact(n).zip(y.chunks_exact_mut(n)) {
-            for j in 0..n {
-                let xj = xc[j];
-                if xj != 0.0 {
-                    for k in col_ptr[j]..col_ptr[j + 1] {
-                        yc[row_idx[k]] += vals[k] * xj;
-                    }
-                }
+        let k = x.len() / n;
+        for j in 0..n {
+            let range = col_ptr[j]..col_ptr[j + 1];
+            let (rows, v) = (&row_idx[range.clone()], &vals[range]);
+            for q in 0..k {
+                let xq = &x[q * n..(q + 1) * n];
+                y[q * n + j] = rows.iter().zip(v).fold(0.0, |acc, (&i, &m)| acc + m * xq[i]);
             }
         }
     }
 
     /// Y = S X for a block X of columns (column-major, length n each); sequential, deterministic.
     pub fn s_mul(&self, x: &[f64], y: &mut [f64]) {
-        for (xc, yc) in x.chunks_exact(self.n).zip(y.chunks_exact_mut(self.n)) {
-            self.s_own.mul_vec_symmetric(xc, yc);
-        }
+        self.s_own.mul_block_symmetric(x, y);
     }
 
     /// Y = Q X likewise.
@@ -458,10 +456,12 @@ impl ShiftedLblt<'_> {
     fn record(&self, b: &[f64], x: &[f64]) {
         let n = self.pencil.n;
         let mut log = self.log.lock().expect("solve log");
-        let (mut qx, mut sx) = (vec![0.0; n], vec![0.0; n]);
-        for (bc, xc) in b.chunks_exact(n).zip(x.chunks_exact(n)).take(log.left) {
-            self.pencil.q_mul(xc, &mut qx);
-            self.pencil.s_mul(xc, &mut sx);
+        let probed = (x.len() / n).min(log.left);
+        let (mut qx, mut sx) = (vec![0.0; n * probed], vec![0.0; n * probed]);
+        self.pencil.q_mul(&x[..n * probed], &mut qx);
+        self.pencil.s_mul(&x[..n * probed], &mut sx);
+        let products = qx.chunks_exact(n).zip(sx.chunks_exact(n));
+        for ((bc, xc), (qx, sx)) in b.chunks_exact(n).zip(x.chunks_exact(n)).zip(products) {
             let r = (0..n).map(|i| (bc[i] - (qx[i] - self.sigma * sx[i])).powi(2)).sum::<f64>().sqrt();
             let (xn, bn) = (dot(xc, xc).sqrt(), dot(bc, bc).sqrt());
             log.eta = log.eta.max(if xn > 0.0 { r / xn } else { f64::INFINITY });

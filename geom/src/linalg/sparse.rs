@@ -142,6 +142,24 @@ impl SparseMatrix {
         }
     }
 
+    /// Y = A X for a symmetric A and a block X of columns (column-major, length n each): each
+    /// column exactly as by [`SparseMatrix::mul_vec_symmetric`] (same terms, same order), but A
+    /// is read from memory once for the whole block instead of once per column.
+    pub fn mul_block_symmetric(&self, x: &[f64], y: &mut [f64]) {
+        let n = self.dim();
+        let a = self.inner.as_ref();
+        let (col_ptr, row_idx, val) = (a.col_ptr(), a.row_idx(), a.val());
+        let k = x.len() / n.max(1);
+        for j in 0..n {
+            let range = col_ptr[j]..col_ptr[j + 1];
+            let (rows, vals) = (&row_idx[range.clone()], &val[range]);
+            for q in 0..k {
+                let xq = &x[q * n..(q + 1) * n];
+                y[q * n + j] = rows.iter().zip(vals).fold(0.0, |acc, (&i, &v)| acc + v * xq[i]);
+            }
+        }
+    }
+
     /// The entries (row, column, value) in storage order.
     pub fn triplets(&self) -> Vec<Triplet> {
         let a = self.inner.as_ref();
@@ -296,6 +314,14 @@ mod tests {
         b.mul_vec(&x, &mut y1);
         b.mul_vec_symmetric(&x, &mut y2);
         assert_eq!(y1, y2);
+        // A block of three columns: each bit-identical to its own product.
+        let xs: Vec<f64> = (0..3 * n).map(|i| (i as f64 * 0.61).cos()).collect();
+        let mut ys = vec![f64::NAN; 3 * n];
+        b.mul_block_symmetric(&xs, &mut ys);
+        for c in 0..3 {
+            b.mul_vec_symmetric(&xs[c * n..(c + 1) * n], &mut y2);
+            assert_eq!(&ys[c * n..(c + 1) * n], &y2[..]);
+        }
         for solver in [ShiftedFactor::factor(&a).unwrap(), ShiftedFactor::Lu(SparseLu::factor(&a).unwrap())] {
             let mut b = y.clone();
             solver.solve_in_place(&mut b);

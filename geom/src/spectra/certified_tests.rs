@@ -137,7 +137,7 @@ fn nearest(values: &[f64], x: f64) -> f64 {
 
 /// The sliced solver returns exactly the dense eigenvalues of a window (1e-9 relative: Krylov
 /// tolerance 1e-11 on ν, amplified by |λ − lo|·(1 + |λ|)), every copy of the catenoid's double
-/// eigenvalues, S-orthonormal vectors (1e-10), and residual bounds that hold.
+/// eigenvalues, S-orthonormal vectors (1e-12), and residual bounds that hold.
 #[test]
 fn window_matches_dense_including_double_eigenvalues() {
     let op = catenoid();
@@ -154,15 +154,25 @@ fn window_matches_dense_including_double_eigenvalues() {
         assert!((a - b).abs() < 1e-9 * (1.0 + b.abs()), "{a} vs {b}");
         assert!((a - nearest(&dense.values, *a)).abs() <= bound + 1e-12, "bound {bound} violated at {a}");
     }
-    let s = crate::linalg::SparseMatrix::from_triplets(op.dim(), &op.s).unwrap();
-    let mut sx = vec![0.0; op.dim()];
-    for (i, x) in w.pairs.vectors.iter().enumerate() {
+    let error = orthonormality_error(&op.s, op.dim(), &w.pairs.vectors);
+    assert!(error < 1e-12, "max |⟨xᵢ, xⱼ⟩_S − δᵢⱼ| = {error:e}");
+}
+
+/// max |⟨xᵢ, xⱼ⟩_S − δᵢⱼ| over the returned vectors. Bound used: 1e-12 — the Gram–Schmidt keeps
+/// the basis S-orthonormal to ≈ 1e-14 (it subtracts every coefficient above 1e-14 and repeats a
+/// pass below 1e-2 of the norm, `block_krylov_schur`), the Ritz vectors V·Y add √n·u.
+fn orthonormality_error(s: &[crate::linalg::Triplet], n: usize, vectors: &[Vec<f64>]) -> f64 {
+    let s = crate::linalg::SparseMatrix::from_triplets(n, s).unwrap();
+    let mut sx = vec![0.0; n];
+    let mut worst = 0.0f64;
+    for (i, x) in vectors.iter().enumerate() {
         s.mul_vec(x, &mut sx);
-        for (j, y) in w.pairs.vectors.iter().enumerate() {
+        for (j, y) in vectors.iter().enumerate() {
             let g: f64 = y.iter().zip(&sx).map(|(a, b)| a * b).sum();
-            assert!((g - f64::from(u8::from(i == j))).abs() < 1e-10, "⟨x{i}, x{j}⟩_S = {g}");
+            worst = worst.max((g - f64::from(u8::from(i == j))).abs());
         }
     }
+    worst
 }
 
 /// (name, Q, S, n, dense spectrum, lo, k).
@@ -197,6 +207,8 @@ fn lowest_above_matches_dense() {
             }
             // The window ends in a gap: the next dense eigenvalue is above hi.
             assert!(expected[r.pairs.values.len()] > r.upper.shift, "{name} block {block}");
+            let error = orthonormality_error(s, n, &r.pairs.vectors);
+            assert!(error < 1e-12, "{name} block {block}: S-orthonormal to {error:e}");
         }
     }
 }

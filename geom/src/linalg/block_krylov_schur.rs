@@ -6,8 +6,8 @@
 //! The basis V (S-orthonormal, p columns added per step) satisfies the Krylov–Schur relation
 //! B V = V H + W E with H = Vᵀ S B V symmetric, W the next S-orthonormal block and E its p × len
 //! coupling. A step computes X = B V_last for the whole last block at once (one multi-right-hand-side
-//! solve), removes its S-components along V (block classical Gram–Schmidt, matrix products; a
-//! second pass after cancellation), and S-orthonormalizes it into W R by Cholesky QR
+//! solve), removes its S-components along V (block classical Gram–Schmidt, two passes, matrix
+//! products), and S-orthonormalizes it into W R by Cholesky QR
 //! (or, for a nearly dependent block, modified Gram–Schmidt, where a vanishing column is replaced
 //! by a random one, with a zero column in R). When V is full, the Ritz pairs (θ, V y) of H have
 //! residual ‖B V y − θ V y‖_S = ‖E y‖₂ exactly; the kept Ritz vectors become the new V, H = diag θ
@@ -18,10 +18,10 @@
 //! included), so B V_last = F⁻¹ (S V_last) needs no S-product and the Gram–Schmidt coefficients
 //! are plain dot products (S V)ᵀ X. The step is memory-bound (the factor and the basis are read
 //! from memory, ≈ 5–10 GB/s on one core here), so it is shaped to read little: one block solve
-//! (the factor is read twice whatever the block width), one read of S V for the coefficients, V
-//! read only over the columns whose coefficient is not negligible ([`NEGLIGIBLE`]: in exact
-//! arithmetic only the last blocks couple), one block S-product (S read once for the block), and
-//! a second classical pass when a column lost more than half its squared norm (Kahan–Parlett).
+//! (the factor is read twice whatever the block width), Gram–Schmidt in two passes of which only
+//! the second reads S V and V in full (the first is over the few columns B V_last couples to in
+//! exact arithmetic, see [`Basis::orthogonalize_block`]), and one block S-product (S read once
+//! for the block).
 //! A column whose norm drops below [`RECOMPUTE_BELOW`] in the in-block modified Gram–Schmidt gets
 //! its S-image recomputed.
 //!
@@ -158,10 +158,13 @@ pub(crate) fn largest_eigenpairs(
                 }
             }
             basis.len += p;
+            // The columns B W couples to in exact arithmetic: Vᵀ S B W = Eᵀ, and W itself.
+            let local: Vec<usize> =
+                (0..last).filter(|&j| (0..p).any(|i| e[(i, j)] != 0.0)).chain(last..last + p).collect();
             x.copy_from_slice(&basis.sv[n * last..n * (last + p)]);
             (op.solve)(&mut x);
             applications += p;
-            let c = basis.orthogonalize_block(&mut x, &mut sx, op);
+            let c = basis.orthogonalize_block(&mut x, &mut sx, op, &local);
             for i in 0..basis.len {
                 for j in 0..p {
                     h[(i, last + j)] = c[(i, j)];
@@ -272,16 +275,6 @@ struct Basis {
     len: usize,
 }
 
-/// A Gram–Schmidt coefficient c_jq with |c_jq| < NEGLIGIBLE · ‖c_q‖ (≤ NEGLIGIBLE · ‖x_q‖_S, by
-/// Bessel) is not subtracted: the step it saves would change x_q by less than 1e-14 of its norm,
-/// the rounding level of the Gram–Schmidt itself. Every coefficient is still computed (from the
-/// stored S V) in every step, so a component that grows past the threshold is removed as soon as
-/// it does: the basis stays S-orthonormal to ~1e-14, and H records every coefficient. On the
-/// catenoid's 20 lowest normal modes all but the 7 local coefficients of a step are below 1e-14
-/// (most below 1e-15), so V is read over the last two blocks (and the kept Ritz vectors right
-/// after a restart) instead of in full.
-const NEGLIGIBLE: f64 = 1e-14;
-
 /// Relative norm left after Gram–Schmidt below which the linearly updated S-image of a column is
 /// recomputed by an S-product (its rounding error grows like u · (norm before)/(norm after)).
 const RECOMPUTE_BELOW: f64 = 1e-3;
@@ -324,64 +317,68 @@ impl Basis {
         self.len = keep;
     }
 
-    /// X ← X − V C with C = (S V)ᵀ X = Vᵀ S X (block classical Gram–Schmidt with the stored
-    /// S-images, so no S-product before the pass), repeated once when some column's S-norm fell
-    /// below 1/√2 of its value (Kahan–Parlett's "twice is enough": Parlett, *The Symmetric
-    /// Eigenvalue Problem*, §6-9). For S-orthonormal V, ‖x − V c‖²_S = ‖x‖²_S − ‖c‖², so the
-    /// norm before the pass is known from the fresh S X after it. Sets SX = S X (one block
-    /// S-product per pass) and returns the summed C. (On the bench's catenoid the second pass
-    /// runs in almost every step: the new direction is typically 0.1–0.7 of B v. Looser rules —
-    /// repeat below 0.3 of the norm, or below a bound from the wanted accuracy — kept the bench's
-    /// results but stopped converging on the small test meshes with block 1 and on a window
-    /// [3, 7) of the full catenoid, so Kahan–Parlett's rule stays.)
-    fn orthogonalize_block(&self, x: &mut [f64], sx: &mut [f64], op: &SelfAdjointOperator) -> Mat<f64> {
+    /// X ← X − V C with C = Vᵀ S X = (S V)ᵀ X (the stored S-images: no S-product before a pass),
+    /// by classical Gram–Schmidt in two passes, the first over the `local` columns only:
+    /// CGS2 ("twice is enough", Parlett, *The Symmetric Eigenvalue Problem*, §6-9) whose first
+    /// pass skips the columns X has no component along in exact arithmetic. In B V = V H + W E,
+    /// Vᵀ S (B W) = (B V)ᵀ S W = Eᵀ, so X = B W couples only to the columns where E ≠ 0 and to W;
+    /// along every other column its component is rounding (below 1e-14 of ‖x‖ on the bench's
+    /// catenoid, most below 1e-15). The second, full pass removes those and the first pass's own
+    /// rounding, as in CGS2. It is repeated (Kahan–Parlett) when it removed more than half of a
+    /// column's squared norm — the local columns missed a large component, e.g. of a fresh random
+    /// vector (`local` empty) — using ‖x − V c‖²_S = ‖x‖²_S − ‖c‖² for S-orthonormal V, with the
+    /// norm after the pass from the fresh S X. A step thus reads S V and V once in full (plus the
+    /// few local columns) and makes one block S-product, instead of twice each. Sets SX = S X and
+    /// returns the summed C.
+    fn orthogonalize_block(
+        &self,
+        x: &mut [f64],
+        sx: &mut [f64],
+        op: &SelfAdjointOperator,
+        local: &[usize],
+    ) -> Mat<f64> {
         let (n, k) = (self.n, x.len() / self.n);
         let mut c = Mat::<f64>::zeros(self.len, k);
-        if self.len == 0 {
-            (op.s_mul)(x, sx);
-            return c;
+        for run in runs(local) {
+            self.project_out(x, &mut c, run);
         }
-        self.project_out(x, &mut c);
-        (op.s_mul)(x, sx);
-        let cancelled = |c: &Mat<f64>, x: &[f64], sx: &[f64]| {
-            (0..k).any(|q| {
-                let after = dot(&x[n * q..n * (q + 1)], &sx[n * q..n * (q + 1)]);
-                let removed = (0..self.len).map(|j| c[(j, q)] * c[(j, q)]).sum::<f64>();
-                !(after >= 0.5 * (after + removed))
-            })
-        };
-        if cancelled(&c, x, sx) {
+        for _pass in 0..2 {
             let mut c2 = Mat::<f64>::zeros(self.len, k);
-            self.project_out(x, &mut c2);
+            self.project_out(x, &mut c2, 0..self.len);
             c += &c2;
             (op.s_mul)(x, sx);
+            let cancelled = (0..k).any(|q| {
+                let after = dot(&x[n * q..n * (q + 1)], &sx[n * q..n * (q + 1)]);
+                let removed = (0..self.len).map(|j| c2[(j, q)] * c2[(j, q)]).sum::<f64>();
+                !(after >= 0.5 * (after + removed))
+            });
+            if !cancelled {
+                break;
+            }
         }
         c
     }
 
-    /// One classical pass: C = (S V)ᵀ X (reads S V once), X ← X − V C over the columns of V
-    /// whose coefficients matter (see [`NEGLIGIBLE`]): in exact arithmetic B V_last couples only
-    /// to the last blocks (and, after a restart, the kept Ritz vectors), so V is read only there.
-    fn project_out(&self, x: &mut [f64], c: &mut Mat<f64>) {
+    /// One classical pass over the columns `cols` of V: C[cols] = (S V[cols])ᵀ X, X ← X − V[cols] C[cols].
+    fn project_out(&self, x: &mut [f64], c: &mut Mat<f64>, cols: std::ops::Range<usize>) {
         let (n, k) = (self.n, x.len() / self.n);
-        let x_ref = MatRef::from_column_major_slice(x, n, k);
-        matmul(c.as_mut().transpose_mut(), Accum::Replace, x_ref.transpose(), self.view(&self.sv), 1.0, Par::Seq);
-        let scale: Vec<f64> = (0..k).map(|q| NEGLIGIBLE * c.col(q).norm_l2()).collect();
-        let significant = |j: usize| (0..k).any(|q| !(c[(j, q)].abs() < scale[q]));
-        let mut j = 0;
-        while j < self.len {
-            if !significant(j) {
-                j += 1;
-                continue;
-            }
-            let start = j;
-            while j < self.len && significant(j) {
-                j += 1;
-            }
-            let run = MatRef::from_column_major_slice(&self.v[n * start..n * j], n, j - start);
-            let x_mat = MatMut::from_column_major_slice_mut(x, n, k);
-            matmul(x_mat, Accum::Add, run, c.as_ref().subrows(start, j - start), -1.0, Par::Seq);
+        if cols.is_empty() {
+            return;
         }
+        let (start, width) = (cols.start, cols.len());
+        let sv = MatRef::from_column_major_slice(&self.sv[n * start..n * cols.end], n, width);
+        let v = MatRef::from_column_major_slice(&self.v[n * start..n * cols.end], n, width);
+        let x_ref = MatRef::from_column_major_slice(x, n, k);
+        matmul(
+            c.as_mut().subrows_mut(start, width).transpose_mut(),
+            Accum::Replace,
+            x_ref.transpose(),
+            sv,
+            1.0,
+            Par::Seq,
+        );
+        let x_mat = MatMut::from_column_major_slice_mut(x, n, k);
+        matmul(x_mat, Accum::Add, v, c.as_ref().subrows(start, width), -1.0, Par::Seq);
     }
 
     /// S-orthonormalizes the block `x` (already ⟂_S V, with S-image `sx`) in place by modified
@@ -439,7 +436,7 @@ impl Basis {
                 }
                 let mut fresh = deterministic_vector(n, seed.wrapping_mul(31).wrapping_add((c + 7 * attempt) as u64));
                 let mut s_fresh = vec![0.0; n];
-                self.orthogonalize_block(&mut fresh, &mut s_fresh, op);
+                self.orthogonalize_block(&mut fresh, &mut s_fresh, op, &[]);
                 col.copy_from_slice(&fresh);
                 s_col.copy_from_slice(&s_fresh);
             }
@@ -546,6 +543,18 @@ fn right_solve_upper(x: &mut [f64], n: usize, r: &Mat<f64>) {
             col.iter_mut().for_each(|a| *a /= rc);
         }
     }
+}
+
+/// Maximal runs of consecutive indices of an ascending list, as ranges.
+fn runs(cols: &[usize]) -> Vec<std::ops::Range<usize>> {
+    let mut out: Vec<std::ops::Range<usize>> = Vec::new();
+    for &j in cols {
+        match out.last_mut() {
+            Some(r) if r.end == j => r.end = j + 1,
+            _ => out.push(j..j + 1),
+        }
+    }
+    out
 }
 
 /// All eigenpairs of a small symmetric matrix.

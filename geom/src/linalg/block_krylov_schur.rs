@@ -40,6 +40,10 @@ use crate::error::{GeomError, Result};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BlockKrylovOptions {
     /// Block size p (≥ the largest multiplicity expected; the catenoid's m ≥ 1 modes are double).
+    /// Default 4: a block solve reads the factor once for all its columns (on the bench's
+    /// 10⁵-unknown factor a 4-column solve costs 1.3 × a 1-column one, a 2-column one 1.15 ×), so
+    /// for the 20 lowest normal modes block 4 takes 32 steps of 4 columns instead of 45 of 2 and
+    /// is 10–20 % faster in the same run, though it applies B to 128 columns instead of 90.
     pub block: usize,
     /// Basis size before a restart (0: max(2·want + 4p, want + 40), a multiple of p).
     pub max_dim: usize,
@@ -53,7 +57,7 @@ pub struct BlockKrylovOptions {
 
 impl Default for BlockKrylovOptions {
     fn default() -> Self {
-        BlockKrylovOptions { block: 2, max_dim: 0, tolerance: 1e-11, max_restarts: 200, seed: 0x2545_F491_4F6C_DD1D }
+        BlockKrylovOptions { block: 4, max_dim: 0, tolerance: 1e-11, max_restarts: 200, seed: 0x2545_F491_4F6C_DD1D }
     }
 }
 

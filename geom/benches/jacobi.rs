@@ -13,7 +13,8 @@
 //! 5. dense 3000 × 3000 generalized problem vs LAPACK (`scipy.linalg.eigh(Q, S)`, dsygvd via numpy's
 //!    LAPACK) on the same matrices.
 //!
-//! `cargo bench -p geom --bench jacobi` (BENCH_MERIDIANS / BENCH_RINGS override the mesh; PYTHON
+//! `cargo bench -p geom --bench jacobi` (BENCH_MERIDIANS / BENCH_RINGS override the mesh, BENCH_ROUNDS
+//! (default 3) the interleaved repetitions of stages 1 and 2, reported as medians; PYTHON
 //! picks the interpreter with numpy/scipy; the scipy columns are skipped with a message without it).
 
 use std::process::Command;
@@ -341,6 +342,39 @@ fn run_stage(stage: &str) {
     }
 }
 
+/// The RESULT fields of one stage run.
+type Fields = std::collections::BTreeMap<String, String>;
+
+/// Runs the stages `rounds` times interleaved (a, b, c, a, b, c, …), each run in a fresh process,
+/// so that the slow and fast phases of a shared machine (its memory bandwidth varies by ±30 %
+/// from minute to minute here) hit every stage alike; returns each stage's runs.
+fn spawn_rounds(stages: &[&str], rounds: usize) -> Vec<Vec<Fields>> {
+    let mut runs = vec![Vec::new(); stages.len()];
+    for _ in 0..rounds {
+        for (stage, out) in stages.iter().zip(&mut runs) {
+            out.push(spawn(stage));
+        }
+    }
+    runs
+}
+
+/// The run with the median wall seconds, with every run's seconds in `runs` ("a/b/c").
+fn median_run(runs: &[Fields]) -> Fields {
+    let mut order: Vec<usize> = (0..runs.len()).collect();
+    order.sort_by(|&a, &b| num(&runs[a], "seconds").total_cmp(&num(&runs[b], "seconds")));
+    let mut m = runs[order[runs.len() / 2]].clone();
+    let all: Vec<String> = runs.iter().map(|r| format!("{:.2}", num(r, "seconds"))).collect();
+    m.insert("runs".into(), all.join("/"));
+    m
+}
+
+/// The median over rounds of ours/base in `key` (each round's two runs are adjacent in time).
+fn median_ratio(ours: &[Fields], base: &[Fields], key: &str) -> f64 {
+    let mut r: Vec<f64> = ours.iter().zip(base).map(|(o, b)| num(o, key) / num(b, key)).collect();
+    r.sort_by(f64::total_cmp);
+    r[r.len() / 2]
+}
+
 /// Runs one stage in a fresh process; returns its RESULT fields.
 fn spawn(stage: &str) -> std::collections::BTreeMap<String, String> {
     let exe = std::env::current_exe().expect("bench executable");
@@ -402,12 +436,19 @@ fn main() {
         export["full_dim"],
         dir.display()
     );
-    let chol = spawn("full-cholesky");
-    let ours = spawn("full-l0-index");
+    let rounds = env_usize("BENCH_ROUNDS", 3).max(1);
+    let full_runs = spawn_rounds(&["full-cholesky", "full-l0-index"], rounds);
+    let (chol, ours) = (median_run(&full_runs[0]), median_run(&full_runs[1]));
     let scipy1 = python("scipy_eigsh.py", &[p("full_Q.mtx"), p("full_S.mtx"), "-1".into(), "1".into()]);
-    let nchol = spawn("normal-cholesky40");
-    let n20 = spawn("normal-20");
-    let n20u = spawn("normal-20-uncertified");
+    let normal_runs = spawn_rounds(&["normal-cholesky40", "normal-20", "normal-20-uncertified"], rounds);
+    let (nchol, n20, n20u) = (median_run(&normal_runs[0]), median_run(&normal_runs[1]), median_run(&normal_runs[2]));
+    let ratio =
+        |ours: &[Fields], base: &[Fields]| (median_ratio(ours, base, "seconds"), median_ratio(ours, base, "cpu"));
+    let ratios = [
+        ratio(&full_runs[1], &full_runs[0]),
+        ratio(&normal_runs[1], &normal_runs[0]),
+        ratio(&normal_runs[2], &normal_runs[0]),
+    ];
     let scipy20 = python("scipy_eigsh.py", &[p("normal_Q.mtx"), p("normal_S.mtx"), "-1".into(), "20".into()]);
     let fnormal = spawn("full-normal20");
     let dense = spawn("dense");
@@ -432,19 +473,19 @@ fn main() {
             ours.get("peak_mb").map(String::as_str).unwrap_or("?")
         );
     };
-    // The same ratio in CPU seconds (one thread each, so steadier than wall time on a shared machine).
-    let cpu_row = |what: &str,
-                   ours: &std::collections::BTreeMap<String, String>,
-                   base: &std::collections::BTreeMap<String, String>| {
+    // Repeated stages: medians of `rounds` interleaved runs, the ratio as the median of the
+    // per-round ratios (wall and CPU seconds; CPU is steadier on a shared machine).
+    let rounds_row = |what: &str, ours: &Fields, base: &Fields, base_name: &str, (wall, cpu): (f64, f64)| {
         println!(
-            "|   {what} in CPU seconds | {:.2} s | {:.2} s | ratio ours/base {:.2} | |",
-            num(ours, "cpu"),
-            num(base, "cpu"),
-            num(ours, "cpu") / num(base, "cpu")
+            "| {what} | {:.2} s (runs {}) | {base_name} {:.2} s (runs {}) | ratio ours/base {wall:.2} (CPU {cpu:.2}), median of {rounds} rounds | peak {} MB |",
+            num(ours, "seconds"),
+            ours["runs"],
+            num(base, "seconds"),
+            base["runs"],
+            ours.get("peak_mb").map(String::as_str).unwrap_or("?")
         );
     };
     // scipy's wall and CPU seconds against ours (`None`: the peer is missing, no row).
-    type Fields = std::collections::BTreeMap<String, String>;
     let scipy_row = |k: &str, scipy: &Option<Fields>, ours: &Fields| {
         if let Some(s) = scipy {
             println!(
@@ -458,8 +499,7 @@ fn main() {
     };
     println!("| stage | polycmc | baseline (same run) | ratio | peak memory |");
     println!("|---|---|---|---|---|");
-    row("1. full λ₀ + certified index", &ours, num(&chol, "seconds"), "one Cholesky of Q + S");
-    cpu_row("1.", &ours, &chol);
+    rounds_row("1. full λ₀ + certified index", &ours, &chol, "one Cholesky of Q + S", ratios[0]);
     scipy_row("1", &scipy1, &ours);
     println!(
         "|   λ₀ = {} (bound {}), index = {} (certified {}; its count at −ε (LDLᵀ, LBLᵀ fallback) + check {} s, the rest: LLᵀ at −1 + Krylov with {} solves, its first 8 the LLᵀ count's probes: gap/backward error {}), factor nnz {} vs Cholesky {} | | | | Cholesky peak {} MB |",
@@ -467,15 +507,13 @@ fn main() {
     );
     memory("full λ₀ + index", &ours);
     memory("full Cholesky baseline", &chol);
-    row("2. normal-only 20 lowest (certified)", &n20, num(&nchol, "seconds"), "Cholesky + 40 solves");
-    cpu_row("2. certified", &n20, &nchol);
+    rounds_row("2. normal-only 20 lowest (certified)", &n20, &nchol, "Cholesky + 40 solves", ratios[1]);
     scipy_row("20", &scipy20, &n20);
     println!(
         "|   {} pairs, certified {}, {} Krylov solves, λ₀ = {}, λ₁₉ = {} | | | | Cholesky+40 peak {} MB |",
         n20["count"], n20["certified"], n20["solves"], n20["lambda0"], n20["lambda19"], nchol["peak_mb"]
     );
-    row("2. normal-only 20 lowest (uncertified, like eigsh)", &n20u, num(&nchol, "seconds"), "Cholesky + 40 solves");
-    cpu_row("2. uncertified", &n20u, &nchol);
+    rounds_row("2. normal-only 20 lowest (uncertified, like eigsh)", &n20u, &nchol, "Cholesky + 40 solves", ratios[2]);
     scipy_row("20", &scipy20, &n20u);
     println!(
         "|   {} pairs, one factorization, no counts, {} Krylov solves, λ₀ = {}, λ₁₉ = {} | | | | |",

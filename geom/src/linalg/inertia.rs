@@ -166,17 +166,7 @@ impl SymmetricPencil {
     /// of length n (column-major): y_j = Σᵢ M_ij x_i over column j (a gather, Mᵀ = M), the
     /// pattern read once for the whole block (as [`SparseMatrix::mul_block_symmetric`]).
     fn mul(&self, vals: &[f64], x: &[f64], y: &mut [f64]) {
-        let n = self.n;
-        let (col_ptr, row_idx) = (self.pattern.col_ptr(), self.pattern.row_idx());
-        let k = x.len() / n;
-        for j in 0..n {
-            let range = col_ptr[j]..col_ptr[j + 1];
-            let (rows, v) = (&row_idx[range.clone()], &vals[range]);
-            for q in 0..k {
-                let xq = &x[q * n..(q + 1) * n];
-                y[q * n + j] = rows.iter().zip(v).fold(0.0, |acc, (&i, &m)| acc + m * xq[i]);
-            }
-        }
+        super::sparse::gather_block(self.pattern.col_ptr(), self.pattern.row_idx(), vals, x, y);
     }
 
     /// Y = S X for a block X of columns (column-major, length n each); sequential, deterministic.

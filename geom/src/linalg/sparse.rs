@@ -146,18 +146,8 @@ impl SparseMatrix {
     /// column exactly as by [`SparseMatrix::mul_vec_symmetric`] (same terms, same order), but A
     /// is read from memory once for the whole block instead of once per column.
     pub fn mul_block_symmetric(&self, x: &[f64], y: &mut [f64]) {
-        let n = self.dim();
         let a = self.inner.as_ref();
-        let (col_ptr, row_idx, val) = (a.col_ptr(), a.row_idx(), a.val());
-        let k = x.len() / n.max(1);
-        for j in 0..n {
-            let range = col_ptr[j]..col_ptr[j + 1];
-            let (rows, vals) = (&row_idx[range.clone()], &val[range]);
-            for q in 0..k {
-                let xq = &x[q * n..(q + 1) * n];
-                y[q * n + j] = rows.iter().zip(vals).fold(0.0, |acc, (&i, &v)| acc + v * xq[i]);
-            }
-        }
+        gather_block(a.col_ptr(), a.row_idx(), a.val(), x, y);
     }
 
     /// The entries (row, column, value) in storage order.
@@ -176,6 +166,23 @@ impl SparseMatrix {
             s.push_str(&format!("{} {} {:e}\n", i + 1, j + 1, v));
         }
         s
+    }
+}
+
+/// Y = A X for a symmetric A in compressed columns (col_ptr, row_idx, vals) and a block X of
+/// columns of length n = col_ptr.len() − 1: y_qj = Σ_k vals_k · x_q[row_idx_k] over column j (a
+/// gather: Aᵀ = A), the terms of a column summed in storage order, the matrix read once for the
+/// whole block.
+pub(crate) fn gather_block(col_ptr: &[usize], row_idx: &[usize], vals: &[f64], x: &[f64], y: &mut [f64]) {
+    let n = col_ptr.len().saturating_sub(1);
+    let k = x.len() / n.max(1);
+    for j in 0..n {
+        let range = col_ptr[j]..col_ptr[j + 1];
+        let (rows, v) = (&row_idx[range.clone()], &vals[range]);
+        for q in 0..k {
+            let xq = &x[q * n..(q + 1) * n];
+            y[q * n + j] = rows.iter().zip(v).fold(0.0, |acc, (&i, &m)| acc + m * xq[i]);
+        }
     }
 }
 

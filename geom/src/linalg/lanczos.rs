@@ -115,6 +115,12 @@ impl Columns {
 /// product) and the search is repeated from a new start vector in their S-complement; new pairs
 /// nearer σ than the current k-th are merged in, until a pass finds none (at most
 /// `options.max_passes` passes; a verification pass that does not converge ends the search).
+///
+/// When σ lies below the whole spectrum (Q − σS positive definite: its LLᵀ succeeds), the k
+/// nearest are the k lowest above σ, and they are found instead by block Krylov–Schur (block 4,
+/// so every copy of a double eigenvalue; one multi-column solve per step, no verification
+/// passes) to the same relative residual `options.tolerance` — on the 26 544-unknown full
+/// catenoid operator (112 × 81, λ₀ only) 0.9 s instead of 60 s.
 pub fn shift_invert_eigen(
     q: &[Triplet],
     s: &[Triplet],
@@ -136,6 +142,11 @@ pub fn shift_invert_eigen(
             value: sigma.to_string(),
             reason: "must be finite".into(),
         });
+    }
+    if let Some(pairs) =
+        super::spectrum_slicing::lowest_eigenpairs_below_spectrum(q, s, n, sigma, k, options.tolerance)?
+    {
+        return Ok(pairs);
     }
     let s_mat = SparseMatrix::from_triplets(n, s)?;
     let shifted: Vec<Triplet> = q.iter().copied().chain(s.iter().map(|&(i, j, v)| (i, j, -sigma * v))).collect();

@@ -201,6 +201,32 @@ pub fn lowest_eigenpairs_uncertified(
     Ok(ApproximateEigenPairs { pairs, error_bounds, applications: found.applications })
 }
 
+/// The `k` lowest eigenpairs above `lo` when Q − lo·S is positive definite (lo below the whole
+/// spectrum, so they are also the `k` nearest lo), by block Krylov–Schur from one LLᵀ, to the
+/// relative residual `tolerance`; `None` when Q − lo·S is not positive definite, or the problem
+/// is too small for a block Krylov basis (n not ≫ k).
+pub(crate) fn lowest_eigenpairs_below_spectrum(
+    q: &[super::Triplet],
+    s: &[super::Triplet],
+    n: usize,
+    lo: f64,
+    k: usize,
+    tolerance: f64,
+) -> Result<Option<EigenPairs>> {
+    let pencil = SymmetricPencil::from_triplets(n, q, s)?;
+    let Some(factor) = pencil.factor_spd_at(lo)? else { return Ok(None) };
+    let mut options = SliceOptions::default().krylov;
+    options.tolerance = tolerance;
+    match shift_invert(&pencil, &factor, Wanted::accurate(k), &options) {
+        Ok(found) => {
+            let len = found.pairs.values.len().min(k);
+            Ok(Some(truncate(found.pairs, found.error_bounds, len).0))
+        }
+        Err(GeomError::InvalidParameter { name: "want", .. }) => Ok(None),
+        Err(e) => Err(e),
+    }
+}
+
 /// Eigenpairs without certified counts (from [`lowest_eigenpairs_uncertified`]).
 #[derive(Debug, Clone)]
 pub struct ApproximateEigenPairs {

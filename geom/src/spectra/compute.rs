@@ -91,18 +91,19 @@ pub fn compute_spectrum(
     operator: OperatorChoice,
     solver: SolverChoice,
 ) -> Result<ComputedSpectrum> {
-    let full = JacobiOperator::new(surface, h)?;
-    let n = full.interior.len();
     let options = LanczosOptions::default();
     match operator {
         OperatorChoice::Full => {
+            let full = JacobiOperator::new(surface, h)?;
+            let n = full.interior.len();
             let pairs = solve(full.dim(), solver, |s, c| full.spectrum_near(s, c, &options), || full.dense_spectrum())?;
             let normal_fractions = full.normal_fractions(&pairs);
             Ok(ComputedSpectrum { dim: full.dim(), interior_vertices: n, values: pairs.values, normal_fractions })
         }
         OperatorChoice::Normal => {
-            let normal = NormalJacobiOperator::from_full(&full);
-            drop(full);
+            // Assembled face by face, never the 3n × 3n operator (equal to its projection).
+            let normal = NormalJacobiOperator::new(surface, h)?;
+            let n = normal.interior.len();
             let pairs =
                 solve(normal.dim(), solver, |s, c| normal.spectrum_near(s, c, &options), || normal.dense_spectrum())?;
             let count = pairs.values.len();

@@ -38,7 +38,8 @@ choice! {
         Auto = "auto",
         /// All eigenpairs by the dense generalized solver.
         Dense = "dense",
-        /// Shift-invert Lanczos around the kind's shift.
+        /// Shift-invert around the kind's shift: the pairs nearest it — by block Krylov–Schur
+        /// from one factorization when the shift lies below the spectrum, else Lanczos.
         Sparse = "sparse",
         /// Spectrum slicing with certified inertia counts (block Krylov–Schur above the shift).
         Certified = "certified",

@@ -337,5 +337,22 @@ mod tests {
             let d = dense.values.iter().copied().min_by(|x, y| (x - a).abs().total_cmp(&(y - a).abs())).unwrap();
             assert!((a - d).abs() < 1e-10 * d.abs());
         }
+        // σ below the spectrum (Q − σS positive definite): the block Krylov–Schur path. The 8
+        // nearest are then the 8 lowest, to 1e-10 relative, with S-orthonormal vectors (1e-12).
+        let below = shift_invert_eigen(&q, &s, n, -1.0, 8, &LanczosOptions::default()).unwrap();
+        exact.sort_by(f64::total_cmp);
+        assert_eq!(below.values.len(), 8);
+        for (a, b) in below.values.iter().zip(&exact) {
+            assert!((a - b).abs() < 1e-10 * b.abs(), "below the spectrum: {a} vs {b}");
+        }
+        let s_mat = SparseMatrix::from_triplets(n, &s).unwrap();
+        let mut sx = vec![0.0; n];
+        for (i, x) in below.vectors.iter().enumerate() {
+            s_mat.mul_vec(x, &mut sx);
+            for (j, y) in below.vectors.iter().enumerate() {
+                let g: f64 = y.iter().zip(&sx).map(|(a, b)| a * b).sum();
+                assert!((g - f64::from(u8::from(i == j))).abs() < 1e-12, "⟨x{i}, x{j}⟩_S = {g}");
+            }
+        }
     }
 }

@@ -6,8 +6,9 @@
 //!   pivoting of a general (here: symmetric indefinite Q − σS) one; [`ShiftedFactor`] picks one.
 //! - [`generalized_eigen_dense`]: all eigenpairs of Q x = λ S x for symmetric Q and SPD S
 //!   (Cholesky S = L Lᵀ, then the symmetric eigenproblem of L⁻¹ Q L⁻ᵀ).
-//! - [`shift_invert_eigen`]: the k eigenpairs nearest σ by a Krylov–Schur (thick-restart)
-//!   Lanczos on (Q − σS)⁻¹ S in the S inner product.
+//! - [`shift_invert_eigen`]: the k eigenpairs nearest σ: by block Krylov–Schur from one LLᵀ when
+//!   σ lies below the spectrum, else by a Krylov–Schur (thick-restart) Lanczos on (Q − σS)⁻¹ S in
+//!   the S inner product with locking passes.
 //! - [`SymmetricPencil`]: (Q, S) on one pattern with one symbolic LBLᵀ analysis; its
 //!   [`SymmetricPencil::count_below`] counts the eigenvalues below σ by Sylvester's law of inertia
 //!   (checked, see the `inertia` module doc), without an eigensolve.

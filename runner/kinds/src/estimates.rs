@@ -9,6 +9,7 @@
 //! | [`mesh`] | topology cube n = 200 / 400 / 800 (f = 0.48 M / 1.9 M / 7.7 M) | 102 / 378 / 1491 MiB | 156 / 430 / 1529 MiB |
 //! | [`dense_eigen`] | square_spectrum n = 20 / 28 full (dim 1083 / 2187), n = 40 normal dense (1521) | 96 / 350 / 189 MiB | 153 / 429 / 241 MiB |
 //! | [`sparse_eigen`] | square_spectrum n = 60 / 120 full sparse (dim 10 443 / 42 483) | 86 / 224 MiB | 104 / 251 MiB |
+//! | [`sparse_eigen`] | catenoid_spectrum 448 × 321 normal sparse, 20 modes (dim 142 912; block Krylov–Schur) | 550 MiB | 764 MiB |
 //!
 //! and the 448 × 321 full catenoid operator (428 736 unknowns, certified slicing), which the
 //! experiment's own notes put at ~2 GB: the model gives 2.3 GiB.

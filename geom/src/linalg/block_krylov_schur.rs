@@ -41,7 +41,7 @@ use crate::error::{GeomError, Result};
 pub struct BlockKrylovOptions {
     /// Block size p (≥ the largest multiplicity expected; the catenoid's m ≥ 1 modes are double).
     /// Default 4: a block solve reads the factor once for all its columns (on the bench's
-    /// 10⁵-unknown factor a 4-column solve costs 1.3 × a 1-column one, a 2-column one 1.15 ×), so
+    /// 10⁵-unknown factor a 4-column solve costs 1.3–1.7 × a 1-column one, a 2-column one 1.15–1.5 ×), so
     /// for the 20 lowest normal modes block 4 takes 32 steps of 4 columns instead of 45 of 2 and
     /// is 10–20 % faster in the same run, though it applies B to 128 columns instead of 90.
     pub block: usize,

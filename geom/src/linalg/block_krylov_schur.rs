@@ -7,9 +7,9 @@
 //! B V = V H + W E with H = Vᵀ S B V symmetric, W the next S-orthonormal block and E its p × len
 //! coupling. A step computes X = B V_last for the whole last block at once (one multi-right-hand-side
 //! solve), removes its S-components along V (block classical Gram–Schmidt, two passes, matrix
-//! products), and S-orthonormalizes it into W R by Cholesky QR
-//! (or, for a nearly dependent block, modified Gram–Schmidt, where a vanishing column is replaced
-//! by a random one, with a zero column in R). When V is full, the Ritz pairs (θ, V y) of H have
+//! products), and S-orthonormalizes it into W R by Cholesky QR (or, for a nearly dependent
+//! block, modified Gram–Schmidt, where a vanishing column is replaced by a random one, with a
+//! zero column in R). When V is full, the Ritz pairs (θ, V y) of H have
 //! residual ‖B V y − θ V y‖_S = ‖E y‖₂ exactly; the kept Ritz vectors become the new V, H = diag θ
 //! and E ← E Y (Stewart's Krylov–Schur restart). A block of p ≥ the multiplicity finds every copy
 //! of a multiple eigenvalue (a single vector sequence only sees one vector per eigenspace).
@@ -21,9 +21,8 @@
 //! (the factor is read twice whatever the block width), Gram–Schmidt in two passes of which only
 //! the second reads S V and V in full (the first is over the few columns B V_last couples to in
 //! exact arithmetic, see [`Basis::orthogonalize_block`]), and one block S-product (S read once
-//! for the block).
-//! A column whose norm drops below [`RECOMPUTE_BELOW`] in the in-block modified Gram–Schmidt gets
-//! its S-image recomputed.
+//! for the block). A column whose norm drops below [`RECOMPUTE_BELOW`] in the in-block modified
+//! Gram–Schmidt gets its S-image recomputed.
 //!
 //! Every Ritz value θ with residual ρ has an eigenvalue of B in [θ − ρ, θ + ρ] (B is S-self-adjoint).
 

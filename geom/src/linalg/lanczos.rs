@@ -120,7 +120,9 @@ impl Columns {
 /// nearest are the k lowest above σ, and they are found instead by block Krylov–Schur (block 4,
 /// so every copy of a double eigenvalue; one multi-column solve per step, no verification
 /// passes) to the same relative residual `options.tolerance` — on the 26 544-unknown full
-/// catenoid operator (112 × 81, λ₀ only) 0.9 s instead of 60 s.
+/// catenoid operator (112 × 81, λ₀ only) 1.2 s instead of 60 s. For a σ inside the spectrum
+/// that LLᵀ attempt fails (at the first non-positive pivot) and is paid on top of the Lanczos
+/// path's own factorization.
 pub fn shift_invert_eigen(
     q: &[Triplet],
     s: &[Triplet],

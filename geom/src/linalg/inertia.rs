@@ -101,6 +101,10 @@ pub struct EigenvalueCount {
     pub gap: f64,
 }
 
+/// A numeric factorization without pivoting on a symbolic structure (`sparse::numeric_llt` or
+/// `sparse::numeric_ldlt`): the factor values, or `None` on a bad pivot.
+type NumericFactor = fn(&SymbolicCholesky<usize>, SparseColMatRef<'_, usize, f64>) -> Option<Vec<f64>>;
+
 /// The pencil (Q, S) on the union of their sparsity patterns, with one symbolic LBLᵀ analysis
 /// (AMD ordering, supernodal) shared by every shift.
 #[derive(Debug)]
@@ -216,26 +220,26 @@ impl SymmetricPencil {
 
     /// LLᵀ of Q − σS, or `None` when a pivot is not positive (Q − σS numerically not SPD).
     pub fn factor_spd_at(&self, sigma: f64) -> Result<Option<ShiftedLblt<'_>>> {
-        if !sigma.is_finite() {
-            return self.factor_at(sigma).map(Some);
-        }
-        let vals = self.shifted_values(sigma);
-        let a = SparseColMatRef::new(self.pattern(), &vals);
-        let values = super::sparse::numeric_llt(&self.symbolic, a);
-        Ok(values.map(|values| ShiftedLblt { pencil: self, sigma, values, kind: Kind::Llt, log: Default::default() }))
+        self.factor_unpivoted_at(sigma, super::sparse::numeric_llt, Kind::Llt)
     }
 
     /// LDLᵀ of Q − σS without pivoting (supernodal, as cheap as LLᵀ), or `None` on a zero pivot.
     /// Not backward stable for an indefinite matrix in general: use it only with the check
     /// ([`SymmetricPencil::count_below`] falls back to LBLᵀ when the check fails).
     pub fn factor_ldlt_at(&self, sigma: f64) -> Result<Option<ShiftedLblt<'_>>> {
+        self.factor_unpivoted_at(sigma, super::sparse::numeric_ldlt, Kind::Ldlt)
+    }
+
+    /// Q − σS factored without pivoting by `numeric` (LLᵀ or LDLᵀ on the shared symbolic
+    /// structure), or `None` when it meets a bad pivot; a non-finite σ goes to [`Self::factor_at`]
+    /// for its typed error.
+    fn factor_unpivoted_at(&self, sigma: f64, numeric: NumericFactor, kind: Kind) -> Result<Option<ShiftedLblt<'_>>> {
         if !sigma.is_finite() {
             return self.factor_at(sigma).map(Some);
         }
         let vals = self.shifted_values(sigma);
-        let a = SparseColMatRef::new(self.pattern(), &vals);
-        let values = super::sparse::numeric_ldlt(&self.symbolic, a);
-        Ok(values.map(|values| ShiftedLblt { pencil: self, sigma, values, kind: Kind::Ldlt, log: Default::default() }))
+        let values = numeric(&self.symbolic, SparseColMatRef::new(self.pattern(), &vals));
+        Ok(values.map(|values| ShiftedLblt { pencil: self, sigma, values, kind, log: Default::default() }))
     }
 
     /// Like [`SymmetricPencil::count_below`], trying LLᵀ first (see the module doc's SPD shortcut).

@@ -43,14 +43,16 @@ fn peak_memory_mb() -> f64 {
         .unwrap_or(f64::NAN)
 }
 
-/// CPU seconds of this process so far (/proc/self/schedstat), steadier than wall time on a
-/// loaded machine.
+/// CPU seconds of this process so far, all its threads (/proc/self/task/*/schedstat; the block
+/// solver runs two halves of its passes on two threads), steadier than wall time on a loaded
+/// machine.
 fn cpu_seconds() -> f64 {
-    std::fs::read_to_string("/proc/self/schedstat")
-        .ok()
-        .and_then(|s| s.split_whitespace().next().and_then(|ns| ns.parse::<f64>().ok()))
-        .map(|ns| ns * 1e-9)
-        .unwrap_or(f64::NAN)
+    let Ok(tasks) = std::fs::read_dir("/proc/self/task") else { return f64::NAN };
+    tasks
+        .filter_map(|t| std::fs::read_to_string(t.ok()?.path().join("schedstat")).ok())
+        .filter_map(|s| s.split_whitespace().next().and_then(|ns| ns.parse::<f64>().ok()))
+        .sum::<f64>()
+        * 1e-9
 }
 
 fn env_usize(name: &str, default: usize) -> usize {

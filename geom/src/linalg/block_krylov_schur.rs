@@ -21,7 +21,8 @@
 //! (the factor is read twice whatever the block width), Gram–Schmidt in two passes of which only
 //! the second reads S V and V in full (the first is over the few columns B V_last couples to in
 //! exact arithmetic, see [`Basis::orthogonalize_block`]), and one block S-product (S read once
-//! for the block). A column whose norm drops below [`RECOMPUTE_BELOW`] in the in-block modified
+//! for the block). The passes, the restart and the block solve run as two fixed halves on two
+//! cores ([`super::halves`]; results independent of the thread count). A column whose norm drops below [`RECOMPUTE_BELOW`] in the in-block modified
 //! Gram–Schmidt gets its S-image recomputed.
 //!
 //! Every Ritz value θ with residual ρ has an eigenvalue of B in [θ − ρ, θ + ρ] (B is S-self-adjoint).
@@ -32,6 +33,7 @@ use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigen
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 
+use super::halves::{row_halves, tall_inner, tall_update};
 use super::inertia::deterministic_vector;
 use crate::error::{GeomError, Result};
 
@@ -295,27 +297,31 @@ impl Basis {
     fn times(&self, data: &[f64], y: &Mat<f64>) -> Vec<f64> {
         let mut out = vec![0.0; self.n * y.ncols()];
         let out_mat = MatMut::from_column_major_slice_mut(&mut out, self.n, y.ncols());
-        matmul(out_mat, Accum::Replace, self.view(data), y.as_ref(), 1.0, Par::Seq);
+        tall_update(out_mat, Accum::Replace, self.view(data), y.as_ref(), 1.0);
         out
     }
 
     /// V ← V Y and S V ← (S V) Y in place (len × keep Y: the kept Ritz vectors), by chunks of
-    /// rows (a chunk's new rows depend only on its old rows), so no n × keep copy is allocated.
+    /// rows (a chunk's new rows depend only on its old rows), so no n × keep copy is allocated;
+    /// the two row halves run in parallel ([`super::halves`]).
     fn restart(&mut self, y: &Mat<f64>) {
         const ROWS: usize = 2048;
         let (n, len, keep) = (self.n, self.len, y.ncols());
-        let mut chunk = Mat::<f64>::zeros(ROWS, keep);
         for data in [&mut self.v, &mut self.sv] {
-            for start in (0..n).step_by(ROWS) {
-                let rows = ROWS.min(n - start);
-                let old = MatRef::from_column_major_slice(&data[..n * len], n, len).subrows(start, rows);
-                matmul(chunk.as_mut().subrows_mut(0, rows), Accum::Replace, old, y.as_ref(), 1.0, Par::Seq);
-                for c in 0..keep {
-                    data[c * n + start..c * n + start + rows].copy_from_slice(
-                        &chunk.col(c).try_as_col_major().expect("contiguous column").as_slice()[..rows],
-                    );
+            let all = MatMut::from_column_major_slice_mut(&mut data[..n * len], n, len);
+            row_halves(all, |mut half, _| {
+                let mut chunk = Mat::<f64>::zeros(ROWS, keep);
+                let h = half.nrows();
+                for start in (0..h).step_by(ROWS) {
+                    let rows = ROWS.min(h - start);
+                    let old = half.as_ref().subrows(start, rows);
+                    matmul(chunk.as_mut().subrows_mut(0, rows), Accum::Replace, old, y.as_ref(), 1.0, Par::Seq);
+                    half.as_mut()
+                        .subrows_mut(start, rows)
+                        .subcols_mut(0, keep)
+                        .copy_from(chunk.as_ref().subrows(0, rows));
                 }
-            }
+            });
         }
         self.len = keep;
     }
@@ -371,17 +377,9 @@ impl Basis {
         let (start, width) = (cols.start, cols.len());
         let sv = MatRef::from_column_major_slice(&self.sv[n * start..n * cols.end], n, width);
         let v = MatRef::from_column_major_slice(&self.v[n * start..n * cols.end], n, width);
-        let x_ref = MatRef::from_column_major_slice(x, n, k);
-        matmul(
-            c.as_mut().subrows_mut(start, width).transpose_mut(),
-            Accum::Replace,
-            x_ref.transpose(),
-            sv,
-            1.0,
-            Par::Seq,
-        );
+        tall_inner(c.as_mut().subrows_mut(start, width), sv, MatRef::from_column_major_slice(x, n, k));
         let x_mat = MatMut::from_column_major_slice_mut(x, n, k);
-        matmul(x_mat, Accum::Add, v, c.as_ref().subrows(start, width), -1.0, Par::Seq);
+        tall_update(x_mat, Accum::Add, v, c.as_ref().subrows(start, width), -1.0);
     }
 
     /// S-orthonormalizes the block `x` (already ⟂_S V, with S-image `sx`) in place by modified
@@ -475,8 +473,7 @@ fn cholesky_qr(x: &mut [f64], sx: &mut [f64], r: &mut Mat<f64>, n: usize, op: &S
         return false;
     }
     let Some(r1) = upper_cholesky(&g) else { return false };
-    right_solve_upper(x, n, &r1);
-    right_solve_upper(sx, n, &r1);
+    rayon::join(|| right_solve_upper(x, n, &r1), || right_solve_upper(sx, n, &r1));
     if hi <= CHOLQR_ONE_PASS * lo {
         r.copy_from(&r1);
         return true;
@@ -485,8 +482,7 @@ fn cholesky_qr(x: &mut [f64], sx: &mut [f64], r: &mut Mat<f64>, n: usize, op: &S
         (op.s_mul)(x, sx);
     }
     let Some(r2) = upper_cholesky(&gram(x, sx, n)) else { return false };
-    right_solve_upper(x, n, &r2);
-    right_solve_upper(sx, n, &r2);
+    rayon::join(|| right_solve_upper(x, n, &r2), || right_solve_upper(sx, n, &r2));
     debug_assert_eq!(r.nrows(), k);
     matmul(r.as_mut(), Accum::Replace, r2.as_ref(), r1.as_ref(), 1.0, Par::Seq);
     true
@@ -497,7 +493,7 @@ fn gram(x: &[f64], sx: &[f64], n: usize) -> Mat<f64> {
     let k = x.len() / n;
     let mut g = Mat::<f64>::zeros(k, k);
     let (xm, sxm) = (MatRef::from_column_major_slice(x, n, k), MatRef::from_column_major_slice(sx, n, k));
-    matmul(g.as_mut(), Accum::Replace, xm.transpose(), sxm, 1.0, Par::Seq);
+    tall_inner(g.as_mut(), xm, sxm);
     for i in 0..k {
         for j in 0..i {
             let avg = 0.5 * (g[(i, j)] + g[(j, i)]);

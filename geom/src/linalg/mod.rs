@@ -17,10 +17,13 @@
 //!   [`lowest_eigenpairs_uncertified`]: the same search from one factorization, no count (what
 //!   ARPACK's shift-invert `eigsh` computes).
 //!
-//! Every faer call runs with `Par::Seq`, so results do not depend on the thread count.
+//! Every faer call runs with `Par::Seq`; the block Krylov step's memory-bound passes and block
+//! solves run as two fixed halves under `rayon::join` ([`halves`]), a split that depends only on
+//! the sizes, so results do not depend on the thread count.
 
 mod block_krylov_schur;
 mod dense_eigen;
+mod halves;
 mod inertia;
 mod lanczos;
 mod sparse;

@@ -6,6 +6,7 @@ use faer::sparse::linalg::lu::{factorize_symbolic_lu, LuRef, NumericLu, Symbolic
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use faer::{Conj, MatMut, Par, Side};
 
+use super::halves::row_halves;
 use super::Triplet;
 use crate::error::{GeomError, Result};
 
@@ -172,18 +173,23 @@ impl SparseMatrix {
 /// Y = A X for a symmetric A in compressed columns (col_ptr, row_idx, vals) and a block X of
 /// columns of length n = col_ptr.len() − 1: y_qj = Σ_k vals_k · x_q[row_idx_k] over column j (a
 /// gather: Aᵀ = A), the terms of a column summed in storage order, the matrix read once for the
-/// whole block.
+/// whole block. The two halves of the rows j run in parallel ([`super::halves`]); every y_qj is
+/// the same sum either way.
 pub(crate) fn gather_block(col_ptr: &[usize], row_idx: &[usize], vals: &[f64], x: &[f64], y: &mut [f64]) {
     let n = col_ptr.len().saturating_sub(1);
     let k = x.len() / n.max(1);
-    for j in 0..n {
-        let range = col_ptr[j]..col_ptr[j + 1];
-        let (rows, v) = (&row_idx[range.clone()], &vals[range]);
-        for q in 0..k {
-            let xq = &x[q * n..(q + 1) * n];
-            y[q * n + j] = rows.iter().zip(v).fold(0.0, |acc, (&i, &m)| acc + m * xq[i]);
+    let y = MatMut::from_column_major_slice_mut(y, n, k);
+    row_halves(y, |mut part, first| {
+        for r in 0..part.nrows() {
+            let j = first + r;
+            let range = col_ptr[j]..col_ptr[j + 1];
+            let (rows, v) = (&row_idx[range.clone()], &vals[range]);
+            for q in 0..k {
+                let xq = &x[q * n..(q + 1) * n];
+                part[(r, q)] = rows.iter().zip(v).fold(0.0, |acc, (&i, &m)| acc + m * xq[i]);
+            }
         }
-    }
+    });
 }
 
 /// Sparse LU with partial pivoting and a fill-reducing column ordering (faer, sequential).

@@ -33,7 +33,9 @@
 //! or the Krylov estimate ‖E y‖ if larger: that estimate is exact only in exact arithmetic and
 //! falls far below the rounding floor of the computed vector once the Ritz pair has converged.
 
-use super::block_krylov_schur::{kato_temple, largest_eigenpairs, BlockKrylovOptions, SelfAdjointOperator, Wanted};
+use super::block_krylov_schur::{
+    kato_temple, largest_eigenpairs, BlockKrylovOptions, RitzPairs, SelfAdjointOperator, Wanted,
+};
 use super::inertia::{EigenvalueCount, ShiftedLblt, SymmetricPencil, CHECK_BLOCK, CHECK_STEPS};
 use super::EigenPairs;
 use crate::error::{GeomError, Result};
@@ -142,14 +144,10 @@ pub fn lowest_eigenpairs_above(
     check_k(k, options)?;
     let (lower, factor) = reliable_lower_count(pencil, lo)?;
     let extra = options.krylov.block.max(1) + 2;
-    let found = shift_invert(
-        pencil,
-        &factor,
-        Wanted { accurate: k, rough: extra, cluster: options.cluster_tolerance, separation: None },
-        &options.krylov,
-    )?;
+    let wanted = Wanted { accurate: k, rough: extra, cluster: options.cluster_tolerance, separation: None };
+    let ritz = search(pencil, &factor, wanted, &options.krylov)?;
     let lower = certify_lower(&factor, lower)?;
-    let values = &found.pairs.values;
+    let values = ritz_eigenvalues(&ritz, factor.shift());
     // First gap after the k-th value; hi at its midpoint.
     let gap_after = (k..values.len()).find(|&j| {
         let (a, b) = (values[j - 1], values[j]);
@@ -161,8 +159,18 @@ pub fn lowest_eigenpairs_above(
         return eigenpairs_in_window(pencil, lo, hi, options);
     };
     let hi = 0.5 * (values[j - 1] + values[j]);
-    let (upper, f_hi) = pencil.count_below(hi)?;
-    drop(f_hi);
+    // The count at hi (a second factorization) and the explicit residuals (a block solve with
+    // the factor at lo) are independent: they run on two cores.
+    let (found, counted) = rayon::join(
+        || finish(pencil, &factor, wanted, ritz),
+        || {
+            pencil.count_below(hi).map(|(upper, f_hi)| {
+                drop(f_hi);
+                upper
+            })
+        },
+    );
+    let upper = counted?;
     if upper.below >= lower.below && upper.below - lower.below == j {
         let certified = lower.certified && upper.certified;
         let applications = found.applications;
@@ -371,12 +379,34 @@ fn shift_invert(
     wanted: Wanted,
     options: &BlockKrylovOptions,
 ) -> Result<Found> {
-    let want = wanted.accurate + wanted.rough;
+    let ritz = search(pencil, factor, wanted, options)?;
+    Ok(finish(pencil, factor, wanted, ritz))
+}
+
+/// The Krylov search of [`shift_invert`]: converged Ritz pairs of B = (Q − σS)⁻¹ S.
+fn search(
+    pencil: &SymmetricPencil,
+    factor: &ShiftedLblt,
+    wanted: Wanted,
+    options: &BlockKrylovOptions,
+) -> Result<RitzPairs> {
     let n = pencil.dim();
     let solve = |y: &mut [f64]| factor.solve_in_place(y);
     let s_mul = |x: &[f64], y: &mut [f64]| pencil.s_mul(x, y);
     let op = SelfAdjointOperator { n, solve: &solve, s_mul: &s_mul };
-    let ritz = largest_eigenpairs(&op, wanted, options)?;
+    largest_eigenpairs(&op, wanted, options)
+}
+
+/// λ = σ + 1/θ of the Ritz values with θ > 0 (ν ≤ 0 means λ ≤ σ: not above the shift), ascending.
+fn ritz_eigenvalues(ritz: &RitzPairs, sigma: f64) -> Vec<f64> {
+    let mut values: Vec<f64> = ritz.nu.iter().filter(|&&t| t > 0.0).map(|&t| sigma + 1.0 / t).collect();
+    values.sort_by(f64::total_cmp);
+    values
+}
+
+/// The eigenpairs of a search with their error bounds (explicit residuals: one block solve).
+fn finish(pencil: &SymmetricPencil, factor: &ShiftedLblt, wanted: Wanted, ritz: RitzPairs) -> Found {
+    let n = pencil.dim();
     // B = (Q − σS)⁻¹ S on the whole block of Ritz vectors: one block solve.
     let apply = |x: &[f64], y: &mut [f64]| {
         pencil.s_mul(x, y);
@@ -384,7 +414,7 @@ fn shift_invert(
     };
     let explicit = explicit_residuals(pencil, &apply, &ritz.nu, &ritz.vectors);
     let sigma = factor.shift();
-    let mut out: Vec<(f64, f64, Vec<f64>)> = Vec::with_capacity(want);
+    let mut out: Vec<(f64, f64, Vec<f64>)> = Vec::with_capacity(ritz.nu.len());
     for (c, ((&theta, &krylov_rho), &explicit_rho)) in ritz.nu.iter().zip(&ritz.residual).zip(&explicit).enumerate() {
         if theta <= 0.0 {
             // ν ≤ 0 means λ ≤ σ: fewer than `want` eigenvalues above σ were reachable.
@@ -404,7 +434,7 @@ fn shift_invert(
     let error_bounds = out.iter().map(|o| o.1).collect();
     let values = out.iter().map(|o| o.0).collect();
     let vectors = out.into_iter().map(|o| o.2).collect();
-    Ok(Found { pairs: EigenPairs { values, vectors }, error_bounds, applications: ritz.applications })
+    Found { pairs: EigenPairs { values, vectors }, error_bounds, applications: ritz.applications }
 }
 
 /// ‖B x_c − θ_c x_c‖_S for every Ritz pair (column-major vectors), B applied to the whole block.

@@ -6,12 +6,15 @@
 //!    (SuperLU with COLAMD) on the exported matrices;
 //! 2. normal-only (n unknowns): the 20 lowest eigenpairs (certified) vs one Cholesky + 40 solves,
 //!    and vs scipy `eigsh(k=20, sigma=-1)`;
-//! 3. full operator: λ₀ and the lowest eigenpairs above the tangential cluster, certified counts,
-//!    with their normal fractions;
+//! 3. full operator: λ₀ (with its normal fraction) and certified counts #{λ < σ} at σ = 0.5 … 3.5,
+//!    which show that no isolated group of normal modes lies above a tangential cluster (README);
 //! 4. peak memory: every stage runs in its own process (this binary re-executed with
 //!    BENCH_STAGE=…), so each VmHWM is that stage's alone (assembly included);
 //! 5. dense 3000 × 3000 generalized problem vs LAPACK (`scipy.linalg.eigh(Q, S)`, dsygvd via numpy's
 //!    LAPACK) on the same matrices.
+//!
+//! The Cholesky baselines are timed in both faer configurations, `Par::Seq` and `Par::rayon(2)`, and
+//! the faster of each piece counts (ours runs its block passes on two cores).
 //!
 //! `cargo bench -p geom --bench jacobi` (BENCH_MERIDIANS / BENCH_RINGS override the mesh, BENCH_ROUNDS
 //! (default 3) the interleaved repetitions of stages 1 and 2, reported as medians; PYTHON
@@ -23,7 +26,7 @@ use std::time::Instant;
 use geom::linalg::Triplet;
 use geom::linalg::{
     dense_from_triplets, eigenpairs_below_count, generalized_eigen_dense, lowest_eigenpairs_above,
-    lowest_eigenpairs_uncertified, SliceOptions, SparseCholesky, SparseMatrix, SymmetricPencil,
+    lowest_eigenpairs_uncertified, SliceOptions, SparseMatrix, SymmetricPencil,
 };
 use geom::spectra::{assemble_normal_operator, JacobiOperator, JacobiPencil, OperatorChoice};
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
@@ -88,19 +91,96 @@ fn shifted(q: &[Triplet], s: &[Triplet], sigma: f64) -> Vec<Triplet> {
     q.iter().copied().chain(s.iter().map(|&(i, j, v)| (i, j, -sigma * v))).collect()
 }
 
-/// (factor seconds, solve seconds, factor nnz, CPU seconds of both).
-fn cholesky_seconds(q: &[Triplet], s: &[Triplet], n: usize, solves: usize) -> (f64, f64, usize, f64) {
-    let cpu0 = cpu_seconds();
-    let t = Instant::now();
-    let a = SparseMatrix::from_triplets(n, &shifted(q, s, -1.0)).expect("matrix");
-    let f = SparseCholesky::factor(&a).expect("Cholesky");
-    let factor = t.elapsed().as_secs_f64();
-    let mut b = vec![1.0; n];
-    let t = Instant::now();
-    for _ in 0..solves {
-        f.solve_in_place(&mut b);
+/// Wall and CPU seconds of one piece of work.
+fn timed<T>(work: impl FnOnce() -> T) -> (T, f64, f64) {
+    let (cpu0, t) = (cpu_seconds(), Instant::now());
+    let out = work();
+    (out, t.elapsed().as_secs_f64(), cpu_seconds() - cpu0)
+}
+
+/// The baseline "one Cholesky of Q + S (+ `solves` single solves)" in faer's best configuration:
+/// the CSC matrix and its symbolic analysis (AMD) once, then the numeric factorization and the
+/// solves both with `Par::Seq` and with `Par::rayon(2)`, each timed, and the faster of each
+/// counted (ours runs its block passes on two cores, so the peer gets both too).
+struct Baseline {
+    /// Wall seconds: assembly + symbolic + the faster numeric + the faster solves.
+    seconds: f64,
+    /// CPU seconds of the same pieces.
+    cpu: f64,
+    factor_nnz: usize,
+    /// (numeric, solves) wall seconds, sequential and on two threads.
+    sequential: (f64, f64),
+    parallel: (f64, f64),
+}
+
+fn cholesky_seconds(q: &[Triplet], s: &[Triplet], n: usize, solves: usize) -> Baseline {
+    use faer::dyn_stack::{MemBuffer, MemStack};
+    use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, LltRef};
+    use faer::{Conj, MatMut, Par, Side};
+    let ((a, symbolic), t_setup, cpu_setup) = timed(|| {
+        let a = SparseMatrix::from_triplets(n, &shifted(q, s, -1.0)).expect("matrix");
+        let symbolic =
+            factorize_symbolic_cholesky(a.faer().symbolic(), Side::Lower, Default::default(), Default::default())
+                .expect("symbolic");
+        (a, symbolic)
+    });
+    let mut runs = Vec::new();
+    for par in [Par::Seq, Par::rayon(2)] {
+        let (values, t_num, cpu_num) = timed(|| {
+            let mut values = vec![0.0; symbolic.len_val()];
+            let mut buf = MemBuffer::new(symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()));
+            let stack = MemStack::new(&mut buf);
+            symbolic
+                .factorize_numeric_llt(
+                    &mut values,
+                    a.faer().as_ref(),
+                    Side::Lower,
+                    Default::default(),
+                    par,
+                    stack,
+                    Default::default(),
+                )
+                .expect("SPD");
+            values
+        });
+        let llt = LltRef::new(&symbolic, &values);
+        let mut b = vec![1.0; n];
+        let ((), t_solve, cpu_solve) = timed(|| {
+            let mut buf = MemBuffer::new(symbolic.solve_in_place_scratch::<f64>(1, par));
+            for _ in 0..solves {
+                let rhs = MatMut::from_column_major_slice_mut(&mut b, n, 1);
+                llt.solve_in_place_with_conj(Conj::No, rhs, par, MemStack::new(&mut buf));
+            }
+        });
+        runs.push(((t_num, cpu_num), (t_solve, cpu_solve)));
     }
-    (factor, t.elapsed().as_secs_f64(), f.factor_nnz(), cpu_seconds() - cpu0)
+    let best = |pick: fn(&((f64, f64), (f64, f64))) -> (f64, f64)| {
+        let (a, b) = (pick(&runs[0]), pick(&runs[1]));
+        if a.0 <= b.0 {
+            a
+        } else {
+            b
+        }
+    };
+    let (numeric, solve) = (best(|r| r.0), best(|r| r.1));
+    Baseline {
+        seconds: t_setup + numeric.0 + solve.0,
+        cpu: cpu_setup + numeric.1 + solve.1,
+        factor_nnz: symbolic.len_val(),
+        sequential: (runs[0].0 .0, runs[0].1 .0),
+        parallel: (runs[1].0 .0, runs[1].1 .0),
+    }
+}
+
+/// The baseline's fields for [`emit`].
+fn baseline_fields(b: &Baseline) -> Vec<(&'static str, String)> {
+    vec![
+        ("seconds", format!("{:.3}", b.seconds)),
+        ("cpu", format!("{:.3}", b.cpu)),
+        ("factor_nnz", b.factor_nnz.to_string()),
+        ("seq_numeric_solves", format!("{:.3}/{:.3}", b.sequential.0, b.sequential.1)),
+        ("par2_numeric_solves", format!("{:.3}/{:.3}", b.parallel.0, b.parallel.1)),
+    ]
 }
 
 fn write_mtx(name: &str, n: usize, t: &[Triplet]) -> std::path::PathBuf {
@@ -127,11 +207,8 @@ fn run_stage(stage: &str) {
         }
         "full-cholesky" => {
             let full = JacobiOperator::new(&big(), 0.0).expect("full");
-            let (factor, _, nnz, cpu) = cholesky_seconds(&full.q, &full.s, full.dim(), 0);
-            emit(
-                stage,
-                &[("seconds", format!("{factor:.3}")), ("cpu", format!("{cpu:.3}")), ("factor_nnz", nnz.to_string())],
-            );
+            let base = cholesky_seconds(&full.q, &full.s, full.dim(), 0);
+            emit(stage, &baseline_fields(&base));
         }
         "full-l0-index" => {
             let full = JacobiOperator::new(&big(), 0.0).expect("full");
@@ -255,15 +332,8 @@ fn run_stage(stage: &str) {
         }
         "normal-cholesky40" => {
             let normal = assemble_normal_operator(&big(), 0.0).expect("normal");
-            let (factor, solves, nnz, cpu) = cholesky_seconds(&normal.q, &normal.s, normal.dim(), 40);
-            emit(
-                stage,
-                &[
-                    ("seconds", format!("{:.3}", factor + solves)),
-                    ("cpu", format!("{cpu:.3}")),
-                    ("factor_nnz", nnz.to_string()),
-                ],
-            );
+            let base = cholesky_seconds(&normal.q, &normal.s, normal.dim(), 40);
+            emit(stage, &baseline_fields(&base));
         }
         "normal-20" | "normal-20-uncertified" => {
             let normal = assemble_normal_operator(&big(), 0.0).expect("normal");
@@ -499,6 +569,13 @@ fn main() {
             );
         }
     };
+    // The baseline in both faer configurations (the faster of each piece is counted).
+    let configs = |base: &Fields| {
+        println!(
+            "|   baseline numeric / solves, wall s: Par::Seq {}, Par::rayon(2) {} (the faster of each counted) | | | | |",
+            base["seq_numeric_solves"], base["par2_numeric_solves"]
+        );
+    };
     println!("| stage | polycmc | baseline (same run) | ratio | peak memory |");
     println!("|---|---|---|---|---|");
     rounds_row("1. full λ₀ + certified index", &ours, &chol, "one Cholesky of Q + S", ratios[0]);
@@ -507,6 +584,7 @@ fn main() {
         "|   λ₀ = {} (bound {}), index = {} (certified {}; its count at −ε (LDLᵀ, LBLᵀ fallback) + check {} s, the rest: LLᵀ at −1 + Krylov with {} solves, its first 8 the LLᵀ count's probes: gap/backward error {}), factor nnz {} vs Cholesky {} | | | | Cholesky peak {} MB |",
         ours["lambda0"], ours["bound"], ours["index"], ours["certified"], ours["index_seconds"], ours["solves"], ours["lower_gap_eta"], ours["factor_nnz"], chol["factor_nnz"], chol["peak_mb"]
     );
+    configs(&chol);
     memory("full λ₀ + index", &ours);
     memory("full Cholesky baseline", &chol);
     rounds_row("2. normal-only 20 lowest (certified)", &n20, &nchol, "Cholesky + 40 solves", ratios[1]);
@@ -515,6 +593,7 @@ fn main() {
         "|   {} pairs, certified {}, {} Krylov solves, λ₀ = {}, λ₁₉ = {} | | | | Cholesky+40 peak {} MB |",
         n20["count"], n20["certified"], n20["solves"], n20["lambda0"], n20["lambda19"], nchol["peak_mb"]
     );
+    configs(&nchol);
     rounds_row("2. normal-only 20 lowest (uncertified, like eigsh)", &n20u, &nchol, "Cholesky + 40 solves", ratios[2]);
     scipy_row("20", &scipy20, &n20u);
     println!(

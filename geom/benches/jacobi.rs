@@ -113,6 +113,12 @@ struct Baseline {
     parallel: (f64, f64),
 }
 
+/// (wall, CPU) seconds of the numeric factorization and of the solves in one configuration.
+struct Timings {
+    numeric: (f64, f64),
+    solves: (f64, f64),
+}
+
 fn cholesky_seconds(q: &[Triplet], s: &[Triplet], n: usize, solves: usize) -> Baseline {
     use faer::dyn_stack::{MemBuffer, MemStack};
     use faer::sparse::linalg::cholesky::{factorize_symbolic_cholesky, LltRef};
@@ -152,23 +158,17 @@ fn cholesky_seconds(q: &[Triplet], s: &[Triplet], n: usize, solves: usize) -> Ba
                 llt.solve_in_place_with_conj(Conj::No, rhs, par, MemStack::new(&mut buf));
             }
         });
-        runs.push(((t_num, cpu_num), (t_solve, cpu_solve)));
+        runs.push(Timings { numeric: (t_num, cpu_num), solves: (t_solve, cpu_solve) });
     }
-    let best = |pick: fn(&((f64, f64), (f64, f64))) -> (f64, f64)| {
-        let (a, b) = (pick(&runs[0]), pick(&runs[1]));
-        if a.0 <= b.0 {
-            a
-        } else {
-            b
-        }
-    };
-    let (numeric, solve) = (best(|r| r.0), best(|r| r.1));
+    let faster = |a: (f64, f64), b: (f64, f64)| if a.0 <= b.0 { a } else { b };
+    let numeric = faster(runs[0].numeric, runs[1].numeric);
+    let solve = faster(runs[0].solves, runs[1].solves);
     Baseline {
         seconds: t_setup + numeric.0 + solve.0,
         cpu: cpu_setup + numeric.1 + solve.1,
         factor_nnz: symbolic.len_val(),
-        sequential: (runs[0].0 .0, runs[0].1 .0),
-        parallel: (runs[1].0 .0, runs[1].1 .0),
+        sequential: (runs[0].numeric.0, runs[0].solves.0),
+        parallel: (runs[1].numeric.0, runs[1].solves.0),
     }
 }
 

@@ -21,8 +21,9 @@
 //! (the factor is read twice whatever the block width), Gram–Schmidt in two passes of which only
 //! the second reads S V and V in full (the first is over the few columns B V_last couples to in
 //! exact arithmetic, see [`Basis::orthogonalize_block`]), and one block S-product (S read once
-//! for the block). The passes, the restart and the block solve run as two fixed halves on two
-//! cores ([`super::halves`]; results independent of the thread count). A column whose norm drops below [`RECOMPUTE_BELOW`] in the in-block modified
+//! for the block). The passes, the restart and the S-product run as two fixed halves, on two
+//! cores when the caller is not a rayon worker ([`super::halves`]; results independent of the
+//! thread count). A column whose norm drops below [`RECOMPUTE_BELOW`] in the in-block modified
 //! Gram–Schmidt gets its S-image recomputed.
 //!
 //! Every Ritz value θ with residual ρ has an eigenvalue of B in [θ − ρ, θ + ρ] (B is S-self-adjoint).
@@ -33,7 +34,7 @@ use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigen
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 
-use super::halves::{row_halves, tall_inner, tall_update};
+use super::halves::{join, row_halves, tall_inner, tall_update};
 use super::inertia::deterministic_vector;
 use crate::error::{GeomError, Result};
 
@@ -473,7 +474,7 @@ fn cholesky_qr(x: &mut [f64], sx: &mut [f64], r: &mut Mat<f64>, n: usize, op: &S
         return false;
     }
     let Some(r1) = upper_cholesky(&g) else { return false };
-    rayon::join(|| right_solve_upper(x, n, &r1), || right_solve_upper(sx, n, &r1));
+    join(|| right_solve_upper(x, n, &r1), || right_solve_upper(sx, n, &r1));
     if hi <= CHOLQR_ONE_PASS * lo {
         r.copy_from(&r1);
         return true;
@@ -482,7 +483,7 @@ fn cholesky_qr(x: &mut [f64], sx: &mut [f64], r: &mut Mat<f64>, n: usize, op: &S
         (op.s_mul)(x, sx);
     }
     let Some(r2) = upper_cholesky(&gram(x, sx, n)) else { return false };
-    rayon::join(|| right_solve_upper(x, n, &r2), || right_solve_upper(sx, n, &r2));
+    join(|| right_solve_upper(x, n, &r2), || right_solve_upper(sx, n, &r2));
     debug_assert_eq!(r.nrows(), k);
     matmul(r.as_mut(), Accum::Replace, r2.as_ref(), r1.as_ref(), 1.0, Par::Seq);
     true

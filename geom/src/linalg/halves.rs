@@ -1,12 +1,22 @@
 //! Deterministic two-way parallelism for the memory-bound block operations of the Krylov step.
 //!
-//! Each operation is split into two fixed halves — rows of a tall block, or columns of a block of
-//! right-hand sides — that run under `rayon::join`. The split depends only on the sizes, never on
-//! the thread count, so the results are bit-identical on one thread or many (on one thread the
-//! halves simply run one after the other). Why halves: a Gram–Schmidt pass or a triangular solve
-//! streams the basis or the factor from memory, and on this 2-core machine one core reads
-//! ≈ 5–11 GB/s while two read ≈ 19–23 GB/s (measured), so a row-split pass over a 10⁵ × 96 basis
-//! takes 8–10 ms instead of 20 ms.
+//! Each operation is split into two fixed halves — rows of a tall block — that run under
+//! `rayon::join`. The split depends only on the sizes, never on the thread count, so the results
+//! are bit-identical on one thread or many. Why halves: a Gram–Schmidt pass streams the basis from
+//! memory, and on this 2-core machine one core reads ≈ 5–11 GB/s while two read ≈ 19–23 GB/s
+//! (measured), so a row-split pass over a 10⁵ × 96 basis takes 8–10 ms instead of 20 ms.
+//!
+//! The halves run in parallel only when the caller is not itself a rayon worker ([`join`]).
+//! Inside a pool (the runner's sweep runs each point on one) the other threads are busy with
+//! other work, and a thread waiting in a join steals whatever is queued — possibly a whole other
+//! sweep point — and returns to this one only when that is done: with parallel halves inside
+//! the runner's pool, `experiments/catenoid_spectrum.toml` took 58 s instead of 47 s (its
+//! 448 × 321 full-operator point 25.5 s instead of 16 s). There the halves run one after the other.
+//!
+//! Not split: the block solve. A split by columns would be deterministic too, but faer's
+//! supernodal solve of 2 + 2 columns differs in the last bits from one of 4 (tested on the
+//! bench's factor), so the split would have to be fixed, and then every caller in a pool would
+//! read the factor twice per block.
 
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
@@ -21,6 +31,21 @@ fn row_split(n: usize) -> Option<usize> {
     (n >= MIN_SPLIT_ROWS).then(|| n / 2 / 8 * 8)
 }
 
+/// `(a(), b())`, the two in parallel when the caller is not a rayon worker (module doc).
+pub(crate) fn join<A, B, RA, RB>(a: A, b: B) -> (RA, RB)
+where
+    A: FnOnce() -> RA + Send,
+    B: FnOnce() -> RB + Send,
+    RA: Send,
+    RB: Send,
+{
+    if rayon::current_thread_index().is_some() {
+        (a(), b())
+    } else {
+        rayon::join(a, b)
+    }
+}
+
 /// C = Aᵀ B (w × k) for tall A (n × w) and B (n × k): the two row halves' products, summed.
 pub(crate) fn tall_inner(c: MatMut<'_, f64>, a: MatRef<'_, f64>, b: MatRef<'_, f64>) {
     let mut c = c;
@@ -31,7 +56,7 @@ pub(crate) fn tall_inner(c: MatMut<'_, f64>, a: MatRef<'_, f64>, b: MatRef<'_, f
     let (a1, a2) = a.split_at_row(mid);
     let (b1, b2) = b.split_at_row(mid);
     let mut c2 = Mat::<f64>::zeros(c.nrows(), c.ncols());
-    rayon::join(
+    join(
         || matmul(c.as_mut(), Accum::Replace, a1.transpose(), b1, 1.0, Par::Seq),
         || matmul(c2.as_mut(), Accum::Replace, a2.transpose(), b2, 1.0, Par::Seq),
     );
@@ -47,7 +72,7 @@ pub(crate) fn tall_update(x: MatMut<'_, f64>, accum: Accum, a: MatRef<'_, f64>, 
     };
     let (x1, x2) = x.split_at_row_mut(mid);
     let (a1, a2) = a.split_at_row(mid);
-    rayon::join(|| matmul(x1, accum, a1, c, alpha, Par::Seq), || matmul(x2, accum, a2, c, alpha, Par::Seq));
+    join(|| matmul(x1, accum, a1, c, alpha, Par::Seq), || matmul(x2, accum, a2, c, alpha, Par::Seq));
 }
 
 /// `f` on the two row halves of a tall block (n × k), with the first row of each half.
@@ -60,22 +85,7 @@ where
         return;
     };
     let (x1, x2) = x.split_at_row_mut(mid);
-    rayon::join(|| f(x1, 0), || f(x2, mid));
-}
-
-/// `f` on the two column halves (⌊k/2⌋ and ⌈k/2⌉ columns) of a column-major block of k ≥ 2
-/// columns of length n, or on the whole block when k < 2 or n is too short to be worth it.
-pub(crate) fn column_halves<F>(b: &mut [f64], n: usize, f: F)
-where
-    F: Fn(&mut [f64]) + Sync,
-{
-    let k = b.len() / n.max(1);
-    if k < 2 || row_split(n).is_none() {
-        f(b);
-        return;
-    }
-    let (b1, b2) = b.split_at_mut(k / 2 * n);
-    rayon::join(|| f(b1), || f(b2));
+    join(|| f(x1, 0), || f(x2, mid));
 }
 
 #[cfg(test)]
@@ -111,17 +121,17 @@ mod tests {
         let (a, b) = (tall(n, 5, 4), tall(n, 4, 5));
         let run = |threads: usize| {
             let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
-            pool.install(|| {
+            // Inside the pool (halves one after the other) and from outside it (in parallel).
+            let inside = pool.install(|| {
                 let mut c = Mat::<f64>::zeros(5, 4);
                 tall_inner(c.as_mut(), a.as_ref(), b.as_ref());
-                let mut cols: Vec<f64> = (0..n * 4).map(|i| (i % 13) as f64).collect();
-                column_halves(&mut cols, n, |block| block.iter_mut().for_each(|v| *v = v.sqrt() * 3.0));
-                (c, cols)
-            })
+                c
+            });
+            let mut outside = Mat::<f64>::zeros(5, 4);
+            tall_inner(outside.as_mut(), a.as_ref(), b.as_ref());
+            assert_eq!(inside, outside);
+            inside
         };
-        let (c1, cols1) = run(1);
-        let (c2, cols2) = run(2);
-        assert_eq!(c1, c2);
-        assert_eq!(cols1, cols2);
+        assert_eq!(run(1), run(2));
     }
 }

@@ -57,7 +57,7 @@ use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
 use faer::{Conj, Mat, MatMut, Par, Side};
 
-use super::halves::column_halves;
+use super::halves::join;
 use super::SparseMatrix;
 use crate::error::{GeomError, Result};
 use crate::linalg::Triplet;
@@ -131,7 +131,7 @@ impl SymmetricPencil {
                 reason: "the pencil needs at least one unknown".into(),
             });
         }
-        let (q, s) = rayon::join(|| SparseMatrix::from_triplets(n, q), || SparseMatrix::from_triplets(n, s));
+        let (q, s) = join(|| SparseMatrix::from_triplets(n, q), || SparseMatrix::from_triplets(n, s));
         let (q, s) = (q?, s?);
         let (col_ptr, row_idx, qv, sv) = merge_patterns(&q, &s);
         let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
@@ -480,14 +480,7 @@ impl ShiftedLblt<'_> {
         }
     }
 
-    /// The two column halves of a block are solved in parallel ([`super::halves`]): the factor
-    /// is then read twice, but by two cores (a 4-column solve of the bench's 10⁵-unknown factor:
-    /// 23–29 ms as 2 + 2 columns, 29–31 ms in one, measured).
     fn solve_unprobed(&self, b: &mut [f64]) {
-        column_halves(b, self.pencil.n, |half| self.solve_block(half));
-    }
-
-    fn solve_block(&self, b: &mut [f64]) {
         let n = self.pencil.n;
         let k = b.len() / n;
         let symbolic = &self.pencil.symbolic;

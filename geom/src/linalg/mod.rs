@@ -17,9 +17,9 @@
 //!   [`lowest_eigenpairs_uncertified`]: the same search from one factorization, no count (what
 //!   ARPACK's shift-invert `eigsh` computes).
 //!
-//! Every faer call runs with `Par::Seq`; the block Krylov step's memory-bound passes and block
-//! solves run as two fixed halves under `rayon::join` ([`halves`]), a split that depends only on
-//! the sizes, so results do not depend on the thread count.
+//! Every faer call runs with `Par::Seq`; the block Krylov step's memory-bound passes run as two
+//! fixed halves, in parallel when the caller is not a rayon worker ([`halves`]): the split depends
+//! only on the sizes, so results do not depend on the thread count.
 
 mod block_krylov_schur;
 mod dense_eigen;

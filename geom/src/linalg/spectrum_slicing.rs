@@ -36,6 +36,7 @@
 use super::block_krylov_schur::{
     kato_temple, largest_eigenpairs, BlockKrylovOptions, RitzPairs, SelfAdjointOperator, Wanted,
 };
+use super::halves::join;
 use super::inertia::{EigenvalueCount, ShiftedLblt, SymmetricPencil, CHECK_BLOCK, CHECK_STEPS};
 use super::EigenPairs;
 use crate::error::{GeomError, Result};
@@ -160,8 +161,9 @@ pub fn lowest_eigenpairs_above(
     };
     let hi = 0.5 * (values[j - 1] + values[j]);
     // The count at hi (a second factorization) and the explicit residuals (a block solve with
-    // the factor at lo) are independent: they run on two cores.
-    let (found, counted) = rayon::join(
+    // the factor at lo) are independent: they run on two cores (unless called from a rayon
+    // worker, see the halves module).
+    let (found, counted) = join(
         || finish(pencil, &factor, wanted, ritz),
         || {
             pencil.count_below(hi).map(|(upper, f_hi)| {

@@ -11,7 +11,11 @@
 
 use argmin::core::{CostFunction, Error as ArgminError, Executor, State};
 use argmin::solver::brent::BrentRoot;
-use faer::Mat;
+use faer::diag::Diag;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::evd::{evd_real, evd_scratch, ComputeEigenvectors};
+use faer::linalg::matmul::matmul;
+use faer::{Accum, Mat, MatRef, Par};
 
 use crate::error::{GeomError, Result};
 
@@ -69,7 +73,10 @@ pub fn chebyshev_eigenvalues(problem: &SturmLiouville<'_>, count: usize, points:
         });
     }
     let (x, d) = chebyshev_matrix(points);
-    let d2 = &d * &d;
+    // Explicit `Par::Seq` (not faer's global parallelism, which follows the thread pool's size):
+    // the eigenvalues must not depend on the thread count.
+    let mut d2 = Mat::<f64>::zeros(points + 1, points + 1);
+    matmul(d2.as_mut(), Accum::Replace, d.as_ref(), d.as_ref(), 1.0, Par::Seq);
     let half = 0.5 * (problem.b - problem.a);
     let mid = 0.5 * (problem.a + problem.b);
     let m = points - 1;
@@ -82,8 +89,9 @@ pub fn chebyshev_eigenvalues(problem: &SturmLiouville<'_>, count: usize, points:
         }
         a[(i, i)] += (problem.potential)(y) / w;
     }
-    let eig = a.eigenvalues().map_err(|e| GeomError::LinearAlgebra(format!("collocation eigenvalues: {e:?}")))?;
-    let mut real: Vec<f64> = eig.iter().filter(|z| z.im.abs() <= 1e-8 * (1.0 + z.re.abs())).map(|z| z.re).collect();
+    let (re, im) = real_eigenvalues(a.as_ref())?;
+    let mut real: Vec<f64> =
+        re.iter().zip(&im).filter(|&(r, i)| i.abs() <= 1e-8 * (1.0 + r.abs())).map(|(&r, _)| r).collect();
     real.sort_by(f64::total_cmp);
     if real.len() < count {
         return Err(GeomError::NotConverged {
@@ -93,6 +101,17 @@ pub fn chebyshev_eigenvalues(problem: &SturmLiouville<'_>, count: usize, points:
     }
     real.truncate(count);
     Ok(real)
+}
+
+/// The eigenvalues (real parts, imaginary parts) of a real square matrix, one thread.
+fn real_eigenvalues(a: MatRef<'_, f64>) -> Result<(Vec<f64>, Vec<f64>)> {
+    let n = a.nrows();
+    let (mut re, mut im) = (Diag::<f64>::zeros(n), Diag::<f64>::zeros(n));
+    let no = ComputeEigenvectors::No;
+    let mut buf = MemBuffer::new(evd_scratch::<f64>(n, no, no, Par::Seq, Default::default()));
+    evd_real(a, re.as_mut(), im.as_mut(), None, None, Par::Seq, MemStack::new(&mut buf), Default::default())
+        .map_err(|e| GeomError::LinearAlgebra(format!("collocation eigenvalues: {e:?}")))?;
+    Ok(((0..n).map(|i| re[i]).collect(), (0..n).map(|i| im[i]).collect()))
 }
 
 /// RK4 solution of f'' = (q − λw) f, f(a) = 0, f'(a) = 1, with `steps` steps: f(b) and the
@@ -206,6 +225,19 @@ pub fn shooting_eigenvalues(problem: &SturmLiouville<'_>, count: usize, steps: u
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The collocation eigenvalues are bit-identical on one thread and on two (faer's global
+    /// parallelism, which follows the pool size, changed the last digits of the catenoid's λ₀ at
+    /// height 2.5 before: −0.5632197290347636 vs −0.5632197290349695).
+    #[test]
+    fn collocation_does_not_depend_on_the_thread_count() {
+        let on = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().expect("pool");
+            let modes = pool.install(|| crate::spectra::catenoid_eigenvalues(-2.5, 2.5, 6, 5).expect("modes"));
+            modes.iter().map(|m| m.lambda.to_bits()).collect::<Vec<u64>>()
+        };
+        assert_eq!(on(1), on(2));
+    }
 
     /// −f'' = λ f on [0, π]: λ_j = (j+1)² exactly; both methods to 1e-10.
     #[test]

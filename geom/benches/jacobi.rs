@@ -190,7 +190,10 @@ fn write_mtx(name: &str, n: usize, t: &[Triplet]) -> std::path::PathBuf {
 }
 
 fn run_stage(stage: &str) {
-    let options = SliceOptions::default();
+    // A stage runs alone on the machine, so its block solves may use the idle second core
+    // (`split_solves`; the runner keeps it off, its sweep points fill the cores).
+    let mut options = SliceOptions::default();
+    options.krylov.split_solves = true;
     match stage {
         "export" => {
             let surface = big();

@@ -55,11 +55,26 @@ pub struct BlockKrylovOptions {
     pub max_restarts: usize,
     /// Seed of the deterministic start block.
     pub seed: u64,
+    /// Solve each block as two column halves, on two threads when the caller is not a rayon
+    /// worker (one after the other inside a pool, see `halves`). Faer's solve of 2 + 2 columns
+    /// differs in the last bits from one of 4, so the results depend on this option (never on
+    /// the thread count). It pays only with an idle second core (the bench's 10⁵-unknown
+    /// factor: a 4-column solve 23–29 ms as 2 + 2 columns on two cores, 29–31 ms in one) and
+    /// costs a second read of the factor per block otherwise, so it is off by default: the
+    /// runner's sweep points already fill the cores.
+    pub split_solves: bool,
 }
 
 impl Default for BlockKrylovOptions {
     fn default() -> Self {
-        BlockKrylovOptions { block: 4, max_dim: 0, tolerance: 1e-11, max_restarts: 200, seed: 0x2545_F491_4F6C_DD1D }
+        BlockKrylovOptions {
+            block: 4,
+            max_dim: 0,
+            tolerance: 1e-11,
+            max_restarts: 200,
+            seed: 0x2545_F491_4F6C_DD1D,
+            split_solves: false,
+        }
     }
 }
 

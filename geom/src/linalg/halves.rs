@@ -13,10 +13,10 @@
 //! the runner's pool, `experiments/catenoid_spectrum.toml` took 58 s instead of 47 s (its
 //! 448 × 321 full-operator point 25.5 s instead of 16 s). There the halves run one after the other.
 //!
-//! Not split: the block solve. A split by columns would be deterministic too, but faer's
-//! supernodal solve of 2 + 2 columns differs in the last bits from one of 4 (tested on the
-//! bench's factor), so the split would have to be fixed, and then every caller in a pool would
-//! read the factor twice per block.
+//! The block solve is split by columns only on request ([`column_halves`], the Krylov option
+//! `split_solves`): faer's supernodal solve of 2 + 2 columns differs in the last bits from one
+//! of 4 (measured on the bench's factor), so that split changes the results, and without an
+//! idle core it only reads the factor twice.
 
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
@@ -86,6 +86,22 @@ where
     };
     let (x1, x2) = x.split_at_row_mut(mid);
     join(|| f(x1, 0), || f(x2, mid));
+}
+
+/// `f` on the two column halves (⌊k/2⌋ and ⌈k/2⌉ columns) of a column-major block of k ≥ 2
+/// columns of length n, through [`join`]; on the whole block when k < 2 or n is too short to
+/// be split.
+pub(crate) fn column_halves<F>(b: &mut [f64], n: usize, f: F)
+where
+    F: Fn(&mut [f64]) + Sync,
+{
+    let k = b.len() / n.max(1);
+    if k < 2 || row_split(n).is_none() {
+        f(b);
+        return;
+    }
+    let (b1, b2) = b.split_at_mut(k / 2 * n);
+    join(|| f(b1), || f(b2));
 }
 
 #[cfg(test)]

@@ -57,7 +57,7 @@ use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
 use faer::{Conj, Mat, MatMut, Par, Side};
 
-use super::halves::join;
+use super::halves::{column_halves, join};
 use super::SparseMatrix;
 use crate::error::{GeomError, Result};
 use crate::linalg::Triplet;
@@ -472,9 +472,19 @@ impl ShiftedLblt<'_> {
 
     /// Solves (Q − σS) X = B in place for a block of columns (column-major, length n each).
     pub fn solve_in_place(&self, b: &mut [f64]) {
+        self.solve_in_place_with(b, false);
+    }
+
+    /// [`ShiftedLblt::solve_in_place`], as two column halves when `split` (the Krylov option
+    /// `split_solves`: on two cores outside a rayon pool; the results differ in the last bits).
+    pub(crate) fn solve_in_place_with(&self, b: &mut [f64], split: bool) {
         let probing = self.log.lock().expect("solve log").left > 0;
         let rhs = probing.then(|| b.to_vec());
-        self.solve_unprobed(b);
+        if split {
+            column_halves(b, self.pencil.n, |half| self.solve_unprobed(half));
+        } else {
+            self.solve_unprobed(b);
+        }
         if let Some(rhs) = rhs {
             self.record(&rhs, b);
         }

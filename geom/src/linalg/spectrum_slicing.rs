@@ -164,7 +164,7 @@ pub fn lowest_eigenpairs_above(
     // the factor at lo) are independent: they run on two cores (unless called from a rayon
     // worker, see the halves module).
     let (found, counted) = join(
-        || finish(pencil, &factor, wanted, ritz),
+        || finish(pencil, &factor, wanted, ritz, options.krylov.split_solves),
         || {
             pencil.count_below(hi).map(|(upper, f_hi)| {
                 drop(f_hi);
@@ -382,7 +382,7 @@ fn shift_invert(
     options: &BlockKrylovOptions,
 ) -> Result<Found> {
     let ritz = search(pencil, factor, wanted, options)?;
-    Ok(finish(pencil, factor, wanted, ritz))
+    Ok(finish(pencil, factor, wanted, ritz, options.split_solves))
 }
 
 /// The Krylov search of [`shift_invert`]: converged Ritz pairs of B = (Q − σS)⁻¹ S.
@@ -393,7 +393,7 @@ fn search(
     options: &BlockKrylovOptions,
 ) -> Result<RitzPairs> {
     let n = pencil.dim();
-    let solve = |y: &mut [f64]| factor.solve_in_place(y);
+    let solve = |y: &mut [f64]| factor.solve_in_place_with(y, options.split_solves);
     let s_mul = |x: &[f64], y: &mut [f64]| pencil.s_mul(x, y);
     let op = SelfAdjointOperator { n, solve: &solve, s_mul: &s_mul };
     largest_eigenpairs(&op, wanted, options)
@@ -407,12 +407,12 @@ fn ritz_eigenvalues(ritz: &RitzPairs, sigma: f64) -> Vec<f64> {
 }
 
 /// The eigenpairs of a search with their error bounds (explicit residuals: one block solve).
-fn finish(pencil: &SymmetricPencil, factor: &ShiftedLblt, wanted: Wanted, ritz: RitzPairs) -> Found {
+fn finish(pencil: &SymmetricPencil, factor: &ShiftedLblt, wanted: Wanted, ritz: RitzPairs, split: bool) -> Found {
     let n = pencil.dim();
     // B = (Q − σS)⁻¹ S on the whole block of Ritz vectors: one block solve.
     let apply = |x: &[f64], y: &mut [f64]| {
         pencil.s_mul(x, y);
-        factor.solve_in_place(y);
+        factor.solve_in_place_with(y, split);
     };
     let explicit = explicit_residuals(pencil, &apply, &ritz.nu, &ritz.vectors);
     let sigma = factor.shift();

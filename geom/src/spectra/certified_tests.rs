@@ -351,3 +351,33 @@ fn window_starting_at_an_eigenvalue_is_an_error() {
         }
     }
 }
+
+/// `split_solves` (block solves as two column halves, the halves on two cores): on the normal
+/// operator of a 128 × 66 catenoid (8 320 unknowns, above the halves' 8192-row threshold, so the
+/// split really happens) the 8 lowest certified eigenpairs agree with the unsplit run to 1e-10
+/// relative (both converge to the Krylov tolerance 1e-11 on ν; the split only changes rounding),
+/// the vectors are S-orthonormal to 1e-12, and the split results are bit-identical from a plain
+/// thread (halves in parallel) and inside a one-thread rayon pool (halves one after the other).
+#[test]
+fn split_solves_change_only_rounding() {
+    let c = discrete_catenoid(&DiscreteCatenoidParams::symmetric(128, 66, 1.91, 1.0).unwrap()).unwrap();
+    let normal = super::assemble_normal_operator(&c, 0.0).unwrap();
+    let pencil = SymmetricPencil::from_triplets(normal.dim(), &normal.q, &normal.s).unwrap();
+    assert!(pencil.dim() >= 8192);
+    let mut split = SliceOptions::default();
+    split.krylov.split_solves = true;
+    let plain = lowest_eigenpairs_above(&pencil, -1.0, 8, &SliceOptions::default()).unwrap();
+    let parallel = lowest_eigenpairs_above(&pencil, -1.0, 8, &split).unwrap();
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let in_pool = pool.install(|| lowest_eigenpairs_above(&pencil, -1.0, 8, &split).unwrap());
+    assert!(plain.certified && parallel.certified);
+    assert_eq!(plain.pairs.values.len(), parallel.pairs.values.len());
+    for (a, b) in plain.pairs.values.iter().zip(&parallel.pairs.values) {
+        assert!((a - b).abs() <= 1e-10 * a.abs().max(1.0), "{a} vs {b}");
+    }
+    assert!(orthonormality_error(&normal.s, normal.dim(), &parallel.pairs.vectors) <= 1e-12);
+    assert_eq!(parallel.pairs.values, in_pool.pairs.values);
+    assert_eq!(parallel.pairs.vectors, in_pool.pairs.vectors);
+    // The split ran: its rounding differs from the whole-block solves somewhere.
+    assert_ne!(plain.pairs.vectors, parallel.pairs.vectors);
+}

@@ -197,18 +197,40 @@ fn obj_errors_name_the_offending_element() {
     }
 }
 
+/// Every table (timings aside) is byte-identical for 1, 2 and 3 threads — also for the spectrum
+/// kinds, whose solvers split their passes into halves and whose smooth references call faer
+/// (which once followed the pool's size).
 #[test]
 fn csv_is_identical_for_any_thread_count() {
     let sb = Sandbox::new("jobs");
-    let file = project_root().join("experiments/ci/topology.toml");
-    let mut csvs = Vec::new();
-    for jobs in ["1", "2", "3"] {
-        let out = sb.path(&format!("out{jobs}"));
-        let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--jobs", jobs, "-q"]);
-        assert!(r.status.success(), "{}", r.stderr_text());
-        csvs.push(read_text(out.join("ci_topology/topology.csv")).unwrap());
+    for (file, name) in [
+        ("topology", "ci_topology"),
+        ("catenoid_spectrum", "ci_catenoid_spectrum"),
+        ("catenoid_certified", "ci_catenoid_certified"),
+    ] {
+        let path = project_root().join(format!("experiments/ci/{file}.toml"));
+        let mut runs = Vec::new();
+        for jobs in ["1", "2", "3"] {
+            let out = sb.path(&format!("{file}-{jobs}"));
+            let r = polycmc(&["run", path.to_str().unwrap(), "--out", out.to_str().unwrap(), "--jobs", jobs, "-q"]);
+            assert!(r.status.success(), "{}", r.stderr_text());
+            runs.push(tables_except_timings(&out.join(name)));
+        }
+        assert!(runs[0].len() >= 2, "{file}: {:?}", runs[0].keys());
+        assert!(runs.windows(2).all(|w| w[0] == w[1]), "{file}: tables differ between thread counts");
     }
-    assert!(csvs.windows(2).all(|w| w[0] == w[1]));
+}
+
+/// Every CSV of an output directory but `timings.csv`, by file name.
+fn tables_except_timings(dir: &std::path::Path) -> std::collections::BTreeMap<String, String> {
+    std::fs::read_dir(dir)
+        .unwrap()
+        .filter_map(|e| {
+            let path = e.ok()?.path();
+            let name = path.file_name()?.to_str()?.to_string();
+            (name.ends_with(".csv") && name != "timings.csv").then(|| (name, read_text(&path).unwrap()))
+        })
+        .collect()
 }
 
 #[test]

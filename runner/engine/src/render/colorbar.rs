@@ -1,5 +1,6 @@
-//! The colour key of a scalar field: a vertical gradient with the range's ends and middle
-//! written beside it and the field's name above.
+//! The colour key of a scalar field: a vertical gradient with the range's ends and the "nice"
+//! values between them (multiples of 1, 2, 2.5 or 5 × 10ᵏ, as many as fit) written beside it at
+//! their heights with a tick mark each, and the field's name above.
 
 use super::field::ScalarField;
 use super::image::{rgba8, Image};
@@ -50,6 +51,21 @@ pub fn range_label(v: f64) -> String {
     }
 }
 
+/// The multiples of a "nice" step (1, 2, 2.5 or 5 × 10ᵏ, the smallest with at most `most` of them
+/// in the range) strictly inside (lo, hi), ascending; none for an empty or non-finite range.
+pub fn nice_ticks(lo: f64, hi: f64, most: usize) -> Vec<f64> {
+    let span = hi - lo;
+    if !(span.is_finite() && span > 0.0) || most == 0 {
+        return Vec::new();
+    }
+    let raw = span / most as f64;
+    let decade = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 2.5, 5.0, 10.0].iter().map(|m| m * decade).find(|&s| s >= raw).unwrap_or(10.0 * decade);
+    let first = (lo / step).floor() as i64 + 1;
+    // k·step with an integer k: 0 stays exactly 0.
+    (first..).map(|k| k as f64 * step).take_while(|&v| v < hi).filter(|&v| v > lo).collect()
+}
+
 /// A colour bar of `height` pixels for `field`, on `background`.
 pub fn colour_bar(field: &ScalarField, height: u32, background: [u8; 4]) -> ColourBar {
     let mut img = Image::new(BAR_WIDTH, height, background);
@@ -63,9 +79,22 @@ pub fn colour_bar(field: &ScalarField, height: u32, background: [u8; 4]) -> Colo
         img.fill_rect(x0 as i64, y as i64, x1 - x0, 1, rgba8(field.map.at(t)));
     }
     let (lo, hi) = field.range;
+    // The row of value v: hi on the top row y0, lo on the bottom row y1 − 1.
+    let row = |v: f64| y0 as i64 + ((hi - v) / (hi - lo) * (y1 - 1 - y0) as f64).round() as i64;
+    // A label is LABEL_SIZE + 2 pixels tall with its gap: that many per tick at most.
+    let room = (y1 - y0) as i64 / (3 * LABEL_SIZE as i64);
+    let gap = LABEL_SIZE as i64 + 2;
+    let mut marks = vec![(hi, y0 as i64)];
+    let inner: Vec<(f64, i64)> =
+        nice_ticks(lo, hi, room.max(0) as usize).into_iter().rev().map(|v| (v, row(v))).collect();
+    marks.extend(inner.into_iter().filter(|&(_, y)| y - y0 as i64 >= gap && y1 as i64 - 1 - y >= gap));
+    if lo < hi {
+        marks.push((lo, y1 as i64 - 1));
+    }
     let mut labels = vec![(field.label.clone(), 4, 2)];
     let half = LABEL_SIZE as i64 / 2 + 1;
-    for (v, y) in [(hi, y0 as i64), (0.5 * (lo + hi), (y0 + y1) as i64 / 2), (lo, y1 as i64 - 1)] {
+    for &(v, y) in &marks {
+        img.fill_rect(x1 as i64, y, 4, 1, ink);
         labels.push((range_label(v), x1 as i64 + 6, y - half));
     }
     for (s, x, y) in &labels {

@@ -49,8 +49,8 @@ impl View {
     }
 }
 
-/// Lays `panels` out `columns` per row (each cell as large as the largest panel, captions
-/// centred below), with `title` above and `bar` (a scalar field's key) at the right.
+/// Lays `panels` out `columns` per row (each cell as large as the largest panel or caption,
+/// captions centred below), with `title` above and `bar` (a scalar field's key) at the right.
 pub fn compose(
     panels: &[Panel],
     columns: usize,
@@ -60,17 +60,26 @@ pub fn compose(
 ) -> Image {
     let columns = columns.clamp(1, panels.len().max(1));
     let rows = panels.len().div_ceil(columns);
-    let cw = panels.iter().map(|p| p.image.width).max().unwrap_or(1);
+    // Cells as wide as the widest panel or caption (a caption wider than its picture would run
+    // into its neighbour's).
+    let caption_w = |p: &Panel| if p.caption.is_empty() { 0 } else { text_mask(&p.caption, CAPTION_SIZE).width + GAP };
+    let cw = panels.iter().map(|p| p.image.width.max(caption_w(p))).max().unwrap_or(1);
     let ih = panels.iter().map(|p| p.image.height).max().unwrap_or(1);
     let cap_h = if panels.iter().any(|p| !p.caption.is_empty()) { text_mask("Ag", CAPTION_SIZE).height + 4 } else { 0 };
     let ch = ih + cap_h;
     let title_h = title.map_or(0, |t| text_mask(t, TITLE_SIZE).height + GAP);
     let bar_w = if bar.is_some() { BAR_WIDTH + GAP } else { 0 };
-    let width = GAP + columns as u32 * (cw + GAP) + bar_w;
+    // A title wider than the panels widens the image (the panels stay at the left) instead of
+    // being cut off at both sides.
+    let title_w = title.map_or(0, |t| text_mask(t, TITLE_SIZE).width + 2 * GAP);
+    let panels_w = GAP + columns as u32 * (cw + GAP);
+    let width = (panels_w + bar_w).max(title_w);
     let height = GAP + title_h + rows as u32 * (ch + GAP);
     let mut img = Image::new(width, height, background);
     if let Some(t) = title {
-        draw_text_centred(&mut img, (width - bar_w) as i64 / 2, GAP as i64, t, TITLE_SIZE, INK);
+        // Centred over the panels when it fits there, else over the whole image.
+        let centre = if title_w <= panels_w { panels_w / 2 } else { width / 2 };
+        draw_text_centred(&mut img, centre as i64, GAP as i64, t, TITLE_SIZE, INK);
     }
     for (k, p) in panels.iter().enumerate() {
         let (r, c) = (k / columns, k % columns);

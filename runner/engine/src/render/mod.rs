@@ -21,7 +21,7 @@ mod rasterizer;
 mod scene;
 mod text;
 
-pub use colorbar::{colour_bar, range_label, ColourBar, BAR_WIDTH};
+pub use colorbar::{colour_bar, nice_ticks, range_label, ColourBar, BAR_WIDTH};
 pub use colormap::{categorical, diverging, viridis};
 pub use field::{Arrows, ColourMap, ScalarField, Values, NORMAL_COLOUR, TANGENT_COLOUR};
 pub use figure::{compose, multi_view, Panel, View};

@@ -175,17 +175,19 @@ fn range_labels_are_compact() {
     assert_eq!(range_label(-2.5e7), "-2.5e7");
 }
 
-/// The colour bar runs from the map's top colour (upper range end) to its bottom colour, and its
-/// labels are the range ends and midpoint, drawn as text (dark pixels) where the layout says.
+/// The colour bar runs from the map's top colour (upper range end) to its bottom colour; its
+/// labels are the range ends and the nice values between them (step 1 for a span of 4.75 on a
+/// 253-pixel bar: room for 6; −1 is left out, its label would touch the lower end's), each drawn
+/// as text (dark pixels) beside a tick mark at the row where the gradient has that value's colour.
 #[test]
 fn colour_bar_shows_the_range() {
     let f = ScalarField::new(Values::Vertex(vec![-1.25, 0.0, 3.5]), ColourMap::Viridis, "u");
     assert_eq!(f.range, (-1.25, 3.5));
     let b = colour_bar(&f, 300, [255, 255, 255, 255]);
-    let (x0, y0, _, y1) = b.bar;
+    let (x0, y0, x1, y1) = b.bar;
     assert!(is(b.image.pixel(x0 + 2, y0), viridis(1.0)) && is(b.image.pixel(x0 + 2, y1 - 1), viridis(0.0)));
     let texts: Vec<&str> = b.labels.iter().map(|l| l.0.as_str()).collect();
-    assert_eq!(texts, ["u", "3.5", "1.125", "-1.25"]);
+    assert_eq!(texts, ["u", "3.5", "3", "2", "1", "0", "-1.25"]);
     for (s, x, y) in &b.labels[1..] {
         let m = text_mask(s, 14);
         let dark = (0..m.height)
@@ -194,8 +196,22 @@ fn colour_bar_shows_the_range() {
             .count();
         // Coverage > 155 of ink 20 over white gives at most 255 − 155·235/255 ≈ 112 < 128.
         let ink = m.coverage.iter().filter(|&&c| c > 155).count();
-        assert!(ink > 5 && dark >= ink, "label {s}: {dark} dark pixels, mask has {ink}");
+        // ("1" at 14 px has only 5 fully covered pixels.)
+        assert!(ink >= 5 && dark >= ink, "label {s}: {dark} dark pixels, mask has {ink}");
+        // The tick mark's row (the label's middle) has the value's colour in the gradient: the
+        // row is rounded, so compare with the colours of the two neighbouring values' rows too.
+        let v: f64 = s.parse().unwrap();
+        let tick = (*y + 8) as u32;
+        assert!(b.image.pixel(x1 + 1, tick)[0] < 64, "label {s}: tick mark at row {tick}");
+        let t = |row: u32| 1.0 - (row - y0) as f64 / (y1 - 1 - y0) as f64;
+        let want = (v + 1.25) / 4.75;
+        assert!((t(tick) - want).abs() <= 0.5 / (y1 - 1 - y0) as f64 + 1e-12, "label {s}: row {tick}");
+        assert!(is(b.image.pixel(x0 + 2, tick), viridis(t(tick))), "label {s}");
     }
+    assert_eq!(nice_ticks(-1.25, 3.5, 6), [-1.0, 0.0, 1.0, 2.0, 3.0]);
+    assert_eq!(nice_ticks(0.0, 1.0, 4), [0.25, 0.5, 0.75]);
+    assert_eq!(nice_ticks(-2e-5, 3e-5, 5), [-1e-5, 0.0, 1e-5, 2e-5]);
+    assert!(nice_ticks(1.0, 1.0, 5).is_empty() && nice_ticks(0.0, f64::NAN, 5).is_empty());
     let d = ScalarField::new(Values::Face(vec![-0.5, 2.0]), ColourMap::Diverging, "φ");
     assert_eq!(d.range, (-2.0, 2.0), "diverging maps are symmetric about 0");
 }
@@ -216,6 +232,30 @@ fn figures_are_deterministic_and_can_be_transparent() {
     assert_eq!(one.pixel(0, 0)[3], 0, "transparent corner");
     let panel = draw_scene(&scene, &views[0].camera(&m.positions), &opts);
     assert_eq!(panel.pixel(48, 48)[3], 255, "opaque surface");
+}
+
+/// A title wider than its panels widens the image and is drawn whole: every column of its text
+/// mask lands inside the image with the margin kept (it used to be centred over the panels and
+/// cut off at both sides, e.g. CI's Fig. 2.1).
+#[test]
+fn a_long_title_widens_the_figure() {
+    let panel = Panel { image: Image::new(60, 40, [255, 255, 255, 255]), caption: String::new() };
+    let title = "Figure 2.1: distance circles, Dijkstra vs geodesic flow";
+    let img = compose(std::slice::from_ref(&panel), 1, Some(title), None, [255, 255, 255, 255]);
+    let mask = text_mask(title, 20);
+    assert_eq!(img.width, mask.width + 16);
+    let dark_columns: Vec<u32> =
+        (0..img.width).filter(|&x| (0..mask.height + 8).any(|y| img.pixel(x, y)[0] < 128)).collect();
+    let (first, last) = (dark_columns[0], *dark_columns.last().unwrap());
+    assert!(first >= 8 && last < img.width - 8 && last - first + 1 >= mask.width * 9 / 10, "{first}..{last}");
+    // Long captions widen their cells: two 60-pixel panels with 300-pixel captions stay apart.
+    let wide = |c: &str| Panel { image: Image::new(60, 40, [255, 255, 255, 255]), caption: c.to_string() };
+    let captions = ["behind the corner (1, 1, 1): the wave", "blue 1, orange 2, red 3 layers"];
+    let img = compose(&[wide(captions[0]), wide(captions[1])], 2, None, None, [255, 255, 255, 255]);
+    let widest = captions.iter().map(|c| text_mask(c, 16).width).max().unwrap();
+    assert_eq!(img.width, 8 + 2 * (widest + 8 + 8));
+    let middle = 8 + widest + 8 + 4; // the gap between the two cells
+    assert!((0..img.height).all(|y| img.pixel(middle, y)[0] > 200), "captions touch at x = {middle}");
 }
 
 /// Three reflections in the planes x = y, y = z and x = 0 generate the 48-element symmetry group

@@ -319,7 +319,7 @@ impl Basis {
 
     /// V ← V Y and S V ← (S V) Y in place (len × keep Y: the kept Ritz vectors), by chunks of
     /// rows (a chunk's new rows depend only on its old rows), so no n × keep copy is allocated;
-    /// the two row halves run in parallel ([`super::halves`]).
+    /// the two row halves run in parallel when the caller is not a rayon worker ([`super::halves`]).
     fn restart(&mut self, y: &Mat<f64>) {
         const ROWS: usize = 2048;
         let (n, len, keep) = (self.n, self.len, y.ncols());

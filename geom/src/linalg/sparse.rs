@@ -173,8 +173,8 @@ impl SparseMatrix {
 /// Y = A X for a symmetric A in compressed columns (col_ptr, row_idx, vals) and a block X of
 /// columns of length n = col_ptr.len() − 1: y_qj = Σ_k vals_k · x_q[row_idx_k] over column j (a
 /// gather: Aᵀ = A), the terms of a column summed in storage order, the matrix read once for the
-/// whole block. The two halves of the rows j run in parallel ([`super::halves`]); every y_qj is
-/// the same sum either way.
+/// whole block. The two halves of the rows j run in parallel when the caller is not a rayon
+/// worker ([`super::halves`]); every y_qj is the same sum either way.
 pub(crate) fn gather_block(col_ptr: &[usize], row_idx: &[usize], vals: &[f64], x: &[f64], y: &mut [f64]) {
     let n = col_ptr.len().saturating_sub(1);
     let k = x.len() / n.max(1);

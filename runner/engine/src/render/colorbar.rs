@@ -81,7 +81,8 @@ pub fn colour_bar(field: &ScalarField, height: u32, background: [u8; 4]) -> Colo
     let (lo, hi) = field.range;
     // The row of value v: hi on the top row y0, lo on the bottom row y1 − 1.
     let row = |v: f64| y0 as i64 + ((hi - v) / (hi - lo) * (y1 - 1 - y0) as f64).round() as i64;
-    // A label is LABEL_SIZE + 2 pixels tall with its gap: that many per tick at most.
+    // At most one tick per three label heights; a tick whose label would come closer than
+    // LABEL_SIZE + 2 pixels to an end's label is left out.
     let room = (y1 - y0) as i64 / (3 * LABEL_SIZE as i64);
     let gap = LABEL_SIZE as i64 + 2;
     let mut marks = vec![(hi, y0 as i64)];

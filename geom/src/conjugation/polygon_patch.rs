@@ -192,7 +192,7 @@ impl ContourPatch {
     }
 }
 
-/// Triangle [0,1]-simplex grid with n segments per side (n² triangles), corners (0,0), (1,0), (0,1)
+/// Triangle \[0,1\]-simplex grid with n segments per side (n² triangles), corners (0,0), (1,0), (0,1)
 /// as corners 0, 1, 2.
 pub fn triangle_polygon_mesh(n: usize) -> Result<PlanarPolygonMesh> {
     crate::error::require_at_least("n", n, 1)?;

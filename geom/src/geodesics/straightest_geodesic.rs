@@ -624,7 +624,7 @@ pub(crate) fn ambient_to_chart(s: &FaceCharts, f: FaceId, v: DVec3) -> DVec2 {
     cx.rotate(local)
 }
 
-/// The ambient vector of a chart vector of face `f` (inverse of [`ambient_to_chart`] on the plane).
+/// The ambient vector of a chart vector of face `f` (inverse of `ambient_to_chart` on the plane).
 pub fn chart_to_ambient(s: &FaceCharts, f: FaceId, d: DVec2) -> DVec3 {
     let (ex, ey, cx) = face_frames(s, f);
     let local = DVec2::new(cx.x, -cx.y).rotate(d);

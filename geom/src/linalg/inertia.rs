@@ -515,7 +515,7 @@ impl ShiftedLblt<'_> {
     }
 
     /// [`ShiftedLblt::checked_count`] with a check of `steps` block Lanczos steps of `block`
-    /// columns instead of the default [`CHECK_STEPS`] × [`CHECK_BLOCK`] (e.g. to compare the
+    /// columns instead of the default `CHECK_STEPS` × `CHECK_BLOCK` (2 × 4) (e.g. to compare the
     /// estimates of a longer check).
     pub fn checked_count_with(&self, block: usize, steps: usize) -> Result<EigenvalueCount> {
         let inertia = self.inertia()?;

@@ -18,7 +18,7 @@
 //!   ARPACK's shift-invert `eigsh` computes).
 //!
 //! Every faer call runs with `Par::Seq`; the block Krylov step's memory-bound passes run as two
-//! fixed halves, in parallel when the caller is not a rayon worker ([`halves`]): the split depends
+//! fixed halves, in parallel when the caller is not a rayon worker (`halves`): the split depends
 //! only on the sizes, so results do not depend on the thread count.
 
 mod block_krylov_schur;

@@ -47,7 +47,7 @@ pub enum SolverChoice {
 pub const AUTO_DENSE_LIMIT: usize = 2400;
 
 impl SolverChoice {
-    /// Dense up to [`AUTO_DENSE_LIMIT`] unknowns, otherwise the `count` pairs nearest `sigma`.
+    /// Dense up to `AUTO_DENSE_LIMIT` unknowns, otherwise the `count` pairs nearest `sigma`.
     pub fn auto(unknowns: usize, sigma: f64, count: usize) -> Self {
         if unknowns <= AUTO_DENSE_LIMIT {
             SolverChoice::Dense

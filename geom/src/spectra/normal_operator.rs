@@ -35,7 +35,7 @@ impl NormalJacobiOperator {
         super::normal_assembly::assemble_normal_operator(surface, mean_curvature)
     }
 
-    /// Nᵀ Q N and Nᵀ S N from the 3n × 3n triplets (entry (3p+r, 3q+c) contributes N_p[r]·w·N_q[c]).
+    /// Nᵀ Q N and Nᵀ S N from the 3n × 3n triplets (entry (3p+r, 3q+c) contributes N_p\[r\]·w·N_q\[c\]).
     pub fn from_full(full: &JacobiOperator) -> Self {
         let project = |t: &[Triplet]| -> Vec<Triplet> {
             t.iter()

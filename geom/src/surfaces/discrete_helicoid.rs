@@ -81,7 +81,7 @@ pub struct DiscreteHelicoidParams {
 /// A portion of Thm 112's helicoid with the indices (i, j) of its vertices.
 #[derive(Debug, Clone)]
 pub struct DiscreteHelicoid {
-    /// The triangulated surface (vertex v is p_{grid[v]}).
+    /// The triangulated surface (vertex v is p_{grid\[v\]}).
     pub surface: Surface,
     /// The index (i, j) of each vertex.
     pub grid: Vec<[i64; 2]>,

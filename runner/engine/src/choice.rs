@@ -1,4 +1,4 @@
-//! Option-like parameters as enums: [`choice!`] declares an enum whose variants are spelled in
+//! Option-like parameters as enums: `choice!` declares an enum whose variants are spelled in
 //! TOML as the given strings. An unknown value is a parse error of the experiment file (serde's
 //! "unknown variant `x`, expected one of `a`, `b`", which the engine reports with file:line:col).
 

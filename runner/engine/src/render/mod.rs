@@ -39,7 +39,7 @@ pub fn png(name: &str, width: u32, height: u32, rgba: Vec<u8>) -> Artefact {
 }
 
 /// Linear interpolation of per-vertex colours: the callback for [`render`] that colours face f at
-/// barycentric b by Σ bᵢ c[faces[f][i]].
+/// barycentric b by Σ bᵢ c\[faces\[f\]\[i\]\].
 pub fn vertex_colours<'a>(
     faces: &'a [[usize; 3]],
     colours: &'a [[f32; 3]],

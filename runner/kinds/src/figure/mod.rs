@@ -1,7 +1,7 @@
 //! `figure`: the thesis' figures as images named after the thesis (`fig-6.5.png` …), one point
 //! per figure, each with the numbers it shows so the picture can be checked:
 //!
-//! - `panels`: per panel of the eigenvector figures of §6.5 (6.4–6.6, [`ch6`]);
+//! - `panels`: per panel of the eigenvector figures of §6.5 (6.4–6.6, `ch6`);
 //! - `data`: a long table, one row per checked quantity of any figure — the value the figure
 //!   shows, an independent reference for it (exact formula, smooth limit, identity, the thesis'
 //!   printed number) and their difference, so an `[[expect]]` can hold every figure to its

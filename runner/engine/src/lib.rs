@@ -19,3 +19,4 @@ pub mod render;
 pub mod report;
 pub mod slurm;
 pub mod sweep;
+pub mod variants;

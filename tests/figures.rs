@@ -173,10 +173,11 @@ fn point_dir(out: &std::path::Path, name: &str) -> std::path::PathBuf {
     dirs[0].clone()
 }
 
-/// The TOML block after `marker` in README.md (so the README's example is what this test runs).
-fn readme_toml(marker: &str) -> String {
-    let readme = std::fs::read_to_string(common::project_root().join("README.md")).unwrap();
-    let after = readme.split(marker).nth(1).unwrap_or_else(|| panic!("README has {marker}"));
+/// The TOML block after `marker` in docs/experiment-files.md (so the documented example is what
+/// this test runs).
+fn documented_toml(marker: &str) -> String {
+    let doc = std::fs::read_to_string(common::project_root().join("docs/experiment-files.md")).unwrap();
+    let after = doc.split(marker).nth(1).unwrap_or_else(|| panic!("docs/experiment-files.md has {marker}"));
     after.split("```toml\n").nth(1).unwrap().split("```").next().unwrap().to_string()
 }
 
@@ -189,7 +190,7 @@ fn readme_toml(marker: &str) -> String {
 fn spectrum_exports_satisfy_the_eigenproblem() {
     use common::{polycmc, OutputText};
     let sb = Sandbox::new("spectrum-export");
-    let square = readme_toml("<!-- example: spectrum export -->");
+    let square = documented_toml("<!-- example: spectrum export -->");
     let catenoid = "name = \"export_catenoid\"\nkind = \"catenoid_spectrum\"\n[params]\nmeridians = 6\nrings = 5\n\
                     modes = 3\nexport = [\"eigenvectors\", \"matrices\"]\n";
     for (name, toml) in [("export_square", square.as_str()), ("export_catenoid", catenoid)] {
@@ -272,7 +273,7 @@ fn csv_column(csv: &str, name: &str) -> Vec<String> {
 /// `experiments/ci/figures.toml`: the images named after the thesis exist, and the data of each
 /// panel is the thesis' — Fig. 6.4's six eigenvalues to the printed 3 decimals (5e-4), purely
 /// normal (1 − 1e-9) and ≥ 0.99 inside the smooth eigenspace of m² + n²; Fig. 6.5's arrows with
-/// normal fraction ≥ 0.99 (issue 13) and cosine ≥ 0.99 with the smooth Jacobi field.
+/// normal fraction ≥ 0.99 (the computed eigenvector, not a projection) and cosine ≥ 0.99 with the smooth Jacobi field.
 #[test]
 fn thesis_figures_show_the_thesis_data() {
     use common::{polycmc, OutputText};

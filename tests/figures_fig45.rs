@@ -2,8 +2,8 @@
 //! ~1.5 s: restricting the sweep would leave the other chapters' expectations without rows). The
 //! data each picture draws is checked against references computed here — Thm 107's growth
 //! exponent a = arccosh(1 + δ²/(1 + cos 2π/k))/δ, Lemma 105's and Lemma 111's next vertices against Thm 107's
-//! cosh meridian and Thm 112's sinh spacing, zero period at the root (Alg. 144), the issue-13
-//! rim diagnosis — and the images decode, have their size, show the surfaces, and are the same
+//! cosh meridian and Thm 112's sinh spacing, zero period at the root (Alg. 144), the rim
+//! diagnosis (closed rims; the remaining teeth are obtuse angles) — and the images decode, have their size, show the surfaces, and are the same
 //! bytes on a second run.
 
 mod common;
@@ -121,7 +121,7 @@ fn chapter_4_and_5_figures_draw_their_data() {
     assert!((h[1] / 0.03 + 1.634).abs() < 0.06 && (h[2] / 0.03 - 1.634).abs() < 0.06, "{h:?}");
     assert!(values(&rows, "5.11", "t_star", "error").iter().all(|e| *e < 1e-10));
 
-    // Issue 13: the remaining rim teeth are obtuse angles (reversed dual edges), counted two ways.
+    // The remaining rim teeth are obtuse angles (reversed dual edges), counted two ways.
     let reversed = values(&rows, "5.10", "rim_edges_reversed", "value");
     let obtuse = values(&rows, "5.10", "rim_edges_reversed", "reference");
     assert!(

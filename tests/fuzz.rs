@@ -1,4 +1,4 @@
-//! A `cargo test`-driven fuzzer (issue 11, "make it stay fixed"): the config loader, sweep
+//! A `cargo test`-driven fuzzer: the config loader, sweep
 //! expansion and the OBJ reader on mutated and generated input, in process. Every input must give
 //! a value or a typed error — a panic is a crash, and each execution must stay fast.
 //!

@@ -1,5 +1,5 @@
-//! Hostile input, faults and concurrency (issue 11) and the override/derived rules of issue 9,
-//! through the release binary: every reproducer of the issue is a test here.
+//! Hostile input, faults and concurrency, and the rules of `--set` overrides and `[derived]`
+//! values, through the release binary.
 
 mod common;
 
@@ -394,7 +394,7 @@ fn overrides_can_target_one_experiment_of_an_aggregate() {
     assert!(unknown.stderr_text().contains("experiments: a, b"), "{}", unknown.stderr_text());
 }
 
-// ---- Resource limits (issue 11, "sizes that pass validation and kill the run") ----
+// ---- Resource limits: sizes that would pass validation and then kill the run ----
 
 /// `validate` of a one-point experiment `kind` with `params` (TOML lines) and extra arguments.
 fn validate_point(sb: &Sandbox, kind: &str, params: &str, extra: &[&str]) -> std::process::Output {

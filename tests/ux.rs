@@ -1,6 +1,6 @@
-//! Integration tests of the runner as a user meets it (issue 9): a cache that survives rebuilds
-//! and round-trips every float, errors before any work, `list` in TOML terms, bless guarded by
-//! the expectations, and the README's examples.
+//! Integration tests of the runner as a user meets it: a cache that survives rebuilds and
+//! round-trips every float, errors before any work, `list` in TOML terms, bless guarded by the
+//! expectations, and the examples of README.md and docs/ (docs/kinds.md generated from `list`).
 
 mod common;
 
@@ -165,64 +165,228 @@ fn code_blocks(md: &str) -> Vec<(String, String)> {
     out
 }
 
-/// Every example in the README is tested: each TOML block validates with `polycmc validate`;
-/// each `cargo run --release -- …` line parses and validates its file (`run` is replaced by
-/// `validate`: the full run is the main job, not a test); `cargo install --path runner` installs
-/// a binary named `polycmc`; every subcommand and flag of the command synopsis is one that
-/// `polycmc SUB --help` documents.
+/// The Markdown files whose examples are tested: README.md and docs/*.md except the generated
+/// docs/kinds.md (checked by `kinds_doc_is_generated_from_list`).
+fn documentation_files(root: &Path) -> Vec<std::path::PathBuf> {
+    let mut files = vec![root.join("README.md")];
+    let mut docs: Vec<_> = fs::read_dir(root.join("docs"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "md") && !p.ends_with("kinds.md"))
+        .collect();
+    docs.sort();
+    files.extend(docs);
+    files
+}
+
+/// Runs one documented `polycmc …` command line through `sh` from the project root, the output
+/// sent to `out`: files under experiments/ci/ run for real (`run`, `check`, `report`, `merge`,
+/// `slurm`); any other file is the main job, minutes long, so its `run` is a `validate`.
+fn run_documented_polycmc(root: &Path, line: &str, out: &Path) -> std::process::Output {
+    let words: Vec<&str> = line.split_whitespace().collect();
+    let ci = words.get(2).is_some_and(|f| f.starts_with("experiments/ci/"));
+    let script = format!(
+        "polycmc() {{ sub=$1; shift; case $sub in\n\
+         run) if [ {ci} = true ]; then '{bin}' run \"$@\" --out '{out}' -q; else '{bin}' validate \"$@\"; fi ;;\n\
+         bless) '{bin}' bless \"$@\" --out '{out}' --baselines '{out}/baselines' ;;\n\
+         check|merge|report|slurm) '{bin}' $sub \"$@\" --out '{out}' ;;\n\
+         *) '{bin}' $sub \"$@\" ;;\n\
+         esac; }}\n{line}\n",
+        bin = common::BIN,
+        out = out.display(),
+    );
+    std::process::Command::new("sh").arg("-c").arg(script).current_dir(root).output().unwrap()
+}
+
+/// A documented `cargo …` line: `cargo run --release -- SUB FILE …` parses and validates its file
+/// (`run` becomes `validate`: the full run is the main job, not a test); `cargo install --path
+/// runner` installs a binary named `polycmc`; `cargo test`/`cargo bench` name a test or bench
+/// target that exists, and every `VAR=value` before them is read by that target's source.
+fn check_documented_cargo(root: &Path, line: &str) {
+    let mut words: Vec<&str> = line.split_whitespace().collect();
+    let env: Vec<&str> = words.iter().take_while(|w| w.contains('=')).map(|w| w.split('=').next().unwrap()).collect();
+    words.drain(..env.len());
+    let after = |flag: &str| words.iter().position(|w| *w == flag).map(|i| words[i + 1]);
+    match words.get(1).copied() {
+        Some("run") => {
+            let dashes = words.iter().position(|w| *w == "--").expect("cargo run … -- ARGS");
+            let mut args: Vec<String> = words[dashes + 1..].iter().map(|s| s.to_string()).collect();
+            if args[0] == "run" {
+                args[0] = "validate".into();
+            }
+            args[1] = root.join(&args[1]).to_str().unwrap().to_string();
+            let v = polycmc(&args.iter().map(String::as_str).collect::<Vec<_>>());
+            assert!(v.status.success(), "`{line}`: {}", v.stderr_text());
+        }
+        Some("install") => {
+            assert_eq!(line, "cargo install --path runner", "untested command `{line}`");
+            let manifest = fs::read_to_string(root.join("runner/Cargo.toml")).unwrap();
+            assert!(manifest.contains("[[bin]]\nname = \"polycmc\""));
+        }
+        Some("test") if after("--test").is_none() => {
+            assert_eq!(line, "cargo test --release --workspace", "untested command `{line}`");
+        }
+        Some(sub @ ("test" | "bench")) => {
+            let (flag, section) = if sub == "test" { ("--test", "[[test]]") } else { ("--bench", "[[bench]]") };
+            let target = after(flag).unwrap();
+            let package = after("-p").unwrap_or("polycmc");
+            let dir = if package == "polycmc" { "runner" } else { package };
+            let manifest = fs::read_to_string(root.join(dir).join("Cargo.toml")).unwrap();
+            assert!(
+                manifest.contains(&format!("{section}\nname = \"{target}\"")),
+                "`{line}`: {dir}/Cargo.toml has no {section} `{target}`"
+            );
+            let source = if sub == "test" {
+                root.join(format!("tests/{target}.rs"))
+            } else if package == "polycmc" {
+                root.join(format!("runner/benches/{target}.rs"))
+            } else {
+                root.join(format!("{package}/benches/{target}.rs"))
+            };
+            let text = fs::read_to_string(&source).unwrap();
+            for var in env {
+                assert!(text.contains(&format!("\"{var}\"")), "`{line}`: {} never reads {var}", source.display());
+            }
+        }
+        _ => panic!("untested command `{line}`"),
+    }
+}
+
+/// Every example in README.md and docs/*.md is tested: each TOML block validates with `polycmc
+/// validate` (written beside a link to the project's experiments/, so `include` paths resolve);
+/// each `polycmc …` line of an `sh` block runs (see [`run_documented_polycmc`]) and succeeds, and
+/// every `results/out/…` path the README names then exists; each `cargo …` line is checked by
+/// [`check_documented_cargo`]; every subcommand and flag of the command synopsis is one that
+/// `polycmc SUB --help` documents; the BibTeX entry has the title of the written citation.
 #[test]
 fn readme_examples_are_tested() {
     let root = project_root();
-    let readme = fs::read_to_string(root.join("README.md")).unwrap();
-    let blocks = code_blocks(&readme);
     let sb = Sandbox::new("readme");
-    let mut tested = (0, 0, 0);
-    for (n, (info, body)) in blocks.iter().enumerate() {
-        match info.as_str() {
-            "toml" => {
-                let file = sb.write(&format!("experiments/readme_{n}.toml"), body);
-                let v = polycmc(&["validate", file.to_str().unwrap()]);
-                assert!(v.status.success(), "README TOML block {n} does not validate:\n{}", v.stderr_text());
-                tested.0 += 1;
-            }
-            "sh" => {
-                for line in body.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with('#')) {
-                    if let Some(args) = line.strip_prefix("cargo run --release -- ") {
-                        let mut args: Vec<String> = args.split_whitespace().map(String::from).collect();
-                        if args[0] == "run" {
-                            args[0] = "validate".into();
-                        }
-                        args[1] = root.join(&args[1]).to_str().unwrap().to_string();
-                        let v = polycmc(&args.iter().map(String::as_str).collect::<Vec<_>>());
-                        assert!(v.status.success(), "`{line}`: {}", v.stderr_text());
-                    } else if line == "cargo install --path runner" {
-                        let manifest = fs::read_to_string(root.join("runner/Cargo.toml")).unwrap();
-                        assert!(manifest.contains("[[bin]]\nname = \"polycmc\""));
-                    } else {
-                        assert_eq!(line, "cargo test --release --workspace", "untested README command `{line}`");
-                    }
-                    tested.1 += 1;
+    fs::create_dir_all(sb.path("studies")).unwrap();
+    #[cfg(unix)]
+    std::os::unix::fs::symlink(root.join("experiments"), sb.path("experiments")).unwrap();
+    let out = sb.path("out");
+    let mut tested = std::collections::BTreeMap::<&str, usize>::new();
+    for doc in documentation_files(&root) {
+        let name = doc.file_name().unwrap().to_string_lossy().into_owned();
+        let text = fs::read_to_string(&doc).unwrap();
+        for (n, (info, body)) in code_blocks(&text).iter().enumerate() {
+            match info.as_str() {
+                "toml" => {
+                    let file = sb.write(&format!("studies/{}_{n}.toml", name.trim_end_matches(".md")), body);
+                    let v = polycmc(&["validate", file.to_str().unwrap()]);
+                    assert!(v.status.success(), "{name} TOML block {n} does not validate:\n{}", v.stderr_text());
+                    *tested.entry("toml").or_default() += 1;
                 }
-            }
-            "" => {
-                for line in body.lines().filter(|l| l.starts_with("polycmc ")) {
-                    let synopsis = line.split('#').next().unwrap();
-                    let sub = synopsis.split_whitespace().nth(1).unwrap();
-                    let help = polycmc(&[sub, "--help"]);
-                    assert!(help.status.success(), "`polycmc {sub}` is not a subcommand");
-                    let text = help.stdout_text();
-                    for flag in synopsis.split(|c: char| c.is_whitespace() || "[]".contains(c)) {
-                        if flag.starts_with("--") && !flag.starts_with("--set") || flag == "--set" {
-                            assert!(text.contains(flag), "`polycmc {sub} --help` does not document {flag}");
+                "sh" => {
+                    for line in body.lines().map(str::trim).filter(|l| !l.is_empty() && !l.starts_with('#')) {
+                        if line.starts_with("polycmc ") {
+                            let r = run_documented_polycmc(&root, line, &out);
+                            assert!(r.status.success(), "{name}: `{line}`:\n{}", r.stderr_text());
+                            *tested.entry("polycmc").or_default() += 1;
+                        } else if line.starts_with("cargo ") || line.split_whitespace().any(|w| w == "cargo") {
+                            check_documented_cargo(&root, line);
+                            *tested.entry("cargo").or_default() += 1;
+                        } else {
+                            panic!("{name}: untested command `{line}`");
                         }
                     }
-                    tested.2 += 1;
                 }
+                "" => {
+                    for line in body.lines().filter(|l| l.starts_with("polycmc ")) {
+                        check_synopsis_line(line);
+                        *tested.entry("synopsis").or_default() += 1;
+                    }
+                }
+                "bibtex" => {
+                    let title = body.lines().find_map(|l| l.trim().strip_prefix("title")).expect("a title");
+                    let title = title.trim_start_matches([' ', '=', '{']).trim_end_matches([',', '}', ' ']);
+                    assert!(text.contains(&format!("> K. Polthier, *{title}*")), "{name}: BibTeX title `{title}`");
+                    *tested.entry("bibtex").or_default() += 1;
+                }
+                other => panic!("{name} code block {n} has an untested language `{other}`"),
             }
-            other => panic!("README code block {n} has an untested language `{other}`"),
+        }
+        if name == "README.md" {
+            for path in inline_code(&text).filter(|c| c.starts_with("results/out/") && !c.contains(['<', '*'])) {
+                let made = out.join(path.trim_start_matches("results/out/"));
+                assert!(made.exists(), "README names `{path}`, which its commands do not write");
+                *tested.entry("output path").or_default() += 1;
+            }
         }
     }
-    assert!(tested.0 >= 1 && tested.1 >= 2 && tested.2 >= 8, "examples found: {tested:?}");
+    let count = |k: &str| tested.get(k).copied().unwrap_or(0);
+    assert!(
+        count("toml") >= 10 && count("polycmc") >= 10 && count("cargo") >= 6 && count("synopsis") >= 9,
+        "examples found: {tested:?}"
+    );
+    assert!(count("output path") >= 3 && count("bibtex") == 1, "examples found: {tested:?}");
+}
+
+/// The inline code spans of a Markdown text (single backticks).
+fn inline_code(md: &str) -> impl Iterator<Item = &str> {
+    md.split('`').skip(1).step_by(2)
+}
+
+/// A synopsis line `polycmc SUB [--flag …]… # comment`: SUB is a subcommand and its `--help`
+/// documents every flag.
+fn check_synopsis_line(line: &str) {
+    let synopsis = line.split('#').next().unwrap();
+    let sub = synopsis.split_whitespace().nth(1).unwrap();
+    let help = polycmc(&[sub, "--help"]);
+    assert!(help.status.success(), "`polycmc {sub}` is not a subcommand");
+    let text = help.stdout_text();
+    for flag in synopsis.split(|c: char| c.is_whitespace() || "[]".contains(c)) {
+        if flag.starts_with("--") && !flag.starts_with("--set") || flag == "--set" {
+            assert!(text.contains(flag), "`polycmc {sub} --help` does not document {flag}");
+        }
+    }
+}
+
+/// docs/kinds.md is `polycmc list KIND` for every kind `polycmc list` shows, then the named
+/// surfaces, as the binary prints them. With POLYCMC_BLESS_DOCS=1 the test writes the file.
+#[test]
+fn kinds_doc_is_generated_from_list() {
+    let all = polycmc(&["list"]);
+    assert!(all.status.success(), "{}", all.stderr_text());
+    let all = all.stdout_text();
+    let kinds: Vec<&str> =
+        all.lines().filter(|l| !l.is_empty() && l.chars().all(|c| c.is_ascii_lowercase() || c == '_')).collect();
+    assert!(kinds.len() >= 10, "kinds found in `polycmc list`: {kinds:?}");
+    let mut doc = String::from(
+        "# Kinds\n\n<!-- Generated from `polycmc list`; regenerate with\n     \
+         POLYCMC_BLESS_DOCS=1 cargo test --release -p polycmc --test ux kinds_doc -->\n\n\
+         Every experiment kind with its parameters (TOML types and defaults) and the tables and columns it writes, as \
+         `polycmc list KIND` prints them. Every table also has the columns `point` and the swept and derived \
+         parameters first.\n\n",
+    );
+    for k in &kinds {
+        doc.push_str(&format!("- [`{k}`](#{k})\n"));
+    }
+    doc.push_str("- [named surfaces](#named-surfaces)\n");
+    for k in &kinds {
+        let one = polycmc(&["list", k]);
+        assert!(one.status.success(), "`polycmc list {k}`: {}", one.stderr_text());
+        doc.push_str(&format!("\n## {k}\n\n```text\n{}\n```\n", one.stdout_text().trim_end()));
+    }
+    let glossary = all.split("\nnamed surfaces").nth(1).expect("the named-surface table");
+    doc.push_str(&format!("\n## named surfaces\n\n```text\nnamed surfaces{}\n```\n", glossary.trim_end()));
+    let path = project_root().join("docs/kinds.md");
+    if std::env::var("POLYCMC_BLESS_DOCS").is_ok_and(|v| v == "1") {
+        fs::write(&path, &doc).unwrap();
+    }
+    let committed = fs::read_to_string(&path).unwrap_or_default();
+    if committed != doc {
+        let (a, b): (Vec<&str>, Vec<&str>) = (committed.lines().collect(), doc.lines().collect());
+        let at = a.iter().zip(&b).position(|(x, y)| x != y).unwrap_or(a.len().min(b.len()));
+        panic!(
+            "docs/kinds.md is stale: first difference at line {}:\n  committed: {:?}\n  generated: {:?}\n\
+             regenerate it with POLYCMC_BLESS_DOCS=1 cargo test --release -p polycmc --test ux kinds_doc",
+            at + 1,
+            a.get(at),
+            b.get(at)
+        );
+    }
 }
 
 /// `validate` rejects a plot column the kind does not write, with file:line:col, before any work.

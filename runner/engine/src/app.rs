@@ -109,7 +109,19 @@ pub fn finalize(exp: &Experiment, out: &Path, outputs: &[(usize, PointOutput)]) 
     }
     for spec in &exp.raw.plots {
         let result = match tables.iter().find(|t| t.name == spec.table) {
+            Some(t) if !plot::selects_rows(spec, t) => {
+                let filter = crate::canonical::cell_text(&toml::Value::Table(spec.filter.clone()));
+                eprintln!("{}: plot `{}` skipped: no row of `{}` matches where {filter}", exp.name, spec.name, t.name);
+                Ok(())
+            }
             Some(t) => plot::draw(out, spec, t),
+            None if !exp.overrides.is_empty() => {
+                eprintln!(
+                    "{}: plot `{}` skipped: no point under the overrides wrote table `{}`",
+                    exp.name, spec.name, spec.table
+                );
+                Ok(())
+            }
             None => Err(Error::Other(format!("plot `{}`: no table `{}` was produced", spec.name, spec.table))),
         };
         if let Err(e) = result {
@@ -117,10 +129,13 @@ pub fn finalize(exp: &Experiment, out: &Path, outputs: &[(usize, PointOutput)]) 
             plot_errors.push(e.to_string());
         }
     }
-    let expectations = baseline::evaluate_expectations(&tables, &exp.raw.expect);
+    let expectations = baseline::evaluate_expectations(&tables, &exp.raw.expect, &exp.overrides);
     write_expectations(out, &expectations)?;
     for e in expectations.iter().filter(|e| !e.ok) {
         eprintln!("{}: expectation failed: {}", exp.name, e.message);
+    }
+    for e in expectations.iter().filter(|e| !e.applicable) {
+        eprintln!("{}: {}", exp.name, e.message);
     }
     Ok(Outcome { statuses: Vec::new(), tables, expectations, plot_errors })
 }
@@ -170,7 +185,7 @@ fn write_expectations(out: &Path, list: &[ExpectOutcome]) -> Result<()> {
                 e.index.to_string(),
                 opt(e.point.clone()),
                 opt(e.row.map(|r| r.to_string())),
-                e.ok.to_string(),
+                e.verdict().to_string(),
                 e.message.clone(),
             ]
         }));

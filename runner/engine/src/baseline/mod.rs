@@ -113,34 +113,70 @@ pub struct ExpectOutcome {
     pub row: Option<usize>,
     /// That row's `point` (sweep index), if the table has one.
     pub point: Option<String>,
-    /// Passed?
+    /// Passed? (`true` for one that does not apply, which fails nothing.)
     pub ok: bool,
+    /// Whether it applies: `false` when an override left no row its `where` selects.
+    pub applicable: bool,
     /// Readable line.
     pub message: String,
 }
 
-/// Evaluates every expectation on every row it selects.
-pub fn evaluate_expectations(tables: &[Table], expects: &[ExpectSpec]) -> Vec<ExpectOutcome> {
+impl ExpectOutcome {
+    /// The `ok` cell of `expectations.csv`: `true`, `false`, or `n/a` for one that does not apply.
+    pub fn verdict(&self) -> &'static str {
+        match (self.applicable, self.ok) {
+            (false, _) => "n/a",
+            (true, true) => "true",
+            (true, false) => "false",
+        }
+    }
+}
+
+/// Evaluates every expectation on every row it selects. `overrides` are the run's `--set`
+/// arguments: an expectation whose `where` selects no row under them does not apply (reported
+/// with the reason); without overrides a `where` that selects nothing is a failure.
+pub fn evaluate_expectations(tables: &[Table], expects: &[ExpectSpec], overrides: &[String]) -> Vec<ExpectOutcome> {
     let mut out = Vec::new();
     for (i, e) in expects.iter().enumerate() {
-        let fail = |m: String| ExpectOutcome { index: i, row: None, point: None, ok: false, message: m };
+        let fail =
+            |m: String| ExpectOutcome { index: i, row: None, point: None, ok: false, applicable: true, message: m };
+        let under = || overrides.iter().map(|o| format!("--set {o}")).collect::<Vec<_>>().join(" ");
+        let not_applicable = |why: String| ExpectOutcome {
+            index: i,
+            row: None,
+            point: None,
+            ok: true,
+            applicable: false,
+            message: format!("expect[{i}]: not applicable: {why} under {}", under()),
+        };
+        // What the points did not write: a failure of the file as it stands, but only "not
+        // applicable" when overrides removed the points that write it.
+        let missing = |failure: String, what: String| match overrides.is_empty() {
+            true => fail(format!("expect[{i}]: {failure}")),
+            false => not_applicable(format!("no point under the overrides wrote {what}")),
+        };
         let Some(t) = tables.iter().find(|t| t.name == e.table) else {
-            out.push(fail(format!("expect[{i}]: no table `{}`", e.table)));
+            out.push(missing(format!("no table `{}`", e.table), format!("table `{}`", e.table)));
             continue;
         };
         let Some(c) = t.column(&e.column) else {
-            out.push(fail(format!("expect[{i}]: table `{}` has no column `{}`", e.table, e.column)));
+            let what = format!("column `{}` of table `{}`", e.column, e.table);
+            out.push(missing(format!("table `{}` has no column `{}`", e.table, e.column), what));
             continue;
         };
         let filters: Option<Vec<(usize, String)>> =
             e.filter.iter().map(|(k, v)| t.column(k).map(|c| (c, cell_text(v)))).collect();
         let Some(filters) = filters else {
-            out.push(fail(format!("expect[{i}]: a `where` column is not in table `{}`", e.table)));
+            let failure = format!("a `where` column is not in table `{}`", e.table);
+            out.push(missing(failure, format!("every `where` column of table `{}`", e.table)));
             continue;
         };
         let rows: Vec<usize> =
             (0..t.rows.len()).filter(|&r| filters.iter().all(|(c, v)| &t.rows[r][*c] == v)).collect();
-        if rows.is_empty() {
+        if rows.is_empty() && !overrides.is_empty() {
+            let filter = cell_text(&toml::Value::Table(e.filter.clone()));
+            out.push(not_applicable(format!("no row of `{}` matches where {filter}", e.table)));
+        } else if rows.is_empty() {
             out.push(fail(format!("expect[{i}]: no row of `{}` matches {:?}", e.table, e.filter)));
         }
         for r in rows {
@@ -167,7 +203,7 @@ fn check_expect(i: usize, e: &ExpectSpec, cell: &str) -> ExpectOutcome {
     };
     let message =
         format!("{what}: {cell} vs reference {} (abs {:e}, rel {:e}){reason}", cell_text(&e.value), e.abs, e.rel);
-    ExpectOutcome { index: i, row: None, point: None, ok, message }
+    ExpectOutcome { index: i, row: None, point: None, ok, applicable: true, message }
 }
 
 #[cfg(test)]

@@ -250,9 +250,12 @@ fn override_error(path: &Path, o: &Override, message: String) -> Error {
 
 /// Applies one override to the file's table.
 ///
-/// - `KEY=V` (a bare parameter) fixes `params.KEY`, and removes `KEY` from wherever it is swept
-///   or derived: a plain axis, its column of a `[[sweep.zip]]` group (the group's other keys still
-///   vary together), or every `[[sweep.points]]` set.
+/// - `KEY=V` (a bare parameter) pins `KEY` to `V` where it is written, so that it keeps its
+///   column and the table keeps its column order: a plain axis becomes the one-value axis `[V]`;
+///   in a `[[sweep.zip]]` group the rows whose `KEY` equals `V` are kept (every row takes `V`
+///   when none does, the other keys still varying together); of the `[[sweep.points]]` sets
+///   those whose `KEY` equals `V` are kept (every set takes `V` when none does); a `[derived]`
+///   `KEY` becomes the constant expression `V`. A key written nowhere is fixed in `params`.
 /// - `sweep.KEY=VALUES` sweeps `KEY` (removing a fixed `params.KEY`); if `KEY` is in a zip group
 ///   it replaces that column (same length as the group's other columns).
 /// - Any other dotted path sets exactly that key; `[i]` selects an array element:
@@ -261,9 +264,8 @@ fn apply_override(table: &mut toml::Table, o: &Override) -> std::result::Result<
     let segments: Vec<&str> = o.path.split('.').collect();
     if let [key] = segments.as_slice() {
         if !TOP.contains(key) {
-            unsweep(table, key);
-            if let Some(toml::Value::Table(d)) = table.get_mut("derived") {
-                d.remove(*key);
+            if pin_swept(table, key, &o.value)? || pin_derived(table, key, &o.value)? {
+                return Ok(());
             }
             return set_path(table, &["params", key], o.value.clone());
         }
@@ -287,20 +289,77 @@ fn apply_override(table: &mut toml::Table, o: &Override) -> std::result::Result<
     set_path(table, &segments, o.value.clone())
 }
 
-/// Removes `key` from every sweep axis (plain, zip column, point sets); empty groups go too.
-fn unsweep(table: &mut toml::Table, key: &str) {
-    let Some(toml::Value::Table(sweep)) = table.get_mut("sweep") else { return };
-    sweep.remove(key);
-    for list in ["zip", "points"] {
-        if let Some(toml::Value::Array(groups)) = sweep.get_mut(list) {
-            for g in groups.iter_mut().filter_map(toml::Value::as_table_mut) {
-                g.remove(key);
-            }
-            groups.retain(|g| g.as_table().is_none_or(|t| !t.is_empty()));
-            if groups.is_empty() {
-                sweep.remove(list);
+/// Pins a swept `key` to `value` in place (see [`apply_override`]); `false` if it is not swept.
+fn pin_swept(table: &mut toml::Table, key: &str, value: &toml::Value) -> std::result::Result<bool, String> {
+    let Some(toml::Value::Table(sweep)) = table.get_mut("sweep") else { return Ok(false) };
+    let mut pinned = false;
+    if sweep.contains_key(key) {
+        sweep.insert(key.to_string(), toml::Value::Array(vec![value.clone()]));
+        pinned = true;
+    }
+    if let Some(toml::Value::Array(groups)) = sweep.get_mut("zip") {
+        for g in groups.iter_mut().filter_map(toml::Value::as_table_mut) {
+            if let Some(column) = g.get(key) {
+                let cells = sweep::axis_values(column)?.to_vec();
+                keep_rows(g, key, &cells, value)?;
+                pinned = true;
             }
         }
+    }
+    if let Some(toml::Value::Array(sets)) = sweep.get_mut("points") {
+        if sets.iter().any(|t| t.get(key).is_some()) {
+            let matching = |t: &toml::Value| t.get(key).is_some_and(|v| same_value(v, value));
+            if sets.iter().any(matching) {
+                sets.retain(|t| t.get(key).is_none_or(|v| same_value(v, value)));
+            }
+            for t in sets.iter_mut().filter_map(toml::Value::as_table_mut) {
+                t.insert(key.to_string(), value.clone());
+            }
+            pinned = true;
+        }
+    }
+    Ok(pinned)
+}
+
+/// Keeps the rows of zip group `g` whose `key` equals `value`; every row takes `value` if none does.
+fn keep_rows(
+    g: &mut toml::Table,
+    key: &str,
+    cells: &[toml::Value],
+    value: &toml::Value,
+) -> std::result::Result<(), String> {
+    let rows: Vec<usize> = (0..cells.len()).filter(|&r| same_value(&cells[r], value)).collect();
+    if rows.is_empty() {
+        g.insert(key.to_string(), toml::Value::Array(vec![value.clone(); cells.len()]));
+        return Ok(());
+    }
+    for (_, column) in g.iter_mut() {
+        let all = sweep::axis_values(column)?.to_vec();
+        *column = toml::Value::Array(rows.iter().filter_map(|&r| all.get(r).cloned()).collect());
+    }
+    Ok(())
+}
+
+/// A `[derived]` `key` becomes the constant `value`; `false` if `key` is not derived.
+fn pin_derived(table: &mut toml::Table, key: &str, value: &toml::Value) -> std::result::Result<bool, String> {
+    let Some(toml::Value::Table(d)) = table.get_mut("derived") else { return Ok(false) };
+    if !d.contains_key(key) {
+        return Ok(false);
+    }
+    let constant = match value {
+        toml::Value::Integer(i) => i.to_string(),
+        toml::Value::Float(x) if x.is_finite() => crate::output::format_float(*x),
+        other => return Err(format!("`{key}` is derived, so it takes a finite number, not {}", other.type_str())),
+    };
+    d.insert(key.to_string(), toml::Value::String(constant));
+    Ok(true)
+}
+
+/// Equal as sweep values: numbers by value (`25` and `25.0` agree), anything else exactly.
+fn same_value(a: &toml::Value, b: &toml::Value) -> bool {
+    match (sweep::numeric(a), sweep::numeric(b)) {
+        (Some(x), Some(y)) => x == y,
+        _ => a == b,
     }
 }
 

@@ -91,6 +91,14 @@ pub fn draw(dir: &Path, spec: &PlotSpec, table: &Table) -> Result<()> {
     write_atomic(&dir.join(format!("{}.svg", spec.name)), svg.as_bytes())
 }
 
+/// Whether some row of `table` passes the plot's `where` filter (an override can leave none). A
+/// filter on a column the table lacks counts as selecting: drawing then names the column.
+pub fn selects_rows(spec: &PlotSpec, table: &Table) -> bool {
+    let filters: Option<Vec<(usize, String)>> =
+        spec.filter.iter().map(|(k, v)| table.column(k).map(|c| (c, cell_text(v)))).collect();
+    filters.is_none_or(|f| table.rows.iter().any(|row| f.iter().all(|(c, v)| &row[*c] == v)))
+}
+
 /// PNG bytes and SVG text of a plot.
 pub fn render_both(spec: &PlotSpec, table: &Table) -> std::result::Result<(Vec<u8>, String), String> {
     register_font();

@@ -16,7 +16,7 @@ use glam::{DVec2, DVec3};
 use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc};
 use polycmc_engine::{choice, params};
 
-use crate::surfaces::NamedSurface;
+use crate::named_meshes::NamedSurface;
 
 choice! {
     /// What a `geodesics` point computes.

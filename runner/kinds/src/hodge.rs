@@ -13,7 +13,7 @@ use polycmc_engine::kind::{
 };
 use polycmc_engine::{choice, params};
 
-use crate::surfaces::NamedSurface;
+use crate::named_meshes::NamedSurface;
 
 choice! {
     /// The decomposed vector field.

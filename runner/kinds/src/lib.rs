@@ -9,21 +9,19 @@ pub mod conjugation;
 pub mod estimates;
 pub mod figure;
 pub mod gallery;
-mod gallery_costa;
-pub mod gallery_modes;
 pub mod geodesics;
 pub mod harmonic_conjugate;
 pub mod hierarchy;
 pub mod hodge;
 pub mod mesh_input;
 pub mod mesh_spectrum;
+pub mod named_meshes;
 pub mod octo_period;
 pub mod schwarz_p;
 pub mod sleep;
 pub mod spectrum_export;
 pub mod spectrum_options;
 pub mod square_spectrum;
-pub mod surfaces;
 pub mod topology;
 pub mod wave_textures;
 
@@ -48,7 +46,7 @@ pub fn catalogue() -> Catalogue {
     ])
     .with_glossary(
         "named surfaces (`surface` of topology, geodesics, wave_textures, hodge; n = `resolution`)",
-        surfaces::NamedSurface::NAMES,
-        surfaces::NamedSurface::DOCS,
+        named_meshes::NamedSurface::NAMES,
+        named_meshes::NamedSurface::DOCS,
     )
 }

@@ -8,7 +8,7 @@ use geom::Surface;
 use polycmc_engine::kind::{require, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc};
 use polycmc_engine::params;
 
-use crate::surfaces::NamedSurface;
+use crate::named_meshes::NamedSurface;
 
 /// The surface of a `topology` point: a named surface or the mesh file (OBJ or PLY) at `path`. In TOML a
 /// string, `"obj"` or a [`NamedSurface`] name.

@@ -12,7 +12,7 @@ use geom::waves::build_wave_texture;
 use geom::waves::{BranchedTexture, DistanceCircles, TextureAtlas, WaveParams};
 use glam::DVec3;
 
-use crate::surfaces::NamedSurface;
+use crate::named_meshes::NamedSurface;
 use polycmc_engine::kind::{Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc};
 use polycmc_engine::{choice, params};
 

@@ -98,7 +98,7 @@ use geom::surfaces::{cube, icosphere, rectangle_grid, voxel_surface, DiagonalPat
 use geom::Surface;
 
 use super::{check, options, render_mesh, Figure, FigureParams, BACKGROUND};
-use crate::surfaces::NamedSurface;
+use crate::named_meshes::NamedSurface;
 use crate::wave_textures::{stack_height_colour, wave_frame_colour, wave_params};
 use geom::waves::{build_wave_texture, BranchedTexture, DistanceCircles, TextureAtlas};
 use polycmc_engine::kind::{KindError, PointOutput};

@@ -1,5 +1,6 @@
-//! The named surfaces of the catalogue: one registry shared by every kind that takes a
-//! `surface = "…"` parameter (topology, geodesics, wave_textures, hodge). A name means one grid
+//! The named meshes of the catalogue: generated test grids (squares, disks, tori, cubes, the
+//! pretzel, …) shared by every kind that takes a named `surface = "…"` (topology, geodesics,
+//! wave_textures, hodge; not the `gallery`, whose surfaces are its own). A name means one grid
 //! everywhere; `resolution` = n is the one size parameter, and [`NamedSurface::size`] states the
 //! vertex and face counts as functions of n (shown by `polycmc list`).
 

@@ -1,5 +1,5 @@
-//! Eigenvector export of the `gallery` kind (figures 6.7–6.9: the area-reducing variations): the
-//! lowest normal eigenvectors φ_k of the normal-only pencil Q_N φ = λ S_N φ (geom's
+//! Eigenvector export of the `gallery` kind (`export_modes` of every surface; figures 6.7–6.9:
+//! the area-reducing variations): the lowest normal eigenvectors φ_k of the normal-only pencil Q_N φ = λ S_N φ (geom's
 //! `NormalJacobiOperator`, the operator the gallery tables use), S-normalized and signed like
 //! `spectrum_export`, written as a field mesh with scalars `phi_k` and the variation vector
 //! fields `phi_k·N` (zero at the fixed boundary).
@@ -15,7 +15,7 @@ use polycmc_engine::kind::{Artefact, KindError};
 
 /// The field mesh `modes` of the `modes` eigenpairs of the normal pencil nearest `sigma` (below
 /// the spectrum: the lowest), for a surface with Def. 113's constant `h`.
-pub fn normal_mode_mesh(surface: &Surface, h: f64, modes: usize, sigma: f64) -> Result<Artefact, KindError> {
+pub(super) fn normal_mode_mesh(surface: &Surface, h: f64, modes: usize, sigma: f64) -> Result<Artefact, KindError> {
     let operator = NormalJacobiOperator::new(surface, h)?;
     let pairs = operator.spectrum_near(sigma, modes.min(operator.dim()), &LanczosOptions::default())?;
     let nv = surface.positions.len();

@@ -1,0 +1,105 @@
+//! `gallery` surface `costa`: the symmetric portion of Costa's genus-1 surface (Weierstrass data
+//! f = ℘, g = A/℘′ on the unit square torus; thesis §6.5, Fig. 6.9) — the torus minus three
+//! parameter disks of radius ρ = `cutoff` around the ends 0 (planar), ½ and i/2 (catenoidal)
+//! (geom::surfaces::costa_portion: Coons patches on the fundamental pentagon and its 8 exact
+//! images, a D₄-symmetric mesh with `resolution` intervals per patch side, X in closed form by ζ
+//! and ℘), moved to a discrete minimal surface by normal-gauge Newton.
+//!
+//! Reference: the planar problem Λ⁻²(−Δ₀ − V), V = 8|g′|²/(1 + |g|²)², on the same torus domain
+//! (P1 with the flat torus metric, Dirichlet on the three circles;
+//! geom::spectra::planar_jacobi_spectrum_torus), Richardson of reference_rings/2 and
+//! reference_rings intervals. The double eigenvalues λ₁ = λ₂ (half-turn-odd eigenfunctions, the
+//! 2-dimensional representation of D₄) are reported as `double_split`.
+
+use geom::spectra::planar_jacobi_spectrum_torus;
+use geom::surfaces::{costa_portion, WeierstrassData};
+
+use super::{
+    critical_point, reference_rings_ok, richardson, GalleryStudy, GallerySurface, Prepared, Reference, Relaxation,
+};
+use crate::spectrum_options::{Operator, Solver};
+use polycmc_engine::kind::{require, KindError, Rejection};
+use polycmc_engine::params;
+
+params! {
+    /// Parameters of `surface = "costa"`.
+    pub struct CostaParams {
+        /// Grid intervals per patch side (≥ 2; the portion has ≈ 40·res² vertices).
+        resolution: usize = 16,
+        /// Radius ρ of the parameter disks cut out around the ends 0, ½, i/2 (ρ < ¼).
+        cutoff: f64 = 0.3,
+        /// Number of normal eigenvalues reported.
+        modes: usize = 6,
+        /// Operator: normal (n × n) or full (3n × 3n, its normal modes are read).
+        operator: Operator = Operator::Normal,
+        /// Solver: auto, dense or sparse (shift-invert at `sigma`).
+        solver: Solver = Solver::Auto,
+        /// Shift of the sparse path.
+        sigma: f64 = -1.0,
+        /// Also solve the mesh of half the resolution for observed orders.
+        observed_order: bool = false,
+        /// Planar reference: Richardson of the P1 solutions on reference_rings/2 and
+        /// reference_rings intervals.
+        reference_rings: usize = 64,
+        /// normal_gauge, or full (every vertex free; the certified index is then that of the
+        /// full 3n operator, which is at a critical point).
+        relaxation: Relaxation = Relaxation::NormalGauge,
+        /// Write the discrete surface as a mesh artefact `surface` (OBJ + PLY).
+        export_mesh: bool = false,
+        /// Write the lowest `modes` normal eigenvectors as the field mesh `modes`.
+        export_modes: bool = false,
+        /// Study label.
+        study: GalleryStudy = GalleryStudy::Convergence,
+    }
+}
+
+impl GallerySurface for CostaParams {
+    shared_settings!();
+
+    fn prepare(&self, resolution: usize) -> Result<Prepared, KindError> {
+        critical_point(&costa_portion(self.cutoff, resolution)?.surface, 0.0, self.relaxation, 80)
+    }
+
+    fn references(&self) -> Result<Vec<Reference>, KindError> {
+        richardson(self.reference_rings, |m| {
+            let domain = costa_portion(self.cutoff, m)?.domain;
+            Ok(planar_jacobi_spectrum_torus(WeierstrassData::Costa, &domain, self.modes)?)
+        })
+    }
+
+    /// 1/resolution (parameter units; the fundamental pentagon's sides carry 2·resolution
+    /// intervals).
+    fn mesh_size(&self, resolution: usize) -> f64 {
+        1.0 / resolution as f64
+    }
+
+    fn min_resolution(&self) -> (usize, &'static str) {
+        (2, "grid intervals")
+    }
+
+    /// 8 copies of 5 patches of (resolution + 1)² nodes, welded (≈ 40·res²).
+    fn vertices(&self) -> f64 {
+        40.0 * (self.resolution as f64 + 1.0).powi(2)
+    }
+
+    fn reference_vertices(&self) -> f64 {
+        4.0 * (self.reference_rings as f64).powi(2)
+    }
+
+    fn validate(&self) -> Result<(), Rejection> {
+        require(
+            self.cutoff > 0.0 && self.cutoff < 0.25,
+            "cutoff",
+            "must be in (0, ¼) (Costa: the parameter disks around 0 and ½ overlap beyond)",
+        )?;
+        reference_rings_ok(self.reference_rings)
+    }
+
+    fn relaxation(&self) -> Relaxation {
+        self.relaxation
+    }
+
+    fn double_eigenvalue(&self) -> bool {
+        true
+    }
+}

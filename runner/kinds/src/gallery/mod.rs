@@ -1,0 +1,474 @@
+//! `gallery`: spectra of the Jacobi operator on discrete minimal and CMC surfaces found
+//! numerically (thesis §5.1, §6.5), each against an independent smooth reference. One file per
+//! surface family, each a typed parameter block with only the keys it uses and an
+//! implementation of [`GallerySurface`]:
+//!
+//! - `cylinder.rs`: the discrete CMC cylinder of §5.1 against the smooth cylinder −Δ − 1/a².
+//! - `enneper.rs`: Enneper's disk |w| < r against the planar reference on the parameter disk.
+//! - `trinoid.rs`: the symmetric Jorge–Meeks trinoid portion against the planar reference on the
+//!   doubled parameter domain.
+//! - `delaunay.rs`: §5.1's alternating-radius cylinder (Fig. 5.2) and the discrete unduloid.
+//! - `costa.rs`: the symmetric Costa portion against the planar reference on the torus domain.
+//! - `modes.rs`: the eigenvector export (`export_modes`) shared by all of them.
+//!
+//! Every point solves the normal spectrum of Q = Q^a − H Q^V (Prop. 153/154) on the discrete
+//! surface, counts its index by the inertia of one factorization and compares the lowest `modes`
+//! eigenvalues with the surface's reference; observed orders compare with the mesh of half the
+//! resolution. Adding a surface is one new file (its `params!` block and its [`GallerySurface`])
+//! plus its line in [`GalleryParams`] and its arm in `GalleryParams::surface`.
+
+use std::time::Instant;
+
+use geom::minimal::{full_critical_point, normal_gauge_critical_point, CmcFit, NewtonOptions};
+use geom::spectra::{JacobiPencil, OperatorChoice};
+use geom::Surface;
+
+use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
+use polycmc_engine::kind::{
+    in_range, require, Artefact, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc,
+};
+use polycmc_engine::{choice, variants};
+
+/// `fn settings`: the keys every surface takes, read from a block that declares them under the
+/// same names (every block of this module).
+macro_rules! shared_settings {
+    () => {
+        fn settings(&self) -> super::Settings {
+            super::Settings {
+                resolution: self.resolution,
+                modes: self.modes,
+                operator: self.operator,
+                solver: self.solver,
+                sigma: self.sigma,
+                observed_order: self.observed_order,
+                export_mesh: self.export_mesh,
+                export_modes: self.export_modes,
+            }
+        }
+    };
+}
+
+mod costa;
+mod cylinder;
+mod delaunay;
+mod enneper;
+mod modes;
+mod trinoid;
+
+pub use costa::CostaParams;
+pub use cylinder::CylinderParams;
+pub use delaunay::{AlternatingCylinderParams, UnduloidParams};
+pub use enneper::EnneperParams;
+pub use trinoid::TrinoidParams;
+
+variants! {
+    /// Which surface of the gallery; each takes only its own keys (named in parentheses below).
+    pub enum GalleryParams : "surface" = "enneper" {
+        /// The discrete CMC cylinder of §5.1 (radius a, length L).
+        Cylinder = "cylinder" (CylinderParams),
+        /// Enneper's disk |w| < r, normal-gauge Newton critical point.
+        Enneper = "enneper" (EnneperParams),
+        /// The symmetric Jorge–Meeks trinoid portion, normal-gauge Newton critical point.
+        Trinoid = "trinoid" (TrinoidParams),
+        /// §5.1's second example: radii a, b alternating with j + ℓ (b solved, Def. 113 exact).
+        AlternatingCylinder = "alternating_cylinder" (AlternatingCylinderParams),
+        /// A discrete unduloid (Delaunay surface): smooth sample made discrete CMC at fixed H.
+        Unduloid = "unduloid" (UnduloidParams),
+        /// The symmetric Costa portion, normal-gauge Newton critical point.
+        Costa = "costa" (CostaParams),
+    }
+}
+
+impl GalleryParams {
+    /// The chosen block as the surface it describes.
+    fn surface(&self) -> &dyn GallerySurface {
+        match self {
+            GalleryParams::Cylinder(p) => p,
+            GalleryParams::Enneper(p) => p,
+            GalleryParams::Trinoid(p) => p,
+            GalleryParams::AlternatingCylinder(p) => p,
+            GalleryParams::Unduloid(p) => p,
+            GalleryParams::Costa(p) => p,
+        }
+    }
+}
+
+choice! {
+    /// How a sampled surface is made critical.
+    pub enum Relaxation {
+        /// Newton in the normal gauge (critical for normal variations; a tangential residual
+        /// of the sampling error's size remains).
+        NormalGauge = "normal_gauge",
+        /// Then Levenberg–Marquardt with every vertex free, to max|∇area − H∇vol| ≤ 1e-12 × scale.
+        Full = "full",
+    }
+}
+
+choice! {
+    /// Study label, echoed for plot filters.
+    pub enum GalleryStudy {
+        /// A refinement sequence at fixed geometry.
+        Convergence = "convergence",
+        /// Enneper radii across the critical radius r = 1.
+        Critical = "critical",
+        /// Trinoid or Costa cut-off radii: where each negative eigenvalue appears.
+        Cutoff = "cutoff",
+    }
+}
+
+/// The keys every surface of the gallery takes (each block declares them; `polycmc list` shows
+/// the first block's doc of a shared key, so the cylinder's docs speak for every surface).
+#[derive(Debug, Clone, Copy)]
+struct Settings {
+    resolution: usize,
+    modes: usize,
+    operator: Operator,
+    solver: Solver,
+    sigma: f64,
+    observed_order: bool,
+    export_mesh: bool,
+    export_modes: bool,
+}
+
+/// One surface of the gallery: its discrete surface, the independent smooth reference, its mesh
+/// size and eigenproblem size, and the checks of its own keys.
+trait GallerySurface {
+    /// The keys every surface takes (`shared_settings!()`).
+    fn settings(&self) -> Settings;
+    /// The discrete surface at `resolution` (the point's, or half of it for observed orders).
+    fn prepare(&self, resolution: usize) -> Result<Prepared, KindError>;
+    /// The lowest `modes` reference eigenvalues with their labels.
+    fn references(&self) -> Result<Vec<Reference>, KindError>;
+    /// Mesh size h of the discrete surface at `resolution`.
+    fn mesh_size(&self, resolution: usize) -> f64;
+    /// The least `resolution` and its unit ("sectors", "rings", …).
+    fn min_resolution(&self) -> (usize, &'static str);
+    /// Vertices of the discrete surface at the point's resolution (work estimate).
+    fn vertices(&self) -> f64;
+    /// Vertices of the planar reference solve (work estimate; 0 without one).
+    fn reference_vertices(&self) -> f64 {
+        0.0
+    }
+    /// The checks of the surface's own keys (the shared ones are checked by the kind).
+    fn validate(&self) -> Result<(), Rejection>;
+    /// How the sampled surface is made critical (the full 3n pencil's index is read on a minimal
+    /// surface with relaxation = full).
+    fn relaxation(&self) -> Relaxation {
+        Relaxation::NormalGauge
+    }
+    /// Whether a symmetry forces the double eigenvalue λ₁ = λ₂ (trinoid's 3-fold, Costa's D₄):
+    /// the rows then carry `over_lambda0` and `double_split`.
+    fn double_eigenvalue(&self) -> bool {
+        false
+    }
+}
+
+/// The gallery kind.
+pub struct Gallery;
+
+/// A discrete surface of the gallery with the constant H it is critical for.
+struct Prepared {
+    surface: Surface,
+    h: f64,
+    /// The H the construction predicts (Def. 113; 0 for minimal surfaces).
+    expected_h: f64,
+    newton_steps: usize,
+    tangential_residual: f64,
+}
+
+/// A reference eigenvalue with its label.
+#[derive(Clone)]
+struct Reference {
+    label: String,
+    lambda: f64,
+}
+
+/// The first `count` of the (label, λ, multiplicity) modes, each repeated by its multiplicity.
+fn expanded(modes: impl Iterator<Item = (String, f64, usize)>, count: usize) -> Vec<Reference> {
+    let mut list: Vec<Reference> = modes
+        .flat_map(|(label, lambda, multiplicity)| std::iter::repeat_n(Reference { label, lambda }, multiplicity))
+        .collect();
+    list.truncate(count);
+    list
+}
+
+/// Richardson b + (b − a)/3 of the planar P1 reference on `rings`/2 (a) and `rings` (b): P1
+/// eigenvalues converge at O(h²) (measured ratios 4.1–4.5), labelled `mu0`, `mu1`, ….
+fn richardson(
+    rings: usize,
+    planar: impl Fn(usize) -> Result<Vec<f64>, KindError>,
+) -> Result<Vec<Reference>, KindError> {
+    let (coarse, fine) = (planar(rings / 2)?, planar(rings)?);
+    Ok(coarse
+        .iter()
+        .zip(&fine)
+        .enumerate()
+        .map(|(i, (a, b))| Reference { label: format!("mu{i}"), lambda: b + (b - a) / 3.0 })
+        .collect())
+}
+
+/// `reference_rings` of a planar reference (Richardson needs the coarse solve on half as many).
+fn reference_rings_ok(rings: usize) -> Result<(), Rejection> {
+    require(rings >= 8, "reference_rings", "must be ≥ 8 (the coarse reference has half as many)")
+}
+
+/// `start` made critical for area at the fixed constant `h` (Def. 113; 0: minimal): normal-gauge
+/// Newton, then with relaxation = full Levenberg–Marquardt with every vertex free to
+/// max|∇area − H∇vol| ≤ 1e-12 in at most `full_steps` steps.
+fn critical_point(start: &Surface, h: f64, relaxation: Relaxation, full_steps: usize) -> Result<Prepared, KindError> {
+    let c = normal_gauge_critical_point(start, h, &NewtonOptions::default())?;
+    let mut prepared = Prepared {
+        surface: c.surface,
+        h,
+        expected_h: h,
+        newton_steps: c.residuals.len() - 1,
+        tangential_residual: c.tangential_residual,
+    };
+    if relaxation == Relaxation::Full {
+        let f = full_critical_point(&prepared.surface, h, &NewtonOptions { tolerance: 1e-12, max_steps: full_steps })?;
+        prepared.newton_steps += f.residuals.len() - 1;
+        prepared.tangential_residual = *f.residuals.last().unwrap_or(&0.0);
+        prepared.surface = f.surface;
+    }
+    Ok(prepared)
+}
+
+fn normal_modes(set: &Settings, s: &Prepared) -> Result<(usize, usize, Vec<NormalEigenvalue>), KindError> {
+    let count = set.modes + 4;
+    let (spectrum, normal) =
+        spectrum_options::normal_spectrum(&s.surface, s.h, set.operator, set.solver, set.sigma, count)?;
+    Ok((spectrum.interior_vertices, spectrum.dim, normal))
+}
+
+impl ExperimentKind for Gallery {
+    type Params = GalleryParams;
+    const NAME: &'static str = "gallery";
+    const DOC: &'static str = "Normal spectrum of Q = Q^a − H Q^V on the discrete CMC cylinder (§5.1) against \
+        (πj/L)² + (m² − 1)/a², and on Enneper's disk found by normal-gauge Newton against the planar \
+        reference Λ⁻²(−Δ₀ − V), with index and observed orders (thesis §6.5)";
+
+    fn tables() -> Vec<TableDoc> {
+        vec![
+            TableDoc::new(
+                "spectrum",
+                &[
+                    ("mode", "", "rank among the normal eigenvalues, from 0"),
+                    ("label", "", "smooth mode the eigenvalue is compared with"),
+                    ("h", "", "mesh size of the point"),
+                    ("position", "", "position in the whole computed spectrum"),
+                    ("lambda", "", "discrete normal eigenvalue"),
+                    ("reference", "", "independent reference (exact cylinder spectrum or planar P1 reference)"),
+                    ("error", "", "lambda − reference"),
+                    ("abs_error", "", "|lambda − reference|"),
+                    ("normal_fraction", "", "normal share of the eigenvector"),
+                    ("order", "", "observed order against the mesh at half resolution (if computed)"),
+                    ("over_lambda0", "", "trinoid, costa: lambda / |lambda0| (scale-free, compares with the thesis)"),
+                ],
+            ),
+            TableDoc::new(
+                "summary",
+                &[
+                    ("seconds", "s", "wall time of the point (moved to timings.csv)"),
+                    ("interior_vertices", "", "interior vertices"),
+                    ("dim", "", "dimension of the operator"),
+                    ("mean_curvature", "", "H of Def. 113 used in Q = Q^a − H Q^V (κ₁ + κ₂)"),
+                    ("expected_mean_curvature", "", "H the construction predicts"),
+                    ("residual", "", "max |∇area − H ∇vol| over interior vertices"),
+                    ("residual_over_scale", "", "residual / (mean edge length)"),
+                    ("newton_steps", "", "Newton (+ Levenberg–Marquardt with relaxation = full) steps (0 if none)"),
+                    ("tangential_residual", "", "tangential part of the area gradient left by the normal gauge (relaxation = full: the final max|∇area|)"),
+                    ("index", "", "negative normal eigenvalues among those computed"),
+                    ("certified_index", "", "index from the inertia of one LBLᵀ factorization (normal pencil; full 3n with relaxation = full)"),
+                    ("index_certified", "", "whether that inertia count is certified"),
+                    ("reference_index", "", "index of the reference problem"),
+                    ("lambda0", "", "lowest normal eigenvalue"),
+                    ("reference_lambda0", "", "lowest reference eigenvalue"),
+                    ("double_split", "", "trinoid, costa: |λ₂ − λ₁| / |λ₁| of normal modes 1, 2 (0 by the 3-fold / D4 symmetry)"),
+                ],
+            ),
+            TableDoc::new("lambda0", &[("source", "", "discrete or reference"), ("lambda0", "", "lowest eigenvalue")]),
+        ]
+    }
+
+    fn validate(p: &GalleryParams) -> Result<(), Rejection> {
+        let surface = p.surface();
+        let set = surface.settings();
+        let (min, unit) = surface.min_resolution();
+        require(set.resolution >= min, "resolution", &format!("{} needs ≥ {min} {unit}", p.tag()))?;
+        require(
+            !set.observed_order || set.resolution >= 2 * min,
+            "observed_order",
+            "needs a resolution of at least twice the minimum for the coarse mesh",
+        )?;
+        in_range("modes", set.modes, 1..=200)?;
+        require(set.sigma.is_finite(), "sigma", "must be finite")?;
+        surface.validate()
+    }
+
+    fn run(p: &GalleryParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
+        let start = Instant::now();
+        let surface = p.surface();
+        let set = surface.settings();
+        let s = surface.prepare(set.resolution)?;
+        let (interior, dim, normal) = normal_modes(&set, &s)?;
+        let coarse = if set.observed_order {
+            let c = surface.prepare(set.resolution / 2)?;
+            Some(normal_modes(&set, &c)?.2)
+        } else {
+            None
+        };
+        // The full 3n pencil only on minimal surfaces: with H ≠ 0 its tangential cluster has
+        // negative eigenvalues of no smooth meaning (geom's cylinder tests), so CMC surfaces count
+        // normal modes.
+        let full = surface.relaxation() == Relaxation::Full && s.h == 0.0;
+        let pencil = if full { OperatorChoice::Full } else { OperatorChoice::Normal };
+        let index = JacobiPencil::new(&s.surface, s.h, pencil)?.index(ZERO)?;
+        let fit = CmcFit::of(&s.surface)?;
+        let residual = CmcFit::residual_for(&s.surface, s.h);
+        let reference = surface.references()?;
+        let seconds = start.elapsed().as_secs_f64();
+        let mut out = PointOutput::default();
+        if set.export_modes {
+            out.artefact(modes::normal_mode_mesh(&s.surface, s.h, set.modes, set.sigma)?);
+        }
+        if set.export_mesh {
+            out.artefact(Artefact::Mesh {
+                name: "surface".into(),
+                positions: s.surface.positions.iter().map(|x| x.to_array()).collect(),
+                faces: s.surface.mesh.faces().to_vec(),
+            });
+        }
+        for (k, r) in reference.iter().enumerate() {
+            let Some(&(position, lambda, fraction)) = normal.get(k) else { break };
+            let error = lambda - r.lambda;
+            let mut row = Row::new()
+                .count("mode", k)
+                .text("label", r.label.clone())
+                .float("h", surface.mesh_size(set.resolution))
+                .count("position", position)
+                .float("lambda", lambda)
+                .float("reference", r.lambda)
+                .float("error", error)
+                .float("abs_error", error.abs())
+                .float("normal_fraction", fraction);
+            if let Some(&(_, lc, _)) = coarse.as_ref().and_then(|c| c.get(k)) {
+                row = row.float("order", ((lc - r.lambda).abs() / error.abs()).log2());
+            }
+            if let Some(first) = normal.first().filter(|_| surface.double_eigenvalue()) {
+                row = row.float("over_lambda0", lambda / first.1.abs());
+            }
+            out.push("spectrum", row);
+        }
+        let lambda0 = normal.first().map_or(f64::NAN, |n| n.1);
+        let reference0 = reference.first().map_or(f64::NAN, |r| r.lambda);
+        let mut summary = Row::new()
+            .count("interior_vertices", interior)
+            .count("dim", dim)
+            .float("mean_curvature", s.h)
+            .float("expected_mean_curvature", s.expected_h)
+            .float("residual", residual)
+            .float("residual_over_scale", residual / fit.scale)
+            .count("newton_steps", s.newton_steps)
+            .float("tangential_residual", s.tangential_residual)
+            .count("index", normal.iter().filter(|n| n.1 < -ZERO).count())
+            .count("certified_index", index.below)
+            .bool("index_certified", index.certified)
+            .count("reference_index", reference.iter().filter(|r| r.lambda < 0.0).count())
+            .float("lambda0", lambda0)
+            .float("reference_lambda0", reference0)
+            .float("seconds", seconds);
+        if let (true, Some(a), Some(b)) = (surface.double_eigenvalue(), normal.get(1), normal.get(2)) {
+            summary = summary.float("double_split", (b.1 - a.1).abs() / a.1.abs());
+        }
+        out.push("summary", summary);
+        for (source, value) in [("discrete", lambda0), ("reference", reference0)] {
+            out.push("lambda0", Row::new().text("source", source).float("lambda0", value));
+        }
+        Ok(out)
+    }
+
+    /// The eigensolve on the path the solver takes over the surface's vertices (×3 for the full
+    /// operator), plus the planar reference's sparse solve where the surface has one.
+    fn estimate(p: &GalleryParams) -> polycmc_engine::kind::Estimate {
+        let surface = p.surface();
+        let set = surface.settings();
+        let per_vertex = if set.operator == Operator::Full { 3.0 } else { 1.0 };
+        let (bytes, work) = crate::estimates::eigen(per_vertex * surface.vertices(), set.solver == Solver::Dense);
+        let reference = surface.reference_vertices();
+        if reference == 0.0 {
+            return polycmc_engine::kind::Estimate::new(bytes, work, &["resolution"]);
+        }
+        let bytes = bytes.max(crate::estimates::sparse_eigen(reference));
+        let work = work + crate::estimates::sparse_eigen_work(reference);
+        polycmc_engine::kind::Estimate::new(bytes, work, &["resolution", "reference_rings"])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params(text: &str) -> Result<GalleryParams, String> {
+        toml::from_str(text).map_err(|e| e.message().to_string())
+    }
+
+    /// The key a bad point is rejected for (by the typed parse or by `validate`), `None` if it passes.
+    fn rejected_key(text: &str) -> Option<String> {
+        Gallery::validate(&params(text).unwrap()).err().and_then(|r| r.key)
+    }
+
+    /// A key of another surface is an error naming the surfaces that take it; a key of no
+    /// surface is serde's own unknown-field error.
+    #[test]
+    fn an_inert_key_names_the_surfaces_that_take_it() {
+        let e = params("surface = \"enneper\"\nneck = 0.3").unwrap_err();
+        assert_eq!(e, "unknown field `neck`: surface = \"enneper\" does not take it; surface = \"unduloid\" takes it");
+        let e = params("surface = \"cylinder\"\ncutoff = 0.3").unwrap_err();
+        assert!(e.contains("surface = \"trinoid\", surface = \"costa\" take it"), "{e}");
+        let e = params("surface = \"costa\"\nradius = 1.0").unwrap_err();
+        assert!(e.contains("\"cylinder\"") && e.contains("\"enneper\"") && e.contains("\"unduloid\""), "{e}");
+        assert!(!e.contains("\"trinoid\""), "{e}");
+        assert!(params("surface = \"trinoid\"\nwidth = 1").unwrap_err().starts_with("unknown field `width`, expected"));
+    }
+
+    /// The defaults are the ones each surface's numbers were computed with (the blocks share
+    /// resolution 16, 6 modes, σ = −1, 64 reference rings, radius 1.2, cut-off 0.3).
+    #[test]
+    fn each_block_has_the_gallery_defaults() {
+        let GalleryParams::Enneper(e) = params("").unwrap() else { panic!("enneper is the default surface") };
+        assert_eq!((e.resolution, e.radius, e.modes, e.sigma, e.reference_rings), (16, 1.2, 6, -1.0, 64));
+        let GalleryParams::Unduloid(u) = params("surface = \"unduloid\"").unwrap() else { panic!() };
+        assert_eq!((u.radius, u.neck, u.periods, u.relaxation), (1.2, 0.5, 0.8, Relaxation::NormalGauge));
+        let GalleryParams::Costa(c) = params("surface = \"costa\"").unwrap() else { panic!() };
+        assert_eq!((c.cutoff, c.reference_rings), (0.3, 64));
+    }
+
+    /// Each bad parameter is rejected naming its key; good ones pass.
+    #[test]
+    fn parameters_are_validated() {
+        let key = |t: &str| rejected_key(t);
+        assert_eq!(key("surface = \"cylinder\"\nresolution = 3").as_deref(), Some("resolution"));
+        assert_eq!(
+            key("surface = \"enneper\"\nresolution = 2\nobserved_order = true").as_deref(),
+            Some("observed_order")
+        );
+        assert_eq!(key("surface = \"enneper\"\nradius = -1.0").as_deref(), Some("radius"));
+        assert_eq!(key("surface = \"cylinder\"\nlength = -1.0").as_deref(), Some("length"));
+        assert_eq!(key("surface = \"trinoid\"\ncutoff = 1.8").as_deref(), Some("cutoff"));
+        assert_eq!(key("surface = \"costa\"\ncutoff = 0.3").as_deref(), Some("cutoff"));
+        assert_eq!(key("surface = \"costa\"\ncutoff = 0.1\nreference_rings = 4").as_deref(), Some("reference_rings"));
+        assert_eq!(key("surface = \"trinoid\"\nmodes = 0").as_deref(), Some("modes"));
+        assert_eq!(
+            key("surface = \"alternating_cylinder\"\nresolution = 10\nobserved_order = true").as_deref(),
+            Some("resolution")
+        );
+        assert_eq!(key("surface = \"alternating_cylinder\"\nresolution = 9").as_deref(), Some("resolution"));
+        assert_eq!(key("surface = \"unduloid\"\nneck = 1.5\nradius = 1.0").as_deref(), Some("neck"));
+        assert_eq!(key("surface = \"unduloid\"\nperiods = 1.0").as_deref(), Some("periods"));
+        assert_eq!(key("surface = \"unduloid\"\nperiods = 0.0").as_deref(), Some("periods"));
+        assert_eq!(key("surface = \"unduloid\"\nperiods = 0.8\nneck = 0.5"), None);
+        assert_eq!(key("surface = \"alternating_cylinder\"\nresolution = 16\nobserved_order = true"), None);
+        assert_eq!(key("surface = \"costa\"\ncutoff = 0.1"), None);
+        assert_eq!(key("surface = \"trinoid\"\nrelaxation = \"full\""), None);
+    }
+}

@@ -349,3 +349,25 @@ fn every_kind_declares_its_tables_and_validate_rejects_a_typo() {
     let err = out.stderr_text();
     assert!(err.contains("x.toml:6:1: key `plots[0].x`: table `spectrum` has no column `hh`"), "{err}");
 }
+
+/// A gallery key of another surface is rejected before any work, at its file:line:col, naming
+/// the surfaces that take it (`neck` is the unduloid's); `list gallery` names the takers of each key.
+#[test]
+fn a_gallery_key_of_another_surface_is_rejected_naming_its_surfaces() {
+    let sb = Sandbox::new("inert");
+    let text = "name = \"g\"\nkind = \"gallery\"\n[params]\nsurface = \"enneper\"\nradius = 1.2\nneck = 0.3\n";
+    let file = sb.write("experiments/g.toml", text);
+    let out = polycmc(&["validate", file.to_str().unwrap()]);
+    assert_eq!(out.status.code(), Some(1));
+    let err = out.stderr_text();
+    assert!(
+        err.contains(
+            "g.toml:6:1: key `params.neck`: unknown field `neck`: surface = \"enneper\" does not take it; \
+             surface = \"unduloid\" takes it"
+        ),
+        "{err}"
+    );
+    let list = polycmc(&["list", "gallery"]).stdout_text();
+    assert!(list.contains("neck = float  (default 0.5)\n          (surface = unduloid) Neck radius"), "{list}");
+    assert!(list.contains("(surface = trinoid | costa) Radius ρ of the cut-off circles"), "{list}");
+}

@@ -1,7 +1,7 @@
 //! `gallery`: spectra of the Jacobi operator on discrete minimal and CMC surfaces found
 //! numerically (thesis §5.1, §6.5), each against an independent smooth reference. One file per
 //! surface family, each a typed parameter block with only the keys it uses and an
-//! implementation of [`GallerySurface`]:
+//! implementation of `GallerySurface`:
 //!
 //! - `cylinder.rs`: the discrete CMC cylinder of §5.1 against the smooth cylinder −Δ − 1/a².
 //! - `enneper.rs`: Enneper's disk |w| < r against the planar reference on the parameter disk.
@@ -14,7 +14,7 @@
 //! Every point solves the normal spectrum of Q = Q^a − H Q^V (Prop. 153/154) on the discrete
 //! surface, counts its index by the inertia of one factorization and compares the lowest `modes`
 //! eigenvalues with the surface's reference; observed orders compare with the mesh of half the
-//! resolution. Adding a surface is one new file (its `params!` block and its [`GallerySurface`])
+//! resolution. Adding a surface is one new file (its `params!` block and its `GallerySurface`)
 //! plus its line in [`GalleryParams`] and its arm in `GalleryParams::surface`.
 
 use std::time::Instant;

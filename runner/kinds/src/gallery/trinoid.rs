@@ -42,8 +42,8 @@ params! {
         /// Planar reference: Richardson of the P1 solutions on reference_rings/2 and
         /// reference_rings grid intervals.
         reference_rings: usize = 64,
-        /// normal_gauge, or full (every vertex free; the certified index is then that of the
-        /// full 3n operator, which is at a critical point).
+        /// normal_gauge, or full (every vertex free; on a minimal surface the certified index is
+        /// then that of the full 3n operator, which is at a critical point).
         relaxation: Relaxation = Relaxation::NormalGauge,
         /// Write the discrete surface as a mesh artefact `surface` (OBJ + PLY).
         export_mesh: bool = false,

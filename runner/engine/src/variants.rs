@@ -21,12 +21,13 @@
 //! type (figures of one family). The canonical table is the tag plus the block's fields.
 //!
 //! `polycmc list` shows the tag with its choices, then every field once, prefixed with the tags
-//! that take it and, where the blocks' defaults differ, each block's default.
+//! that take it (unless every block does) and, where the blocks' defaults differ, each block's
+//! default.
 
 use crate::kind::ParamDoc;
 
 /// The documentation of a tagged parameter enum: the tag first, then every field of every block
-/// once (in first-appearance order), its doc prefixed with the tags that take it.
+/// once (in first-appearance order), its doc prefixed with the tags that take it unless all do.
 pub fn variant_docs(
     tag: &'static str,
     tag_doc: &str,
@@ -55,7 +56,10 @@ pub fn variant_docs(
             .collect();
         let first = takers[0].1;
         let spellings: Vec<&str> = takers.iter().map(|(s, _)| *s).collect();
-        let mut doc = format!("({tag} = {}) {}", spellings.join(" | "), first.doc);
+        let mut doc = match takers.len() == blocks.len() {
+            true => first.doc.clone(),
+            false => format!("({tag} = {}) {}", spellings.join(" | "), first.doc),
+        };
         let default = if takers.iter().all(|(_, f)| f.default == first.default) {
             first.default.clone()
         } else {
@@ -271,7 +275,8 @@ mod tests {
         assert_eq!(names, ["shape", "radius", "rings", "neck"]);
         assert_eq!(docs[0].choices, ["disc", "round", "waist"]);
         assert_eq!(docs[0].default.as_deref(), Some("\"round\""));
-        assert!(docs[1].doc.starts_with("(shape = disc | round | waist) Radius."), "{}", docs[1].doc);
+        assert!(docs[1].doc.starts_with("Radius."), "every block takes it: {}", docs[1].doc);
+        assert!(docs[2].doc.starts_with("(shape = disc | round) Rings."), "{}", docs[2].doc);
         assert_eq!(docs[1].default.as_deref(), Some("per block"));
         assert!(docs[1].doc.contains("disc: 1.0, round: 1.0, waist: 2.0"), "{}", docs[1].doc);
         assert_eq!(docs[3].default.as_deref(), Some("0.5"));

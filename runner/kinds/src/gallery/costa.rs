@@ -27,7 +27,7 @@ params! {
         /// Grid intervals per patch side (≥ 2; the portion has ≈ 40·res² vertices).
         resolution: usize = 16,
         /// Radius ρ of the parameter disks cut out around the ends 0, ½, i/2 (ρ < ¼).
-        cutoff: f64 = 0.3,
+        cutoff: f64 = 0.05,
         /// Number of normal eigenvalues reported.
         modes: usize = 6,
         /// Operator: normal (n × n) or full (3n × 3n, its normal modes are read).

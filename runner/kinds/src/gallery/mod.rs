@@ -440,7 +440,7 @@ mod tests {
         let GalleryParams::Unduloid(u) = params("surface = \"unduloid\"").unwrap() else { panic!() };
         assert_eq!((u.radius, u.neck, u.periods, u.relaxation), (1.2, 0.5, 0.8, Relaxation::NormalGauge));
         let GalleryParams::Costa(c) = params("surface = \"costa\"").unwrap() else { panic!() };
-        assert_eq!((c.cutoff, c.reference_rings), (0.3, 64));
+        assert_eq!((c.cutoff, c.reference_rings), (0.05, 64));
     }
 
     /// Each bad parameter is rejected naming its key; good ones pass.

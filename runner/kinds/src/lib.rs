@@ -43,7 +43,7 @@ pub fn catalogue() -> Catalogue {
         entry::<mesh_spectrum::MeshSpectrum>(),           // ch. 6.5, any OBJ mesh
         entry::<hodge::Hodge>(),                          // ch. 7
         entry::<hierarchy::Hierarchy>(),                  // ch. 8
-        entry::<figure::FigureKind>(),                    // thesis figures 6.4–6.6
+        entry::<figure::FigureKind>(),                    // thesis figures 2.1–8.12
         entry::<sleep::Sleep>(),                          // runner tests
     ])
     .with_glossary(

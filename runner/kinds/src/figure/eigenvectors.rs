@@ -21,19 +21,54 @@ use geom::spectra::{catenoid_eigenvalues, normal_fraction, rectangle_eigenvalues
 use geom::surfaces::{discrete_catenoid, rectangle_grid, DiagonalPattern, DiscreteCatenoidParams};
 use geom::Surface;
 
-use super::{options, render_mesh, Figure, FigureParams, BACKGROUND, SURFACE};
+use super::common::{options, panel_size, render_mesh, BACKGROUND, SURFACE};
 use crate::spectrum_export::{eigenpairs, normal_component, normal_pairs, normalized, vertex_field};
-use polycmc_engine::kind::{KindError, PointOutput, Row};
+use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection, Row};
+use polycmc_engine::params;
 use polycmc_engine::render::{
     compose, draw_scene, Arrows, ColourMap, Image, Mesh, Panel, ScalarField, Scene, Values, View, Wireframe,
 };
 
-/// Draws figure 6.4, 6.5 or 6.6.
-pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
-    match p.figure {
-        Figure::Fig6_4 => square_modes(p, out),
-        Figure::Fig6_5 => catenoid_lambda0(p, out),
-        _ => catenoid_tangential(p, out),
+params! {
+    /// Parameters of Fig. 6.4.
+    pub struct SquareModes {
+        /// Panel width and height in pixels.
+        size: u32 = 320,
+        /// Squares per side of the square.
+        n: usize = 15,
+    }
+}
+
+impl SquareModes {
+    pub(super) fn validate(&self) -> Result<(), Rejection> {
+        panel_size(self.size)?;
+        in_range("n", self.n, 4..=40)
+    }
+}
+
+params! {
+    /// Parameters of Figs. 6.5 and 6.6.
+    pub struct CatenoidModes {
+        /// Panel width and height in pixels.
+        size: u32 = 320,
+        /// Catenoid meridians.
+        meridians: usize = 14,
+        /// Catenoid rings including the two boundary rings.
+        rings: usize = 11,
+        /// Catenoid boundary rings at z = ±height.
+        height: f64 = 1.91,
+    }
+}
+
+impl CatenoidModes {
+    pub(super) fn validate(&self) -> Result<(), Rejection> {
+        panel_size(self.size)?;
+        in_range("meridians", self.meridians, 3..=64)?;
+        in_range("rings", self.rings, 3..=64)?;
+        if !(self.height > 0.0 && self.height.is_finite()) {
+            return Err(Rejection::new("height", "must be finite and > 0"));
+        }
+        Ok(())
     }
 }
 
@@ -41,7 +76,7 @@ pub(super) fn draw(p: &FigureParams, out: &mut PointOutput) -> Result<Image, Kin
 const THESIS_SQUARE: [f64; 6] = [2.022, 5.094, 5.148, 8.347, 10.434, 10.445];
 
 /// Figure 6.4.
-fn square_modes(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+pub(super) fn square_modes(p: &SquareModes, out: &mut PointOutput) -> Result<Image, KindError> {
     let pi = std::f64::consts::PI;
     let surface = rectangle_grid(pi, pi, p.n, p.n, DiagonalPattern::LowerLeftUpperRight)?;
     let solved = normal_pairs(&surface, 6, 0.0, 18)?;
@@ -66,7 +101,7 @@ fn square_modes(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindEr
         let scene = Scene::new(&mesh).scalar(&field).wireframe(Wireframe { colour: [0.3, 0.3, 0.35], width: 0.6 });
         let view = View::new(-60.0, 30.0, "");
         panels.push(Panel {
-            image: draw_scene(&scene, &view.camera(&mesh.positions), &options(p)),
+            image: draw_scene(&scene, &view.camera(&mesh.positions), &options(p.size)),
             caption: format!("λ{} = {:.3}", index, lambda),
         });
         out.push(
@@ -103,7 +138,7 @@ fn overlap(phi: &[f64], basis: &[Vec<f64>]) -> f64 {
 }
 
 /// The catenoid of 6.5/6.6.
-fn catenoid(p: &FigureParams) -> Result<Surface, KindError> {
+fn catenoid(p: &CatenoidModes) -> Result<Surface, KindError> {
     Ok(discrete_catenoid(&DiscreteCatenoidParams::symmetric(p.meridians, p.rings, p.height, 1.0)?)?)
 }
 
@@ -165,23 +200,23 @@ fn projected_heights(op: &JacobiOperator, nv: usize, x: &[f64]) -> Vec<f64> {
     field.iter().zip(&phi).map(|(v, &f)| v.length() * if f < 0.0 { -1.0 } else { 1.0 }).collect()
 }
 
-fn surface_panel(p: &FigureParams, mesh: &Mesh, arrows: &Arrows, caption: String) -> Panel {
+fn surface_panel(p: &CatenoidModes, mesh: &Mesh, arrows: &Arrows, caption: String) -> Panel {
     let scene = Scene { colour: SURFACE, ..Scene::new(mesh) }.arrows(arrows).wireframe(Wireframe::default());
     let view = View::new(30.0, 12.0, "");
-    Panel { image: draw_scene(&scene, &view.camera(&mesh.positions), &options(p)), caption }
+    Panel { image: draw_scene(&scene, &view.camera(&mesh.positions), &options(p.size)), caption }
 }
 
-fn grid_panel(p: &FigureParams, grid: &Mesh, arrows: &Arrows, caption: String) -> Panel {
+fn grid_panel(p: &CatenoidModes, grid: &Mesh, arrows: &Arrows, caption: String) -> Panel {
     let scene = Scene { colour: SURFACE, ..Scene::new(grid) }.arrows(arrows).wireframe(Wireframe::default());
     let view = View::new(0.0, 25.0, "");
-    Panel { image: draw_scene(&scene, &view.camera(&grid.positions), &options(p)), caption }
+    Panel { image: draw_scene(&scene, &view.camera(&grid.positions), &options(p.size)), caption }
 }
 
 /// Thesis' λ₀ ≈ −0.542 of the discrete catenoid (§6.5, Figure 6.5).
 const THESIS_LAMBDA0: f64 = -0.542;
 
 /// Figure 6.5.
-fn catenoid_lambda0(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+pub(super) fn catenoid_lambda0(p: &CatenoidModes, out: &mut PointOutput) -> Result<Image, KindError> {
     let surface = catenoid(p)?;
     let solved = normal_pairs(&surface, 1, -1.0, 8)?;
     let (index, lambda, x) = solved.pairs.first().ok_or_else(|| KindError("no normal eigenvector".into()))?;
@@ -253,7 +288,7 @@ fn smooth_jacobi_field(lambda: f64, height: f64, positions: &[DVec3]) -> (Vec<f6
 }
 
 /// Figure 6.6.
-fn catenoid_tangential(p: &FigureParams, out: &mut PointOutput) -> Result<Image, KindError> {
+pub(super) fn catenoid_tangential(p: &CatenoidModes, out: &mut PointOutput) -> Result<Image, KindError> {
     let surface = catenoid(p)?;
     let op = JacobiOperator::new(&surface, 0.0)?;
     let all = eigenpairs(&op, -1.0, 220)?;

@@ -1,0 +1,366 @@
+//! Figures 2.4, 2.5 and 2.8: straightest geodesics (thesis §2.2–2.4) through the vertices of
+//! voxel surfaces with subdivided unit faces, with a row of the `data` table for every number a
+//! picture shows:
+//!
+//! - 2.4: a pencil of parallel straightest geodesics through a spherical vertex (a convex corner
+//!   of an L-shaped union of three unit cubes, θ = 3π/2) and a hyperbolic one (its inner corner,
+//!   θ = 5π/2). Checked: θ against the exact cone angles and θ_l − θ_r = 0 at the vertex (Def. 34)
+//!   from the trace's own vertex event.
+//! - 2.5: at the spherical vertex the straightest geodesic a → p → b is not shortest (Lemma
+//!   37.2): the two straight lines of the unfolded cone on either side, shot from a at the angle
+//!   the law of cosines gives for the curve angle β = θ/2 at p, reach b with length
+//!   √(r_a² + r_b² − 2 r_a r_b cos β) < r_a + r_b. At the hyperbolic vertex every outbound
+//!   direction with θ_l, θ_r ∈ [π, θ − π] continues as a shortest curve (Lemma 37.3); the middle
+//!   one is the straightest.
+//! - 2.8: vectors parallel-translated along two straightest geodesics γ₁, γ₂ passing on either
+//!   side of a cube corner and along a closed geodesic polygon δ around it (Def. 45, Lemma 46:
+//!   along a straightest geodesic the vector is constant in the trace's developed plane). Checked:
+//!   the vector's rotation around δ against the enclosed curvature K = π/2 (Lemma 47), and
+//!   geom's holonomy defect 2πχ − K.
+
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+use glam::{DVec2, DVec3, IVec3};
+
+use geom::geodesics::{
+    chart_to_ambient, holonomy, straightest_geodesic, Direction, FaceCharts, GeodesicPolygon, GeodesicTrace,
+    SurfacePoint, TangentVector, TraceEvent,
+};
+use geom::mesh::VertexId;
+use geom::surfaces::{cube, voxel_surface};
+use geom::Surface;
+
+use super::common::{
+    check, line, locate, nearest_vertex, panel, panel_size, render_mesh, BACKGROUND, FLOW, GRID, SHORTEST, STRAIGHTEST,
+};
+use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
+use polycmc_engine::params;
+use polycmc_engine::render::{compose, Arrows, Image, Polyline, Scene};
+
+params! {
+    /// Parameters of Figs. 2.4, 2.5 and 2.8.
+    pub struct CubeGeodesics {
+        /// Panel width and height in pixels.
+        size: u32 = 320,
+        /// Subdivision of each unit cube face.
+        subdivision: usize = 4,
+    }
+}
+
+impl CubeGeodesics {
+    pub(super) fn validate(&self) -> Result<(), Rejection> {
+        panel_size(self.size)?;
+        in_range("subdivision", self.subdivision, 1..=32)
+    }
+}
+
+/// The L-shaped union of three unit cubes with its convex corner p = (2, 0, 1) (θ = 3π/2) and
+/// its inner corner q = (1, 1, 1) (θ = 5π/2).
+struct LShape {
+    surface: Surface,
+    s: FaceCharts,
+    spherical: VertexId,
+    hyperbolic: VertexId,
+}
+
+impl LShape {
+    fn new(p: &CubeGeodesics) -> Result<LShape, KindError> {
+        let surface = voxel_surface(&[IVec3::ZERO, IVec3::X, IVec3::Y], p.subdivision)?;
+        let s = FaceCharts::new(&surface)?;
+        let at = |q: DVec3| nearest_vertex(&surface, q);
+        let (spherical, hyperbolic) = (at(DVec3::new(2.0, 0.0, 1.0)), at(DVec3::ONE));
+        Ok(LShape { surface, s, spherical, hyperbolic })
+    }
+}
+
+/// Start of a straightest geodesic aimed at vertex v from v + r·u (u a unit vector in the plane
+/// of a face at v: the approach lies in that face).
+fn aimed_at(s: &FaceCharts, v: VertexId, u: DVec3, r: f64) -> Result<TangentVector, KindError> {
+    let x = s.positions[v] + r * u;
+    let point = locate(s, x).ok_or_else(|| KindError(format!("no face contains the start point {x}")))?;
+    Ok(TangentVector::from_ambient(s, point, -u))
+}
+
+/// A straightest geodesic through a vertex: its start (aimed at the vertex), the trace, and its
+/// curve angles (θ_l, θ_r, back angle coordinate) at the vertex.
+type Through = (TangentVector, GeodesicTrace, (f64, f64, f64));
+
+/// The curve angles (θ_l, θ_r) of a trace at its passage through v (None if it missed v).
+fn curve_angles(s: &FaceCharts, tr: &GeodesicTrace, v: VertexId) -> Option<(f64, f64, f64)> {
+    tr.events.iter().find_map(|e| match *e {
+        TraceEvent::ThroughVertex { vertex, back_angle, out_angle, .. } if vertex == v => {
+            let theta = s.total_angle(v);
+            let left = (out_angle - back_angle).rem_euclid(theta);
+            Some((left, theta - left, back_angle))
+        }
+        _ => None,
+    })
+}
+
+/// The straightest geodesic from distance r before v through v to distance r behind it, with its
+/// curve angles at v.
+fn through(s: &FaceCharts, v: VertexId, u: DVec3, r: f64) -> Result<Through, KindError> {
+    let a = aimed_at(s, v, u, r)?;
+    let tr = straightest_geodesic(s, &a, 2.0 * r)?;
+    let angles =
+        curve_angles(s, &tr, v).ok_or_else(|| KindError(format!("the geodesic aimed at vertex {v} missed it")))?;
+    Ok((a, tr, angles))
+}
+
+/// Chart direction `d` of a face point turned by `angle`.
+fn turned(t: &TangentVector, angle: f64) -> TangentVector {
+    match t.direction {
+        Direction::Face { face, dir } => {
+            TangentVector { direction: Direction::Face { face, dir: DVec2::from_angle(angle).rotate(dir) }, ..*t }
+        }
+        Direction::Vertex { angle: a } => TangentVector { direction: Direction::Vertex { angle: a + angle }, ..*t },
+    }
+}
+
+/// Unit direction in the top face (z = 1) at angle ψ from the x-axis, pointing from the vertex to
+/// the start of the inbound geodesic (ψ away from the mesh edges and diagonals).
+fn inbound(psi_deg: f64) -> DVec3 {
+    let psi = psi_deg.to_radians();
+    DVec3::new(psi.cos(), psi.sin(), 0.0)
+}
+/// Spherical vertex (2, 0, 1): approach over the top face from 145° (the face lies at 90°–180°).
+const FROM_SPHERICAL: f64 = 145.0;
+/// Hyperbolic vertex (1, 1, 1): approach over the top face of the cube at the origin, from 215°.
+const FROM_HYPERBOLIC: f64 = 215.0;
+/// Distance of the start from the vertex.
+const REACH: f64 = 0.6;
+
+/// Figure 2.4: pencils of parallel straightest geodesics through a spherical and a hyperbolic vertex.
+pub(super) fn through_vertices(p: &CubeGeodesics, out: &mut PointOutput) -> Result<Image, KindError> {
+    let l = LShape::new(p)?;
+    let s = &l.s;
+    let mesh = render_mesh(&l.surface);
+    let mut panels = Vec::new();
+    for (k, (v, from, exact, name, view)) in [
+        (l.spherical, FROM_SPHERICAL, 1.5 * PI, "spherical vertex, θ = 3π/2", (-45.0, 35.0)),
+        (l.hyperbolic, FROM_HYPERBOLIC, 2.5 * PI, "hyperbolic vertex, θ = 5π/2", (45.0, 35.0)),
+    ]
+    .into_iter()
+    .enumerate()
+    {
+        let (a, tr, (left, right, _)) = through(s, v, inbound(from), REACH)?;
+        check(
+            out,
+            k,
+            "vertex_angle",
+            s.total_angle(v),
+            exact,
+            "cone angle: three (five) right angles of the unit cubes",
+        );
+        check(out, k, "left_minus_right_angle", left - right, 0.0, "Def. 34: equal curve angles at the vertex");
+        let mut curves = vec![line(s, &tr, STRAIGHTEST)];
+        for j in [-3i32, -2, -1, 1, 2, 3] {
+            let side = FRAC_PI_2 * f64::from(j.signum());
+            let offset = straightest_geodesic(s, &turned(&a, side), 0.1 * f64::from(j.abs()))?;
+            let (face, q, e) = offset.end_chart;
+            let start = TangentVector {
+                point: SurfacePoint::from_chart(s, face, q),
+                direction: Direction::Face { face, dir: DVec2::from_angle(-side).rotate(e) },
+            };
+            curves.push(line(s, &straightest_geodesic(s, &start, 2.0 * REACH)?, SHORTEST));
+        }
+        let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
+        let scene = Scene::new(&mesh).wireframe(GRID).curves(&curves);
+        panels.push(panel(p.size, &scene, &focus, view, name.to_string()));
+    }
+    Ok(compose(&panels, 2, Some("Figure 2.4: straightest geodesics through vertices"), None, BACKGROUND))
+}
+
+/// Figure 2.5: straightest vs shortest at a spherical vertex (two shorter curves exist) and the
+/// family of shortest continuations at a hyperbolic vertex.
+pub(super) fn shortest_at_vertices(p: &CubeGeodesics, out: &mut PointOutput) -> Result<Image, KindError> {
+    let l = LShape::new(p)?;
+    let s = &l.s;
+    let mesh = render_mesh(&l.surface);
+    // Spherical vertex: the straightest a → p → b and the two straight lines of the unfolded cone.
+    let (a, tr, (left, _, _)) = through(s, l.spherical, inbound(FROM_SPHERICAL), REACH)?;
+    let b = tr.end_ambient(s);
+    let beta = left; // = θ/2 on both sides
+    let length = (2.0 * REACH * REACH * (1.0 - beta.cos())).sqrt();
+    let turn = (REACH * beta.sin()).atan2(REACH - REACH * beta.cos());
+    let mut curves = vec![line(s, &tr, STRAIGHTEST)];
+    for (k, sign) in [(0, 1.0), (1, -1.0)] {
+        let short = straightest_geodesic(s, &turned(&a, sign * turn), length)?;
+        let side = if k == 0 { "left" } else { "right" };
+        check(
+            out,
+            0,
+            &format!("shortest_{side}_miss"),
+            short.end_ambient(s).distance(b),
+            0.0,
+            "law of cosines in the unfolded cone (Lemma 37.2)",
+        );
+        check(
+            out,
+            0,
+            &format!("shortest_{side}_vertices_passed"),
+            short.vertices_passed as f64,
+            0.0,
+            "the shorter curve avoids the vertex",
+        );
+        curves.push(line(s, &short, SHORTEST));
+    }
+    check(
+        out,
+        0,
+        "shortest_over_straightest",
+        length / tr.length,
+        (0.5 * beta).sin(),
+        "2r sin(β/2) / 2r with β = 3π/4",
+    );
+    let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
+    let mut panels = vec![panel(p.size, &Scene::new(&mesh).wireframe(GRID).curves(&curves),
+        &focus,
+        (-45.0, 35.0),
+        "spherical p: a → p → b is not shortest".into(),
+    )];
+
+    // Hyperbolic vertex: outbound directions back + π + k(θ − 2π)/4, k = 0 … 4.
+    let q = l.hyperbolic;
+    let theta = s.total_angle(q);
+    let (_, tr, (_, _, back)) = through(s, q, inbound(FROM_HYPERBOLIC), REACH)?;
+    let inbound: Vec<DVec3> = tr
+        .ambient_points(s)
+        .into_iter()
+        .take_while(|x| x.distance(s.positions[q]) > 1e-12)
+        .chain([s.positions[q]])
+        .collect();
+    let mut curves = vec![Polyline::new(inbound, STRAIGHTEST)];
+    let (mut smallest, mut middle) = (f64::INFINITY, f64::NAN);
+    for k in 0..5 {
+        let out_angle = back + PI + k as f64 * (theta - TAU) / 4.0;
+        let left = (out_angle - back).rem_euclid(theta);
+        smallest = smallest.min(left.min(theta - left));
+        let start = TangentVector {
+            point: SurfacePoint::Vertex(q),
+            direction: Direction::Vertex { angle: out_angle.rem_euclid(theta) },
+        };
+        let cont = straightest_geodesic(s, &start, REACH)?;
+        if k == 2 {
+            middle = left - 0.5 * theta;
+        }
+        curves.push(line(s, &cont, if k == 2 { STRAIGHTEST } else { SHORTEST }));
+    }
+    check(out, 1, "family_smallest_curve_angle", smallest, PI, "Lemma 37.3: θ_l, θ_r ∈ [π, θ − π], the extremes at π");
+    check(
+        out,
+        1,
+        "middle_member_minus_straightest",
+        middle,
+        0.0,
+        "Lemma 37.3: only the middle member is straightest (θ_l = θ/2)",
+    );
+    let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
+    panels.push(panel(p.size, &Scene::new(&mesh).wireframe(GRID).curves(&curves),
+        &focus,
+        (45.0, 35.0),
+        "hyperbolic q: many shortest continuations".into(),
+    ));
+    Ok(compose(&panels, 2, Some("Figure 2.5: shortest geodesics at vertices"), None, BACKGROUND))
+}
+
+// ── Figure 2.8 ──
+
+/// Arrows of a vector parallel-translated along a straightest trace (Lemma 46: constant in the
+/// developed plane), sampled every `spacing`; `w` is the vector in the chart of the trace's first
+/// face. Returns the arrows (base, vector, normal) and the vector at the end (end face's chart).
+fn translated_arrows(
+    s: &FaceCharts,
+    tr: &GeodesicTrace,
+    w: DVec2,
+    spacing: f64,
+    arrows: &mut [Vec<DVec3>; 3],
+) -> DVec2 {
+    let Some(first) = tr.segments.first() else { return w };
+    let w_dev = first.rot.rotate(w);
+    let unrotate = |rot: DVec2| DVec2::new(rot.x, -rot.y).rotate(w_dev);
+    let mut next = 0.0;
+    for seg in &tr.segments {
+        let len = seg.a.distance(seg.b);
+        while next < seg.s0 + len {
+            let x = seg.a + (next - seg.s0) / len * (seg.b - seg.a);
+            let [i, j, k] = s.mesh.face(seg.face).map(|v| s.positions[v]);
+            arrows[0].push(s.ambient(seg.face, x));
+            arrows[1].push(chart_to_ambient(s, seg.face, unrotate(seg.rot)));
+            arrows[2].push((j - i).cross(k - i).normalize());
+            next += spacing;
+        }
+    }
+    tr.segments.last().map_or(w, |seg| unrotate(seg.rot))
+}
+
+/// `w` in the chart of face `from` expressed in the chart of `to` (the same face, or a neighbour
+/// across a shared edge: unfolding).
+fn chart_vector_in(s: &FaceCharts, from: usize, w: DVec2, to: usize) -> Result<DVec2, KindError> {
+    if from == to {
+        return Ok(w);
+    }
+    (0..3)
+        .map(|i| s.mesh.face_halfedge(from, i))
+        .find_map(|h| s.mesh.twin(h).filter(|&t| s.mesh.he_face(t) == to).map(|t| s.unfold_direction(h, t, w)))
+        .ok_or_else(|| KindError(format!("polygon corner between non-adjacent faces {from} and {to}")))
+}
+
+/// Figure 2.8: parallel translation along γ₁, γ₂ (straightest, on either side of a cube corner)
+/// and along a closed geodesic polygon δ around it.
+pub(super) fn parallel_translation(p: &CubeGeodesics, out: &mut PointOutput) -> Result<Image, KindError> {
+    let surface = cube(2.0, p.subdivision)?;
+    let s = FaceCharts::new(&surface)?;
+    let corner = nearest_vertex(&surface, DVec3::ONE);
+    let spacing = 0.16;
+    let mut arrows: [Vec<DVec3>; 3] = Default::default();
+    let start = aimed_at(&s, corner, inbound(235.0), 1.0)?;
+    let mut curves = Vec::new();
+    for (k, side) in [0.3, -0.3].into_iter().enumerate() {
+        let t = turned(&start, side);
+        let Direction::Face { dir, .. } = t.direction else { unreachable!() };
+        let tr = straightest_geodesic(&s, &t, 2.0)?;
+        let w = DVec2::from_angle(1.2).rotate(dir) * 0.8;
+        translated_arrows(&s, &tr, w, spacing, &mut arrows);
+        curves.push(line(&s, &tr, if k == 0 { STRAIGHTEST } else { SHORTEST }));
+    }
+    // δ: a geodesic pentagon around the corner (Ω to its left contains only the corner).
+    let corners = GeodesicPolygon::ring_corners(&s, corner, 0.55, 5, false)?;
+    let poly = GeodesicPolygon::through(&s, &corners)?;
+    let Direction::Face { dir: d0, .. } = poly.side_starts[0].direction else {
+        return Err(KindError("a polygon corner lies on a vertex".into()));
+    };
+    let w0 = DVec2::from_angle(1.0).rotate(d0) * 0.8;
+    let mut w = w0;
+    for (i, side) in poly.sides.iter().enumerate() {
+        let end = translated_arrows(&s, side, w, spacing, &mut arrows);
+        let Direction::Face { face: next, .. } = poly.side_starts[(i + 1) % poly.sides.len()].direction else {
+            return Err(KindError("a polygon corner lies on a vertex".into()));
+        };
+        w = chart_vector_in(&s, side.end_chart.0, end, next)?;
+        curves.push(Polyline { width: 1.5, ..line(&s, side, FLOW) });
+    }
+    let rotation = w0.perp_dot(w).atan2(w0.dot(w));
+    let k = s.angle_excess(corner);
+    check(out, 2, "corner_curvature", k, FRAC_PI_2, "cube corner: K = 2π − 3π/2");
+    check(
+        out,
+        2,
+        "vector_rotation_around_delta",
+        rotation,
+        FRAC_PI_2,
+        "Lemma 47: the vector turns by the enclosed K = π/2",
+    );
+    let defect = holonomy(&s, &poly, 0.3)?.defect();
+    check(out, 2, "holonomy_defect", defect, TAU - FRAC_PI_2, "Lemma 47: α(ℓ) − α(0) = 2πχ(Ω) − K, χ = 1");
+    let mesh = render_mesh(&surface);
+    let [base, vector, normal] = arrows;
+    let arr = Arrows::new(base, vector, normal, 2.0);
+    let scene = Scene::new(&mesh).wireframe(GRID).curves(&curves).arrows(&arr);
+    let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
+    let panels = [
+        panel(p.size, &scene, &focus, (45.0, 35.0), "γ1 (red), γ2 (blue), δ (grey)".into()),
+        panel(p.size, &scene, &focus, (20.0, 15.0), "the same from the side".into()),
+    ];
+    Ok(compose(&panels, 2, Some("Figure 2.8: parallel translation along γ1, γ2 and δ"), None, BACKGROUND))
+}

@@ -1,0 +1,125 @@
+//! Figure 2.9: geodesic integrators (thesis §2.4) on the icosphere, with a row of the `data`
+//! table for every number the picture shows:
+//!
+//! - 2.9: the geodesic Euler method (Alg. 48, step h) and the geodesic Runge–Kutta method
+//!   (Alg. 49, step 4h) on the rotation field Z × x of an icosphere from latitude 30°, over one
+//!   revolution, beside the smooth flow line. Drawn are the straightest step segments δ(h, y_i,
+//!   v_i) themselves (their ends are the integrators' points, checked to 1e-12); the data are the
+//!   end-point errors at h and h/2 and the observed orders.
+
+use std::f64::consts::TAU;
+
+use glam::{DVec2, DVec3};
+
+use geom::geodesics::{
+    geodesic_euler, geodesic_runge_kutta, geodesic_runge_kutta_velocity, straightest_geodesic, Direction, FaceCharts,
+    GeodesicTrace, IntegratorStep, ProjectedField, SurfacePoint, TangentField, TangentVector,
+};
+use geom::surfaces::icosphere;
+
+use super::common::{check, panel, panel_size, render_mesh, BACKGROUND, FLOW, GRID, SHORTEST, STRAIGHTEST};
+use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
+use polycmc_engine::params;
+use polycmc_engine::render::{compose, Image, Polyline, Scene};
+
+params! {
+    /// Parameters of Fig. 2.9.
+    pub struct Integrators {
+        /// Panel width and height in pixels.
+        size: u32 = 320,
+        /// Geodesic Euler steps per revolution; Runge–Kutta takes a quarter of them.
+        steps: usize = 16,
+        /// Subdivision level of the icosphere.
+        sphere_level: usize = 3,
+    }
+}
+
+impl Integrators {
+    pub(super) fn validate(&self) -> Result<(), Rejection> {
+        panel_size(self.size)?;
+        in_range("steps", self.steps, 8..=4096)?;
+        if !self.steps.is_multiple_of(4) {
+            return Err(Rejection::new("steps", "must be a multiple of 4 (Runge–Kutta takes steps/4 of 4h)"));
+        }
+        in_range("sphere_level", self.sphere_level, 1..=6)
+    }
+}
+
+/// The straightest step segment δ(h, y, v) of an integrator and its end point.
+fn step_segment(s: &FaceCharts, y: IntegratorStep, v: DVec2, h: f64) -> Result<GeodesicTrace, KindError> {
+    let start = TangentVector {
+        point: SurfacePoint::from_chart(s, y.face, y.p),
+        direction: Direction::Face { face: y.face, dir: v.normalize() },
+    };
+    Ok(straightest_geodesic(s, &start, h * v.length())?)
+}
+
+/// Figure 2.9: geodesic Euler (step h) and Runge–Kutta (step 4h) on the rotation field of an
+/// icosphere, with the smooth flow line.
+pub(super) fn euler_and_runge_kutta(p: &Integrators, out: &mut PointOutput) -> Result<Image, KindError> {
+    let surface = icosphere(1.0, p.sphere_level)?;
+    let s = FaceCharts::new(&surface)?;
+    let field = ProjectedField(|x: DVec3| DVec3::Z.cross(x));
+    let lat = 30f64.to_radians();
+    let p0 = DVec3::new(lat.cos(), 0.0, lat.sin());
+    let face = s.nearest_face_centroid(p0).unwrap_or(0);
+    let y0 = IntegratorStep { face, p: s.chart_point(face, [1.0 / 3.0; 3]) };
+    let start = y0.ambient(&s).normalize();
+    let error = |ys: &[IntegratorStep]| ys.last().map_or(0.0, |y| y.ambient(&s).normalize().distance(start));
+    let n = p.steps;
+    let h = TAU / n as f64;
+    let euler = geodesic_euler(&s, &field, y0, h, n)?;
+    let rk = geodesic_runge_kutta(&s, &field, y0, 4.0 * h, n / 4)?;
+    check(out, 0, "euler_error", error(&euler), 0.0, "|y_n − y_0|: the smooth flow line is closed");
+    check(out, 1, "rk4_error", error(&rk), 0.0, "|y_n − y_0|: the smooth flow line is closed");
+    check(
+        out,
+        1,
+        "rk4_over_euler_error",
+        error(&rk) / error(&euler),
+        0.0,
+        "Fig. 2.9: RK4 at 4h is closer to the flow than Euler at h",
+    );
+    // Observed orders log2(e(h)/e(h/2)): Euler from 8n to 16n steps per revolution; RK4 from the
+    // figure's n/4 to n/2 steps. At more RK4 steps the error stalls at the distance between the
+    // polyhedral and the smooth flow line (level 3: order 0.08 from n to 2n; level 5: 2.4).
+    let order = |e1: f64, e2: f64| (e1 / e2).log2();
+    let e8 = error(&geodesic_euler(&s, &field, y0, h / 8.0, 8 * n)?);
+    let e16 = error(&geodesic_euler(&s, &field, y0, h / 16.0, 16 * n)?);
+    check(out, 0, "euler_order", order(e8, e16), 1.0, "Alg. 48 is first order (observed, 8n → 16n steps)");
+    let r2 = error(&geodesic_runge_kutta(&s, &field, y0, 2.0 * h, n / 2)?);
+    check(out, 1, "rk4_order", order(error(&rk), r2), 4.0, "classical order 4 (observed, n/4 → n/2 steps)");
+
+    let (mut euler_line, mut rk_line, mut miss) = (Vec::new(), Vec::new(), 0.0f64);
+    for (ys, step, line_out, is_rk) in [(&euler, h, &mut euler_line, false), (&rk, 4.0 * h, &mut rk_line, true)] {
+        for w in ys.windows(2) {
+            let v = if is_rk {
+                geodesic_runge_kutta_velocity(&s, &field, w[0], step)?
+            } else {
+                field.at(&s, w[0].face, w[0].p)
+            };
+            let seg = step_segment(&s, w[0], v, step)?;
+            miss = miss.max(seg.end_ambient(&s).distance(w[1].ambient(&s)));
+            line_out.extend(seg.ambient_points(&s));
+        }
+    }
+    check(out, 2, "drawn_segment_end_miss", miss, 0.0, "the drawn step segments end at the integrators' points");
+    let flow: Vec<DVec3> = (0..256)
+        .map(|k| {
+            let t = TAU * k as f64 / 256.0;
+            DVec3::new(lat.cos() * t.cos(), lat.cos() * t.sin(), lat.sin())
+        })
+        .collect();
+    let curves = [
+        Polyline { width: 1.0, closed: true, ..Polyline::new(flow, FLOW) },
+        Polyline::new(euler_line, SHORTEST),
+        Polyline::new(rk_line, STRAIGHTEST),
+    ];
+    let mesh = render_mesh(&surface);
+    let scene = Scene::new(&mesh).wireframe(GRID).curves(&curves);
+    let panels = [
+        panel(p.size, &scene, &mesh.positions, (-30.0, 35.0), format!("Euler h = 2π/{n} (blue), RK4 4h (red)")),
+        panel(p.size, &scene, &mesh.positions, (150.0, 30.0), "the back; grey: the flow line".into()),
+    ];
+    Ok(compose(&panels, 2, Some("Figure 2.9: geodesic Euler vs Runge–Kutta"), None, BACKGROUND))
+}

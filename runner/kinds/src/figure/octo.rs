@@ -1,0 +1,472 @@
+//! Figures 5.8–5.11: the discrete CMC O,C-TO surfaces of the conjugate surface construction
+//! (thesis §5.4, Alg. 144), with a row of the `data` table for every number a picture shows:
+//!
+//! - 5.8: the two isometric fundamental patches of the conjugate surface construction at the
+//!   period-free point of the 105-triangle O,C-TO patch (l1, branch +, Alg. 144 root in τ): left
+//!   the five-arc contour Γ ⊂ S³ (red) and the discrete minimal patch M_{n+1} spanning it,
+//!   stereographically projected from the antipode −c of the patch's normalised vertex mean c,
+//!   σ(x) = (⟨x, b_k⟩)_k / (1 + ⟨x, c⟩) with (b_1, b_2, b_3) an orthonormal basis of c^⊥ (so c
+//!   goes to the origin); right the conjugate CMC patch M*_{n+1} ⊂ ℝ³ (Thm 137) as its dual cells
+//!   with its planar boundary arcs. Checked: Γ closes (contour residual against 0), the boundary
+//!   vertices of M_{n+1} lie on Γ (distance from the nearest arc's great-circle 2-plane against
+//!   0), σ maps each great-circle arc to a circle arc (max relative deviation of the projected arc
+//!   samples from the circle through its two ends and midpoint, and from that circle's plane,
+//!   against 0 — stereographic projection maps circles of S³ to circles), Thm 141 (1) (conjugate
+//!   corner angles against the contour's), Thm 141 (3) (plane spread against 0) and the period at
+//!   the root against 0.
+//! - 5.9: the key frames τ = 0, 0.5, 1 of table 1 (l1 = 0.3, branch +, t = 0.05 + 0.25 τ, 10
+//!   harmonic-map steps; the thesis uses 291 triangles) as cube cells inside the cube of the outer
+//!   symmetry planes (the 48 images of arc 4's plane, half-size a about O*): the handle tops (arc
+//!   2's planes) fall short of the cube faces at τ = 0 (period < 0) and overshoot them at τ = 0.5
+//!   and 1. Checked: the plane spread against 0 (Thm 141 (3)) and, at 31 triangles, the periods
+//!   against the `octo_period` kind's table-1 baseline.
+//! - 5.10: the discrete CMC O,C-TO patches with 7, 31 and 105 triangles at their period-free
+//!   point (Alg. 144, Brent root in τ) and the cube cell of the 105-triangle patch (48 copies under
+//!   the reflections in the planes of arcs 1, 3, 5). The patch is the conjugate of Thm 137 drawn as
+//!   its dual cells (Remark 138; the lines are the edges of the dual graph, X*(T_L)–X*(T_R), and
+//!   the rim). Checked: the period at the root against 0, the plane spread against 0 (Thm 141
+//!   (3)), t* of the 31-triangle patch against the `octo_period` kind's root baseline, and the rim
+//!   diagnosis below.
+//! - 5.11: the period-free CMC O,C-TO family along the contour size l1 for both branches (l1 =
+//!   0.3, 0.1, 0.03 on branch −, then 0.03, 0.1, 0.3 on branch +; `keyframe_triangles`
+//!   triangles, `octo_steps` steps, Brent root in τ) as 48-copy cube cells rescaled to cube
+//!   half-size a = 1, so the conjugate's H = 1 becomes the dimensionless mean curvature H·a, signed
+//!   by the branch (the minimal O,C-TO, H = 0, would sit between the two middle panels). Checked:
+//!   the period at the root and the plane spread against 0; at l1 = 0.03 (nearly minimal) t*
+//!   and a/l1 against Schoen's minimal O,C-TO (t ≈ 0.208, a ≈ 1.634 l1, K. Brakke's octoadj data,
+//!   as in experiments/octo_period/family.toml); at 31 triangles and 5 steps t* and H·a against
+//!   the `octo_period` kind's ci_octo_period_root baseline.
+//!
+//! **Saw-tooth and spikes.** The conjugate of a harmonic map into S³ has one point
+//! X*(T) per triangle and X*(m_e) per boundary edge (Thm 137); its boundary points lie in the arc
+//! planes (Thm 141 (3), spread ≤ 1e-15 here). The cell centres of Remark 138 are a drawing device.
+//! The first writer closed boundary cells by their centre projected onto the arc plane, so the rim
+//! ran X*(m), centre, X*(m), centre, … — part of the saw-tooth — and at the five corners it put the centre
+//! at the projection of the whole cell's mean onto the line of the two planes, up to 0.54 rim
+//! segments off the rim and partly outside (measured at 291 triangles, τ = 0.5): after the 48
+//! reflections, spikes at the rims of the handle openings (arcs 2 and 4, which are not mirrors of
+//! the cube cell). Those were the writer, not the geometry. The writer now closes boundary cells
+//! through X*(m_e) and one corner point per corner (`geom::conjugation::octo_patch_mesh`); checked
+//! here: no rim vertex is a centre, every rim vertex lies in its plane(s), and the reflected cube
+//! cell is closed along every mirror plane (its only open edges are the 48 copies of the rims on
+//! arcs 2 and 4).
+//!
+//! What stays rough is the geometry: an edge opposite an obtuse domain angle has a negative cot
+//! weight (Def. 135), so its dual edge is reversed — on the rim X*(m_e) lies behind X*(T), a tooth
+//! of the discrete conjugate itself; inside, the dual cell folds. `rim_edges_reversed` and
+//! `interior_edges_reversed` count the reversed dual edges read back from the conjugate points
+//! ([`geom::conjugation::SphericalConjugate::realised_weights`]) against the obtuse angles of
+//! M_{n+1} (±1 where an angle near 90° differs on the last domain M_n).
+
+use glam::{DMat3, DVec3, DVec4};
+
+use geom::conjugation::{
+    octo_patch_mesh, reflect_patch, reflection_group, solve_octo_root, OctoEvaluation, OctoFamily, OctoSetup,
+};
+use geom::harmonic::domain_weights;
+use geom::s3::Branch;
+
+use super::common::{
+    check, circle_deviation, facing, open_edges, options, panel_size, Stereographic, BACKGROUND, SURFACE,
+};
+use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
+use polycmc_engine::params;
+use polycmc_engine::render::{compose, draw_scene, Camera, Image, Mesh, Panel, Polyline, Scene, Wireframe};
+
+params! {
+    /// Parameters of Figs. 5.8 and 5.10.
+    pub struct OctoRoot {
+        /// Panel width and height in pixels.
+        size: u32 = 320,
+        /// Length l1 of arc 1 of the O,C-TO contour.
+        octo_l1: f64 = 0.3,
+        /// Harmonic-map steps per O,C-TO evaluation.
+        octo_steps: usize = 5,
+        /// Handle ratio at τ = 0 of the root search.
+        octo_t0: f64 = 0.05,
+        /// Handle ratio at τ = 1 of the root search.
+        octo_t1: f64 = 0.35,
+    }
+}
+
+impl OctoRoot {
+    pub(super) fn validate(&self) -> Result<(), Rejection> {
+        panel_size(self.size)?;
+        in_range("octo_steps", self.octo_steps, 1..=50)?;
+        if !(self.octo_l1 > 0.0 && self.octo_l1 < 1.0) {
+            return Err(Rejection::new("octo_l1", "must lie in (0, 1)"));
+        }
+        Ok(())
+    }
+}
+
+params! {
+    /// Parameters of Fig. 5.9.
+    pub struct OctoKeyframes {
+        /// Panel width and height in pixels.
+        size: u32 = 320,
+        /// Triangles per fundamental patch of the key frames (5.9; the thesis: 291) and the family (5.11).
+        keyframe_triangles: usize = 291,
+    }
+}
+
+impl OctoKeyframes {
+    pub(super) fn validate(&self) -> Result<(), Rejection> {
+        panel_size(self.size)?;
+        in_range("keyframe_triangles", self.keyframe_triangles, 7..=1000)
+    }
+}
+
+params! {
+    /// Parameters of Fig. 5.11.
+    pub struct OctoBranches {
+        /// Panel width and height in pixels.
+        size: u32 = 320,
+        /// Harmonic-map steps per O,C-TO evaluation.
+        octo_steps: usize = 5,
+        /// Handle ratio at τ = 0 of the root search.
+        octo_t0: f64 = 0.05,
+        /// Handle ratio at τ = 1 of the root search.
+        octo_t1: f64 = 0.35,
+        /// Triangles per fundamental patch of the family.
+        keyframe_triangles: usize = 291,
+    }
+}
+
+impl OctoBranches {
+    pub(super) fn validate(&self) -> Result<(), Rejection> {
+        panel_size(self.size)?;
+        in_range("octo_steps", self.octo_steps, 1..=50)?;
+        in_range("keyframe_triangles", self.keyframe_triangles, 7..=1000)
+    }
+}
+
+// ── Figure 5.10 ──
+
+/// Triangles per fundamental patch of Figure 5.10.
+const OCTO_TRIANGLES: [usize; 3] = [7, 31, 105];
+
+/// t* of the 31-triangle patch at l1 = 0.3, branch +, 5 steps, t ∈ [0.05, 0.35] from the
+/// `octo_period` kind (results/baselines/ci_octo_period_root/root.csv, point 1).
+const OCTO_PERIOD_T_STAR_31: f64 = 0.10906144894837178;
+
+/// Brent tolerance in τ of the period root (the `octo_period` root experiments' value).
+const ROOT_TOLERANCE: f64 = 1e-10;
+
+/// Distance of rim points from the planes that should hold them (Thm 141 (3)); 1e-9 is
+/// `OctoSetup::plane_tolerance`.
+const ON_PLANE: f64 = 1e-9;
+
+/// Figure 5.10.
+pub(super) fn octo_patches(p: &OctoRoot, out: &mut PointOutput) -> Result<Image, KindError> {
+    let family = OctoFamily { t0: p.octo_t0, t1: p.octo_t1 };
+    let mut panels = Vec::new();
+    let mut cell = None;
+    for (panel, &triangles) in OCTO_TRIANGLES.iter().enumerate() {
+        let setup = OctoSetup::new(p.octo_l1, Branch::Plus, triangles, p.octo_steps)?;
+        let root = solve_octo_root(&setup, family, ROOT_TOLERANCE)?;
+        let e = &root.evaluation;
+        check(out, panel, "period_at_root", e.period.period, 0.0, "Alg. 144 (5): Brent root of the period in τ");
+        check(out, panel, "max_plane_spread", e.period.max_plane_spread, 0.0, "Thm 141 (3): planar symmetry arcs");
+        reversal_checks(out, panel, e)?;
+        if triangles == 31 && p.octo_steps == 5 && p.octo_l1 == 0.3 && family == (OctoFamily { t0: 0.05, t1: 0.35 }) {
+            check(out, panel, "t_star", e.t, OCTO_PERIOD_T_STAR_31, "octo_period kind: ci_octo_period_root baseline");
+        }
+        let (pos, faces) = octo_patch_mesh(e);
+        let planes: Vec<(DVec3, f64)> = e.planes.iter().map(|q| (q.normal, q.height)).collect();
+        let nf = e.conjugate.face_points.len();
+        let nb = e.conjugate.boundary_points.iter().flatten().count();
+        let rim = open_edges(&faces);
+        let centres_on_rim = rim.iter().flatten().filter(|&&v| v >= nf + nb + planes.len()).count();
+        check(out, panel, "rim_centre_vertices", centres_on_rim as f64, 0.0, "Remark 138 centres are not on the rim");
+        let off = rim.iter().flatten().map(|&v| plane_distance(pos[v], &planes, v >= nf + nb)).fold(0.0, f64::max);
+        check(out, panel, "rim_plane_distance", off, 0.0, "Thm 141 (3): X*(m_e) in the arc planes");
+        let mesh = Mesh::new(pos.clone(), faces.clone());
+        let lines = dual_graph(e, &pos, &rim);
+        let scene = Scene { colour: SURFACE, ..Scene::new(&mesh) }.curves(&lines);
+        panels.push(Panel {
+            image: draw_scene(&scene, &facing(&mesh), &options(p.size)),
+            caption: format!("{triangles} triangles"),
+        });
+        if panel + 1 == OCTO_TRIANGLES.len() {
+            let normals = [e.planes[0].normal, e.planes[2].normal, e.planes[4].normal];
+            let group = reflection_group(&normals, 48)?;
+            let free = rim_edges_on(&rim, &pos, &planes, &[1, 3]);
+            let (cell_p, cell_f) = reflect_patch(&pos, &faces, e.period.centre, &group);
+            let open = open_edges(&weld(&cell_p, &cell_f, pos.len(), &rim));
+            check(
+                out,
+                panel,
+                "cube_cell_open_edges",
+                open.len() as f64,
+                (group.len() * free) as f64,
+                "48 copies closed along the mirrors of arcs 1/3/5: open only on arcs 2 and 4",
+            );
+            cell = Some(Mesh::new(cell_p, cell_f));
+        }
+    }
+    let cell = cell.ok_or_else(|| KindError("no patch".into()))?;
+    let scene = Scene { colour: SURFACE, ..Scene::new(&cell) };
+    let camera = Camera::orbit(&cell.positions, -35.0, 25.0, 3.9, 30.0);
+    panels.push(Panel { image: draw_scene(&scene, &camera, &options(p.size)), caption: "48 × 105".into() });
+    let title = "Fig. 5.10: O,C-TO patches and cube cell";
+    Ok(compose(&panels, 4, Some(title), None, BACKGROUND))
+}
+
+// ── Figure 5.8 ──
+
+/// Samples per contour arc of Figure 5.8.
+const ARC_SAMPLES: usize = 48;
+
+/// Figure 5.8.
+pub(super) fn octo_contour_and_patch(p: &OctoRoot, out: &mut PointOutput) -> Result<Image, KindError> {
+    const CONTOUR: [f32; 3] = [0.75, 0.1, 0.1];
+    let family = OctoFamily { t0: p.octo_t0, t1: p.octo_t1 };
+    let triangles = OCTO_TRIANGLES[OCTO_TRIANGLES.len() - 1];
+    let setup = OctoSetup::new(p.octo_l1, Branch::Plus, triangles, p.octo_steps)?;
+    let e = solve_octo_root(&setup, family, ROOT_TOLERANCE)?.evaluation;
+    let arcs = &e.contour.arcs;
+    check(out, 0, "contour_closing_residual", e.contour.closing_residual(), 0.0, "Alg. 144 (1): Γ closes");
+    let mesh = &e.patch.mesh;
+    let on_contour = (0..e.image.len())
+        .filter(|&v| mesh.is_boundary_vertex(v))
+        .map(|v| arcs.iter().map(|a| a.distance_from_circle_plane(e.image[v])).fold(f64::INFINITY, f64::min))
+        .fold(0.0, f64::max);
+    check(out, 0, "boundary_on_contour", on_contour, 0.0, "Thm 141: the vertices of ∂M lie on Γ");
+    let c = e.image.iter().fold(DVec4::ZERO, |acc, x| acc + *x).normalize();
+    let sigma = Stereographic::new(c);
+    let curves: Vec<Vec<DVec3>> = arcs
+        .iter()
+        .map(|a| (0..=ARC_SAMPLES).map(|i| sigma.project(a.point(a.length * i as f64 / ARC_SAMPLES as f64))).collect())
+        .collect();
+    let circle = curves.iter().map(|c| circle_deviation(c)).fold(0.0, f64::max);
+    check(out, 0, "projected_arc_circle_deviation", circle, 0.0, "stereographic projection maps circles to circles");
+    check(out, 1, "max_angle_error", e.max_angle_error(), 0.0, "Thm 141 (1): conjugate corner angles = contour's");
+    check(out, 1, "max_plane_spread", e.period.max_plane_spread, 0.0, "Thm 141 (3): planar symmetry arcs");
+    check(out, 1, "period_at_root", e.period.period, 0.0, "Alg. 144 (5): Brent root of the period in τ");
+    let sphere = Mesh::new(e.image.iter().map(|x| sigma.project(*x)).collect(), mesh.faces().to_vec());
+    let lines: Vec<Polyline> =
+        curves.into_iter().map(|pts| Polyline { width: 2.5, ..Polyline::new(pts, CONTOUR) }).collect();
+    let scene = Scene { colour: SURFACE, ..Scene::new(&sphere) }.curves(&lines).wireframe(Wireframe::default());
+    let left =
+        Panel { image: draw_scene(&scene, &facing(&sphere), &options(p.size)), caption: "Γ ⊂ S³, projected".into() };
+    let (pos, faces) = octo_patch_mesh(&e);
+    let patch = Mesh::new(pos.clone(), faces.clone());
+    let graph = dual_graph(&e, &pos, &open_edges(&faces));
+    let scene = Scene { colour: SURFACE, ..Scene::new(&patch) }.curves(&graph);
+    let right = Panel {
+        image: draw_scene(&scene, &facing(&patch), &options(p.size)),
+        caption: format!("M* ⊂ R³, t* = {:.4}", e.t),
+    };
+    let title = format!("Fig. 5.8: O,C-TO contour and CMC patch, {triangles} triangles");
+    Ok(compose(&[left, right], 2, Some(&title), None, BACKGROUND))
+}
+
+// ── Figure 5.11 ──
+
+/// (branch, l1) of the panels of Figure 5.11: from the branch − end through the minimal surface
+/// (between the middle two) to the branch + end.
+const FAMILY: [(Branch, f64); 6] = [
+    (Branch::Minus, 0.3),
+    (Branch::Minus, 0.1),
+    (Branch::Minus, 0.03),
+    (Branch::Plus, 0.03),
+    (Branch::Plus, 0.1),
+    (Branch::Plus, 0.3),
+];
+
+/// (branch, l1, t*, H·a) of the `octo_period` kind at 31 triangles, 5 steps, t ∈ [0.05, 0.35]
+/// (results/baselines/ci_octo_period_root/root.csv, points 0–3).
+const FAMILY_ROOTS_31: [(Branch, f64, f64, f64); 4] = [
+    (Branch::Plus, 0.03, 0.2047281242069831, 0.05008122579311325),
+    (Branch::Plus, 0.3, 0.10906144894837178, 0.46694571415444813),
+    (Branch::Minus, 0.03, 0.22127702044522868, -0.05068872920278802),
+    (Branch::Minus, 0.3, 0.2518814140291571, -0.5166585344140017),
+];
+
+/// Schoen's minimal O,C-TO: t = l2/l1 ≈ 0.208 and cube half-size a ≈ 1.634 l1 (K. Brakke's
+/// octoadj data, as in experiments/octo_period/family.toml).
+const MINIMAL_T: f64 = 0.208;
+const MINIMAL_A_OVER_L1: f64 = 1.634;
+
+/// Figure 5.11.
+pub(super) fn octo_family(p: &OctoBranches, out: &mut PointOutput) -> Result<Image, KindError> {
+    let family = OctoFamily { t0: p.octo_t0, t1: p.octo_t1 };
+    let baseline = p.keyframe_triangles == 31 && p.octo_steps == 5 && family == (OctoFamily { t0: 0.05, t1: 0.35 });
+    let mut cells = Vec::new();
+    for (panel, &(branch, l1)) in FAMILY.iter().enumerate() {
+        let setup = OctoSetup::new(l1, branch, p.keyframe_triangles, p.octo_steps)?;
+        let e = solve_octo_root(&setup, family, ROOT_TOLERANCE)?.evaluation;
+        let (a, h_a) = (e.period.half_size, branch.sign() * e.period.half_size);
+        check(out, panel, "period_at_root", e.period.period, 0.0, "Alg. 144 (5): Brent root of the period in τ");
+        check(out, panel, "max_plane_spread", e.period.max_plane_spread, 0.0, "Thm 141 (3): planar symmetry arcs");
+        if l1 == 0.03 {
+            check(out, panel, "t_star_minimal", e.t, MINIMAL_T, "minimal O,C-TO t ≈ 0.208 (Brakke's octoadj)");
+            check(out, panel, "a_over_l1_minimal", a / l1, MINIMAL_A_OVER_L1, "minimal O,C-TO a ≈ 1.634 l1 (octoadj)");
+        }
+        if let Some(&(_, _, t, h)) = FAMILY_ROOTS_31.iter().find(|r| baseline && r.0 == branch && r.1 == l1) {
+            let source = "octo_period kind: ci_octo_period_root baseline";
+            check(out, panel, "t_star", e.t, t, source);
+            check(out, panel, "signed_h_a", h_a, h, source);
+        }
+        let (pos, faces) = octo_patch_mesh(&e);
+        let normals = [e.planes[0].normal, e.planes[2].normal, e.planes[4].normal];
+        let group = reflection_group(&normals, 48)?;
+        let (cell_p, cell_f) = reflect_patch(&pos, &faces, e.period.centre, &group);
+        let unit: Vec<DVec3> = cell_p.iter().map(|x| (*x - e.period.centre) / a).collect();
+        let cube = cube_edges(DVec3::ZERO, 1.0, e.planes[3].normal, &group);
+        cells.push((Mesh::new(unit, cell_f), cube, format!("l1 = {l1}: H·a = {h_a:+.3}")));
+    }
+    // One camera for all: every cell is rescaled to the unit cube, so the handles compare.
+    let all: Vec<DVec3> = cells.iter().flat_map(|(m, _, _)| m.positions.iter().copied()).collect();
+    let camera = Camera::orbit(&all, -35.0, 25.0, 3.9, 30.0);
+    let panels: Vec<Panel> = cells
+        .iter()
+        .map(|(m, cube, caption)| {
+            let scene = Scene { colour: SURFACE, ..Scene::new(m) }.curves(cube);
+            Panel { image: draw_scene(&scene, &camera, &options(p.size)), caption: caption.clone() }
+        })
+        .collect();
+    let title = format!("Fig. 5.11: CMC O,C-TO family, {} triangles", p.keyframe_triangles);
+    Ok(compose(&panels, 3, Some(&title), None, BACKGROUND))
+}
+
+/// Periods of table 1 at 31 triangles (τ = 0, 0.5, 1; l1 = 0.3, branch +, t ∈ [0.05, 0.3], 10
+/// steps) from the `octo_period` kind (results/baselines/ci_octo_period/period.csv, points 3–5).
+const TABLE1_PERIODS_31: [f64; 3] = [-0.07101212304478388, 0.07136386961799457, 0.19308021834110967];
+
+/// Figure 5.9.
+pub(super) fn octo_keyframes(p: &OctoKeyframes, out: &mut PointOutput) -> Result<Image, KindError> {
+    let family = OctoFamily { t0: 0.05, t1: 0.3 };
+    let setup = OctoSetup::new(0.3, Branch::Plus, p.keyframe_triangles, 10)?;
+    let mut panels = Vec::new();
+    for (panel, tau) in [0.0, 0.5, 1.0].into_iter().enumerate() {
+        let e = family.evaluate(&setup, tau)?;
+        check(out, panel, "max_plane_spread", e.period.max_plane_spread, 0.0, "Thm 141 (3): planar symmetry arcs");
+        reversal_checks(out, panel, &e)?;
+        if p.keyframe_triangles == 31 {
+            check(
+                out,
+                panel,
+                "period",
+                e.period.period,
+                TABLE1_PERIODS_31[panel],
+                "octo_period kind: ci_octo_period baseline",
+            );
+        }
+        let (pos, faces) = octo_patch_mesh(&e);
+        let normals = [e.planes[0].normal, e.planes[2].normal, e.planes[4].normal];
+        let group = reflection_group(&normals, 48)?;
+        let (cell_p, cell_f) = reflect_patch(&pos, &faces, e.period.centre, &group);
+        let cell = Mesh::new(cell_p, cell_f);
+        let cube = cube_edges(e.period.centre, e.period.half_size, e.planes[3].normal, &group);
+        let scene = Scene { colour: SURFACE, ..Scene::new(&cell) }.curves(&cube);
+        let mut all = cell.positions.clone();
+        all.extend(cube.iter().flat_map(|l| l.points.iter().copied()));
+        let camera = Camera::orbit(&all, -35.0, 25.0, 3.9, 30.0);
+        panels.push(Panel {
+            image: draw_scene(&scene, &camera, &options(p.size)),
+            caption: format!("τ = {tau}: {:+.4}", e.period.period),
+        });
+    }
+    let title = format!("Fig. 5.9: period problem, {} triangles", p.keyframe_triangles);
+    Ok(compose(&panels, 3, Some(&title), None, BACKGROUND))
+}
+
+/// The 12 edges of the cube with centre `c`, half-size `a` and face normals the images g·n of
+/// `n` (the outer plane's normal) under `group`.
+fn cube_edges(c: DVec3, a: f64, n: DVec3, group: &[DMat3]) -> Vec<Polyline> {
+    let mut axes: Vec<DVec3> = Vec::new();
+    for g in group {
+        let d = *g * n;
+        if !axes.iter().any(|u| u.cross(d).length() < 1e-9) {
+            axes.push(d);
+        }
+    }
+    let mut lines = Vec::new();
+    for i in 0..axes.len().min(3) {
+        let (u, v, w) = (axes[i], axes[(i + 1) % 3], axes[(i + 2) % 3]);
+        for (s, t) in [(1.0, 1.0), (1.0, -1.0), (-1.0, 1.0), (-1.0, -1.0)] {
+            let mid = c + a * (s * v + t * w);
+            lines.push(Polyline::new(vec![mid - a * u, mid + a * u], [0.75, 0.1, 0.1]));
+        }
+    }
+    lines
+}
+
+/// the rim and inside, against the edges whose cot weight is negative on M_{n+1} (the image of
+/// the last harmonic map; its domain M_n is within the iteration's last step of it).
+fn reversal_checks(out: &mut PointOutput, panel: usize, e: &OctoEvaluation) -> Result<(), KindError> {
+    let mesh = &e.patch.mesh;
+    let realised = e.conjugate.realised_weights(mesh, &e.image);
+    let cot = domain_weights(mesh, &e.image)?;
+    let negative = |w: &[f64], rim: bool| {
+        (0..mesh.edge_count()).filter(|&k| mesh.is_boundary_edge(k) == rim && w[k] < 0.0).count()
+    };
+    let source = "Def. 135: w = cot sum < 0 at obtuse angles of M_{n+1}";
+    check(out, panel, "rim_edges_reversed", negative(&realised, true) as f64, negative(&cot, true) as f64, source);
+    check(
+        out,
+        panel,
+        "interior_edges_reversed",
+        negative(&realised, false) as f64,
+        negative(&cot, false) as f64,
+        source,
+    );
+    Ok(())
+}
+
+/// Distance of x from its nearest plane, or (corner point) from its second nearest.
+fn plane_distance(x: DVec3, planes: &[(DVec3, f64)], corner: bool) -> f64 {
+    let mut d: Vec<f64> = planes.iter().map(|(n, h)| (x.dot(*n) - h).abs()).collect();
+    d.sort_by(f64::total_cmp);
+    d[usize::from(corner)]
+}
+
+/// Number of rim edges with both ends in one of the planes `which`.
+fn rim_edges_on(rim: &[[usize; 2]], pos: &[DVec3], planes: &[(DVec3, f64)], which: &[usize]) -> usize {
+    let on = |v: usize, k: usize| (pos[v].dot(planes[k].0) - planes[k].1).abs() < ON_PLANE;
+    rim.iter().filter(|&&[a, b]| which.iter().any(|&k| on(a, k) && on(b, k))).count()
+}
+
+/// The faces of the reflected cell with coincident rim vertices (closer than 1e-9 ·
+/// diameter) identified, copies of `per_copy` patch vertices each.
+fn weld(pos: &[DVec3], faces: &[[usize; 3]], per_copy: usize, rim: &[[usize; 2]]) -> Vec<[usize; 3]> {
+    let mut rim_vertices: Vec<usize> = rim.iter().flatten().copied().collect();
+    rim_vertices.sort_unstable();
+    rim_vertices.dedup();
+    let (lo, hi) = pos
+        .iter()
+        .fold((DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)), |(l, h), &q| (l.min(q), h.max(q)));
+    let tol = ON_PLANE * (hi - lo).length();
+    let copies = pos.len() / per_copy;
+    let candidates: Vec<usize> =
+        (0..copies).flat_map(|c| rim_vertices.iter().map(move |&v| c * per_copy + v)).collect();
+    let mut rep: Vec<usize> = (0..pos.len()).collect();
+    for (i, &a) in candidates.iter().enumerate() {
+        if let Some(&b) = candidates[..i].iter().find(|&&b| rep[b] == b && (pos[a] - pos[b]).length() < tol) {
+            rep[a] = b;
+        }
+    }
+    faces.iter().map(|f| f.map(|v| rep[v])).collect()
+}
+
+/// The edges of the dual graph (X*(T_L)–X*(T_R) across interior edges, X*(T)–X*(m_e) at boundary
+/// edges) and the rim, as polylines.
+fn dual_graph(e: &OctoEvaluation, pos: &[DVec3], rim: &[[usize; 2]]) -> Vec<Polyline> {
+    const INK: [f32; 3] = [0.15, 0.15, 0.2];
+    let (mesh, c) = (&e.patch.mesh, &e.conjugate);
+    let mut lines: Vec<Polyline> = (0..mesh.halfedge_count())
+        .filter_map(|h| {
+            let a = c.face_points[mesh.he_face(h)];
+            match mesh.twin(h) {
+                Some(t) if h < t => Some(vec![a, c.face_points[mesh.he_face(t)]]),
+                None => c.boundary_points[mesh.he_edge(h)].map(|m| vec![a, m]),
+                _ => None,
+            }
+        })
+        .map(|pts| Polyline { width: 1.0, ..Polyline::new(pts, INK) })
+        .collect();
+    lines.extend(rim.iter().map(|&[a, b]| Polyline { width: 1.5, ..Polyline::new(vec![pos[a], pos[b]], INK) }));
+    lines
+}

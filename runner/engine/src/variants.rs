@@ -20,6 +20,11 @@
 //! serde's "unknown field" with the block's own fields listed. Several tags may share one block
 //! type (figures of one family). The canonical table is the tag plus the block's fields.
 //!
+//! Keys for one tag only go in a table named by its spelling (`[params."5.9"]`,
+//! `keyframe_triangles = 31`): at points of that tag they join the flat table, elsewhere they are
+//! dropped (checked against that tag's block all the same), so one file can set a key on the
+//! points whose blocks take it without making it a swept column.
+//!
 //! `polycmc list` shows the tag with its choices, then every field once, prefixed with the tags
 //! that take it and, where the blocks' defaults differ, each block's default.
 
@@ -89,6 +94,38 @@ pub fn foreign_key_message(
     Some(format!("unknown field `{key}`: {tag} = {chosen:?} does not take it; {} {verb} it", takers.join(", ")))
 }
 
+/// Removes the tag tables of `table` (a key spelled like a tag whose value is a table: keys of
+/// that tag's block only) and merges the chosen tag's into it. A key both in the flat table and in
+/// the chosen tag's table, or a key of a tag table its block does not take, is an error.
+pub fn merge_tag_tables(
+    table: &mut toml::Table,
+    tag: &str,
+    chosen: &str,
+    blocks: &[(&'static str, &'static str, Vec<ParamDoc>)],
+) -> Result<(), String> {
+    for (spelling, _, fields) in blocks {
+        let Some(toml::Value::Table(own)) = table.get(*spelling).cloned() else { continue };
+        table.remove(*spelling);
+        if let Some(key) = own.keys().find(|k| !fields.iter().any(|f| f.name == k.as_str())) {
+            let names: Vec<String> = fields.iter().map(|f| format!("`{}`", f.name)).collect();
+            return Err(format!(
+                "unknown field `{key}` in the table of {tag} = {spelling:?}, expected one of {}",
+                names.join(", ")
+            ));
+        }
+        if *spelling != chosen {
+            continue;
+        }
+        for (k, v) in own {
+            if table.contains_key(&k) {
+                return Err(format!("`{k}` is set both for every point and for {tag} = {spelling:?}"));
+            }
+            table.insert(k, v);
+        }
+    }
+    Ok(())
+}
+
 /// The first backticked word of a serde message ("unknown field `x`, expected …" → `x`).
 pub fn backticked(message: &str) -> Option<&str> {
     let start = message.find('`')? + 1;
@@ -139,6 +176,7 @@ macro_rules! variants {
             fn from_table(mut table: toml::Table) -> Result<Self, String> {
                 let chosen = Self::tag_of(&table)?;
                 table.remove($tag);
+                $crate::variants::merge_tag_tables(&mut table, $tag, &chosen, &Self::blocks())?;
                 let value = toml::Value::Table(table);
                 let rewrite = |e: toml::de::Error| {
                     let message = e.message().trim().to_string();
@@ -187,6 +225,9 @@ macro_rules! variants {
                 let Ok(chosen) = Self::tag_of(table) else { return Some($tag.to_string()) };
                 let mut rest = table.clone();
                 rest.remove($tag);
+                if $crate::variants::merge_tag_tables(&mut rest, $tag, &chosen, &Self::blocks()).is_err() {
+                    return None;
+                }
                 match chosen.as_str() {
                     $( $spelling => <$block as $crate::kind::Params>::key_of_type_error(&rest), )+
                     _ => Some($tag.to_string()),
@@ -251,6 +292,28 @@ mod tests {
         assert!(e.starts_with("unknown field `bogus`, expected"), "{e}");
         let e = parse("shape = \"cube\"").unwrap_err();
         assert!(e.contains("unknown variant `cube`") && e.contains("`waist`"), "{e}");
+    }
+
+    #[test]
+    fn a_tag_table_sets_keys_of_that_tag_only() {
+        let tables = "[waist]\nneck = 0.25\n[disc]\nrings = 3\n";
+        assert_eq!(
+            parse(&format!("shape = \"waist\"\n{tables}")).unwrap(),
+            Shape::Waist(Waisted { radius: 2.0, neck: 0.25 })
+        );
+        assert_eq!(
+            parse(&format!("shape = \"round\"\n{tables}")).unwrap(),
+            Shape::Ball(Round { radius: 1.0, rings: 8 })
+        );
+        let e = parse("shape = \"round\"\n[waist]\nrings = 3").unwrap_err();
+        assert!(
+            e.starts_with("unknown field `rings` in the table of shape = \"waist\", expected one of `radius`"),
+            "{e}"
+        );
+        let e = parse("shape = \"waist\"\nneck = 0.1\n[waist]\nneck = 0.2").unwrap_err();
+        assert_eq!(e, "`neck` is set both for every point and for shape = \"waist\"");
+        let t = toml::Value::try_from(parse(&format!("shape = \"disc\"\n{tables}")).unwrap()).unwrap();
+        assert_eq!(t.as_table().unwrap().len(), 3, "canonical: the tag and the block, no tag tables");
     }
 
     #[test]

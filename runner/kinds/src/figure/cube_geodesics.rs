@@ -214,7 +214,9 @@ pub(super) fn shortest_at_vertices(p: &CubeGeodesics, out: &mut PointOutput) -> 
         "2r sin(β/2) / 2r with β = 3π/4",
     );
     let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
-    let mut panels = vec![panel(p.size, &Scene::new(&mesh).wireframe(GRID).curves(&curves),
+    let mut panels = vec![panel(
+        p.size,
+        &Scene::new(&mesh).wireframe(GRID).curves(&curves),
         &focus,
         (-45.0, 35.0),
         "spherical p: a → p → b is not shortest".into(),
@@ -256,7 +258,9 @@ pub(super) fn shortest_at_vertices(p: &CubeGeodesics, out: &mut PointOutput) -> 
         "Lemma 37.3: only the middle member is straightest (θ_l = θ/2)",
     );
     let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
-    panels.push(panel(p.size, &Scene::new(&mesh).wireframe(GRID).curves(&curves),
+    panels.push(panel(
+        p.size,
+        &Scene::new(&mesh).wireframe(GRID).curves(&curves),
         &focus,
         (45.0, 35.0),
         "hyperbolic q: many shortest continuations".into(),

@@ -24,7 +24,9 @@ use geom::surfaces::{rectangle_grid, DiagonalPattern};
 use geom::waves::DistanceCircles;
 use geom::Surface;
 
-use super::common::{check, even_grid, line, panel, panel_size, render_mesh, BACKGROUND, FLOW, GRID, SHORTEST, STRAIGHTEST};
+use super::common::{
+    check, even_grid, line, panel, panel_size, render_mesh, BACKGROUND, FLOW, GRID, SHORTEST, STRAIGHTEST,
+};
 use crate::wave_textures::wave_params;
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
@@ -131,12 +133,16 @@ pub(super) fn distance_circles(p: &FlatGridCircles, out: &mut PointOutput) -> Re
     let (fd, fe) = (field(&dijkstra), field(&euclid));
     let top = (-90.0, 90.0);
     let panels = [
-        panel(p.size, &Scene::new(&mesh).scalar(&fd).wireframe(GRID).curves(&combinatorial),
+        panel(
+            p.size,
+            &Scene::new(&mesh).scalar(&fd).wireframe(GRID).curves(&combinatorial),
             &mesh.positions,
             top,
             "Dijkstra (edge graph)".into(),
         ),
-        panel(p.size, &Scene::new(&mesh).scalar(&fe).wireframe(GRID).curves(&geodesic),
+        panel(
+            p.size,
+            &Scene::new(&mesh).scalar(&fe).wireframe(GRID).curves(&geodesic),
             &mesh.positions,
             top,
             "straightest geodesics".into(),
@@ -234,7 +240,13 @@ pub(super) fn circles_with_directions(p: &FlatGrid, out: &mut PointOutput) -> Re
     let near: Vec<DVec3> = mesh.positions.iter().copied().filter(|x| x.distance(centre) < 0.6).collect();
     let panels = [
         panel(p.size, &Scene::new(&mesh).wireframe(GRID).curves(&left), &near, top, "σ(t) → σ(t + Δt)".into()),
-        panel(p.size, &Scene::new(&mesh).wireframe(GRID).curves(&fronts).arrows(&arr), &near, top, "σ(t_j) and v".into()),
+        panel(
+            p.size,
+            &Scene::new(&mesh).wireframe(GRID).curves(&fronts).arrows(&arr),
+            &near,
+            top,
+            "σ(t_j) and v".into(),
+        ),
     ];
     Ok(compose(&panels, 2, Some("Figure 2.15: distance circles"), None, BACKGROUND))
 }

@@ -62,7 +62,6 @@ impl LawsonPatch {
     }
 }
 
-
 /// Lawson's ξ_{m,k} with m = k = 2: angles π/3 at every corner (geom::s3 reflection module doc).
 const LAWSON_MK: (usize, usize) = (2, 2);
 
@@ -86,8 +85,7 @@ struct LawsonPiece {
 
 fn lawson_piece(grid: usize, steps: usize) -> Result<LawsonPiece, KindError> {
     let patch = ContourPatch::place(&quadrilateral_polygon_mesh(grid)?, &lawson_quadrilateral()?)?;
-    let pp =
-        pinkall_polthier_s3(&patch.mesh, &patch.constraints, &patch.positions, steps, HarmonicOptions::default())?;
+    let pp = pinkall_polthier_s3(&patch.mesh, &patch.constraints, &patch.positions, steps, HarmonicOptions::default())?;
     let conjugate = conjugate_s3(&patch.mesh, &pp.weights, &pp.image)?;
     let planes = arc_planes(&patch, &conjugate)?;
     Ok(LawsonPiece { patch, domain: pp.domain, image: pp.image, conjugate, planes })
@@ -96,8 +94,7 @@ fn lawson_piece(grid: usize, steps: usize) -> Result<LawsonPiece, KindError> {
 /// max over the four corners of |angle sum of M_{n+1} at the corner (ℝ⁴ triangle angles,
 /// Def. 119) − π/3|.
 fn lawson_corner_angle_error(piece: &LawsonPiece) -> Result<f64, KindError> {
-    let sums =
-        IntrinsicGeometry::from_positions(&piece.patch.mesh, &piece.image)?.vertex_angle_sums(&piece.patch.mesh);
+    let sums = IntrinsicGeometry::from_positions(&piece.patch.mesh, &piece.image)?.vertex_angle_sums(&piece.patch.mesh);
     Ok((0..piece.image.len())
         .filter(|&v| matches!(piece.patch.labels[v], BoundaryLabel::Corner(_)))
         .map(|v| (sums[v] - std::f64::consts::FRAC_PI_3).abs())
@@ -157,36 +154,15 @@ pub(super) fn lawson_surface(p: &LawsonPatch, out: &mut PointOutput) -> Result<I
     let area_closed = IntrinsicGeometry::from_positions(&closed.mesh, &closed.positions)?.total_area();
     let area_piece = IntrinsicGeometry::from_positions(&fine.patch.mesh, &fine.image)?.total_area();
     let copies = group.elements.len() as f64;
-    check(
-        out,
-        0,
-        "area",
-        area_closed,
-        copies * area_piece,
-        "18 × the fundamental piece (isometric copies, eq. 5.3)",
-    );
+    check(out, 0, "area", area_closed, copies * area_piece, "18 × the fundamental piece (isometric copies, eq. 5.3)");
     let domain = closed.carry(&group, &fine.domain);
     let weights = domain_weights(&closed.mesh, &domain)?;
     let balance = balancing_residuals_s3(&closed.mesh, &weights, &closed.positions);
     let balance = balance.iter().map(|r| r.length()).fold(0.0, f64::max);
-    check(
-        out,
-        0,
-        "closed_balancing_residual",
-        balance,
-        0.0,
-        "Remark 126: (5.7) holds at the welded boundary vertices",
-    );
+    check(out, 0, "closed_balancing_residual", balance, 0.0, "Remark 126: (5.7) holds at the welded boundary vertices");
     let (e_fine, e_coarse) = (lawson_corner_angle_error(&fine)?, lawson_corner_angle_error(&coarse)?);
     check(out, 0, "corner_angle_error", e_fine, 0.0, "caption: 60° angles (angle sum of M_{n+1} at the corners)");
-    check(
-        out,
-        0,
-        "corner_angle_order",
-        (e_coarse / e_fine).log2(),
-        2.0,
-        "chords of the arcs: O(h²) (grid n/2 → n)",
-    );
+    check(out, 0, "corner_angle_order", (e_coarse / e_fine).log2(), 2.0, "chords of the arcs: O(h²) (grid n/2 → n)");
     let (arcs, circles) = lawson_symmetry_arcs(&contour, &group);
     check(out, 0, "symmetry_arcs", arcs.len() as f64, 36.0, "every P–Q pair: 6 × 6 arcs of length π/2");
     check(out, 0, "symmetry_great_circles", circles as f64, 9.0, "36 arcs, 4 per great circle (P, Q, −P, −Q)");
@@ -198,16 +174,8 @@ pub(super) fn lawson_surface(p: &LawsonPatch, out: &mut PointOutput) -> Result<I
     let sigma = Stereographic::new(-pole);
     let lines: Vec<Vec<DVec3>> = arcs.iter().map(|a| a.iter().map(|x| sigma.project(*x)).collect()).collect();
     let circle = lines.iter().map(|c| circle_deviation(c)).fold(0.0, f64::max);
-    check(
-        out,
-        0,
-        "projected_arc_circle_deviation",
-        circle,
-        0.0,
-        "stereographic projection maps circles to circles",
-    );
-    let surface =
-        Mesh::new(closed.positions.iter().map(|x| sigma.project(*x)).collect(), closed.mesh.faces().to_vec());
+    check(out, 0, "projected_arc_circle_deviation", circle, 0.0, "stereographic projection maps circles to circles");
+    let surface = Mesh::new(closed.positions.iter().map(|x| sigma.project(*x)).collect(), closed.mesh.faces().to_vec());
     let curves: Vec<Polyline> =
         lines.into_iter().map(|pts| Polyline { width: 1.5, ..Polyline::new(pts, LINES) }).collect();
     let scene = Scene { colour: SURFACE, ..Scene::new(&surface) }.curves(&curves);
@@ -241,25 +209,10 @@ pub(super) fn lawson_surface(p: &LawsonPatch, out: &mut PointOutput) -> Result<I
         "Remark 115: mirrors of arcs 1, 2, 3 at 60° (normals at 120°)",
     );
     let coplanar = (pl[1].normal - pl[3].normal).length() + (pl[1].height - pl[3].height).abs();
-    check(
-        out,
-        1,
-        "arcs_2_4_coplanar",
-        coplanar,
-        0.0,
-        "arcs 2 and 4 have one Lie direction and mirror the same plane",
-    );
+    check(out, 1, "arcs_2_4_coplanar", coplanar, 0.0, "arcs 2 and 4 have one Lie direction and mirror the same plane");
     let angles = conjugate_corner_angles(&fine.patch, &fine.conjugate, pl)?;
-    let angle_error =
-        angles.iter().map(|a| (a - PI / 3.0).abs().min((a - 2.0 * PI / 3.0).abs())).fold(0.0, f64::max);
-    check(
-        out,
-        1,
-        "conjugate_corner_angle_error",
-        angle_error,
-        0.0,
-        "Thm 141 (1): the conjugate keeps the 60° angles",
-    );
+    let angle_error = angles.iter().map(|a| (a - PI / 3.0).abs().min((a - 2.0 * PI / 3.0).abs())).fold(0.0, f64::max);
+    check(out, 1, "conjugate_corner_angle_error", angle_error, 0.0, "Thm 141 (1): the conjugate keeps the 60° angles");
     let (h_fine, h_coarse) = (
         flux_mean_curvature(&fine.patch, &fine.conjugate, pl)?,
         flux_mean_curvature(&coarse.patch, &coarse.conjugate, &coarse.planes)?,

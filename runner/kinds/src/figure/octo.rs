@@ -248,8 +248,10 @@ pub(super) fn octo_contour_and_patch(p: &OctoRoot, out: &mut PointOutput) -> Res
     let lines: Vec<Polyline> =
         curves.into_iter().map(|pts| Polyline { width: 2.5, ..Polyline::new(pts, CONTOUR) }).collect();
     let scene = Scene { colour: SURFACE, ..Scene::new(&sphere) }.curves(&lines).wireframe(Wireframe::default());
-    let left =
-        Panel { image: draw_scene(&scene, &facing(&sphere), &options(p.size)), caption: "Γ ⊂ S³, projected".into() };
+    let left = Panel {
+        image: draw_scene(&scene, &facing(&sphere), &options(p.size)),
+        caption: "Γ ⊂ S³, projected".into(),
+    };
     let (pos, faces) = octo_patch_mesh(&e);
     let patch = Mesh::new(pos.clone(), faces.clone());
     let graph = dual_graph(&e, &pos, &open_edges(&faces));

@@ -25,12 +25,7 @@ const CLOSURE: f64 = -0.45;
 /// The leaf triangulation of `h` seen from above, faces coloured by `shade` (0 white, > 0 red,
 /// < 0 blue), each leaf's refinement edge (opposite its first vertex) in red, inset towards
 /// the leaf's centroid so that the two triangles at an edge show their own marks.
-fn hierarchy_panel(
-    p: &PanelSize,
-    h: &TriangleHierarchy,
-    shade: &[f64],
-    caption: String,
-) -> Result<Panel, KindError> {
+fn hierarchy_panel(p: &PanelSize, h: &TriangleHierarchy, shade: &[f64], caption: String) -> Result<Panel, KindError> {
     let s = h.leaf_surface()?;
     let mesh = render_mesh(&s);
     let leaves = h.leaves();

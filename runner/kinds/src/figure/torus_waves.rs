@@ -29,7 +29,9 @@ use glam::DVec3;
 use geom::geodesics::{FaceCharts, SurfacePoint};
 use geom::waves::{build_wave_texture, DistanceCircles, TextureAtlas};
 
-use super::common::{check, nearest_vertex, panel, panel_size, render_mesh, wave_panels, BACKGROUND, SHORTEST, STRAIGHTEST};
+use super::common::{
+    check, nearest_vertex, panel, panel_size, render_mesh, wave_panels, BACKGROUND, SHORTEST, STRAIGHTEST,
+};
 use crate::surfaces::NamedSurface;
 use crate::wave_textures::wave_params;
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};

@@ -128,6 +128,24 @@ pub(super) fn even_grid(grid: usize) -> Result<(), Rejection> {
 }
 
 params! {
+    /// Parameters of Figs. 2.15, 7.2, 7.3 and 7.6.
+    pub struct Grid {
+        /// Panel width and height in pixels.
+        size: u32 = 320,
+        /// Squares per side of the flat grid (2.15) and of [−1, 1]² (7.2); rings of the annulus
+        /// and the unit disk (7.3, 7.6). Even.
+        grid: usize = 16,
+    }
+}
+
+impl Grid {
+    pub(super) fn validate(&self) -> Result<(), Rejection> {
+        panel_size(self.size)?;
+        even_grid(self.grid)
+    }
+}
+
+params! {
     /// Parameters of the figures drawn from fixed data: Figs. 4.4, 4.5 and 8.2–8.5.
     pub struct PanelSize {
         /// Panel width and height in pixels.

@@ -25,7 +25,7 @@ use geom::waves::DistanceCircles;
 use geom::Surface;
 
 use super::common::{
-    check, even_grid, line, panel, panel_size, render_mesh, BACKGROUND, FLOW, GRID, SHORTEST, STRAIGHTEST,
+    check, even_grid, line, panel, panel_size, render_mesh, Grid, BACKGROUND, FLOW, GRID, SHORTEST, STRAIGHTEST,
 };
 use crate::wave_textures::wave_params;
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
@@ -53,23 +53,6 @@ impl FlatGridCircles {
         even_grid(self.grid)?;
         in_range("circles", self.circles, 1..=50)?;
         in_range("rays", self.rays, 8..=4096)
-    }
-}
-
-params! {
-    /// Parameters of Fig. 2.15.
-    pub struct FlatGrid {
-        /// Panel width and height in pixels.
-        size: u32 = 320,
-        /// Squares per side of the flat grid (even: the source is the centre vertex).
-        grid: usize = 16,
-    }
-}
-
-impl FlatGrid {
-    pub(super) fn validate(&self) -> Result<(), Rejection> {
-        panel_size(self.size)?;
-        even_grid(self.grid)
     }
 }
 
@@ -205,7 +188,7 @@ fn level_set(mesh: &Mesh, f: &[f64], level: f64, colour: [f32; 3]) -> Vec<Polyli
 
 /// Figure 2.15: distance circles with their directions of movement on the flat grid, and one
 /// step of eq. 2.19.
-pub(super) fn circles_with_directions(p: &FlatGrid, out: &mut PointOutput) -> Result<Image, KindError> {
+pub(super) fn circles_with_directions(p: &Grid, out: &mut PointOutput) -> Result<Image, KindError> {
     let (surface, s, c) = flat_grid(p.grid)?;
     let centre = surface.positions[c];
     let dt = 0.1;

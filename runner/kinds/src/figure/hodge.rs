@@ -49,7 +49,7 @@ use geom::hodge::{
 use geom::surfaces;
 use geom::Surface;
 
-use super::common::{check, even_grid, options, panel_size, render_mesh, BACKGROUND, SURFACE};
+use super::common::{check, options, panel_size, render_mesh, Grid, BACKGROUND, SURFACE};
 use crate::hodge::vertex_average;
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
@@ -71,23 +71,6 @@ impl PretzelField {
     pub(super) fn validate(&self) -> Result<(), Rejection> {
         panel_size(self.size)?;
         in_range("pretzel", self.pretzel, 1..=8)
-    }
-}
-
-params! {
-    /// Parameters of Figs. 7.2, 7.3 and 7.6.
-    pub struct HodgeGrid {
-        /// Panel width and height in pixels.
-        size: u32 = 320,
-        /// Squares per side of [−1, 1]² (7.2); rings of the annulus and the unit disk (7.3, 7.6). Even.
-        grid: usize = 16,
-    }
-}
-
-impl HodgeGrid {
-    pub(super) fn validate(&self) -> Result<(), Rejection> {
-        panel_size(self.size)?;
-        even_grid(self.grid)
     }
 }
 
@@ -297,7 +280,7 @@ const VORTEX_CCW: [f64; 2] = [0.4, 0.35];
 const VORTEX_CW: [f64; 2] = [0.3, -0.45];
 
 /// Figure 7.2.
-pub(super) fn test_field(p: &HodgeGrid, out: &mut PointOutput) -> Result<Image, KindError> {
+pub(super) fn test_field(p: &Grid, out: &mut PointOutput) -> Result<Image, KindError> {
     let mut s = surfaces::rectangle_grid(2.0, 2.0, p.grid, p.grid, surfaces::DiagonalPattern::Alternating)?;
     s.positions.iter_mut().for_each(|q| *q -= DVec3::new(1.0, 1.0, 0.0));
     let sigma = 0.3;
@@ -365,7 +348,7 @@ fn annulus(n: usize) -> Result<Surface, KindError> {
 }
 
 /// Figure 7.3.
-pub(super) fn cylinder_flow(p: &HodgeGrid, out: &mut PointOutput) -> Result<Image, KindError> {
+pub(super) fn cylinder_flow(p: &Grid, out: &mut PointOutput) -> Result<Image, KindError> {
     let s = annulus(p.grid)?;
     let sigma = 0.3;
     let (top, bottom) = (gaussian(WAKE[0], sigma), gaussian(WAKE[1], sigma));
@@ -402,7 +385,7 @@ pub(super) fn cylinder_flow(p: &HodgeGrid, out: &mut PointOutput) -> Result<Imag
 }
 
 /// Figure 7.6.
-pub(super) fn index_three(p: &HodgeGrid, out: &mut PointOutput) -> Result<Image, KindError> {
+pub(super) fn index_three(p: &Grid, out: &mut PointOutput) -> Result<Image, KindError> {
     let s = surfaces::ParameterDomain::disk(1.0, p.grid, 8)?.flat_surface()?;
     let (m, pos) = (&s.mesh, &s.positions);
     let cube = |q: DVec3| DVec3::new(q.x.powi(3) - 3.0 * q.x * q.y * q.y, 3.0 * q.x * q.x * q.y - q.y.powi(3), 0.0);

@@ -31,12 +31,12 @@ mod torus_waves;
 mod view_dependent;
 
 pub use catenoid_stencils::CatenoidGrowth;
-pub use common::PanelSize;
+pub use common::{Grid, PanelSize};
 pub use cube_geodesics::CubeGeodesics;
 pub use cube_wave::PointWave;
 pub use eigenvectors::{CatenoidModes, SquareModes};
-pub use flat_grid::{FlatGrid, FlatGridCircles};
-pub use hodge::{HodgeGrid, PretzelField};
+pub use flat_grid::FlatGridCircles;
+pub use hodge::PretzelField;
 pub use integrators::Integrators;
 pub use lawson::LawsonPatch;
 pub use octo::{OctoBranches, OctoKeyframes, OctoRoot};
@@ -69,7 +69,7 @@ variants! {
         /// A point wave branching at a conjugate point and one stack of abstract texels (α, t).
         Fig2_16 = "2.16" (PointWave),
         /// A set of distance circles with the direction of movement; one step t → t + Δt.
-        Fig2_15 = "2.15" (FlatGrid),
+        Fig2_15 = "2.15" (Grid),
         /// Distance circles under the geodesic flow on the polyhedral pretzel and the torus.
         Fig2_17 = "2.17" (CircleEvolution),
         // ── chapters 4–5 ──
@@ -100,11 +100,11 @@ variants! {
         /// Tangential part of a rotation of space on the pretzel, decomposed.
         Fig7_1 = "7.1" (PretzelField),
         /// A source and two vortices, decomposed.
-        Fig7_2 = "7.2" (HodgeGrid),
+        Fig7_2 = "7.2" (Grid),
         /// Incompressible flow around a cylinder, decomposed.
-        Fig7_3 = "7.3" (HodgeGrid),
+        Fig7_3 = "7.3" (Grid),
         /// The index-3 singularity z³, decomposed.
-        Fig7_6 = "7.6" (HodgeGrid),
+        Fig7_6 = "7.6" (Grid),
         /// Rivara bisection at the refinement edge; children inherit refinement edges.
         Fig8_2 = "8.2" (PanelSize),
         /// Two Rivara steps give the vertices of a 4-1 split.
@@ -173,7 +173,6 @@ impl ExperimentKind for FigureKind {
             F::Fig2_9(q) => q.validate(),
             F::Fig2_10(q) => q.validate(),
             F::Fig2_11(q) | F::Fig2_13(q) | F::Fig2_14(q) | F::Fig2_16(q) => q.validate(),
-            F::Fig2_15(q) => q.validate(),
             F::Fig2_17(q) => q.validate(),
             F::Fig4_1(q) => q.validate(),
             F::Fig4_4(q) | F::Fig4_5(q) | F::Fig8_2(q) | F::Fig8_3(q) | F::Fig8_4(q) | F::Fig8_5(q) => q.validate(),
@@ -184,7 +183,7 @@ impl ExperimentKind for FigureKind {
             F::Fig6_4(q) => q.validate(),
             F::Fig6_5(q) | F::Fig6_6(q) => q.validate(),
             F::Fig7_1(q) => q.validate(),
-            F::Fig7_2(q) | F::Fig7_3(q) | F::Fig7_6(q) => q.validate(),
+            F::Fig2_15(q) | F::Fig7_2(q) | F::Fig7_3(q) | F::Fig7_6(q) => q.validate(),
             F::Fig8_9(q) | F::Fig8_10(q) | F::Fig8_12(q) => q.validate(),
         }
     }

@@ -1,6 +1,6 @@
 //! Figures 7.1–7.6 and 8.2–8.5 (`experiments/ci/figures.toml` restricted to them): the images
 //! decode, have drawn content, are byte-identical on a second run, and the `data` table holds
-//! each figure to its independent reference (module doc of runner/kinds/src/figure/ch7_8.rs):
+//! each figure to its independent reference (module docs of runner/kinds/src/figure/hodge.rs, rivara.rs and view_dependent.rs):
 //! orthogonality of the Hodge parts to 1e-10 (sparse LU rounding ~1e-13 on O(10³) unknowns),
 //! the exact zero-boundary decomposition of ∇f_h + J∇g_h to 1e-10, the smooth z³ decomposition
 //! at O(h²), Poincaré–Hopf exactly, and the Rivara identities exactly.

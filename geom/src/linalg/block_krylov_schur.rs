@@ -28,14 +28,11 @@
 //!
 //! Every Ritz value θ with residual ρ has an eigenvalue of B in [θ − ρ, θ + ρ] (B is S-self-adjoint).
 
-use faer::diag::Diag;
-use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigenvectors};
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 
 use super::halves::{join, row_halves, tall_inner, tall_update};
-use super::inertia::deterministic_vector;
+use super::krylov::{dot, start_vector, symmetric_eigen, RitzOrder, ThickRestart};
 use crate::error::{GeomError, Result};
 
 /// Controls of the block Krylov–Schur iteration.
@@ -155,10 +152,11 @@ pub(crate) fn largest_eigenpairs(
             reason: format!("block Krylov–Schur with block {p} needs n = {n} ≫ want; use the dense solver"),
         });
     }
+    let restart = ThickRestart { order: RitzOrder::LargestAlgebraic, wanted: want, max_dim: m };
     let mut basis = Basis { n, v: vec![0.0; n * m], sv: vec![0.0; n * m], len: 0 };
     let mut h = Mat::<f64>::zeros(m, m);
     // Pending block W, its S-image SW and its coupling E (p × len).
-    let mut w = deterministic_vector(n * p, options.seed);
+    let mut w = start_vector(n * p, options.seed);
     let mut sw = vec![0.0; n * p];
     (op.s_mul)(&w, &mut sw);
     let mut r = Mat::<f64>::zeros(p, p);
@@ -212,15 +210,15 @@ pub(crate) fn largest_eigenpairs(
                 }
             }
             // Early exit: a Rayleigh–Ritz check after every block (len × len, cheap next to a solve).
-            if basis.len >= want + p && rayleigh_ritz(&h, &e, basis.len, wanted, options.tolerance)?.converged {
+            if basis.len >= want + p && rayleigh_ritz(&h, &e, basis.len, wanted, &restart, options.tolerance)?.converged {
                 break;
             }
         }
         let len = basis.len;
         let RayleighRitz { theta, y, order, residuals, ey, converged } =
-            rayleigh_ritz(&h, &e, len, wanted, options.tolerance)?;
+            rayleigh_ritz(&h, &e, len, wanted, &restart, options.tolerance)?;
         let residual = |i: usize| residuals[i];
-        let keep = if converged { want } else { (want + (m - want) / 2).min(len - 1).max(want) };
+        let keep = if converged { want } else { restart.keep(len) };
         let chosen = &order[..keep];
         let mut ys = Mat::<f64>::zeros(len, keep);
         for (c, &i) in chosen.iter().enumerate() {
@@ -263,12 +261,18 @@ struct RayleighRitz {
     converged: bool,
 }
 
-fn rayleigh_ritz(h: &Mat<f64>, e: &Mat<f64>, len: usize, wanted: Wanted, tolerance: f64) -> Result<RayleighRitz> {
+fn rayleigh_ritz(
+    h: &Mat<f64>,
+    e: &Mat<f64>,
+    len: usize,
+    wanted: Wanted,
+    restart: &ThickRestart,
+    tolerance: f64,
+) -> Result<RayleighRitz> {
     let p = e.nrows();
     let (theta, y) = symmetric_eigen(h.as_ref().submatrix(0, 0, len, len))?;
     // Descending θ (ties by index, deterministic).
-    let mut order: Vec<usize> = (0..len).collect();
-    order.sort_by(|&a, &b| theta[b].total_cmp(&theta[a]).then(a.cmp(&b)));
+    let order = restart.rank(&theta);
     let mut ey = Mat::<f64>::zeros(p, len);
     matmul(ey.as_mut(), Accum::Replace, e.as_ref().subcols(0, len), y.as_ref(), 1.0, Par::Seq);
     let residuals: Vec<f64> = (0..len).map(|i| (0..p).map(|r| ey[(r, i)] * ey[(r, i)]).sum::<f64>().sqrt()).collect();
@@ -299,10 +303,6 @@ struct Basis {
 /// Relative norm left after Gram–Schmidt below which the linearly updated S-image of a column is
 /// recomputed by an S-product (its rounding error grows like u · (norm before)/(norm after)).
 const RECOMPUTE_BELOW: f64 = 1e-3;
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
 
 impl Basis {
     fn view<'a>(&self, data: &'a [f64]) -> MatRef<'a, f64> {
@@ -451,7 +451,7 @@ impl Basis {
                 for q in 0..c {
                     r[(q, c)] = 0.0;
                 }
-                let mut fresh = deterministic_vector(n, seed.wrapping_mul(31).wrapping_add((c + 7 * attempt) as u64));
+                let mut fresh = start_vector(n, seed.wrapping_mul(31).wrapping_add((c + 7 * attempt) as u64));
                 let mut s_fresh = vec![0.0; n];
                 self.orthogonalize_block(&mut fresh, &mut s_fresh, op, &[]);
                 col.copy_from_slice(&fresh);
@@ -570,16 +570,4 @@ fn runs(cols: &[usize]) -> Vec<std::ops::Range<usize>> {
         }
     }
     out
-}
-
-/// All eigenpairs of a small symmetric matrix.
-fn symmetric_eigen(t: MatRef<'_, f64>) -> Result<(Vec<f64>, Mat<f64>)> {
-    let m = t.nrows();
-    let par = Par::Seq;
-    let mut s = Diag::<f64>::zeros(m);
-    let mut u = Mat::<f64>::zeros(m, m);
-    let mut buf = MemBuffer::new(self_adjoint_evd_scratch::<f64>(m, ComputeEigenvectors::Yes, par, Default::default()));
-    self_adjoint_evd(t, s.as_mut(), Some(u.as_mut()), par, MemStack::new(&mut buf), Default::default())
-        .map_err(|e| GeomError::LinearAlgebra(format!("projected eigenproblem: {e:?}")))?;
-    Ok(((0..m).map(|i| s[i]).collect(), u))
 }

@@ -3,13 +3,12 @@
 //! With S = L Lᵀ (Cholesky), Q x = λ S x ⇔ C y = λ y for C = L⁻¹ Q L⁻ᵀ and x = L⁻ᵀ y; C is
 //! symmetric, so its eigenvalues are real and the x are S-orthonormal.
 
-use faer::diag::Diag;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::{cholesky_in_place, cholesky_in_place_scratch};
-use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigenvectors};
 use faer::linalg::triangular_solve::{solve_lower_triangular_in_place, solve_upper_triangular_in_place};
 use faer::{Mat, Par};
 
+use super::krylov::symmetric_eigen_named;
 use super::EigenPairs;
 use super::Triplet;
 use crate::error::{GeomError, Result};
@@ -58,13 +57,8 @@ pub fn generalized_eigen_dense(q: &Mat<f64>, s: &Mat<f64>) -> Result<EigenPairs>
             c[(j, i)] = avg;
         }
     }
-    let mut values = Diag::<f64>::zeros(n);
-    let mut y = Mat::<f64>::zeros(n, n);
-    let mut buf = MemBuffer::new(self_adjoint_evd_scratch::<f64>(n, ComputeEigenvectors::Yes, par, Default::default()));
-    self_adjoint_evd(c.as_ref(), values.as_mut(), Some(y.as_mut()), par, MemStack::new(&mut buf), Default::default())
-        .map_err(|e| GeomError::LinearAlgebra(format!("symmetric eigensolver: {e:?}")))?;
+    let (vals, mut y) = symmetric_eigen_named(c.as_ref(), "symmetric eigensolver")?;
     solve_upper_triangular_in_place(l.transpose(), y.as_mut(), par);
-    let vals: Vec<f64> = (0..n).map(|i| values[i]).collect();
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&a, &b| vals[a].total_cmp(&vals[b]));
     Ok(EigenPairs {

@@ -45,9 +45,7 @@
 //! LBLᵀ and its solves are too; when a pivot is not positive it falls back to LBLᵀ. The Weyl check
 //! is the same for both.
 
-use faer::diag::Diag;
 use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigenvectors};
 use faer::perm::PermRef;
 use faer::sparse::linalg::cholesky::{
     factorize_symbolic_cholesky, CholeskySymbolicParams, IntranodeLbltRef, LdltRef, LltRef, SymbolicCholesky,
@@ -58,6 +56,7 @@ use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRe
 use faer::{Conj, Mat, MatMut, Par, Side};
 
 use super::halves::{column_halves, join};
+use super::krylov::{dot, start_vector, symmetric_eigenvalues};
 use super::SparseMatrix;
 use crate::error::{GeomError, Result};
 use crate::linalg::Triplet;
@@ -537,7 +536,7 @@ impl ShiftedLblt<'_> {
         let dim = b * steps;
         // Orthonormal basis columns; the first block random (orthonormalized like the later ones).
         let mut basis: Vec<Vec<f64>> = Vec::with_capacity(dim + b);
-        let start = deterministic_vector(n * b, 0x5DEE_CE66_D1CE_4E5B);
+        let start = start_vector(n * b, 0x5DEE_CE66_D1CE_4E5B);
         let mut t = Mat::<f64>::zeros(dim + b, dim + b);
         let mut block_cols: Vec<Vec<f64>> = start.chunks_exact(n).map(<[f64]>::to_vec).collect();
         if !orthonormalize_new(&mut basis, &mut block_cols, &mut t, 0) {
@@ -592,7 +591,7 @@ impl ShiftedLblt<'_> {
                 ts[(i, j)] = 0.5 * (t[(i, j)] + t[(j, i)]);
             }
         }
-        let theta = symmetric_eigenvalues(&ts)?.into_iter().map(f64::abs).fold(0.0, f64::max);
+        let theta = symmetric_eigenvalues(ts.as_ref())?.into_iter().map(f64::abs).fold(0.0, f64::max);
         Ok((eta, if theta > 0.0 { 1.0 / theta } else { f64::INFINITY }))
     }
 }
@@ -626,32 +625,4 @@ fn orthonormalize_new(basis: &mut Vec<Vec<f64>>, cols: &mut [Vec<f64>], t: &mut 
     }
     basis.extend(cols.iter().cloned());
     true
-}
-
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| x * y).sum()
-}
-
-/// Eigenvalues of a small symmetric matrix (faer, sequential).
-pub(crate) fn symmetric_eigenvalues(t: &Mat<f64>) -> Result<Vec<f64>> {
-    let m = t.nrows();
-    let par = Par::Seq;
-    let mut s = Diag::<f64>::zeros(m);
-    let mut buf = MemBuffer::new(self_adjoint_evd_scratch::<f64>(m, ComputeEigenvectors::No, par, Default::default()));
-    self_adjoint_evd(t.as_ref(), s.as_mut(), None, par, MemStack::new(&mut buf), Default::default())
-        .map_err(|e| GeomError::LinearAlgebra(format!("projected eigenproblem: {e:?}")))?;
-    Ok((0..m).map(|i| s[i]).collect())
-}
-
-/// Deterministic pseudo-random vector in [−½, ½)ⁿ (xorshift64).
-pub(crate) fn deterministic_vector(n: usize, seed: u64) -> Vec<f64> {
-    let mut state = seed | 1;
-    (0..n)
-        .map(|_| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        })
-        .collect()
 }

@@ -8,14 +8,13 @@
 //! ‖A V y − θ V y‖_S = |β y_m|. On restart the `keep` best Ritz vectors and v_{m+1} become the new
 //! basis, T becoming diag(θ) bordered by β y_m (Stewart's Krylov–Schur), and the iteration
 //! continues from v_{m+1}. (Q − σS) is factored once: by sparse Cholesky when it is positive definite
-//! (σ below the spectrum), else by sparse LU with partial pivoting.
+//! (σ below the spectrum), else by sparse LU with partial pivoting. The restart, the projected
+//! eigensolve and the start vector are the shared Krylov core's (`super::krylov`), ranked by |θ|.
 
-use faer::diag::Diag;
-use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigenvectors};
 use faer::linalg::matmul::matmul;
 use faer::{Accum, Mat, MatMut, MatRef, Par};
 
+use super::krylov::{dot, start_vector, symmetric_eigen, RitzOrder, ThickRestart};
 use super::Triplet;
 use super::{EigenPairs, ShiftedFactor, SparseMatrix};
 use crate::error::{GeomError, Result};
@@ -39,18 +38,6 @@ impl Default for LanczosOptions {
     fn default() -> Self {
         LanczosOptions { max_dim: 0, tolerance: 1e-12, max_restarts: 300, seed: 0x9E37_79B9_7F4A_7C15, max_passes: 8 }
     }
-}
-
-/// All eigenpairs of a small symmetric matrix, ascending.
-fn small_symmetric_eigen(t: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>)> {
-    let m = t.nrows();
-    let par = Par::Seq;
-    let mut s = Diag::<f64>::zeros(m);
-    let mut u = Mat::<f64>::zeros(m, m);
-    let mut buf = MemBuffer::new(self_adjoint_evd_scratch::<f64>(m, ComputeEigenvectors::Yes, par, Default::default()));
-    self_adjoint_evd(t.as_ref(), s.as_mut(), Some(u.as_mut()), par, MemStack::new(&mut buf), Default::default())
-        .map_err(|e| GeomError::LinearAlgebra(format!("projected eigenproblem: {e:?}")))?;
-    Ok(((0..m).map(|i| s[i]).collect(), u))
 }
 
 /// S-orthonormal vectors stored as the first `len` columns of an n × capacity matrix, so that
@@ -222,19 +209,12 @@ fn krylov_schur(
     if m < 2 {
         return Ok(Vec::new());
     }
-    let keep = (k + (m - k) / 2).min(m - 1).max(k.min(m - 1));
-    let s_norm = |x: &[f64]| -> f64 { x.iter().zip(s_mul(x)).map(|(a, b)| a * b).sum::<f64>().max(0.0).sqrt() };
+    let restart = ThickRestart { order: RitzOrder::LargestMagnitude, wanted: k, max_dim: m };
+    let keep = restart.keep(m);
+    let s_norm = |x: &[f64]| -> f64 { dot(x, &s_mul(x)).max(0.0).sqrt() };
 
-    // Deterministic start vector (xorshift), deflated and S-normalized.
-    let mut state = seed | 1;
-    let mut v0: Vec<f64> = (0..n)
-        .map(|_| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        })
-        .collect();
+    // Deterministic start vector, deflated and S-normalized.
+    let mut v0 = start_vector(n, seed);
     locked.orthogonalize(&mut v0, s_mul);
     let norm = s_norm(&v0);
     v0.iter_mut().for_each(|x| *x /= norm);
@@ -264,9 +244,8 @@ fn krylov_schur(
             w.iter_mut().for_each(|x| *x /= beta);
             basis.push(&w);
         }
-        let (theta, y) = small_symmetric_eigen(&t)?;
-        let mut order: Vec<usize> = (0..m).collect();
-        order.sort_by(|&a, &b| theta[b].abs().total_cmp(&theta[a].abs()));
+        let (theta, y) = symmetric_eigen(t.as_ref())?;
+        let order = restart.rank(&theta);
         let residual = |i: usize| (beta * y[(m - 1, i)]).abs();
         let converged = order[..k].iter().all(|&i| residual(i) <= options.tolerance * theta[i].abs());
         let chosen: Vec<usize> = if converged { order[..k].to_vec() } else { order[..keep].to_vec() };
@@ -352,7 +331,7 @@ mod tests {
         for (i, x) in below.vectors.iter().enumerate() {
             s_mat.mul_vec(x, &mut sx);
             for (j, y) in below.vectors.iter().enumerate() {
-                let g: f64 = y.iter().zip(&sx).map(|(a, b)| a * b).sum();
+                let g = dot(y, &sx);
                 assert!((g - f64::from(u8::from(i == j))).abs() < 1e-12, "⟨x{i}, x{j}⟩_S = {g}");
             }
         }

@@ -17,6 +17,16 @@
 //!   [`lowest_eigenpairs_uncertified`]: the same search from one factorization, no count (what
 //!   ARPACK's shift-invert `eigsh` computes).
 //!
+//! One Krylov core (`krylov`): the small dense symmetric eigensolve, the dot product, the
+//! deterministic start vector and the thick-restart policy (`ThickRestart`, ranked by the wanted
+//! end of the Ritz values) shared by both Krylov–Schur solvers. Two solvers remain because their
+//! callers need both ends: the block Krylov–Schur finds the algebraically largest ν of
+//! (Q − σS)⁻¹S (σ below the wanted eigenvalues: every certified search and `shift_invert_eigen`
+//! below the spectrum); the locked single-vector Lanczos finds the largest |ν| for σ *inside* the
+//! spectrum, the pairs nearest σ on both sides (`SolverChoice::Sparse` at σ = 0 on the square,
+//! whose tangential eigenvalues are exactly 0; the gallery's mode export; the planar reference
+//! spectra), where the block solver's LLᵀ does not exist.
+//!
 //! Every faer call runs with `Par::Seq`; the block Krylov step's memory-bound passes run as two
 //! fixed halves, in parallel when the caller is not a rayon worker (`halves`): the split depends
 //! only on the sizes, so results do not depend on the thread count.
@@ -25,6 +35,7 @@ mod block_krylov_schur;
 mod dense_eigen;
 mod halves;
 mod inertia;
+mod krylov;
 mod lanczos;
 mod sparse;
 mod spectrum_slicing;

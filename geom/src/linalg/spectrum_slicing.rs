@@ -37,6 +37,7 @@ use super::block_krylov_schur::{
     kato_temple, largest_eigenpairs, BlockKrylovOptions, RitzPairs, SelfAdjointOperator, Wanted,
 };
 use super::halves::join;
+use super::krylov::dot;
 use super::inertia::{EigenvalueCount, ShiftedLblt, SymmetricPencil, CHECK_BLOCK, CHECK_STEPS};
 use super::EigenPairs;
 use crate::error::{GeomError, Result};
@@ -457,8 +458,6 @@ fn explicit_residuals(
     let mut sr = vec![0.0; r.len()];
     pencil.s_mul(&r, &mut sr);
     (0..theta.len())
-        .map(|c| {
-            r[n * c..n * (c + 1)].iter().zip(&sr[n * c..n * (c + 1)]).map(|(a, b)| a * b).sum::<f64>().max(0.0).sqrt()
-        })
+        .map(|c| dot(&r[n * c..n * (c + 1)], &sr[n * c..n * (c + 1)]).max(0.0).sqrt())
         .collect()
 }

@@ -33,7 +33,10 @@ impl OperatorChoice {
 pub enum SolverChoice {
     /// All eigenpairs by the dense generalized solver.
     Dense,
-    /// The `count` eigenpairs nearest `sigma` by shift-invert Lanczos.
+    /// The `count` eigenpairs nearest `sigma` by [`crate::linalg::shift_invert_eigen`]: block
+    /// Krylov–Schur from one LLᵀ of Q − σS when σ lies below the spectrum (the `count` lowest),
+    /// else the locked Krylov–Schur Lanczos on (Q − σS)⁻¹S from one sparse LU. No inertia count:
+    /// for certified eigenvalues and the index use [`super::JacobiPencil::solve`].
     Sparse {
         /// Shift σ.
         sigma: f64,
@@ -43,7 +46,7 @@ pub enum SolverChoice {
 }
 
 /// Largest problem the automatic choice solves densely (a dense 2400² generalized problem takes
-/// about a second here; beyond that shift-invert Lanczos is faster).
+/// about a second here; beyond that the sparse shift-invert path is faster).
 pub const AUTO_DENSE_LIMIT: usize = 2400;
 
 impl SolverChoice {

@@ -1,6 +1,10 @@
 //! Spectra of the second variation (thesis §6.2–6.5): the discrete Jacobi operator S⁻¹Q
 //! (Def. 157/159), its restriction to normal variations, eigenvector diagnostics and the smooth
 //! reference spectra of the rectangle and the catenoid (Lemma 150).
+//!
+//! The certified index and lowest eigenvalues of §6.5 are asked of a [`JacobiPencil`] by a
+//! [`SpectrumRequest`] ([`JacobiPencil::solve`]: index reuse, window fallback, a lower end below
+//! the spectrum, certified or not); [`compute_spectrum`] is the dense / shift-invert path.
 
 mod certified;
 mod compute;
@@ -9,6 +13,7 @@ mod jacobi_operator;
 mod normal_assembly;
 mod normal_operator;
 mod planar_reference;
+mod request;
 mod smooth_catenoid;
 mod smooth_cylinder;
 mod smooth_rectangle;
@@ -16,7 +21,8 @@ mod smooth_unduloid;
 mod sturm_liouville;
 
 pub use certified::{certified_index, CertifiedSpectrum, JacobiPencil};
-pub use compute::{compute_spectrum, ComputedSpectrum, OperatorChoice, SolverChoice};
+pub use compute::{compute_spectrum, ComputedSpectrum, OperatorChoice, SolverChoice, AUTO_DENSE_LIMIT};
+pub use request::{Eigenpairs, LowerEnd, SpectrumRequest, SpectrumSolution, WindowCounts, BELOW_SPECTRUM_TRIES};
 pub use diagnostics::{index_of, normal_fraction, NORMAL_THRESHOLD};
 pub use jacobi_operator::JacobiOperator;
 pub use normal_assembly::assemble_normal_operator;
@@ -39,6 +45,8 @@ mod cylinder_tests;
 mod enneper_tests;
 #[cfg(test)]
 mod noid_tests;
+#[cfg(test)]
+mod request_tests;
 #[cfg(test)]
 mod tests;
 #[cfg(test)]

@@ -8,6 +8,7 @@ use std::time::Instant;
 
 use geom::spectra::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode};
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
+use geom::Surface;
 
 use crate::spectrum_export::{spectrum_exports, Export};
 use crate::spectrum_options::{self, Operator, SolveRequest, Solver, SpectrumRun};
@@ -76,20 +77,31 @@ fn smooth_modes(height: f64, count: usize) -> Result<Vec<CatenoidMode>, KindErro
     Ok(expanded)
 }
 
+/// The discrete catenoid with `meridians` meridians and `rings` rings at the point's height.
+fn catenoid(p: &CatenoidSpectrumParams, meridians: usize, rings: usize) -> Result<Surface, KindError> {
+    Ok(discrete_catenoid(&DiscreteCatenoidParams::symmetric(meridians, rings, p.height, 1.0)?)?)
+}
+
+/// Eigenpairs requested from the sparse and certified paths.
+fn pair_count(p: &CatenoidSpectrumParams) -> usize {
+    if p.count == 0 {
+        p.modes + 4
+    } else {
+        p.count
+    }
+}
+
 /// The spectrum of one mesh, its normal eigenvalues (normal fraction ≥ ½) and certified counts.
-fn solve(p: &CatenoidSpectrumParams, meridians: usize, rings: usize) -> Result<SpectrumRun, KindError> {
-    let params = DiscreteCatenoidParams::symmetric(meridians, rings, p.height, 1.0)?;
-    let surface = discrete_catenoid(&params)?;
-    let count = if p.count == 0 { p.modes + 4 } else { p.count };
+fn solve(p: &CatenoidSpectrumParams, surface: &Surface) -> Result<SpectrumRun, KindError> {
     let request = SolveRequest {
         operator: p.operator,
         solver: p.solver,
         sigma: p.sigma,
-        count,
+        count: pair_count(p),
         index_only: p.index_only,
         index_epsilon: p.index_epsilon,
     };
-    spectrum_options::solve_spectrum(&surface, &request)
+    spectrum_options::solve_spectrum(surface, &request)
 }
 
 impl ExperimentKind for CatenoidSpectrum {
@@ -170,12 +182,16 @@ impl ExperimentKind for CatenoidSpectrum {
 
     fn run(p: &CatenoidSpectrumParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
         let start = Instant::now();
-        let run = solve(p, p.meridians, p.rings)?;
+        let surface = catenoid(p, p.meridians, p.rings)?;
+        let run = solve(p, &surface)?;
         let normal = &run.normal;
         let seconds = start.elapsed().as_secs_f64();
         let smooth = smooth_modes(p.height, p.modes)?;
-        let coarse =
-            if p.observed_order { Some(solve(p, p.meridians / 2, (p.rings - 1) / 2 + 1)?.normal) } else { None };
+        let coarse = if p.observed_order {
+            Some(solve(p, &catenoid(p, p.meridians / 2, (p.rings - 1) / 2 + 1)?)?.normal)
+        } else {
+            None
+        };
         let ratio = p.meridians as f64 / (p.meridians / 2) as f64;
         let mut out = PointOutput::default();
         for (k, mode) in smooth.iter().enumerate() {
@@ -218,9 +234,7 @@ impl ExperimentKind for CatenoidSpectrum {
         for (source, value) in [("discrete", lambda0), ("smooth", smooth0)] {
             out.push("lambda0", Row::new().text("source", source).float("lambda0", value));
         }
-        let surface = discrete_catenoid(&DiscreteCatenoidParams::symmetric(p.meridians, p.rings, p.height, 1.0)?)?;
-        let count = if p.count == 0 { p.modes + 4 } else { p.count };
-        out.artefacts.extend(spectrum_exports(&surface, &p.export, p.modes, p.sigma, count)?);
+        out.artefacts.extend(spectrum_exports(&surface, &p.export, p.modes, p.sigma, pair_count(p))?);
         Ok(out)
     }
 

@@ -11,9 +11,8 @@
 
 use std::time::Instant;
 
-use geom::linalg::SliceOptions;
 use geom::minimal::CmcFit;
-use geom::spectra::{CertifiedSpectrum, JacobiPencil, OperatorChoice};
+use geom::spectra::{JacobiPencil, LowerEnd, OperatorChoice, SpectrumRequest};
 
 use crate::spectrum_options::Operator;
 use polycmc_engine::kind::{
@@ -54,19 +53,6 @@ params! {
 
 /// The bring-your-own-surface spectrum kind.
 pub struct MeshSpectrum;
-
-/// The lowest eigenpairs: a lower end below the spectrum found by counting (lo = −1, −4, −16, …
-/// until no eigenvalue lies below), then the certified slice above it.
-fn lowest(pencil: &JacobiPencil, modes: usize) -> Result<CertifiedSpectrum, KindError> {
-    let mut lo = -1.0;
-    for _ in 0..40 {
-        if pencil.pencil.count_below(lo)?.0.below == 0 {
-            return Ok(pencil.lowest_above(lo, modes.min(pencil.pencil.dim()), &SliceOptions::default())?);
-        }
-        lo *= 4.0;
-    }
-    Err(KindError(format!("no lower bound of the spectrum above {lo:e}")))
-}
 
 impl ExperimentKind for MeshSpectrum {
     type Params = MeshSpectrumParams;
@@ -132,8 +118,11 @@ impl ExperimentKind for MeshSpectrum {
         };
         let residual = CmcFit::residual_for(&surface, h);
         let pencil = JacobiPencil::new(&surface, h, OperatorChoice::from(p.operator))?;
+        // The index apart from the lowest pairs, which are searched from a lower end below the
+        // spectrum (found by counting), not from the window below the index.
         let index = pencil.index(p.epsilon)?;
-        let spectrum = lowest(&pencil, p.modes)?;
+        let spectrum = pencil.solve(&SpectrumRequest::lowest(LowerEnd::BelowSpectrum, p.modes))?;
+        let spectrum_certified = spectrum.window.is_some_and(|w| w.certified);
         let seconds = start.elapsed().as_secs_f64();
         let m = &surface.mesh;
         let boundary = (0..m.vertex_count()).filter(|&v| m.is_boundary_vertex(v)).count();
@@ -165,7 +154,7 @@ impl ExperimentKind for MeshSpectrum {
             .bool("residual_warning", residual > RESIDUAL_WARNING * fit.scale)
             .count("index", index.below)
             .bool("index_certified", index.certified)
-            .bool("spectrum_certified", spectrum.certified)
+            .bool("spectrum_certified", spectrum_certified)
             .float("seconds", seconds);
         out.push("summary", summary);
         Ok(out)

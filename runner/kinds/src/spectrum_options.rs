@@ -2,14 +2,18 @@
 //! solver choices as TOML enums mapped to geom's typed choices, and the summary row of a computed
 //! spectrum (thesis §6.5).
 //!
-//! The `certified` solver and the `index_only` option go through geom's [`JacobiPencil`]: every
+//! The `certified` solver and the `index_only` option map to one geom [`SpectrumRequest`] of a
+//! [`JacobiPencil`] (whose policy — index reuse, window fallback — lives in geom): every
 //! count (the index #{λ < −ε}, the position of the first eigenvalue of the window, the number of
 //! eigenvalues in it) is read off the inertia of one sparse LBLᵀ (Sylvester's law), and each such
 //! count is printed with a boolean `…_certified` column beside it (the columns appear only on points
 //! that took that path; dense and sparse points have no inertia evidence).
 
 use geom::linalg::{EigenvalueCount, SliceOptions};
-use geom::spectra::{compute_spectrum, index_of, ComputedSpectrum, JacobiPencil, OperatorChoice, SolverChoice};
+use geom::spectra::{
+    compute_spectrum, index_of, ComputedSpectrum, Eigenpairs, JacobiPencil, LowerEnd, OperatorChoice, SolverChoice,
+    SpectrumRequest, WindowCounts,
+};
 use geom::Surface;
 
 use polycmc_engine::choice;
@@ -102,7 +106,7 @@ pub struct CertifiedCounts {
     /// #{λ < −ε}: the index, from one LBLᵀ of Q + εS.
     pub index: EigenvalueCount,
     /// #{λ < lo} and #{λ < hi} of the computed window (None with `index_only`).
-    pub window: Option<(EigenvalueCount, EigenvalueCount, bool)>,
+    pub window: Option<WindowCounts>,
 }
 
 /// A solved point: the spectrum, its normal eigenvalues and, on the certified path, the counts.
@@ -133,6 +137,24 @@ pub struct SolveRequest {
     pub index_epsilon: f64,
 }
 
+impl SolveRequest {
+    /// geom's request of the certified path: the index #{λ < −ε} and (unless `index_only`) the
+    /// lowest `count` eigenpairs above σ, with geom's index reuse and window fallback.
+    pub fn certified(&self) -> SpectrumRequest {
+        let eigenpairs = if self.index_only {
+            Eigenpairs::None
+        } else {
+            Eigenpairs::Lowest { lo: LowerEnd::At(self.sigma), count: self.count }
+        };
+        SpectrumRequest {
+            eigenpairs,
+            index_epsilon: Some(self.index_epsilon),
+            certify: true,
+            options: SliceOptions::default(),
+        }
+    }
+}
+
 /// Solves a minimal surface (H = 0) as `request` says.
 pub fn solve_spectrum(surface: &Surface, request: &SolveRequest) -> Result<SpectrumRun, KindError> {
     if request.solver != Solver::Certified && !request.index_only {
@@ -141,38 +163,17 @@ pub fn solve_spectrum(surface: &Surface, request: &SolveRequest) -> Result<Spect
         return Ok(SpectrumRun { spectrum, normal, counts: None });
     }
     let pencil = JacobiPencil::new(surface, 0.0, request.operator.into())?;
-    let index = pencil.index(request.index_epsilon)?;
-    let empty = |dim| ComputedSpectrum {
-        dim,
-        interior_vertices: pencil.interior_vertices,
-        values: Vec::new(),
-        normal_fractions: Vec::new(),
-    };
-    if request.index_only {
-        let counts = Some(CertifiedCounts { index, window: None });
-        return Ok(SpectrumRun { spectrum: empty(pencil.pencil.dim()), normal: Vec::new(), counts });
-    }
-    let options = SliceOptions::default();
-    // A window ending at the index shift reuses its factorization (λ₀ and the index from two LBLᵀ);
-    // when it holds fewer than `count` eigenvalues the lowest `count` above σ are searched instead.
-    let below_index = if request.sigma < -request.index_epsilon {
-        Some(pencil.window_below_count(request.sigma, index, &options)?).filter(|w| w.values.len() >= request.count)
-    } else {
-        None
-    };
-    let window = match below_index {
-        Some(w) => w,
-        None => pencil.lowest_above(request.sigma, request.count, &options)?,
-    };
-    let offset = window.lower.below;
+    let solution = pencil.solve(&request.certified())?;
+    let offset = solution.offset();
+    let index = solution.index.ok_or_else(|| KindError("the certified request computes the index".into()))?;
+    let counts = Some(CertifiedCounts { index, window: solution.window });
     let spectrum = ComputedSpectrum {
-        dim: window.dim,
-        interior_vertices: window.interior_vertices,
-        values: window.values,
-        normal_fractions: window.normal_fractions,
+        dim: solution.dim,
+        interior_vertices: solution.interior_vertices,
+        values: solution.values,
+        normal_fractions: solution.normal_fractions,
     };
     let normal = spectrum.normal_modes().into_iter().map(|(i, l, f)| (offset + i, l, f)).collect();
-    let counts = Some(CertifiedCounts { index, window: Some((window.lower, window.upper, window.certified)) });
     Ok(SpectrumRun { spectrum, normal, counts })
 }
 
@@ -190,11 +191,11 @@ pub fn run_summary_row(run: &SpectrumRun, extra: impl FnOnce(Row) -> Row) -> Row
         .count("negative", counts.index.below)
         .count("index", counts.index.below)
         .bool("index_certified", counts.index.certified);
-    if let Some((lower, upper, certified)) = counts.window {
+    if let Some(w) = counts.window {
         row = row
-            .count("below_window", lower.below)
-            .count("window_count", upper.below.saturating_sub(lower.below))
-            .bool("count_certified", certified);
+            .count("below_window", w.lower.below)
+            .count("window_count", w.upper.below.saturating_sub(w.lower.below))
+            .bool("count_certified", w.certified);
     }
     row
 }
@@ -202,7 +203,7 @@ pub fn run_summary_row(run: &SpectrumRun, extra: impl FnOnce(Row) -> Row) -> Row
 /// Adds `count_certified` to a spectrum row of a certified point (its `index` is a certified position).
 pub fn certify_position(row: Row, run: &SpectrumRun) -> Row {
     match run.counts.and_then(|c| c.window) {
-        Some((_, _, certified)) => row.bool("count_certified", certified),
+        Some(w) => row.bool("count_certified", w.certified),
         None => row,
     }
 }

@@ -7,6 +7,7 @@ use std::time::Instant;
 
 use geom::spectra::{rectangle_eigenvalues, RectangleMode};
 use geom::surfaces::{rectangle_grid, DiagonalPattern};
+use geom::Surface;
 
 use crate::spectrum_export::{spectrum_exports, Export};
 use crate::spectrum_options::{self, Operator, SolveRequest, Solver, SpectrumRun, ZERO};
@@ -73,8 +74,7 @@ pub struct SquareSpectrum;
 /// Runs one grid: the computed spectrum, its normal eigenvalues (normal fraction ≥ ½, ascending)
 /// and certified counts. The certified window starts at +ε: the flat square's tangential
 /// eigenvalues are exactly 0 (§6.5), so #{λ < ε} is the certified number of zero eigenvalues.
-fn normal_spectrum(p: &SquareSpectrumParams, n: usize) -> Result<SpectrumRun, KindError> {
-    let surface = rectangle_grid(p.x0, p.y0, n, n, p.pattern.into())?;
+fn normal_spectrum(p: &SquareSpectrumParams, surface: &Surface) -> Result<SpectrumRun, KindError> {
     let sigma = if p.solver == Solver::Certified { p.index_epsilon } else { 0.0 };
     let request = SolveRequest {
         operator: p.operator,
@@ -84,7 +84,12 @@ fn normal_spectrum(p: &SquareSpectrumParams, n: usize) -> Result<SpectrumRun, Ki
         index_only: p.index_only,
         index_epsilon: p.index_epsilon,
     };
-    spectrum_options::solve_spectrum(&surface, &request)
+    spectrum_options::solve_spectrum(surface, &request)
+}
+
+/// The grid with `n` squares per side.
+fn grid(p: &SquareSpectrumParams, n: usize) -> Result<Surface, KindError> {
+    Ok(rectangle_grid(p.x0, p.y0, n, n, p.pattern.into())?)
 }
 
 impl ExperimentKind for SquareSpectrum {
@@ -154,12 +159,13 @@ impl ExperimentKind for SquareSpectrum {
 
     fn run(p: &SquareSpectrumParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
         let start = Instant::now();
-        let run = normal_spectrum(p, p.n)?;
+        let surface = grid(p, p.n)?;
+        let run = normal_spectrum(p, &surface)?;
         let (spectrum, normal) = (&run.spectrum, &run.normal);
         let seconds = start.elapsed().as_secs_f64();
         let smooth: Vec<RectangleMode> = rectangle_eigenvalues(p.x0, p.y0, p.modes)?;
         let coarse_n = p.n / 2;
-        let coarse = if p.observed_order { Some(normal_spectrum(p, coarse_n)?.normal) } else { None };
+        let coarse = if p.observed_order { Some(normal_spectrum(p, &grid(p, coarse_n)?)?.normal) } else { None };
         let mut out = PointOutput::default();
         for (k, mode) in smooth.iter().enumerate() {
             let Some(&(global, lambda, fraction)) = normal.get(k) else { break };
@@ -200,7 +206,6 @@ impl ExperimentKind for SquareSpectrum {
                 out.push("full_spectrum", Row::new().count("index", i).float("lambda", l).float("normal_fraction", f));
             }
         }
-        let surface = rectangle_grid(p.x0, p.y0, p.n, p.n, p.pattern.into())?;
         out.artefacts.extend(spectrum_exports(&surface, &p.export, p.modes, 0.0, 3 * p.modes)?);
         Ok(out)
     }

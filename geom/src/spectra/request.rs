@@ -1,0 +1,263 @@
+//! What a caller asks of a Jacobi pencil's spectrum (thesis Def. 159, §6.5) and the policy that
+//! answers it: [`JacobiPencil::solve`] of a [`SpectrumRequest`].
+//!
+//! A request names the eigenpairs ([`Eigenpairs`]: none, the lowest `count` above a lower end, or a
+//! window [lo, hi)), the index #{λ < −ε} (Def. 159's index: the number of negative eigenvalues,
+//! ε > 0 separating it from the zero/near-zero ones, e.g. the full operator's tangential cluster)
+//! and whether the eigenpairs are certified by inertia counts (Sylvester's law, one sparse LBLᵀ
+//! per count; `crate::linalg::SymmetricPencil::count_below`). The policy:
+//!
+//! - **Index reuse.** With an index and the lowest eigenpairs above lo < −ε, the window
+//!   [lo, −ε) is solved first from the index's count (λ₀ and the index from two factorizations
+//!   in all); when it holds fewer than `count` eigenvalues the lowest `count` above lo are
+//!   searched instead (window fallback), their window's end placed in a gap after the count-th.
+//! - **Lower end below the spectrum.** [`LowerEnd::BelowSpectrum`] counts at lo = −1, −4, −16, …
+//!   (at most [`BELOW_SPECTRUM_TRIES`] shifts) until #{λ < lo} = 0, then searches above it.
+//! - **Uncertified.** `certify = false` asks for the lowest pairs from one factorization at lo
+//!   and no count (`crate::linalg::lowest_eigenpairs_uncertified`, what ARPACK's shift-invert
+//!   `eigsh` computes); only [`Eigenpairs::Lowest`] can be uncertified.
+
+use super::certified::{CertifiedSpectrum, JacobiPencil};
+use crate::error::{GeomError, Result};
+use crate::linalg::{lowest_eigenpairs_uncertified, EigenvalueCount, SliceOptions};
+
+/// Shifts [`LowerEnd::BelowSpectrum`] tries (−1 · 4ᵏ, k < 40: down to about −3·10²³).
+pub const BELOW_SPECTRUM_TRIES: usize = 40;
+
+/// Where the lowest eigenpairs of a request start.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum LowerEnd {
+    /// λ ≥ lo (lo must not be an eigenvalue: an uncertain count there is an error).
+    At(f64),
+    /// Below the whole spectrum, found by counting (module doc).
+    BelowSpectrum,
+}
+
+/// Which eigenpairs a request wants.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Eigenpairs {
+    /// None: the index alone (one factorization, no eigensolve).
+    None,
+    /// The lowest `count` with λ ≥ lo; certified, more when the count-th belongs to a cluster.
+    Lowest {
+        /// Lower end lo.
+        lo: LowerEnd,
+        /// Eigenpairs wanted (≥ 1).
+        count: usize,
+    },
+    /// Every eigenpair with lo ≤ λ < hi (certified only).
+    Window {
+        /// Lower end.
+        lo: f64,
+        /// Upper end (> lo).
+        hi: f64,
+    },
+}
+
+/// A request to [`JacobiPencil::solve`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SpectrumRequest {
+    /// The eigenpairs wanted.
+    pub eigenpairs: Eigenpairs,
+    /// ε ≥ 0 of the index #{λ < −ε}, or `None` for no index.
+    pub index_epsilon: Option<f64>,
+    /// Certify the eigenpairs' window by two inertia counts (else one factorization, no count).
+    pub certify: bool,
+    /// Controls of the sliced eigensolver.
+    pub options: SliceOptions,
+}
+
+impl SpectrumRequest {
+    /// The certified index #{λ < −ε} alone.
+    pub fn index(epsilon: f64) -> Self {
+        SpectrumRequest {
+            eigenpairs: Eigenpairs::None,
+            index_epsilon: Some(epsilon),
+            certify: true,
+            options: SliceOptions::default(),
+        }
+    }
+
+    /// The certified lowest `count` eigenpairs above `lo`, without the index.
+    pub fn lowest(lo: LowerEnd, count: usize) -> Self {
+        SpectrumRequest {
+            eigenpairs: Eigenpairs::Lowest { lo, count },
+            index_epsilon: None,
+            certify: true,
+            options: SliceOptions::default(),
+        }
+    }
+
+    /// The certified eigenpairs of [lo, hi), without the index.
+    pub fn window(lo: f64, hi: f64) -> Self {
+        SpectrumRequest { eigenpairs: Eigenpairs::Window { lo, hi }, ..Self::lowest(LowerEnd::BelowSpectrum, 1) }
+    }
+
+    /// The same request with the index #{λ < −ε} as well.
+    pub fn with_index(self, epsilon: f64) -> Self {
+        SpectrumRequest { index_epsilon: Some(epsilon), ..self }
+    }
+
+    /// The same request without the inertia counts of the eigenpairs' window.
+    pub fn uncertified(self) -> Self {
+        SpectrumRequest { certify: false, ..self }
+    }
+
+    /// Typed errors for a request that cannot be answered.
+    fn check(&self) -> Result<()> {
+        let invalid = |name, value: String, reason: &str| {
+            Err(GeomError::InvalidParameter { name, value, reason: reason.into() })
+        };
+        if let Some(e) = self.index_epsilon {
+            if !(e >= 0.0 && e.is_finite()) {
+                return invalid("epsilon", e.to_string(), "must be finite and ≥ 0");
+            }
+        }
+        match self.eigenpairs {
+            Eigenpairs::None if self.index_epsilon.is_none() => {
+                invalid("eigenpairs", "none".into(), "a request without eigenpairs needs the index")
+            }
+            Eigenpairs::Lowest { count: 0, .. } => invalid("count", "0".into(), "must be ≥ 1"),
+            Eigenpairs::Lowest { lo: LowerEnd::At(lo), .. } if !lo.is_finite() => {
+                invalid("lo", lo.to_string(), "must be finite")
+            }
+            Eigenpairs::Window { lo, hi } if !(lo.is_finite() && hi.is_finite() && lo < hi) => {
+                invalid("window", format!("[{lo}, {hi})"), "needs finite lo < hi")
+            }
+            Eigenpairs::Window { .. } if !self.certify => {
+                invalid("certify", "false".into(), "a window is found by its two counts: it is always certified")
+            }
+            _ => Ok(()),
+        }
+    }
+}
+
+/// The answer to a [`SpectrumRequest`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpectrumSolution {
+    /// Operator dimension (3n or n).
+    pub dim: usize,
+    /// Interior vertices n.
+    pub interior_vertices: usize,
+    /// The index count #{λ < −ε} (when asked for).
+    pub index: Option<EigenvalueCount>,
+    /// Eigenvalues ascending (empty for [`Eigenpairs::None`]).
+    pub values: Vec<f64>,
+    /// Residual bound on each |λ − true eigenvalue|.
+    pub error_bounds: Vec<f64>,
+    /// Normal fraction of each eigenvector (1 for the normal-only operator).
+    pub normal_fractions: Vec<f64>,
+    /// The counts of the eigenpairs' window (certified requests with eigenpairs).
+    pub window: Option<WindowCounts>,
+}
+
+/// The inertia counts of a solved window [lower.shift, upper.shift).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WindowCounts {
+    /// #{λ < lo}.
+    pub lower: EigenvalueCount,
+    /// #{λ < hi}.
+    pub upper: EigenvalueCount,
+    /// Both counts certified and the values are exactly upper.below − lower.below eigenvalues.
+    pub certified: bool,
+}
+
+impl SpectrumSolution {
+    /// #{λ < lo}: the position in the whole spectrum of the first value (0 when uncounted).
+    pub fn offset(&self) -> usize {
+        self.window.map_or(0, |w| w.lower.below)
+    }
+}
+
+impl JacobiPencil {
+    /// Answers `request` by the policy of the module doc (thesis §6.5: the index and the lowest
+    /// eigenvalues of Def. 159's spectrum at sizes beyond the dense solver).
+    pub fn solve(&self, request: &SpectrumRequest) -> Result<SpectrumSolution> {
+        request.check()?;
+        let index = request.index_epsilon.map(|e| self.index(e)).transpose()?;
+        let options = &request.options;
+        let certified = match request.eigenpairs {
+            Eigenpairs::None => None,
+            Eigenpairs::Window { lo, hi } => Some(self.window(lo, hi, options)?),
+            Eigenpairs::Lowest { lo, count } => {
+                let lo = match lo {
+                    LowerEnd::At(lo) => lo,
+                    LowerEnd::BelowSpectrum => self.lower_bound()?,
+                };
+                let count = count.min(self.pencil.dim());
+                if !request.certify {
+                    return self.uncertified(index, lo, count, options);
+                }
+                // Index reuse: the window [lo, −ε) from the index's count, if it holds `count`.
+                let below_index = match (index, request.index_epsilon) {
+                    (Some(upper), Some(e)) if lo < -e => {
+                        Some(self.window_below_count(lo, upper, options)?).filter(|w| w.values.len() >= count)
+                    }
+                    _ => None,
+                };
+                Some(match below_index {
+                    Some(w) => w,
+                    None => self.lowest_above(lo, count, options)?,
+                })
+            }
+        };
+        Ok(self.solution(index, certified))
+    }
+
+    /// A lower end below the spectrum: the first of −1, −4, −16, … with #{λ < lo} = 0.
+    fn lower_bound(&self) -> Result<f64> {
+        let mut lo = -1.0;
+        for _ in 0..BELOW_SPECTRUM_TRIES {
+            if self.pencil.count_below(lo)?.0.below == 0 {
+                return Ok(lo);
+            }
+            lo *= 4.0;
+        }
+        Err(GeomError::NotConverged {
+            method: "lower bound of the spectrum",
+            detail: format!("eigenvalues below every shift tried, down to {:e}", lo / 4.0),
+        })
+    }
+
+    fn uncertified(
+        &self,
+        index: Option<EigenvalueCount>,
+        lo: f64,
+        count: usize,
+        options: &SliceOptions,
+    ) -> Result<SpectrumSolution> {
+        let found = lowest_eigenpairs_uncertified(&self.pencil, lo, count, options)?;
+        Ok(SpectrumSolution {
+            dim: self.pencil.dim(),
+            interior_vertices: self.interior_vertices,
+            index,
+            normal_fractions: found.pairs.vectors.iter().map(|x| self.normal_fraction(x)).collect(),
+            values: found.pairs.values,
+            error_bounds: found.error_bounds,
+            window: None,
+        })
+    }
+
+    fn solution(&self, index: Option<EigenvalueCount>, window: Option<CertifiedSpectrum>) -> SpectrumSolution {
+        let Some(w) = window else {
+            return SpectrumSolution {
+                dim: self.pencil.dim(),
+                interior_vertices: self.interior_vertices,
+                index,
+                values: Vec::new(),
+                error_bounds: Vec::new(),
+                normal_fractions: Vec::new(),
+                window: None,
+            };
+        };
+        SpectrumSolution {
+            dim: w.dim,
+            interior_vertices: w.interior_vertices,
+            index,
+            values: w.values,
+            error_bounds: w.error_bounds,
+            normal_fractions: w.normal_fractions,
+            window: Some(WindowCounts { lower: w.lower, upper: w.upper, certified: w.certified }),
+        }
+    }
+}

@@ -210,7 +210,8 @@ pub(crate) fn largest_eigenpairs(
                 }
             }
             // Early exit: a Rayleigh–Ritz check after every block (len × len, cheap next to a solve).
-            if basis.len >= want + p && rayleigh_ritz(&h, &e, basis.len, wanted, &restart, options.tolerance)?.converged {
+            if basis.len >= want + p && rayleigh_ritz(&h, &e, basis.len, wanted, &restart, options.tolerance)?.converged
+            {
                 break;
             }
         }

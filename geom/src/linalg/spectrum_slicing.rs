@@ -37,8 +37,8 @@ use super::block_krylov_schur::{
     kato_temple, largest_eigenpairs, BlockKrylovOptions, RitzPairs, SelfAdjointOperator, Wanted,
 };
 use super::halves::join;
-use super::krylov::dot;
 use super::inertia::{EigenvalueCount, ShiftedLblt, SymmetricPencil, CHECK_BLOCK, CHECK_STEPS};
+use super::krylov::dot;
 use super::EigenPairs;
 use crate::error::{GeomError, Result};
 
@@ -457,7 +457,5 @@ fn explicit_residuals(
     }
     let mut sr = vec![0.0; r.len()];
     pencil.s_mul(&r, &mut sr);
-    (0..theta.len())
-        .map(|c| dot(&r[n * c..n * (c + 1)], &sr[n * c..n * (c + 1)]).max(0.0).sqrt())
-        .collect()
+    (0..theta.len()).map(|c| dot(&r[n * c..n * (c + 1)], &sr[n * c..n * (c + 1)]).max(0.0).sqrt()).collect()
 }

@@ -22,7 +22,6 @@ mod sturm_liouville;
 
 pub use certified::{certified_index, CertifiedSpectrum, JacobiPencil};
 pub use compute::{compute_spectrum, ComputedSpectrum, OperatorChoice, SolverChoice, AUTO_DENSE_LIMIT};
-pub use request::{Eigenpairs, LowerEnd, SpectrumRequest, SpectrumSolution, WindowCounts, BELOW_SPECTRUM_TRIES};
 pub use diagnostics::{index_of, normal_fraction, NORMAL_THRESHOLD};
 pub use jacobi_operator::JacobiOperator;
 pub use normal_assembly::assemble_normal_operator;
@@ -30,6 +29,7 @@ pub use normal_operator::NormalJacobiOperator;
 pub use planar_reference::{
     planar_jacobi_spectrum, planar_jacobi_spectrum_doubled, planar_jacobi_spectrum_mixed, planar_jacobi_spectrum_torus,
 };
+pub use request::{Eigenpairs, LowerEnd, SpectrumRequest, SpectrumSolution, WindowCounts, BELOW_SPECTRUM_TRIES};
 pub use smooth_catenoid::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode};
 pub use smooth_cylinder::{cylinder_eigenvalue_list, cylinder_eigenvalues, CylinderMode};
 pub use smooth_rectangle::{rectangle_eigenvalues, rectangle_eigenvalues_numeric, RectangleMode};

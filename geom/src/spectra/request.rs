@@ -105,9 +105,8 @@ impl SpectrumRequest {
 
     /// Typed errors for a request that cannot be answered.
     fn check(&self) -> Result<()> {
-        let invalid = |name, value: String, reason: &str| {
-            Err(GeomError::InvalidParameter { name, value, reason: reason.into() })
-        };
+        let invalid =
+            |name, value: String, reason: &str| Err(GeomError::InvalidParameter { name, value, reason: reason.into() });
         if let Some(e) = self.index_epsilon {
             if !(e >= 0.0 && e.is_finite()) {
                 return invalid("epsilon", e.to_string(), "must be finite and ≥ 0");

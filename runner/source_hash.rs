@@ -8,14 +8,17 @@
 use std::path::{Path, PathBuf};
 
 /// The paths, relative to the workspace root, whose contents determine a point's result: the
-/// math library, the kinds, the engine parts that turn TOML into a kind's typed parameters and
-/// its output into rows, the manifests that select features, and the locked dependency versions.
+/// math library, the kinds, the renderer that draws their figures, the engine parts that turn
+/// TOML into a kind's typed parameters and its output into rows, the manifests that select
+/// features, and the locked dependency versions.
 pub const RESULT_SOURCES: &[&str] = &[
     "Cargo.lock",
     "geom/Cargo.toml",
     "geom/src",
     "runner/kinds/Cargo.toml",
     "runner/kinds/src",
+    "runner/render/Cargo.toml",
+    "runner/render/src",
     "runner/engine/src/kind.rs",
     "runner/engine/src/catalogue.rs",
     "runner/engine/src/canonical.rs",

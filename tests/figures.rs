@@ -3,7 +3,7 @@
 //! MatrixMarket: the NIST coordinate format), plus NumPy itself when python3 has it.
 
 use polycmc_engine::kind::Artefact;
-use polycmc_engine::output::artefacts::write;
+use polycmc_engine::write_artefact as write;
 
 mod common;
 use common::Sandbox;

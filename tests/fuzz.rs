@@ -13,8 +13,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
 use std::time::{Duration, Instant};
 
-use polycmc_engine::config;
-use polycmc_engine::sweep;
+use polycmc_engine::{axis_values, load, parse_override, parse_sweep, sweep_count, sweep_points, Override};
 
 /// xorshift64*: small, fast, deterministic.
 struct Rng(u64);
@@ -178,8 +177,8 @@ fn config_loader_survives_mutated_experiment_files() {
         },
         |(text, sets)| {
             std::fs::write(&path, text).unwrap();
-            let sets: Vec<config::Override> = sets.iter().filter_map(|s| config::parse_override(s).ok()).collect();
-            let _ = config::load(&catalogue, &path, &sets).map(|exps| exps.len());
+            let sets: Vec<Override> = sets.iter().filter_map(|s| parse_override(s).ok()).collect();
+            let _ = load(&catalogue, &path, &sets).map(|exps| exps.len());
         },
     );
 }
@@ -246,10 +245,10 @@ fn random_sweep(rng: &mut Rng) -> (toml::Table, toml::Table) {
 #[test]
 fn sweep_expansion_counts_exactly_and_never_panics() {
     fuzz("sweep", 0x5eed_5eed, Duration::from_secs(2), random_sweep, |(sweep, derived)| {
-        if let Ok(spec) = sweep::parse(sweep, derived) {
-            if let Ok(n) = sweep::count(&spec) {
+        if let Ok(spec) = parse_sweep(sweep, derived) {
+            if let Ok(n) = sweep_count(&spec) {
                 let fixed = toml::Table::new();
-                let points = sweep::points(&spec, &fixed, &|_| true).expect("count succeeded");
+                let points = sweep_points(&spec, &fixed, &|_| true).expect("count succeeded");
                 // Expanding at most 200 points: the count is exact when it is small.
                 let got = points.take(200).count();
                 assert!(got == n.min(200), "count {n} but {got} points");
@@ -269,7 +268,7 @@ fn integer_ranges_match_brute_force_enumeration() {
         |&(s, e, st)| {
             let text = format!("x = {{ range = [{s}, {e}, {st}] }}");
             let table: toml::Table = toml::from_str(&text).unwrap();
-            let got = sweep::axis_values(&table["x"]).map(|a| a.to_vec());
+            let got = axis_values(&table["x"]).map(|a| a.to_vec());
             let mut expected = Vec::new();
             let mut v = s;
             while st != 0 && ((st > 0 && v < e) || (st < 0 && v > e)) {

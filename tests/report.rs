@@ -223,3 +223,159 @@ fn report_pages_load_in_a_browser() {
     assert_eq!(u32::from_be_bytes(png[16..20].try_into().unwrap()), 1280, "screenshot width");
     let _ = writeln!(std::io::stderr(), "report screenshot: {}", shot.display());
 }
+
+/// Text content of an HTML fragment: tags removed, the entities the report (and a browser's
+/// serialization) writes decoded.
+fn text(html: &str) -> String {
+    let mut out = String::new();
+    let mut in_tag = false;
+    for c in html.chars() {
+        match c {
+            '<' => in_tag = true,
+            '>' => in_tag = false,
+            c if !in_tag => out.push(c),
+            _ => {}
+        }
+    }
+    out.replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"").replace("&#39;", "'").replace("&amp;", "&")
+}
+
+/// The body rows of the first table after `heading` (or of the first table if `heading` is
+/// empty), each as the inner HTML of its cells.
+fn table_rows(html: &str, heading: &str) -> Vec<Vec<String>> {
+    let from = html.find(heading).unwrap_or_else(|| panic!("no {heading} in the page"));
+    let table = &html[from..];
+    let table = &table[table.find("<table").unwrap()..];
+    let table = &table[..table.find("</table>").unwrap()];
+    let body = &table[table.find("</thead>").unwrap()..];
+    body.split("<tr>")
+        .skip(1)
+        .map(|row| {
+            let row = &row[..row.find("</tr>").unwrap()];
+            row.split("<td")
+                .skip(1)
+                .map(|cell| {
+                    let inner = &cell[cell.find('>').unwrap() + 1..];
+                    inner[..inner.find("</td>").unwrap()].to_string()
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// A page as the browser shows it (its DOM after the script ran), or as written when there is no
+/// browser.
+fn shown(exe: Option<&Path>, profile: &Path, page: &Path) -> String {
+    match exe {
+        Some(exe) => run_chromium(exe, profile, &["--virtual-time-budget=5000".into(), "--dump-dom".into(), url_of(page)]).0,
+        None => std::fs::read_to_string(page).unwrap(),
+    }
+}
+
+/// `name` and `description` of every experiment file an aggregate includes (recursively), in
+/// order.
+fn included(aggregate: &Path) -> Vec<(String, String)> {
+    let t: toml::Table = std::fs::read_to_string(aggregate).unwrap().parse().unwrap();
+    let Some(files) = t.get("include") else {
+        return vec![(t["name"].as_str().unwrap().to_string(), t["description"].as_str().unwrap().to_string())];
+    };
+    let dir = aggregate.parent().unwrap();
+    files.as_array().unwrap().iter().flat_map(|f| included(&dir.join(f.as_str().unwrap()))).collect()
+}
+
+/// What the report says, read as a user reads it — in the browser's DOM — against counts this
+/// test takes from the run's CSV files itself: every CI experiment of experiments/ci/all.toml
+/// (all its expectations hold) and a copy of ci_topology with one expectation made to fail.
+#[test]
+fn report_says_what_the_run_files_say() {
+    let exe = chromium();
+    if exe.is_none() {
+        assert!(std::env::var_os("POLYCMC_REQUIRE_BROWSER").is_none(), "POLYCMC_REQUIRE_BROWSER is set but no chromium");
+        let _ = writeln!(std::io::stderr(), "SKIPPED: browser rendering of the report (the pages are read as written)");
+    }
+    let sb = Sandbox::new("report-says");
+    let root = project_root();
+    let ci = root.join("experiments/ci/all.toml");
+    let topology = std::fs::read_to_string(root.join("experiments/ci/topology.toml")).unwrap();
+    // The second expectation (χ of the pretzel = −2) made to fail; its reason stays.
+    let red = topology.replace("name = \"ci_topology\"", "name = \"red_topology\"").replace("value = -2\n", "value = -3\n");
+    assert_eq!(red.matches("value = -3\n").count(), 1);
+    sb.write("exp/red_topology.toml", &red);
+    let agg = sb.write("exp/all.toml", &format!("include = [{:?}, \"red_topology.toml\"]\n", ci.display().to_string()));
+    let out = sb.path("out");
+    let start = std::time::Instant::now();
+    let run = polycmc(&["run", agg.to_str().unwrap(), "--out", out.to_str().unwrap(), "--report", "-q"]);
+    assert_eq!(run.status.code(), Some(3), "only the failing expectation fails: {}", run.stderr_text());
+    let _ = writeln!(std::io::stderr(), "CI experiments run and reported in {:.1} s", start.elapsed().as_secs_f64());
+
+    let mut experiments = included(&ci);
+    assert!(experiments.len() >= 20, "CI experiments: {}", experiments.len());
+    let (_, red_description) = included(&agg).pop().unwrap();
+    experiments.push(("red_topology".into(), red_description));
+
+    // The index: one row per experiment, every number equal to the CSVs' counts.
+    let index = shown(exe.as_deref(), &sb.path("profile-index"), &out.join("all/index.html"));
+    let rows = table_rows(&index, "");
+    assert_eq!(rows.len(), experiments.len(), "one index row per experiment");
+    for ((name, description), row) in experiments.iter().zip(&rows) {
+        let dir = out.join(name);
+        let points = common::csv_records(&dir.join("points.csv"));
+        let failed = points.iter().filter(|p| p["status"] == "failed").count();
+        let expectations = common::csv_records(&dir.join("expectations.csv"));
+        let hold = expectations.iter().filter(|e| e["ok"] == "true").count();
+        assert_eq!(text(&row[0]), *name);
+        assert_eq!(text(&row[2]), points.len().to_string(), "{name}: points");
+        let says = format!("{} points, {failed} failed; {hold}/{} expectations hold", points.len(), expectations.len());
+        assert_eq!(text(&row[3]), says, "{name}: status");
+        let red = name == "red_topology";
+        let class = if red { "class=\"fail\"" } else { "class=\"ok\"" };
+        assert!(row[3].contains(class), "{name}: status shown with {class}: {}", row[3]);
+        assert_eq!(text(&row[4]), *description, "{name}: the description is the file's");
+        if !red {
+            assert!(failed == 0 && hold == expectations.len(), "{name}: {says}");
+            // Each CI page says all its expectations hold and shows no FAIL.
+            let page = std::fs::read_to_string(dir.join("index.html")).unwrap();
+            if !expectations.is_empty() {
+                let n = expectations.len();
+                assert!(page.contains(&format!("<p class=\"ok\">{n}/{n} expectations hold</p>")), "{name}");
+            }
+            assert!(!page.contains("FAIL"), "{name}: a FAIL on a page whose expectations all hold");
+        }
+    }
+
+    // A page whose expectations all hold, as rendered.
+    let csv = common::csv_records(&out.join("ci_topology/expectations.csv"));
+    let n = csv.len();
+    let page = shown(exe.as_deref(), &sb.path("profile-ok"), &out.join("ci_topology/index.html"));
+    assert!(page.contains(&format!("<p class=\"ok\">{n}/{n} expectations hold</p>")), "ci_topology: {n}/{n} hold, ok style");
+    assert!(!page.contains("FAIL"));
+    let shown_rows = table_rows(&page, "<h2>Expectations</h2>");
+    assert_eq!(shown_rows.len(), n);
+    assert!(shown_rows.iter().all(|r| text(&r[2]) == "pass" && r[2].contains("class=\"ok\"")));
+
+    // The copy: exactly the failing expectation's rows are FAIL, each with its detail and reason.
+    let csv = common::csv_records(&out.join("red_topology/expectations.csv"));
+    let failing: Vec<_> = csv.iter().filter(|e| e["ok"] == "false").collect();
+    assert!(!failing.is_empty() && failing.iter().all(|e| e["expect"] == "1"), "only expectation 1 fails");
+    assert!(csv.iter().filter(|e| e["expect"] == "1").all(|e| e["ok"] == "false"));
+    let page = shown(exe.as_deref(), &sb.path("profile-red"), &out.join("red_topology/index.html"));
+    let hold = csv.len() - failing.len();
+    assert!(page.contains(&format!("<p class=\"fail\">{hold}/{} expectations hold</p>", csv.len())));
+    let shown_rows = table_rows(&page, "<h2>Expectations</h2>");
+    assert_eq!(shown_rows.len(), csv.len(), "one line per expectation and row");
+    for (r, e) in shown_rows.iter().zip(&csv) {
+        let fail = e["ok"] == "false";
+        assert_eq!(text(&r[0]), e["expect"]);
+        assert_eq!(text(&r[1]), e["point"]);
+        assert_eq!(text(&r[2]), if fail { "FAIL" } else { "pass" });
+        assert!(r[2].contains(if fail { "class=\"fail\"" } else { "class=\"ok\"" }));
+        assert_eq!(text(&r[3]), e["detail"]);
+        if fail {
+            assert!(e["detail"].contains("vs reference -3"), "{}", e["detail"]);
+            assert_eq!(text(&r[4]), "genus-2 surface: χ = 2 − 2g = −2");
+        } else {
+            assert_eq!(text(&r[4]), "Thm 20 / Thm 42: exact up to rounding");
+        }
+    }
+    assert_eq!(page.matches(">FAIL<").count(), failing.len());
+}

@@ -6,9 +6,7 @@
 use std::path::PathBuf;
 use std::time::Instant;
 
-use polycmc_engine::app::{self, Dirs};
-use polycmc_engine::config;
-use polycmc_engine::exec::RunOptions;
+use polycmc_engine::{Dirs, RunOptions};
 
 fn scratch(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("polycmc-bench-{name}-{}", std::process::id()));
@@ -21,11 +19,11 @@ fn run(text: &str, name: &str, jobs: usize) -> f64 {
     let dir = scratch(name);
     let file = dir.join("experiments/bench.toml");
     std::fs::write(&file, text).unwrap();
-    let exps = config::load(&polycmc_kinds::catalogue(), &file, &[]).unwrap();
+    let exps = polycmc_engine::load(&polycmc_kinds::catalogue(), &file, &[]).unwrap();
     let opts = RunOptions { jobs, force: true, shard: None, quiet: true, ..RunOptions::default() };
     let dirs = Dirs { out: Some(dir.join("out")), baselines: None };
     let t = Instant::now();
-    let outcome = app::run(&exps[0], &dirs, &opts).unwrap();
+    let outcome = polycmc_engine::run(&exps[0], &dirs, &opts).unwrap();
     let secs = t.elapsed().as_secs_f64();
     assert_eq!(outcome.failed(), 0);
     let _ = std::fs::remove_dir_all(&dir);

@@ -4,5 +4,5 @@
 //! the result-determining source, computed by `build.rs` (see `source_hash.rs`).
 
 fn main() -> std::process::ExitCode {
-    polycmc_engine::cli::main(&polycmc_kinds::catalogue().with_source_hash(env!("POLYCMC_SOURCE_HASH")))
+    polycmc_engine::main(&polycmc_kinds::catalogue().with_source_hash(env!("POLYCMC_SOURCE_HASH")))
 }

@@ -90,3 +90,35 @@ pub fn figure_png(dir: &Path, figure: &str) -> Vec<u8> {
         .unwrap();
     std::fs::read(folder.join(format!("fig-{figure}.png"))).unwrap()
 }
+
+/// The records of a CSV file as maps from header name to cell, parsed here from RFC 4180
+/// (fields separated by `,`, quoted with `"` where they hold `,`, `"` or a line end, `""` for a
+/// quote), independently of the engine's reader.
+pub fn csv_records(path: &Path) -> Vec<std::collections::BTreeMap<String, String>> {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let mut rows: Vec<Vec<String>> = Vec::new();
+    let (mut row, mut cell, mut quoted, mut chars) = (Vec::new(), String::new(), false, text.chars().peekable());
+    while let Some(c) = chars.next() {
+        match (c, quoted) {
+            ('"', true) if chars.peek() == Some(&'"') => {
+                chars.next();
+                cell.push('"');
+            }
+            ('"', _) => quoted = !quoted,
+            (',', false) => row.push(std::mem::take(&mut cell)),
+            ('\n', false) => {
+                row.push(std::mem::take(&mut cell));
+                rows.push(std::mem::take(&mut row));
+            }
+            (c, _) => cell.push(c),
+        }
+    }
+    assert!(!quoted && cell.is_empty() && row.is_empty(), "{}: no final line end", path.display());
+    let header = rows.remove(0);
+    rows.into_iter()
+        .map(|r| {
+            assert_eq!(r.len(), header.len(), "{}: a row of {} cells under {} columns", path.display(), r.len(), header.len());
+            header.iter().cloned().zip(r).collect()
+        })
+        .collect()
+}

@@ -3,13 +3,15 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::baseline::{self, Difference, ExpectOutcome};
+use crate::baseline::{self, Difference};
 use crate::config::{Experiment, ResolvedPoint};
 use crate::error::{Error, Result};
-use crate::exec::{self, cache, PointStatus, RunOptions};
+use crate::exec::{self, cache, RunOptions};
 use crate::kind::PointOutput;
 use crate::output::manifest::{self, Manifest, ManifestPoint};
 use crate::output::table::{self, Table};
+use crate::output::expectations::{write_expectations, ExpectOutcome};
+use crate::output::points::{PointOutcome, PointStatus, PointsFile};
 use crate::output::{plot, write_atomic};
 
 /// Where outputs and baselines go.
@@ -48,7 +50,7 @@ pub struct Outcome {
 impl Outcome {
     /// Number of failed points.
     pub fn failed(&self) -> usize {
-        self.statuses.iter().filter(|s| s.status == exec::PointOutcome::Failed).count()
+        self.statuses.iter().filter(|s| s.status == PointOutcome::Failed).count()
     }
     /// Number of failed expectations.
     pub fn failed_expectations(&self) -> usize {
@@ -62,16 +64,16 @@ pub fn run(exp: &Experiment, dirs: &Dirs, opts: &RunOptions) -> Result<Outcome> 
     let _lock = exec::lock::acquire(&out, opts.shard.is_some())?;
     let started = manifest::now_rfc3339();
     let (statuses, records) = exec::run_points(exp, &out, opts)?;
-    for s in statuses.iter().filter(|s| s.status == exec::PointOutcome::Failed) {
+    for s in statuses.iter().filter(|s| s.status == PointOutcome::Failed) {
         eprintln!("{}: point {} ({}) failed: {}", exp.name, s.index, s.id, s.message.as_deref().unwrap_or(""));
     }
     let manifest_name = match opts.shard {
-        Some((i, n)) => format!("manifest.shard-{i}-of-{n}.json"),
-        None => "manifest.json".to_string(),
+        Some((i, n)) => manifest::shard_manifest_name(i, n),
+        None => manifest::MANIFEST_JSON.to_string(),
     };
     write_manifest(exp, &out.join(manifest_name), &statuses, opts, &started)?;
     if opts.shard.is_none() {
-        crate::output::points::write_points_csv(exp, &out, &statuses)?;
+        PointsFile::of(exp, &statuses).write(&out)?;
     }
     if opts.shard.is_some() {
         return Ok(Outcome { statuses, ..Default::default() });
@@ -159,28 +161,6 @@ pub fn split_timings(mut tables: Vec<Table>) -> (Vec<Table>, Option<Table>) {
     (tables, any.then_some(timings))
 }
 
-/// `expectations.csv`: one line per expectation and matched row — which `[[expect]]`, the
-/// row's `point`, the row in the table, pass/fail and the comparison.
-fn write_expectations(out: &Path, list: &[ExpectOutcome]) -> Result<()> {
-    let mut w = csv::WriterBuilder::new().terminator(csv::Terminator::Any(b'\n')).from_writer(Vec::new());
-    let rows =
-        std::iter::once(["expect", "point", "row", "ok", "detail"].map(String::from)).chain(list.iter().map(|e| {
-            let opt = |v: Option<String>| v.unwrap_or_default();
-            [
-                e.index.to_string(),
-                opt(e.point.clone()),
-                opt(e.row.map(|r| r.to_string())),
-                e.ok.to_string(),
-                e.message.clone(),
-            ]
-        }));
-    for r in rows {
-        w.write_record(&r).map_err(|e| Error::io(&out.join("expectations.csv"), e))?;
-    }
-    let bytes = w.into_inner().map_err(|e| Error::io(&out.join("expectations.csv"), e))?;
-    write_atomic(&out.join("expectations.csv"), &bytes)
-}
-
 fn write_manifest(
     exp: &Experiment,
     path: &Path,
@@ -201,8 +181,8 @@ fn write_manifest(
         resolved_config: toml::to_string(&exp.raw).unwrap_or_default(),
         git_commit,
         git_dirty,
-        polycmc_version: env!("CARGO_PKG_VERSION"),
-        rustc_version: env!("POLYCMC_RUSTC_VERSION"),
+        polycmc_version: env!("CARGO_PKG_VERSION").to_string(),
+        rustc_version: env!("POLYCMC_RUSTC_VERSION").to_string(),
         code_version: cache::code_version(exp).to_string(),
         executable_hash: cache::executable_hash().to_string(),
         threads: opts.jobs,
@@ -211,8 +191,7 @@ fn write_manifest(
         finished: manifest::now_rfc3339(),
         points,
     };
-    let json = serde_json::to_vec_pretty(&m).map_err(|e| Error::io(path, e))?;
-    write_atomic(path, &json)
+    m.write(path)
 }
 
 /// Compares the outcome's tables with the baselines.
@@ -249,11 +228,11 @@ pub fn merge(exp: &Experiment, dirs: &Dirs, from: &[PathBuf]) -> Result<Outcome>
         match found {
             Some(rec) => {
                 outputs.push((p.index, rec.output()));
-                statuses.push(exec::PointStatus {
+                statuses.push(PointStatus {
                     index: p.index,
                     id: rec.point_id.clone(),
                     key,
-                    status: exec::PointOutcome::Cached,
+                    status: PointOutcome::Cached,
                     message: None,
                     seconds: rec.seconds,
                 });
@@ -275,8 +254,8 @@ pub fn merge(exp: &Experiment, dirs: &Dirs, from: &[PathBuf]) -> Result<Outcome>
     // The merged directory reads like an unsharded run's: manifest.json (points loaded from the
     // shards' records, hence `cached`) and points.csv, so `report` works after a sharded run.
     let opts = RunOptions { jobs: 1, quiet: true, ..RunOptions::default() };
-    write_manifest(exp, &out.join("manifest.json"), &statuses, &opts, &started)?;
-    crate::output::points::write_points_csv(exp, &out, &statuses)?;
+    write_manifest(exp, &out.join(manifest::MANIFEST_JSON), &statuses, &opts, &started)?;
+    PointsFile::of(exp, &statuses).write(&out)?;
     let mut outcome = finalize(exp, &out, &outputs)?;
     outcome.statuses = statuses;
     Ok(outcome)
@@ -293,7 +272,8 @@ fn import(shard_out: &Path, out: &Path, key: &str) -> Option<cache::PointRecord>
     Some(rec)
 }
 
-/// Failure messages recorded in shard manifests, for the merge error.
+/// Failure messages recorded in shard manifests, for the merge error (a manifest that cannot
+/// be read is named as such).
 fn shard_failures(out: &Path, from: &[PathBuf], name: &str) -> String {
     let mut lines = Vec::new();
     for dir in std::iter::once(out.to_path_buf()).chain(from.iter().map(|d| d.join(name))) {
@@ -304,10 +284,11 @@ fn shard_failures(out: &Path, from: &[PathBuf], name: &str) -> String {
             .collect();
         files.sort();
         for f in files {
-            let Ok(text) = std::fs::read_to_string(&f) else { continue };
-            let Ok(v) = serde_json::from_str::<serde_json::Value>(&text) else { continue };
-            for p in v["points"].as_array().into_iter().flatten().filter(|p| p["status"] == "failed") {
-                lines.push(format!("\n  point {} failed: {}", p["index"], p["message"].as_str().unwrap_or("")));
+            match Manifest::read(&f) {
+                Ok(m) => lines.extend(m.points.iter().filter(|p| p.status.status == PointOutcome::Failed).map(|p| {
+                    format!("\n  point {} failed: {}", p.status.index, p.status.message.as_deref().unwrap_or(""))
+                })),
+                Err(e) => lines.push(format!("\n  {e}")),
             }
         }
     }

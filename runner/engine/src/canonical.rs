@@ -1,5 +1,5 @@
-//! Canonical text of TOML parameter tables: keys sorted recursively, floats in shortest
-//! round-trip form. Used for point ids and cache keys.
+//! Canonical text of values: floats in shortest round-trip form, TOML parameter tables with keys
+//! sorted recursively. Used for point ids, cache keys and every table cell.
 
 /// Canonical single-line rendering of a table.
 pub fn canonical_string(t: &toml::Table) -> String {
@@ -26,7 +26,7 @@ fn write_value(s: &mut String, v: &toml::Value) {
     match v {
         toml::Value::String(x) => s.push_str(&format!("{x:?}")),
         toml::Value::Integer(i) => s.push_str(&i.to_string()),
-        toml::Value::Float(x) => s.push_str(&crate::output::format_float(*x)),
+        toml::Value::Float(x) => s.push_str(&format_float(*x)),
         toml::Value::Boolean(b) => s.push_str(if *b { "true" } else { "false" }),
         toml::Value::Datetime(d) => s.push_str(&d.to_string()),
         toml::Value::Array(a) => {
@@ -52,5 +52,20 @@ pub fn cell_text(v: &toml::Value) -> String {
             write_value(&mut s, other);
             s
         }
+    }
+}
+
+/// Shortest text that parses back to the same f64 (ryu), e.g. `0.1`, `1e-20`, `2.0`, `NaN`.
+pub fn format_float(x: f64) -> String {
+    if x.is_nan() {
+        "NaN".into()
+    } else if x.is_infinite() {
+        if x > 0.0 {
+            "inf".into()
+        } else {
+            "-inf".into()
+        }
+    } else {
+        ryu::Buffer::new().format_finite(x).to_string()
     }
 }

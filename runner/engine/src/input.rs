@@ -1,20 +1,13 @@
-//! Reading a point's input files (meshes a kind declares in `input_files`): regular files only,
-//! relative to the experiment file, with a size limit, so that `/dev/zero`, a FIFO or a directory
-//! is a clear error instead of a hang or an unbounded read.
+//! Reading the files a run is given (experiment files, the meshes a kind declares in
+//! `input_files`): regular files only, with a size limit, so that `/dev/zero`, a FIFO or a
+//! directory is a clear error instead of a hang or an unbounded read.
 
 use std::io::Read;
 use std::path::Path;
 
-use crate::config::{Experiment, ResolvedPoint};
 
 /// Largest input file read (bytes): 1 GiB, far above any mesh the kinds can process in memory.
 pub const MAX_INPUT_BYTES: u64 = 1 << 30;
-
-/// The declared input files of point `p`, each with its bytes or the reason it could not be read.
-pub fn read_inputs(exp: &Experiment, p: &ResolvedPoint) -> Vec<(String, Result<Vec<u8>, String>)> {
-    let base = exp.base_dir();
-    exp.kind.input_files(&p.canonical).into_iter().map(|f| (f.clone(), read_regular(&base.join(&f)))).collect()
-}
 
 /// Reads `path` if it is a regular file of at most [`MAX_INPUT_BYTES`].
 pub fn read_regular(path: &Path) -> Result<Vec<u8>, String> {

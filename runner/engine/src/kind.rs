@@ -110,6 +110,13 @@ pub enum Artefact {
     Sparse { name: String, rows: usize, cols: usize, entries: Vec<(usize, usize, f64)>, symmetric: bool },
 }
 
+impl From<polycmc_render::Png> for Artefact {
+    /// A rendered figure, written as PNG.
+    fn from(p: polycmc_render::Png) -> Artefact {
+        Artefact::Png { name: p.name, width: p.width, height: p.height, rgba: p.rgba }
+    }
+}
+
 /// Everything one sweep point produced.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct PointOutput {
@@ -127,9 +134,9 @@ impl PointOutput {
             None => self.tables.push((table.to_string(), vec![row])),
         }
     }
-    /// Adds an artefact.
-    pub fn artefact(&mut self, a: Artefact) {
-        self.artefacts.push(a);
+    /// Adds an artefact (an [`Artefact`], or a rendered figure, [`polycmc_render::Png`]).
+    pub fn artefact(&mut self, a: impl Into<Artefact>) {
+        self.artefacts.push(a.into());
     }
 }
 

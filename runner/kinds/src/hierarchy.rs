@@ -19,7 +19,7 @@ choice! {
         Interpolation = "interpolation",
     }
 }
-use polycmc_engine::render::{self, Camera, RenderOptions};
+use polycmc_render::{self as render, Camera, RenderOptions};
 
 params! {
     /// Parameters of the `hierarchy` kind.

@@ -45,7 +45,7 @@ impl From<Space> for CoexactSpace {
         }
     }
 }
-use polycmc_engine::render::{self, Camera, RenderOptions};
+use polycmc_render::{self as render, Camera, RenderOptions};
 
 params! {
     /// Parameters of the `hodge` kind.

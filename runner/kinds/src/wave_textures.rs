@@ -25,7 +25,7 @@ choice! {
         Face = "face",
     }
 }
-use polycmc_engine::render::{self, Camera, RenderOptions, Shading};
+use polycmc_render::{self as render, Camera, RenderOptions, Shading};
 
 params! {
     /// Parameters of the `wave_textures` kind.

@@ -7,6 +7,7 @@ use std::path::Path;
 use crate::canonical::cell_text;
 use crate::config::model::{ChecksSpec, ExpectSpec, Tolerance};
 use crate::error::Result;
+use crate::output::expectations::ExpectOutcome;
 use crate::output::table::{parse_number, read_csv, write_csv, Table};
 
 /// One cell (or structural) difference.
@@ -102,21 +103,6 @@ pub fn bless(tables: &[Table], dir: &Path) -> Result<()> {
         write_csv(dir, t)?;
     }
     Ok(())
-}
-
-/// Result of one `[[expect]]` on one row.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ExpectOutcome {
-    /// Which expectation.
-    pub index: usize,
-    /// The matched row (0-based, in the table's CSV order), `None` if none matched.
-    pub row: Option<usize>,
-    /// That row's `point` (sweep index), if the table has one.
-    pub point: Option<String>,
-    /// Passed?
-    pub ok: bool,
-    /// Readable line.
-    pub message: String,
 }
 
 /// Evaluates every expectation on every row it selects.

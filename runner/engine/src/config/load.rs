@@ -7,6 +7,7 @@ use super::model::RawFile;
 use super::spans::SpanIndex;
 use crate::catalogue::{Catalogue, DynKind};
 use crate::error::{Error, Result};
+use crate::input::{read_regular, read_regular_limited};
 use crate::kind::Estimate;
 use crate::sweep;
 
@@ -75,6 +76,13 @@ impl Experiment {
     /// Directory of the experiment file.
     pub fn base_dir(&self) -> PathBuf {
         self.file.parent().map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."))
+    }
+
+    /// The declared input files of point `p` (relative to the experiment file), each with its
+    /// bytes or the reason it could not be read.
+    pub fn read_inputs(&self, p: &ResolvedPoint) -> Vec<(String, std::result::Result<Vec<u8>, String>)> {
+        let base = self.base_dir();
+        self.kind.input_files(&p.canonical).into_iter().map(|f| (f.clone(), read_regular(&base.join(&f)))).collect()
     }
 }
 
@@ -210,7 +218,7 @@ pub const MAX_FILE_BYTES: u64 = 16 << 20;
 /// Reads an experiment file: a regular file of at most [`MAX_FILE_BYTES`], valid UTF-8 (an
 /// invalid byte is reported with its line and column).
 fn read_text(path: &Path) -> Result<String> {
-    let bytes = crate::input::read_regular_limited(path, MAX_FILE_BYTES)
+    let bytes = read_regular_limited(path, MAX_FILE_BYTES)
         .map_err(|m| Error::Io { path: path.to_path_buf(), message: m })?;
     String::from_utf8(bytes).map_err(|e| {
         let good = e.utf8_error().valid_up_to();

@@ -24,7 +24,8 @@ use crate::canonical::canonical_string;
 use crate::config::{Experiment, ResolvedPoint};
 use crate::error::{Error, Result};
 use crate::kind::{PointOutput, Row, Value};
-use crate::output::{format_float, table::parse_number, write_atomic};
+use crate::canonical::format_float;
+use crate::output::{table::parse_number, write_atomic};
 
 /// Version of the record layout below (part of the key: a new layout recomputes).
 const RECORD_FORMAT: u32 = 2;
@@ -80,7 +81,7 @@ pub fn point_key(exp: &Experiment, p: &ResolvedPoint) -> String {
         h.update(part.as_bytes());
         h.update(b"\0");
     }
-    for (_, bytes) in crate::input::read_inputs(exp, p) {
+    for (_, bytes) in exp.read_inputs(p) {
         match bytes {
             Ok(bytes) => h.update(blake3::hash(&bytes).as_bytes()),
             Err(_) => h.update(b"missing"),

@@ -12,12 +12,12 @@ use std::path::Path;
 use std::time::Instant;
 
 use rayon::prelude::*;
-use serde::{Deserialize, Serialize};
 
 use crate::config::{Experiment, ResolvedPoint};
 use crate::error::{Error, Result};
 use crate::kind::PointContext;
 use crate::output::artefacts;
+use crate::output::points::{point_folder, PointOutcome, PointStatus};
 use cache::PointRecord;
 
 /// How to run.
@@ -40,47 +40,6 @@ impl Default for RunOptions {
     fn default() -> Self {
         RunOptions { jobs: 1, force: false, shard: None, quiet: false, isolation: isolate::Isolation::default() }
     }
-}
-
-/// How a point ended, written as `ok`, `cached` or `failed` in manifest.json.
-#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
-#[serde(rename_all = "snake_case")]
-pub enum PointOutcome {
-    /// Computed in this run.
-    Ok,
-    /// Loaded from the cache.
-    Cached,
-    /// The kind returned an error or panicked, or its results could not be written.
-    Failed,
-}
-
-impl PointOutcome {
-    /// The spelling used in manifest.json and points.csv.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            PointOutcome::Ok => "ok",
-            PointOutcome::Cached => "cached",
-            PointOutcome::Failed => "failed",
-        }
-    }
-}
-
-/// Status of one point after a run.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
-pub struct PointStatus {
-    /// Sweep index.
-    pub index: usize,
-    /// Point id.
-    pub id: String,
-    /// Cache key.
-    pub key: String,
-    /// How the point ended.
-    pub status: PointOutcome,
-    /// Failure message.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub message: Option<String>,
-    /// Wall time of the computation (of the original run, for cached points).
-    pub seconds: f64,
 }
 
 /// A finished point's record with its sweep index.
@@ -163,7 +122,7 @@ fn compute_and_store(
     p: &ResolvedPoint,
     key: &str,
 ) -> std::result::Result<(PointRecord, f64), (String, f64)> {
-    let ctx = PointContext { point_id: p.id.clone(), index: p.index, inputs: crate::input::read_inputs(exp, p) };
+    let ctx = PointContext { point_id: p.id.clone(), index: p.index, inputs: exp.read_inputs(p) };
     let start = Instant::now();
     let outcome = catch_unwind(AssertUnwindSafe(|| exp.kind.run(&p.canonical, &ctx)));
     let seconds = start.elapsed().as_secs_f64();
@@ -200,7 +159,7 @@ fn persist(
     output: crate::kind::PointOutput,
 ) -> Result<PointRecord> {
     let mut files = Vec::new();
-    let folder = crate::output::points::point_folder(p, total);
+    let folder = point_folder(p, total);
     for a in &output.artefacts {
         for f in artefacts::write(&out.join(&folder), a)? {
             files.push(format!("{folder}/{f}"));

@@ -4,12 +4,26 @@ use std::path::Path;
 use std::process::Command;
 use std::time::{SystemTime, UNIX_EPOCH};
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-use crate::exec::PointStatus;
+use crate::error::{Error, Result};
+use crate::output::write_atomic;
 
-/// Written as `manifest.json` (or `manifest.shard-I-of-N.json`) next to the tables.
-#[derive(Debug, Serialize)]
+use crate::output::points::PointStatus;
+
+/// File name of an unsharded run's (or a merge's) manifest.
+pub const MANIFEST_JSON: &str = "manifest.json";
+
+/// File name of shard `i` of `n`'s manifest.
+pub fn shard_manifest_name(i: usize, n: usize) -> String {
+    format!("manifest.shard-{i}-of-{n}.json")
+}
+
+/// Written as `manifest.json` (or `manifest.shard-I-of-N.json`) next to the tables; read back by
+/// `merge` (the shards' failures) and `report` (provenance), where a missing or unknown key is an
+/// error naming the file and the key.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Manifest {
     /// Experiment name.
     pub experiment: String,
@@ -26,9 +40,9 @@ pub struct Manifest {
     /// Whether the work tree had uncommitted changes (None if unknown).
     pub git_dirty: Option<bool>,
     /// polycmc version.
-    pub polycmc_version: &'static str,
+    pub polycmc_version: String,
     /// rustc that built the binary.
-    pub rustc_version: &'static str,
+    pub rustc_version: String,
     /// The cache's code version: the hash of the result-determining source (see
     /// [`crate::exec::cache`]), or of the executable when the catalogue has no source hash.
     pub code_version: String,
@@ -47,13 +61,27 @@ pub struct Manifest {
 }
 
 /// A point in the manifest.
-#[derive(Debug, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ManifestPoint {
     /// Status.
     #[serde(flatten)]
     pub status: PointStatus,
     /// Canonical parameters.
     pub params: toml::Table,
+}
+
+impl Manifest {
+    /// Writes the manifest as pretty-printed JSON.
+    pub fn write(&self, path: &Path) -> Result<()> {
+        let json = serde_json::to_vec_pretty(self).map_err(|e| Error::io(path, e))?;
+        write_atomic(path, &json)
+    }
+
+    /// Reads a manifest written by [`Manifest::write`].
+    pub fn read(path: &Path) -> Result<Manifest> {
+        let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;
+        serde_json::from_str(&text).map_err(|e| Error::io(path, e))
+    }
 }
 
 /// Current commit and dirty flag of the repository containing `root`.

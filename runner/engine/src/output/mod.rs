@@ -2,6 +2,7 @@
 //! atomically (temporary file in the same directory, then rename).
 
 pub mod artefacts;
+pub mod expectations;
 pub mod manifest;
 pub mod mtx;
 pub mod npy;
@@ -14,21 +15,6 @@ use std::path::Path;
 use std::sync::atomic::{AtomicU64, Ordering};
 
 use crate::error::{Error, Result};
-
-/// Shortest text that parses back to the same f64 (ryu), e.g. `0.1`, `1e-20`, `2.0`, `NaN`.
-pub fn format_float(x: f64) -> String {
-    if x.is_nan() {
-        "NaN".into()
-    } else if x.is_infinite() {
-        if x > 0.0 {
-            "inf".into()
-        } else {
-            "-inf".into()
-        }
-    } else {
-        ryu::Buffer::new().format_finite(x).to_string()
-    }
-}
 
 /// Whether a file name is one of [`write_atomic`]'s temporary files (`.NAME.PID.N.tmp`).
 pub fn is_temporary(name: &str) -> bool {

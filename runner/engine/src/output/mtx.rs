@@ -3,7 +3,7 @@
 //! round-trip form. Entries are written in the given order; for `symmetric` only the lower
 //! triangle (i ≥ j) may be given, as the format requires.
 
-use super::format_float;
+use crate::canonical::format_float;
 
 /// Encodes a sparse matrix (0-based entries).
 pub fn encode_mtx(

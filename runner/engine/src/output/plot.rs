@@ -10,16 +10,14 @@
 //! triangle.
 
 use std::path::Path;
-use std::sync::Once;
 
 use plotters::coord::ranged1d::{AsRangedCoord, DefaultFormatting, KeyPointHint, Ranged};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::canonical::cell_text;
+use crate::canonical::{cell_text, format_float};
 use crate::config::model::{PlotSpec, PlotStyle, ReferenceSpec};
 use crate::error::{Error, Result};
-use crate::output::format_float;
 use crate::output::table::{parse_number, Table};
 use crate::output::write_atomic;
 
@@ -27,13 +25,6 @@ use crate::output::write_atomic;
 pub const SIZE: (u32, u32) = (1100, 640);
 /// Width of the legend panel right of the data.
 const LEGEND_WIDTH: u32 = 250;
-
-pub(crate) fn register_font() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        let _ = plotters::style::register_font("sans-serif", FontStyle::Normal, dejavu::sans::regular());
-    });
-}
 
 /// One series: label, points, optional colour values, and the reference columns at its x values.
 struct Series {
@@ -93,7 +84,7 @@ pub fn draw(dir: &Path, spec: &PlotSpec, table: &Table) -> Result<()> {
 
 /// PNG bytes and SVG text of a plot.
 pub fn render_both(spec: &PlotSpec, table: &Table) -> std::result::Result<(Vec<u8>, String), String> {
-    register_font();
+    polycmc_render::register_font();
     let series = collect_series(spec, table)?;
     let mut rgb = vec![0u8; 3 * (SIZE.0 * SIZE.1) as usize];
     {

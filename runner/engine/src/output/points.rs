@@ -1,4 +1,6 @@
-//! Human-readable point folders and the `points.csv` index that maps them to point ids.
+//! What is recorded of each point: its status after a run ([`PointStatus`], in `manifest.json`
+//! and `points.csv`), its human-readable folder, and the `points.csv` index that maps folders to
+//! point ids.
 //!
 //! A point's artefacts go to `<out>/<folder>/` with folder = zero-padded sweep index followed by
 //! `-key=value` for each swept (varying) parameter that has a value at this point, e.g. `003-surface=cube-source_on=vertex`.
@@ -7,12 +9,62 @@
 
 use std::path::Path;
 
+use serde::{Deserialize, Serialize};
+
 use crate::canonical::cell_text;
 use crate::config::{Experiment, ResolvedPoint};
 use crate::error::Result;
-use crate::exec::PointStatus;
-use crate::output::table::{to_csv, Table};
+use crate::output::table::{parse_cell, read_by_header, to_csv, Table};
 use crate::output::write_atomic;
+
+/// How a point ended, written as `ok`, `cached` or `failed` in manifest.json.
+#[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum PointOutcome {
+    /// Computed in this run.
+    Ok,
+    /// Loaded from the cache.
+    Cached,
+    /// The kind returned an error or panicked, or its results could not be written.
+    Failed,
+}
+
+impl PointOutcome {
+    /// The spelling used in manifest.json and points.csv.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            PointOutcome::Ok => "ok",
+            PointOutcome::Cached => "cached",
+            PointOutcome::Failed => "failed",
+        }
+    }
+}
+
+impl std::str::FromStr for PointOutcome {
+    type Err = ();
+    /// Reads the spelling of [`PointOutcome::as_str`].
+    fn from_str(s: &str) -> std::result::Result<PointOutcome, ()> {
+        [PointOutcome::Ok, PointOutcome::Cached, PointOutcome::Failed].into_iter().find(|o| o.as_str() == s).ok_or(())
+    }
+}
+
+/// Status of one point after a run.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+pub struct PointStatus {
+    /// Sweep index.
+    pub index: usize,
+    /// Point id.
+    pub id: String,
+    /// Cache key.
+    pub key: String,
+    /// How the point ended.
+    pub status: PointOutcome,
+    /// Failure message.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub message: Option<String>,
+    /// Wall time of the computation (of the original run, for cached points).
+    pub seconds: f64,
+}
 
 /// Longest folder name (bytes), well inside every file system's 255.
 pub const MAX_FOLDER_LEN: usize = 96;
@@ -37,28 +89,103 @@ fn sanitize(s: &str) -> String {
     s.chars().map(|c| if c.is_ascii_alphanumeric() || "._+-=".contains(c) { c } else { '_' }).collect()
 }
 
-/// Writes `<out>/points.csv`: index, id, folder, status and the swept values of every point run.
-pub fn write_points_csv(exp: &Experiment, out: &Path, statuses: &[PointStatus]) -> Result<()> {
-    let mut columns: Vec<String> = ["point", "id", "folder", "status"].map(String::from).to_vec();
-    if let Some(p) = exp.points.first() {
-        columns.extend(p.varying.iter().map(|(k, _)| k.clone()));
+/// File name in an experiment's output directory.
+pub const POINTS_CSV: &str = "points.csv";
+
+/// The columns before the swept parameters, in the order they are written.
+const FIXED_COLUMNS: [&str; 4] = ["point", "id", "folder", "status"];
+
+/// One line of `points.csv`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointLine {
+    /// Sweep index: column `point`.
+    pub point: usize,
+    /// Point id: `id`.
+    pub id: String,
+    /// Artefact folder (see [`point_folder`]): `folder`.
+    pub folder: String,
+    /// How the point ended: `status`.
+    pub status: PointOutcome,
+    /// The swept parameters' values, in [`PointsFile::swept`] order.
+    pub values: Vec<String>,
+}
+
+/// `points.csv`: index, id, folder and status of every point run, then its swept values.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointsFile {
+    /// Names of the swept (varying) parameters, the columns after the fixed ones.
+    pub swept: Vec<String>,
+    /// One line per point, in sweep order.
+    pub lines: Vec<PointLine>,
+}
+
+impl PointsFile {
+    /// The file of experiment `exp` after the points in `statuses` ran.
+    pub fn of(exp: &Experiment, statuses: &[PointStatus]) -> PointsFile {
+        let swept = exp.points.first().map(|p| p.varying.iter().map(|(k, _)| k.clone()).collect()).unwrap_or_default();
+        let lines = statuses
+            .iter()
+            .map(|s| {
+                let p = &exp.points[s.index];
+                PointLine {
+                    point: s.index,
+                    id: s.id.clone(),
+                    folder: point_folder(p, exp.points.len()),
+                    status: s.status,
+                    values: p.varying.iter().map(|(_, v)| cell_text(v)).collect(),
+                }
+            })
+            .collect();
+        PointsFile { swept, lines }
     }
-    let rows = statuses
-        .iter()
-        .map(|s| {
-            let p = &exp.points[s.index];
-            let mut r = vec![
-                s.index.to_string(),
-                s.id.clone(),
-                point_folder(p, exp.points.len()),
-                s.status.as_str().to_string(),
-            ];
-            r.extend(p.varying.iter().map(|(_, v)| cell_text(v)));
-            r
-        })
-        .collect();
-    let t = Table { name: "points".into(), columns, rows };
-    write_atomic(&out.join("points.csv"), &to_csv(&t))
+
+    /// The header: the fixed columns, then the swept parameters.
+    pub fn columns(swept: &[String]) -> Vec<String> {
+        FIXED_COLUMNS.iter().map(|c| c.to_string()).chain(swept.iter().cloned()).collect()
+    }
+
+    /// As a table of text cells, in the file's column order.
+    pub fn to_table(&self) -> Table {
+        let rows = self
+            .lines
+            .iter()
+            .map(|l| {
+                let fixed = [l.point.to_string(), l.id.clone(), l.folder.clone(), l.status.as_str().to_string()];
+                fixed.into_iter().chain(l.values.iter().cloned()).collect()
+            })
+            .collect();
+        Table { name: "points".into(), columns: PointsFile::columns(&self.swept), rows }
+    }
+
+    /// Writes `<out>/points.csv`.
+    pub fn write(&self, out: &Path) -> Result<()> {
+        write_atomic(&out.join(POINTS_CSV), &to_csv(&self.to_table()))
+    }
+
+    /// Reads `<out>/points.csv` of an experiment sweeping the parameters `swept`; `None` when the
+    /// experiment has not run. A missing or unknown column, or a cell that does not parse, is an
+    /// error naming the file and the column.
+    pub fn read(out: &Path, swept: &[String]) -> Result<Option<PointsFile>> {
+        let path = out.join(POINTS_CSV);
+        if !path.is_file() {
+            return Ok(None);
+        }
+        let rows = read_by_header(&path, &PointsFile::columns(swept))?;
+        let mut lines = Vec::with_capacity(rows.len());
+        for (k, mut r) in rows.into_iter().enumerate() {
+            let line = k + 2; // 1-based, after the header
+            let values = r.split_off(FIXED_COLUMNS.len());
+            let [point, id, folder, status]: [String; 4] = r.try_into().expect("one cell per column");
+            lines.push(PointLine {
+                point: parse_cell(&path, line, FIXED_COLUMNS[0], &point)?,
+                id,
+                folder,
+                status: parse_cell(&path, line, FIXED_COLUMNS[3], &status)?,
+                values,
+            });
+        }
+        Ok(Some(PointsFile { swept: swept.to_vec(), lines }))
+    }
 }
 
 #[cfg(test)]
@@ -84,5 +211,37 @@ mod tests {
         assert_eq!(point_folder(&odd, 1), "000-path=a_b_c__");
         let long = point(1, &[("name", "x".repeat(300).into())]);
         assert_eq!(point_folder(&long, 2).len(), MAX_FOLDER_LEN);
+    }
+
+    /// points.csv is read by column name; a swept parameter the experiment does not sweep, or
+    /// a fixed column gone, is an error naming the file and the column.
+    #[test]
+    fn points_csv_reads_back_by_name() {
+        let d = std::env::temp_dir().join(format!("polycmc-points-{}", std::process::id()));
+        std::fs::create_dir_all(&d).unwrap();
+        let line = |point, status, n: &str| PointLine {
+            point,
+            id: format!("id{point}"),
+            folder: format!("00{point}-n={n}"),
+            status,
+            values: vec![n.to_string()],
+        };
+        let f = PointsFile {
+            swept: vec!["n".into()],
+            lines: vec![line(0, PointOutcome::Ok, "3"), line(1, PointOutcome::Failed, "5")],
+        };
+        f.write(&d).unwrap();
+        let text = std::fs::read_to_string(d.join(POINTS_CSV)).unwrap();
+        assert_eq!(text, "point,id,folder,status,n\n0,id0,000-n=3,ok,3\n1,id1,001-n=5,failed,5\n");
+        assert_eq!(PointsFile::read(&d, &f.swept).unwrap(), Some(f.clone()));
+        let e = PointsFile::read(&d, &["m".to_string()]).unwrap_err().to_string();
+        assert!(e.contains("points.csv") && e.contains("unknown column `n`"), "{e}");
+        std::fs::write(d.join(POINTS_CSV), "n,folder,point,id\n3,a,0,x\n").unwrap();
+        let e = PointsFile::read(&d, &f.swept).unwrap_err().to_string();
+        assert!(e.contains("points.csv") && e.contains("missing column `status`"), "{e}");
+        std::fs::write(d.join(POINTS_CSV), "status,n,folder,point,id\nlost,3,a,0,x\n").unwrap();
+        let e = PointsFile::read(&d, &f.swept).unwrap_err().to_string();
+        assert!(e.contains("line 2, column `status`"), "{e}");
+        let _ = std::fs::remove_dir_all(&d);
     }
 }

@@ -4,11 +4,11 @@
 
 use std::path::Path;
 
-use crate::canonical::cell_text;
+use crate::canonical::{cell_text, format_float};
 use crate::config::ResolvedPoint;
 use crate::error::{Error, Result};
 use crate::kind::{PointOutput, Value};
-use crate::output::{format_float, write_atomic};
+use crate::output::write_atomic;
 
 /// A table of text cells (the CSV content).
 #[derive(Debug, Clone, PartialEq)]
@@ -126,4 +126,29 @@ pub fn read_csv(path: &Path) -> Result<Table> {
         .map_err(|e| Error::io(path, e))?;
     let name = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_default();
     Ok(Table { name, columns, rows })
+}
+
+/// Reads a CSV file the run itself writes (`points.csv`, `expectations.csv`) by header name: its
+/// columns must be exactly `expected`, in any order — a missing or an unknown column is an
+/// error naming the file and the column, so that a column added by the writer can never shift
+/// what a reader takes from a row. Returns the rows with their cells in `expected`'s order.
+pub fn read_by_header(path: &Path, expected: &[String]) -> Result<Vec<Vec<String>>> {
+    let t = read_csv(path)?;
+    let bad = |m: String| Error::Io { path: path.to_path_buf(), message: m };
+    if let Some(c) = t.columns.iter().find(|c| !expected.contains(c)) {
+        return Err(bad(format!("unknown column `{c}` (expected the columns {})", expected.join(", "))));
+    }
+    let at: Vec<usize> = expected
+        .iter()
+        .map(|c| t.column(c).ok_or_else(|| bad(format!("missing column `{c}`"))))
+        .collect::<Result<_>>()?;
+    Ok(t.rows.iter().map(|r| at.iter().map(|&i| r[i].clone()).collect()).collect())
+}
+
+/// A cell of a run file parsed as `T`, or an error naming the file, the line and the column.
+pub fn parse_cell<T: std::str::FromStr>(path: &Path, line: usize, column: &str, cell: &str) -> Result<T> {
+    cell.parse().map_err(|_| Error::Io {
+        path: path.to_path_buf(),
+        message: format!("line {line}, column `{column}`: cannot read `{cell}`"),
+    })
 }

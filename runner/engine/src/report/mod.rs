@@ -8,7 +8,9 @@
 //!
 //! The report reads only what the run wrote (tables, `points.csv`, `expectations.csv`,
 //! `manifest.json`, the point folders) plus the experiment file and the baselines, so it can be
-//! regenerated at any time without running anything.
+//! regenerated at any time without running anything. The run's own files are read through the
+//! same typed readers the run writes them with, by column name: a file whose columns are not
+//! the ones expected is an error naming the file and the column, never a shifted page.
 
 mod html;
 
@@ -18,11 +20,12 @@ use crate::app::Dirs;
 use crate::baseline;
 use crate::config::Experiment;
 use crate::error::{Error, Result};
+use crate::output::expectations::{read_expectations, ExpectOutcome};
+use crate::output::manifest::{Manifest, MANIFEST_JSON};
+use crate::output::points::{PointOutcome, PointsFile, POINTS_CSV};
 use crate::output::table::{read_csv, Table};
 use crate::output::write_atomic;
 use html::{data_table, esc, html_table, page, url};
-
-pub use html::PAGE_ROWS;
 
 /// Writes the report of every experiment of `file` (as loaded into `exps`); returns the page to
 /// open (the index for an aggregate file, else the experiment's page).
@@ -47,16 +50,15 @@ pub fn write(file: &Path, exps: &[Experiment], dirs: &Dirs) -> Result<PathBuf> {
     let rows: Vec<Vec<String>> = exps
         .iter()
         .map(|e| {
-            let s = summary(&dirs.out_dir(e));
-            vec![
+            Ok(vec![
                 format!("<a href=\"../{}/index.html\">{}</a>", url(&e.name), esc(&e.name)),
                 esc(e.kind.name()),
                 e.points.len().to_string(),
-                s,
+                summary(e, &dirs.out_dir(e))?,
                 esc(e.raw.description.as_deref().unwrap_or("")),
-            ]
+            ])
         })
-        .collect();
+        .collect::<Result<_>>()?;
     let cols = ["experiment", "kind", "points", "status", "description"].map(String::from);
     let body = format!(
         "<h1>{}</h1><p>{} experiments from <code>{}</code>.</p>{}",
@@ -69,27 +71,37 @@ pub fn write(file: &Path, exps: &[Experiment], dirs: &Dirs) -> Result<PathBuf> {
     Ok(path)
 }
 
-/// One line per experiment for the index: points ok/failed and expectations held.
-fn summary(out: &Path) -> String {
-    let Ok(points) = read_csv(&out.join("points.csv")) else { return "not run".into() };
-    let st = points.column("status");
-    let failed = points.rows.iter().filter(|r| st.is_some_and(|c| r[c] == "failed")).count();
-    let exp = read_csv(&out.join("expectations.csv")).ok();
-    let bad = exp.as_ref().map_or(0, |t| t.rows.iter().filter(|r| r.get(1).is_some_and(|v| v != "true")).count());
-    let n = exp.map_or(0, |t| t.rows.len());
+/// Names of the parameters `e` sweeps: the columns of its `points.csv` after the fixed ones.
+fn swept(e: &Experiment) -> Vec<String> {
+    e.points.first().map(|p| p.varying.iter().map(|(k, _)| k.clone()).collect()).unwrap_or_default()
+}
+
+/// How many of `list` hold, as `H/N expectations hold`.
+fn held(list: &[ExpectOutcome]) -> String {
+    format!("{}/{} expectations hold", list.iter().filter(|x| x.ok).count(), list.len())
+}
+
+/// One line per experiment for the index: points run and failed, expectations held; red when a
+/// point or an expectation failed.
+fn summary(e: &Experiment, out: &Path) -> Result<String> {
+    let Some(points) = PointsFile::read(out, &swept(e))? else { return Ok("not run".into()) };
+    let failed = points.lines.iter().filter(|l| l.status == PointOutcome::Failed).count();
+    let expectations = read_expectations(out)?.unwrap_or_default();
+    let bad = expectations.iter().filter(|x| !x.ok).count();
     let cls = if failed + bad > 0 { "fail" } else { "ok" };
-    format!(
-        "<span class=\"{cls}\">{} points, {failed} failed; {}/{n} expectations hold</span>",
-        points.rows.len(),
-        n - bad
-    )
+    Ok(format!(
+        "<span class=\"{cls}\">{} points, {failed} failed; {}</span>",
+        points.lines.len(),
+        held(&expectations)
+    ))
 }
 
 /// Writes `<out>/<name>/index.html` and a listing page in every point folder.
 pub fn write_experiment(e: &Experiment, dirs: &Dirs) -> Result<PathBuf> {
     let out = dirs.out_dir(e);
-    let points = read_csv(&out.join("points.csv"))
-        .map_err(|_| Error::Other(format!("{}: no results in {} — run the experiment first", e.name, out.display())))?;
+    let points = PointsFile::read(&out, &swept(e))?
+        .ok_or_else(|| Error::Other(format!("{}: no results in {} — run the experiment first", e.name, out.display())))?
+        .to_table();
     let mut body = format!("<h1>{}</h1>", esc(&e.name));
     body.push_str(&format!(
         "<p>Kind <code>{}</code> — {}</p>",
@@ -100,9 +112,9 @@ pub fn write_experiment(e: &Experiment, dirs: &Dirs) -> Result<PathBuf> {
     body.push_str(&images_section(e, &out, &points));
     let tables = result_tables(&out)?;
     body.push_str(&tables_section(&tables));
-    body.push_str(&expectations_section(e, &out));
+    body.push_str(&expectations_section(e, &out)?);
     body.push_str(&baseline_section(e, dirs, &tables));
-    body.push_str(&provenance_section(&out));
+    body.push_str(&provenance_section(&out)?);
     let path = out.join("index.html");
     write_atomic(&path, page(&e.name, &body).as_bytes())?;
     Ok(path)
@@ -123,7 +135,10 @@ fn points_section(out: &Path, points: &Table) -> Result<String> {
         }
         rows.push(cells);
     }
-    Ok(format!("<h2>Points</h2><p><a href=\"points.csv\">points.csv</a></p>{}", html_table(&points.columns, &rows)))
+    Ok(format!(
+        "<h2>Points</h2><p><a href=\"{POINTS_CSV}\">{POINTS_CSV}</a></p>{}",
+        html_table(&points.columns, &rows)
+    ))
 }
 
 /// Artefact files of a point folder, sorted (the report's own listing page excluded).
@@ -216,32 +231,34 @@ fn tables_section(tables: &[Table]) -> String {
     s
 }
 
-fn expectations_section(e: &Experiment, out: &Path) -> String {
-    let Ok(t) = read_csv(&out.join("expectations.csv")) else { return String::new() };
-    if t.rows.is_empty() {
-        return "<h2>Expectations</h2><p>none declared</p>".into();
+/// The `[[expect]]` outcomes: how many hold, then one line per expectation and matched row with
+/// its point, verdict, comparison and the file's `reason`.
+fn expectations_section(e: &Experiment, out: &Path) -> Result<String> {
+    let Some(list) = read_expectations(out)? else { return Ok(String::new()) };
+    if list.is_empty() {
+        return Ok("<h2>Expectations</h2><p>none declared</p>".into());
     }
-    let rows: Vec<Vec<String>> = t
-        .rows
+    let cls = if list.iter().all(|x| x.ok) { "ok" } else { "fail" };
+    let rows: Vec<Vec<String>> = list
         .iter()
-        .map(|r| {
-            let k: usize = r[0].parse().unwrap_or(usize::MAX);
-            let ok = r.get(1).is_some_and(|v| v == "true");
-            let reason = e.raw.expect.get(k).and_then(|x| x.reason.as_deref()).unwrap_or("");
+        .map(|x| {
+            let reason = e.raw.expect.get(x.index).and_then(|s| s.reason.as_deref()).unwrap_or("");
+            let (cls, verdict) = if x.ok { ("ok", "pass") } else { ("fail", "FAIL") };
             vec![
-                esc(&r[0]),
-                format!(
-                    "<span class=\"{}\">{}</span>",
-                    if ok { "ok" } else { "fail" },
-                    if ok { "pass" } else { "FAIL" }
-                ),
-                esc(r.get(2).map_or("", |s| s.as_str())),
+                x.index.to_string(),
+                esc(x.point.as_deref().unwrap_or("")),
+                format!("<span class=\"{cls}\">{verdict}</span>"),
+                esc(&x.message),
                 esc(reason),
             ]
         })
         .collect();
-    let cols = ["expect", "result", "detail", "reason"].map(String::from);
-    format!("<h2>Expectations</h2>{}", html_table(&cols, &rows))
+    let cols = ["expect", "point", "result", "detail", "reason"].map(String::from);
+    Ok(format!(
+        "<h2>Expectations</h2><p class=\"{cls}\">{}</p>{}",
+        held(&list),
+        html_table(&cols, &rows)
+    ))
 }
 
 fn baseline_section(e: &Experiment, dirs: &Dirs, tables: &[Table]) -> String {
@@ -268,35 +285,28 @@ fn baseline_section(e: &Experiment, dirs: &Dirs, tables: &[Table]) -> String {
     format!("<h2>Baseline check</h2>{status}")
 }
 
-fn provenance_section(out: &Path) -> String {
-    let Some(m) = std::fs::read_to_string(out.join("manifest.json"))
-        .ok()
-        .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
-    else {
-        return "<h2>Provenance</h2><p>no manifest.json</p>".into();
-    };
-    let keys = [
-        "file",
-        "git_commit",
-        "git_dirty",
-        "polycmc_version",
-        "rustc_version",
-        "code_version",
-        "threads",
-        "started",
-        "finished",
+fn provenance_section(out: &Path) -> Result<String> {
+    let path = out.join(MANIFEST_JSON);
+    if !path.is_file() {
+        return Ok(format!("<h2>Provenance</h2><p>no {MANIFEST_JSON}</p>"));
+    }
+    let m = Manifest::read(&path)?;
+    let or_unknown = |v: Option<String>| v.unwrap_or_else(|| "unknown".into());
+    let facts = [
+        ("file", m.file),
+        ("git_commit", m.git_commit),
+        ("git_dirty", or_unknown(m.git_dirty.map(|d| d.to_string()))),
+        ("polycmc_version", m.polycmc_version),
+        ("rustc_version", m.rustc_version),
+        ("code_version", m.code_version),
+        ("threads", m.threads.to_string()),
+        ("started", m.started),
+        ("finished", m.finished),
     ];
-    let rows: Vec<Vec<String>> = keys
-        .iter()
-        .map(|k| {
-            let v = match &m[*k] {
-                serde_json::Value::String(s) => s.clone(),
-                serde_json::Value::Null => "unknown".into(),
-                other => other.to_string(),
-            };
-            vec![esc(k), esc(&v)]
-        })
-        .collect();
+    let rows: Vec<Vec<String>> = facts.iter().map(|(k, v)| vec![esc(k), esc(v)]).collect();
     let cols = ["", "value"].map(String::from);
-    format!("<h2>Provenance</h2><p>From <a href=\"manifest.json\">manifest.json</a>.</p>{}", html_table(&cols, &rows))
+    Ok(format!(
+        "<h2>Provenance</h2><p>From <a href=\"{MANIFEST_JSON}\">{MANIFEST_JSON}</a>.</p>{}",
+        html_table(&cols, &rows)
+    ))
 }

@@ -220,6 +220,7 @@ pub fn points<'a>(
 }
 
 /// All points, every derived value a parameter (tests and small sweeps).
+#[cfg(test)]
 pub fn expand(spec: &SweepSpec, fixed: &toml::Table) -> Result<Vec<Point>, SweepError> {
     points(spec, fixed, &|_| true)?.collect()
 }

@@ -102,7 +102,7 @@ use crate::surfaces::NamedSurface;
 use crate::wave_textures::{stack_height_colour, wave_frame_colour, wave_params};
 use geom::waves::{build_wave_texture, BranchedTexture, DistanceCircles, TextureAtlas};
 use polycmc_engine::kind::{KindError, PointOutput};
-use polycmc_engine::render::{
+use polycmc_render::{
     compose, draw_scene, draw_text, render, rgba8, Arrows, Camera, ColourMap, Image, Mesh, Panel, Polyline,
     ScalarField, Scene, Values, Wireframe,
 };

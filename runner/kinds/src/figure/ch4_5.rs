@@ -81,7 +81,7 @@ use geom::Surface;
 
 use super::{check, options, render_mesh, Figure, FigureParams, BACKGROUND, SURFACE};
 use polycmc_engine::kind::{KindError, PointOutput, Rejection};
-use polycmc_engine::render::{
+use polycmc_render::{
     compose, draw_scene, reflection, Camera, ColourMap, Image, Mesh, Panel, Polyline, ScalarField, Scene, Values, View,
     Wireframe,
 };

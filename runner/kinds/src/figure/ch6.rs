@@ -24,7 +24,7 @@ use geom::Surface;
 use super::{options, render_mesh, Figure, FigureParams, BACKGROUND, SURFACE};
 use crate::spectrum_export::{eigenpairs, normal_component, normal_pairs, normalized, vertex_field};
 use polycmc_engine::kind::{KindError, PointOutput, Row};
-use polycmc_engine::render::{
+use polycmc_render::{
     compose, draw_scene, Arrows, ColourMap, Image, Mesh, Panel, ScalarField, Scene, Values, View, Wireframe,
 };
 

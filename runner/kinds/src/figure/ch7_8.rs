@@ -55,7 +55,7 @@ use super::{check, options, render_mesh, Figure, FigureParams, BACKGROUND, SURFA
 use crate::hierarchy::{area, deviation, key_hierarchy, Shape};
 use crate::hodge::vertex_average;
 use polycmc_engine::kind::{KindError, PointOutput};
-use polycmc_engine::render::{
+use polycmc_render::{
     compose, draw_scene, draw_text, Arrows, Canvas, ColourMap, Image, Mesh, Panel, Polyline, ScalarField, Scene,
     Values, View, Wireframe,
 };
@@ -476,8 +476,8 @@ fn hierarchy_panel(
     Ok(Panel { image: draw_scene(&scene, &view.camera(&mesh.positions), &flat_options(p)), caption })
 }
 
-fn flat_options(p: &FigureParams) -> polycmc_engine::render::RenderOptions {
-    polycmc_engine::render::RenderOptions { shading: polycmc_engine::render::Shading::Flat, ..options(p) }
+fn flat_options(p: &FigureParams) -> polycmc_render::RenderOptions {
+    polycmc_render::RenderOptions { shading: polycmc_render::Shading::Flat, ..options(p) }
 }
 
 /// The triangle of Figs. 8.2/8.3/8.5: first vertex i at the top, refinement edge (j, k) below.

@@ -13,7 +13,7 @@
 use geom::Surface;
 
 use polycmc_engine::kind::{in_range, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc};
-use polycmc_engine::render::{Mesh, RenderOptions};
+use polycmc_render::{Mesh, RenderOptions};
 use polycmc_engine::{choice, params};
 
 mod ch2;

@@ -20,7 +20,7 @@ pub struct TextMask {
 
 /// Renders `text` at font size `size` (pixels) into a mask just large enough to hold it.
 pub fn text_mask(text: &str, size: u32) -> TextMask {
-    crate::output::plot::register_font();
+    crate::register_font();
     let style = ("sans-serif", size as f64).into_font().color(&WHITE);
     let (w, h) = {
         let mut probe = vec![0u8; 3];

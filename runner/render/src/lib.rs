@@ -1,8 +1,16 @@
-//! A small deterministic offscreen renderer for figures: triangle rasterization with a z-buffer,
-//! a pinhole camera (eye, target, up, vertical field of view), per-fragment colours from a
-//! callback (face, barycentric coordinates) — so per-vertex colours, per-face colours and texture
-//! lookups all fit — with flat or two-sided Lambert shading, into an RGBA8 buffer that becomes an
-//! [`Artefact::Png`]. Supersampling (k × k samples per pixel) smooths edges.
+//! # polycmc-render — the figures' offscreen rasterizer and compositor
+//!
+//! Purpose: turn triangle meshes and the fields on them into the thesis' figures as RGBA8 pixels,
+//! identically on every machine, with no GPU, no window and no knowledge of geometry algorithms
+//! or of the experiment engine. The experiment kinds (`polycmc-kinds`) build meshes from `geom`,
+//! draw them here and hand the resulting [`Png`] to the engine, which writes it as a PNG
+//! artefact; this crate depends on neither.
+//!
+//! A small deterministic offscreen renderer: triangle rasterization with a z-buffer, a pinhole
+//! camera (eye, target, up, vertical field of view), per-fragment colours from a callback (face,
+//! barycentric coordinates) — so per-vertex colours, per-face colours and texture lookups all
+//! fit — with flat or two-sided Lambert shading, into an RGBA8 buffer. Supersampling (k × k
+//! samples per pixel) smooths edges.
 //!
 //! On top of it, figures: [`Scene`] (a [`Mesh`] with a [`ScalarField`], [`Arrows`], a
 //! [`Wireframe`] and [`Polyline`]s), [`multi_view`] / [`compose`] (several captioned views, a title and a
@@ -15,6 +23,7 @@ mod colorbar;
 mod colormap;
 mod field;
 mod figure;
+mod font;
 mod image;
 mod mesh;
 mod rasterizer;
@@ -25,17 +34,17 @@ pub use colorbar::{colour_bar, nice_ticks, range_label, ColourBar, BAR_WIDTH};
 pub use colormap::{categorical, diverging, viridis};
 pub use field::{Arrows, ColourMap, ScalarField, Values, NORMAL_COLOUR, TANGENT_COLOUR};
 pub use figure::{compose, multi_view, Panel, View};
-pub use image::{rgba8, Image};
+pub use image::{rgba8, Image, Png};
 pub use mesh::{generate_group, reflection, replicate_values, replicate_vectors, Mesh, SymmetryError};
 pub use rasterizer::{render, Camera, Canvas, RenderOptions, Shading};
 pub use scene::{draw_scene, Polyline, Scene, Wireframe};
 pub use text::{draw_text, text_mask, TextMask};
 
-use crate::kind::Artefact;
+pub use font::register_font;
 
-/// An RGBA8 image as a PNG artefact.
-pub fn png(name: &str, width: u32, height: u32, rgba: Vec<u8>) -> Artefact {
-    Artefact::Png { name: name.to_string(), width, height, rgba }
+/// RGBA8 pixels (`4·width·height` bytes, rows top to bottom) as a named PNG image.
+pub fn png(name: &str, width: u32, height: u32, rgba: Vec<u8>) -> Png {
+    Png { name: name.to_string(), width, height, rgba }
 }
 
 /// Linear interpolation of per-vertex colours: the callback for [`render`] that colours face f at

@@ -1,8 +1,6 @@
 //! An RGBA8 image with alpha-over compositing (Porter–Duff "over", straight alpha), the canvas
 //! figures are assembled on.
 
-use crate::kind::Artefact;
-
 /// RGBA8 pixels, rows top to bottom.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Image {
@@ -70,10 +68,23 @@ impl Image {
         self.rgba.chunks_exact(4).filter(|p| p[3] == 255 && (0..3).all(|c| p[c].abs_diff(rgb[c]) <= tol)).count()
     }
 
-    /// As a PNG artefact named `name`.
-    pub fn into_png(self, name: &str) -> Artefact {
-        Artefact::Png { name: name.to_string(), width: self.width, height: self.height, rgba: self.rgba }
+    /// As a PNG image named `name`.
+    pub fn into_png(self, name: &str) -> Png {
+        Png { name: name.to_string(), width: self.width, height: self.height, rgba: self.rgba }
     }
+}
+
+/// A finished figure: RGBA8 pixels with the file name (without `.png`) they are written under.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Png {
+    /// File name without extension.
+    pub name: String,
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// `4·width·height` bytes, rows top to bottom.
+    pub rgba: Vec<u8>,
 }
 
 /// An RGB colour in [0, 1] as opaque RGBA8.

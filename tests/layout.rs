@@ -65,11 +65,8 @@ fn only_the_catalogue_maps_parameters_to_geom() {
 #[test]
 fn engine_exposes_only_the_kinds_api_modules() {
     let lib = code_of(&root().join("runner/engine/src/lib.rs"));
-    let public: Vec<&str> = lib
-        .lines()
-        .filter_map(|l| l.trim().strip_prefix("pub mod "))
-        .map(|m| m.trim_end_matches(';').trim())
-        .collect();
+    let public: Vec<&str> =
+        lib.lines().filter_map(|l| l.trim().strip_prefix("pub mod ")).map(|m| m.trim_end_matches(';').trim()).collect();
     assert_eq!(public, ["catalogue", "choice", "kind"], "public modules of polycmc-engine");
     let private = lib.lines().filter(|l| l.trim().starts_with("mod ")).count();
     assert!(private >= 10, "private modules: {private}");
@@ -206,7 +203,11 @@ fn render_knows_neither_engine_nor_geometry() {
     assert!(files.len() > 5, "render sources found: {}", files.len());
     for f in &files {
         let code = code_of(f);
-        assert!(!code.contains("polycmc_engine") && !code.contains("geom::"), "{} names the engine or geom", f.display());
+        assert!(
+            !code.contains("polycmc_engine") && !code.contains("geom::"),
+            "{} names the engine or geom",
+            f.display()
+        );
     }
     let lib = std::fs::read_to_string(root().join("runner/render/src/lib.rs")).unwrap();
     assert!(lib.starts_with("//! # polycmc-render"), "the render crate states its purpose first");

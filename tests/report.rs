@@ -267,7 +267,9 @@ fn table_rows(html: &str, heading: &str) -> Vec<Vec<String>> {
 /// browser.
 fn shown(exe: Option<&Path>, profile: &Path, page: &Path) -> String {
     match exe {
-        Some(exe) => run_chromium(exe, profile, &["--virtual-time-budget=5000".into(), "--dump-dom".into(), url_of(page)]).0,
+        Some(exe) => {
+            run_chromium(exe, profile, &["--virtual-time-budget=5000".into(), "--dump-dom".into(), url_of(page)]).0
+        }
         None => std::fs::read_to_string(page).unwrap(),
     }
 }
@@ -290,7 +292,10 @@ fn included(aggregate: &Path) -> Vec<(String, String)> {
 fn report_says_what_the_run_files_say() {
     let exe = chromium();
     if exe.is_none() {
-        assert!(std::env::var_os("POLYCMC_REQUIRE_BROWSER").is_none(), "POLYCMC_REQUIRE_BROWSER is set but no chromium");
+        assert!(
+            std::env::var_os("POLYCMC_REQUIRE_BROWSER").is_none(),
+            "POLYCMC_REQUIRE_BROWSER is set but no chromium"
+        );
         let _ = writeln!(std::io::stderr(), "SKIPPED: browser rendering of the report (the pages are read as written)");
     }
     let sb = Sandbox::new("report-says");
@@ -298,7 +303,8 @@ fn report_says_what_the_run_files_say() {
     let ci = root.join("experiments/ci/all.toml");
     let topology = std::fs::read_to_string(root.join("experiments/ci/topology.toml")).unwrap();
     // The second expectation (χ of the pretzel = −2) made to fail; its reason stays.
-    let red = topology.replace("name = \"ci_topology\"", "name = \"red_topology\"").replace("value = -2\n", "value = -3\n");
+    let red =
+        topology.replace("name = \"ci_topology\"", "name = \"red_topology\"").replace("value = -2\n", "value = -3\n");
     assert_eq!(red.matches("value = -3\n").count(), 1);
     sb.write("exp/red_topology.toml", &red);
     let agg = sb.write("exp/all.toml", &format!("include = [{:?}, \"red_topology.toml\"]\n", ci.display().to_string()));
@@ -347,7 +353,10 @@ fn report_says_what_the_run_files_say() {
     let csv = common::csv_records(&out.join("ci_topology/expectations.csv"));
     let n = csv.len();
     let page = shown(exe.as_deref(), &sb.path("profile-ok"), &out.join("ci_topology/index.html"));
-    assert!(page.contains(&format!("<p class=\"ok\">{n}/{n} expectations hold</p>")), "ci_topology: {n}/{n} hold, ok style");
+    assert!(
+        page.contains(&format!("<p class=\"ok\">{n}/{n} expectations hold</p>")),
+        "ci_topology: {n}/{n} hold, ok style"
+    );
     assert!(!page.contains("FAIL"));
     let shown_rows = table_rows(&page, "<h2>Expectations</h2>");
     assert_eq!(shown_rows.len(), n);

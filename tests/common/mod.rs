@@ -117,7 +117,14 @@ pub fn csv_records(path: &Path) -> Vec<std::collections::BTreeMap<String, String
     let header = rows.remove(0);
     rows.into_iter()
         .map(|r| {
-            assert_eq!(r.len(), header.len(), "{}: a row of {} cells under {} columns", path.display(), r.len(), header.len());
+            assert_eq!(
+                r.len(),
+                header.len(),
+                "{}: a row of {} cells under {} columns",
+                path.display(),
+                r.len(),
+                header.len()
+            );
             header.iter().cloned().zip(r).collect()
         })
         .collect()

@@ -8,10 +8,10 @@ use crate::config::{Experiment, ResolvedPoint};
 use crate::error::{Error, Result};
 use crate::exec::{self, cache, RunOptions};
 use crate::kind::PointOutput;
-use crate::output::manifest::{self, Manifest, ManifestPoint};
-use crate::output::table::{self, Table};
 use crate::output::expectations::{write_expectations, ExpectOutcome};
+use crate::output::manifest::{self, Manifest, ManifestPoint};
 use crate::output::points::{PointOutcome, PointStatus, PointsFile};
+use crate::output::table::{self, Table};
 use crate::output::{plot, write_atomic};
 
 /// Where outputs and baselines go.

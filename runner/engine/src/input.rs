@@ -5,7 +5,6 @@
 use std::io::Read;
 use std::path::Path;
 
-
 /// Largest input file read (bytes): 1 GiB, far above any mesh the kinds can process in memory.
 pub const MAX_INPUT_BYTES: u64 = 1 << 30;
 

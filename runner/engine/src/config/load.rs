@@ -218,8 +218,8 @@ pub const MAX_FILE_BYTES: u64 = 16 << 20;
 /// Reads an experiment file: a regular file of at most [`MAX_FILE_BYTES`], valid UTF-8 (an
 /// invalid byte is reported with its line and column).
 fn read_text(path: &Path) -> Result<String> {
-    let bytes = read_regular_limited(path, MAX_FILE_BYTES)
-        .map_err(|m| Error::Io { path: path.to_path_buf(), message: m })?;
+    let bytes =
+        read_regular_limited(path, MAX_FILE_BYTES).map_err(|m| Error::Io { path: path.to_path_buf(), message: m })?;
     String::from_utf8(bytes).map_err(|e| {
         let good = e.utf8_error().valid_up_to();
         let text = String::from_utf8_lossy(&e.as_bytes()[..good]).into_owned();

@@ -21,10 +21,10 @@ use std::sync::OnceLock;
 use serde::{Deserialize, Serialize};
 
 use crate::canonical::canonical_string;
+use crate::canonical::format_float;
 use crate::config::{Experiment, ResolvedPoint};
 use crate::error::{Error, Result};
 use crate::kind::{PointOutput, Row, Value};
-use crate::canonical::format_float;
 use crate::output::{table::parse_number, write_atomic};
 
 /// Version of the record layout below (part of the key: a new layout recomputes).

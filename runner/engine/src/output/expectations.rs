@@ -111,7 +111,10 @@ mod tests {
         let path = d.join(EXPECTATIONS_CSV);
         std::fs::write(&path, "ok,detail,row,point,expect\ntrue,fine,0,5,2\n").unwrap();
         let got = read_expectations(&d).unwrap().unwrap();
-        assert_eq!(got[0], ExpectOutcome { index: 2, row: Some(0), point: Some("5".into()), ok: true, message: "fine".into() });
+        assert_eq!(
+            got[0],
+            ExpectOutcome { index: 2, row: Some(0), point: Some("5".into()), ok: true, message: "fine".into() }
+        );
         let error = |text: &str| {
             std::fs::write(&path, text).unwrap();
             read_expectations(&d).unwrap_err().to_string()

@@ -89,11 +89,7 @@ fn summary(e: &Experiment, out: &Path) -> Result<String> {
     let expectations = read_expectations(out)?.unwrap_or_default();
     let bad = expectations.iter().filter(|x| !x.ok).count();
     let cls = if failed + bad > 0 { "fail" } else { "ok" };
-    Ok(format!(
-        "<span class=\"{cls}\">{} points, {failed} failed; {}</span>",
-        points.lines.len(),
-        held(&expectations)
-    ))
+    Ok(format!("<span class=\"{cls}\">{} points, {failed} failed; {}</span>", points.lines.len(), held(&expectations)))
 }
 
 /// Writes `<out>/<name>/index.html` and a listing page in every point folder.
@@ -135,10 +131,7 @@ fn points_section(out: &Path, points: &Table) -> Result<String> {
         }
         rows.push(cells);
     }
-    Ok(format!(
-        "<h2>Points</h2><p><a href=\"{POINTS_CSV}\">{POINTS_CSV}</a></p>{}",
-        html_table(&points.columns, &rows)
-    ))
+    Ok(format!("<h2>Points</h2><p><a href=\"{POINTS_CSV}\">{POINTS_CSV}</a></p>{}", html_table(&points.columns, &rows)))
 }
 
 /// Artefact files of a point folder, sorted (the report's own listing page excluded).
@@ -254,11 +247,7 @@ fn expectations_section(e: &Experiment, out: &Path) -> Result<String> {
         })
         .collect();
     let cols = ["expect", "point", "result", "detail", "reason"].map(String::from);
-    Ok(format!(
-        "<h2>Expectations</h2><p class=\"{cls}\">{}</p>{}",
-        held(&list),
-        html_table(&cols, &rows)
-    ))
+    Ok(format!("<h2>Expectations</h2><p class=\"{cls}\">{}</p>{}", held(&list), html_table(&cols, &rows)))
 }
 
 fn baseline_section(e: &Experiment, dirs: &Dirs, tables: &[Table]) -> String {

@@ -13,8 +13,8 @@
 use geom::Surface;
 
 use polycmc_engine::kind::{in_range, ExperimentKind, KindError, PointContext, PointOutput, Rejection, Row, TableDoc};
-use polycmc_render::{Mesh, RenderOptions};
 use polycmc_engine::{choice, params};
+use polycmc_render::{Mesh, RenderOptions};
 
 mod ch2;
 mod ch4_5;

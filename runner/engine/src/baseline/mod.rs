@@ -7,6 +7,7 @@ use std::path::Path;
 use crate::canonical::cell_text;
 use crate::config::model::{ChecksSpec, ExpectSpec, Tolerance};
 use crate::error::Result;
+use crate::output::expectations::ExpectOutcome;
 use crate::output::table::{parse_number, read_csv, write_csv, Table};
 
 /// One cell (or structural) difference.
@@ -102,34 +103,6 @@ pub fn bless(tables: &[Table], dir: &Path) -> Result<()> {
         write_csv(dir, t)?;
     }
     Ok(())
-}
-
-/// Result of one `[[expect]]` on one row.
-#[derive(Debug, Clone, PartialEq)]
-pub struct ExpectOutcome {
-    /// Which expectation.
-    pub index: usize,
-    /// The matched row (0-based, in the table's CSV order), `None` if none matched.
-    pub row: Option<usize>,
-    /// That row's `point` (sweep index), if the table has one.
-    pub point: Option<String>,
-    /// Passed? (`true` for one that does not apply, which fails nothing.)
-    pub ok: bool,
-    /// Whether it applies: `false` when an override left no row its `where` selects.
-    pub applicable: bool,
-    /// Readable line.
-    pub message: String,
-}
-
-impl ExpectOutcome {
-    /// The `ok` cell of `expectations.csv`: `true`, `false`, or `n/a` for one that does not apply.
-    pub fn verdict(&self) -> &'static str {
-        match (self.applicable, self.ok) {
-            (false, _) => "n/a",
-            (true, true) => "true",
-            (true, false) => "false",
-        }
-    }
 }
 
 /// Evaluates every expectation on every row it selects. `overrides` are the run's `--set`

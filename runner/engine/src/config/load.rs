@@ -7,6 +7,7 @@ use super::model::RawFile;
 use super::spans::SpanIndex;
 use crate::catalogue::{Catalogue, DynKind};
 use crate::error::{Error, Result};
+use crate::input::{read_regular, read_regular_limited};
 use crate::kind::Estimate;
 use crate::sweep;
 
@@ -75,6 +76,13 @@ impl Experiment {
     /// Directory of the experiment file.
     pub fn base_dir(&self) -> PathBuf {
         self.file.parent().map(Path::to_path_buf).unwrap_or_else(|| PathBuf::from("."))
+    }
+
+    /// The declared input files of point `p` (relative to the experiment file), each with its
+    /// bytes or the reason it could not be read.
+    pub fn read_inputs(&self, p: &ResolvedPoint) -> Vec<(String, std::result::Result<Vec<u8>, String>)> {
+        let base = self.base_dir();
+        self.kind.input_files(&p.canonical).into_iter().map(|f| (f.clone(), read_regular(&base.join(&f)))).collect()
     }
 }
 
@@ -210,8 +218,8 @@ pub const MAX_FILE_BYTES: u64 = 16 << 20;
 /// Reads an experiment file: a regular file of at most [`MAX_FILE_BYTES`], valid UTF-8 (an
 /// invalid byte is reported with its line and column).
 fn read_text(path: &Path) -> Result<String> {
-    let bytes = crate::input::read_regular_limited(path, MAX_FILE_BYTES)
-        .map_err(|m| Error::Io { path: path.to_path_buf(), message: m })?;
+    let bytes =
+        read_regular_limited(path, MAX_FILE_BYTES).map_err(|m| Error::Io { path: path.to_path_buf(), message: m })?;
     String::from_utf8(bytes).map_err(|e| {
         let good = e.utf8_error().valid_up_to();
         let text = String::from_utf8_lossy(&e.as_bytes()[..good]).into_owned();
@@ -348,7 +356,7 @@ fn pin_derived(table: &mut toml::Table, key: &str, value: &toml::Value) -> std::
     }
     let constant = match value {
         toml::Value::Integer(i) => i.to_string(),
-        toml::Value::Float(x) if x.is_finite() => crate::output::format_float(*x),
+        toml::Value::Float(x) if x.is_finite() => crate::canonical::format_float(*x),
         other => return Err(format!("`{key}` is derived, so it takes a finite number, not {}", other.type_str())),
     };
     d.insert(key.to_string(), toml::Value::String(constant));

@@ -38,7 +38,7 @@ pub fn url(path: &str) -> String {
 const STYLE: &str = "body{font-family:DejaVu Sans,Verdana,sans-serif;margin:2em;max-width:1200px;color:#222}\
 h1{font-size:1.6em}h2{font-size:1.25em;margin-top:2em;border-bottom:1px solid #ccc}\
 table{border-collapse:collapse;margin:.5em 0;font-size:.85em}td,th{border:1px solid #ccc;padding:2px 6px;text-align:right;white-space:nowrap}.wrap{overflow-x:auto}\
-th{background:#eee}td.l,th.l{text-align:left;white-space:normal}.ok{color:#070}.fail{color:#b00;font-weight:bold}\
+th{background:#eee}td.l,th.l{text-align:left;white-space:normal}.ok{color:#070}.na{color:#666;font-style:italic}.fail{color:#b00;font-weight:bold}\
 figure{display:inline-block;margin:.5em;vertical-align:top}figure img{max-width:560px;border:1px solid #ddd}\
 figcaption{font-size:.85em;max-width:560px}.pager button{margin:0 .3em}code{background:#f4f4f4}";
 

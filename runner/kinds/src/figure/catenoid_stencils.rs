@@ -30,7 +30,7 @@ use geom::Surface;
 use super::common::{check, facing, options, panel_size, render_mesh, PanelSize, BACKGROUND, SURFACE};
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
-use polycmc_engine::render::{
+use polycmc_render::{
     compose, draw_scene, reflection, Camera, ColourMap, Image, Panel, Polyline, ScalarField, Scene, Values, View,
     Wireframe,
 };

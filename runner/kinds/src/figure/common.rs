@@ -11,7 +11,7 @@ use geom::Surface;
 use crate::wave_textures::{stack_height_colour, wave_frame_colour};
 use polycmc_engine::kind::{in_range, PointOutput, Rejection, Row};
 use polycmc_engine::params;
-use polycmc_engine::render::{
+use polycmc_render::{
     draw_scene, render, Camera, Image, Mesh, Panel, Polyline, RenderOptions, Scene, Wireframe,
 };
 

@@ -35,7 +35,7 @@ use super::common::{
 };
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
-use polycmc_engine::render::{compose, Arrows, Image, Polyline, Scene};
+use polycmc_render::{compose, Arrows, Image, Polyline, Scene};
 
 params! {
     /// Parameters of Figs. 2.4, 2.5 and 2.8.

@@ -28,7 +28,7 @@ use geom::Surface;
 use super::common::{check, locate, options, render_mesh, BACKGROUND, SHORTEST, STRAIGHTEST};
 use super::cube_wave::{CubeWave, PointWave};
 use polycmc_engine::kind::{KindError, PointOutput};
-use polycmc_engine::render::{
+use polycmc_render::{
     compose, draw_scene, draw_text, render, rgba8, Camera, ColourMap, Image, Panel, Polyline, ScalarField, Scene,
     Values,
 };

@@ -34,7 +34,7 @@ use crate::named_meshes::NamedSurface;
 use crate::wave_textures::{stack_height_colour, wave_params};
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
-use polycmc_engine::render::{compose, render, Camera, Image, Panel};
+use polycmc_render::{compose, render, Camera, Image, Panel};
 
 params! {
     /// Parameters of Figs. 2.11, 2.13, 2.14 and 2.16.

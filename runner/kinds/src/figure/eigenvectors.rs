@@ -25,7 +25,7 @@ use super::common::{options, panel_size, render_mesh, BACKGROUND, SURFACE};
 use crate::spectrum_export::{eigenpairs, normal_component, normal_pairs, normalized, vertex_field};
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection, Row};
 use polycmc_engine::params;
-use polycmc_engine::render::{
+use polycmc_render::{
     compose, draw_scene, Arrows, ColourMap, Image, Mesh, Panel, ScalarField, Scene, Values, View, Wireframe,
 };
 

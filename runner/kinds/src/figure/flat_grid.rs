@@ -30,7 +30,7 @@ use super::common::{
 use crate::wave_textures::wave_params;
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
-use polycmc_engine::render::{compose, Arrows, ColourMap, Image, Mesh, Polyline, ScalarField, Scene, Values};
+use polycmc_render::{compose, Arrows, ColourMap, Image, Mesh, Polyline, ScalarField, Scene, Values};
 
 params! {
     /// Parameters of Fig. 2.1.

@@ -53,7 +53,7 @@ use super::common::{check, options, panel_size, render_mesh, Grid, BACKGROUND, S
 use crate::hodge::vertex_average;
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
-use polycmc_engine::render::{
+use polycmc_render::{
     compose, draw_scene, Arrows, ColourMap, Image, Mesh, Panel, Polyline, ScalarField, Scene, Values, View, Wireframe,
 };
 

@@ -20,7 +20,7 @@ use geom::surfaces::icosphere;
 use super::common::{check, panel, panel_size, render_mesh, BACKGROUND, FLOW, GRID, SHORTEST, STRAIGHTEST};
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
-use polycmc_engine::render::{compose, Image, Polyline, Scene};
+use polycmc_render::{compose, Image, Polyline, Scene};
 
 params! {
     /// Parameters of Fig. 2.9.

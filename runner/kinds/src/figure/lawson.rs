@@ -37,7 +37,7 @@ use geom::s3::{half_turn_group, lawson_quadrilateral, reflect_patch_s3, HalfTurn
 use super::common::{check, circle_deviation, open_edges, options, panel_size, Stereographic, BACKGROUND, SURFACE};
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
-use polycmc_engine::render::{compose, draw_scene, Camera, Image, Mesh, Panel, Polyline, Scene};
+use polycmc_render::{compose, draw_scene, Camera, Image, Mesh, Panel, Polyline, Scene};
 
 params! {
     /// Parameters of Fig. 5.5.

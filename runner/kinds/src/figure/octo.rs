@@ -71,7 +71,7 @@ use super::common::{
 };
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
-use polycmc_engine::render::{compose, draw_scene, Camera, Image, Mesh, Panel, Polyline, Scene, Wireframe};
+use polycmc_render::{compose, draw_scene, Camera, Image, Mesh, Panel, Polyline, Scene, Wireframe};
 
 params! {
     /// Parameters of Figs. 5.8 and 5.10.

@@ -13,7 +13,7 @@ use geom::{surfaces, Surface};
 
 use super::common::{check, options, render_mesh, PanelSize, BACKGROUND};
 use polycmc_engine::kind::{KindError, PointOutput};
-use polycmc_engine::render::{
+use polycmc_render::{
     compose, draw_scene, draw_text, Canvas, ColourMap, Image, Panel, Polyline, RenderOptions, ScalarField, Scene,
     Shading, Values, View, Wireframe,
 };

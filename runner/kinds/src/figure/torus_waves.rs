@@ -36,7 +36,7 @@ use crate::named_meshes::NamedSurface;
 use crate::wave_textures::wave_params;
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
-use polycmc_engine::render::{compose, Camera, Image, Polyline, Scene};
+use polycmc_render::{compose, Camera, Image, Polyline, Scene};
 
 params! {
     /// Parameters of Fig. 2.10.

@@ -12,7 +12,7 @@ use super::common::{check, options, panel_size, render_mesh, BACKGROUND, SURFACE
 use crate::hierarchy::{area, deviation, key_hierarchy, Shape};
 use polycmc_engine::kind::{KindError, PointOutput, Rejection};
 use polycmc_engine::params;
-use polycmc_engine::render::{compose, draw_scene, Image, Panel, Polyline, Scene, View, Wireframe};
+use polycmc_render::{compose, draw_scene, Image, Panel, Polyline, Scene, View, Wireframe};
 
 params! {
     /// Parameters of Figs. 8.9, 8.10 and 8.12.

@@ -66,6 +66,8 @@ enum Command {
     Slurm(SlurmArgs),
     /// Write the HTML report of a finished run: results/out/<name>/index.html (and an index page for a file with `include`).
     Report(ReportArgs),
+    /// Serve a report tree read-only over HTTP (default 127.0.0.1:8000), with /__progress showing running sweeps.
+    Serve(ServeArgs),
     /// Internal: run one point in this (child) process for an isolating parent `run`.
     #[command(name = "__point", hide = true)]
     Point(PointArgs),
@@ -99,6 +101,18 @@ struct ReportArgs {
     /// Baseline parent directory (default: <project>/results/baselines).
     #[arg(long)]
     baselines: Option<PathBuf>,
+}
+
+#[derive(Args)]
+struct ServeArgs {
+    /// Directory to serve (e.g. results/out); nothing outside it is reachable.
+    dir: PathBuf,
+    /// Address to listen on; anything but loopback exposes the files to the network.
+    #[arg(long, default_value = "127.0.0.1")]
+    bind: std::net::IpAddr,
+    /// Port (0: any free port, printed at start).
+    #[arg(long, default_value_t = 8000)]
+    port: u16,
 }
 
 #[derive(Args)]
@@ -270,6 +284,13 @@ fn dispatch(cat: &Catalogue, cmd: Command) -> Result<u8> {
         }
         Command::Slurm(a) => slurm(cat, &a),
         Command::Point(a) => point(cat, &a),
+        Command::Serve(a) => {
+            crate::serve::serve(&a.dir, (a.bind, a.port).into(), |addr| {
+                say!("serving {} at http://{addr}/ (progress: http://{addr}/__progress); Ctrl-C stops", a.dir.display())
+            })?;
+            say!("stopped");
+            Ok(0)
+        }
         Command::Report(a) => {
             let exps = load(cat, &a.file)?;
             let dirs = Dirs { out: a.out.clone(), baselines: a.baselines.clone() };

@@ -17,5 +17,6 @@ pub mod kind;
 pub mod output;
 pub mod render;
 pub mod report;
+pub mod serve;
 pub mod slurm;
 pub mod sweep;

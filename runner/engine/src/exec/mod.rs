@@ -6,6 +6,7 @@ pub mod cache;
 pub mod isolate;
 pub mod lock;
 mod progress;
+pub use progress::PROGRESS_FILE;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
@@ -100,7 +101,7 @@ pub fn run_points(exp: &Experiment, out: &Path, opts: &RunOptions) -> Result<(Ve
         .num_threads(opts.jobs)
         .build()
         .map_err(|e| Error::Other(format!("thread pool: {e}")))?;
-    let progress = progress::Progress::new(&exp.name, selected.len(), opts.quiet);
+    let progress = progress::Progress::new(&exp.name, selected.len(), opts.quiet).with_file(out);
     let results: Vec<(PointStatus, Option<PointRecord>)> = pool.install(|| {
         selected
             .par_iter()

@@ -17,7 +17,13 @@ pub struct Progress {
     last_line: Mutex<Instant>,
     start: Instant,
     quiet: bool,
+    /// Where the state is also written as JSON for `polycmc serve` (see [`PROGRESS_FILE`]).
+    file: Option<(std::path::PathBuf, Mutex<Instant>)>,
 }
+
+/// The progress of a running experiment in its output directory: `{"experiment", "total", "done",
+/// "failed", "finished"}`, rewritten at most twice a second and at the end.
+pub const PROGRESS_FILE: &str = ".progress.json";
 
 impl Progress {
     pub fn new(name: &str, total: usize, quiet: bool) -> Self {
@@ -40,13 +46,41 @@ impl Progress {
             last_line: Mutex::new(Instant::now()),
             start: Instant::now(),
             quiet,
+            file: None,
         }
+    }
+
+    /// Also keep `out/.progress.json` up to date.
+    pub fn with_file(mut self, out: &std::path::Path) -> Self {
+        self.file = Some((out.join(PROGRESS_FILE), Mutex::new(Instant::now())));
+        self.write_file(false);
+        self
+    }
+
+    fn write_file(&self, finished: bool) {
+        let Some((path, _)) = &self.file else { return };
+        let state = serde_json::json!({
+            "experiment": self.name,
+            "total": self.total,
+            "done": self.done.load(Ordering::Relaxed),
+            "failed": self.failed.load(Ordering::Relaxed),
+            "finished": finished,
+        });
+        // Progress is advisory: a failed write must not fail the run.
+        let _ = crate::output::write_atomic(path, state.to_string().as_bytes());
     }
 
     pub fn tick(&self, failed: bool) {
         let done = self.done.fetch_add(1, Ordering::Relaxed) + 1;
         let nfail =
             if failed { self.failed.fetch_add(1, Ordering::Relaxed) + 1 } else { self.failed.load(Ordering::Relaxed) };
+        if let Some((_, last)) = &self.file {
+            let mut last = last.lock().expect("progress lock");
+            if last.elapsed() >= Duration::from_millis(500) {
+                *last = Instant::now();
+                self.write_file(false);
+            }
+        }
         if let Some(b) = &self.bar {
             b.set_position(done as u64);
             b.set_message(format!("({nfail} failed)"));
@@ -62,6 +96,7 @@ impl Progress {
     }
 
     pub fn finish(&self) {
+        self.write_file(true);
         if let Some(b) = &self.bar {
             b.finish_and_clear();
         }

@@ -10,7 +10,8 @@
 //! `manifest.json`, the point folders) plus the experiment file and the baselines, so it can be
 //! regenerated at any time without running anything.
 
-mod html;
+pub(crate) mod html;
+mod viewer;
 
 use std::path::{Path, PathBuf};
 
@@ -98,6 +99,7 @@ pub fn write_experiment(e: &Experiment, dirs: &Dirs) -> Result<PathBuf> {
     ));
     body.push_str(&points_section(&out, &points)?);
     body.push_str(&images_section(e, &out, &points));
+    body.push_str(&viewer::section(&out, &points));
     let tables = result_tables(&out)?;
     body.push_str(&tables_section(&tables));
     body.push_str(&expectations_section(e, &out));

@@ -53,7 +53,8 @@ fn serve_answers_inside_dir_only_and_stops_cleanly() {
     let mut stdout = BufReader::new(child.stdout.take().unwrap());
     let mut line = String::new();
     stdout.read_line(&mut line).unwrap();
-    let addr = line.split("http://").nth(1).and_then(|s| s.split('/').next()).unwrap_or_else(|| panic!("{line}")).to_string();
+    let addr =
+        line.split("http://").nth(1).and_then(|s| s.split('/').next()).unwrap_or_else(|| panic!("{line}")).to_string();
     assert!(addr.starts_with("127.0.0.1:"), "loopback by default: {line}");
 
     let index = std::fs::read(out.join("ci_hierarchy/index.html")).unwrap();
@@ -74,7 +75,10 @@ fn serve_answers_inside_dir_only_and_stops_cleanly() {
     assert_eq!(code, 200);
     let points = std::fs::read_to_string(out.join("ci_hierarchy/points.csv")).unwrap().lines().count() - 1;
     assert_eq!(progress[0]["experiment"], "ci_hierarchy");
-    assert_eq!((progress[0]["done"].as_u64(), progress[0]["total"].as_u64()), (Some(points as u64), Some(points as u64)));
+    assert_eq!(
+        (progress[0]["done"].as_u64(), progress[0]["total"].as_u64()),
+        (Some(points as u64), Some(points as u64))
+    );
     assert_eq!(progress[0]["finished"], true);
     let page = String::from_utf8(get(&addr, "/__progress").2).unwrap();
     assert!(page.contains(&format!("<td>{points}/{points}</td>")), "{page}");
@@ -103,8 +107,10 @@ fn serve_answers_inside_dir_only_and_stops_cleanly() {
         assert!(!String::from_utf8_lossy(&body).contains("secret"), "{target}");
     }
     for method in ["POST", "PUT", "DELETE", "PATCH"] {
-        let (code, _, _) =
-            send(&addr, &format!("{method} /ci_hierarchy/m.ply HTTP/1.1\r\nContent-Length: 1\r\nConnection: close\r\n\r\nx"));
+        let (code, _, _) = send(
+            &addr,
+            &format!("{method} /ci_hierarchy/m.ply HTTP/1.1\r\nContent-Length: 1\r\nConnection: close\r\n\r\nx"),
+        );
         assert_eq!(code, 405, "{method}");
     }
     assert_eq!(std::fs::read(out.join("ci_hierarchy/m.ply")).unwrap(), mesh.to_vec(), "nothing written");

@@ -63,7 +63,15 @@ fn grid_obj(n: usize) -> String {
     let v = |i: usize, j: usize| j * (n + 1) + i + 1;
     for j in 0..n {
         for i in 0..n {
-            s.push_str(&format!("f {} {} {}\nf {} {} {}\n", v(i, j), v(i + 1, j), v(i + 1, j + 1), v(i, j), v(i + 1, j + 1), v(i, j + 1)));
+            s.push_str(&format!(
+                "f {} {} {}\nf {} {} {}\n",
+                v(i, j),
+                v(i + 1, j),
+                v(i + 1, j + 1),
+                v(i, j),
+                v(i + 1, j + 1),
+                v(i, j + 1)
+            ));
         }
     }
     s
@@ -162,10 +170,15 @@ fn mesh_viewers_draw_every_mesh_and_report_corrupt_ones() {
     let names: Vec<&str> =
         html.split("<div class=\"viewer-title\">").skip(1).map(|s| s.split(' ').next().unwrap()).collect();
     let stem = folder.file_name().unwrap().to_string_lossy().into_owned();
-    let expected: Vec<String> =
-        ["broken.ply", "grid.obj", "junk.obj", "modes.ply", "surface.ply"].iter().map(|f| format!("{stem}/{f}")).collect();
+    let expected: Vec<String> = ["broken.ply", "grid.obj", "junk.obj", "modes.ply", "surface.ply"]
+        .iter()
+        .map(|f| format!("{stem}/{f}"))
+        .collect();
     assert_eq!(names, expected);
-    assert_eq!(tags.iter().map(|t| t["data-state"].as_str()).collect::<Vec<_>>(), ["error", "pending", "error", "pending", "pending"]);
+    assert_eq!(
+        tags.iter().map(|t| t["data-state"].as_str()).collect::<Vec<_>>(),
+        ["error", "pending", "error", "pending", "pending"]
+    );
     for bad in ["broken.ply", "junk.obj"] {
         assert!(html.contains(&format!("cannot show {stem}/{bad}: ")), "{bad}'s error is shown");
     }
@@ -203,9 +216,15 @@ fn mesh_viewers_draw_every_mesh_and_report_corrupt_ones() {
         &sb.path("profile"),
         &["--virtual-time-budget=30000".into(), "--window-size=1280,1000".into(), "--dump-dom".into(), url],
     );
-    let console: Vec<&str> = log.lines().filter(|l| l.contains(":CONSOLE")).collect();
+    // SwiftShader's own performance notes ("GL Driver Message (OpenGL, Performance, …): GPU stall
+    // due to ReadPixels", for every frame copied out of WebGL) are the software GL's, not the
+    // page's; every other console message fails the test.
+    let console: Vec<&str> = log
+        .lines()
+        .filter(|l| l.contains(":CONSOLE") && !l.contains("GL Driver Message (OpenGL, Performance"))
+        .collect();
     assert!(console.is_empty(), "console messages {console:?}");
-    assert!(dom.contains("data-viewers-checked=\"5\""), "the self-test ran over 5 viewers");
+    assert!(dom.contains("data-viewers-checked=\"3\""), "the self-test ran over the 3 readable meshes");
     let drawn = viewer_tags(&dom);
     assert_eq!(drawn.len(), 5);
     let shots = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));

@@ -1,5 +1,5 @@
 // Mesh viewers of the polycmc report, over the globals THREE and PolycmcOrbitControls (the
-// vendored three.js, inlined before this script). Each <div class="viewer"> carries its mesh as
+// vendored three.js, inlined before this script). Each viewer element (class viewer) carries its mesh as
 // base64 little-endian arrays (layout in its JSON meta, see report/viewer/mod.rs). One WebGL
 // renderer serves every viewer of the page (browsers cap live WebGL contexts at ~16): a viewer
 // renders its scene with it and copies the frame into its own 2D canvas. Viewers build their
@@ -159,8 +159,8 @@
     this.camera.position.copy(sphere.center).add(new THREE.Vector3(0.6, -0.8, 0.7).normalize().multiplyScalar(dist));
     this.camera.up.set(0, 0, 1);
     this.camera.lookAt(sphere.center);
-    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x606060, 1.6));
-    var light = new THREE.DirectionalLight(0xffffff, 1.6);
+    this.scene.add(new THREE.HemisphereLight(0xffffff, 0x404040, 1.2));
+    var light = new THREE.DirectionalLight(0xffffff, 1.5);
     light.position.set(1, 1, 2);
     this.camera.add(light);
     this.scene.add(this.camera);
@@ -287,7 +287,8 @@
     if (!this.built) return;
     var r = shared.renderer;
     r.render(this.scene, this.camera);
-    var g = this.canvas.getContext('2d');
+    // The self-test reads pixels back repeatedly: a CPU-backed canvas is the fast one for that.
+    var g = this.canvas.getContext('2d', { willReadFrequently: SELFTEST });
     g.drawImage(r.domElement, 0, 0);
   };
 

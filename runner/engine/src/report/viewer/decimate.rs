@@ -66,7 +66,10 @@ pub fn cluster(m: &ViewMesh, cells: u32) -> ViewMesh {
             .collect()
     };
     let mean1 = |field: &[f32]| -> Vec<f32> {
-        members.iter().map(|vs| (vs.iter().map(|&v| field[v as usize] as f64).sum::<f64>() / vs.len() as f64) as f32).collect()
+        members
+            .iter()
+            .map(|vs| (vs.iter().map(|&v| field[v as usize] as f64).sum::<f64>() / vs.len() as f64) as f32)
+            .collect()
     };
     let mut seen = std::collections::HashSet::new();
     let faces = m

@@ -60,13 +60,15 @@ pub fn parse_ply(bytes: &[u8]) -> Result<ViewMesh, String> {
     let mut k = 0;
     while k < names.len() {
         let n = &names[k];
-        if ["x", "y", "z"].contains(&n.as_str()) || !vertices.first().is_none_or(|v| v.get(n).and_then(number).is_some())
+        if ["x", "y", "z"].contains(&n.as_str())
+            || !vertices.first().is_none_or(|v| v.get(n).and_then(number).is_some())
         {
             k += 1;
             continue;
         }
         if let Some(stem) = n.strip_suffix("_x").filter(|s| {
-            names.get(k + 1).is_some_and(|m| *m == format!("{s}_y")) && names.get(k + 2).is_some_and(|m| *m == format!("{s}_z"))
+            names.get(k + 1).is_some_and(|m| *m == format!("{s}_y"))
+                && names.get(k + 2).is_some_and(|m| *m == format!("{s}_z"))
         }) {
             let (a, b, c) = (column(n)?, column(&names[k + 1])?, column(&names[k + 2])?);
             vectors.push((stem.to_string(), (0..a.len()).map(|i| [a[i], b[i], c[i]]).collect()));
@@ -113,10 +115,11 @@ fn ply_face(f: usize, e: &DefaultElement) -> Result<[i64; 3], String> {
 
 /// Wavefront OBJ bytes: `v` and triangular `f` statements (one model or several, concatenated).
 pub fn parse_obj(bytes: &[u8]) -> Result<ViewMesh, String> {
-    let options = tobj::LoadOptions { single_index: false, triangulate: false, ignore_points: true, ignore_lines: true };
+    let options =
+        tobj::LoadOptions { single_index: false, triangulate: false, ignore_points: true, ignore_lines: true };
     let mut reader = std::io::BufReader::new(bytes);
-    let (models, _) = tobj::load_obj_buf(&mut reader, &options, |_| Ok(Default::default()))
-        .map_err(|e| format!("OBJ: {e}"))?;
+    let (models, _) =
+        tobj::load_obj_buf(&mut reader, &options, |_| Ok(Default::default())).map_err(|e| format!("OBJ: {e}"))?;
     let mut positions = Vec::new();
     let mut faces = Vec::new();
     for m in &models {
@@ -190,7 +193,8 @@ mod tests {
         let (p, f) = tetrahedron();
         let phi: Vec<f64> = (0..4).map(|i| i as f64 - 1.5).collect();
         let v: Vec<[f64; 3]> = p.iter().map(|q| [0.5 * q[0], 0.25 * q[1], -q[2]]).collect();
-        let bytes = encode_ply_fields(&p, &f, &[("phi_0".into(), phi.clone())], &[("mode_0".into(), v.clone())]).unwrap();
+        let bytes =
+            encode_ply_fields(&p, &f, &[("phi_0".into(), phi.clone())], &[("mode_0".into(), v.clone())]).unwrap();
         let m = parse_ply(&bytes).unwrap();
         assert_eq!(m.positions.len(), 4);
         assert_eq!(m.faces, vec![[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]]);

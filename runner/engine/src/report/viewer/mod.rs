@@ -42,7 +42,10 @@ pub fn section(out: &Path, points: &Table) -> String {
         viewers.push_str(&format!("<h3 class=\"viewer-point\">{}</h3>", esc(folder)));
         for f in meshes {
             let stem = f.rsplit_once('.').map_or(f.as_str(), |(s, _)| s);
-            let siblings: Vec<&String> = files.iter().filter(|g| g.rsplit_once('.').is_some_and(|(s, e)| s == stem && (e == "ply" || e == "obj"))).collect();
+            let siblings: Vec<&String> = files
+                .iter()
+                .filter(|g| g.rsplit_once('.').is_some_and(|(s, e)| s == stem && (e == "ply" || e == "obj")))
+                .collect();
             viewers.push_str(&viewer(k, out, folder, f, &siblings));
             k += 1;
         }
@@ -123,7 +126,8 @@ the full mesh is <a href=\"{}\">{}</a>.</p>",
 fn embed(m: &ViewMesh) -> (serde_json::Value, Vec<u8>) {
     let boundary = decimate::boundary_edges(&m.faces);
     let mut b: Vec<u8> = Vec::with_capacity(4 * (3 * m.positions.len() + 3 * m.faces.len()));
-    let f32s = |b: &mut Vec<u8>, xs: &mut dyn Iterator<Item = f32>| xs.for_each(|x| b.extend_from_slice(&x.to_le_bytes()));
+    let f32s =
+        |b: &mut Vec<u8>, xs: &mut dyn Iterator<Item = f32>| xs.for_each(|x| b.extend_from_slice(&x.to_le_bytes()));
     f32s(&mut b, &mut m.positions.iter().flatten().copied());
     m.faces.iter().flatten().chain(boundary.iter().flatten()).for_each(|i| b.extend_from_slice(&i.to_le_bytes()));
     let mut scalars = Vec::new();

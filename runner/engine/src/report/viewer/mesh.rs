@@ -61,7 +61,7 @@ pub fn parse_ply(bytes: &[u8]) -> Result<ViewMesh, String> {
     while k < names.len() {
         let n = &names[k];
         if ["x", "y", "z"].contains(&n.as_str())
-            || !vertices.first().is_none_or(|v| v.get(n).and_then(number).is_some())
+            || vertices.first().is_some_and(|v| v.get(n).and_then(number).is_none())
         {
             k += 1;
             continue;

@@ -5,8 +5,8 @@
 //!
 //! Public surface: the modules the kinds are written against — [`kind`] (the
 //! [`kind::ExperimentKind`] trait, parameters, rows, artefacts, errors), [`catalogue`] and
-//! [`choice`] and [`variants`], with the `params!`, `choice!` and `variants!` macros — plus, at this root, the CLI entry
-//! point and the few use cases the binary's tests and benchmarks drive in process (load, run,
+//! [`choice`] and [`variants`], with the `params!`, `choice!` and `variants!` macros —
+//! plus, at this root, the CLI entry point and the few use cases the binary's tests and benchmarks drive in process (load, run,
 //! sweep expansion, artefact writing). Every other module is private.
 //!
 //! Modules, bottom to top (a module uses only the ones before it):
@@ -20,7 +20,8 @@
 //! - `exec`: running points (pool, cache, isolation, lock);
 //! - `baseline`: `check`, `bless` and `[[expect]]`;
 //! - `app`: the use cases (run, finalize, check, bless, merge);
-//! - `report`, `slurm`: the HTML report and SLURM scripts of a run;
+//! - `report`, `slurm`, `serve`: the HTML report (with its mesh viewers), SLURM scripts, and
+//!   the local read-only HTTP server of a results directory;
 //! - `cli`: the command line.
 
 mod app;
@@ -36,6 +37,7 @@ mod input;
 pub mod kind;
 mod output;
 mod report;
+mod serve;
 mod slurm;
 mod sweep;
 pub mod variants;

@@ -12,7 +12,8 @@
 //! same typed readers the run writes them with, by column name: a file whose columns are not
 //! the ones expected is an error naming the file and the column, never a shifted page.
 
-mod html;
+pub(crate) mod html;
+mod viewer;
 
 use std::path::{Path, PathBuf};
 
@@ -111,6 +112,7 @@ pub fn write_experiment(e: &Experiment, dirs: &Dirs) -> Result<PathBuf> {
     ));
     body.push_str(&points_section(&out, &points)?);
     body.push_str(&images_section(e, &out, &points));
+    body.push_str(&viewer::section(&out, &points));
     let tables = result_tables(&out)?;
     body.push_str(&tables_section(&tables));
     body.push_str(&expectations_section(e, &out)?);

@@ -10,7 +10,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use common::{polycmc, project_root, OutputText, Sandbox};
+use common::{chromium, polycmc, project_root, run_chromium, OutputText, Sandbox};
 
 /// Every `href="…"` and `src="…"` value of a page (the report writes only double-quoted ones).
 fn references(html: &str) -> Vec<String> {
@@ -111,35 +111,6 @@ fn url_of(p: &Path) -> String {
     format!("file://{}", p.display()).replace(' ', "%20")
 }
 
-fn chromium() -> Option<PathBuf> {
-    let p =
-        std::env::var_os("POLYCMC_CHROMIUM").map(PathBuf::from).unwrap_or_else(|| PathBuf::from("/usr/bin/chromium"));
-    p.is_file().then_some(p)
-}
-
-fn run_chromium(exe: &Path, profile: &Path, args: &[String]) -> (String, String) {
-    let out = Command::new(exe)
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--disable-quic",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-            "--allow-file-access-from-files",
-            "--enable-logging=stderr",
-            "--v=0",
-        ])
-        .arg(format!("--user-data-dir={}", profile.display()))
-        .args(args)
-        .output()
-        .expect("chromium starts");
-    assert!(out.status.success(), "chromium failed: {}", out.stderr_text());
-    (out.stdout_text(), out.stderr_text())
-}
-
 #[test]
 fn report_pages_load_in_a_browser() {
     let sb = Sandbox::new("report");
@@ -184,6 +155,7 @@ fn report_pages_load_in_a_browser() {
         let h = sb.write(&format!("harness/{k}.html"), &harness(page));
         let (dom, log) = run_chromium(
             &exe,
+            &["--allow-file-access-from-files"],
             &sb.path(&format!("profile-{k}")),
             &["--virtual-time-budget=15000".into(), "--dump-dom".into(), url_of(&h)],
         );
@@ -210,6 +182,7 @@ fn report_pages_load_in_a_browser() {
     let _ = std::fs::remove_file(&shot);
     run_chromium(
         &exe,
+        &["--allow-file-access-from-files"],
         &sb.path("profile-shot"),
         &[
             "--window-size=1280,2400".into(),
@@ -268,7 +241,13 @@ fn table_rows(html: &str, heading: &str) -> Vec<Vec<String>> {
 fn shown(exe: Option<&Path>, profile: &Path, page: &Path) -> String {
     match exe {
         Some(exe) => {
-            run_chromium(exe, profile, &["--virtual-time-budget=5000".into(), "--dump-dom".into(), url_of(page)]).0
+            run_chromium(
+                exe,
+                &["--allow-file-access-from-files"],
+                profile,
+                &["--virtual-time-budget=5000".into(), "--dump-dom".into(), url_of(page)],
+            )
+            .0
         }
         None => std::fs::read_to_string(page).unwrap(),
     }

@@ -16,7 +16,10 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use common::{polycmc, OutputText, Sandbox};
+use common::{chromium, polycmc, run_chromium, OutputText, Sandbox};
+
+/// Software WebGL for the viewers.
+const SWIFTSHADER: &[&str] = &["--use-angle=swiftshader", "--enable-unsafe-swiftshader"];
 
 const COSTA: &str = r#"
 name = "viewer_costa"
@@ -92,37 +95,6 @@ fn viewer_tags(html: &str) -> Vec<BTreeMap<String, String>> {
             attrs
         })
         .collect()
-}
-
-fn chromium() -> Option<PathBuf> {
-    let p =
-        std::env::var_os("POLYCMC_CHROMIUM").map(PathBuf::from).unwrap_or_else(|| PathBuf::from("/usr/bin/chromium"));
-    p.is_file().then_some(p)
-}
-
-/// Headless Chromium with software WebGL (SwiftShader); returns (stdout, stderr).
-fn run_chromium(exe: &Path, profile: &Path, args: &[String]) -> (String, String) {
-    let out = Command::new(exe)
-        .args([
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--use-angle=swiftshader",
-            "--enable-unsafe-swiftshader",
-            "--disable-quic",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-            "--enable-logging=stderr",
-            "--v=0",
-        ])
-        .arg(format!("--user-data-dir={}", profile.display()))
-        .args(args)
-        .output()
-        .expect("chromium starts");
-    assert!(out.status.success(), "chromium failed: {}", out.stderr_text());
-    (out.stdout_text(), out.stderr_text())
 }
 
 fn decode_base64(s: &str) -> Vec<u8> {
@@ -213,6 +185,7 @@ fn mesh_viewers_draw_every_mesh_and_report_corrupt_ones() {
     let url = format!("file://{}?selftest", page.display()).replace(' ', "%20");
     let (dom, log) = run_chromium(
         &exe,
+        SWIFTSHADER,
         &sb.path("profile"),
         &["--virtual-time-budget=30000".into(), "--window-size=1280,1000".into(), "--dump-dom".into(), url],
     );
@@ -261,6 +234,7 @@ fn mesh_viewers_draw_every_mesh_and_report_corrupt_ones() {
     let _ = std::fs::remove_file(&shot);
     run_chromium(
         &exe,
+        SWIFTSHADER,
         &sb.path("profile-shot"),
         &[
             "--virtual-time-budget=20000".into(),

@@ -129,3 +129,35 @@ pub fn csv_records(path: &Path) -> Vec<std::collections::BTreeMap<String, String
         })
         .collect()
 }
+
+/// The headless Chromium of the browser tests (`POLYCMC_CHROMIUM`, default /usr/bin/chromium).
+pub fn chromium() -> Option<PathBuf> {
+    let p =
+        std::env::var_os("POLYCMC_CHROMIUM").map(PathBuf::from).unwrap_or_else(|| PathBuf::from("/usr/bin/chromium"));
+    p.is_file().then_some(p)
+}
+
+/// Runs headless Chromium with a fresh `profile`, the flags a closed network needs, `flags` and
+/// `args`; returns (stdout, stderr).
+pub fn run_chromium(exe: &Path, flags: &[&str], profile: &Path, args: &[String]) -> (String, String) {
+    let out = Command::new(exe)
+        .args([
+            "--headless",
+            "--no-sandbox",
+            "--disable-gpu",
+            "--disable-quic",
+            "--no-first-run",
+            "--disable-background-networking",
+            "--disable-component-update",
+            "--disable-sync",
+            "--enable-logging=stderr",
+            "--v=0",
+        ])
+        .args(flags)
+        .arg(format!("--user-data-dir={}", profile.display()))
+        .args(args)
+        .output()
+        .expect("chromium starts");
+    assert!(out.status.success(), "chromium failed: {}", out.stderr_text());
+    (out.stdout_text(), out.stderr_text())
+}

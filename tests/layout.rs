@@ -220,3 +220,49 @@ fn render_knows_neither_engine_nor_geometry() {
         assert!(!code_of(&f).contains("polycmc_engine::render"), "{} reaches the renderer via the engine", f.display());
     }
 }
+
+/// docs/architecture.md names real places: every path it writes in backticks exists (paths with a
+/// `<placeholder>` are checked up to the placeholder's folder), every engine module it lists as a
+/// layer is one of lib.rs's modules and lib.rs has no module it leaves out, and the files it says
+/// a solver-strategy change touches define what it says they define.
+#[test]
+fn architecture_doc_matches_the_code() {
+    let doc = std::fs::read_to_string(root().join("docs/architecture.md")).unwrap();
+    let quoted: Vec<&str> = doc.split('`').skip(1).step_by(2).collect();
+    let mut checked = 0;
+    for q in &quoted {
+        let path = q.split_whitespace().next().unwrap_or("");
+        let looks_like_path = path.contains('/') && !path.contains("::") && !path.starts_with("--");
+        if !looks_like_path || path.starts_with("results/out") {
+            continue;
+        }
+        let stem = path.split('<').next().unwrap();
+        let stem = if path.contains('<') { stem.rsplit_once('/').map_or(stem, |(d, _)| d) } else { stem };
+        assert!(root().join(stem).exists(), "docs/architecture.md names `{path}`, which does not exist");
+        checked += 1;
+    }
+    assert!(checked >= 20, "only {checked} paths checked");
+
+    let lib = code_of(&root().join("runner/engine/src/lib.rs"));
+    let modules: BTreeSet<String> = lib
+        .lines()
+        .filter_map(|l| l.trim().strip_prefix("pub mod ").or_else(|| l.trim().strip_prefix("mod ")))
+        .map(|m| m.trim_end_matches(';').to_string())
+        .collect();
+    let layers = doc.split("Its modules are").nth(1).unwrap().split("The crate root").next().unwrap();
+    let named: BTreeSet<String> = layers
+        .split('`')
+        .skip(1)
+        .step_by(2)
+        .filter(|w| w.chars().all(|c| c.is_ascii_lowercase() || c == '_'))
+        .map(String::from)
+        .collect();
+    assert_eq!(named, modules, "the engine's layers in docs/architecture.md and the modules of lib.rs");
+
+    let krylov = code_of(&root().join("geom/src/linalg/krylov.rs"));
+    assert!(krylov.contains("struct ThickRestart") && krylov.contains("enum RitzOrder"));
+    let request = code_of(&root().join("geom/src/spectra/request.rs"));
+    assert!(request.contains("pub struct SpectrumRequest") && request.contains("pub fn solve("));
+    let gallery = code_of(&root().join("runner/kinds/src/gallery/mod.rs"));
+    assert!(gallery.contains("variants!") && gallery.contains("trait GallerySurface"));
+}

@@ -1,4 +1,4 @@
-//! Straightest-geodesic throughput and wave-texture build time (issue 4).
+//! Straightest-geodesic throughput and wave-texture build time.
 //!
 //! Traces of 3 and 20 mean edge lengths from random face points in random directions on a
 //! ~100k-face torus and icosphere, without recording (the throughput path), on one core and on

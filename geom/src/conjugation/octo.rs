@@ -214,7 +214,7 @@ pub fn solve_octo_root(setup: &OctoSetup, family: OctoFamily, tolerance: f64) ->
 /// and at each of the five corners the point of the line of the two arc planes nearest to the
 /// midpoint of the corner cell's two boundary points m_in, m_out.
 ///
-/// Why not the cell mean projected onto the planes (this function's first version, issue 13): a
+/// Why not the cell mean projected onto the planes: a
 /// boundary cell's centre is a drawing device, not a point of the conjugate (Thm 137 gives only
 /// X*(T) and X*(m_e)); put on the rim, it makes the rim zigzag between X*(m_e) and the centres
 /// (the saw-tooth), and at the corners the projection of the whole cell's mean onto the line of

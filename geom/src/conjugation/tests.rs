@@ -276,7 +276,7 @@ fn octo_reflection_group_has_order_48() {
     assert_eq!(g.len(), 48);
 }
 
-/// The written O,C-TO patch (issue 13's saw-tooth): its boundary is one closed polygon through the
+/// The written O,C-TO patch has no saw-tooth rim: its boundary is one closed polygon through the
 /// conjugate boundary points X*(m_e) and the five corner points only — no cell centre — and each
 /// of them lies in its arc plane(s) to 1e-9 (`OctoSetup::plane_tolerance`, Thm 141 (3)); corner
 /// points lie on both planes of their corner.

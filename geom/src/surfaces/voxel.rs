@@ -121,7 +121,7 @@ mod tests {
 
     #[test]
     fn huge_subdivision_is_an_error_not_an_empty_surface() {
-        // 2³² as i32 is 0: it used to give v = e = f = 0.
+        // 2³² as i32 is 0: a wrapped count would give v = e = f = 0.
         for n in [1usize << 32, 1 << 31] {
             let e = cube(1.0, n).expect_err("rejected").to_string();
             assert!(e.contains("subdivision") && e.contains("i32"), "{n}: {e}");

@@ -65,7 +65,7 @@ fn coincident_series_stay_visible_and_the_legend_sits_beside_the_data() {
 
 #[test]
 fn log_axes_label_every_decade_and_labels_are_distinct() {
-    // y spans 1e-7 … 1e-1 (the lower decades used to go unlabelled).
+    // y spans 1e-7 … 1e-1 (every decade labelled, the lowest included).
     let rows: Vec<Vec<String>> =
         (0..7).map(|k| vec![format!("{}", 2f64.powi(k)), format!("{:e}", 10f64.powi(-k - 1))]).collect();
     let t = table(&["n", "err"], &rows);

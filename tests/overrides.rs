@@ -143,7 +143,16 @@ fn a_pin_keeps_columns_and_marks_what_no_longer_applies() {
     let columns = header(&out.join("sq/spectrum.csv"));
     assert!(columns.starts_with("point,pattern,n,h,"), "{columns}");
 
-    let pinned = polycmc(&["run", file.to_str().unwrap(), "--quiet", "--out", out.to_str().unwrap(), "--set", "n=6"]);
+    let pinned = polycmc(&[
+        "run",
+        file.to_str().unwrap(),
+        "--quiet",
+        "--out",
+        out.to_str().unwrap(),
+        "--set",
+        "n=6",
+        "--report",
+    ]);
     assert!(pinned.status.success(), "exit {:?}: {}", pinned.status.code(), pinned.stderr_text());
     assert_eq!(header(&out.join("sq/spectrum.csv")), columns, "the column order stays");
     let rows = fs::read_to_string(out.join("sq/spectrum.csv")).unwrap();
@@ -151,6 +160,10 @@ fn a_pin_keeps_columns_and_marks_what_no_longer_applies() {
     let expectations = fs::read_to_string(out.join("sq/expectations.csv")).unwrap();
     let line = expectations.lines().nth(1).unwrap();
     assert!(line.contains(",n/a,") && line.contains("--set n=6"), "{expectations}");
+    let page = fs::read_to_string(out.join("sq/index.html")).unwrap();
+    assert!(page.contains("<span class=\"na\">n/a</span>"), "the report marks it n/a");
+    assert!(page.contains("0/0 expectations hold, 1 n/a under the overrides"), "the report counts it apart");
+    assert!(page.contains("--set n=6") && !page.contains(">FAIL<"), "with its reason, and nothing fails");
     let stderr = pinned.stderr_text();
     let skipped: Vec<&str> = stderr.lines().filter(|l| l.contains("plot `fine` skipped")).collect();
     assert_eq!(skipped.len(), 1, "{stderr}");

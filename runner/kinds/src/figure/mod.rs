@@ -1,8 +1,9 @@
-//! `figure`: 34 figures of the thesis' chapters 2–8 as images named after the thesis
+//! `figure`: 37 figures of the thesis' chapters 2–8 as images named after the thesis
 //! (`fig-2.1.png` … `fig-8.12.png`), one point per figure, each with the numbers it shows so the
 //! picture can be checked:
 //!
-//! - `panels`: per panel of the eigenvector figures of §6.5 (6.4–6.6, `eigenvectors`);
+//! - `panels`: per panel of the eigenvector figures of §6.5 (6.4–6.6, `eigenvectors`; 6.7–6.9,
+//!   `minimal_modes`, put their numbers in `data`);
 //! - `data`: a long table, one row per checked quantity of any figure — the value the figure
 //!   shows, an independent reference for it (exact formula, smooth limit, identity, the thesis'
 //!   printed number) and their difference, so an `[[expect]]` can hold every figure to its
@@ -25,6 +26,7 @@ mod flat_grid;
 mod hodge;
 mod integrators;
 mod lawson;
+mod minimal_modes;
 mod octo;
 mod rivara;
 mod torus_waves;
@@ -39,6 +41,7 @@ pub use flat_grid::FlatGridCircles;
 pub use hodge::PretzelField;
 pub use integrators::Integrators;
 pub use lawson::LawsonPatch;
+pub use minimal_modes::{CostaModes, EnneperModes, TrinoidModes};
 pub use octo::{OctoBranches, OctoKeyframes, OctoRoot};
 pub use torus_waves::{CircleEvolution, TorusWave};
 pub use view_dependent::ViewDependent;
@@ -119,6 +122,13 @@ variants! {
         Fig8_10 = "8.10" (ViewDependent),
         /// Interpolation in a two-parameter family of key hierarchies.
         Fig8_12 = "8.12" (ViewDependent),
+        // ── chapter 6, the gallery's minimal surfaces ──
+        /// The first eigenvector field of Enneper's portion (index 1).
+        Fig6_7 = "6.7" (EnneperModes),
+        /// The trinoid's three area-reducing fields; overhead views with the first positive one.
+        Fig6_8 = "6.8" (TrinoidModes),
+        /// Costa's five eigenvector fields of the negative eigenvalues.
+        Fig6_9 = "6.9" (CostaModes),
     }
 }
 
@@ -128,10 +138,10 @@ pub struct FigureKind;
 impl ExperimentKind for FigureKind {
     type Params = FigureParams;
     const NAME: &'static str = "figure";
-    const DOC: &'static str = "34 figures of the thesis' chapters 2–8 as PNG images named after the thesis \
+    const DOC: &'static str = "37 figures of the thesis' chapters 2–8 as PNG images named after the thesis \
         (fig-2.1.png … fig-8.12.png): straightest geodesics, geodesic integrators and point waves with \
         branched textures (ch. 2), discrete catenoids, helicoids, O,C-TO and Lawson CMC patches (ch. 4–5), \
-        Jacobi eigenvectors (ch. 6), Hodge decompositions (ch. 7) and Rivara hierarchies (ch. 8), each with \
+        Jacobi eigenvectors on the square, the catenoid and the gallery's Enneper, trinoid and Costa portions (ch. 6), Hodge decompositions (ch. 7) and Rivara hierarchies (ch. 8), each with \
         the numbers it shows and an independent reference for each (tables `panels` and `data`)";
 
     fn tables() -> Vec<TableDoc> {
@@ -185,6 +195,9 @@ impl ExperimentKind for FigureKind {
             F::Fig7_1(q) => q.validate(),
             F::Fig2_15(q) | F::Fig7_2(q) | F::Fig7_3(q) | F::Fig7_6(q) => q.validate(),
             F::Fig8_9(q) | F::Fig8_10(q) | F::Fig8_12(q) => q.validate(),
+            F::Fig6_7(q) => q.validate(),
+            F::Fig6_8(q) => q.validate(),
+            F::Fig6_9(q) => q.validate(),
         }
     }
 
@@ -231,6 +244,9 @@ impl ExperimentKind for FigureKind {
             F::Fig8_9(q) => view_dependent::sphere_keyframes(q, o)?,
             F::Fig8_10(q) => view_dependent::front_and_back(q, o)?,
             F::Fig8_12(q) => view_dependent::two_parameter_family(q, o)?,
+            F::Fig6_7(q) => minimal_modes::enneper_mode(q, o)?,
+            F::Fig6_8(q) => minimal_modes::trinoid_modes(q, o)?,
+            F::Fig6_9(q) => minimal_modes::costa_modes(q, o)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)

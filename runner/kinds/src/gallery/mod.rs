@@ -93,6 +93,16 @@ impl GalleryParams {
     }
 }
 
+/// The discrete surface of a gallery block at its resolution, made critical as the gallery's
+/// points make it (H = 0 on the minimal surfaces), and its reference eigenvalues μ₀, μ₁, …
+/// (the eigenvector figures 6.7–6.9 draw this surface's modes against these references).
+pub(crate) fn critical_surface_and_reference(p: &GalleryParams) -> Result<(Surface, f64, Vec<f64>), KindError> {
+    let surface = p.surface();
+    let prepared = surface.prepare(surface.settings().resolution)?;
+    let reference = surface.references()?.into_iter().map(|r| r.lambda).collect();
+    Ok((prepared.surface, prepared.h, reference))
+}
+
 choice! {
     /// How a sampled surface is made critical.
     pub enum Relaxation {

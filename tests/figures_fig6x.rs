@@ -1,15 +1,17 @@
-//! Figures 6.7–6.9 (`experiments/ci/figures.toml` restricted to them): the eigenvector fields of
-//! the gallery's Enneper, trinoid and Costa portions. The images decode, show a coloured surface
+//! Figures 6.7–6.9, 4.2 and 5.3 (`experiments/ci/figures.toml` restricted to them): the
+//! eigenvector fields of the gallery's Enneper, trinoid and Costa portions and Schwarz P by the
+//! discrete conjugate construction. The images decode, show a coloured surface
 //! with both ends of the diverging key and are byte-identical on a second run with another
 //! thread count; the `data` table holds each figure to the thesis' indexes (1, 3, 5), the
 //! trinoid's planar reference λ₀ (geom's noid tests: −18.6609), the exact double eigenvalue
 //! and 3-fold axis of the trinoid and the certified positions (module doc of
-//! runner/kinds/src/figure/minimal_modes.rs).
+//! runner/kinds/src/figure/minimal_modes.rs); Schwarz P's planar mirror sides, cube, group of
+//! order 48 and cell area converging at O(h²) to Schoen's 2.3451 (schwarz_cells.rs).
 
 mod common;
 use common::{figure_png, polycmc, OutputText, Sandbox};
 
-const FIGURES: [&str; 3] = ["6.7", "6.8", "6.9"];
+const FIGURES: [&str; 5] = ["6.7", "6.8", "6.9", "4.2", "5.3"];
 
 /// experiments/ci/figures.toml with the sweep and the `[[expect]]` blocks of these figures only.
 fn restricted_file(sb: &Sandbox) -> std::path::PathBuf {
@@ -21,7 +23,7 @@ fn restricted_file(sb: &Sandbox) -> std::path::PathBuf {
     let list = FIGURES.map(|f| format!("\"{f}\"")).join(", ");
     let mut out = format!("{}figure = [{list}]{}", &head[..start], &head[end..]);
     let mine: Vec<&str> = blocks.filter(|b| FIGURES.iter().any(|f| b.contains(&format!("figure = \"{f}\"")))).collect();
-    assert!(mine.len() >= 16, "{} expectations of these figures", mine.len());
+    assert!(mine.len() >= 24, "{} expectations of these figures", mine.len());
     for b in mine {
         out.push_str("\n[[expect]]");
         out.push_str(b);
@@ -52,7 +54,12 @@ fn data(dir: &std::path::Path) -> Vec<(String, usize, String, f64, f64)> {
 /// (pixels that are not background, strongly red, strongly blue) of a decoded image.
 fn colours(png: &[u8]) -> (usize, usize, usize) {
     let img = image::load_from_memory(png).unwrap().to_rgba8();
-    assert!(img.width() >= 400 && img.height() >= 300, "{}×{}", img.width(), img.height());
+    assert!(
+        img.width() >= 3 * 160 && img.height() >= 200,
+        "three 160-pixel panels, captions: {}×{}",
+        img.width(),
+        img.height()
+    );
     let px = || img.pixels().map(|p| p.0.map(i32::from));
     let ink = px().filter(|p| p[..3] != [255, 255, 255]).count();
     let red = px().filter(|p| p[0] > 150 && p[0] - p[2] > 80).count();
@@ -100,6 +107,18 @@ fn minimal_surface_eigenvector_figures_show_their_data() {
     assert!(get("6.9", 4, "lambda").0 < 0.0 && get("6.9", 5, "lambda").0 > 0.0);
     assert!(get("6.9", 1, "double_split").0 < 1e-10);
 
+    // Schwarz P (Schoen 1970: 2.3451 per unit cube): planar sides to rounding, a cube, the cell
+    // area's error falling by ≈ 4 per halving of h (O(h²); measured 3.9, 3.9).
+    for fig in ["4.2", "5.3"] {
+        assert!(get(fig, 0, "plane_width_over_side").0 < 1e-12 && get(fig, 0, "half_side_mismatch").0 < 1e-12);
+    }
+    let errors: Vec<f64> = (0..3).map(|l| (get("4.2", l, "unit_cell_area").0 - 2.3451).abs()).collect();
+    assert!(errors[0] < 0.015 && errors[0] / errors[1] > 3.0 && errors[1] / errors[2] > 3.0, "{errors:?}");
+    assert_eq!(get("5.3", 0, "group_order"), (48.0, 48.0));
+    for axis in ["x", "y", "z"] {
+        assert!((get("5.3", 0, &format!("cell_extent_{axis}")).0 - 1.0).abs() < 5e-6);
+    }
+
     let again = run(&sb, "b", "2");
     for fig in FIGURES {
         let png = figure_png(&dir, fig);
@@ -107,7 +126,10 @@ fn minimal_surface_eigenvector_figures_show_their_data() {
         // A coloured surface with arrows: ≥ 5 % ink, both ends of the diverging key visible.
         let img = image::load_from_memory(&png).unwrap();
         let total = (img.width() * img.height()) as usize;
-        assert!(ink > total / 20 && red > 200 && blue > 200, "{fig}: ink {ink}, red {red}, blue {blue} of {total}");
+        assert!(ink > total / 20, "{fig}: ink {ink} of {total}");
+        if fig.starts_with('6') {
+            assert!(red > 200 && blue > 200, "{fig}: red {red}, blue {blue} of {total}");
+        }
         assert!(png == figure_png(&again, fig), "{fig} differs between -j 1 and -j 2");
     }
     assert_eq!(std::fs::read(dir.join("data.csv")).unwrap(), std::fs::read(again.join("data.csv")).unwrap());

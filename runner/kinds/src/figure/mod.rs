@@ -1,4 +1,4 @@
-//! `figure`: 37 figures of the thesis' chapters 2–8 as images named after the thesis
+//! `figure`: 39 figures of the thesis' chapters 2–8 as images named after the thesis
 //! (`fig-2.1.png` … `fig-8.12.png`), one point per figure, each with the numbers it shows so the
 //! picture can be checked:
 //!
@@ -29,6 +29,7 @@ mod lawson;
 mod minimal_modes;
 mod octo;
 mod rivara;
+mod schwarz_cells;
 mod torus_waves;
 mod view_dependent;
 
@@ -43,6 +44,7 @@ pub use integrators::Integrators;
 pub use lawson::LawsonPatch;
 pub use minimal_modes::{CostaModes, EnneperModes, TrinoidModes};
 pub use octo::{OctoBranches, OctoKeyframes, OctoRoot};
+pub use schwarz_cells::SchwarzCells;
 pub use torus_waves::{CircleEvolution, TorusWave};
 pub use view_dependent::ViewDependent;
 
@@ -129,6 +131,11 @@ variants! {
         Fig6_8 = "6.8" (TrinoidModes),
         /// Costa's five eigenvector fields of the negative eigenvalues.
         Fig6_9 = "6.9" (CostaModes),
+        // ── chapters 4–5, Schwarz P ──
+        /// Schwarz P's free-boundary piece by the discrete conjugate construction, coarse to fine.
+        Fig4_2 = "4.2" (SchwarzCells),
+        /// A triply periodic discrete minimal surface with Schwarz P's symmetry.
+        Fig5_3 = "5.3" (SchwarzCells),
     }
 }
 
@@ -138,9 +145,9 @@ pub struct FigureKind;
 impl ExperimentKind for FigureKind {
     type Params = FigureParams;
     const NAME: &'static str = "figure";
-    const DOC: &'static str = "37 figures of the thesis' chapters 2–8 as PNG images named after the thesis \
+    const DOC: &'static str = "39 figures of the thesis' chapters 2–8 as PNG images named after the thesis \
         (fig-2.1.png … fig-8.12.png): straightest geodesics, geodesic integrators and point waves with \
-        branched textures (ch. 2), discrete catenoids, helicoids, O,C-TO and Lawson CMC patches (ch. 4–5), \
+        branched textures (ch. 2), discrete catenoids, helicoids, Schwarz P (free-boundary piece and periodic cell), O,C-TO and Lawson CMC patches (ch. 4–5), \
         Jacobi eigenvectors on the square, the catenoid and the gallery's Enneper, trinoid and Costa portions (ch. 6), Hodge decompositions (ch. 7) and Rivara hierarchies (ch. 8), each with \
         the numbers it shows and an independent reference for each (tables `panels` and `data`)";
 
@@ -198,6 +205,7 @@ impl ExperimentKind for FigureKind {
             F::Fig6_7(q) => q.validate(),
             F::Fig6_8(q) => q.validate(),
             F::Fig6_9(q) => q.validate(),
+            F::Fig4_2(q) | F::Fig5_3(q) => q.validate(),
         }
     }
 
@@ -247,6 +255,8 @@ impl ExperimentKind for FigureKind {
             F::Fig6_7(q) => minimal_modes::enneper_mode(q, o)?,
             F::Fig6_8(q) => minimal_modes::trinoid_modes(q, o)?,
             F::Fig6_9(q) => minimal_modes::costa_modes(q, o)?,
+            F::Fig4_2(q) => schwarz_cells::coarse_to_fine(q, o)?,
+            F::Fig5_3(q) => schwarz_cells::periodic_cell(q, o)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)

@@ -45,6 +45,8 @@ pub struct Outcome {
     pub expectations: Vec<ExpectOutcome>,
     /// Problems drawing plots, and columns the kind wrote without declaring them.
     pub plot_errors: Vec<String>,
+    /// The signal that stopped the run before all its points finished.
+    pub interrupted: Option<i32>,
 }
 
 impl Outcome {
@@ -58,29 +60,56 @@ impl Outcome {
     }
 }
 
-/// Runs an experiment; unsharded runs are finalized, sharded ones only record their points.
+/// Runs an experiment; unsharded runs are finalized, sharded ones only record their points. A run
+/// stopped by SIGTERM/SIGINT (see [`exec::stop`]) records what finished the same way, with the
+/// rest of its points `interrupted`, and says so in [`Outcome::interrupted`].
 pub fn run(exp: &Experiment, dirs: &Dirs, opts: &RunOptions) -> Result<Outcome> {
     let out = dirs.out_dir(exp);
     let _lock = exec::lock::acquire(&out, opts.shard.is_some())?;
     let started = manifest::now_rfc3339();
-    let (statuses, records) = exec::run_points(exp, &out, opts)?;
+    let record = |(statuses, records): exec::PointsResult| record_run(exp, &out, opts, &started, statuses, records);
+    let abandon = |result: exec::PointsResult| {
+        eprintln!("{}: grace period over; writing what finished and leaving the running points", exp.name);
+        if let Err(e) = record(result) {
+            eprintln!("error: {e}");
+        }
+    };
+    let result = exec::run_points(exp, &out, opts, &abandon)?;
+    record(result)
+}
+
+/// Writes the manifest (and for an unsharded run points.csv, tables, plots and expectations) of
+/// a run's point results.
+fn record_run(
+    exp: &Experiment,
+    out: &Path,
+    opts: &RunOptions,
+    started: &str,
+    statuses: Vec<PointStatus>,
+    records: Vec<exec::IndexedRecord>,
+) -> Result<Outcome> {
     for s in statuses.iter().filter(|s| s.status == PointOutcome::Failed) {
         eprintln!("{}: point {} ({}) failed: {}", exp.name, s.index, s.id, s.message.as_deref().unwrap_or(""));
+    }
+    let interrupted = exec::stop::requested();
+    if interrupted.is_some() {
+        let n = statuses.iter().filter(|s| s.status == PointOutcome::Interrupted).count();
+        eprintln!("{}: stopped by a signal: {n} of {} point(s) interrupted", exp.name, statuses.len());
     }
     let manifest_name = match opts.shard {
         Some((i, n)) => manifest::shard_manifest_name(i, n),
         None => manifest::MANIFEST_JSON.to_string(),
     };
-    write_manifest(exp, &out.join(manifest_name), &statuses, opts, &started)?;
-    if opts.shard.is_none() {
-        PointsFile::of(exp, &statuses).write(&out)?;
-    }
+    write_manifest(exp, &out.join(manifest_name), &statuses, opts, started)?;
     if opts.shard.is_some() {
-        return Ok(Outcome { statuses, ..Default::default() });
+        return Ok(Outcome { statuses, interrupted, ..Default::default() });
     }
+    PointsFile::of(exp, &statuses).write(out)?;
     let outputs: Vec<(usize, PointOutput)> = records.iter().map(|(i, r)| (*i, r.output())).collect();
-    let mut outcome = finalize(exp, &out, &outputs)?;
+    drop(records);
+    let mut outcome = finalize(exp, out, &outputs)?;
     outcome.statuses = statuses;
+    outcome.interrupted = interrupted;
     Ok(outcome)
 }
 
@@ -139,7 +168,7 @@ pub fn finalize(exp: &Experiment, out: &Path, outputs: &[(usize, PointOutput)]) 
     for e in expectations.iter().filter(|e| !e.applicable) {
         eprintln!("{}: {}", exp.name, e.message);
     }
-    Ok(Outcome { statuses: Vec::new(), tables, expectations, plot_errors })
+    Ok(Outcome { statuses: Vec::new(), tables, expectations, plot_errors, interrupted: None })
 }
 
 /// Columns that time the computation instead of describing its result.

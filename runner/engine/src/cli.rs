@@ -1,5 +1,6 @@
 //! The `polycmc` command line: parses arguments, calls [`crate::app`], prints errors once. Exit status: 0 success; 1 bad input (file, key, argument) or I/O error; 2 some
-//! sweep points failed; 3 a check against baselines or an `[[expect]]` reference failed.
+//! sweep points failed; 3 a check against baselines or an `[[expect]]` reference failed; 128 + N
+//! (143 SIGTERM, 130 SIGINT) stopped by signal N, finished points recorded (see [`crate::exec::stop`]).
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -170,6 +171,11 @@ struct RunArgs {
     /// points estimated above 1 GiB are), so that an allocation failure fails its point alone.
     #[arg(long)]
     isolate: bool,
+    /// After SIGTERM or SIGINT, let running points finish for this many seconds, then kill them,
+    /// write the manifest and the tables of what finished, and exit 128 + the signal number (a
+    /// second signal exits at once).
+    #[arg(long, value_name = "SECONDS", default_value_t = crate::exec::stop::DEFAULT_GRACE)]
+    grace: f64,
 }
 
 #[derive(Args)]
@@ -335,11 +341,20 @@ fn run(cat: &Catalogue, a: &RunArgs, mode: Option<(Mode, Option<PathBuf>)>) -> R
     }
     let limits = config::Limits::from_flags(a.file.max_memory.as_deref(), a.file.max_work.as_deref())?;
     let isolation = Isolation { all: a.isolate, limits, ..Isolation::default() };
-    let opts = RunOptions { jobs, force: a.force, shard, quiet: a.quiet, isolation };
+    if !(a.grace.is_finite() && a.grace >= 0.0) {
+        return Err(Error::Usage(format!("--grace {}: expected a number of seconds ≥ 0", a.grace)));
+    }
+    let grace = std::time::Duration::from_secs_f64(a.grace);
+    let opts = RunOptions { jobs, force: a.force, shard, quiet: a.quiet, isolation, grace };
+    crate::exec::stop::install();
     let dirs = Dirs { out: a.out.clone(), baselines: mode.as_ref().and_then(|m| m.1.clone()) };
     let mut code = 0u8;
     for e in &exps {
         let outcome = app::run(e, &dirs, &opts)?;
+        if let Some(sig) = outcome.interrupted {
+            eprintln!("{}: interrupted; rerun the same command to compute the rest", e.name);
+            return Ok(crate::exec::stop::exit_status(sig));
+        }
         if outcome.failed() > 0 {
             code = code.max(2);
         }

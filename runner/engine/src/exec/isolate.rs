@@ -83,8 +83,11 @@ pub fn run_in_child(exp: &Experiment, out: &Path, p: &ResolvedPoint, iso: &Isola
     cmd.arg("--max-work").arg(format!("{:e}", iso.limits.max_work));
     cmd.arg("--address-space").arg(iso.address_space().to_string());
     cmd.stdin(Stdio::null()).stdout(Stdio::piped()).stderr(Stdio::piped());
+    own_group_dying_with_parent(&mut cmd);
     let start = std::time::Instant::now();
-    let output = cmd.output().map_err(|e| (format!("cannot start the child process: {e}"), 0.0))?;
+    let child = cmd.spawn().map_err(|e| (format!("cannot start the child process: {e}"), 0.0))?;
+    let _registered = super::stop::register(child.id() as i32);
+    let output = child.wait_with_output().map_err(|e| (format!("waiting for the child process: {e}"), 0.0))?;
     let elapsed = start.elapsed().as_secs_f64();
     let stdout = String::from_utf8_lossy(&output.stdout);
     if let Some(report) = stdout.lines().last().and_then(|l| serde_json::from_str::<ChildReport>(l).ok()) {
@@ -95,6 +98,29 @@ pub fn run_in_child(exp: &Experiment, out: &Path, p: &ResolvedPoint, iso: &Isola
     }
     let stderr = String::from_utf8_lossy(&output.stderr);
     Err((death_message(p, iso, output.status, &stderr), elapsed))
+}
+
+/// Makes the child the leader of its own process group (so the parent's stop can kill it and
+/// whatever it started with one `kill(-pgid)`, and Ctrl-C at a terminal reaches the parent
+/// alone), has the kernel kill it when the parent dies (`PR_SET_PDEATHSIG`), and has it ignore
+/// SIGTERM and SIGINT: the parent decides when a child stops (see [`super::stop`]).
+fn own_group_dying_with_parent(cmd: &mut Command) {
+    use std::os::unix::process::CommandExt;
+    // SAFETY: getpid before the fork; in the child only async-signal-safe calls (prctl, signal,
+    // getppid, _exit) run between fork and exec.
+    let parent = unsafe { libc::getpid() };
+    cmd.process_group(0);
+    unsafe {
+        cmd.pre_exec(move || {
+            libc::prctl(libc::PR_SET_PDEATHSIG, libc::SIGKILL);
+            libc::signal(libc::SIGTERM, libc::SIG_IGN);
+            libc::signal(libc::SIGINT, libc::SIG_IGN);
+            if libc::getppid() != parent {
+                libc::_exit(1);
+            }
+            Ok(())
+        });
+    }
 }
 
 /// Why a child ended without a report: the signal or exit code, out of memory if the allocator

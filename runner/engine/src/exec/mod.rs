@@ -6,11 +6,13 @@ pub mod cache;
 pub mod isolate;
 pub mod lock;
 mod progress;
+pub mod stop;
 pub use progress::PROGRESS_FILE;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::Path;
-use std::time::Instant;
+use std::sync::{mpsc, OnceLock};
+use std::time::{Duration, Instant};
 
 use rayon::prelude::*;
 
@@ -34,12 +36,21 @@ pub struct RunOptions {
     pub quiet: bool,
     /// Which points run in a child process.
     pub isolation: isolate::Isolation,
+    /// After a stop request (SIGTERM, SIGINT), how long running points may go on.
+    pub grace: Duration,
 }
 
 impl Default for RunOptions {
     /// One thread, cached points reused, all points, progress shown, default isolation.
     fn default() -> Self {
-        RunOptions { jobs: 1, force: false, shard: None, quiet: false, isolation: isolate::Isolation::default() }
+        RunOptions {
+            jobs: 1,
+            force: false,
+            shard: None,
+            quiet: false,
+            isolation: isolate::Isolation::default(),
+            grace: Duration::from_secs_f64(stop::DEFAULT_GRACE),
+        }
     }
 }
 
@@ -52,35 +63,105 @@ pub fn in_shard(index: usize, shard: Option<(usize, usize)>) -> bool {
     shard.is_none_or(|(i, n)| index % n == i)
 }
 
+/// What became of the selected points: statuses in sweep order, records of those that succeeded.
+pub type PointsResult = (Vec<PointStatus>, Vec<IndexedRecord>);
+
 /// Runs the selected points of `exp` into `out`; returns per-point statuses (in sweep order) and
 /// the records of the points that succeeded.
-pub fn run_points(exp: &Experiment, out: &Path, opts: &RunOptions) -> Result<(Vec<PointStatus>, Vec<IndexedRecord>)> {
+///
+/// After a stop request (see [`stop`]) no point starts; once `opts.grace` has passed, isolated
+/// children are killed, and if points computing in this process are still running, `abandon`
+/// receives what finished (the rest `interrupted`) and the process exits with the stop's status
+/// without waiting for them.
+pub fn run_points(
+    exp: &Experiment,
+    out: &Path,
+    opts: &RunOptions,
+    abandon: &dyn Fn(PointsResult),
+) -> Result<PointsResult> {
     let selected: Vec<&ResolvedPoint> = exp.points.iter().filter(|p| in_shard(p.index, opts.shard)).collect();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(opts.jobs)
         .build()
         .map_err(|e| Error::Other(format!("thread pool: {e}")))?;
     let progress = progress::Progress::new(&exp.name, selected.len(), opts.quiet).with_file(out);
-    let results: Vec<(PointStatus, Option<PointRecord>)> = pool.install(|| {
-        selected
-            .par_iter()
-            .map(|p| {
-                let r = run_point(exp, out, p, opts);
-                progress.tick(r.0.status == PointOutcome::Failed);
-                r
-            })
-            .collect()
+    let slots: Vec<OnceLock<(PointStatus, Option<PointRecord>)>> = selected.iter().map(|_| OnceLock::new()).collect();
+    let (done_tx, done_rx) = mpsc::channel::<()>();
+    std::thread::scope(|scope| {
+        scope.spawn(|| {
+            pool.install(|| {
+                selected.par_iter().zip(&slots).for_each(|(p, slot)| {
+                    let r = run_point(exp, out, p, opts);
+                    progress.tick(r.0.status == PointOutcome::Failed);
+                    let _ = slot.set(r);
+                })
+            });
+            let _ = done_tx.send(());
+        });
+        watch_for_stop(&done_rx, opts.grace, || {
+            progress.finish();
+            abandon(collect(&selected, slots.iter().map(|s| s.get().cloned()), exp));
+        });
     });
     progress.finish();
-    let mut statuses = Vec::with_capacity(results.len());
-    let mut records = Vec::new();
-    for (s, r) in results {
-        if let Some(r) = r {
-            records.push((s.index, r));
+    Ok(collect(&selected, slots.into_iter().map(OnceLock::into_inner), exp))
+}
+
+/// Waits for the workers' end (`done`); after a stop request and `grace`, kills the isolated
+/// children, gives their points a second to come back, and if the workers are still busy calls
+/// `abandon` and exits with the stop's status.
+fn watch_for_stop(done: &mpsc::Receiver<()>, grace: Duration, abandon: impl FnOnce()) {
+    let mut asked: Option<Instant> = None;
+    loop {
+        match done.recv_timeout(Duration::from_millis(100)) {
+            Err(mpsc::RecvTimeoutError::Timeout) => {}
+            _ => return,
         }
-        statuses.push(s);
+        let Some(sig) = stop::requested() else { continue };
+        if asked.get_or_insert_with(Instant::now).elapsed() < grace {
+            continue;
+        }
+        stop::expire();
+        if done.recv_timeout(Duration::from_secs(1)).is_ok() {
+            return;
+        }
+        abandon();
+        std::process::exit(i32::from(stop::exit_status(sig)));
     }
-    Ok((statuses, records))
+}
+
+/// Statuses and records of the selected points; a point without a result is `interrupted`.
+fn collect(
+    selected: &[&ResolvedPoint],
+    results: impl Iterator<Item = Option<(PointStatus, Option<PointRecord>)>>,
+    exp: &Experiment,
+) -> PointsResult {
+    let mut statuses = Vec::with_capacity(selected.len());
+    let mut records = Vec::new();
+    for (p, result) in selected.iter().zip(results) {
+        match result {
+            Some((s, r)) => {
+                if let Some(r) = r {
+                    records.push((s.index, r));
+                }
+                statuses.push(s);
+            }
+            None => statuses.push(interrupted(exp, p, 0.0)),
+        }
+    }
+    (statuses, records)
+}
+
+/// The status of a point the stop request kept from starting or finishing.
+fn interrupted(exp: &Experiment, p: &ResolvedPoint, seconds: f64) -> PointStatus {
+    PointStatus {
+        index: p.index,
+        id: p.id.clone(),
+        key: cache::point_key(exp, p),
+        status: PointOutcome::Interrupted,
+        message: None,
+        seconds,
+    }
 }
 
 fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, opts: &RunOptions) -> (PointStatus, Option<PointRecord>) {
@@ -98,8 +179,14 @@ fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, opts: &RunOptions)
             return (status(PointOutcome::Cached, None, rec.seconds), Some(rec));
         }
     }
+    if stop::requested().is_some() {
+        return (status(PointOutcome::Interrupted, None, 0.0), None);
+    }
     if opts.isolation.applies(p) {
         return match isolate::run_in_child(exp, out, p, &opts.isolation) {
+            Err((_, seconds)) if stop::requested().is_some() => {
+                (status(PointOutcome::Interrupted, None, seconds), None)
+            }
             Ok(seconds) => match cache::load(out, &key) {
                 Some(rec) => (status(PointOutcome::Ok, None, seconds), Some(rec)),
                 None => {

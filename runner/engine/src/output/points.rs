@@ -17,7 +17,7 @@ use crate::error::Result;
 use crate::output::table::{parse_cell, read_by_header, to_csv, Table};
 use crate::output::write_atomic;
 
-/// How a point ended, written as `ok`, `cached` or `failed` in manifest.json.
+/// How a point ended, written as `ok`, `cached`, `failed` or `interrupted` in manifest.json.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "snake_case")]
 pub enum PointOutcome {
@@ -27,6 +27,9 @@ pub enum PointOutcome {
     Cached,
     /// The kind returned an error or panicked, or its results could not be written.
     Failed,
+    /// Not started, or killed at the end of the grace period, because the run was asked to stop
+    /// (SIGTERM, SIGINT); a rerun computes it.
+    Interrupted,
 }
 
 impl PointOutcome {
@@ -36,6 +39,7 @@ impl PointOutcome {
             PointOutcome::Ok => "ok",
             PointOutcome::Cached => "cached",
             PointOutcome::Failed => "failed",
+            PointOutcome::Interrupted => "interrupted",
         }
     }
 }
@@ -44,7 +48,10 @@ impl std::str::FromStr for PointOutcome {
     type Err = ();
     /// Reads the spelling of [`PointOutcome::as_str`].
     fn from_str(s: &str) -> std::result::Result<PointOutcome, ()> {
-        [PointOutcome::Ok, PointOutcome::Cached, PointOutcome::Failed].into_iter().find(|o| o.as_str() == s).ok_or(())
+        [PointOutcome::Ok, PointOutcome::Cached, PointOutcome::Failed, PointOutcome::Interrupted]
+            .into_iter()
+            .find(|o| o.as_str() == s)
+            .ok_or(())
     }
 }
 

@@ -425,10 +425,11 @@ fn assert_rejected_then_accepted(kind: &str, params: &str, expected: &[&str], ra
 
 #[test]
 fn oversized_topology_points_are_rejected_naming_the_estimate() {
-    // v = 6n² + 2, f = 12n² for the cube: at n = 3000, 1.08·10⁸ faces × 200 B ≈ 20 GiB, above
-    // half of a 24 GiB machine (the limit in force on any machine with < 40 GiB).
+    // v = 6n² + 2, f = 12n² for the cube: at n = 3000, 1.08·10⁸ faces × 250 B ≈ 25 GiB, above
+    // half of a 24 GiB machine (the limit in force on any machine with < 50 GiB).
     let need = ["big.toml:5:1: key `params.resolution`", "resolution = 3000", "estimated peak memory", "--max-memory"];
-    assert_rejected_then_accepted("topology", "surface = \"cube\"\nresolution = 3000", &need, &["--max-memory", "64G"]);
+    let raise = ["--max-memory", "64G", "--max-work", "2e12"];
+    assert_rejected_then_accepted("topology", "surface = \"cube\"\nresolution = 3000", &need, &raise);
     // resolution = 10⁹ never reaches the estimate: the registry's range rejects it.
     let sb = Sandbox::new("hostile-limit-1e9");
     let out = validate_point(&sb, "topology", "surface = \"cube\"\nresolution = 1000000000", &["--max-memory", "1T"]);
@@ -468,6 +469,24 @@ fn oversized_conjugation_points_are_rejected_naming_the_estimate() {
 }
 
 #[test]
+fn points_that_would_run_for_minutes_are_rejected_naming_the_work_estimate() {
+    // Calibrated work models (ns of one core, runner/kinds/src/estimates.rs): 10⁶ polygons on
+    // the cube n = 6 ≈ 7.5·10¹¹, 8 polygons of 10⁶ corners ≈ 5.2·10¹¹ (measured rates: 0.42 ms
+    // per polygon, 58 µs per corner), the 2:1 torus at n = 3000 (3.6·10⁷ faces at 7.2 µs
+    // measured per face) ≈ 3.6·10¹¹: all above the default 2·10¹¹.
+    let raise = ["--max-work", "1e12"];
+    for (kind, params, key) in [
+        ("geodesics", "polygons = 1000000", "polygons"),
+        ("geodesics", "corners = 1000000", "corners"),
+        ("topology", "resolution = 3000", "resolution"),
+    ] {
+        let need = [format!("key `params.{key}`"), params.to_string()];
+        let need = [need[0].as_str(), need[1].as_str(), "estimated work", "exceeds the limit 2.000e11", "--max-work"];
+        assert_rejected_then_accepted(kind, params, &need, &raise);
+    }
+}
+
+#[test]
 fn oversized_wave_points_are_rejected_naming_the_estimate() {
     let raise = ["--max-memory", "1e18", "--max-work", "1e30"];
     let need = ["key `params.initial_particles`", "initial_particles = 100000000", "estimated peak memory"];
@@ -477,7 +496,7 @@ fn oversized_wave_points_are_rejected_naming_the_estimate() {
         "key `params.spacing`",
         "from spacing = 0.000000000001",
         "estimated work",
-        "exceeds the limit 1.000e13",
+        "exceeds the limit 2.000e11",
         "--max-work",
     ];
     assert_rejected_then_accepted("wave_textures", "spacing = 1e-12", &need, &raise);

@@ -130,7 +130,7 @@ struct FileArgs {
     #[arg(long, value_name = "SIZE")]
     max_memory: Option<String>,
     /// Reject (before any work) a point whose estimated work exceeds this many elementary
-    /// operations (default: 1e13).
+    /// operations, ≈ nanoseconds of one core (default: 2e11, about three minutes).
     #[arg(long, value_name = "OPS")]
     max_work: Option<String>,
 }

@@ -6,10 +6,25 @@
 //! | model | measured point | VmHWM | model |
 //! |---|---|---|---|
 //! | [`BASE`] | topology cube n = 8 | 62 MiB | 64 MiB |
-//! | [`mesh`] | topology cube n = 200 / 400 / 800 (f = 0.48 M / 1.9 M / 7.7 M) | 102 / 378 / 1491 MiB | 156 / 430 / 1529 MiB |
+//! | [`mesh`] | topology cube n = 200 / 400 / 800 (f = 0.48 M / 1.9 M / 7.7 M) | 102 / 378 / 1491 MiB | 178 / 522 / 1895 MiB |
+//! | [`mesh`] | topology torus_2to1 n = 400 / 800 (f = 0.64 M / 2.56 M) | 148 / 569 MiB | 217 / 674 MiB |
 //! | [`dense_eigen`] | square_spectrum n = 20 / 28 full (dim 1083 / 2187), n = 40 normal dense (1521) | 96 / 350 / 189 MiB | 153 / 429 / 241 MiB |
 //! | [`sparse_eigen`] | square_spectrum n = 60 / 120 full sparse (dim 10 443 / 42 483) | 86 / 224 MiB | 104 / 251 MiB |
 //! | [`sparse_eigen`] | catenoid_spectrum 448 × 321 normal sparse, 20 modes (dim 142 912; block Krylov–Schur) | 550 MiB | 764 MiB |
+//!
+//! Work models count nanoseconds of one core of this machine (≈ elementary operations at the
+//! ~10⁹ per second these kernels reach), calibrated against the wall time of the same runs:
+//!
+//! | model | measured points (wall time, one thread) | model / measured |
+//! |---|---|---|
+//! | [`mesh_work`] | topology torus_2to1 n = 400 / 800 (f = 0.64 M / 2.56 M): 4.45 / 18.5 s | 1.44 / 1.38 |
+//! | [`geodesic_polygons`] | cube n = 6, 10 corners, 10⁴ / 3·10⁴ polygons: 4.19 / 12.1 s | 1.86 / 1.87 |
+//! | [`geodesic_polygons`] | cube n = 12, 10 corners, 10³ / 10⁴ polygons: 3.70 / 37.0 s; n = 24, 200: 37.1 s | 1.51 / 1.43 / 1.22 |
+//! | [`geodesic_polygons`] | cube n = 6, 8 polygons of 10³ / 10⁴ / 3·10⁴ corners: 0.73 / 4.67 / 11.8 s | 1.12 / 1.18 / 1.35 |
+//!
+//! with the polygons' memory: 10⁴ / 3·10⁴ polygons 88 / 140 MiB, 3·10⁴ corners 96 MiB (model 1.2–1.4×).
+//! A polygon's cost grows as f^2.8 with the faces f of the mesh at a fixed geodesic radius (the
+//! region and holonomy walks, and the admissibility scan, over the faces the ring encloses).
 //!
 //! and the 448 × 321 full catenoid operator (428 736 unknowns, certified slicing), which the
 //! experiment's own notes put at ~2 GB: the model gives 2.3 GiB.
@@ -22,12 +37,66 @@ use geom::spectra::SolverChoice;
 pub const BASE: f64 = 64.0 * 1048576.0;
 
 /// Bytes per face of a generated surface with its connectivity, geometry and per-face data
-/// (measured 170–190 B per face at 2–8 M faces; 200 B leaves headroom).
-const MESH_BYTES_PER_FACE: f64 = 200.0;
+/// (measured 170–190 B per face at 2–8 M faces of the cube, 210 B on the torus; 250 B leaves
+/// headroom).
+const MESH_BYTES_PER_FACE: f64 = 250.0;
 
 /// Peak memory of building and evaluating a triangle mesh with `faces` faces (bytes).
 pub fn mesh(faces: f64) -> f64 {
     BASE + MESH_BYTES_PER_FACE * faces
+}
+
+/// Work of building a generated surface and its per-face data (ns per face, measured 7.0–7.2).
+const MESH_WORK_PER_FACE: f64 = 1e4;
+
+/// Work of building and evaluating a triangle mesh with `faces` faces.
+pub fn mesh_work(faces: f64) -> f64 {
+    MESH_WORK_PER_FACE * faces
+}
+
+/// Work of a point that builds face charts (process start, charts, table): 0.3 s.
+const GEODESIC_BASE_WORK: f64 = 3e8;
+
+/// Work per corner of a geodesic polygon (the corner's geodesic from the centre and its side;
+/// 30–60 µs measured).
+const GEODESIC_CORNER_WORK: f64 = 6.5e4;
+
+/// Memory of a polygon's table row, and of one corner while its polygon is traced (bytes;
+/// 2.7 KB and ~90 B measured).
+const GEODESIC_ROW_BYTES: f64 = 3000.0;
+const GEODESIC_CORNER_BYTES: f64 = 150.0;
+
+/// (Memory, work) of `polygons` geodesic polygons of `corners` corners on a mesh of `faces` faces
+/// (Thm 42, Lemma 47): the charts, one row per polygon and the corners of all, plus per polygon
+/// 4·10⁻³·f^2.8 (the walks over the enclosed faces) and per corner [`GEODESIC_CORNER_WORK`].
+pub fn geodesic_polygons(faces: f64, polygons: f64, corners: f64) -> (f64, f64) {
+    let bytes = mesh(faces) + 16.0 * 1048576.0 + polygons * (GEODESIC_ROW_BYTES + GEODESIC_CORNER_BYTES * corners);
+    let per_polygon = geodesic_ring_work(faces) + GEODESIC_CORNER_WORK * corners;
+    (bytes, GEODESIC_BASE_WORK + mesh_work(faces) + polygons * per_polygon)
+}
+
+/// Work of one polygon's walks over the faces its ring encloses, on a mesh of `faces` faces.
+fn geodesic_ring_work(faces: f64) -> f64 {
+    4e-3 * faces.powf(2.8)
+}
+
+/// The parameters [`geodesic_polygons`]' work grows with, the dominant first: `resolution` when
+/// the walks over the enclosed faces outweigh the corners, else the larger of `polygons` and
+/// `corners`.
+pub fn geodesic_polygon_drivers(faces: f64, polygons: f64, corners: f64) -> &'static [&'static str] {
+    if geodesic_ring_work(faces) > GEODESIC_CORNER_WORK * corners {
+        &["resolution", "polygons", "corners"]
+    } else if polygons >= corners {
+        &["polygons", "corners", "resolution"]
+    } else {
+        &["corners", "polygons", "resolution"]
+    }
+}
+
+/// (Memory, work) of `traces` straightest geodesics or integrator steps on a mesh of `faces`
+/// faces, each a walk across at most ~√f faces of ~200 operations.
+pub fn geodesic_traces(faces: f64, traces: f64) -> (f64, f64) {
+    (mesh(faces) + 16.0 * 1048576.0, GEODESIC_BASE_WORK + mesh_work(faces) + 200.0 * traces * faces.sqrt())
 }
 
 /// Dense n × n f64 matrices alive at once in the generalized symmetric eigensolve (Q, S, their
@@ -87,6 +156,29 @@ pub fn harmonic_steps(triangles: f64, steps: f64) -> (f64, f64) {
 mod tests {
     use super::*;
 
+    /// The work models lie above the measured wall times (ns) of the table in the module doc, by
+    /// less than 2×.
+    #[test]
+    fn work_models_bracket_the_timings() {
+        let cube = |n: f64| 12.0 * n * n;
+        let cases = [
+            ("torus 400", mesh_work(640_000.0), 4.45),
+            ("torus 800", mesh_work(2_560_000.0), 18.5),
+            ("10⁴ polygons n = 6", geodesic_polygons(cube(6.0), 1e4, 10.0).1, 4.19),
+            ("3·10⁴ polygons n = 6", geodesic_polygons(cube(6.0), 3e4, 10.0).1, 12.12),
+            ("10³ polygons n = 12", geodesic_polygons(cube(12.0), 1e3, 10.0).1, 3.70),
+            ("10⁴ polygons n = 12", geodesic_polygons(cube(12.0), 1e4, 10.0).1, 37.03),
+            ("200 polygons n = 24", geodesic_polygons(cube(24.0), 200.0, 10.0).1, 37.08),
+            ("10³ corners", geodesic_polygons(cube(6.0), 8.0, 1e3).1, 0.73),
+            ("10⁴ corners", geodesic_polygons(cube(6.0), 8.0, 1e4).1, 4.67),
+            ("3·10⁴ corners", geodesic_polygons(cube(6.0), 8.0, 3e4).1, 11.81),
+        ];
+        for (what, model, seconds) in cases {
+            let ratio = model / (seconds * 1e9);
+            assert!((1.0..2.0).contains(&ratio), "{what}: model {:.2} s, measured {seconds} s", model / 1e9);
+        }
+    }
+
     const MIB: f64 = 1048576.0;
 
     /// The models lie above the measured VmHWM of the table in the module doc, by less than 2×.
@@ -96,11 +188,16 @@ mod tests {
             ("mesh 0.48 M faces", mesh(480_000.0), 102.0),
             ("mesh 1.9 M faces", mesh(1_920_000.0), 378.0),
             ("mesh 7.7 M faces", mesh(7_680_000.0), 1491.0),
+            ("torus mesh 0.64 M faces", mesh(640_000.0), 148.2),
+            ("torus mesh 2.56 M faces", mesh(2_560_000.0), 569.4),
             ("dense 1083", dense_eigen(1083.0), 96.0),
             ("dense 2187", dense_eigen(2187.0), 350.0),
             ("dense 1521", dense_eigen(1521.0), 189.0),
             ("sparse 10443", sparse_eigen(10443.0), 86.0),
             ("sparse 42483", sparse_eigen(42483.0), 224.0),
+            ("10⁴ polygons", geodesic_polygons(432.0, 1e4, 10.0).0, 88.2),
+            ("3·10⁴ polygons", geodesic_polygons(432.0, 3e4, 10.0).0, 139.7),
+            ("3·10⁴ corners", geodesic_polygons(432.0, 8.0, 3e4).0, 96.0),
         ];
         for (what, model, measured) in cases {
             let ratio = model / (measured * MIB);

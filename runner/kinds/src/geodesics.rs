@@ -160,12 +160,26 @@ impl ExperimentKind for Geodesics {
         Ok(out)
     }
 
-    /// The mesh, and per traced polygon or line a walk across at most every face.
+    /// The models of [`crate::estimates::geodesic_polygons`] and [`crate::estimates::geodesic_traces`].
     fn estimate(p: &GeodesicsParams) -> polycmc_engine::kind::Estimate {
+        use crate::estimates::{geodesic_polygon_drivers, geodesic_polygons, geodesic_traces};
         let faces = p.surface.size(p.resolution).1 as f64;
-        let traces = (p.polygons * p.corners + p.lines) as f64 + p.steps as f64;
-        let work = 2000.0 * faces + 200.0 * traces * faces.sqrt();
-        polycmc_engine::kind::Estimate::new(crate::estimates::mesh(faces), work, &["resolution"])
+        let (bytes, work, drivers): (f64, f64, &[&'static str]) = match p.study {
+            Study::GaussBonnet => {
+                let (polygons, corners) = (p.polygons as f64, p.corners as f64);
+                let (bytes, work) = geodesic_polygons(faces, polygons, corners);
+                (bytes, work, geodesic_polygon_drivers(faces, polygons, corners))
+            }
+            Study::Integrators => {
+                let (bytes, work) = geodesic_traces(faces, p.steps as f64);
+                (bytes, work, &["resolution", "steps"])
+            }
+            Study::FlatLines => {
+                let (bytes, work) = geodesic_traces(faces, p.lines as f64);
+                (bytes, work, &["resolution", "lines"])
+            }
+        };
+        polycmc_engine::kind::Estimate::new(bytes, work, drivers)
     }
 }
 

@@ -147,13 +147,17 @@ impl ExperimentKind for Topology {
         Ok(out)
     }
 
-    /// A named surface: its mesh ([`crate::estimates::mesh`]) and ~2000 operations per face
+    /// A named surface: its mesh ([`crate::estimates::mesh`], [`crate::estimates::mesh_work`])
     /// (connectivity, angles, components); an OBJ point is bounded by the input size limit.
     fn estimate(p: &TopologyParams) -> polycmc_engine::kind::Estimate {
         match p.surface {
             TopologySurface::Named(s) => {
                 let faces = s.size(p.resolution).1 as f64;
-                polycmc_engine::kind::Estimate::new(crate::estimates::mesh(faces), 2000.0 * faces, &["resolution"])
+                polycmc_engine::kind::Estimate::new(
+                    crate::estimates::mesh(faces),
+                    crate::estimates::mesh_work(faces),
+                    &["resolution"],
+                )
             }
             TopologySurface::Obj => polycmc_engine::kind::Estimate::small(),
         }

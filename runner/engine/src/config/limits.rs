@@ -4,8 +4,9 @@
 //!
 //! Default memory limit: half of this machine's RAM (`MemTotal` of /proc/meminfo), so one point
 //! leaves room for the rest of the machine (other points, other users); 4 GiB where /proc/meminfo
-//! cannot be read. Default work limit: 10¹³ elementary operations — hours on one core at the
-//! ~10⁹ operations/s these kernels reach; the heaviest point of `experiments/thesis.toml` is far
+//! cannot be read. Default work limit: 2·10¹¹ elementary operations — about three minutes on
+//! one core (the kinds' work models count nanoseconds of one core, ≈ operations at the ~10⁹ per
+//! second these kernels reach); the heaviest point of `experiments/thesis.toml` (1.1·10¹¹) is
 //! below it. Both are raised or lowered with `--max-memory` and `--max-work`.
 
 use crate::error::{Error, Result};
@@ -20,7 +21,7 @@ pub struct Limits {
 }
 
 /// Default work limit (elementary operations).
-pub const DEFAULT_MAX_WORK: f64 = 1e13;
+pub const DEFAULT_MAX_WORK: f64 = 2e11;
 
 /// Memory limit where /proc/meminfo cannot be read (bytes).
 const FALLBACK_MEMORY: f64 = 4.0 * (1u64 << 30) as f64;

@@ -227,6 +227,10 @@ struct SlurmArgs {
     /// SLURM time limit per task (HH:MM:SS).
     #[arg(long)]
     time: Option<String>,
+    /// Grace period of each task's run (`run --grace`); SLURM signals the task this many seconds
+    /// plus five before its time limit (`#SBATCH --signal=B:TERM@…`).
+    #[arg(long, value_name = "SECONDS", default_value_t = crate::exec::stop::DEFAULT_GRACE as u64)]
+    grace: u64,
 }
 
 /// Runs the command line with the kinds of `catalogue`.
@@ -503,6 +507,7 @@ fn slurm(cat: &Catalogue, a: &SlurmArgs) -> Result<u8> {
             time: a.time.clone(),
             sets: a.file.sets.clone(),
             limits: a.file.limit_args(),
+            grace: a.grace,
         };
         let submit = crate::slurm::write_scripts(&spec, &out_parent.join(&e.name).join("slurm"))?;
         say!("{}", submit.display());

@@ -2,6 +2,13 @@
 //! merge job that depends on the whole array (`afterany`, so it also runs — and reports the
 //! failures recorded in the shard manifests — when tasks fail). Without slurmdbd there is no
 //! `sacct`; per-task status is in `manifest.shard-I-of-N.json` and the task logs.
+//!
+//! A task `exec`s `polycmc run`, so the batch step's signals reach the runner itself:
+//! `--signal=B:TERM@<grace + 5>` has SLURM send SIGTERM that many seconds before the time limit,
+//! and preemption or `scancel --signal=TERM` send it at once; the runner then stops gracefully
+//! within `--grace` (see `exec::stop`), recording its finished points. `--requeue` lets SLURM
+//! requeue a preempted task, which (like a resubmission) computes only the points not yet in its
+//! cache; `--open-mode=append` keeps the log of the earlier attempt.
 
 use std::path::{Path, PathBuf};
 
@@ -31,6 +38,9 @@ pub struct SlurmSpec {
     pub sets: Vec<String>,
     /// Resource-limit arguments (`--max-memory 8G`, `--max-work 1e14`), passed through verbatim.
     pub limits: Vec<String>,
+    /// Grace period of each shard run (`--grace`, whole seconds): SLURM signals the task
+    /// (`--signal=B:TERM@grace+5`) that long plus five seconds before its time limit.
+    pub grace: u64,
 }
 
 /// Writes `task.sh`, `merge.sh` and `submit.sh` into `dir`; returns the path of `submit.sh`.
@@ -50,7 +60,7 @@ pub fn write_scripts(spec: &SlurmSpec, dir: &Path) -> Result<PathBuf> {
         header.push_str(&format!("#SBATCH --time={t}\n"));
     }
     let task = format!(
-        "{header}#SBATCH --array=0-{last}\n#SBATCH --cpus-per-task={cpus}\n#SBATCH --output={logs}/task-%a.log\nset -euo pipefail\nexec {exe} run {file}{sets} --out {out} --shard \"${{SLURM_ARRAY_TASK_ID}}/{n}\" --jobs {cpus} --quiet\n",
+        "{header}#SBATCH --array=0-{last}\n#SBATCH --cpus-per-task={cpus}\n#SBATCH --output={logs}/task-%a.log\n#SBATCH --open-mode=append\n#SBATCH --signal=B:TERM@{warn}\n#SBATCH --requeue\nset -euo pipefail\nexec {exe} run {file}{sets} --out {out} --shard \"${{SLURM_ARRAY_TASK_ID}}/{n}\" --jobs {cpus} --quiet --grace {grace}\n",
         last = spec.array - 1,
         cpus = spec.cpus_per_task,
         logs = q(dir),
@@ -58,6 +68,8 @@ pub fn write_scripts(spec: &SlurmSpec, dir: &Path) -> Result<PathBuf> {
         file = q(&spec.file),
         out = q(&spec.out),
         n = spec.array,
+        grace = spec.grace,
+        warn = spec.grace + 5,
     );
     let merge = format!(
         "{header}#SBATCH --cpus-per-task=1\n#SBATCH --output={logs}/merge.log\nset -euo pipefail\nexec {exe} merge {file}{sets} --out {out}\n",

@@ -6,9 +6,19 @@ use super::field::ScalarField;
 use super::image::{rgba8, Image};
 use super::text::{draw_text, text_mask};
 
-/// Width of a colour-bar image.
+/// Width of a colour-bar image of the smallest label size.
 pub const BAR_WIDTH: u32 = 120;
 const LABEL_SIZE: u32 = 14;
+
+/// Label size of a colour bar `height` pixels high: 14 px, or 3 % of the height when larger.
+fn label_size(height: u32) -> u32 {
+    LABEL_SIZE.max((0.03 * height as f64).round() as u32)
+}
+
+/// Width of the colour bar `height` pixels high ([`BAR_WIDTH`] grown with its labels).
+pub fn bar_width(height: u32) -> u32 {
+    BAR_WIDTH * label_size(height) / LABEL_SIZE
+}
 
 /// A rendered colour bar and where its parts are.
 #[derive(Debug, Clone, PartialEq)]
@@ -68,12 +78,17 @@ pub fn nice_ticks(lo: f64, hi: f64, most: usize) -> Vec<f64> {
 
 /// A colour bar of `height` pixels for `field`, on `background`.
 pub fn colour_bar(field: &ScalarField, height: u32, background: [u8; 4]) -> ColourBar {
-    let mut img = Image::new(BAR_WIDTH, height, background);
+    let size = label_size(height);
+    let k = |v: u32| v * size / LABEL_SIZE;
+    let mut img = Image::new(bar_width(height), height, background);
     let ink = [20, 20, 20, 255];
-    let name_h = text_mask(&field.label, LABEL_SIZE).height as i64;
-    let (x0, x1) = (12u32, 32u32);
-    let y0 = (name_h + 16).min(height as i64 / 3) as u32;
-    let y1 = height.saturating_sub(16).max(y0 + 2);
+    let name_h = text_mask(&field.label, size).height as i64;
+    let (x0, x1) = (k(12), k(32));
+    let y0 = (name_h + k(16) as i64).min(height as i64 / 3) as u32;
+    let y1 = height.saturating_sub(k(16)).max(y0 + 2);
+    if field.discrete && field.range.1 >= field.range.0 && field.range.1 - field.range.0 <= 32.0 {
+        return discrete_key(field, img, size, (x0, x1), y0, y1);
+    }
     for y in y0..y1 {
         let t = 1.0 - (y - y0) as f64 / (y1 - 1 - y0).max(1) as f64;
         img.fill_rect(x0 as i64, y as i64, x1 - x0, 1, rgba8(field.map.at(t)));
@@ -83,8 +98,8 @@ pub fn colour_bar(field: &ScalarField, height: u32, background: [u8; 4]) -> Colo
     let row = |v: f64| y0 as i64 + ((hi - v) / (hi - lo) * (y1 - 1 - y0) as f64).round() as i64;
     // At most one tick per three label heights; a tick whose label would come closer than
     // LABEL_SIZE + 2 pixels to an end's label is left out.
-    let room = (y1 - y0) as i64 / (3 * LABEL_SIZE as i64);
-    let gap = LABEL_SIZE as i64 + 2;
+    let room = (y1 - y0) as i64 / (3 * size as i64);
+    let gap = size as i64 + 2;
     let mut marks = vec![(hi, y0 as i64)];
     let inner: Vec<(f64, i64)> =
         nice_ticks(lo, hi, room.max(0) as usize).into_iter().rev().map(|v| (v, row(v))).collect();
@@ -93,13 +108,36 @@ pub fn colour_bar(field: &ScalarField, height: u32, background: [u8; 4]) -> Colo
         marks.push((lo, y1 as i64 - 1));
     }
     let mut labels = vec![(field.label.clone(), 4, 2)];
-    let half = LABEL_SIZE as i64 / 2 + 1;
+    // From a label's top to the middle of its digits (half their 0.73-size height above the baseline).
+    let half = text_mask("0", size).baseline as i64 - (0.365 * size as f64).round() as i64;
     for &(v, y) in &marks {
-        img.fill_rect(x1 as i64, y, 4, 1, ink);
-        labels.push((range_label(v), x1 as i64 + 6, y - half));
+        img.fill_rect(x1 as i64, y, k(4), 1.max(k(1)), ink);
+        labels.push((range_label(v), (x1 + k(6)) as i64, y - half));
     }
     for (s, x, y) in &labels {
-        draw_text(&mut img, *x, *y, s, LABEL_SIZE, ink);
+        draw_text(&mut img, *x, *y, s, size, ink);
     }
     ColourBar { image: img, bar: (x0, y0, x1, y1), labels }
+}
+
+/// The key of integer data: one swatch per integer v of the range, top to bottom from the
+/// largest, in the colour of v, with v beside it.
+fn discrete_key(field: &ScalarField, mut img: Image, size: u32, (x0, x1): (u32, u32), y0: u32, y1: u32) -> ColourBar {
+    let ink = [20, 20, 20, 255];
+    let (lo, hi) = field.range;
+    let values: Vec<i64> = (lo.ceil() as i64..=hi.floor() as i64).rev().collect();
+    let step = ((y1 - y0) / values.len().max(1) as u32).min(2 * size);
+    let mut labels = vec![(field.label.clone(), 4, 2)];
+    for (i, &v) in values.iter().enumerate() {
+        let y = y0 + i as u32 * step;
+        let t = if hi > lo { (v as f64 - lo) / (hi - lo) } else { 0.0 };
+        img.fill_rect(x0 as i64, y as i64, x1 - x0, step * 4 / 5, rgba8(field.map.at(t)));
+        let top =
+            y as i64 + (step * 2 / 5) as i64 - text_mask("0", size).baseline as i64 + (0.365 * size as f64) as i64;
+        labels.push((v.to_string(), (x1 + size / 2) as i64, top));
+    }
+    for (s, x, y) in &labels {
+        draw_text(&mut img, *x, *y, s, size, ink);
+    }
+    ColourBar { image: img, bar: (x0, y0, x1, y0 + step * values.len() as u32), labels }
 }

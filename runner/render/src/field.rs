@@ -51,6 +51,8 @@ pub struct ScalarField {
     pub range: (f64, f64),
     /// Name shown above the colour bar.
     pub label: String,
+    /// Integer data: the key shows one swatch per integer of the range instead of a gradient.
+    pub discrete: bool,
 }
 
 impl ScalarField {
@@ -69,7 +71,13 @@ impl ScalarField {
                 (-m, m)
             }
         };
-        ScalarField { values, map, range, label: label.to_string() }
+        ScalarField { values, map, range, label: label.to_string(), discrete: false }
+    }
+
+    /// The same field keyed as integer data (one swatch per integer of the range).
+    pub fn discrete(mut self) -> ScalarField {
+        self.discrete = true;
+        self
     }
 
     /// The same field with an explicit range.

@@ -2,12 +2,12 @@
 //! an optional title above and an optional colour bar on the right — the layout of the thesis'
 //! multi-view figures.
 
-use super::colorbar::{colour_bar, BAR_WIDTH};
+use super::colorbar::{bar_width, colour_bar};
 use super::field::ScalarField;
 use super::image::Image;
 use super::rasterizer::{Camera, RenderOptions};
 use super::scene::{draw_scene, Scene};
-use super::text::{draw_text_centred, text_mask};
+use super::text::{draw_mask, text_mask, TextMask};
 
 const CAPTION_SIZE: u32 = 16;
 const TITLE_SIZE: u32 = 20;
@@ -49,8 +49,48 @@ impl View {
     }
 }
 
-/// Lays `panels` out `columns` per row (each cell as large as the largest panel or caption,
-/// captions centred below), with `title` above and `bar` (a scalar field's key) at the right.
+/// Type and spacing of a composed figure, grown with its panels: captions at least 16 px and
+/// 2.6 % of the panels' total height (≥ 2.2 % of the whole image with title and captions), the
+/// title 1.25 × that, gaps half a caption.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Layout {
+    /// Caption font size (pixels).
+    pub caption: u32,
+    /// Title font size (pixels).
+    pub title: u32,
+    /// Gap between panels and around the image (pixels).
+    pub gap: u32,
+}
+
+impl Layout {
+    /// The layout of `rows` rows of panels `panel_height` pixels high.
+    pub fn for_panels(rows: usize, panel_height: u32) -> Layout {
+        let caption = CAPTION_SIZE.max((0.026 * (rows as u32 * panel_height) as f64).round() as u32);
+        Layout { caption, title: TITLE_SIZE.max(caption * 5 / 4), gap: GAP.max(caption / 2) }
+    }
+}
+
+/// The captions prefixed by the letters "(a) ", "(b) ", … of the captioned panels when more
+/// than one panel has a caption (an uncaptioned one, e.g. an empty cell, keeps none).
+fn lettered(panels: &[Panel]) -> Vec<String> {
+    let captioned = panels.iter().filter(|p| !p.caption.is_empty()).count();
+    let mut k = 0u8;
+    panels
+        .iter()
+        .map(|p| {
+            if p.caption.is_empty() || captioned < 2 || k >= 26 {
+                return p.caption.clone();
+            }
+            k += 1;
+            format!("({}) {}", (b'a' + k - 1) as char, p.caption)
+        })
+        .collect()
+}
+
+/// Lays `panels` out `columns` per row (each cropped to its non-background pixels with a 4 %
+/// margin, each cell as large as the largest panel or caption,
+/// captions — lettered (a), (b), … — centred below), with `title` above and `bar` (a scalar
+/// field's key) at the right.
 pub fn compose(
     panels: &[Panel],
     columns: usize,
@@ -60,39 +100,59 @@ pub fn compose(
 ) -> Image {
     let columns = columns.clamp(1, panels.len().max(1));
     let rows = panels.len().div_ceil(columns);
+    // Each picture cropped to its object with a margin of 4 % of its size.
+    let cropped: Vec<Panel> = panels
+        .iter()
+        .map(|p| Panel {
+            image: p.image.crop_to_content(background, p.image.width.max(p.image.height) / 25),
+            caption: p.caption.clone(),
+        })
+        .collect();
+    let panels = &cropped[..];
+    let ih = panels.iter().map(|p| p.image.height).max().unwrap_or(1);
+    let l = Layout::for_panels(rows, ih);
+    let gap = l.gap;
+    let captions = lettered(panels);
+    let masks: Vec<Option<TextMask>> =
+        captions.iter().map(|c| (!c.is_empty()).then(|| text_mask(c, l.caption))).collect();
     // Cells as wide as the widest panel or caption (a caption wider than its picture would run
     // into its neighbour's).
-    let caption_w = |p: &Panel| if p.caption.is_empty() { 0 } else { text_mask(&p.caption, CAPTION_SIZE).width + GAP };
-    let cw = panels.iter().map(|p| p.image.width.max(caption_w(p))).max().unwrap_or(1);
-    let ih = panels.iter().map(|p| p.image.height).max().unwrap_or(1);
-    let cap_h = if panels.iter().any(|p| !p.caption.is_empty()) { text_mask("Ag", CAPTION_SIZE).height + 4 } else { 0 };
+    let caption_w = |m: &Option<TextMask>| m.as_ref().map_or(0, |m| m.width + gap);
+    let cw = panels.iter().zip(&masks).map(|(p, m)| p.image.width.max(caption_w(m))).max().unwrap_or(1);
+    // Captions share one baseline per row: room for the tallest ascent and descent.
+    let ascent = masks.iter().flatten().map(|m| m.baseline).max().unwrap_or(0);
+    let descent = masks.iter().flatten().map(|m| m.height - m.baseline).max().unwrap_or(0);
+    let cap_h = if ascent + descent > 0 { ascent + descent + gap / 4 } else { 0 };
     let ch = ih + cap_h;
-    let title_h = title.map_or(0, |t| text_mask(t, TITLE_SIZE).height + GAP);
-    let bar_w = if bar.is_some() { BAR_WIDTH + GAP } else { 0 };
+    let title_mask = title.map(|t| text_mask(t, l.title));
+    let title_h = title_mask.as_ref().map_or(0, |m| m.height + gap);
+    let bar_h = rows as u32 * (ch + gap) - gap;
+    let bar_w = if bar.is_some() { bar_width(bar_h) + gap } else { 0 };
     // A title wider than the panels widens the image (the panels stay at the left) instead of
     // being cut off at both sides.
-    let title_w = title.map_or(0, |t| text_mask(t, TITLE_SIZE).width + 2 * GAP);
-    let panels_w = GAP + columns as u32 * (cw + GAP);
+    let title_w = title_mask.as_ref().map_or(0, |m| m.width + 2 * gap);
+    let panels_w = gap + columns as u32 * (cw + gap);
     let width = (panels_w + bar_w).max(title_w);
-    let height = GAP + title_h + rows as u32 * (ch + GAP);
+    let height = gap + title_h + rows as u32 * (ch + gap);
     let mut img = Image::new(width, height, background);
-    if let Some(t) = title {
+    if let Some(m) = &title_mask {
         // Centred over the panels when it fits there, else over the whole image.
         let centre = if title_w <= panels_w { panels_w / 2 } else { width / 2 };
-        draw_text_centred(&mut img, centre as i64, GAP as i64, t, TITLE_SIZE, INK);
+        draw_mask(&mut img, centre as i64 - m.width as i64 / 2, gap as i64, m, INK);
     }
-    for (k, p) in panels.iter().enumerate() {
+    for (k, (p, m)) in panels.iter().zip(&masks).enumerate() {
         let (r, c) = (k / columns, k % columns);
-        let x = (GAP + c as u32 * (cw + GAP)) as i64;
-        let y = (GAP + title_h + r as u32 * (ch + GAP)) as i64;
-        img.draw(&p.image, x + (cw - p.image.width) as i64 / 2, y);
-        if !p.caption.is_empty() {
-            draw_text_centred(&mut img, x + cw as i64 / 2, y + ih as i64 + 2, &p.caption, CAPTION_SIZE, INK);
+        let x = (gap + c as u32 * (cw + gap)) as i64;
+        let y = (gap + title_h + r as u32 * (ch + gap)) as i64;
+        img.draw(&p.image, x + (cw - p.image.width) as i64 / 2, y + (ih - p.image.height) as i64 / 2);
+        if let Some(m) = m {
+            let top = y + ih as i64 + gap as i64 / 4 + (ascent - m.baseline) as i64;
+            draw_mask(&mut img, x + cw as i64 / 2 - m.width as i64 / 2, top, m, INK);
         }
     }
     if let Some(f) = bar {
-        let b = colour_bar(f, rows as u32 * (ch + GAP) - GAP, background);
-        img.draw(&b.image, (width - BAR_WIDTH - GAP) as i64, (GAP + title_h) as i64);
+        let b = colour_bar(f, bar_h, background);
+        img.draw(&b.image, (width - b.image.width - gap) as i64, (gap + title_h) as i64);
     }
     img
 }

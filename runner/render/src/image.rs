@@ -68,6 +68,31 @@ impl Image {
         self.rgba.chunks_exact(4).filter(|p| p[3] == 255 && (0..3).all(|c| p[c].abs_diff(rgb[c]) <= tol)).count()
     }
 
+    /// The sub-image [x, x + w) × [y, y + h) (clipped to the image).
+    pub fn crop(&self, x: u32, y: u32, w: u32, h: u32) -> Image {
+        let (x, y) = (x.min(self.width), y.min(self.height));
+        let (w, h) = (w.min(self.width - x), h.min(self.height - y));
+        let mut rgba = Vec::with_capacity(4 * (w * h) as usize);
+        for row in y..y + h {
+            let k = 4 * (row * self.width + x) as usize;
+            rgba.extend_from_slice(&self.rgba[k..k + 4 * w as usize]);
+        }
+        Image { width: w, height: h, rgba }
+    }
+
+    /// Cropped to the bounding box of the pixels that differ from `background`, grown by
+    /// `margin` pixels on each side (within the image); a single background pixel if every
+    /// pixel is background (an empty cell takes no room).
+    pub fn crop_to_content(&self, background: [u8; 4], margin: u32) -> Image {
+        let differs = |x: u32, y: u32| self.pixel(x, y) != background;
+        let rows: Vec<u32> = (0..self.height).filter(|&y| (0..self.width).any(|x| differs(x, y))).collect();
+        let (Some(&top), Some(&bottom)) = (rows.first(), rows.last()) else { return Image::new(1, 1, background) };
+        let cols: Vec<u32> = (0..self.width).filter(|&x| rows.iter().any(|&y| differs(x, y))).collect();
+        let (left, right) = (cols[0], cols[cols.len() - 1]);
+        let (x0, y0) = (left.saturating_sub(margin), top.saturating_sub(margin));
+        self.crop(x0, y0, right + margin + 1 - x0, bottom + margin + 1 - y0)
+    }
+
     /// As a PNG image named `name`.
     pub fn into_png(self, name: &str) -> Png {
         Png { name: name.to_string(), width: self.width, height: self.height, rgba: self.rgba }

@@ -15,7 +15,8 @@
 //! On top of it, figures: [`Scene`] (a [`Mesh`] with a [`ScalarField`], [`Arrows`], a
 //! [`Wireframe`] and [`Polyline`]s), [`multi_view`] / [`compose`] (several captioned views, a title and a
 //! [`colour_bar`] in one image), symmetry copies ([`Mesh::replicate`], [`generate_group`]) and
-//! non-conforming surfaces ([`Mesh::crouzeix_raviart`]). Text uses the embedded DejaVu Sans.
+//! non-conforming surfaces ([`Mesh::crouzeix_raviart`]). Text uses the embedded DejaVu Sans with a small markup for
+//! sub- and superscripts and TeX-named symbols (see [`text_mask`]).
 //! Everything is single-threaded f64/f32 arithmetic in a fixed order: the same input gives the
 //! same bytes. A background with alpha 0 gives a transparent image.
 
@@ -30,15 +31,15 @@ mod rasterizer;
 mod scene;
 mod text;
 
-pub use colorbar::{colour_bar, nice_ticks, range_label, ColourBar, BAR_WIDTH};
+pub use colorbar::{bar_width, colour_bar, nice_ticks, range_label, ColourBar, BAR_WIDTH};
 pub use colormap::{categorical, diverging, viridis};
 pub use field::{Arrows, ColourMap, ScalarField, Values, NORMAL_COLOUR, TANGENT_COLOUR};
-pub use figure::{compose, multi_view, Panel, View};
+pub use figure::{compose, multi_view, Layout, Panel, View};
 pub use image::{rgba8, Image, Png};
 pub use mesh::{generate_group, reflection, replicate_values, replicate_vectors, Mesh, SymmetryError};
-pub use rasterizer::{render, Camera, Canvas, RenderOptions, Shading};
+pub use rasterizer::{render, Camera, Canvas, RenderOptions, Shading, LINE_REFERENCE};
 pub use scene::{draw_scene, Polyline, Scene, Wireframe};
-pub use text::{draw_text, text_mask, TextMask};
+pub use text::{draw_mask, draw_text, symbol, text_mask, TextMask};
 
 pub use font::register_font;
 

@@ -16,6 +16,10 @@ use glam::DVec3;
 
 use super::image::Image;
 
+/// Image size (the smaller side, pixels) at which line widths are in output pixels; larger
+/// images widen lines in proportion.
+pub const LINE_REFERENCE: f64 = 320.0;
+
 /// A pinhole camera.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Camera {
@@ -50,7 +54,12 @@ impl Camera {
 pub enum Shading {
     /// Colours as given.
     Flat,
-    /// Two-sided Lambert with a light from the camera side: ambient + (1 − ambient)|⟨n, l⟩|.
+    /// Two-sided Lambert with a key light from the camera side, upper right, and a fill light
+    /// from the lower left: ambient + (1 − ambient)(0.8|⟨n, l_key⟩| + 0.2|⟨n, l_fill⟩|), with
+    /// n interpolated from per-corner normals (the area-weighted normals of the faces around
+    /// the vertex within 30° of the face's, so curved surfaces shade smoothly and creases such
+    /// as cube edges stay sharp), and a dark outline one pixel wide where the surface meets the
+    /// background or a surface farther than 5 % of its depth behind it.
     Lambert {
         /// Ambient fraction.
         ambient: f32,
@@ -105,6 +114,7 @@ pub struct Canvas {
     focal: f64,
     near: f64,
     light: DVec3,
+    fill: DVec3,
     w: usize,
     h: usize,
     opts: RenderOptions,
@@ -128,6 +138,7 @@ impl Canvas {
             focal: 0.5 * h as f64 / (0.5 * camera.fov_deg.to_radians()).tan(),
             near: 1e-6 * (camera.target - camera.eye).length().max(1e-12),
             light: (-f + 0.4 * u + 0.25 * r).normalize(),
+            fill: (-f - 0.5 * u - 0.6 * r).normalize(),
             w,
             h,
             opts: *opts,
@@ -164,14 +175,22 @@ impl Canvas {
         faces: &[[usize; 3]],
         colour: impl Fn(usize, [f64; 3]) -> [f32; 3],
     ) {
+        let corners = match self.opts.shading {
+            Shading::Flat => Vec::new(),
+            Shading::Lambert { .. } => corner_normals(positions, faces),
+        };
         for (fi, tri) in faces.iter().enumerate() {
             let pts = tri.map(|v| positions[v]);
             let [Some(a), Some(b), Some(c)] = pts.map(|p| self.project(p)) else { continue };
             let pr = [a, b, c];
-            let n = (pts[1] - pts[0]).cross(pts[2] - pts[0]).normalize_or_zero();
-            let lit = match self.opts.shading {
+            let lit = |bary: [f64; 3]| match self.opts.shading {
                 Shading::Flat => 1.0f32,
-                Shading::Lambert { ambient } => ambient + (1.0 - ambient) * n.dot(self.light).abs() as f32,
+                Shading::Lambert { ambient } => {
+                    let [n0, n1, n2] = corners[fi];
+                    let n = (bary[0] * n0 + bary[1] * n1 + bary[2] * n2).normalize_or_zero();
+                    let key = 0.8 * n.dot(self.light).abs() + 0.2 * n.dot(self.fill).abs();
+                    ambient + (1.0 - ambient) * key as f32
+                }
             };
             let area = edge(pr[0], pr[1], pr[2].0, pr[2].1);
             if area.abs() < 1e-12 {
@@ -194,8 +213,9 @@ impl Canvas {
                     let k = y * self.w + x;
                     if z < self.depth[k] {
                         self.depth[k] = z;
-                        let c = colour(fi, [q[0] / s, q[1] / s, q[2] / s]);
-                        self.rgb[k] = c.map(|v| v * lit);
+                        let bary = [q[0] / s, q[1] / s, q[2] / s];
+                        let (c, l) = (colour(fi, bary), lit(bary));
+                        self.rgb[k] = c.map(|v| v * l);
                         self.covered[k] = true;
                     }
                 }
@@ -203,11 +223,14 @@ impl Canvas {
         }
     }
 
-    /// Draws the segment a–b, `width` output pixels wide, in `colour`, depth-tested with
+    /// Draws the segment a–b, `width` output pixels wide (at a 320-pixel image; see [`LINE_REFERENCE`]), in `colour`, depth-tested with
     /// relative tolerance `bias` against what is drawn (see the module doc).
     pub fn segment(&mut self, a: DVec3, b: DVec3, colour: [f32; 3], width: f64, bias: f64) {
         let (Some(pa), Some(pb)) = (self.project(a), self.project(b)) else { return };
-        let hw = 0.5 * width * self.opts.supersample.max(1) as f64;
+        // Widths are given for a 320-pixel image and grow with larger ones, so a figure keeps
+        // its look at any resolution.
+        let grow = (self.opts.width.min(self.opts.height) as f64 / LINE_REFERENCE).max(1.0);
+        let hw = 0.5 * width * grow * self.opts.supersample.max(1) as f64;
         let Some((xs, ys)) = self.bbox([(pa.0, pa.1), (pb.0, pb.1)].into_iter(), hw + 1.0) else { return };
         let (dx, dy) = (pb.0 - pa.0, pb.1 - pa.1);
         let len2 = dx * dx + dy * dy;
@@ -247,9 +270,12 @@ impl Canvas {
 
     /// Averages the k × k samples of each pixel. A pixel's alpha is the background alpha where no
     /// sample is covered, otherwise the covered fraction composited over it.
-    pub fn finish(self) -> Image {
+    pub fn finish(mut self) -> Image {
         let (ow, oh) = (self.opts.width as usize, self.opts.height as usize);
         let ss = self.opts.supersample.max(1) as usize;
+        if matches!(self.opts.shading, Shading::Lambert { .. }) {
+            self.outline(ss);
+        }
         let n = (ss * ss) as f32;
         let bg_a = self.opts.background[3] as f32;
         let mut out = Vec::with_capacity(4 * ow * oh);
@@ -279,6 +305,68 @@ impl Canvas {
         }
         Image { width: self.opts.width, height: self.opts.height, rgba: out }
     }
+}
+
+impl Canvas {
+    /// Darkens the surface samples within `reach` samples (one output pixel) of the background
+    /// or of a surface more than 5 % farther away: the silhouette and occluding contours.
+    fn outline(&mut self, reach: usize) {
+        const INK: [f32; 3] = [0.12, 0.12, 0.14];
+        let (w, h) = (self.w, self.h);
+        let d = &self.depth;
+        let far = |k: usize, j: usize| !d[j].is_finite() || d[j] > 1.05 * d[k];
+        let mut edge = vec![false; w * h];
+        for y in 0..h {
+            for x in 0..w {
+                let k = y * w + x;
+                if !d[k].is_finite() {
+                    continue;
+                }
+                let near = [(x >= reach).then(|| k - reach), (x + reach < w).then(|| k + reach)]
+                    .into_iter()
+                    .chain([(y >= reach).then(|| k - reach * w), (y + reach < h).then(|| k + reach * w)]);
+                edge[k] = near.flatten().any(|j| far(k, j));
+            }
+        }
+        for (k, e) in edge.iter().enumerate() {
+            if *e {
+                self.rgb[k] = INK;
+            }
+        }
+    }
+}
+
+/// Per-corner shading normals of each face: the sum of the area-weighted normals of the faces
+/// at the corner's vertex that lie within 30° of the face's own (oriented to agree with it).
+fn corner_normals(positions: &[DVec3], faces: &[[usize; 3]]) -> Vec<[DVec3; 3]> {
+    // cos 30°: dihedral angles above 30° are creases.
+    const CREASE_COS: f64 = 0.866;
+    let raw: Vec<DVec3> =
+        faces.iter().map(|t| (positions[t[1]] - positions[t[0]]).cross(positions[t[2]] - positions[t[0]])).collect();
+    let mut around: Vec<Vec<usize>> = vec![Vec::new(); positions.len()];
+    for (f, t) in faces.iter().enumerate() {
+        for &v in t {
+            around[v].push(f);
+        }
+    }
+    faces
+        .iter()
+        .enumerate()
+        .map(|(f, t)| {
+            let nf = raw[f].normalize_or_zero();
+            t.map(|v| {
+                let sum = around[v].iter().fold(DVec3::ZERO, |acc, &g| {
+                    let c = raw[g].normalize_or_zero().dot(nf);
+                    if c.abs() >= CREASE_COS {
+                        acc + raw[g] * c.signum()
+                    } else {
+                        acc
+                    }
+                });
+                sum.normalize_or(nf)
+            })
+        })
+        .collect()
 }
 
 fn edge(a: (f64, f64, f64), b: (f64, f64, f64), x: f64, y: f64) -> f64 {

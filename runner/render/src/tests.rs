@@ -1,5 +1,6 @@
 use glam::DVec3;
 
+use super::text::TextMask;
 use super::*;
 
 fn quad() -> (Vec<DVec3>, Vec<[usize; 3]>) {
@@ -228,8 +229,24 @@ fn figures_are_deterministic_and_can_be_transparent() {
     let one = multi_view(&scene, &views, &opts, Some("title"));
     let two = multi_view(&scene, &views, &opts, Some("title"));
     assert_eq!(one, two);
-    assert_eq!(one.width, 8 + 2 * (96 + 8) + BAR_WIDTH + 8);
+    // Panels cropped to the square's pixels with a 96/25-pixel margin, each cell as wide as the
+    // widest panel or its lettered caption.
+    let cw = views
+        .iter()
+        .enumerate()
+        .map(|(k, v)| {
+            let panel = draw_scene(&scene, &v.camera(&m.positions), &opts).crop_to_content([0, 0, 0, 0], 3);
+            panel.width.max(text_mask(&format!("({}) {}", ["a", "b"][k], v.caption), 16).width + 8)
+        })
+        .max()
+        .unwrap();
+    assert_eq!(one.width, 8 + 2 * (cw + 8) + BAR_WIDTH + 8);
     assert_eq!(one.pixel(0, 0)[3], 0, "transparent corner");
+    let img = Image::new(10, 8, [255; 4]);
+    let mut dot = img.clone();
+    dot.fill_rect(4, 3, 2, 1, [0, 0, 0, 255]);
+    assert_eq!(dot.crop_to_content([255; 4], 1), dot.crop(3, 2, 4, 3));
+    assert_eq!(img.crop_to_content([255; 4], 1), Image::new(1, 1, [255; 4]), "nothing to crop to");
     let panel = draw_scene(&scene, &views[0].camera(&m.positions), &opts);
     assert_eq!(panel.pixel(48, 48)[3], 255, "opaque surface");
 }
@@ -252,7 +269,8 @@ fn a_long_title_widens_the_figure() {
     let wide = |c: &str| Panel { image: Image::new(60, 40, [255, 255, 255, 255]), caption: c.to_string() };
     let captions = ["behind the corner (1, 1, 1): the wave", "blue 1, orange 2, red 3 layers"];
     let img = compose(&[wide(captions[0]), wide(captions[1])], 2, None, None, [255, 255, 255, 255]);
-    let widest = captions.iter().map(|c| text_mask(c, 16).width).max().unwrap();
+    let lettered = [format!("(a) {}", captions[0]), format!("(b) {}", captions[1])];
+    let widest = lettered.iter().map(|c| text_mask(c, 16).width).max().unwrap();
     assert_eq!(img.width, 8 + 2 * (widest + 8 + 8));
     let middle = 8 + widest + 8 + 4; // the gap between the two cells
     assert!((0..img.height).all(|y| img.pixel(middle, y)[0] > 200), "captions touch at x = {middle}");
@@ -309,4 +327,128 @@ fn non_conforming_triangles_meet_at_midpoints() {
         (0..3).any(|i| (mid(p[(i + 1) % 3], p[(i + 2) % 3]) - shared).length() < 1e-12)
     };
     assert!(on_edge(0) && on_edge(1));
+}
+
+/// Area (px²) and vertical extent (top, bottom in px, y down from the baseline) of the outline
+/// of `c` at `size` px, from the font's curves flattened into 32 chords each (shoelace formula):
+/// an independent measure of what the glyph's ink must be.
+fn outline_measure(c: char, size: f32) -> (f64, f64, f64) {
+    use ab_glyph::{Font, OutlineCurve, PxScale, ScaleFont};
+    let f = crate::text::font();
+    let scaled = f.as_scaled(PxScale::from(size));
+    let (sx, sy) = (scaled.h_scale_factor() as f64, scaled.v_scale_factor() as f64);
+    let outline = f.outline(f.glyph_id(c)).expect("glyph has an outline");
+    let (mut area, mut top, mut bottom) = (0.0, f64::INFINITY, f64::NEG_INFINITY);
+    for curve in &outline.curves {
+        let at = |t: f64| -> (f64, f64) {
+            let lerp = |a: ab_glyph::Point, b: ab_glyph::Point, t: f64| {
+                (a.x as f64 + t * (b.x - a.x) as f64, a.y as f64 + t * (b.y - a.y) as f64)
+            };
+            let p = match *curve {
+                OutlineCurve::Line(a, b) => lerp(a, b, t),
+                OutlineCurve::Quad(a, b, c) => {
+                    let (u, v) = (lerp(a, b, t), lerp(b, c, t));
+                    (u.0 + t * (v.0 - u.0), u.1 + t * (v.1 - u.1))
+                }
+                OutlineCurve::Cubic(a, b, c, d) => {
+                    let (u, v, w) = (lerp(a, b, t), lerp(b, c, t), lerp(c, d, t));
+                    let (p, q) = (
+                        (u.0 + t * (v.0 - u.0), u.1 + t * (v.1 - u.1)),
+                        (v.0 + t * (w.0 - v.0), v.1 + t * (w.1 - v.1)),
+                    );
+                    (p.0 + t * (q.0 - p.0), p.1 + t * (q.1 - p.1))
+                }
+            };
+            (p.0 * sx, -p.1 * sy)
+        };
+        for k in 0..32 {
+            let (a, b) = (at(k as f64 / 32.0), at((k + 1) as f64 / 32.0));
+            area += 0.5 * (a.0 * b.1 - b.0 * a.1);
+            (top, bottom) = (top.min(a.1), bottom.max(a.1));
+        }
+    }
+    (area.abs(), top, bottom)
+}
+
+/// Rows and total coverage (px²) of a mask's ink: (first row, last row + 1, Σ coverage / 255).
+fn ink(m: &TextMask) -> (u32, u32, f64) {
+    let row_has = |y: u32| (0..m.width).any(|x| m.coverage[(y * m.width + x) as usize] > 0);
+    let rows: Vec<u32> = (0..m.height).filter(|&y| row_has(y)).collect();
+    let sum = m.coverage.iter().map(|&c| c as f64 / 255.0).sum();
+    (rows[0], rows[rows.len() - 1] + 1, sum)
+}
+
+/// The mask's outermost rows and columns are empty: nothing was cut at its edges.
+fn margins_empty(m: &TextMask) -> bool {
+    let at = |x: u32, y: u32| m.coverage[(y * m.width + x) as usize];
+    (0..m.width).all(|x| at(x, 0) == 0 && at(x, m.height - 1) == 0)
+        && (0..m.height).all(|y| at(0, y) == 0 && at(m.width - 1, y) == 0)
+}
+
+/// Every glyph is drawn whole: for each letter of "Fig. λ ∇ Ĥ gÅ" (capitals, accents above the
+/// cap height, the dot of i, descenders) the ink's top and bottom rows are the outline's extent
+/// (to the pixel the extent falls in, ±1 for antialiased fringes that round to 0) and its
+/// coverage is the outline's area within 1 % (ab_glyph accumulates exact area coverage; the
+/// 8-bit rounding and the 32-chord flattening are far below that). The whole string's ink is the
+/// sum of its glyphs' areas, with empty margins.
+#[test]
+fn glyphs_are_drawn_whole() {
+    let size = 48;
+    let text = "Fig. λ ∇ Ĥ gÅ";
+    let mut total = 0.0;
+    for c in text.chars().filter(|c| !c.is_whitespace()) {
+        let m = text_mask(&c.to_string(), size);
+        let (first, last, covered) = ink(&m);
+        let (area, top, bottom) = outline_measure(c, size as f32);
+        let (t, b) = (first as f64 - m.baseline as f64, last as f64 - m.baseline as f64);
+        assert!(margins_empty(&m), "{c}: ink on the mask's edge");
+        assert!((t - top.floor()).abs() <= 1.0, "{c}: ink starts at row {t}, outline top {top:.2}");
+        assert!((b - bottom.ceil()).abs() <= 1.0, "{c}: ink ends at row {b}, outline bottom {bottom:.2}");
+        assert!((covered - area).abs() <= 0.01 * area, "{c}: ink {covered:.1} px², outline {area:.1} px²");
+        total += area;
+    }
+    let m = text_mask(text, size);
+    let (_, _, covered) = ink(&m);
+    assert!(margins_empty(&m));
+    assert!((covered - total).abs() <= 0.01 * total, "string ink {covered:.1} px², glyphs {total:.1} px²");
+}
+
+/// Scripts: `_{…}`/`_x` and `^{…}`/`^x` set 70 % glyphs (area 0.49 of the full-size ink)
+/// below / above the baseline; `\lambda` is λ; escapes give the characters themselves.
+#[test]
+fn markup_sets_scripts_and_symbols() {
+    let size = 40;
+    assert_eq!(text_mask("\\lambda_{392}", size), text_mask("λ_{392}", size));
+    assert_eq!(text_mask("x_0", size), text_mask("x_{0}", size));
+    let area = |s: &str| ink(&text_mask(s, size)).2;
+    let escaped = area("a") + area("_") + area("b");
+    assert!((area("a\\_b") - escaped).abs() <= 0.01 * escaped, "an escaped _ is an underscore");
+    let script = area("x_0") - area("x");
+    assert!((script - 0.49 * area("0")).abs() <= 0.02 * area("0"), "subscript ink {script:.1}");
+    let script = area("h^2") - area("h");
+    assert!((script - 0.49 * area("2")).abs() <= 0.02 * area("2"), "superscript ink {script:.1}");
+    // The subscript's bottom lies 0.18 size below the baseline (the 0's overshoot aside); the
+    // superscript's top lies above the h's ascender.
+    let m = text_mask("x_0", size);
+    let below = ink(&m).1 as f64 - m.baseline as f64;
+    assert!((below - 0.18 * size as f64).abs() <= 2.0, "subscript bottom {below} px below the baseline");
+    let (h, h2) = (text_mask("h", size), text_mask("h^2", size));
+    let top = |m: &TextMask| m.baseline as f64 - ink(m).0 as f64;
+    assert!(top(&h2) > top(&h) + 2.0, "superscript top {} vs h {}", top(&h2), top(&h));
+}
+
+/// Integer data get a discrete key: one swatch per integer of the range, from the top, each in
+/// the colour map's colour of that integer, labelled with it.
+#[test]
+fn discrete_key_has_one_swatch_per_integer() {
+    let f = ScalarField::new(Values::Face(Vec::new()), ColourMap::Viridis, "layers").with_range(0.0, 3.0).discrete();
+    let b = colour_bar(&f, 300, [255, 255, 255, 255]);
+    let texts: Vec<&str> = b.labels.iter().map(|l| l.0.as_str()).collect();
+    assert_eq!(texts, ["layers", "3", "2", "1", "0"]);
+    let (x0, y0, _, y1) = b.bar;
+    let step = (y1 - y0) / 4;
+    for (i, v) in [3.0, 2.0, 1.0, 0.0].into_iter().enumerate() {
+        let y = y0 + i as u32 * step + step / 4;
+        assert!(is(b.image.pixel(x0 + 2, y), viridis(v / 3.0)), "swatch of {v} at row {y}");
+    }
 }

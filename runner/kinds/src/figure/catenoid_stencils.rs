@@ -27,7 +27,7 @@ use geom::surfaces::{
 };
 use geom::Surface;
 
-use super::common::{check, facing, options, panel_size, render_mesh, PanelSize, BACKGROUND, SURFACE};
+use super::common::{check, facing, mark_points, options, panel_size, render_mesh, PanelSize, BACKGROUND, SURFACE};
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
 use polycmc_render::{
@@ -39,7 +39,7 @@ params! {
     /// Parameters of Fig. 4.1.
     pub struct CatenoidGrowth {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 920,
         /// Meridians k of the coarser catenoid (the other has 16).
         growth_k: usize = 4,
         /// Ring spacing δ of the catenoids.
@@ -346,7 +346,7 @@ pub(super) fn helicoid_stencils(p: &PanelSize, out: &mut PointOutput) -> Result<
         width: 2.5,
         ..Polyline::new(vec![DVec3::ZERO, params.levels as f64 * params.r * DVec3::Z], STENCIL)
     };
-    panels.push(Panel { image: draw_helicoid(p, &h, &[axis]), caption: "helicoid, x0 = 0".into() });
+    panels.push(Panel { image: draw_helicoid(p, &h, &[axis]), caption: "helicoid, x_0 = 0".into() });
     Ok(compose(&panels, 3, Some("Fig. 4.5: essential stencil of the discrete helicoid"), None, BACKGROUND))
 }
 
@@ -366,5 +366,11 @@ fn draw_star(p: &PanelSize, star: &Surface, moved: Option<DVec3>) -> Image {
     if moved.is_none() {
         camera.eye = camera.target + DMat3::from_rotation_z(60f64.to_radians()) * (camera.eye - camera.target);
     }
-    draw_scene(&scene.curves(&curves), &camera, &options(p.size))
+    let opts = options(p.size);
+    let mut img = draw_scene(&scene.curves(&curves), &camera, &opts);
+    match moved {
+        None => mark_points(&mut img, &camera, &opts, &[(x[0], "p")]),
+        Some(m) => mark_points(&mut img, &camera, &opts, &[(x[0], "p′"), (m, "p′ moved")]),
+    }
+    img
 }

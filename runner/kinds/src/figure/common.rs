@@ -12,7 +12,8 @@ use crate::wave_textures::{stack_height_colour, wave_frame_colour};
 use polycmc_engine::kind::{in_range, PointOutput, Rejection, Row};
 use polycmc_engine::params;
 use polycmc_render::{
-    draw_scene, render, Camera, Image, Mesh, Panel, Polyline, RenderOptions, Scene, Wireframe,
+    draw_mask, draw_scene, render, text_mask, Camera, Canvas, Image, Mesh, Panel, Polyline, RenderOptions, Scene,
+    Wireframe,
 };
 
 pub(super) const BACKGROUND: [u8; 4] = [255, 255, 255, 255];
@@ -48,8 +49,23 @@ pub(super) fn render_mesh(s: &Surface) -> Mesh {
 
 /// The panel of `scene` seen from (azimuth, elevation), framed on `focus`.
 pub(super) fn panel(size: u32, scene: &Scene, focus: &[DVec3], view: (f64, f64), caption: String) -> Panel {
+    marked_panel(size, scene, focus, view, caption, &[])
+}
+
+/// [`panel`] with the points of `marks` named in the picture (see [`mark_points`]).
+pub(super) fn marked_panel(
+    size: u32,
+    scene: &Scene,
+    focus: &[DVec3],
+    view: (f64, f64),
+    caption: String,
+    marks: &[(DVec3, &str)],
+) -> Panel {
     let camera = Camera::orbit(focus, view.0, view.1, 3.9, 30.0);
-    Panel { image: draw_scene(scene, &camera, &options(size)), caption }
+    let opts = options(size);
+    let mut image = draw_scene(scene, &camera, &opts);
+    mark_points(&mut image, &camera, &opts, marks);
+    Panel { image, caption }
 }
 
 /// A camera looking at the mesh along its area-weighted mean normal (the patch seen face on).
@@ -61,6 +77,33 @@ pub(super) fn facing(mesh: &Mesh) -> Camera {
     let n = n.normalize_or(DVec3::Z);
     let elevation = n.z.clamp(-1.0, 1.0).asin().to_degrees().clamp(-80.0, 80.0);
     Camera::orbit(&mesh.positions, n.y.atan2(n.x).to_degrees(), elevation, 3.9, 30.0)
+}
+
+/// Marks each point of `marks` in `img` (drawn by `camera` with `opts`) by a dark dot and its
+/// name (markup, see `polycmc_render::text_mask`) at its upper right, sized with the image.
+pub(super) fn mark_points(img: &mut Image, camera: &Camera, opts: &RenderOptions, marks: &[(DVec3, &str)]) {
+    let canvas = Canvas::new(camera, opts);
+    let unit = opts.width.min(opts.height) as f64;
+    let (r, size) = ((unit / 110.0).max(2.0), (unit / 18.0).round().max(12.0) as u32);
+    for (q, name) in marks {
+        let Some((x, y)) = canvas.pixel_of(*q) else { continue };
+        let ri = r.ceil() as i64;
+        for dy in -ri..=ri {
+            for dx in -ri..=ri {
+                if ((dx * dx + dy * dy) as f64) <= r * r {
+                    img.blend(x as i64 + dx, y as i64 + dy, [20, 20, 20, 255], 1.0);
+                }
+            }
+        }
+        let m = text_mask(name, size);
+        draw_mask(
+            img,
+            (x + 1.5 * r) as i64,
+            (y - 1.5 * r) as i64 - m.height as i64 + m.height as i64 / 4,
+            &m,
+            [20, 20, 20, 255],
+        );
+    }
 }
 
 /// The vertex nearest to q.
@@ -131,7 +174,7 @@ params! {
     /// Parameters of Figs. 2.15, 7.2, 7.3 and 7.6.
     pub struct Grid {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 920,
         /// Squares per side of the flat grid (2.15) and of [−1, 1]² (7.2); rings of the annulus
         /// and the unit disk (7.3, 7.6). Even.
         grid: usize = 16,
@@ -149,7 +192,7 @@ params! {
     /// Parameters of the figures drawn from fixed data: Figs. 4.4, 4.5 and 8.2–8.5.
     pub struct PanelSize {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 920,
     }
 }
 

@@ -31,7 +31,8 @@ use geom::surfaces::{cube, voxel_surface};
 use geom::Surface;
 
 use super::common::{
-    check, line, locate, nearest_vertex, panel, panel_size, render_mesh, BACKGROUND, FLOW, GRID, SHORTEST, STRAIGHTEST,
+    check, line, locate, marked_panel, nearest_vertex, panel, panel_size, render_mesh, BACKGROUND, FLOW, GRID,
+    SHORTEST, STRAIGHTEST,
 };
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
@@ -41,7 +42,7 @@ params! {
     /// Parameters of Figs. 2.4, 2.5 and 2.8.
     pub struct CubeGeodesics {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 920,
         /// Subdivision of each unit cube face.
         subdivision: usize = 4,
     }
@@ -214,12 +215,15 @@ pub(super) fn shortest_at_vertices(p: &CubeGeodesics, out: &mut PointOutput) -> 
         "2r sin(β/2) / 2r with β = 3π/4",
     );
     let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
-    let mut panels = vec![panel(
+    let path = tr.ambient_points(s);
+    let marks = [(path[0], "a"), (s.positions[l.spherical], "p"), (b, "b")];
+    let mut panels = vec![marked_panel(
         p.size,
         &Scene::new(&mesh).wireframe(GRID).curves(&curves),
         &focus,
         (-45.0, 35.0),
         "spherical p: a → p → b is not shortest".into(),
+        &marks,
     )];
 
     // Hyperbolic vertex: outbound directions back + π + k(θ − 2π)/4, k = 0 … 4.
@@ -258,12 +262,13 @@ pub(super) fn shortest_at_vertices(p: &CubeGeodesics, out: &mut PointOutput) -> 
         "Lemma 37.3: only the middle member is straightest (θ_l = θ/2)",
     );
     let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
-    panels.push(panel(
+    panels.push(marked_panel(
         p.size,
         &Scene::new(&mesh).wireframe(GRID).curves(&curves),
         &focus,
         (45.0, 35.0),
         "hyperbolic q: many shortest continuations".into(),
+        &[(s.positions[q], "q")],
     ));
     Ok(compose(&panels, 2, Some("Figure 2.5: shortest geodesics at vertices"), None, BACKGROUND))
 }
@@ -363,8 +368,8 @@ pub(super) fn parallel_translation(p: &CubeGeodesics, out: &mut PointOutput) -> 
     let scene = Scene::new(&mesh).wireframe(GRID).curves(&curves).arrows(&arr);
     let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
     let panels = [
-        panel(p.size, &scene, &focus, (45.0, 35.0), "γ1 (red), γ2 (blue), δ (grey)".into()),
+        panel(p.size, &scene, &focus, (45.0, 35.0), "γ_1 (red), γ_2 (blue), δ (grey)".into()),
         panel(p.size, &scene, &focus, (20.0, 15.0), "the same from the side".into()),
     ];
-    Ok(compose(&panels, 2, Some("Figure 2.8: parallel translation along γ1, γ2 and δ"), None, BACKGROUND))
+    Ok(compose(&panels, 2, Some("Figure 2.8: parallel translation along γ_1, γ_2 and δ"), None, BACKGROUND))
 }

@@ -220,8 +220,9 @@ fn heights_histogram(heights: &[u32], owner: &[u32]) -> Vec<usize> {
 fn height_key(tex: &BranchedTexture) -> (Vec<u32>, ScalarField) {
     let heights = tex.stack_heights();
     let top = heights.iter().copied().max().unwrap_or(0).max(3);
-    let key =
-        ScalarField::new(Values::Face(Vec::new()), ColourMap::Viridis, "stack height").with_range(0.0, top.into());
+    let key = ScalarField::new(Values::Face(Vec::new()), ColourMap::Viridis, "stack height")
+        .with_range(0.0, top.into())
+        .discrete();
     (heights, key)
 }
 

@@ -40,7 +40,7 @@ params! {
     /// Parameters of Figs. 2.11, 2.13, 2.14 and 2.16.
     pub struct PointWave {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 920,
         /// Resolution of the named cube surface of the point wave.
         wave_resolution: usize = 8,
         /// Base texel size of the branched texture map.

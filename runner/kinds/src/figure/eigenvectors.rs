@@ -33,7 +33,7 @@ params! {
     /// Parameters of Fig. 6.4.
     pub struct SquareModes {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 620,
         /// Squares per side of the square.
         n: usize = 15,
     }
@@ -50,7 +50,7 @@ params! {
     /// Parameters of Figs. 6.5 and 6.6.
     pub struct CatenoidModes {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 620,
         /// Catenoid meridians.
         meridians: usize = 14,
         /// Catenoid rings including the two boundary rings.
@@ -102,7 +102,7 @@ pub(super) fn square_modes(p: &SquareModes, out: &mut PointOutput) -> Result<Ima
         let view = View::new(-60.0, 30.0, "");
         panels.push(Panel {
             image: draw_scene(&scene, &view.camera(&mesh.positions), &options(p.size)),
-            caption: format!("λ{} = {:.3}", index, lambda),
+            caption: format!("λ_{{{}}} = {:.3}", index, lambda),
         });
         out.push(
             "panels",
@@ -238,7 +238,7 @@ pub(super) fn catenoid_lambda0(p: &CatenoidModes, out: &mut PointOutput) -> Resu
     let cosine = a.iter().zip(&b).map(|(x, y)| x * y).sum::<f64>()
         / (a.iter().map(|x| x * x).sum::<f64>() * b.iter().map(|x| x * x).sum::<f64>()).sqrt();
     let panels = [
-        surface_panel(p, &mesh, &arrows, format!("discrete λ{index} = {lambda:.3}")),
+        surface_panel(p, &mesh, &arrows, format!("discrete λ_{{{index}}} = {lambda:.3}")),
         grid_panel(p, &grid, &grid_arrows(&base, &heights, len), "on the domain grid".into()),
         grid_panel(p, &grid, &grid_arrows(&base, &f, len), format!("smooth f(y), λ = {smooth:.3}")),
     ];
@@ -253,7 +253,7 @@ pub(super) fn catenoid_lambda0(p: &CatenoidModes, out: &mut PointOutput) -> Resu
             .float("overlap", cosine)
             .float("boundary_residual", residual),
     );
-    let title = "Figure 6.5: catenoid eigenvector of λ0 < 0 and the smooth Jacobi field";
+    let title = "Figure 6.5: catenoid eigenvector of λ_0 < 0 and the smooth Jacobi field";
     Ok(compose(&panels, 3, Some(title), None, BACKGROUND))
 }
 
@@ -309,11 +309,11 @@ pub(super) fn catenoid_tangential(p: &CatenoidModes, out: &mut PointOutput) -> R
             };
             let x = normalized(&op.s, v.clone());
             let arrows = surface_arrows(&mesh, &vertex_field(&op, nv, &x));
-            panels.push(surface_panel(p, &mesh, &arrows, format!("λ{i} = {lambda:.3}")));
+            panels.push(surface_panel(p, &mesh, &arrows, format!("λ_{{{i}}} = {lambda:.3}")));
             if row == "normal" {
                 let heights = projected_heights(&op, nv, &x);
                 let a = grid_arrows(&base, &heights, GRID_ARROW * grid.diameter());
-                projected.push(grid_panel(p, &grid, &a, format!("λ{i} projected")));
+                projected.push(grid_panel(p, &grid, &a, format!("λ_{{{i}}} projected")));
             }
             out.push(
                 "panels",

@@ -36,7 +36,7 @@ params! {
     /// Parameters of Fig. 2.1.
     pub struct FlatGridCircles {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 920,
         /// Squares per side of the flat grid (2.1, 2.15) and of [−1, 1]² (7.2); rings of the
         /// annulus and the unit disk (7.3, 7.6). Even: the source of 2.1 and 2.15 is the centre vertex.
         grid: usize = 16,

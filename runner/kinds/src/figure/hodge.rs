@@ -61,7 +61,7 @@ params! {
     /// Parameters of Fig. 7.1.
     pub struct PretzelField {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 920,
         /// Squares per unit edge of the pretzel.
         pretzel: usize = 2,
     }
@@ -314,7 +314,7 @@ pub(super) fn test_field(p: &Grid, out: &mut PointOutput) -> Result<Image, KindE
         centre_line(VORTEX_CCW, [0.1, 0.5, 0.1]),
         centre_line(VORTEX_CW, [0.1, 0.5, 0.1]),
     ];
-    let panels = panels(p.size, &d, &View::new(-90.0, 60.0, ""), 14.0, &curves, out);
+    let panels = panels(p.size, &d, &View::new(-90.0, 90.0, ""), 14.0, &curves, out);
     Ok(compose_decomposition(&panels, "Fig. 7.2: a source and two vortices"))
 }
 
@@ -409,8 +409,8 @@ pub(super) fn index_three(p: &Grid, out: &mut PointOutput) -> Result<Image, Kind
     let w_vertex = parts.w.clone();
     let d = Decomposed { surface: s, field, parts, w_vertex };
     check_parts(out, &d);
-    let panels = panels(p.size, &d, &View::new(-90.0, 60.0, ""), 14.0, &[], out);
-    Ok(compose_decomposition(&panels, "Fig. 7.6: the index-3 singularity z³"))
+    let panels = panels(p.size, &d, &View::new(-90.0, 90.0, ""), 14.0, &[], out);
+    Ok(compose_decomposition(&panels, "Fig. 7.6: the index-3 singularity z^3"))
 }
 
 /// Winding number of a face field along the band of faces between rings `ring` and `ring + 1`

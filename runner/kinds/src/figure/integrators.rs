@@ -26,7 +26,7 @@ params! {
     /// Parameters of Fig. 2.9.
     pub struct Integrators {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 920,
         /// Geodesic Euler steps per revolution; Runge–Kutta takes a quarter of them.
         steps: usize = 16,
         /// Subdivision level of the icosphere.

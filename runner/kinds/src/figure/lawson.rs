@@ -43,7 +43,7 @@ params! {
     /// Parameters of Fig. 5.5.
     pub struct LawsonPatch {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 920,
         /// Squares per side of the Lawson quadrilateral's grid (even, the order uses grid/2).
         lawson_grid: usize = 16,
         /// Harmonic-map steps of the Lawson Plateau solution.
@@ -183,7 +183,7 @@ pub(super) fn lawson_surface(p: &LawsonPatch, out: &mut PointOutput) -> Result<I
     let camera = Camera::orbit(&surface.positions, 30.0, 45.0, 3.6, 30.0);
     let left = Panel {
         image: draw_scene(&scene, &camera, &options(p.size)),
-        caption: format!("ξ₂,₂: {} pieces", group.elements.len()),
+        caption: format!("ξ_{{2,2}}: {} pieces", group.elements.len()),
     };
 
     // Panel 1: the conjugate CMC patch (Thm 137) reflected on the hexagonal grid.
@@ -267,6 +267,6 @@ pub(super) fn lawson_surface(p: &LawsonPatch, out: &mut PointOutput) -> Result<I
         image: draw_scene(&scene, &camera, &options(p.size)),
         caption: format!("CMC: H = {:.4}", h_fine.mean_curvature),
     };
-    let title = "Fig. 5.5: Lawson ξ₂,₂";
+    let title = "Fig. 5.5: Lawson ξ_{2,2}";
     Ok(compose(&[left, right], 2, Some(title), None, BACKGROUND))
 }

@@ -248,9 +248,9 @@ mod tests {
     #[test]
     fn each_figure_takes_its_own_keys_with_the_defaults() {
         let p = parse("figure = \"2.1\"\ngrid = 8").unwrap();
-        assert_eq!(p, FigureParams::Fig2_1(FlatGridCircles { size: 320, grid: 8, circles: 5, rays: 96 }));
+        assert_eq!(p, FigureParams::Fig2_1(FlatGridCircles { size: 920, grid: 8, circles: 5, rays: 96 }));
         let p = parse("figure = \"5.11\"\nkeyframe_triangles = 31").unwrap();
-        let want = OctoBranches { size: 320, octo_steps: 5, octo_t0: 0.05, octo_t1: 0.35, keyframe_triangles: 31 };
+        let want = OctoBranches { size: 620, octo_steps: 5, octo_t0: 0.05, octo_t1: 0.35, keyframe_triangles: 31 };
         assert_eq!(p, FigureParams::Fig5_11(want));
         assert_eq!(p.tag(), "5.11");
     }

@@ -77,7 +77,7 @@ params! {
     /// Parameters of Figs. 5.8 and 5.10.
     pub struct OctoRoot {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 920,
         /// Length l1 of arc 1 of the O,C-TO contour.
         octo_l1: f64 = 0.3,
         /// Harmonic-map steps per O,C-TO evaluation.
@@ -104,7 +104,7 @@ params! {
     /// Parameters of Fig. 5.9.
     pub struct OctoKeyframes {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 620,
         /// Triangles per fundamental patch of the key frames (5.9; the thesis: 291) and the family (5.11).
         keyframe_triangles: usize = 291,
     }
@@ -121,7 +121,7 @@ params! {
     /// Parameters of Fig. 5.11.
     pub struct OctoBranches {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 620,
         /// Harmonic-map steps per O,C-TO evaluation.
         octo_steps: usize = 5,
         /// Handle ratio at τ = 0 of the root search.
@@ -250,7 +250,7 @@ pub(super) fn octo_contour_and_patch(p: &OctoRoot, out: &mut PointOutput) -> Res
     let scene = Scene { colour: SURFACE, ..Scene::new(&sphere) }.curves(&lines).wireframe(Wireframe::default());
     let left = Panel {
         image: draw_scene(&scene, &facing(&sphere), &options(p.size)),
-        caption: "Γ ⊂ S³, projected".into(),
+        caption: "Γ ⊂ S^3, projected".into(),
     };
     let (pos, faces) = octo_patch_mesh(&e);
     let patch = Mesh::new(pos.clone(), faces.clone());
@@ -258,7 +258,7 @@ pub(super) fn octo_contour_and_patch(p: &OctoRoot, out: &mut PointOutput) -> Res
     let scene = Scene { colour: SURFACE, ..Scene::new(&patch) }.curves(&graph);
     let right = Panel {
         image: draw_scene(&scene, &facing(&patch), &options(p.size)),
-        caption: format!("M* ⊂ R³, t* = {:.4}", e.t),
+        caption: format!("M^* ⊂ ℝ^3, t^* = {:.4}", e.t),
     };
     let title = format!("Fig. 5.8: O,C-TO contour and CMC patch, {triangles} triangles");
     Ok(compose(&[left, right], 2, Some(&title), None, BACKGROUND))
@@ -317,7 +317,7 @@ pub(super) fn octo_family(p: &OctoBranches, out: &mut PointOutput) -> Result<Ima
         let (cell_p, cell_f) = reflect_patch(&pos, &faces, e.period.centre, &group);
         let unit: Vec<DVec3> = cell_p.iter().map(|x| (*x - e.period.centre) / a).collect();
         let cube = cube_edges(DVec3::ZERO, 1.0, e.planes[3].normal, &group);
-        cells.push((Mesh::new(unit, cell_f), cube, format!("l1 = {l1}: H·a = {h_a:+.3}")));
+        cells.push((Mesh::new(unit, cell_f), cube, format!("l_1 = {l1}: H·a = {h_a:+.3}")));
     }
     // One camera for all: every cell is rescaled to the unit cube, so the handles compare.
     let all: Vec<DVec3> = cells.iter().flat_map(|(m, _, _)| m.positions.iter().copied()).collect();

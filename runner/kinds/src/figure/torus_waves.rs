@@ -42,7 +42,7 @@ params! {
     /// Parameters of Fig. 2.10.
     pub struct TorusWave {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 920,
         /// Tube segments n of the torus R = 3, r = 1 (3n axial).
         torus_resolution: usize = 24,
         /// Radius of the last front of the torus wave.
@@ -65,7 +65,7 @@ params! {
     /// Parameters of Fig. 2.17.
     pub struct CircleEvolution {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 920,
         /// Squares per unit edge of the pretzel (2.17 takes twice as many).
         pretzel: usize = 2,
         /// Tube segments n of the torus R = 3, r = 1 (3n axial).

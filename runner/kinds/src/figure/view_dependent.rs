@@ -18,7 +18,7 @@ params! {
     /// Parameters of Figs. 8.9, 8.10 and 8.12.
     pub struct ViewDependent {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 620,
         /// Refinement tolerance of the view-dependent hierarchies (8.12 refines its keys to twice it).
         tolerance: f64 = 0.01,
     }
@@ -101,9 +101,9 @@ pub(super) fn sphere_keyframes(p: &ViewDependent, out: &mut PointOutput) -> Resu
     let view = View { distance: 3.0, ..View::new(-10.0, 20.0, "") };
     let frame = cameras.map(|c| 2.4 * c);
     let panels = vec![
-        leaf_panel(p, &keys[0], &view, Some(cameras[0]), &frame, format!("t₁: {}", keys[0].leaves().len()))?,
-        leaf_panel(p, &middle, &view, None, &frame, format!("t: {}", middle.leaves().len()))?,
-        leaf_panel(p, &keys[1], &view, Some(cameras[1]), &frame, format!("t₂: {}", keys[1].leaves().len()))?,
+        leaf_panel(p, &keys[0], &view, Some(cameras[0]), &frame, format!("t_1: {} triangles", keys[0].leaves().len()))?,
+        leaf_panel(p, &middle, &view, None, &frame, format!("t: {} triangles", middle.leaves().len()))?,
+        leaf_panel(p, &keys[1], &view, Some(cameras[1]), &frame, format!("t_2: {} triangles", keys[1].leaves().len()))?,
     ];
     Ok(compose(&panels, 3, Some("Fig. 8.9: view-dependent keyframes, interpolated"), None, BACKGROUND))
 }
@@ -171,7 +171,7 @@ pub(super) fn two_parameter_family(p: &ViewDependent, out: &mut PointOutput) -> 
                 let key = [t, (t + 1) % 4, 4][k];
                 worst_key = worst_key.max((area(&h)? - area(&keys[key])?).abs() / area(&keys[key])?);
             }
-            panels.push(leaf_panel(p, &h, &view, None, &[], format!("({x}, {y}): {}", h.leaves().len()))?);
+            panels.push(leaf_panel(p, &h, &view, None, &[], format!("({x}, {y}): {} triangles", h.leaves().len()))?);
         }
     }
     check(out, 0, "key_area_defect", worst_key, 0.0, "eq. 8.5: at a domain vertex H(b) is that vertex's key");

@@ -82,8 +82,9 @@ fn chapter_2_figures_show_their_data() {
         let bytes = std::fs::read(a.join(&rel)).unwrap();
         assert_eq!(bytes, std::fs::read(b.join(&rel)).unwrap(), "fig {fig}: same bytes on a second run");
         let img = image::load_from_memory(&bytes).unwrap().to_rgba8();
-        // Two 160-pixel panels side by side (2.9 as well), plus the colour bar for 2.1.
-        assert!(img.width() >= 2 * 160 && img.height() >= 160, "fig {fig}: {}×{}", img.width(), img.height());
+        // Two 160-pixel panels side by side (2.9 as well), each cropped to its object (the
+        // torus of 2.10 seen from the side is less than 160 pixels high), plus the colour bar for 2.1.
+        assert!(img.width() >= 2 * 140 && img.height() >= 140, "fig {fig}: {}×{}", img.width(), img.height());
         if *fig == "2.11" {
             // Third panel: the zoom with the triangles outlined (near-black) and the texel grid.
             assert!(img.width() >= 3 * 160, "fig 2.11 has its zoom panel: {}", img.width());

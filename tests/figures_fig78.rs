@@ -105,7 +105,8 @@ fn chapter_7_8_figures_show_their_data() {
         let bytes = std::fs::read(dir.join(&folder).join(&name)).unwrap_or_else(|e| panic!("{folder}/{name}: {e}"));
         assert_eq!(bytes, std::fs::read(again.join(&folder).join(&name)).unwrap(), "{fig}: same bytes twice");
         let img = image::load_from_memory(&bytes).unwrap().to_rgba8();
-        assert!(img.width() >= 2 * 160 && img.height() >= 160, "{fig}: {}×{}", img.width(), img.height());
+        // Panels of 160 pixels cropped to their objects (8.10's strip of a hierarchy is wide and low).
+        assert!(img.width() >= 2 * 140 && img.height() >= 120, "{fig}: {}×{}", img.width(), img.height());
         let ink = img.pixels().filter(|p| p.0 != [255, 255, 255, 255]).count();
         assert!(ink > img.width() as usize * img.height() as usize / 20, "{fig}: only {ink} drawn pixels");
         if fig.starts_with('7') {

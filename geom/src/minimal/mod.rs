@@ -6,7 +6,11 @@
 mod cmc_fit;
 mod full_newton;
 mod newton;
+mod relaxation;
+#[cfg(test)]
+mod relaxation_tests;
 
 pub use cmc_fit::CmcFit;
 pub use full_newton::{full_critical_point, FullCriticalPoint};
 pub use newton::{normal_gauge_critical_point, GaugeCriticalPoint, NewtonOptions};
+pub use relaxation::{relax_to_critical_point, RelaxationOptions, RelaxedSurface};

@@ -9,6 +9,7 @@ mod jacobi_operator;
 mod normal_assembly;
 mod normal_operator;
 mod planar_reference;
+mod richardson;
 mod smooth_catenoid;
 mod smooth_cylinder;
 mod smooth_rectangle;
@@ -24,6 +25,7 @@ pub use normal_operator::NormalJacobiOperator;
 pub use planar_reference::{
     planar_jacobi_spectrum, planar_jacobi_spectrum_doubled, planar_jacobi_spectrum_mixed, planar_jacobi_spectrum_torus,
 };
+pub use richardson::{richardson_extrapolation, Extrapolated};
 pub use smooth_catenoid::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode};
 pub use smooth_cylinder::{cylinder_eigenvalue_list, cylinder_eigenvalues, CylinderMode};
 pub use smooth_rectangle::{rectangle_eigenvalues, rectangle_eigenvalues_numeric, RectangleMode};
@@ -39,6 +41,8 @@ mod cylinder_tests;
 mod enneper_tests;
 #[cfg(test)]
 mod noid_tests;
+#[cfg(test)]
+mod reference_studies;
 #[cfg(test)]
 mod tests;
 #[cfg(test)]

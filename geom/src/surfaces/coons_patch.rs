@@ -23,11 +23,24 @@ pub(crate) fn coons_grid(
     top: impl Fn(f64) -> C,
     left: impl Fn(f64) -> C,
 ) -> Vec<C> {
+    coons_grid_graded(m, [&|u| u, &|v| v], bottom, right, top, left)
+}
+
+/// [`coons_grid`] at the parameters (γ_u(i/m), γ_v(j/m)) of increasing maps γ of [0, 1] onto
+/// itself (γ(0) = 0 and γ(1) = 1 exactly): a grid graded towards sides of the patch.
+pub(crate) fn coons_grid_graded(
+    m: usize,
+    grading: [&dyn Fn(f64) -> f64; 2],
+    bottom: impl Fn(f64) -> C,
+    right: impl Fn(f64) -> C,
+    top: impl Fn(f64) -> C,
+    left: impl Fn(f64) -> C,
+) -> Vec<C> {
     let (p00, p10, p01, p11) = (bottom(0.0), bottom(1.0), top(0.0), top(1.0));
     let mut points = Vec::with_capacity((m + 1) * (m + 1));
     for j in 0..=m {
         for i in 0..=m {
-            let (u, v) = (i as f64 / m as f64, j as f64 / m as f64);
+            let (u, v) = (grading[0](i as f64 / m as f64), grading[1](j as f64 / m as f64));
             let w = match (i, j) {
                 (_, 0) => bottom(u),
                 (_, _) if j == m => top(u),

@@ -39,6 +39,18 @@
 //! stay counter-clockwise. Every D₄ image of a node is computed exactly (sign changes and swaps of
 //! the coordinates; the mirror sides are exact: y = 0, x = y, x = ½), so the mesh is exactly
 //! symmetric.
+//!
+//! **Grading** ([`costa_portion_graded`]). The conformal factor of the planar end grows like
+//! Λ² ~ |z|⁻⁴ (X ~ 1/z) and that of a catenoidal end like |z − e|⁻² (X ~ log|z − e|), so in the
+//! parameter plane the eigenfunctions vary on the scale of the distance to the end: φ(z) = ψ(1/z)
+//! with ψ smooth has |D²φ| ~ |z|⁻⁴. On the uniform mesh the first cells at |z| = ρ are long
+//! radially and short angularly (ρ = 0.05: 0.025 × 0.0025 at m = 8), and the P1 error is far
+//! from its O(h²) asymptote until h ≪ ρ². The scale-invariant mesh of such an end is log-polar
+//! (cells of size ∝ the distance to the end, square in ln|z − e| and arg(z − e)); the patches
+//! next to each circle get the exponential grading γ(t) = (e^{κt} − 1)/(e^κ − 1) of their
+//! parameter across the circle, κ chosen so that the first row of cells is square
+//! ([`EndGrading::Conformal`]). The graded sides are shared consistently: patch 0's top and patch
+//! 4's right side are the segment M₄O, graded alike; patch 1's right and patch 2's top are M₁O.
 
 use std::f64::consts::{FRAC_PI_4, PI};
 
@@ -126,6 +138,23 @@ impl CostaPortion {
 /// intervals per patch side (2m per side of the fundamental pentagon, 10m² triangles per copy of
 /// T, 80m² in all). Errors: resolution < 1, ρ ∉ (0, ¼), or a folded patch (ρ too close to ¼).
 pub fn costa_portion(hole_radius: f64, resolution: usize) -> Result<CostaPortion> {
+    costa_portion_graded(hole_radius, resolution, EndGrading::Uniform)
+}
+
+/// How the parameter mesh of [`costa_portion_graded`] is spaced towards the cut-off circles.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EndGrading {
+    /// Uniform Coons parameters (the mesh of [`costa_portion`]).
+    Uniform,
+    /// Exponentially graded towards each cut-off circle so that the first row of cells there is
+    /// square (module doc, **Grading**): locally the log-polar mesh of the end.
+    Conformal,
+}
+
+/// The Costa portion of [`costa_portion`] with the patches next to the cut-off circles graded
+/// by `grading`. The mesh keeps the exact D₄ symmetry; every κ is fixed under refinement, so the
+/// family is one smooth map of uniform grids and P1 errors are O(h²) in 1/resolution.
+pub fn costa_portion_graded(hole_radius: f64, resolution: usize, grading: EndGrading) -> Result<CostaPortion> {
     require_at_least("resolution", resolution, 1)?;
     if !(hole_radius > 0.0 && hole_radius < 0.25) {
         return Err(GeomError::InvalidParameter {
@@ -134,7 +163,11 @@ pub fn costa_portion(hole_radius: f64, resolution: usize) -> Result<CostaPortion
             reason: "must be in (0, ¼): the disks around 0 and ½ overlap beyond".into(),
         });
     }
-    let domain = torus_domain(hole_radius, resolution)?;
+    let kappa = match grading {
+        EndGrading::Uniform => [0.0; 2],
+        EndGrading::Conformal => conformal_grading(hole_radius),
+    };
+    let domain = torus_domain(hole_radius, resolution, kappa)?;
     let centre = costa_point(C::new(0.5, 0.5));
     let positions = domain.points.iter().map(|&w| costa_point(w) - centre).collect();
     let surface = Surface::new(positions, domain.faces.clone())?;
@@ -168,7 +201,7 @@ fn pentagon_corners(rho: f64) -> [C; 5] {
 /// The pentagon T ∖ disks as five Coons patches (m × m cells each) around the centroid O of
 /// its corners: patch k has the corners P_k, M_k, O, M_{k−1} (M_k the parameter midpoint of side
 /// k), so every corner of the pentagon is a patch corner. Points merged where patches meet.
-fn pentagon_mesh(rho: f64, m: usize) -> (Vec<C>, Vec<[usize; 3]>) {
+fn pentagon_mesh(rho: f64, m: usize, kappa: [f64; 2]) -> (Vec<C>, Vec<[usize; 3]>) {
     let corners = pentagon_corners(rho);
     let o = corners.iter().sum::<C>() / 5.0;
     let mid = |k: usize| pentagon_side(rho, k % 5, 0.5);
@@ -181,8 +214,21 @@ fn pentagon_mesh(rho: f64, m: usize) -> (Vec<C>, Vec<[usize; 3]>) {
         let left = |v: f64| pentagon_side(rho, (k + 4) % 5, 1.0 - 0.5 * v);
         let right = |v: f64| mk + v * (o - mk);
         // Exact values on the four sides (shared with the neighbours and the mirrors).
-        let ids: Vec<usize> =
-            super::coons_patch::coons_grid(m, bottom, right, top, left).into_iter().map(|w| merged.insert(w)).collect();
+        // The circle is patch k's left side (u = 0) for k = 0, 2 and its bottom (v = 0) for
+        // k = 4, 1; side 0 (planar end) takes κ₀, the catenoidal ends κ₁.
+        let graded = |k: f64| move |t: f64| exponential_grading(k, t);
+        let (flat, planar, catenoidal) = (graded(0.0), graded(kappa[0]), graded(kappa[1]));
+        let grading: [&dyn Fn(f64) -> f64; 2] = match k {
+            0 => [&planar, &flat],
+            4 => [&flat, &planar],
+            1 => [&flat, &catenoidal],
+            2 => [&catenoidal, &flat],
+            _ => [&flat, &flat],
+        };
+        let ids: Vec<usize> = super::coons_patch::coons_grid_graded(m, grading, bottom, right, top, left)
+            .into_iter()
+            .map(|w| merged.insert(w))
+            .collect();
         let idx = |i: usize, j: usize| ids[j * (m + 1) + i];
         for j in 0..m {
             for i in 0..m {
@@ -194,9 +240,44 @@ fn pentagon_mesh(rho: f64, m: usize) -> (Vec<C>, Vec<[usize; 3]>) {
     (merged.points, faces)
 }
 
+/// γ(t) = (e^{κt} − 1)/(e^κ − 1) (t for κ = 0): γ(0) = 0, γ(1) = 1 exactly, γ′(0) = κ/(e^κ − 1).
+fn exponential_grading(kappa: f64, t: f64) -> f64 {
+    if kappa == 0.0 {
+        t
+    } else {
+        (kappa * t).exp_m1() / kappa.exp_m1()
+    }
+}
+
+/// [κ₀, κ₁] of [`EndGrading::Conformal`]: the first cell next to a circle is square, i.e.
+/// L γ′(0) equals the angular spacing ρ·α/2 of the circle's nodes per 1/m (α = π/4 for the
+/// eighth circle around 0, π/2 for the quarter circle around ½; each carries 2m intervals), with
+/// L = (½ − 2ρ)/2 the radial side of the patch (half of AB). κ = 0 when the uniform cell is
+/// already as short radially as angularly.
+fn conformal_grading(rho: f64) -> [f64; 2] {
+    let length = 0.5 * (0.5 - 2.0 * rho);
+    [PI / 8.0, PI / 4.0].map(|half_angle| {
+        let target = rho * half_angle / length;
+        if target >= 1.0 {
+            return 0.0;
+        }
+        // κ/(e^κ − 1) decreases from 1 (κ → 0) to 0: bisection on [0, 60] to rounding.
+        let (mut lo, mut hi) = (0.0f64, 60.0f64);
+        for _ in 0..200 {
+            let mid = 0.5 * (lo + hi);
+            if mid / mid.exp_m1() > target {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        0.5 * (lo + hi)
+    })
+}
+
 /// The 8 images of the meshed pentagon, welded on the torus.
-fn torus_domain(rho: f64, m: usize) -> Result<TorusDomain> {
-    let (grid, cell_faces) = pentagon_mesh(rho, m);
+fn torus_domain(rho: f64, m: usize, kappa: [f64; 2]) -> Result<TorusDomain> {
+    let (grid, cell_faces) = pentagon_mesh(rho, m, kappa);
     for f in &cell_faces {
         let [p, q, r] = f.map(|v| grid[v]);
         if ((q - p).conj() * (r - p)).im <= 0.0 {

@@ -22,7 +22,7 @@ mod weierstrass;
 mod weierstrass_p;
 
 pub use alternating_cylinder::AlternatingCylinder;
-pub use costa_portion::{costa_portion, CostaPortion, CostaSymmetry};
+pub use costa_portion::{costa_portion, costa_portion_graded, CostaPortion, CostaSymmetry, EndGrading};
 pub use discrete_catenoid::{
     discrete_catenoid, discrete_catenoid_from_rings, unit_catenoid_spacing, DiscreteCatenoidParams,
 };

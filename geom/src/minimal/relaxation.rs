@@ -1,0 +1,216 @@
+//! Full relaxation of a discrete minimal (or CMC) surface: every interior vertex free, the whole
+//! gradient G = ∇area − H∇vol (Def. 90 / 113, tangential components included) driven to zero,
+//! at a saddle of any index, by Newton's method on G with a *tangential* Levenberg shift:
+//!
+//! ```text
+//! (Q + μ D_T) δ = −G,     D_T = ⊕_p m_p (I − N_p N_pᵀ),
+//! ```
+//!
+//! Q = Q^a − H Q^V (Prop. 153/154, dG = Q dx), m_p the lumped vertex area (⅓ of the star's area)
+//! and N_p the angle-weighted vertex normal of the current surface, so μ D_T is μ times the
+//! (lumped) L² metric restricted to tangential fields: in the pencil Q x = λ S x of Def. 159 it
+//! moves the tangential eigenvalues up by ≈ μ and leaves the normal ones (the index) alone.
+//!
+//! **Why the shift acts on the tangential block only.** Write Q in the normal/tangential split
+//! of ℝ³ⁿ. On a smooth sample of a minimal surface the normal block is the P1 Jacobi operator
+//! −Δ − |A|² (eigenvalues O(1) × mass, a few negative: the index), while the tangential block is
+//! the second variation of area under in-surface vertex motion, which moves no point of the
+//! smooth surface off itself to first order: its eigenvalues are O(h²) × mass (exactly 0 on a
+//! planar piece, thesis §6.5, the square's "two-thirds of the eigenvalues are 0"). At an exact
+//! critical point of the full gradient, in-surface motion can only *increase* the area of the
+//! inscribed-like polyhedron to second order, so the tangential block is positive semidefinite
+//! there: the tangential problem is a minimization, the saddle is entirely normal. Away from the
+//! critical point the tangential block carries gradient terms of the size of |G| (the
+//! normal-gauge critical point keeps a tangential gradient ~h²), which can make it indefinite
+//! and, being O(h²), it is easily dominated: a plain Newton step divides the tangential residual
+//! by an O(h²) eigenvalue of either sign and overshoots by the size of the surface (what defeats
+//! plain Newton, [`super::normal_gauge_critical_point`]'s doc). The shift μ D_T bounds every
+//! tangential step by |G_T|/(m μ) and turns it into a gradient step when μ is large, while the
+//! normal block is solved by Newton at every μ — the saddle is never damped, so the index-5
+//! Costa portion needs no special care. Levenberg–Marquardt on ‖G‖² ([`super::full_critical_point`])
+//! damps *all* directions with Q² + μI: the normal block's eigenvalues are squared too, so its
+//! steps along the O(h²) tangential directions need μ ≪ h⁴ before they are Newton-like and the
+//! iteration stalls (Costa at 2–3 intervals).
+//!
+//! **Step control.** μ is in units of u = tr Q / tr D_T (an eigenvalue scale of the pencil).
+//! A trial x + δ is accepted when ‖G‖₂ decreases; then μ ← μ/8 (down to 0: pure Newton, whose
+//! quadratic convergence gives the last digits), else μ ← max(8μ, 10⁻⁶u). Each accepted step is
+//! followed by normal-gauge Newton from the new surface ([`super::normal_gauge_critical_point`],
+//! 1–3 steps): it removes the normal residual that the tangential motion creates at O(|δ_T| h)
+//! cheaply and in the well-conditioned normal gauge, so the full step sees an almost purely
+//! tangential residual.
+//!
+//! The result satisfies max_p |G_p| ≤ tolerance × scale (scale = bounding-box diameter).
+
+use glam::DVec3;
+
+use super::cmc_fit::bounding_diameter;
+use super::newton::{checked_free_vertices, normal_gauge_critical_point, NewtonOptions};
+use crate::error::{GeomError, Result};
+use crate::geometry::vertex_normals_angle_weighted;
+use crate::linalg::{ShiftedFactor, SparseMatrix, Triplet};
+use crate::mesh::Surface;
+use crate::operators::{area_gradient, second_variation_triplets, volume_gradient, InteriorVertices};
+
+/// Controls of [`relax_to_critical_point`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RelaxationOptions {
+    /// Stop when max_p |∇_p area − H∇_p vol| ≤ tolerance × scale.
+    pub tolerance: f64,
+    /// Maximum number of factorizations (accepted and rejected full steps).
+    pub max_steps: usize,
+    /// Initial shift μ in units of tr Q / tr D_T.
+    pub initial_shift: f64,
+}
+
+impl Default for RelaxationOptions {
+    fn default() -> Self {
+        RelaxationOptions { tolerance: 1e-12, max_steps: 200, initial_shift: 1e-2 }
+    }
+}
+
+/// The fully critical surface and the convergence record.
+#[derive(Debug, Clone)]
+pub struct RelaxedSurface {
+    /// The surface (boundary unchanged).
+    pub surface: Surface,
+    /// max_p |G_p| at the start and after every accepted full step (each followed by the
+    /// normal-gauge Newton re-solve).
+    pub residuals: Vec<f64>,
+    /// Tangential shift μ/u of every accepted step.
+    pub shifts: Vec<f64>,
+    /// Factorizations of Q + μD_T, rejected trials included.
+    pub factorizations: usize,
+    /// Largest vertex displacement from the start.
+    pub max_displacement: f64,
+    /// The length scale the tolerance refers to (bounding-box diameter of the start).
+    pub scale: f64,
+}
+
+/// Drives ∇area − `mean_curvature`·∇vol to zero at every interior vertex of `start` (module
+/// doc). Errors: non-finite H, tolerance ≤ 0, no interior vertex, a degenerate triangle, or no
+/// convergence within `max_steps` factorizations.
+pub fn relax_to_critical_point(
+    start: &Surface,
+    mean_curvature: f64,
+    options: &RelaxationOptions,
+) -> Result<RelaxedSurface> {
+    let gauge = NewtonOptions { tolerance: options.tolerance, max_steps: 30 };
+    let interior = checked_free_vertices(start, mean_curvature, &gauge)?;
+    let scale = bounding_diameter(&start.positions);
+    let target = options.tolerance * scale;
+    let h = mean_curvature;
+    let mut surface = normal_gauge_critical_point(start, h, &gauge)?.surface;
+    let mut g = full_gradient(&surface, &interior, h);
+    let mut residuals = vec![max_norm(&g)];
+    let mut shifts = Vec::new();
+    let mut mu = options.initial_shift;
+    let mut factorizations = 0;
+    while *residuals.last().unwrap() > target {
+        if factorizations >= options.max_steps {
+            return Err(GeomError::NotConverged {
+                method: "tangentially shifted Newton on ∇area",
+                detail: format!("max|G| {:.3e} after {factorizations} factorizations", residuals.last().unwrap()),
+            });
+        }
+        let system = ShiftedSystem::new(&surface, &interior, h);
+        factorizations += 1;
+        let delta = system.solve(mu, &g)?;
+        let trial = gauge_resolved(&displaced(&surface, &interior, &delta), h, &gauge);
+        match trial {
+            Some(t) if norm(&full_gradient(&t, &interior, h)) < norm(&g) => {
+                surface = t;
+                g = full_gradient(&surface, &interior, h);
+                residuals.push(max_norm(&g));
+                shifts.push(mu);
+                mu = if mu < 1e-6 { 0.0 } else { mu / 8.0 };
+            }
+            _ => mu = (8.0 * mu).max(1e-6),
+        }
+    }
+    let max_displacement =
+        surface.positions.iter().zip(&start.positions).map(|(a, b)| (*a - *b).length()).fold(0.0, f64::max);
+    Ok(RelaxedSurface { surface, residuals, shifts, factorizations, max_displacement, scale })
+}
+
+/// Normal-gauge Newton from `s` (None when it fails: the trial is rejected).
+fn gauge_resolved(s: &Surface, h: f64, options: &NewtonOptions) -> Option<Surface> {
+    normal_gauge_critical_point(s, h, options).ok().map(|c| c.surface)
+}
+
+/// Q and the tangential metric D_T at one surface.
+struct ShiftedSystem {
+    q: Vec<Triplet>,
+    d: Vec<Triplet>,
+    /// tr Q / tr D_T.
+    unit: f64,
+    n: usize,
+}
+
+impl ShiftedSystem {
+    fn new(s: &Surface, interior: &InteriorVertices, h: f64) -> Self {
+        let q = second_variation_triplets(&s.mesh, &s.positions, interior, h);
+        let normals = vertex_normals_angle_weighted(&s.mesh, &s.positions);
+        let mut mass = vec![0.0; interior.len()];
+        for f in s.mesh.faces() {
+            let [a, b, c] = f.map(|v| s.positions[v]);
+            let third = (b - a).cross(c - a).length() / 6.0;
+            for &v in f {
+                if let Some(k) = interior.index[v] {
+                    mass[k] += third;
+                }
+            }
+        }
+        let mut d = Vec::with_capacity(9 * interior.len());
+        for (k, &v) in interior.vertices.iter().enumerate() {
+            let n = normals[v];
+            for r in 0..3 {
+                for c in 0..3 {
+                    let p = f64::from(u8::from(r == c)) - n[r] * n[c];
+                    d.push((3 * k + r, 3 * k + c, mass[k] * p));
+                }
+            }
+        }
+        let trace = |t: &[Triplet]| t.iter().filter(|e| e.0 == e.1).map(|e| e.2).sum::<f64>();
+        let unit = trace(&q) / trace(&d);
+        ShiftedSystem { q, d, unit, n: 3 * interior.len() }
+    }
+
+    /// δ with (Q + μ u D_T) δ = −g.
+    fn solve(&self, mu: f64, g: &[f64]) -> Result<Vec<f64>> {
+        let mut t = self.q.clone();
+        t.extend(self.d.iter().map(|&(i, j, w)| (i, j, mu * self.unit * w)));
+        let factor = ShiftedFactor::factor(&SparseMatrix::from_triplets(self.n, &t)?)?;
+        let mut delta: Vec<f64> = g.iter().map(|x| -x).collect();
+        factor.solve_in_place(&mut delta);
+        if delta.iter().all(|x| x.is_finite()) {
+            Ok(delta)
+        } else {
+            Err(GeomError::LinearAlgebra("shifted Newton system Q + μD_T is singular".into()))
+        }
+    }
+}
+
+/// G = ∇area − H∇vol at the interior vertices, flattened (3k + c).
+pub(crate) fn full_gradient(s: &Surface, interior: &InteriorVertices, h: f64) -> Vec<f64> {
+    let a = area_gradient(&s.mesh, &s.positions);
+    let v = if h == 0.0 { Vec::new() } else { volume_gradient(&s.mesh, &s.positions) };
+    interior.vertices.iter().flat_map(|&p| (if h == 0.0 { a[p] } else { a[p] - h * v[p] }).to_array()).collect()
+}
+
+fn displaced(s: &Surface, interior: &InteriorVertices, delta: &[f64]) -> Surface {
+    let mut t = s.clone();
+    for (k, &v) in interior.vertices.iter().enumerate() {
+        t.positions[v] += DVec3::new(delta[3 * k], delta[3 * k + 1], delta[3 * k + 2]);
+    }
+    t
+}
+
+fn norm(v: &[f64]) -> f64 {
+    v.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+/// max over vertices of |G_p|.
+fn max_norm(g: &[f64]) -> f64 {
+    g.chunks(3).map(|c| (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt()).fold(0.0, f64::max)
+}

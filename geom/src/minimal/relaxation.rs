@@ -26,19 +26,28 @@
 //! by an O(h²) eigenvalue of either sign and overshoots by the size of the surface (what defeats
 //! plain Newton, [`super::normal_gauge_critical_point`]'s doc). The shift μ D_T bounds every
 //! tangential step by |G_T|/(m μ) and turns it into a gradient step when μ is large, while the
-//! normal block is solved by Newton at every μ — the saddle is never damped, so the index-5
-//! Costa portion needs no special care. Levenberg–Marquardt on ‖G‖² ([`super::full_critical_point`])
+//! normal block is solved by Newton at every μ — the saddle is never damped. Levenberg–Marquardt on ‖G‖² ([`super::full_critical_point`])
 //! damps *all* directions with Q² + μI: the normal block's eigenvalues are squared too, so its
-//! steps along the O(h²) tangential directions need μ ≪ h⁴ before they are Newton-like and the
-//! iteration stalls (Costa at 2–3 intervals).
+//! steps along the O(h²) tangential directions need μ ≪ h⁴ before they are Newton-like.
 //!
-//! **Step control.** μ is in units of u = tr Q / tr D_T (an eigenvalue scale of the pencil).
-//! A trial x + δ is accepted when ‖G‖₂ decreases; then μ ← μ/8 (down to 0: pure Newton, whose
-//! quadratic convergence gives the last digits), else μ ← max(8μ, 10⁻⁶u). Each accepted step is
-//! followed by normal-gauge Newton from the new surface ([`super::normal_gauge_critical_point`],
-//! 1–3 steps): it removes the normal residual that the tangential motion creates at O(|δ_T| h)
-//! cheaply and in the well-conditioned normal gauge, so the full step sees an almost purely
-//! tangential residual.
+//! **Step control.** After normal-gauge Newton the surface lies on the manifold of normal-gauge
+//! critical points, and the area restricted to it is a function of the tangential configuration
+//! whose gradient is the tangential G: the remaining problem is a *minimization*. So a trial
+//! x + δ, followed by normal-gauge Newton from it ([`super::normal_gauge_critical_point`],
+//! 1–3 steps, which removes the normal residual the tangential motion creates), is accepted when
+//! the area decreases or ‖G‖₂ halves (the latter for the last Newton steps, where area changes are
+//! below rounding); then μ ← μ/8 (to 0, pure Newton, below 10⁻⁶), else μ ← max(8μ, 10⁻⁶). μ is in
+//! units of u = tr Q / tr D_T. A failed factorization (singular Q + μD_T at μ = 0) or a failed
+//! gauge re-solve counts as a rejected trial.
+//!
+//! **Measured** (release, from the sampled surfaces; residual max_p |G_p|): trinoid ρ = 0.3 on 6
+//! and 8 intervals, 7 accepted steps each (8: 6.7e-4, 4.1e-4, 1.9e-4, 1.5e-4, 1.4e-5, 6.6e-7,
+//! 1.1e-9, 3.9e-14; 0.7 s); Enneper r = 1.2 on 8 rings, 17 steps (3.7e-3 → 1.4e-12, 1.5 s; the
+//! vertices slide by up to 0.32 on a diameter of 4.6), on 16 rings 66 steps (5.5e-4 → 3.5e-12,
+//! 37 s, the area merit wandering at μ ≈ 1e-3 for ~50 steps before the Newton tail). Costa
+//! ρ = 0.05 does not converge: on 4 intervals the iteration stalls at max|G| = 9.4e-3 after 200
+//! factorizations, and on 2 every trial is rejected. At the relaxed trinoid the full operator's
+//! certified index equals the normal one (3), so the tangential block adds no negative direction.
 //!
 //! The result satisfies max_p |G_p| ≤ tolerance × scale (scale = bounding-box diameter).
 
@@ -115,10 +124,17 @@ pub fn relax_to_critical_point(
         }
         let system = ShiftedSystem::new(&surface, &interior, h);
         factorizations += 1;
-        let delta = system.solve(mu, &g)?;
-        let trial = gauge_resolved(&displaced(&surface, &interior, &delta), h, &gauge);
+        // A singular Q + μD_T (μ = 0 on a tangentially flat piece) is a rejected trial too.
+        let trial = system
+            .solve(mu, &g)
+            .ok()
+            .and_then(|delta| gauge_resolved(&displaced(&surface, &interior, &delta), h, &gauge));
+        let accept = |t: &Surface| {
+            let tg = norm(&full_gradient(t, &interior, h));
+            area_of(t) < area_of(&surface) || tg < 0.5 * norm(&g)
+        };
         match trial {
-            Some(t) if norm(&full_gradient(&t, &interior, h)) < norm(&g) => {
+            Some(t) if accept(&t) => {
                 surface = t;
                 g = full_gradient(&surface, &interior, h);
                 residuals.push(max_norm(&g));
@@ -204,6 +220,10 @@ fn displaced(s: &Surface, interior: &InteriorVertices, delta: &[f64]) -> Surface
         t.positions[v] += DVec3::new(delta[3 * k], delta[3 * k + 1], delta[3 * k + 2]);
     }
     t
+}
+
+fn area_of(s: &Surface) -> f64 {
+    crate::operators::area(&s.mesh, &s.positions)
 }
 
 fn norm(v: &[f64]) -> f64 {

@@ -12,13 +12,11 @@ fn enneper(r: f64, rings: usize) -> crate::mesh::Surface {
 #[ignore]
 fn study_relaxation() {
     let cases: Vec<(String, crate::mesh::Surface)> = vec![
-        ("enneper r=1.2 m=8".into(), enneper(1.2, 8)),
-        ("enneper r=1.2 m=16".into(), enneper(1.2, 16)),
-        ("trinoid 0.3 m=6".into(), noid_portion(3, 0.3, 6).unwrap().surface),
-        ("trinoid 0.3 m=8".into(), noid_portion(3, 0.3, 8).unwrap().surface),
         ("costa 0.05 m=2".into(), costa_portion(0.05, 2).unwrap().surface),
+        ("enneper r=1.2 m=8".into(), enneper(1.2, 8)),
         ("costa 0.05 m=4".into(), costa_portion(0.05, 4).unwrap().surface),
-        ("costa 0.05 m=8".into(), costa_portion(0.05, 8).unwrap().surface),
+        ("enneper r=1.2 m=16".into(), enneper(1.2, 16)),
+        ("trinoid 0.3 m=8".into(), noid_portion(3, 0.3, 8).unwrap().surface),
     ];
     for (name, s) in cases {
         let t = std::time::Instant::now();
@@ -35,5 +33,51 @@ fn study_relaxation() {
             ),
             Err(e) => eprintln!("{name}: {e}"),
         }
+    }
+}
+
+/// The relaxed trinoid portion ρ = 0.3 and the negative eigenvalues of its full (3n) and
+/// normal-only operators, both certified windows [−40, −1e-9) of one pencil each, with the full
+/// eigenvectors' normal fractions.
+fn relaxed_trinoid(m: usize) -> (RelaxedSurface, Vec<f64>, Vec<f64>, Vec<f64>) {
+    use crate::spectra::{JacobiPencil, OperatorChoice};
+    let start = noid_portion(3, 0.3, m).unwrap().surface;
+    let r = relax_to_critical_point(&start, 0.0, &RelaxationOptions::default()).unwrap();
+    let window = |op| {
+        let s = JacobiPencil::new(&r.surface, 0.0, op).unwrap().window(-40.0, -1e-9, &Default::default()).unwrap();
+        assert!(s.certified, "{s:?}");
+        s
+    };
+    let (full, normal) = (window(OperatorChoice::Full), window(OperatorChoice::Normal));
+    (r, full.values, full.normal_fractions, normal.values)
+}
+
+/// Trinoid ρ = 0.3 on 4 and 8 intervals: every vertex free, max|∇area| ≤ 1e-12 × scale (the
+/// tolerance asked of a critical point), reached superlinearly (the last two steps reduce the
+/// residual by ≥ 100× and the last by more than the one before: the pure-Newton regime μ = 0).
+/// The full 3n operator has exactly the normal operator's three negative eigenvalues (certified
+/// counts: the tangential block adds none, it is positive semidefinite at the critical point),
+/// with normal fractions > 0.9. The normal-only operator is the restriction of the full pencil
+/// to the subspace {φ_p N_p}, so by min-max λ_k(full) ≤ λ_k(normal) (strict here); the gap is
+/// second order in the tangential part of the eigenvector, which is O(h²) on a fully critical
+/// surface, so it shrinks like h⁴: ratio of the gaps at 4 and 8 intervals in [8, 20] (measured
+/// 11.5, 12.9, 12.9 for λ₀, λ₁, λ₂ — gaps −0.294, −0.993 at 4, −0.0255, −0.0770 at 8, and
+/// −0.00198, −0.00551 at 16: ratios 12.9, 14.0, order → 4).
+#[test]
+fn relaxed_trinoid_full_and_normal_spectra_agree_to_second_order() {
+    let (r4, full4, frac4, normal4) = relaxed_trinoid(4);
+    let (r8, full8, frac8, normal8) = relaxed_trinoid(8);
+    for r in [&r4, &r8] {
+        assert!(*r.residuals.last().unwrap() <= 1e-12 * r.scale, "{:?}", r.residuals);
+        let n = r.residuals.len();
+        let (a, b) = (r.residuals[n - 3] / r.residuals[n - 2], r.residuals[n - 2] / r.residuals[n - 1]);
+        assert!(a >= 100.0 && b >= a, "not superlinear: {:?}", r.residuals);
+    }
+    assert_eq!((full4.len(), normal4.len(), full8.len(), normal8.len()), (3, 3, 3, 3), "{full4:?} {normal4:?}");
+    assert!(frac4.iter().chain(&frac8).all(|&f| f > 0.9), "{frac4:?} {frac8:?}");
+    for k in 0..3 {
+        assert!(full4[k] < normal4[k] && full8[k] < normal8[k], "min-max: {full4:?} {normal4:?}");
+        let ratio = (full4[k] - normal4[k]) / (full8[k] - normal8[k]);
+        assert!((8.0..=20.0).contains(&ratio), "mode {k}: {ratio}: {full4:?} {normal4:?} {full8:?} {normal8:?}");
     }
 }

@@ -51,6 +51,10 @@
 //! parameter across the circle, κ chosen so that the first row of cells is square
 //! ([`EndGrading::Conformal`]). The graded sides are shared consistently: patch 0's top and patch
 //! 4's right side are the segment M₄O, graded alike; patch 1's right and patch 2's top are M₁O.
+//! Measured (planar reference, 4/8/16/32 intervals): the grading does *not* reach the
+//! asymptotic order sooner — at ρ = 0.05 the self-convergence orders of the last three levels are
+//! 1.53–1.70 graded against 1.78–1.95 uniform, at ρ = 0.15 the same for μ₀ (1.70 / 1.69); the
+//! Romberg values of the two families agree to 6e-6 at ρ = 0.15 and to 2e-4 at ρ = 0.05.
 
 use std::f64::consts::{FRAC_PI_4, PI};
 

@@ -107,13 +107,13 @@ fn not_converged(residuals: &[f64], max_steps: usize) -> GeomError {
 }
 
 /// G = ∇area − H∇vol at the interior vertices, flattened (3k + c).
-fn full_gradient(s: &Surface, interior: &InteriorVertices, h: f64) -> Vec<f64> {
+pub(super) fn full_gradient(s: &Surface, interior: &InteriorVertices, h: f64) -> Vec<f64> {
     let a = area_gradient(&s.mesh, &s.positions);
     let v = if h == 0.0 { Vec::new() } else { volume_gradient(&s.mesh, &s.positions) };
     interior.vertices.iter().flat_map(|&p| (if h == 0.0 { a[p] } else { a[p] - h * v[p] }).to_array()).collect()
 }
 
-fn displaced(s: &Surface, interior: &InteriorVertices, delta: &[f64]) -> Surface {
+pub(super) fn displaced(s: &Surface, interior: &InteriorVertices, delta: &[f64]) -> Surface {
     let mut t = s.clone();
     for (k, &v) in interior.vertices.iter().enumerate() {
         t.positions[v] += DVec3::new(delta[3 * k], delta[3 * k + 1], delta[3 * k + 2]);
@@ -171,11 +171,11 @@ fn multiply(rows: &[Vec<(usize, f64)>], x: &[f64]) -> Vec<f64> {
     rows.iter().map(|row| row.iter().map(|&(j, w)| w * x[j]).sum()).collect()
 }
 
-fn norm(v: &[f64]) -> f64 {
+pub(super) fn norm(v: &[f64]) -> f64 {
     v.iter().map(|x| x * x).sum::<f64>().sqrt()
 }
 
 /// max over vertices of |G_p| (the 3-vectors of the flattened G).
-fn max_norm(g: &[f64]) -> f64 {
+pub(super) fn max_norm(g: &[f64]) -> f64 {
     g.chunks(3).map(|c| (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt()).fold(0.0, f64::max)
 }

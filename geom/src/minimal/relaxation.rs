@@ -51,15 +51,14 @@
 //!
 //! The result satisfies max_p |G_p| ≤ tolerance × scale (scale = bounding-box diameter).
 
-use glam::DVec3;
-
 use super::cmc_fit::bounding_diameter;
+use super::full_newton::{displaced, full_gradient, max_norm, norm};
 use super::newton::{checked_free_vertices, normal_gauge_critical_point, NewtonOptions};
 use crate::error::{GeomError, Result};
 use crate::geometry::vertex_normals_angle_weighted;
 use crate::linalg::{ShiftedFactor, SparseMatrix, Triplet};
 use crate::mesh::Surface;
-use crate::operators::{area_gradient, second_variation_triplets, volume_gradient, InteriorVertices};
+use crate::operators::{second_variation_triplets, InteriorVertices};
 
 /// Controls of [`relax_to_critical_point`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -207,30 +206,6 @@ impl ShiftedSystem {
     }
 }
 
-/// G = ∇area − H∇vol at the interior vertices, flattened (3k + c).
-pub(crate) fn full_gradient(s: &Surface, interior: &InteriorVertices, h: f64) -> Vec<f64> {
-    let a = area_gradient(&s.mesh, &s.positions);
-    let v = if h == 0.0 { Vec::new() } else { volume_gradient(&s.mesh, &s.positions) };
-    interior.vertices.iter().flat_map(|&p| (if h == 0.0 { a[p] } else { a[p] - h * v[p] }).to_array()).collect()
-}
-
-fn displaced(s: &Surface, interior: &InteriorVertices, delta: &[f64]) -> Surface {
-    let mut t = s.clone();
-    for (k, &v) in interior.vertices.iter().enumerate() {
-        t.positions[v] += DVec3::new(delta[3 * k], delta[3 * k + 1], delta[3 * k + 2]);
-    }
-    t
-}
-
 fn area_of(s: &Surface) -> f64 {
     crate::operators::area(&s.mesh, &s.positions)
-}
-
-fn norm(v: &[f64]) -> f64 {
-    v.iter().map(|x| x * x).sum::<f64>().sqrt()
-}
-
-/// max over vertices of |G_p|.
-fn max_norm(g: &[f64]) -> f64 {
-    g.chunks(3).map(|c| (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt()).fold(0.0, f64::max)
 }

@@ -14,6 +14,7 @@ mod normal_assembly;
 mod normal_operator;
 mod planar_reference;
 mod request;
+mod richardson;
 mod smooth_catenoid;
 mod smooth_cylinder;
 mod smooth_rectangle;
@@ -30,6 +31,7 @@ pub use planar_reference::{
     planar_jacobi_spectrum, planar_jacobi_spectrum_doubled, planar_jacobi_spectrum_mixed, planar_jacobi_spectrum_torus,
 };
 pub use request::{Eigenpairs, LowerEnd, SpectrumRequest, SpectrumSolution, WindowCounts, BELOW_SPECTRUM_TRIES};
+pub use richardson::{richardson_extrapolation, Extrapolated};
 pub use smooth_catenoid::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode};
 pub use smooth_cylinder::{cylinder_eigenvalue_list, cylinder_eigenvalues, CylinderMode};
 pub use smooth_rectangle::{rectangle_eigenvalues, rectangle_eigenvalues_numeric, RectangleMode};
@@ -45,6 +47,8 @@ mod cylinder_tests;
 mod enneper_tests;
 #[cfg(test)]
 mod noid_tests;
+#[cfg(test)]
+mod reference_studies;
 #[cfg(test)]
 mod request_tests;
 #[cfg(test)]

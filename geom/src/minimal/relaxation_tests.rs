@@ -81,3 +81,23 @@ fn relaxed_trinoid_full_and_normal_spectra_agree_to_second_order() {
         assert!((8.0..=20.0).contains(&ratio), "mode {k}: {ratio}: {full4:?} {normal4:?} {full8:?} {normal8:?}");
     }
 }
+
+/// Study (--ignored --nocapture): Costa ρ = 0.05 on 4 intervals with larger initial tangential
+/// shifts (shorter tangential steps), 400 factorizations.
+#[test]
+#[ignore]
+fn study_costa_small_tangential_steps() {
+    let s = costa_portion(0.05, 4).unwrap().surface;
+    for initial_shift in [1.0, 100.0] {
+        let t = std::time::Instant::now();
+        let options = RelaxationOptions { initial_shift, max_steps: 400, ..Default::default() };
+        match relax_to_critical_point(&s, 0.0, &options) {
+            Ok(r) => eprintln!(
+                "μ₀ {initial_shift}: converged, {} steps {:.2}s",
+                r.residuals.len() - 1,
+                t.elapsed().as_secs_f64()
+            ),
+            Err(e) => eprintln!("μ₀ {initial_shift}: {e} ({:.2}s)", t.elapsed().as_secs_f64()),
+        }
+    }
+}

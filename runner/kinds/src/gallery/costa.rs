@@ -44,6 +44,10 @@ params! {
         /// normal_gauge, or full (every vertex free; on a minimal surface the certified index is
         /// then that of the full 3n operator, which is at a critical point).
         relaxation: Relaxation = Relaxation::NormalGauge,
+        /// Meshes of the planar reference's Richardson extrapolation: 2 (reference_rings/2 and
+        /// reference_rings), or 3–6 (reference_rings/2^k, Romberg with error estimates in the
+        /// `reference` table).
+        reference_levels: usize = 2,
         /// Write the discrete surface as a mesh artefact `surface` (OBJ + PLY).
         export_mesh: bool = false,
         /// Write the lowest `modes` normal eigenvectors as the field mesh `modes`.
@@ -61,7 +65,7 @@ impl GallerySurface for CostaParams {
     }
 
     fn references(&self) -> Result<Vec<Reference>, KindError> {
-        richardson(self.reference_rings, |m| {
+        richardson(self.reference_rings, self.reference_levels, |m| {
             let domain = costa_portion(self.cutoff, m)?.domain;
             Ok(planar_jacobi_spectrum_torus(WeierstrassData::Costa, &domain, self.modes)?)
         })
@@ -92,11 +96,15 @@ impl GallerySurface for CostaParams {
             "cutoff",
             "must be in (0, ¼) (Costa: the parameter disks around 0 and ½ overlap beyond)",
         )?;
-        reference_rings_ok(self.reference_rings)
+        reference_rings_ok(self.reference_rings, self.reference_levels)
     }
 
     fn relaxation(&self) -> Relaxation {
         self.relaxation
+    }
+
+    fn reference_levels(&self) -> usize {
+        self.reference_levels
     }
 
     fn double_eigenvalue(&self) -> bool {

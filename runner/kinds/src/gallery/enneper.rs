@@ -61,7 +61,7 @@ impl GallerySurface for EnneperParams {
     }
 
     fn references(&self) -> Result<Vec<Reference>, KindError> {
-        richardson(self.reference_rings, |rings| {
+        richardson(self.reference_rings, 2, |rings| {
             let disk = ParameterDomain::disk(self.radius, rings, 8)?;
             Ok(planar_jacobi_spectrum(WeierstrassData::Enneper, &disk, self.modes)?)
         })
@@ -86,7 +86,7 @@ impl GallerySurface for EnneperParams {
 
     fn validate(&self) -> Result<(), Rejection> {
         require(self.radius > 0.0 && self.radius.is_finite(), "radius", "must be finite and > 0")?;
-        reference_rings_ok(self.reference_rings)
+        reference_rings_ok(self.reference_rings, 2)
     }
 
     fn relaxation(&self) -> Relaxation {

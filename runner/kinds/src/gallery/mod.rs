@@ -19,8 +19,10 @@
 
 use std::time::Instant;
 
-use geom::minimal::{full_critical_point, normal_gauge_critical_point, CmcFit, NewtonOptions};
-use geom::spectra::{JacobiPencil, OperatorChoice};
+use geom::minimal::{
+    full_critical_point, normal_gauge_critical_point, relax_to_critical_point, CmcFit, NewtonOptions, RelaxationOptions,
+};
+use geom::spectra::{richardson_extrapolation, JacobiPencil, OperatorChoice};
 use geom::Surface;
 
 use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
@@ -99,7 +101,9 @@ choice! {
         /// Newton in the normal gauge (critical for normal variations; a tangential residual
         /// of the sampling error's size remains).
         NormalGauge = "normal_gauge",
-        /// Then Levenberg–Marquardt with every vertex free, to max|∇area − H∇vol| ≤ 1e-12 × scale.
+        /// Then every vertex free, to max|∇area − H∇vol| ≤ 1e-12 × scale: minimal surfaces by
+        /// Newton with a tangential shift (geom::minimal::relax_to_critical_point), CMC surfaces by
+        /// Levenberg–Marquardt.
         Full = "full",
     }
 }
@@ -113,6 +117,8 @@ choice! {
         Critical = "critical",
         /// Trinoid or Costa cut-off radii: where each negative eigenvalue appears.
         Cutoff = "cutoff",
+        /// The planar reference extrapolated over ≥ 3 levels (the `reference` table).
+        Reference = "reference",
     }
 }
 
@@ -156,6 +162,11 @@ trait GallerySurface {
     fn relaxation(&self) -> Relaxation {
         Relaxation::NormalGauge
     }
+    /// Levels of the planar reference's Richardson extrapolation (2: the two-level b + (b − a)/3;
+    /// ≥ 3: Romberg with error estimates, reported in the `reference` table).
+    fn reference_levels(&self) -> usize {
+        2
+    }
     /// Whether a symmetry forces the double eigenvalue λ₁ = λ₂ (trinoid's 3-fold, Costa's D₄):
     /// the rows then carry `over_lambda0` and `double_split`.
     fn double_eigenvalue(&self) -> bool {
@@ -176,45 +187,67 @@ struct Prepared {
     tangential_residual: f64,
 }
 
-/// A reference eigenvalue with its label.
+/// A reference eigenvalue with its label (and, extrapolated over ≥ 3 levels, its error estimate
+/// and the observed order of the raw levels).
 #[derive(Clone)]
 struct Reference {
     label: String,
     lambda: f64,
+    estimate: Option<(f64, f64)>,
 }
 
 /// The first `count` of the (label, λ, multiplicity) modes, each repeated by its multiplicity.
 fn expanded(modes: impl Iterator<Item = (String, f64, usize)>, count: usize) -> Vec<Reference> {
     let mut list: Vec<Reference> = modes
-        .flat_map(|(label, lambda, multiplicity)| std::iter::repeat_n(Reference { label, lambda }, multiplicity))
+        .flat_map(|(label, lambda, multiplicity)| {
+            std::iter::repeat_n(Reference { label, lambda, estimate: None }, multiplicity)
+        })
         .collect();
     list.truncate(count);
     list
 }
 
-/// Richardson b + (b − a)/3 of the planar P1 reference on `rings`/2 (a) and `rings` (b): P1
-/// eigenvalues converge at O(h²) (measured ratios 4.1–4.5), labelled `mu0`, `mu1`, ….
+/// Richardson extrapolation of the planar P1 reference on `rings`/2^(levels−1), …, `rings`
+/// intervals, labelled `mu0`, `mu1`, …: with two levels b + (b − a)/3 (P1 eigenvalues converge
+/// at O(h²), measured ratios 4.1–4.5); with ≥ 3 Romberg over every level with its error
+/// estimate (geom::spectra::richardson_extrapolation).
 fn richardson(
     rings: usize,
+    levels: usize,
     planar: impl Fn(usize) -> Result<Vec<f64>, KindError>,
 ) -> Result<Vec<Reference>, KindError> {
-    let (coarse, fine) = (planar(rings / 2)?, planar(rings)?);
-    Ok(coarse
-        .iter()
-        .zip(&fine)
-        .enumerate()
-        .map(|(i, (a, b))| Reference { label: format!("mu{i}"), lambda: b + (b - a) / 3.0 })
-        .collect())
+    let solves: Vec<Vec<f64>> = (0..levels).rev().map(|k| planar(rings >> k)).collect::<Result<_, _>>()?;
+    let count = solves.iter().map(Vec::len).min().unwrap_or(0);
+    (0..count)
+        .map(|i| {
+            let label = format!("mu{i}");
+            if let [a, b] = solves.as_slice() {
+                return Ok(Reference { label, lambda: b[i] + (b[i] - a[i]) / 3.0, estimate: None });
+            }
+            let e = richardson_extrapolation(&solves.iter().map(|s| s[i]).collect::<Vec<_>>())?;
+            Ok(Reference { label, lambda: e.value, estimate: Some((e.error_estimate, e.observed_order)) })
+        })
+        .collect()
 }
 
-/// `reference_rings` of a planar reference (Richardson needs the coarse solve on half as many).
-fn reference_rings_ok(rings: usize) -> Result<(), Rejection> {
-    require(rings >= 8, "reference_rings", "must be ≥ 8 (the coarse reference has half as many)")
+/// `reference_rings` of a planar reference (Richardson needs the coarsest solve on
+/// rings/2^(levels−1) ≥ 2 intervals, the finest divisible by 2^(levels−1)).
+fn reference_rings_ok(rings: usize, levels: usize) -> Result<(), Rejection> {
+    require(rings >= 8, "reference_rings", "must be ≥ 8 (the coarse reference has half as many)")?;
+    in_range("reference_levels", levels, 2..=6)?;
+    let step = 1usize << (levels - 1);
+    require(
+        rings % step == 0 && rings / step >= 2,
+        "reference_levels",
+        "the coarsest level reference_rings/2^(reference_levels − 1) must be a whole number ≥ 2",
+    )
 }
 
 /// `start` made critical for area at the fixed constant `h` (Def. 113; 0: minimal): normal-gauge
-/// Newton, then with relaxation = full Levenberg–Marquardt with every vertex free to
-/// max|∇area − H∇vol| ≤ 1e-12 in at most `full_steps` steps.
+/// Newton, then with relaxation = full every vertex free to max|∇area − H∇vol| ≤ 1e-12 × scale:
+/// on a minimal surface by tangentially shifted Newton (its tangential block is a minimization
+/// there, geom::minimal::relax_to_critical_point), with H ≠ 0 — where the tangential block is
+/// indefinite — by Levenberg–Marquardt (absolute tolerance 1e-12) in at most `full_steps` steps.
 fn critical_point(start: &Surface, h: f64, relaxation: Relaxation, full_steps: usize) -> Result<Prepared, KindError> {
     let c = normal_gauge_critical_point(start, h, &NewtonOptions::default())?;
     let mut prepared = Prepared {
@@ -224,7 +257,12 @@ fn critical_point(start: &Surface, h: f64, relaxation: Relaxation, full_steps: u
         newton_steps: c.residuals.len() - 1,
         tangential_residual: c.tangential_residual,
     };
-    if relaxation == Relaxation::Full {
+    if relaxation == Relaxation::Full && h == 0.0 {
+        let r = relax_to_critical_point(&prepared.surface, h, &RelaxationOptions::default())?;
+        prepared.newton_steps += r.residuals.len() - 1;
+        prepared.tangential_residual = *r.residuals.last().unwrap_or(&0.0);
+        prepared.surface = r.surface;
+    } else if relaxation == Relaxation::Full {
         let f = full_critical_point(&prepared.surface, h, &NewtonOptions { tolerance: 1e-12, max_steps: full_steps })?;
         prepared.newton_steps += f.residuals.len() - 1;
         prepared.tangential_residual = *f.residuals.last().unwrap_or(&0.0);
@@ -234,10 +272,33 @@ fn critical_point(start: &Surface, h: f64, relaxation: Relaxation, full_steps: u
 }
 
 fn normal_modes(set: &Settings, s: &Prepared) -> Result<(usize, usize, Vec<NormalEigenvalue>), KindError> {
+    normal_modes_of(set, s, set.operator)
+}
+
+fn normal_modes_of(
+    set: &Settings,
+    s: &Prepared,
+    operator: Operator,
+) -> Result<(usize, usize, Vec<NormalEigenvalue>), KindError> {
     let count = set.modes + 4;
     let (spectrum, normal) =
-        spectrum_options::normal_spectrum(&s.surface, s.h, set.operator, set.solver, set.sigma, count)?;
+        spectrum_options::normal_spectrum(&s.surface, s.h, operator, set.solver, set.sigma, count)?;
     Ok((spectrum.interior_vertices, spectrum.dim, normal))
+}
+
+/// The normal-only operator's lowest `count` eigenvalues beside the full 3n operator's normal
+/// modes (λ, normal fraction) at one fully critical minimal surface, both by shift-invert at
+/// `sigma` (only the negative modes are compared, and a dense 3n solve would dominate the point).
+///
+/// Below the tangential cluster — positive semidefinite at a critical point — the k-th normal
+/// mode of the full pencil is its k-th eigenvalue, so min-max against the normal-only pencil
+/// (its restriction to the fields φN) gives λ_k(full) ≤ λ_k(normal); positive modes interleave
+/// with the O(h²) tangential cluster and are not matched by rank, so `count` is the index.
+fn full_and_normal(set: &Settings, s: &Prepared, count: usize) -> Result<Vec<(f64, f64, f64)>, KindError> {
+    let sparse = Settings { solver: Solver::Sparse, ..*set };
+    let normal = normal_modes_of(&sparse, s, Operator::Normal)?.2;
+    let full = normal_modes_of(&sparse, s, Operator::Full)?.2;
+    Ok(normal.iter().zip(&full).take(count).map(|(n, f)| (n.1, f.1, f.2)).collect())
 }
 
 impl ExperimentKind for Gallery {
@@ -284,6 +345,30 @@ impl ExperimentKind for Gallery {
                     ("lambda0", "", "lowest normal eigenvalue"),
                     ("reference_lambda0", "", "lowest reference eigenvalue"),
                     ("double_split", "", "trinoid, costa: |λ₂ − λ₁| / |λ₁| of normal modes 1, 2 (0 by the 3-fold / D4 symmetry)"),
+                    ("normal_certified_index", "", "relaxation = full on a minimal surface: the normal-only pencil's certified index"),
+                    ("normal_index_certified", "", "whether that inertia count is certified"),
+                ],
+            ),
+            TableDoc::new(
+                "full_operator",
+                &[
+                    ("mode", "", "rank among the negative normal eigenvalues (the full 3n pencil's certified index), from 0"),
+                    ("lambda_normal", "", "eigenvalue of the normal-only operator (n × n)"),
+                    ("lambda_full", "", "normal eigenvalue of the full 3n operator at the fully critical surface"),
+                    ("normal_fraction", "", "normal share of the full operator's eigenvector"),
+                    ("gap", "", "lambda_normal − lambda_full (≥ 0 by min-max: the normal pencil is a restriction)"),
+                    ("relative_gap", "", "gap / |lambda_normal|"),
+                    ("gap_order", "", "log₂ of the gap on the half-resolution mesh over the gap (with observed_order)"),
+                ],
+            ),
+            TableDoc::new(
+                "reference",
+                &[
+                    ("label", "", "reference mode mu0, mu1, …"),
+                    ("levels", "", "meshes of the Romberg extrapolation (reference_rings / 2^k, k < levels)"),
+                    ("value", "", "extrapolated planar reference eigenvalue"),
+                    ("error_estimate", "", "|last Romberg correction|"),
+                    ("observed_order", "", "log₂ ratio of the differences of the three finest raw levels"),
                 ],
             ),
             TableDoc::new("lambda0", &[("source", "", "discrete or reference"), ("lambda0", "", "lowest eigenvalue")]),
@@ -311,18 +396,21 @@ impl ExperimentKind for Gallery {
         let set = surface.settings();
         let s = surface.prepare(set.resolution)?;
         let (interior, dim, normal) = normal_modes(&set, &s)?;
-        let coarse = if set.observed_order {
-            let c = surface.prepare(set.resolution / 2)?;
-            Some(normal_modes(&set, &c)?.2)
-        } else {
-            None
-        };
+        let coarse_surface = if set.observed_order { Some(surface.prepare(set.resolution / 2)?) } else { None };
+        let coarse = coarse_surface.as_ref().map(|c| normal_modes(&set, c)).transpose()?.map(|c| c.2);
         // The full 3n pencil only on minimal surfaces: with H ≠ 0 its tangential cluster has
         // negative eigenvalues of no smooth meaning (geom's cylinder tests), so CMC surfaces count
         // normal modes.
         let full = surface.relaxation() == Relaxation::Full && s.h == 0.0;
         let pencil = if full { OperatorChoice::Full } else { OperatorChoice::Normal };
         let index = JacobiPencil::new(&s.surface, s.h, pencil)?.index(ZERO)?;
+        let normal_index =
+            if full { Some(JacobiPencil::new(&s.surface, s.h, OperatorChoice::Normal)?.index(ZERO)?) } else { None };
+        let comparison = if full { full_and_normal(&set, &s, index.below)? } else { Vec::new() };
+        let coarse_comparison = match (&coarse_surface, full) {
+            (Some(c), true) => full_and_normal(&set, c, index.below)?,
+            _ => Vec::new(),
+        };
         let fit = CmcFit::of(&s.surface)?;
         let residual = CmcFit::residual_for(&s.surface, s.h);
         let reference = surface.references()?;
@@ -380,7 +468,34 @@ impl ExperimentKind for Gallery {
         if let (true, Some(a), Some(b)) = (surface.double_eigenvalue(), normal.get(1), normal.get(2)) {
             summary = summary.float("double_split", (b.1 - a.1).abs() / a.1.abs());
         }
+        if let Some(n) = normal_index {
+            summary = summary.count("normal_certified_index", n.below).bool("normal_index_certified", n.certified);
+        }
         out.push("summary", summary);
+        for (k, &(lambda_normal, lambda_full, fraction)) in comparison.iter().enumerate() {
+            let gap = lambda_normal - lambda_full;
+            let mut row = Row::new()
+                .count("mode", k)
+                .float("lambda_normal", lambda_normal)
+                .float("lambda_full", lambda_full)
+                .float("normal_fraction", fraction)
+                .float("gap", gap)
+                .float("relative_gap", gap / lambda_normal.abs());
+            if let Some(&(cn, cf, _)) = coarse_comparison.get(k) {
+                row = row.float("gap_order", ((cn - cf) / gap).abs().log2());
+            }
+            out.push("full_operator", row);
+        }
+        for r in reference.iter() {
+            let Some((error_estimate, order)) = r.estimate else { continue };
+            let row = Row::new()
+                .text("label", r.label.clone())
+                .count("levels", surface.reference_levels())
+                .float("value", r.lambda)
+                .float("error_estimate", error_estimate)
+                .float("observed_order", order);
+            out.push("reference", row);
+        }
         for (source, value) in [("discrete", lambda0), ("reference", reference0)] {
             out.push("lambda0", Row::new().text("source", source).float("lambda0", value));
         }

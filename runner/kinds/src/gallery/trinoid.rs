@@ -45,6 +45,10 @@ params! {
         /// normal_gauge, or full (every vertex free; on a minimal surface the certified index is
         /// then that of the full 3n operator, which is at a critical point).
         relaxation: Relaxation = Relaxation::NormalGauge,
+        /// Meshes of the planar reference's Richardson extrapolation: 2 (reference_rings/2 and
+        /// reference_rings), or 3–6 (reference_rings/2^k, Romberg with error estimates in the
+        /// `reference` table).
+        reference_levels: usize = 2,
         /// Write the discrete surface as a mesh artefact `surface` (OBJ + PLY).
         export_mesh: bool = false,
         /// Write the lowest `modes` normal eigenvectors as the field mesh `modes`.
@@ -62,7 +66,7 @@ impl GallerySurface for TrinoidParams {
     }
 
     fn references(&self) -> Result<Vec<Reference>, KindError> {
-        richardson(self.reference_rings, |rings| {
+        richardson(self.reference_rings, self.reference_levels, |rings| {
             let portion = noid_portion(3, self.cutoff, rings)?;
             let data = WeierstrassData::JorgeMeeks { ends: 3 };
             Ok(planar_jacobi_spectrum_doubled(data, &portion.lower, &portion.mirror, self.modes)?)
@@ -93,11 +97,15 @@ impl GallerySurface for TrinoidParams {
             "cutoff",
             "must be in (0, √3) (the cut-off disks of the trinoid overlap beyond tan(π/3))",
         )?;
-        reference_rings_ok(self.reference_rings)
+        reference_rings_ok(self.reference_rings, self.reference_levels)
     }
 
     fn relaxation(&self) -> Relaxation {
         self.relaxation
+    }
+
+    fn reference_levels(&self) -> usize {
+        self.reference_levels
     }
 
     fn double_eigenvalue(&self) -> bool {

@@ -555,7 +555,7 @@ mod tests {
         let GalleryParams::Unduloid(u) = params("surface = \"unduloid\"").unwrap() else { panic!() };
         assert_eq!((u.radius, u.neck, u.periods, u.relaxation), (1.2, 0.5, 0.8, Relaxation::NormalGauge));
         let GalleryParams::Costa(c) = params("surface = \"costa\"").unwrap() else { panic!() };
-        assert_eq!((c.cutoff, c.reference_rings), (0.05, 64));
+        assert_eq!((c.cutoff, c.reference_rings, c.reference_levels), (0.05, 64, 2));
     }
 
     /// Each bad parameter is rejected naming its key; good ones pass.
@@ -585,5 +585,14 @@ mod tests {
         assert_eq!(key("surface = \"alternating_cylinder\"\nresolution = 16\nobserved_order = true"), None);
         assert_eq!(key("surface = \"costa\"\ncutoff = 0.1"), None);
         assert_eq!(key("surface = \"trinoid\"\nrelaxation = \"full\""), None);
+        // Romberg levels: the coarsest mesh reference_rings/2^(levels − 1) must be whole and ≥ 2.
+        let levels = |rings: usize, levels: usize| {
+            key(&format!("surface = \"costa\"\ncutoff = 0.1\nreference_rings = {rings}\nreference_levels = {levels}"))
+        };
+        assert_eq!(levels(16, 4), None);
+        assert_eq!(levels(16, 5).as_deref(), Some("reference_levels"));
+        assert_eq!(levels(24, 4).as_deref(), Some("reference_levels"));
+        assert_eq!(levels(64, 7).as_deref(), Some("reference_levels"));
+        assert_eq!(levels(64, 1).as_deref(), Some("reference_levels"));
     }
 }

@@ -591,7 +591,8 @@ mod tests {
         };
         assert_eq!(levels(16, 4), None);
         assert_eq!(levels(16, 5).as_deref(), Some("reference_levels"));
-        assert_eq!(levels(24, 4).as_deref(), Some("reference_levels"));
+        assert_eq!(levels(20, 4).as_deref(), Some("reference_levels"));
+        assert_eq!(levels(24, 4), None);
         assert_eq!(levels(64, 7).as_deref(), Some("reference_levels"));
         assert_eq!(levels(64, 1).as_deref(), Some("reference_levels"));
     }

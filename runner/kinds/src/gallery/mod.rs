@@ -237,7 +237,7 @@ fn reference_rings_ok(rings: usize, levels: usize) -> Result<(), Rejection> {
     in_range("reference_levels", levels, 2..=6)?;
     let step = 1usize << (levels - 1);
     require(
-        rings % step == 0 && rings / step >= 2,
+        rings.is_multiple_of(step) && rings / step >= 2,
         "reference_levels",
         "the coarsest level reference_rings/2^(reference_levels − 1) must be a whole number ≥ 2",
     )

@@ -57,6 +57,7 @@ use faer::{Conj, Mat, MatMut, Par, Side};
 
 use super::halves::{column_halves, join};
 use super::krylov::{dot, start_vector, symmetric_eigenvalues};
+use super::nested_dissection::{inverse, nested_dissection};
 use super::SparseMatrix;
 use crate::error::{GeomError, Result};
 use crate::linalg::Triplet;
@@ -117,12 +118,45 @@ pub struct SymmetricPencil {
     /// union pattern's entries; the nonzero terms are summed in the same order either way).
     s_own: SparseMatrix,
     symbolic: SymbolicCholesky<usize>,
+    ordering: FillOrdering,
+}
+
+/// Fewest unknowns at which [`SymmetricPencil`] also tries nested dissection: below it AMD's fill is
+/// within a few percent of the dissection's and one ordering keeps small problems' rounding fixed.
+pub const NESTED_DISSECTION_MIN: usize = 20_000;
+
+/// Which orderings [`SymmetricPencil::with_orderings`] analyses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum OrderingsTried {
+    /// AMD alone.
+    Amd,
+    /// Both; the smaller factor is kept.
+    Both,
+    /// Nested dissection alone.
+    #[cfg_attr(not(test), allow(dead_code))]
+    Dissection,
+}
+
+/// The fill-reducing ordering of a pencil's symbolic factorization: the one with fewer factor
+/// entries, by the exact counts of both symbolic factorizations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FillOrdering {
+    /// Approximate minimum degree (faer's).
+    Amd,
+    /// Nested dissection by level-set separators (`nested_dissection`).
+    NestedDissection,
 }
 
 impl SymmetricPencil {
     /// Q and S (n × n, symmetric, full storage) from triplets; S must be SPD for the counts to
     /// mean eigenvalues of S⁻¹Q (not checked here; the Cholesky of S in the dense solver is).
     pub fn from_triplets(n: usize, q: &[Triplet], s: &[Triplet]) -> Result<Self> {
+        let tried = if n >= NESTED_DISSECTION_MIN { OrderingsTried::Both } else { OrderingsTried::Amd };
+        Self::with_orderings(n, q, s, tried)
+    }
+
+    /// [`SymmetricPencil::from_triplets`] with the orderings `tried`.
+    pub(crate) fn with_orderings(n: usize, q: &[Triplet], s: &[Triplet], tried: OrderingsTried) -> Result<Self> {
         if n == 0 {
             return Err(GeomError::InvalidParameter {
                 name: "n",
@@ -138,9 +172,22 @@ impl SymmetricPencil {
             supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
             ..Default::default()
         };
-        let symbolic = factorize_symbolic_cholesky(pattern.as_ref(), Side::Lower, SymmetricOrdering::Amd, params)
-            .map_err(|e| GeomError::LinearAlgebra(format!("symbolic LBLᵀ: {e:?}")))?;
-        Ok(SymmetricPencil { n, pattern, q: qv, s: sv, s_own: s, symbolic })
+        let analyse = |ordering| {
+            factorize_symbolic_cholesky(pattern.as_ref(), Side::Lower, ordering, params)
+                .map_err(|e| GeomError::LinearAlgebra(format!("symbolic LBLᵀ: {e:?}")))
+        };
+        let mut symbolic = analyse(SymmetricOrdering::Amd)?;
+        let mut ordering = FillOrdering::Amd;
+        if tried != OrderingsTried::Amd {
+            let forward = nested_dissection(n, pattern.col_ptr(), pattern.row_idx());
+            let inv = inverse(&forward);
+            let perm = faer::perm::PermRef::new_checked(&forward, &inv, n);
+            let dissected = analyse(SymmetricOrdering::Custom(perm))?;
+            if tried == OrderingsTried::Dissection || dissected.len_val() < symbolic.len_val() {
+                (symbolic, ordering) = (dissected, FillOrdering::NestedDissection);
+            }
+        }
+        Ok(SymmetricPencil { n, pattern, q: qv, s: sv, s_own: s, symbolic, ordering })
     }
 
     /// Dimension n.
@@ -156,6 +203,11 @@ impl SymmetricPencil {
     /// Stored entries of one LBLᵀ factor.
     pub fn factor_nnz(&self) -> usize {
         self.symbolic.len_val()
+    }
+
+    /// The fill-reducing ordering chosen.
+    pub fn ordering(&self) -> FillOrdering {
+        self.ordering
     }
 
     fn pattern(&self) -> SymbolicSparseColMatRef<'_, usize> {

@@ -11,7 +11,9 @@
 //!   the S inner product with locking passes.
 //! - [`SymmetricPencil`]: (Q, S) on one pattern with one symbolic LBLᵀ analysis; its
 //!   [`SymmetricPencil::count_below`] counts the eigenvalues below σ by Sylvester's law of inertia
-//!   (checked, see the `inertia` module doc), without an eigensolve.
+//!   (checked, see the `inertia` module doc), without an eigensolve. Its ordering is AMD or, from
+//!   [`NESTED_DISSECTION_MIN`] unknowns, nested dissection (`nested_dissection`) when its
+//!   symbolic factor is smaller.
 //! - [`eigenpairs_in_window`] / [`lowest_eigenpairs_above`]: certified eigenpairs by spectrum
 //!   slicing (two counts) and block Krylov–Schur on (Q − lo·S)⁻¹ S;
 //!   [`lowest_eigenpairs_uncertified`]: the same search from one factorization, no count (what
@@ -37,12 +39,13 @@ mod halves;
 mod inertia;
 mod krylov;
 mod lanczos;
+mod nested_dissection;
 mod sparse;
 mod spectrum_slicing;
 
 pub use block_krylov_schur::BlockKrylovOptions;
 pub use dense_eigen::{dense_from_triplets, generalized_eigen_dense};
-pub use inertia::{EigenvalueCount, Inertia, ShiftedLblt, SymmetricPencil};
+pub use inertia::{EigenvalueCount, FillOrdering, Inertia, ShiftedLblt, SymmetricPencil, NESTED_DISSECTION_MIN};
 pub use lanczos::{shift_invert_eigen, LanczosOptions};
 pub use sparse::{ShiftedFactor, SparseCholesky, SparseLu, SparseMatrix};
 pub use spectrum_slicing::{

@@ -101,6 +101,7 @@ impl JacobiPencil {
             values: c.pairs.values,
             error_bounds: c.error_bounds,
             normal_fractions,
+            vectors: c.pairs.vectors,
             lower: c.lower,
             upper: c.upper,
             certified: c.certified,
@@ -108,7 +109,7 @@ impl JacobiPencil {
     }
 }
 
-/// Eigenvalues of a window [lower.shift, upper.shift) with their evidence (no vectors kept).
+/// Eigenpairs of a window [lower.shift, upper.shift) with their evidence.
 #[derive(Debug, Clone, PartialEq)]
 pub struct CertifiedSpectrum {
     /// Operator dimension (3n or n).
@@ -121,6 +122,8 @@ pub struct CertifiedSpectrum {
     pub error_bounds: Vec<f64>,
     /// Normal fraction of each eigenvector.
     pub normal_fractions: Vec<f64>,
+    /// S-orthonormal eigenvectors (same order as `values`).
+    pub vectors: Vec<Vec<f64>>,
     /// #{λ < lower.shift}.
     pub lower: EigenvalueCount,
     /// #{λ < upper.shift}.

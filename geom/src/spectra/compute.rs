@@ -71,6 +71,8 @@ pub struct ComputedSpectrum {
     pub values: Vec<f64>,
     /// Normal fraction of each eigenvector (1 for the normal-only operator).
     pub normal_fractions: Vec<f64>,
+    /// S-orthonormal eigenvectors (same order as `values`; 3n or n components).
+    pub vectors: Vec<Vec<f64>>,
 }
 
 impl ComputedSpectrum {
@@ -101,7 +103,13 @@ pub fn compute_spectrum(
             let n = full.interior.len();
             let pairs = solve(full.dim(), solver, |s, c| full.spectrum_near(s, c, &options), || full.dense_spectrum())?;
             let normal_fractions = full.normal_fractions(&pairs);
-            Ok(ComputedSpectrum { dim: full.dim(), interior_vertices: n, values: pairs.values, normal_fractions })
+            Ok(ComputedSpectrum {
+                dim: full.dim(),
+                interior_vertices: n,
+                values: pairs.values,
+                normal_fractions,
+                vectors: pairs.vectors,
+            })
         }
         OperatorChoice::Normal => {
             // Assembled face by face, never the 3n × 3n operator (equal to its projection).
@@ -115,6 +123,7 @@ pub fn compute_spectrum(
                 interior_vertices: n,
                 values: pairs.values,
                 normal_fractions: vec![1.0; count],
+                vectors: pairs.vectors,
             })
         }
     }

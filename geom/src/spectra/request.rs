@@ -10,7 +10,12 @@
 //! - **Index reuse.** With an index and the lowest eigenpairs above lo < −ε, the window
 //!   [lo, −ε) is solved first from the index's count (λ₀ and the index from two factorizations
 //!   in all); when it holds fewer than `count` eigenvalues the lowest `count` above lo are
-//!   searched instead (window fallback), their window's end placed in a gap after the count-th.
+//!   searched instead (window fallback), their window's end placed in a gap after the count-th;
+//!   a window [lo, −ε) is answered from the index's count alone (no count at its upper end).
+//! - **Nothing isolated above −ε.** Before the window fallback on the full operator, one count at
+//!   +ε measures the tangential cluster [−ε, ε); when it holds two or more eigenvalues the
+//!   request fails at once with an error naming `count` and what can be asked for (the
+//!   index's eigenvalues), instead of a search into the cluster that exhausts its restarts.
 //! - **Lower end below the spectrum.** [`LowerEnd::BelowSpectrum`] counts at lo = −1, −4, −16, …
 //!   (at most [`BELOW_SPECTRUM_TRIES`] shifts) until #{λ < lo} = 0, then searches above it.
 //! - **Uncertified.** `certify = false` asks for the lowest pairs from one factorization at lo
@@ -18,6 +23,7 @@
 //!   `eigsh` computes); only [`Eigenpairs::Lowest`] can be uncertified.
 
 use super::certified::{CertifiedSpectrum, JacobiPencil};
+use super::compute::OperatorChoice;
 use crate::error::{GeomError, Result};
 use crate::linalg::{lowest_eigenpairs_uncertified, EigenvalueCount, SliceOptions};
 
@@ -146,6 +152,8 @@ pub struct SpectrumSolution {
     pub error_bounds: Vec<f64>,
     /// Normal fraction of each eigenvector (1 for the normal-only operator).
     pub normal_fractions: Vec<f64>,
+    /// S-orthonormal eigenvectors (same order as `values`).
+    pub vectors: Vec<Vec<f64>>,
     /// The counts of the eigenpairs' window (certified requests with eigenpairs).
     pub window: Option<WindowCounts>,
 }
@@ -177,7 +185,11 @@ impl JacobiPencil {
         let options = &request.options;
         let certified = match request.eigenpairs {
             Eigenpairs::None => None,
-            Eigenpairs::Window { lo, hi } => Some(self.window(lo, hi, options)?),
+            // Index reuse: a window ending at −ε is counted at its upper end by the index.
+            Eigenpairs::Window { lo, hi } => Some(match index {
+                Some(upper) if upper.shift == hi => self.window_below_count(lo, upper, options)?,
+                _ => self.window(lo, hi, options)?,
+            }),
             Eigenpairs::Lowest { lo, count } => {
                 let lo = match lo {
                     LowerEnd::At(lo) => lo,
@@ -187,20 +199,57 @@ impl JacobiPencil {
                 if !request.certify {
                     return self.uncertified(index, lo, count, options);
                 }
-                // Index reuse: the window [lo, −ε) from the index's count, if it holds `count`.
+                // Index reuse: the window [lo, −ε) from the index's count, if it holds `count`
+                // (it holds at most index.below eigenvalues: fewer than `count` is known unsolved).
                 let below_index = match (index, request.index_epsilon) {
-                    (Some(upper), Some(e)) if lo < -e => {
+                    (Some(upper), Some(e)) if lo < -e && upper.below >= count => {
                         Some(self.window_below_count(lo, upper, options)?).filter(|w| w.values.len() >= count)
                     }
                     _ => None,
                 };
                 Some(match below_index {
                     Some(w) => w,
-                    None => self.lowest_above(lo, count, options)?,
+                    None => {
+                        if let (Some(upper), Some(e)) = (index, request.index_epsilon) {
+                            if lo < -e {
+                                self.check_isolated_above_index(upper, e, count)?;
+                            }
+                        }
+                        self.lowest_above(lo, count, options).map_err(|err| name_count(err, count))?
+                    }
                 })
             }
         };
         Ok(self.solution(index, certified))
+    }
+
+    /// The full operator's tangential eigenvalues accumulate at 0 (thesis §6.5: they fill
+    /// [0, ∞) densely under refinement), so the lowest `count` above lo, past the index's
+    /// window [lo, −ε), are searched only when [−ε, ε) holds at most one eigenvalue: one count
+    /// at +ε decides it before any search (at 56 × 41 the catenoid's [−10⁻³, 10⁻³) holds 16 and a
+    /// search for 4 of them exhausts its 200 restarts). The normal operator has no such cluster.
+    fn check_isolated_above_index(&self, index: EigenvalueCount, epsilon: f64, count: usize) -> Result<()> {
+        if self.operator != OperatorChoice::Full {
+            return Ok(());
+        }
+        let (above, factor) = self.pencil.count_below(epsilon)?;
+        drop(factor);
+        let cluster = above.below.saturating_sub(index.below);
+        if cluster < 2 {
+            return Ok(());
+        }
+        Err(GeomError::InvalidParameter {
+            name: "count",
+            value: count.to_string(),
+            reason: format!(
+                "the index's window [lo, −ε) holds at most {} eigenvalue(s) and [−ε, ε) = [{:e}, {epsilon:e}) \
+                 holds {cluster} (the tangential cluster): the eigenvalues above −ε are not isolated; ask for \
+                 count ≤ {} (or leave count at its default: the index's eigenvalues), or use the normal operator",
+                index.below,
+                -epsilon,
+                index.below.max(1),
+            ),
+        })
     }
 
     /// A lower end below the spectrum: the first of −1, −4, −16, … with #{λ < lo} = 0.
@@ -232,6 +281,7 @@ impl JacobiPencil {
             index,
             normal_fractions: found.pairs.vectors.iter().map(|x| self.normal_fraction(x)).collect(),
             values: found.pairs.values,
+            vectors: found.pairs.vectors,
             error_bounds: found.error_bounds,
             window: None,
         })
@@ -246,6 +296,7 @@ impl JacobiPencil {
                 values: Vec::new(),
                 error_bounds: Vec::new(),
                 normal_fractions: Vec::new(),
+                vectors: Vec::new(),
                 window: None,
             };
         };
@@ -256,7 +307,22 @@ impl JacobiPencil {
             values: w.values,
             error_bounds: w.error_bounds,
             normal_fractions: w.normal_fractions,
+            vectors: w.vectors,
             window: Some(WindowCounts { lower: w.lower, upper: w.upper, certified: w.certified }),
         }
+    }
+}
+
+/// A search for the lowest `count` that did not converge, with what can be asked instead.
+fn name_count(err: GeomError, count: usize) -> GeomError {
+    match err {
+        GeomError::NotConverged { method, detail } => GeomError::NotConverged {
+            method,
+            detail: format!(
+                "{detail} (searching the lowest count = {count} eigenpairs; ask for fewer, or for a window whose \
+                 ends lie in gaps of the spectrum)"
+            ),
+        },
+        e => e,
     }
 }

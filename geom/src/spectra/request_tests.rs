@@ -115,3 +115,30 @@ fn certified_counts_match_dense_eigenvalues() {
         assert_close(&got.values, &expected);
     }
 }
+
+/// The full operator's natural requests on a 56 × 41 catenoid (height 1.91 > Y*, 6 384 unknowns;
+/// §6.5): the window [−1, −ε) from the index's count holds exactly the index's eigenvalue λ₀, within
+/// the O(h²) discretization error 2·10⁻⁴ of the smooth catenoid's λ₀ (Lemma 150; at 28 × 21 the
+/// error is 5·10⁻⁴, at 112 × 81 3·10⁻⁵); the lowest 5 above −1 reach into the tangential cluster
+/// [−ε, ε) (16 eigenvalues here) and are refused by the count at +ε — an `InvalidParameter` naming
+/// `count`, never the search's `NotConverged` after its restarts.
+#[test]
+fn full_operator_natural_requests_are_certifiable_or_refused() {
+    let surface = discrete_catenoid(&DiscreteCatenoidParams::symmetric(56, 41, 1.91, 1.0).unwrap()).unwrap();
+    let pencil = JacobiPencil::new(&surface, 0.0, OperatorChoice::Full).unwrap();
+    let eps = 1e-3;
+    let smooth =
+        catenoid_eigenvalues(-1.91, 1.91, 1, 2).unwrap().iter().map(|m| m.lambda).fold(f64::INFINITY, f64::min);
+    let got = pencil.solve(&SpectrumRequest::window(-1.0, -eps).with_index(eps)).unwrap();
+    let (index, w) = (got.index.unwrap(), got.window.unwrap());
+    assert!(w.certified && index.certified && index.below == 1 && got.values.len() == 1, "{got:?}");
+    assert_eq!(w.upper, index, "the window's upper count is the index's");
+    assert!((got.values[0] - smooth).abs() < 2e-4, "λ₀ {} vs smooth {smooth}", got.values[0]);
+    assert_eq!(got.vectors.len(), 1);
+    match pencil.solve(&SpectrumRequest::lowest(LowerEnd::At(-1.0), 5).with_index(eps)) {
+        Err(GeomError::InvalidParameter { name: "count", reason, .. }) => {
+            assert!(reason.contains("count ≤ 1"), "{reason}")
+        }
+        other => panic!("{other:?}"),
+    }
+}

@@ -53,7 +53,8 @@ params! {
         index_epsilon: f64 = 1e-3,
         /// Shift of the sparse path.
         sigma: f64 = -1.0,
-        /// Eigenpairs requested from the sparse path (0: `modes` + 4).
+        /// Eigenpairs requested from the sparse path (0: `modes` + 4; with the full operator and the
+        /// certified solver, 0 means the index's eigenvalues, the window [sigma, −index_epsilon)).
         count: usize = 0,
         /// Also solve the mesh with k/2 meridians and (rings − 1)/2 intervals for observed orders.
         observed_order: bool = false,
@@ -82,12 +83,14 @@ fn catenoid(p: &CatenoidSpectrumParams, meridians: usize, rings: usize) -> Resul
     Ok(discrete_catenoid(&DiscreteCatenoidParams::symmetric(meridians, rings, p.height, 1.0)?)?)
 }
 
-/// Eigenpairs requested from the sparse and certified paths.
+/// Eigenpairs requested from the sparse and certified paths: `count`, or by default `modes` + 4 —
+/// except the full operator's certified path, whose default (0) is the index's window [σ, −ε):
+/// above −ε its tangential eigenvalues fill [0, ∞) densely and nothing is isolated (§6.5).
 fn pair_count(p: &CatenoidSpectrumParams) -> usize {
-    if p.count == 0 {
-        p.modes + 4
-    } else {
-        p.count
+    match p.count {
+        0 if p.operator == Operator::Full && p.solver == Solver::Certified => 0,
+        0 => p.modes + 4,
+        count => count,
     }
 }
 
@@ -234,7 +237,7 @@ impl ExperimentKind for CatenoidSpectrum {
         for (source, value) in [("discrete", lambda0), ("smooth", smooth0)] {
             out.push("lambda0", Row::new().text("source", source).float("lambda0", value));
         }
-        out.artefacts.extend(spectrum_exports(&surface, &p.export, p.modes, p.sigma, pair_count(p))?);
+        out.artefacts.extend(spectrum_exports(&surface, &p.export, &run, p.modes, p.sigma, p.modes + 4)?);
         Ok(out)
     }
 

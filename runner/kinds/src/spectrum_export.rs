@@ -17,6 +17,7 @@ use geom::linalg::{EigenPairs, LanczosOptions, Triplet};
 use geom::spectra::{JacobiOperator, SolverChoice, NORMAL_THRESHOLD};
 use geom::Surface;
 
+use crate::spectrum_options::{Operator, SpectrumRun};
 use polycmc_engine::choice;
 use polycmc_engine::kind::{Artefact, KindError};
 
@@ -105,10 +106,34 @@ fn lower_triangle(triplets: &[Triplet]) -> Vec<(usize, usize, f64)> {
     sum.into_iter().map(|((i, j), v)| (i, j, v)).collect()
 }
 
-/// The artefacts `exports` asks for, of the lowest `modes` normal eigenpairs of `surface`.
+/// The lowest `modes` normal eigenpairs of a solved point, S-normalized: its own eigenvectors when
+/// it solved the full operator, else (normal-only points) the full operator's `count` pairs
+/// nearest `sigma` from a solve of their own.
+fn point_pairs(
+    surface: &Surface,
+    run: &SpectrumRun,
+    modes: usize,
+    sigma: f64,
+    count: usize,
+) -> Result<NormalPairs, KindError> {
+    if run.operator != Operator::Full || run.spectrum.vectors.len() != run.spectrum.values.len() {
+        return normal_pairs(surface, modes, sigma, count);
+    }
+    let operator = JacobiOperator::new(surface, 0.0)?;
+    let vectors = &run.spectrum.vectors;
+    let pairs = (run.normal.iter().take(modes))
+        .map(|&(global, lambda, _)| (global, lambda, normalized(&operator.s, vectors[global - run.offset].clone())))
+        .collect();
+    Ok(NormalPairs { operator, pairs })
+}
+
+/// The artefacts `exports` asks for, of the lowest `modes` normal eigenpairs of the solved point
+/// `run` on `surface` (`sigma`, `count`: the full operator's solve of a normal-only point, see
+/// [`point_pairs`]). Matrices alone need no eigenpairs: the operator is assembled, not solved.
 pub fn spectrum_exports(
     surface: &Surface,
     exports: &[Export],
+    run: &SpectrumRun,
     modes: usize,
     sigma: f64,
     count: usize,
@@ -116,7 +141,11 @@ pub fn spectrum_exports(
     if exports.is_empty() {
         return Ok(Vec::new());
     }
-    let NormalPairs { operator, pairs } = normal_pairs(surface, modes, sigma, count)?;
+    let NormalPairs { operator, pairs } = if exports.iter().all(|e| *e == Export::Matrices) {
+        NormalPairs { operator: JacobiOperator::new(surface, 0.0)?, pairs: Vec::new() }
+    } else {
+        point_pairs(surface, run, modes, sigma, count)?
+    };
     let dim = operator.dim();
     let nv = surface.positions.len();
     let mut out = Vec::new();
@@ -152,4 +181,73 @@ pub fn spectrum_exports(
         }
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::spectrum_options::{solve_spectrum, SolveRequest, Solver};
+    use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
+
+    fn catenoid(meridians: usize, rings: usize) -> Surface {
+        discrete_catenoid(&DiscreteCatenoidParams::symmetric(meridians, rings, 1.91, 1.0).unwrap()).unwrap()
+    }
+
+    fn request(solver: Solver, count: usize) -> SolveRequest {
+        SolveRequest { operator: Operator::Full, solver, sigma: -1.0, count, index_only: false, index_epsilon: 1e-3 }
+    }
+
+    /// Matrices need no eigenpairs: exported from a point with no computed spectrum they are
+    /// Q and S of the full operator (lower triangles: the sum of each matrix's triplets is the
+    /// sum of the lower triangle plus its strictly-lower part mirrored).
+    #[test]
+    fn matrices_export_without_a_solve() {
+        let surface = catenoid(14, 11);
+        let mut run = solve_spectrum(&surface, &request(Solver::Certified, 0)).unwrap();
+        run.spectrum.values.clear();
+        run.spectrum.vectors.clear();
+        run.normal.clear();
+        let out = spectrum_exports(&surface, &[Export::Matrices], &run, 1, -1.0, 5).unwrap();
+        let operator = JacobiOperator::new(&surface, 0.0).unwrap();
+        assert_eq!(out.len(), 2);
+        for (artefact, triplets) in out.iter().zip([&operator.q, &operator.s]) {
+            let Artefact::Sparse { entries, rows, .. } = artefact else { panic!("{artefact:?}") };
+            assert_eq!(*rows, 378);
+            let total: f64 = triplets.iter().map(|t| t.2).sum();
+            let mirrored: f64 = entries.iter().map(|&(i, j, v)| if i == j { v } else { 2.0 * v }).sum();
+            assert!((total - mirrored).abs() <= 1e-12 * total.abs().max(1.0), "{total} vs {mirrored}");
+        }
+    }
+
+    /// Eigenvectors come from the point's own certified solve (λ₀ of the 14 × 11 catenoid, the
+    /// window [−1, −ε) of the index): the exported value is the point's value bit for bit, and
+    /// the exported vector is an eigenvector of the dense generalized problem — S-normalized,
+    /// with |Q x − λ S x| ≤ 1e-8 (Krylov tolerance on ν times ‖Q‖ ≈ 10²).
+    #[test]
+    fn eigenvectors_come_from_the_points_solve() {
+        let surface = catenoid(14, 11);
+        let run = solve_spectrum(&surface, &request(Solver::Certified, 0)).unwrap();
+        let out = spectrum_exports(&surface, &[Export::Eigenvectors], &run, 1, -1.0, 5).unwrap();
+        let array = |name: &str| match out.iter().find(|a| matches!(a, Artefact::Array { name: n, .. } if n == name)) {
+            Some(Artefact::Array { data, .. }) => data.clone(),
+            other => panic!("{name}: {other:?}"),
+        };
+        let (lambda, x) = (array("eigenvalues"), array("eigenvectors"));
+        assert_eq!(lambda, vec![run.spectrum.values[0]]);
+        let operator = JacobiOperator::new(&surface, 0.0).unwrap();
+        let mut r = vec![0.0; x.len()];
+        let mut sx = 0.0;
+        for &(i, j, v) in &operator.q {
+            r[i] += v * x[j];
+        }
+        for &(i, j, v) in &operator.s {
+            r[i] -= lambda[0] * v * x[j];
+            sx += x[i] * v * x[j];
+        }
+        assert!((sx - 1.0).abs() < 1e-12, "xᵀSx = {sx}");
+        let residual = r.iter().map(|v| v * v).sum::<f64>().sqrt();
+        assert!(residual < 1e-8, "‖Qx − λSx‖ = {residual}");
+        let dense = operator.dense_spectrum().unwrap();
+        assert!((dense.values[0] - lambda[0]).abs() < 1e-9, "dense λ₀ {} vs {}", dense.values[0], lambda[0]);
+    }
 }

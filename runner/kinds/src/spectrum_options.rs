@@ -118,6 +118,10 @@ pub struct SpectrumRun {
     pub normal: Vec<NormalEigenvalue>,
     /// Certified counts (certified solver or `index_only`).
     pub counts: Option<CertifiedCounts>,
+    /// Position in the whole spectrum of `spectrum.values[0]` (#{λ < lo} when certified, else 0).
+    pub offset: usize,
+    /// The operator the spectrum (and its eigenvectors) belongs to.
+    pub operator: Operator,
 }
 
 /// How a point is solved: the solver with its shift and pair count, and the certified index options.
@@ -129,7 +133,9 @@ pub struct SolveRequest {
     pub solver: Solver,
     /// Shift (sparse) or lower end lo of the certified window.
     pub sigma: f64,
-    /// Pairs requested (sparse, certified).
+    /// Pairs requested (sparse, certified); 0 on the certified path: every eigenpair of the
+    /// index's window [σ, −ε) (the full operator's certifiable default: above −ε its tangential
+    /// eigenvalues are not isolated).
     pub count: usize,
     /// Only the certified index: one LBLᵀ, no eigensolve.
     pub index_only: bool,
@@ -139,10 +145,13 @@ pub struct SolveRequest {
 
 impl SolveRequest {
     /// geom's request of the certified path: the index #{λ < −ε} and (unless `index_only`) the
-    /// lowest `count` eigenpairs above σ, with geom's index reuse and window fallback.
+    /// lowest `count` eigenpairs above σ (count 0: the window [σ, −ε)), with geom's index reuse
+    /// and window fallback.
     pub fn certified(&self) -> SpectrumRequest {
         let eigenpairs = if self.index_only {
             Eigenpairs::None
+        } else if self.count == 0 {
+            Eigenpairs::Window { lo: self.sigma, hi: -self.index_epsilon }
         } else {
             Eigenpairs::Lowest { lo: LowerEnd::At(self.sigma), count: self.count }
         };
@@ -160,7 +169,7 @@ pub fn solve_spectrum(surface: &Surface, request: &SolveRequest) -> Result<Spect
     if request.solver != Solver::Certified && !request.index_only {
         let (spectrum, normal) =
             normal_spectrum(surface, 0.0, request.operator, request.solver, request.sigma, request.count)?;
-        return Ok(SpectrumRun { spectrum, normal, counts: None });
+        return Ok(SpectrumRun { spectrum, normal, counts: None, offset: 0, operator: request.operator });
     }
     let pencil = JacobiPencil::new(surface, 0.0, request.operator.into())?;
     let solution = pencil.solve(&request.certified())?;
@@ -172,9 +181,10 @@ pub fn solve_spectrum(surface: &Surface, request: &SolveRequest) -> Result<Spect
         interior_vertices: solution.interior_vertices,
         values: solution.values,
         normal_fractions: solution.normal_fractions,
+        vectors: solution.vectors,
     };
     let normal = spectrum.normal_modes().into_iter().map(|(i, l, f)| (offset + i, l, f)).collect();
-    Ok(SpectrumRun { spectrum, normal, counts })
+    Ok(SpectrumRun { spectrum, normal, counts, offset, operator: request.operator })
 }
 
 /// [`summary_row`], or on the certified path: `negative` and `index` both the certified count

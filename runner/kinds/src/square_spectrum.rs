@@ -5,7 +5,7 @@
 
 use std::time::Instant;
 
-use geom::spectra::{rectangle_eigenvalues, RectangleMode};
+use geom::spectra::{rectangle_eigenvalues, OperatorChoice, RectangleMode, AUTO_DENSE_LIMIT};
 use geom::surfaces::{rectangle_grid, DiagonalPattern};
 use geom::Surface;
 
@@ -53,7 +53,7 @@ params! {
         operator: Operator = Operator::Full,
         /// Solver: dense (all eigenpairs), sparse (shift-invert, σ = 0), certified (spectrum slicing
         /// above σ = index_epsilon, above the exactly-zero tangential eigenvalues, with inertia counts)
-        /// or auto (dense up to 2400 unknowns).
+        /// or auto (dense up to 2400 unknowns; beyond, certified for the full operator, sparse for the normal one).
         solver: Solver = Solver::Auto,
         /// Only the certified index #{λ < −index_epsilon} from one LBLᵀ (no eigensolve).
         index_only: bool = false,
@@ -75,16 +75,28 @@ pub struct SquareSpectrum;
 /// and certified counts. The certified window starts at +ε: the flat square's tangential
 /// eigenvalues are exactly 0 (§6.5), so #{λ < ε} is the certified number of zero eigenvalues.
 fn normal_spectrum(p: &SquareSpectrumParams, surface: &Surface) -> Result<SpectrumRun, KindError> {
-    let sigma = if p.solver == Solver::Certified { p.index_epsilon } else { 0.0 };
+    let solver = solver_for(p, OperatorChoice::from(p.operator).unknowns(surface));
+    let sigma = if solver == Solver::Certified { p.index_epsilon } else { 0.0 };
     let request = SolveRequest {
         operator: p.operator,
-        solver: p.solver,
+        solver,
         sigma,
         count: p.modes,
         index_only: p.index_only,
         index_epsilon: p.index_epsilon,
     };
     spectrum_options::solve_spectrum(surface, &request)
+}
+
+/// The solver a grid with `unknowns` unknowns takes: `auto` beyond the dense limit on the full
+/// operator is the certified one — σ = 0 of the sparse path sits on the 2n exactly-zero
+/// tangential eigenvalues (§6.5), where shift-invert breaks down; the certified window starts at
+/// +ε above them.
+fn solver_for(p: &SquareSpectrumParams, unknowns: usize) -> Solver {
+    match (p.solver, p.operator) {
+        (Solver::Auto, Operator::Full) if unknowns > AUTO_DENSE_LIMIT => Solver::Certified,
+        (solver, _) => solver,
+    }
 }
 
 /// The grid with `n` squares per side.
@@ -206,7 +218,7 @@ impl ExperimentKind for SquareSpectrum {
                 out.push("full_spectrum", Row::new().count("index", i).float("lambda", l).float("normal_fraction", f));
             }
         }
-        out.artefacts.extend(spectrum_exports(&surface, &p.export, p.modes, 0.0, 3 * p.modes)?);
+        out.artefacts.extend(spectrum_exports(&surface, &p.export, &run, p.modes, 0.0, 3 * p.modes)?);
         Ok(out)
     }
 
@@ -216,12 +228,43 @@ impl ExperimentKind for SquareSpectrum {
     fn estimate(p: &SquareSpectrumParams) -> polycmc_engine::kind::Estimate {
         let per_vertex = if p.operator == Operator::Full { 3.0 } else { 1.0 };
         let dim = per_vertex * ((p.n as f64) - 1.0).powi(2);
-        let (bytes, work) = if p.index_only || p.solver == Solver::Certified {
+        let (bytes, work) = if p.index_only || solver_for(p, dim as usize) == Solver::Certified {
             (crate::estimates::sparse_eigen(dim), crate::estimates::sparse_eigen_work(dim))
         } else {
             crate::estimates::eigen(dim, p.solver == Solver::Dense || p.full_spectrum)
         };
         let bytes = bytes.max(crate::estimates::mesh(2.0 * (p.n as f64).powi(2)));
         polycmc_engine::kind::Estimate::new(bytes, 1.25 * work, &["n"])
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn params(text: &str) -> SquareSpectrumParams {
+        toml::from_str(text).expect("valid parameters")
+    }
+
+    /// n = 32 on the full operator (2 883 unknowns, past the dense limit) with `auto`: the 2n
+    /// tangential eigenvalues are exactly 0, so the automatic choice takes the certified window
+    /// above +ε, not shift-invert at σ = 0 on them. On a flat mesh the normal third of S⁻¹Q is
+    /// exactly the normal-only operator (§6.5), so the lowest 10 normal eigenvalues equal the
+    /// normal operator's dense ones (961 unknowns) to 1e-9 relative (Krylov tolerance 1e-11 on
+    /// ν), and 2·961 eigenvalues (the tangential zeros) lie below the window.
+    #[test]
+    fn auto_full_square_beyond_dense_limit_solves() {
+        let full = params("n = 32\noperator = \"full\"\nobserved_order = false");
+        let surface = grid(&full, 32).unwrap();
+        let run = normal_spectrum(&full, &surface).unwrap();
+        let normal = params("n = 32\noperator = \"normal\"\nsolver = \"dense\"\nobserved_order = false");
+        let reference = normal_spectrum(&normal, &surface).unwrap();
+        assert_eq!(run.counts.and_then(|c| c.window).map(|w| w.lower.below), Some(2 * 31 * 31));
+        assert!(run.normal.len() >= 10);
+        for (k, (&(_, got, fraction), &(_, exact, _))) in run.normal.iter().zip(&reference.normal).take(10).enumerate()
+        {
+            assert!((got - exact).abs() <= 1e-9 * exact, "mode {k}: {got} vs {exact}");
+            assert!(fraction > 1.0 - 1e-9, "mode {k}: normal fraction {fraction}");
+        }
     }
 }

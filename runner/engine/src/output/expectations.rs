@@ -108,7 +108,14 @@ mod tests {
     fn reads_back_what_it_writes() {
         let d = scratch("roundtrip");
         let list = vec![
-            ExpectOutcome { index: 0, row: Some(3), point: Some("7".into()), ok: true, applicable: true, message: "a, \"b\"".into() },
+            ExpectOutcome {
+                index: 0,
+                row: Some(3),
+                point: Some("7".into()),
+                ok: true,
+                applicable: true,
+                message: "a, \"b\"".into(),
+            },
             ExpectOutcome { index: 1, row: None, point: None, ok: false, applicable: true, message: "no row".into() },
         ];
         write_expectations(&d, &list).unwrap();
@@ -133,7 +140,14 @@ mod tests {
         let got = read_expectations(&d).unwrap().unwrap();
         assert_eq!(
             got[0],
-            ExpectOutcome { index: 2, row: Some(0), point: Some("5".into()), ok: true, applicable: true, message: "fine".into() }
+            ExpectOutcome {
+                index: 2,
+                row: Some(0),
+                point: Some("5".into()),
+                ok: true,
+                applicable: true,
+                message: "fine".into()
+            }
         );
         let error = |text: &str| {
             std::fs::write(&path, text).unwrap();

@@ -11,9 +11,7 @@ use geom::Surface;
 use crate::wave_textures::{stack_height_colour, wave_frame_colour};
 use polycmc_engine::kind::{in_range, PointOutput, Rejection, Row};
 use polycmc_engine::params;
-use polycmc_render::{
-    draw_scene, render, Camera, Image, Mesh, Panel, Polyline, RenderOptions, Scene, Wireframe,
-};
+use polycmc_render::{draw_scene, render, Camera, Image, Mesh, Panel, Polyline, RenderOptions, Scene, Wireframe};
 
 pub(super) const BACKGROUND: [u8; 4] = [255, 255, 255, 255];
 pub(super) const SURFACE: [f32; 3] = [0.78, 0.8, 0.84];

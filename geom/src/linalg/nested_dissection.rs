@@ -36,7 +36,7 @@ fn vertex_graph(n: usize, col_ptr: &[usize], row_idx: &[usize], block: usize) ->
 
 /// 3 when the unknowns form 3 × 3 blocks of one pattern (every entry's whole block is stored).
 fn block_size(n: usize, col_ptr: &[usize], row_idx: &[usize]) -> usize {
-    if n % 3 != 0 {
+    if !n.is_multiple_of(3) {
         return 1;
     }
     let blocks = vertex_graph(n, col_ptr, row_idx, 3);

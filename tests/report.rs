@@ -8,7 +8,6 @@ mod common;
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 use common::{chromium, polycmc, project_root, run_chromium, OutputText, Sandbox};
 

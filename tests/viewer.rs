@@ -13,8 +13,7 @@ mod common;
 
 use std::collections::BTreeMap;
 use std::io::Write;
-use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::path::PathBuf;
 
 use common::{chromium, polycmc, run_chromium, OutputText, Sandbox};
 

@@ -1,4 +1,4 @@
-//! Benchmark of the Jacobi spectra (issues 3 and 10) on a discrete catenoid (Thm 107) with ≥ 10⁵
+//! Benchmark of the Jacobi spectra on a discrete catenoid (Thm 107) with ≥ 10⁵
 //! interior vertices, every ratio measured in the same run on the same matrices:
 //!
 //! 1. full operator (3n unknowns): λ₀ + certified index (the index from one LBLᵀ of Q + εS, then the

@@ -252,7 +252,7 @@ fn figures_are_deterministic_and_can_be_transparent() {
 }
 
 /// A title wider than its panels widens the image and is drawn whole: every column of its text
-/// mask lands inside the image with the margin kept (it used to be centred over the panels and
+/// mask lands inside the image with the margin kept (centred over narrower panels, it would be
 /// cut off at both sides, e.g. CI's Fig. 2.1).
 #[test]
 fn a_long_title_widens_the_figure() {

@@ -55,8 +55,8 @@ fn data(dir: &std::path::Path) -> Vec<(String, usize, String, f64, f64)> {
 fn colours(png: &[u8]) -> (usize, usize, usize) {
     let img = image::load_from_memory(png).unwrap().to_rgba8();
     assert!(
-        img.width() >= 3 * 160 && img.height() >= 200,
-        "three 160-pixel panels, captions: {}×{}",
+        img.width() >= 3 * 160 && img.height() >= 150,
+        "three 160-pixel panels (each cropped to its surface), captions: {}×{}",
         img.width(),
         img.height()
     );

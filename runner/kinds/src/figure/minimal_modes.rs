@@ -243,7 +243,7 @@ fn mode_panel(m: &Modes, k: usize, mesh: &Mesh, size: u32, view: &View, focus: &
     let drawn = arrows.clone().every(ARROW_STRIDE);
     let scene = Scene::new(mesh).scalar(&field).arrows(&drawn);
     let image = draw_scene(&scene, &view.camera(focus), &options(size));
-    let caption = format!("λ{} = {:.3}{}", m.positions[k].0, m.values[k], view.caption);
+    let caption = format!("λ_{{{k}}} = {:.3}{}", m.values[k], view.caption);
     (Panel { image, caption }, arrows)
 }
 
@@ -290,7 +290,7 @@ pub(super) fn enneper_mode(p: &EnneperModes, out: &mut PointOutput) -> Result<Im
         panels.push(panel);
     }
     index_row(out, &m, &reference);
-    let title = format!("Figure 6.7: first eigenvector field of Enneper's portion |w| < {}; λ1 > 0 right", p.radius);
+    let title = format!("Figure 6.7: first eigenvector field of Enneper's portion |w| < {}; λ_1 > 0 right", p.radius);
     Ok(compose(&panels, 3, Some(&title), Some(&key()), BACKGROUND))
 }
 

@@ -15,20 +15,7 @@ const FIGURES: [&str; 5] = ["6.7", "6.8", "6.9", "4.2", "5.3"];
 
 /// experiments/ci/figures.toml with the sweep and the `[[expect]]` blocks of these figures only.
 fn restricted_file(sb: &Sandbox) -> std::path::PathBuf {
-    let text = std::fs::read_to_string(common::project_root().join("experiments/ci/figures.toml")).unwrap();
-    let mut blocks = text.split("\n[[expect]]");
-    let head = blocks.next().unwrap();
-    let start = head.find("figure = [").expect("the sweep over figures");
-    let end = start + head[start..].find("\n]").unwrap() + 2;
-    let list = FIGURES.map(|f| format!("\"{f}\"")).join(", ");
-    let mut out = format!("{}figure = [{list}]{}", &head[..start], &head[end..]);
-    let mine: Vec<&str> = blocks.filter(|b| FIGURES.iter().any(|f| b.contains(&format!("figure = \"{f}\"")))).collect();
-    assert!(mine.len() >= 24, "{} expectations of these figures", mine.len());
-    for b in mine {
-        out.push_str("\n[[expect]]");
-        out.push_str(b);
-    }
-    sb.write("figures6x.toml", &out)
+    common::restricted_ci_figures(sb, &FIGURES, 24, "figures6x.toml")
 }
 
 /// Runs the restricted file with `threads`: every expectation holds (exit status 0).

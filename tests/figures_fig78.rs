@@ -12,20 +12,7 @@ const FIGURES: [&str; 11] = ["7.1", "7.2", "7.3", "7.6", "8.2", "8.3", "8.4", "8
 
 /// experiments/ci/figures.toml with the sweep and the `[[expect]]` blocks of these figures only.
 fn restricted_file(sb: &Sandbox) -> std::path::PathBuf {
-    let text = std::fs::read_to_string(common::project_root().join("experiments/ci/figures.toml")).unwrap();
-    let mut blocks = text.split("\n[[expect]]");
-    let head = blocks.next().unwrap();
-    let start = head.find("figure = [").expect("the sweep over figures");
-    let end = start + head[start..].find("\n]").unwrap() + 2;
-    let list = FIGURES.map(|f| format!("\"{f}\"")).join(", ");
-    let mut out = format!("{}figure = [{list}]{}", &head[..start], &head[end..]);
-    let mine: Vec<&str> = blocks.filter(|b| FIGURES.iter().any(|f| b.contains(&format!("figure = \"{f}\"")))).collect();
-    assert!(mine.len() >= 63, "{} expectations of these figures", mine.len());
-    for b in mine {
-        out.push_str("\n[[expect]]");
-        out.push_str(b);
-    }
-    sb.write("figures78.toml", &out)
+    common::restricted_ci_figures(sb, &FIGURES, 63, "figures78.toml")
 }
 
 /// Runs the restricted file: every expectation of these figures holds (exit status 0).

@@ -161,3 +161,22 @@ pub fn run_chromium(exe: &Path, flags: &[&str], profile: &Path, args: &[String])
     assert!(out.status.success(), "chromium failed: {}", out.stderr_text());
     (out.stdout_text(), out.stderr_text())
 }
+
+/// experiments/ci/figures.toml with the sweep and the `[[expect]]` blocks of `figures` only (at
+/// least `min_expects` of them), written to the sandbox as `name`.
+pub fn restricted_ci_figures(sb: &Sandbox, figures: &[&str], min_expects: usize, name: &str) -> PathBuf {
+    let text = std::fs::read_to_string(project_root().join("experiments/ci/figures.toml")).unwrap();
+    let mut blocks = text.split("\n[[expect]]");
+    let head = blocks.next().unwrap();
+    let start = head.find("figure = [").expect("the sweep over figures");
+    let end = start + head[start..].find("\n]").unwrap() + 2;
+    let list = figures.iter().map(|f| format!("\"{f}\"")).collect::<Vec<_>>().join(", ");
+    let mut out = format!("{}figure = [{list}]{}", &head[..start], &head[end..]);
+    let mine: Vec<&str> = blocks.filter(|b| figures.iter().any(|f| b.contains(&format!("figure = \"{f}\"")))).collect();
+    assert!(mine.len() >= min_expects, "{} expectations of these figures", mine.len());
+    for b in mine {
+        out.push_str("\n[[expect]]");
+        out.push_str(b);
+    }
+    sb.write(name, &out)
+}

@@ -484,6 +484,61 @@ fn points_that_would_run_for_minutes_are_rejected_naming_the_work_estimate() {
         let need = [need[0].as_str(), need[1].as_str(), "estimated work", "exceeds the limit 2.000e11", "--max-work"];
         assert_rejected_then_accepted(kind, params, &need, &raise);
     }
+    // 250 ns · r³ · (steps + 4) for the S³ cases: 2.1·10¹³ at r = 256 and 5000 steps (measured
+    // 19.9 s for one step at r = 256), naming both drivers.
+    let params = "case = \"lawson\"\nresolution = 256\nsteps = 5000";
+    let need = ["key `params.resolution`", "from resolution = 256, steps = 5000", "estimated work 2.099e13"];
+    assert_rejected_then_accepted("conjugation", params, &need, &["--max-work", "1e14"]);
+}
+
+/// A hierarchy that would stop at its leaf cap after the work is refused at validate: ~10.5/tol
+/// triangles (measured 9.8–10.2/tol) exceed the 2·10⁶ leaves at tol = 10⁻⁶; the message names
+/// the least tolerance that fits.
+#[test]
+fn hierarchies_beyond_the_leaf_cap_are_refused_before_refining() {
+    let sb = Sandbox::new("hostile-hierarchy-cap");
+    let out = validate_point(&sb, "hierarchy", "tolerance = 1e-6", &[]);
+    let err = out.stderr_text();
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    for need in ["key `params.tolerance`", "needs ≈ 1.0e7 triangles", "use tolerance ≥ 5.2e-6"] {
+        assert!(err.contains(need), "`{need}` missing from: {err}");
+    }
+    let ok = validate_point(&sb, "hierarchy", "tolerance = 6e-6", &[]);
+    assert!(ok.status.success(), "{}", ok.stderr_text());
+}
+
+/// A user's mesh: the estimate reads its vertex count from the file (80 000 vertices), so the
+/// full 3n operator (1700 ns·V^1.75 ≈ 6.5·10¹¹, measured 50.6 s at 2·10⁴ vertices) is refused
+/// naming the mesh, while the normal operator (150 ns·V^1.5 ≈ 3.4·10⁹) passes.
+#[test]
+fn a_large_user_mesh_is_estimated_from_its_vertex_count() {
+    let sb = Sandbox::new("hostile-mesh-estimate");
+    let (m, r) = (400usize, 200usize);
+    let mut obj = String::with_capacity(40 * m * r);
+    for j in 0..r {
+        for i in 0..m {
+            let t = std::f64::consts::TAU * i as f64 / m as f64;
+            let z = -0.5 + j as f64 / (r - 1) as f64;
+            obj.push_str(&format!("v {:.6} {:.6} {z:.6}\n", z.cosh() * t.cos(), z.cosh() * t.sin()));
+        }
+    }
+    for j in 0..r - 1 {
+        for i in 0..m {
+            let (a, b) = (j * m + i + 1, j * m + (i + 1) % m + 1);
+            obj.push_str(&format!("f {a} {b} {}\nf {a} {} {}\n", b + m, b + m, a + m));
+        }
+    }
+    sb.write("experiments/cat.obj", &obj);
+    let start = Instant::now();
+    let out = validate_point(&sb, "mesh_spectrum", "mesh = \"cat.obj\"\noperator = \"full\"", &[]);
+    let err = out.stderr_text();
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    for need in ["key `params.mesh`", "estimated work", "exceeds the limit 2.000e11", "--max-work"] {
+        assert!(err.contains(need), "`{need}` missing from: {err}");
+    }
+    assert!(start.elapsed() < Duration::from_secs(5), "refused before any work: {:?}", start.elapsed());
+    let ok = validate_point(&sb, "mesh_spectrum", "mesh = \"cat.obj\"\noperator = \"normal\"", &[]);
+    assert!(ok.status.success(), "{}", ok.stderr_text());
 }
 
 #[test]

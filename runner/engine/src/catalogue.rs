@@ -87,6 +87,9 @@ pub trait DynKind: Send + Sync {
     fn canonicalize_estimated(&self, table: &toml::Table) -> Result<(toml::Table, Estimate), Rejection>;
     /// Input files of a point (see [`ExperimentKind::input_files`]).
     fn input_files(&self, canonical: &toml::Table) -> Vec<String>;
+    /// The point's estimate given the contents of its input files (see
+    /// [`ExperimentKind::estimate_with_inputs`]).
+    fn estimate_with_inputs(&self, canonical: &toml::Table, inputs: &[&[u8]]) -> Option<Estimate>;
     /// Runs a point from canonical parameters.
     fn run(&self, canonical: &toml::Table, ctx: &PointContext) -> Result<PointOutput, KindError>;
 }
@@ -140,6 +143,9 @@ impl<K: ExperimentKind> DynKind for Adapter<K> {
     }
     fn input_files(&self, canonical: &toml::Table) -> Vec<String> {
         Self::parse(canonical).map(|p| K::input_files(&p)).unwrap_or_default()
+    }
+    fn estimate_with_inputs(&self, canonical: &toml::Table, inputs: &[&[u8]]) -> Option<Estimate> {
+        Self::parse(canonical).ok().map(|p| K::estimate_with_inputs(&p, inputs))
     }
     fn run(&self, canonical: &toml::Table, ctx: &PointContext) -> Result<PointOutput, KindError> {
         let params = Self::parse(canonical).map_err(|e| KindError(e.reason))?;

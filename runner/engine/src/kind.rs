@@ -364,6 +364,12 @@ pub trait ExperimentKind: Send + Sync + 'static {
     fn estimate(_params: &Self::Params) -> Estimate {
         Estimate::small()
     }
+    /// The estimate of a point given the contents of its declared [`ExperimentKind::input_files`],
+    /// in their order (a mesh whose vertex count drives the work); the default ignores them and
+    /// returns [`ExperimentKind::estimate`].
+    fn estimate_with_inputs(params: &Self::Params, _inputs: &[&[u8]]) -> Estimate {
+        Self::estimate(params)
+    }
 }
 
 /// What one point will cost, estimated from its parameters before it runs: peak resident memory

@@ -85,6 +85,19 @@ impl ExperimentKind for Conjugation {
         in_range("steps", p.steps, 1..=5000)
     }
 
+    /// The harmonic-map steps on the r × r patch and its conjugate (see
+    /// [`crate::estimates::harmonic_conjugation`]); the Platonic solids are a few faces.
+    fn estimate(p: &ConjugationParams) -> polycmc_engine::kind::Estimate {
+        let per_case = match p.case {
+            Case::Octahedron | Case::Tetrahedron | Case::Icosahedron => return polycmc_engine::kind::Estimate::small(),
+            Case::Lawson | Case::Clifford => 250.0,
+            Case::Octant => 80.0,
+            Case::Catenoid => 20.0,
+        };
+        let (bytes, work) = crate::estimates::harmonic_conjugation(per_case, p.resolution as f64, p.steps as f64);
+        polycmc_engine::kind::Estimate::new(bytes, work, &["resolution", "steps"])
+    }
+
     fn run(p: &ConjugationParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
         let mut out = PointOutput::default();
         match p.case {

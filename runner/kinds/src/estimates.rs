@@ -22,6 +22,13 @@
 //! | [`geodesic_polygons`] | cube n = 12, 10 corners, 10³ / 10⁴ polygons: 3.70 / 37.0 s; n = 24, 200: 37.1 s | 1.51 / 1.43 / 1.22 |
 //! | [`geodesic_polygons`] | cube n = 6, 8 polygons of 10³ / 10⁴ / 3·10⁴ corners: 0.73 / 4.67 / 11.8 s | 1.12 / 1.18 / 1.35 |
 //!
+//! | [`bisection_hierarchy`] | hierarchy adaptive, tolerance 10⁻⁴ / 10⁻⁵ (1.0·10⁵ / 9.8·10⁵ triangles): 0.25 / 2.88 s | 1.34 / 1.17 |
+//! | [`bisection_hierarchy`] | hierarchy interpolation, 2 / 3 keys, tolerance 10⁻⁴ (union 0.98 / 1.30·10⁵): 0.97 / 1.25 s | 1.42 / 1.47 |
+//! | [`harmonic_conjugation`] | conjugation lawson r = 64 / 128 / 256, 5 / 5 / 1 steps: 0.56 / 3.48 / 19.9 s; r = 64, 50 steps: 3.42 s | 1.14 / 1.37 / 1.06 / 1.05 |
+//! | [`harmonic_conjugation`] | conjugation clifford r = 64 / 128, octant r = 64 / 128, catenoid r = 64 / 256 (5 steps): 0.38 / 3.71, 0.21 / 1.33, 0.07 / 2.47 s | 1.68 / 1.29, 1.14 / 1.17, 1.39 / 1.24 |
+//! | [`mesh_spectrum`] | mesh_spectrum, catenoid OBJ of 1536 / 2·10⁴ / 8·10⁴ vertices, 8 modes, normal: 0.06 / 0.48 / 2.52 s; full (1536 / 2·10⁴): 0.57 / 50.6 s | 1.1–1.5 |
+//!
+//! (these from the CPU time of one-thread runs, `/usr/bin/time -f %U`, on a loaded machine), and
 //! with the polygons' memory: 10⁴ / 3·10⁴ polygons 88 / 140 MiB, 3·10⁴ corners 96 MiB (model 1.2–1.4×).
 //! A polygon's cost grows as f^2.8 with the faces f of the mesh at a fixed geodesic radius (the
 //! region and holonomy walks, and the admissibility scan, over the faces the ring encloses).
@@ -152,6 +159,64 @@ pub fn harmonic_steps(triangles: f64, steps: f64) -> (f64, f64) {
     (mesh(triangles).max(sparse_eigen(vertices)), steps * sparse_eigen_work(vertices))
 }
 
+/// Triangles of a bisection hierarchy refined until every leaf is within `tolerance` of its
+/// surface, per 1/`tolerance`: a flat triangle of edge h deviates ~h²/8 from the unit sphere, so
+/// T ∝ area/h² ∝ 1/tolerance; measured T·tolerance = 9.8–10.2 for the adaptive sphere
+/// (10⁻³ … 10⁻⁵), 4.6–6.7 for one key of the view-dependent hierarchies (refined only where
+/// it faces its camera), and a union of 9.8 / 13.0 over 2 / 3 keys.
+const BISECTION_TRIANGLES_PER_INVERSE_TOLERANCE: f64 = 10.5;
+const KEY_TRIANGLES_PER_INVERSE_TOLERANCE: f64 = 7.0;
+
+/// Bytes per leaf triangle of a hierarchy with its tree nodes and leaf surface (275 measured at
+/// 10⁶ triangles, 300 per union triangle of the key hierarchies).
+const BISECTION_BYTES_PER_TRIANGLE: f64 = 400.0;
+
+/// Work per leaf triangle: the deviation scan of every refinement round and the bisection
+/// (2.4–2.9 µs measured adaptive), and per union triangle of the key hierarchies with their
+/// interpolation (9.6–10 µs).
+const BISECTION_WORK_PER_TRIANGLE: f64 = 3200.0;
+const KEYS_WORK_PER_UNION_TRIANGLE: f64 = 1.35e4;
+
+/// (Triangles of the largest single hierarchy, memory, work) of refining to `tolerance`: the
+/// adaptive sphere (`keys = 0`), or `keys` view-dependent key hierarchies and their union
+/// (Alg. 177, §8.4).
+pub fn bisection_hierarchy(tolerance: f64, keys: usize) -> (f64, f64, f64) {
+    if keys == 0 {
+        let t = BISECTION_TRIANGLES_PER_INVERSE_TOLERANCE / tolerance;
+        return (t, BASE + BISECTION_BYTES_PER_TRIANGLE * t, BISECTION_WORK_PER_TRIANGLE * t);
+    }
+    let key = KEY_TRIANGLES_PER_INVERSE_TOLERANCE / tolerance;
+    let union = 3.4 * (keys as f64 + 1.0) / tolerance;
+    (key, BASE + BISECTION_BYTES_PER_TRIANGLE * union, KEYS_WORK_PER_UNION_TRIANGLE * union)
+}
+
+/// Work of `steps` harmonic-map steps (Pinkall–Polthier, Alg. 98) and the conjugation on an
+/// r × r contour patch, per r³·(steps + 4): each step's iterative Dirichlet solve costs
+/// ~r² unknowns × ~r iterations, and a fixed start-up (the first solve from the flat guess)
+/// weighs like four steps. The constant per case (ns): the S³ cases with sliding boundaries
+/// (`lawson`, `clifford`) 250, the great-S² `octant` 80, the Euclidean `catenoid` 20; plus
+/// 0.05 s for the process.
+pub fn harmonic_conjugation(per_case: f64, resolution: f64, steps: f64) -> (f64, f64) {
+    let bytes = BASE + 600.0 * resolution * resolution;
+    (bytes, 5e7 + per_case * resolution.powi(3) * (steps + 4.0))
+}
+
+/// (Memory, work) of the certified lowest `modes` eigenpairs of the Jacobi operator of a user's
+/// mesh of `vertices` vertices read from `file_bytes` bytes (`full`: the 3n operator): parsing
+/// (~60 ns per byte), the factorizations and the Krylov iteration. The normal operator costs like
+/// [`sparse_eigen_work`] (150·N^{3/2} measured); the full one of a mesh that is not discrete
+/// minimal in every direction converges slowly on its 2n near-zero tangential eigenvalues:
+/// measured ∝ V^{1.75} (1700 ns·V^{1.75}). Measured at `modes` = 8; the Krylov part is scaled by
+/// (modes + 4)/12 beyond that.
+pub fn mesh_spectrum(vertices: f64, file_bytes: f64, full: bool, modes: f64) -> (f64, f64) {
+    let dim = if full { 3.0 * vertices } else { vertices };
+    let solve = if full { 1700.0 * vertices.powf(1.75) } else { 150.0 * vertices.powf(1.5) };
+    // The factor of a user's mesh measured 130–150 B per unknown and log₂ unknowns (the
+    // generated surfaces' 180–260 include their own construction): 250 taken.
+    let bytes = BASE + 250.0 * dim * dim.max(2.0).log2();
+    (bytes, 5e7 + 60.0 * file_bytes + solve * ((modes + 4.0) / 12.0).max(1.0))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -172,6 +237,25 @@ mod tests {
             ("10³ corners", geodesic_polygons(cube(6.0), 8.0, 1e3).1, 0.73),
             ("10⁴ corners", geodesic_polygons(cube(6.0), 8.0, 1e4).1, 4.67),
             ("3·10⁴ corners", geodesic_polygons(cube(6.0), 8.0, 3e4).1, 11.81),
+            ("adaptive 1e-4", bisection_hierarchy(1e-4, 0).2, 0.25),
+            ("adaptive 1e-5", bisection_hierarchy(1e-5, 0).2, 2.88),
+            ("2 keys 1e-4", bisection_hierarchy(1e-4, 2).2, 0.97),
+            ("3 keys 1e-4", bisection_hierarchy(1e-4, 3).2, 1.25),
+            ("lawson 64, 5", harmonic_conjugation(250.0, 64.0, 5.0).1, 0.56),
+            ("lawson 128, 5", harmonic_conjugation(250.0, 128.0, 5.0).1, 3.48),
+            ("lawson 256, 1", harmonic_conjugation(250.0, 256.0, 1.0).1, 19.92),
+            ("lawson 64, 50", harmonic_conjugation(250.0, 64.0, 50.0).1, 3.42),
+            ("clifford 64, 5", harmonic_conjugation(250.0, 64.0, 5.0).1, 0.38),
+            ("clifford 128, 5", harmonic_conjugation(250.0, 128.0, 5.0).1, 3.71),
+            ("octant 64, 5", harmonic_conjugation(80.0, 64.0, 5.0).1, 0.21),
+            ("octant 128, 5", harmonic_conjugation(80.0, 128.0, 5.0).1, 1.33),
+            ("catenoid 64, 5", harmonic_conjugation(20.0, 64.0, 5.0).1, 0.07),
+            ("catenoid 256, 5", harmonic_conjugation(20.0, 256.0, 5.0).1, 2.47),
+            ("mesh 1536 normal", mesh_spectrum(1536.0, 135777.0, false, 8.0).1, 0.06),
+            ("mesh 20000 normal", mesh_spectrum(2e4, 1940398.0, false, 8.0).1, 0.48),
+            ("mesh 80000 normal", mesh_spectrum(8e4, 8011085.0, false, 8.0).1, 2.52),
+            ("mesh 1536 full", mesh_spectrum(1536.0, 135777.0, true, 8.0).1, 0.57),
+            ("mesh 20000 full", mesh_spectrum(2e4, 1940398.0, true, 8.0).1, 50.61),
         ];
         for (what, model, seconds) in cases {
             let ratio = model / (seconds * 1e9);
@@ -198,6 +282,13 @@ mod tests {
             ("10⁴ polygons", geodesic_polygons(432.0, 1e4, 10.0).0, 88.2),
             ("3·10⁴ polygons", geodesic_polygons(432.0, 3e4, 10.0).0, 139.7),
             ("3·10⁴ corners", geodesic_polygons(432.0, 8.0, 3e4).0, 96.0),
+            ("adaptive 1e-5", bisection_hierarchy(1e-5, 0).1, 334024.0 / 1024.0),
+            ("3 keys 1e-4", bisection_hierarchy(1e-4, 3).1, 103364.0 / 1024.0),
+            ("lawson 256", harmonic_conjugation(250.0, 256.0, 1.0).0, 90316.0 / 1024.0),
+            ("catenoid 256", harmonic_conjugation(20.0, 256.0, 5.0).0, 98108.0 / 1024.0),
+            ("mesh 20000 normal", mesh_spectrum(2e4, 1940398.0, false, 8.0).0, 96476.0 / 1024.0),
+            ("mesh 80000 normal", mesh_spectrum(8e4, 8011085.0, false, 8.0).0, 223520.0 / 1024.0),
+            ("mesh 20000 full", mesh_spectrum(2e4, 1940398.0, true, 8.0).0, 219844.0 / 1024.0),
         ];
         for (what, model, measured) in cases {
             let ratio = model / (measured * MIB);

@@ -42,6 +42,16 @@ params! {
     }
 }
 
+/// Leaves one hierarchy may reach before refinement stops with an error (memory of a few hundred
+/// bytes each).
+const MAX_LEAVES: f64 = 2e6;
+
+/// (Triangles of the largest hierarchy, memory, work) of a point.
+fn bisection_estimate(p: &HierarchyParams) -> (f64, f64, f64) {
+    let keys = if p.mode == Mode::Adaptive { 0 } else { p.keys };
+    crate::estimates::bisection_hierarchy(p.tolerance, keys)
+}
+
 /// The hierarchy kind.
 pub struct Hierarchy;
 
@@ -84,10 +94,18 @@ impl ExperimentKind for Hierarchy {
     }
 
     fn validate(p: &HierarchyParams) -> Result<(), Rejection> {
-        if !(p.tolerance >= 1e-6 && p.tolerance < 1.0) {
+        if !(p.tolerance > 0.0 && p.tolerance < 1.0) {
+            return Err(Rejection::new("tolerance", "must be in (0, 1)"));
+        }
+        let (triangles, _, _) = bisection_estimate(p);
+        if triangles > MAX_LEAVES {
+            let least = MAX_LEAVES.recip() * triangles * p.tolerance;
             return Err(Rejection::new(
                 "tolerance",
-                "must be in [1e-6, 1) (smaller tolerances need millions of triangles)",
+                format!(
+                    "needs ≈ {triangles:.1e} triangles in one hierarchy, more than the 2·10⁶ the \
+                     refinement allows (use tolerance ≥ {least:.1e})"
+                ),
             ));
         }
         if !(0.0..=1.0).contains(&p.t) {
@@ -97,6 +115,19 @@ impl ExperimentKind for Hierarchy {
             return Err(Rejection::new("keys", "must be 2 or 3"));
         }
         Ok(())
+    }
+
+    /// The leaves of the hierarchies (measured ∝ 1/tolerance), their nodes and the
+    /// interpolation (see [`crate::estimates::bisection_hierarchy`]); `write_mesh` adds the leaf
+    /// mesh's files and its rendered view.
+    fn estimate(p: &HierarchyParams) -> polycmc_engine::kind::Estimate {
+        let (triangles, bytes, work) = bisection_estimate(p);
+        let (bytes, work) = if p.write_mesh {
+            (bytes.max(crate::estimates::mesh(triangles)), work + crate::estimates::mesh_work(triangles))
+        } else {
+            (bytes, work)
+        };
+        polycmc_engine::kind::Estimate::new(bytes, work, &["tolerance"])
     }
 
     fn run(p: &HierarchyParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
@@ -207,7 +238,7 @@ pub(crate) fn key_hierarchy(shape: Shape, camera: Option<DVec3>, tol: f64) -> Re
         if marked.is_empty() {
             return Ok(h);
         }
-        if h.leaves().len() > 2_000_000 {
+        if h.leaves().len() as f64 > MAX_LEAVES {
             return Err(KindError("more than 2·10⁶ triangles; raise the tolerance".into()));
         }
         h.refine(&marked, &mut |a, b| shape.project(0.5 * (a + b)))?;

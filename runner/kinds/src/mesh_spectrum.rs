@@ -108,6 +108,20 @@ impl ExperimentKind for MeshSpectrum {
         vec![p.mesh.clone()]
     }
 
+    /// The mesh's vertex count (read from the file without parsing it) drives the
+    /// factorizations and the Krylov iteration (see [`crate::estimates::mesh_spectrum`]).
+    fn estimate_with_inputs(p: &MeshSpectrumParams, inputs: &[&[u8]]) -> polycmc_engine::kind::Estimate {
+        let (Ok(format), Some(bytes)) = (crate::mesh_input::MeshFormat::of(&p.mesh), inputs.first()) else {
+            return polycmc_engine::kind::Estimate::small();
+        };
+        let Some(vertices) = crate::mesh_input::vertex_count_hint(format, bytes) else {
+            return polycmc_engine::kind::Estimate::small();
+        };
+        let full = p.operator == Operator::Full;
+        let (memory, work) = crate::estimates::mesh_spectrum(vertices as f64, bytes.len() as f64, full, p.modes as f64);
+        polycmc_engine::kind::Estimate::new(memory, work, &["mesh", "operator", "modes"])
+    }
+
     fn run(p: &MeshSpectrumParams, ctx: &PointContext) -> Result<PointOutput, KindError> {
         let start = Instant::now();
         let surface = crate::mesh_input::read_surface(ctx, &p.mesh)?;

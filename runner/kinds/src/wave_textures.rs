@@ -195,28 +195,33 @@ impl ExperimentKind for WaveTextures {
         Ok(out)
     }
 
-    /// Particles: the front holds P = max(initial_particles, L / spacing) particles, L ≤ 2π·t_max·4
-    /// the longest front (a circle of radius t_max, with room for the folds of branched fronts),
-    /// capped at geom's 2·10⁶ only once refinement starts; each costs ~200 bytes with its traced
-    /// path. Work per step: every inserted particle is retraced from its origin (~100·steps
-    /// operations) and inserted into the front vector (P/2 moves of 8 words), so refinement to
-    /// R = min(L / spacing, 2·10⁶) particles costs ~100·steps·P + 4R². Plus the mesh, the atlas (4 f32 per texel per
-    /// frame, atlas_width² texels at most) and the rendered views.
+    /// Particles: the front holds up to P = max(initial_particles, L / spacing) particles, L ≤
+    /// 2π·t_max·4 the longest front (a circle of radius t_max, with room for the folds of branched
+    /// fronts), capped at geom's 2·10⁶ only once refinement starts. Fitted to three measured runs
+    /// (one thread, CPU time and VmHWM; see the test below): the traced fronts keep ~30 bytes and
+    /// cost ~400 ns per particle and step; inserting the R = min(L / spacing, 2·10⁶) refined
+    /// particles one by one into the front vector moves ~R²/2 words (4.8 ns per R²); the atlas
+    /// costs 80 ns per texel and frame and holds two f32 RGBA images of atlas_width²; plus the
+    /// mesh and the rendered views.
     fn estimate(p: &WaveTexturesParams) -> polycmc_engine::kind::Estimate {
         let faces = p.surface.size(p.resolution).1 as f64;
         let spacing = if p.spacing > 0.0 { p.spacing } else { 0.5 * p.texel };
         let steps = (p.t_max / p.dt).ceil();
         let refined = (8.0 * std::f64::consts::PI * p.t_max / spacing).min(2e6);
         let particles = (p.initial_particles as f64).max(refined);
-        let atlas = 16.0 * (p.atlas_width as f64).powi(2) * (1.0 + p.frames as f64);
-        let image = 16.0 * (p.image_size as f64).powi(2) * 4.0;
-        let bytes = crate::estimates::mesh(faces) + 200.0 * particles + atlas + image;
-        let work = 2000.0 * faces + particles * 100.0 * steps + 4.0 * refined * refined + atlas;
+        let texels = (p.atlas_width as f64).powi(2);
+        let fronts = 30.0 * particles * steps;
+        let bytes = crate::estimates::mesh(faces) + fronts + 32.0 * texels + 64.0 * (p.image_size as f64).powi(2);
+        let work = 6e7
+            + 2000.0 * faces
+            + 400.0 * particles * steps
+            + 4.8 * refined * refined
+            + 80.0 * texels * (1.0 + p.frames as f64);
         let mut drivers = vec!["initial_particles"];
         if refined > p.initial_particles as f64 {
             drivers = vec!["spacing"];
         }
-        if crate::estimates::mesh(faces) > 200.0 * particles {
+        if crate::estimates::mesh(faces) > fronts {
             drivers.insert(0, "resolution");
         }
         polycmc_engine::kind::Estimate { bytes, work, drivers }
@@ -451,4 +456,34 @@ fn render_views(
         }
     });
     out.artefact(render::png("view_fronts", p.image_size, p.image_size, img));
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use polycmc_engine::kind::ExperimentKind;
+
+    /// The estimate lies above the CPU time and VmHWM of three measured one-thread runs
+    /// (`/usr/bin/time -f "%U %M"`, release build), by less than 2×: the defaults; dt = 0.01 with
+    /// texel 0.005; cube resolution 32, dt = 0.01 to t_max = 5, texel 0.002, atlas 2048, 8 frames.
+    #[test]
+    fn estimate_brackets_measured_runs() {
+        let cases = [
+            ("defaults", "", 0.64, 114136.0),
+            ("fine", "dt = 0.01\ntexel = 0.005", 6.19, 303020.0),
+            (
+                "big",
+                "resolution = 32\ndt = 0.01\nt_max = 5.0\ntexel = 0.002\natlas_width = 2048\nframes = 8",
+                78.4,
+                1561440.0,
+            ),
+        ];
+        for (what, text, seconds, kib) in cases {
+            let p: WaveTexturesParams = toml::from_str(text).expect("valid parameters");
+            let e = WaveTextures::estimate(&p);
+            let (work, memory) = (e.work / (seconds * 1e9), e.bytes / (kib * 1024.0));
+            assert!((1.0..2.0).contains(&work), "{what}: work model / measured = {work:.2}");
+            assert!((1.0..2.0).contains(&memory), "{what}: memory model / measured = {memory:.2}");
+        }
+    }
 }

@@ -466,6 +466,7 @@ fn resolve(
             let key = e.key.as_deref().map(|k| param_location(&spec, spans, k, p.index)).unwrap_or("params".into());
             err(&key, format!("{}{at}", e.reason))
         })?;
+        let estimate = with_inputs(kind, path, &canonical, estimate);
         if let Some(why) = over_limit(&estimate, limits, &canonical) {
             let keys: Vec<String> = estimate.drivers.iter().map(|k| param_location(&spec, spans, k, p.index)).collect();
             let key = keys.first().cloned().unwrap_or_else(|| "params".into());
@@ -488,6 +489,23 @@ fn resolve(
         source_hash: catalogue.source_hash(),
         overrides: Vec::new(),
     })
+}
+
+/// The point's estimate given the contents of its declared input files (relative to the
+/// experiment file `path`). If one cannot be read, the parameters' estimate stands; the read
+/// error is reported when the point reads its inputs.
+fn with_inputs(kind: &dyn DynKind, path: &Path, canonical: &toml::Table, estimate: Estimate) -> Estimate {
+    let files = kind.input_files(canonical);
+    if files.is_empty() {
+        return estimate;
+    }
+    let base = path.parent().unwrap_or_else(|| Path::new("."));
+    let Ok(contents) = files.iter().map(|f| read_regular(&base.join(f))).collect::<std::result::Result<Vec<_>, _>>()
+    else {
+        return estimate;
+    };
+    let views: Vec<&[u8]> = contents.iter().map(Vec::as_slice).collect();
+    kind.estimate_with_inputs(canonical, &views).unwrap_or(estimate)
 }
 
 /// Why `e` exceeds `limits` (naming the estimate, the limit, the flag and the driving parameters

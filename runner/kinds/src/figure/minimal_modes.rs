@@ -181,21 +181,21 @@ const LOWER_END: f64 = -100.0;
 const CLUSTER: f64 = 1e-8;
 
 /// The lowest `count` normal eigenpairs of a minimal surface, certified by inertia counts.
-struct Modes {
-    surface: Surface,
+pub(super) struct Modes {
+    pub(super) surface: Surface,
     /// λ_k ascending.
-    values: Vec<f64>,
+    pub(super) values: Vec<f64>,
     /// φ_k per mesh vertex (0 on the boundary), S-normalized, largest entry positive.
-    phi: Vec<Vec<f64>>,
+    pub(super) phi: Vec<Vec<f64>>,
     /// φ_k N_p per mesh vertex.
-    fields: Vec<Vec<DVec3>>,
+    pub(super) fields: Vec<Vec<DVec3>>,
     /// The certified index #{λ < −ZERO}.
-    index: usize,
+    pub(super) index: usize,
     /// Per k: (first position of λ_k's cluster, #{λ < midpoint below that cluster}).
-    positions: Vec<(usize, usize)>,
+    pub(super) positions: Vec<(usize, usize)>,
 }
 
-fn modes(surface: Surface, h: f64, count: usize) -> Result<Modes, KindError> {
+pub(super) fn modes(surface: Surface, h: f64, count: usize) -> Result<Modes, KindError> {
     let op = NormalJacobiOperator::new(&surface, h)?;
     let pencil = SymmetricPencil::from_triplets(op.dim(), &op.q, &op.s)?;
     let solved = lowest_eigenpairs_above(&pencil, LOWER_END, count, &SliceOptions::default())?;
@@ -227,13 +227,13 @@ const INERTIA: &str = "inertia count #{λ < midpoint below the cluster} (one LBL
 const KEY: &str = "φ / max|φ|";
 
 /// The key of the colour φ/max|φ|.
-fn key() -> ScalarField {
+pub(super) fn key() -> ScalarField {
     ScalarField { range: (-1.0, 1.0), ..ScalarField::new(Values::Vertex(vec![-1.0, 1.0]), ColourMap::Diverging, KEY) }
 }
 
 /// Panel k: colour φ_k/max|φ_k|, every `thin`-th arrow φ_k N (the longest 8 % of the framed
 /// diameter), seen by `view` framed on `focus` (its caption is appended to the panel's).
-fn mode_panel(m: &Modes, k: usize, mesh: &Mesh, size: u32, view: &View, focus: &[DVec3]) -> (Panel, Arrows) {
+pub(super) fn mode_panel(m: &Modes, k: usize, mesh: &Mesh, size: u32, view: &View, focus: &[DVec3]) -> (Panel, Arrows) {
     let max = m.phi[k].iter().fold(0.0f64, |a, b| a.max(b.abs()));
     let scaled: Vec<f64> = m.phi[k].iter().map(|v| v / max).collect();
     let field = ScalarField { values: Values::Vertex(scaled), ..key() };
@@ -251,7 +251,7 @@ fn mode_panel(m: &Modes, k: usize, mesh: &Mesh, size: u32, view: &View, focus: &
 const ARROW_STRIDE: usize = 3;
 
 /// The `data` rows of panel k (module doc).
-fn mode_rows(out: &mut PointOutput, m: &Modes, k: usize, arrows: &Arrows, reference: &[f64]) {
+pub(super) fn mode_rows(out: &mut PointOutput, m: &Modes, k: usize, arrows: &Arrows, reference: &[f64]) {
     if let Some(&mu) = reference.get(k) {
         check(out, k, "lambda", m.values[k], mu, PLANAR);
     }

@@ -31,6 +31,7 @@ mod octo;
 mod rivara;
 mod schwarz_cells;
 mod torus_waves;
+mod unstable_graphs;
 mod view_dependent;
 
 pub use catenoid_stencils::CatenoidGrowth;
@@ -46,6 +47,7 @@ pub use minimal_modes::{CostaModes, EnneperModes, TrinoidModes};
 pub use octo::{OctoBranches, OctoKeyframes, OctoRoot};
 pub use schwarz_cells::SchwarzCells;
 pub use torus_waves::{CircleEvolution, TorusWave};
+pub use unstable_graphs::{CatenoidPair, EnneperGraph};
 pub use view_dependent::ViewDependent;
 
 variants! {
@@ -136,6 +138,11 @@ variants! {
         Fig4_2 = "4.2" (SchwarzCells),
         /// A triply periodic discrete minimal surface with Schwarz P's symmetry.
         Fig5_3 = "5.3" (SchwarzCells),
+        // ── chapter 6, unstable discrete minimal surfaces ──
+        /// An unstable discrete surface that is locally a graph; its quarters are stable.
+        Fig6_1 = "6.1" (EnneperGraph),
+        /// Two discrete minimal annuli with one boundary and structure; the unstable one's variation.
+        Fig6_2 = "6.2" (CatenoidPair),
     }
 }
 
@@ -206,6 +213,8 @@ impl ExperimentKind for FigureKind {
             F::Fig6_8(q) => q.validate(),
             F::Fig6_9(q) => q.validate(),
             F::Fig4_2(q) | F::Fig5_3(q) => q.validate(),
+            F::Fig6_1(q) => q.validate(),
+            F::Fig6_2(q) => q.validate(),
         }
     }
 
@@ -257,6 +266,8 @@ impl ExperimentKind for FigureKind {
             F::Fig6_9(q) => minimal_modes::costa_modes(q, o)?,
             F::Fig4_2(q) => schwarz_cells::coarse_to_fine(q, o)?,
             F::Fig5_3(q) => schwarz_cells::periodic_cell(q, o)?,
+            F::Fig6_1(q) => unstable_graphs::locally_graph(q, o)?,
+            F::Fig6_2(q) => unstable_graphs::annular_pair(q, o)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)

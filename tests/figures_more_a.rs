@@ -1,17 +1,19 @@
-//! Figures 6.1 and 6.2 (`experiments/ci/figures.toml` restricted to them; the print size from
-//! `experiments/figures.toml`): unstable discrete minimal surfaces with their area-reducing
-//! variation (module doc of runner/kinds/src/figure/unstable_graphs.rs). The `data` table holds
+//! Figures 6.1, 6.2 and 5.2 (`experiments/ci/figures.toml` restricted to them; the print size
+//! from `experiments/figures.toml`): unstable discrete minimal surfaces with their area-reducing
+//! variation (module doc of runner/kinds/src/figure/unstable_graphs.rs) and the discrete
+//! cylinders and Delaunay surfaces of §5.1 (delaunay_surfaces.rs). The `data` table holds
 //! Enneper's index 1 (thesis §6.5) and its four stable, congruent quarters; the two catenoids
 //! of Thm 107 through the same circles with index 1 and 0 as the smooth ones (h/a = 2.07 and
 //! 0.59 against the critical 1.1997), each drawn eigenvalue equal to the second difference of
-//! the area along the drawn field; the images decode, show each panel's red field and both ends
+//! the area along the drawn field; Def. 113 at every vertex of the four surfaces of 5.2 and the
+//! cylinder's H = 1/(a cos(π/12)) = 1.0352762; the images decode, show each panel's red field and both ends
 //! of the diverging key, are byte-identical with another thread count and at print size are at
 //! least 1800 pixels wide.
 
 mod common;
 use common::{figure_png, polycmc, project_root, OutputText, Sandbox};
 
-const FIGURES: [&str; 2] = ["6.1", "6.2"];
+const FIGURES: [&str; 3] = ["6.1", "6.2", "5.2"];
 
 /// Runs `file` into `out` with `threads`: every expectation holds (exit status 0).
 fn run(sb: &Sandbox, file: &std::path::Path, out: &str, threads: &str, name: &str) -> std::path::PathBuf {
@@ -44,7 +46,7 @@ fn red_and_blue(img: &image::RgbaImage, x0: u32, x1: u32) -> (usize, usize) {
 #[test]
 fn unstable_minimal_surface_figures_show_their_variation() {
     let sb = Sandbox::new("figures-more-a");
-    let file = common::restricted_ci_figures(&sb, &FIGURES, 16, "figures_more_a.toml");
+    let file = common::restricted_ci_figures(&sb, &FIGURES, 25, "figures_more_a.toml");
     let dir = run(&sb, &file, "a", "1", "ci_figures");
     let rows = data(&dir);
     let get = |fig: &str, panel: usize, q: &str| {
@@ -83,11 +85,29 @@ fn unstable_minimal_surface_figures_show_their_variation() {
     }
     // The thin one has the larger area, as the smooth unstable catenoid.
     assert!(get("6.2", 0, "area").0 > get("6.2", 1, "area").0);
+    // 5.2: ∇area = H∇vol at every vertex of the four surfaces; the thesis' cylinder H.
+    for k in 0..4 {
+        assert!(get("5.2", k, "residual").0 < 1e-12, "5.2 panel {k}");
+    }
+    let (h, thesis) = get("5.2", 0, "mean_curvature");
+    assert!((thesis - 1.0352761804100830).abs() < 1e-15 && (h - thesis).abs() < 1e-12, "{h}");
+    assert_eq!(get("5.2", 0, "h_independent_of_e").0, 0.0);
+    assert!((get("5.2", 3, "mean_curvature").0 - 4.0 / 3.0).abs() < 1e-12);
 
     let again = run(&sb, &file, "b", "2", "ci_figures");
     for fig in FIGURES {
         let png = figure_png(&dir, fig);
         let img = image::load_from_memory(&png).unwrap().to_rgba8();
+        if fig == "5.2" {
+            // Four grey surfaces with dark edges: ink in each quarter of the width.
+            for k in 0..4 {
+                let (x0, x1) = (k * img.width() / 4, (k + 1) * img.width() / 4);
+                let ink = img.enumerate_pixels().filter(|(x, _, p)| *x >= x0 && *x < x1 && p.0[0] < 200).count();
+                assert!(ink > 1000, "5.2 panel {k}: {ink}");
+            }
+            assert!(png == figure_png(&again, fig), "{fig} differs between -j 1 and -j 2");
+            continue;
+        }
         // Every panel (3 in 6.1, 2 in 6.2) shows the red part of its field; the key both ends.
         let panels = if fig == "6.1" { 3 } else { 2 };
         let panel_w = (img.width() - img.width() / 12) / panels;
@@ -101,12 +121,13 @@ fn unstable_minimal_surface_figures_show_their_variation() {
     }
     assert_eq!(std::fs::read(dir.join("data.csv")).unwrap(), std::fs::read(again.join("data.csv")).unwrap());
 
-    // Print size: experiments/figures.toml draws both at least 1800 pixels wide.
+    // Print size: experiments/figures.toml draws each at least 1800 pixels wide.
     let text = std::fs::read_to_string(project_root().join("experiments/figures.toml")).unwrap();
     let start = text.find("figure = [").unwrap();
     let end = start + text[start..].find("\n]").unwrap() + 2;
     let head = text.split("\n[[expect]]").next().unwrap().len();
-    let print = sb.write("print.toml", &format!("{}figure = [\"6.1\", \"6.2\"]{}", &text[..start], &text[end..head]));
+    let print =
+        sb.write("print.toml", &format!("{}figure = [\"6.1\", \"6.2\", \"5.2\"]{}", &text[..start], &text[end..head]));
     let full = run(&sb, &print, "print", "2", "figures");
     for fig in FIGURES {
         let img = image::load_from_memory(&figure_png(&full, fig)).unwrap();

@@ -21,6 +21,7 @@ mod common;
 mod cube_geodesics;
 mod cube_sheets;
 mod cube_wave;
+mod delaunay_surfaces;
 mod eigenvectors;
 mod flat_grid;
 mod hodge;
@@ -38,6 +39,7 @@ pub use catenoid_stencils::CatenoidGrowth;
 pub use common::{Grid, PanelSize};
 pub use cube_geodesics::CubeGeodesics;
 pub use cube_wave::PointWave;
+pub use delaunay_surfaces::DelaunaySurfaces;
 pub use eigenvectors::{CatenoidModes, SquareModes};
 pub use flat_grid::FlatGridCircles;
 pub use hodge::PretzelField;
@@ -143,6 +145,9 @@ variants! {
         Fig6_1 = "6.1" (EnneperGraph),
         /// Two discrete minimal annuli with one boundary and structure; the unstable one's variation.
         Fig6_2 = "6.2" (CatenoidPair),
+        // ── chapter 5, Delaunay surfaces ──
+        /// Discrete cylinders and Delaunay surfaces (∇area = H∇vol at every vertex).
+        Fig5_2 = "5.2" (DelaunaySurfaces),
     }
 }
 
@@ -215,6 +220,7 @@ impl ExperimentKind for FigureKind {
             F::Fig4_2(q) | F::Fig5_3(q) => q.validate(),
             F::Fig6_1(q) => q.validate(),
             F::Fig6_2(q) => q.validate(),
+            F::Fig5_2(q) => q.validate(),
         }
     }
 
@@ -268,6 +274,7 @@ impl ExperimentKind for FigureKind {
             F::Fig5_3(q) => schwarz_cells::periodic_cell(q, o)?,
             F::Fig6_1(q) => unstable_graphs::locally_graph(q, o)?,
             F::Fig6_2(q) => unstable_graphs::annular_pair(q, o)?,
+            F::Fig5_2(q) => delaunay_surfaces::cylinders_and_delaunay(q, o)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)

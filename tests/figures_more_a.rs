@@ -1,19 +1,21 @@
-//! Figures 6.1, 6.2 and 5.2 (`experiments/ci/figures.toml` restricted to them; the print size
+//! Figures 6.1, 6.2, 5.2 and 2.7 (`experiments/ci/figures.toml` restricted to them; the print size
 //! from `experiments/figures.toml`): unstable discrete minimal surfaces with their area-reducing
 //! variation (module doc of runner/kinds/src/figure/unstable_graphs.rs) and the discrete
-//! cylinders and Delaunay surfaces of §5.1 (delaunay_surfaces.rs). The `data` table holds
+//! cylinders and Delaunay surfaces of §5.1 (delaunay_surfaces.rs) and the polyhedral
+//! Gauss–Bonnet theorem (gauss_bonnet.rs). The `data` table holds
 //! Enneper's index 1 (thesis §6.5) and its four stable, congruent quarters; the two catenoids
 //! of Thm 107 through the same circles with index 1 and 0 as the smooth ones (h/a = 2.07 and
 //! 0.59 against the critical 1.1997), each drawn eigenvalue equal to the second difference of
 //! the area along the drawn field; Def. 113 at every vertex of the four surfaces of 5.2 and the
-//! cylinder's H = 1/(a cos(π/12)) = 1.0352762; the images decode, show each panel's red field and both ends
+//! cylinder's H = 1/(a cos(π/12)) = 1.0352762; Thm 42's 2π for both heptagons of 2.7 and −2π
+//! for their complements, to rounding; the images decode, show each panel's red field and both ends
 //! of the diverging key, are byte-identical with another thread count and at print size are at
 //! least 1800 pixels wide.
 
 mod common;
 use common::{figure_png, polycmc, project_root, OutputText, Sandbox};
 
-const FIGURES: [&str; 3] = ["6.1", "6.2", "5.2"];
+const FIGURES: [&str; 4] = ["6.1", "6.2", "5.2", "2.7"];
 
 /// Runs `file` into `out` with `threads`: every expectation holds (exit status 0).
 fn run(sb: &Sandbox, file: &std::path::Path, out: &str, threads: &str, name: &str) -> std::path::PathBuf {
@@ -46,7 +48,7 @@ fn red_and_blue(img: &image::RgbaImage, x0: u32, x1: u32) -> (usize, usize) {
 #[test]
 fn unstable_minimal_surface_figures_show_their_variation() {
     let sb = Sandbox::new("figures-more-a");
-    let file = common::restricted_ci_figures(&sb, &FIGURES, 25, "figures_more_a.toml");
+    let file = common::restricted_ci_figures(&sb, &FIGURES, 29, "figures_more_a.toml");
     let dir = run(&sb, &file, "a", "1", "ci_figures");
     let rows = data(&dir);
     let get = |fig: &str, panel: usize, q: &str| {
@@ -93,11 +95,30 @@ fn unstable_minimal_surface_figures_show_their_variation() {
     assert!((thesis - 1.0352761804100830).abs() < 1e-15 && (h - thesis).abs() < 1e-12, "{h}");
     assert_eq!(get("5.2", 0, "h_independent_of_e").0, 0.0);
     assert!((get("5.2", 3, "mean_curvature").0 - 4.0 / 3.0).abs() < 1e-12);
+    // 2.7: Thm 42 for the heptagon (χ = 1) and its complement on the torus (χ = −1).
+    let tau = std::f64::consts::TAU;
+    for k in 0..2 {
+        assert!((get("2.7", k, "gauss_bonnet").0 - tau).abs() < 1e-13, "2.7 panel {k}");
+        assert!((get("2.7", k, "complement").0 + tau).abs() < 1e-12, "2.7 panel {k}");
+        assert!((get("2.7", k, "reshetnyak").0 - tau).abs() < 1e-13, "2.7 panel {k}");
+        let (k_in, recomputed) = get("2.7", k, "interior_curvature");
+        assert!(k_in > 0.1 && (k_in - recomputed).abs() < 1e-13, "2.7 panel {k}: {k_in}");
+    }
 
     let again = run(&sb, &file, "b", "2", "ci_figures");
     for fig in FIGURES {
         let png = figure_png(&dir, fig);
         let img = image::load_from_memory(&png).unwrap().to_rgba8();
+        if fig == "2.7" {
+            // Two panels with the crimson polygon and red (K > 0) vertices; the key's blue end.
+            for k in 0..2 {
+                let (red, _) = red_and_blue(&img, k * img.width() * 9 / 20, (k + 1) * img.width() * 9 / 20);
+                assert!(red > 100, "2.7 panel {k}: red {red}");
+            }
+            assert!(red_and_blue(&img, 0, img.width()).1 > 50, "2.7: the key's blue end");
+            assert!(png == figure_png(&again, fig), "{fig} differs between -j 1 and -j 2");
+            continue;
+        }
         if fig == "5.2" {
             // Four grey surfaces with dark edges: ink in each quarter of the width.
             for k in 0..4 {
@@ -126,8 +147,10 @@ fn unstable_minimal_surface_figures_show_their_variation() {
     let start = text.find("figure = [").unwrap();
     let end = start + text[start..].find("\n]").unwrap() + 2;
     let head = text.split("\n[[expect]]").next().unwrap().len();
-    let print =
-        sb.write("print.toml", &format!("{}figure = [\"6.1\", \"6.2\", \"5.2\"]{}", &text[..start], &text[end..head]));
+    let print = sb.write(
+        "print.toml",
+        &format!("{}figure = [\"6.1\", \"6.2\", \"5.2\", \"2.7\"]{}", &text[..start], &text[end..head]),
+    );
     let full = run(&sb, &print, "print", "2", "figures");
     for fig in FIGURES {
         let img = image::load_from_memory(&figure_png(&full, fig)).unwrap();

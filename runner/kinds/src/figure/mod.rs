@@ -24,6 +24,7 @@ mod cube_wave;
 mod delaunay_surfaces;
 mod eigenvectors;
 mod flat_grid;
+mod gauss_bonnet;
 mod hodge;
 mod integrators;
 mod lawson;
@@ -42,6 +43,7 @@ pub use cube_wave::PointWave;
 pub use delaunay_surfaces::DelaunaySurfaces;
 pub use eigenvectors::{CatenoidModes, SquareModes};
 pub use flat_grid::FlatGridCircles;
+pub use gauss_bonnet::GaussBonnet;
 pub use hodge::PretzelField;
 pub use integrators::Integrators;
 pub use lawson::LawsonPatch;
@@ -148,6 +150,9 @@ variants! {
         // ── chapter 5, Delaunay surfaces ──
         /// Discrete cylinders and Delaunay surfaces (∇area = H∇vol at every vertex).
         Fig5_2 = "5.2" (DelaunaySurfaces),
+        // ── chapter 2, Gauss–Bonnet ──
+        /// Polyhedral Gauss–Bonnet with the boundary's discrete geodesic curvature.
+        Fig2_7 = "2.7" (GaussBonnet),
     }
 }
 
@@ -221,6 +226,7 @@ impl ExperimentKind for FigureKind {
             F::Fig6_1(q) => q.validate(),
             F::Fig6_2(q) => q.validate(),
             F::Fig5_2(q) => q.validate(),
+            F::Fig2_7(q) => q.validate(),
         }
     }
 
@@ -275,6 +281,7 @@ impl ExperimentKind for FigureKind {
             F::Fig6_1(q) => unstable_graphs::locally_graph(q, o)?,
             F::Fig6_2(q) => unstable_graphs::annular_pair(q, o)?,
             F::Fig5_2(q) => delaunay_surfaces::cylinders_and_delaunay(q, o)?,
+            F::Fig2_7(q) => gauss_bonnet::gauss_bonnet(q, o)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)

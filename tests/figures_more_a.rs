@@ -92,7 +92,7 @@ fn unstable_minimal_surface_figures_show_their_variation() {
         assert!(get("5.2", k, "residual").0 < 1e-12, "5.2 panel {k}");
     }
     let (h, thesis) = get("5.2", 0, "mean_curvature");
-    assert!((thesis - 1.0352761804100830).abs() < 1e-15 && (h - thesis).abs() < 1e-12, "{h}");
+    assert!((thesis - 1.035_276_180_410_083).abs() < 1e-15 && (h - thesis).abs() < 1e-12, "{h}");
     assert_eq!(get("5.2", 0, "h_independent_of_e").0, 0.0);
     assert!((get("5.2", 3, "mean_curvature").0 - 4.0 / 3.0).abs() < 1e-12);
     // 2.7: Thm 42 for the heptagon (χ = 1) and its complement on the torus (χ = −1).

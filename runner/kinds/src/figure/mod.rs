@@ -21,8 +21,10 @@ mod common;
 mod cube_geodesics;
 mod cube_sheets;
 mod cube_wave;
+mod delaunay_surfaces;
 mod eigenvectors;
 mod flat_grid;
+mod gauss_bonnet;
 mod hodge;
 mod integrators;
 mod lawson;
@@ -31,14 +33,17 @@ mod octo;
 mod rivara;
 mod schwarz_cells;
 mod torus_waves;
+mod unstable_graphs;
 mod view_dependent;
 
 pub use catenoid_stencils::CatenoidGrowth;
 pub use common::{Grid, PanelSize};
 pub use cube_geodesics::CubeGeodesics;
 pub use cube_wave::PointWave;
+pub use delaunay_surfaces::DelaunaySurfaces;
 pub use eigenvectors::{CatenoidModes, SquareModes};
 pub use flat_grid::FlatGridCircles;
+pub use gauss_bonnet::GaussBonnet;
 pub use hodge::PretzelField;
 pub use integrators::Integrators;
 pub use lawson::LawsonPatch;
@@ -46,6 +51,7 @@ pub use minimal_modes::{CostaModes, EnneperModes, TrinoidModes};
 pub use octo::{OctoBranches, OctoKeyframes, OctoRoot};
 pub use schwarz_cells::SchwarzCells;
 pub use torus_waves::{CircleEvolution, TorusWave};
+pub use unstable_graphs::{CatenoidPair, EnneperGraph};
 pub use view_dependent::ViewDependent;
 
 variants! {
@@ -136,6 +142,17 @@ variants! {
         Fig4_2 = "4.2" (SchwarzCells),
         /// A triply periodic discrete minimal surface with Schwarz P's symmetry.
         Fig5_3 = "5.3" (SchwarzCells),
+        // ── chapter 6, unstable discrete minimal surfaces ──
+        /// An unstable discrete surface that is locally a graph; its quarters are stable.
+        Fig6_1 = "6.1" (EnneperGraph),
+        /// Two discrete minimal annuli with one boundary and structure; the unstable one's variation.
+        Fig6_2 = "6.2" (CatenoidPair),
+        // ── chapter 5, Delaunay surfaces ──
+        /// Discrete cylinders and Delaunay surfaces (∇area = H∇vol at every vertex).
+        Fig5_2 = "5.2" (DelaunaySurfaces),
+        // ── chapter 2, Gauss–Bonnet ──
+        /// Polyhedral Gauss–Bonnet with the boundary's discrete geodesic curvature.
+        Fig2_7 = "2.7" (GaussBonnet),
     }
 }
 
@@ -206,6 +223,10 @@ impl ExperimentKind for FigureKind {
             F::Fig6_8(q) => q.validate(),
             F::Fig6_9(q) => q.validate(),
             F::Fig4_2(q) | F::Fig5_3(q) => q.validate(),
+            F::Fig6_1(q) => q.validate(),
+            F::Fig6_2(q) => q.validate(),
+            F::Fig5_2(q) => q.validate(),
+            F::Fig2_7(q) => q.validate(),
         }
     }
 
@@ -257,6 +278,10 @@ impl ExperimentKind for FigureKind {
             F::Fig6_9(q) => minimal_modes::costa_modes(q, o)?,
             F::Fig4_2(q) => schwarz_cells::coarse_to_fine(q, o)?,
             F::Fig5_3(q) => schwarz_cells::periodic_cell(q, o)?,
+            F::Fig6_1(q) => unstable_graphs::locally_graph(q, o)?,
+            F::Fig6_2(q) => unstable_graphs::annular_pair(q, o)?,
+            F::Fig5_2(q) => delaunay_surfaces::cylinders_and_delaunay(q, o)?,
+            F::Fig2_7(q) => gauss_bonnet::gauss_bonnet(q, o)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)

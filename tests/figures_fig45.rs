@@ -3,7 +3,8 @@
 //! data each picture draws is checked against references computed here — Thm 107's growth
 //! exponent a = arccosh(1 + δ²/(1 + cos 2π/k))/δ, Lemma 105's and Lemma 111's next vertices against Thm 107's
 //! cosh meridian and Thm 112's sinh spacing, zero period at the root (Alg. 144), the rim
-//! diagnosis (closed rims; the remaining teeth are obtuse angles) — and the images decode, have their size, show the surfaces, and are the same
+//! diagnosis (closed rims; the dual graph's teeth are obtuse angles, the drawing through the edge
+//! points has none) — and the images decode, have their size, show the surfaces, and are the same
 //! bytes on a second run.
 
 mod common;
@@ -121,13 +122,31 @@ fn chapter_4_and_5_figures_draw_their_data() {
     assert!((h[1] / 0.03 + 1.634).abs() < 0.06 && (h[2] / 0.03 - 1.634).abs() < 0.06, "{h:?}");
     assert!(values(&rows, "5.11", "t_star", "error").iter().all(|e| *e < 1e-10));
 
-    // The remaining rim teeth are obtuse angles (reversed dual edges), counted two ways.
+    // The dual graph's rim teeth are obtuse angles (reversed dual edges), counted two ways; the
+    // dual cells through X*(T) fold there and reach beyond the arc planes (their face points'
+    // distance), while the drawing through the edge points X*(m_e) has no rim fold and stays inside
+    // every arc plane (1e-9 a, OctoSetup::plane_tolerance) in every O,C-TO figure.
     let reversed = values(&rows, "5.10", "rim_edges_reversed", "value");
     let obtuse = values(&rows, "5.10", "rim_edges_reversed", "reference");
     assert!(
         reversed.iter().zip(&obtuse).all(|(r, o)| (r - o).abs() <= 1.0) && reversed[2] > 0.0,
         "{reversed:?} {obtuse:?}"
     );
+    let dual_folds = values(&rows, "5.10", "dual_cell_rim_folds", "value");
+    assert!(dual_folds.len() == 3 && dual_folds.iter().all(|&f| f > 0.0), "{dual_folds:?}");
+    let dual_beyond = values(&rows, "5.10", "dual_cell_beyond_planes", "value");
+    let face_points = values(&rows, "5.10", "dual_cell_beyond_planes", "reference");
+    assert!(dual_beyond.iter().zip(&face_points).all(|(d, f)| *d > 0.01 && (d - f).abs() < 1e-12), "{dual_beyond:?}");
+    for figure in ["5.8", "5.9", "5.10", "5.11"] {
+        let folds = values(&rows, figure, "rim_folds", "value");
+        assert!(!folds.is_empty() && folds.iter().all(|&f| f == 0.0), "{figure} rim folds {folds:?}");
+        let beyond = values(&rows, figure, "beyond_planes", "value");
+        assert!(beyond.len() == folds.len() && beyond.iter().all(|&d| d < 1e-9), "{figure} beyond {beyond:?}");
+    }
+    let overlap = values(&rows, "5.10", "cube_cell_overlap", "value");
+    let dual_overlap = values(&rows, "5.10", "dual_cell_cube_cell_overlap", "value");
+    let gap = values(&rows, "5.10", "cube_cell_seam_gap", "value");
+    assert!(overlap[0] < 1e-9 && gap[0] < 1e-9 && dual_overlap[0] > 0.01, "{overlap:?} {gap:?} {dual_overlap:?}");
 
     // Images: PNG, several 160-pixel panels, surfaces drawn (> 5 % ink), deterministic.
     for png in &pngs {

@@ -11,6 +11,7 @@ mod octo;
 mod patch_mesh;
 mod pentagon;
 mod period;
+mod plane_sides;
 mod polygon_patch;
 mod reflection;
 mod root_bracket;
@@ -27,9 +28,10 @@ pub use octo::{
     evaluate_octo, octo_patch_mesh, octo_period_per_step, solve_octo_root, OctoEvaluation, OctoFamily, OctoRoot,
     OctoSetup,
 };
-pub use patch_mesh::conjugate_patch_mesh;
+pub use patch_mesh::{conjugate_midpoint_mesh, conjugate_patch_mesh};
 pub use pentagon::{pentagon_mesh, THESIS_PENTAGON_SIZES};
 pub use period::{arc_planes, conjugate_corner_angles, octo_period, ArcPlane, OctoPeriod};
+pub use plane_sides::{plane_sides, PlaneSides};
 pub use polygon_patch::{
     quadrilateral_polygon_mesh, triangle_polygon_mesh, BoundaryLabel, ContourPatch, PlanarPolygonMesh,
 };

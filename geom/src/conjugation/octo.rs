@@ -5,7 +5,7 @@
 
 use glam::DVec3;
 
-use super::patch_mesh::conjugate_patch_mesh;
+use super::patch_mesh::conjugate_midpoint_mesh;
 use super::period::{arc_planes, conjugate_corner_angles, octo_period, ArcPlane, OctoPeriod};
 use super::root_bracket::brent_root;
 use super::spherical::{conjugate_s3, SphericalConjugate};
@@ -56,6 +56,8 @@ pub struct OctoEvaluation {
     pub patch: ContourPatch,
     /// Pinkall–Polthier log.
     pub log: Vec<StepLog>,
+    /// Domain of the last harmonic map (M_n), whose cot weights the conjugate uses.
+    pub domain: Vec<glam::DVec4>,
     /// Image of the last harmonic map (M_{n+1}).
     pub image: Vec<glam::DVec4>,
     /// Conjugate of the last harmonic map.
@@ -113,6 +115,7 @@ pub fn evaluate_octo(setup: &OctoSetup, t: f64) -> Result<OctoEvaluation> {
         contour,
         patch,
         log: pp.log,
+        domain: pp.domain,
         image: pp.image,
         conjugate,
         planes,
@@ -209,18 +212,25 @@ pub fn solve_octo_root(setup: &OctoSetup, family: OctoFamily, tolerance: f64) ->
     Ok(OctoRoot { tau: root.x, evaluation, evaluations: root.evaluations })
 }
 
-/// The conjugate patch as a triangle mesh (dual cells with centres, Remark 138): its boundary is
-/// the polygon of the conjugate boundary points X*(m_e), which lie in the arc planes (Thm 141 (3)),
-/// and at each of the five corners the point of the line of the two arc planes nearest to the
-/// midpoint of the corner cell's two boundary points m_in, m_out.
+/// The conjugate patch as a triangle mesh drawn through its edge points X*(m_e) (Def. 135
+/// closed off at every edge midpoint; medial triangles and vertex polygons with centres, Remark
+/// 138 — [`super::SphericalConjugate::midpoint_surface`]). Its rim is the polygon of the conjugate
+/// boundary points X*(m_e), which lie in the arc planes (Thm 141 (3)), and at each of the five
+/// corners the point of the line of the two arc planes nearest to the midpoint of the corner
+/// cell's two boundary points m_in, m_out.
 ///
-/// Why not the cell mean projected onto the planes: a
-/// boundary cell's centre is a drawing device, not a point of the conjugate (Thm 137 gives only
-/// X*(T) and X*(m_e)); put on the rim, it makes the rim zigzag between X*(m_e) and the centres
-/// (the saw-tooth), and at the corners the projection of the whole cell's mean onto the line of
-/// the two planes lands up to half a rim segment off the rim, partly outside the patch — after
-/// the 48 reflections, spikes at the rims of the handle openings (arcs 2 and 4, not mirrors of the
-/// cube cell).
-pub fn octo_patch_mesh(eval: &OctoEvaluation) -> (Vec<DVec3>, Vec<[usize; 3]>) {
-    conjugate_patch_mesh(&eval.patch, &eval.conjugate, &eval.planes)
+/// Why not the dual cells through the face points X*(T) ([`super::conjugate_patch_mesh`]): an
+/// edge opposite an obtuse angle of the domain has a negative cot weight, and its dual edge
+/// X*(T_L) − X*(T_R) = w Im(P⁻¹Q) is reversed — at a rim edge X*(T) lies beyond the arc plane, a
+/// tooth, and inside the cell folds (the pentagon meshes of the thesis' sizes have such angles
+/// after the harmonic-map steps). X*(T) is the conjugate's circumcentre-like point, the edge
+/// points its midpoint-like points; the surface through the edge points stays on the inner side
+/// of every arc plane where the dual cells cross it.
+///
+/// Why not the cell mean projected onto the planes at the corners: the projection of the whole
+/// cell's mean onto the line of the two planes lands up to half a rim segment off the rim, partly
+/// outside the patch — after the 48 reflections, spikes at the rims of the handle openings (arcs
+/// 2 and 4, not mirrors of the cube cell).
+pub fn octo_patch_mesh(eval: &OctoEvaluation) -> Result<(Vec<DVec3>, Vec<[usize; 3]>)> {
+    conjugate_midpoint_mesh(&eval.patch, &eval.conjugate, &eval.domain, &eval.image, &eval.planes)
 }

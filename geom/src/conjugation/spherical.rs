@@ -13,6 +13,7 @@ use std::collections::VecDeque;
 use glam::{DVec3, DVec4};
 
 use crate::error::{GeomError, Result};
+use crate::geometry::IntrinsicGeometry;
 use crate::mesh::{SurfaceMesh, VertexId};
 use crate::s3::{im, qconj, qmul};
 
@@ -145,21 +146,86 @@ impl SphericalConjugate {
                         (boundary_index[mesh.he_edge(fan[0])], boundary_index[mesh.he_edge(mesh.prev(last))]);
                     chain.insert(0, m_out);
                     chain.push(m_in);
-                    if let Some(k) = corner(v, positions[m_in], positions[m_out]) {
-                        chain.push(positions.len());
-                        positions.push(k);
-                    }
+                    let k = corner(v, positions[m_in], positions[m_out]);
+                    close_at_corner(&mut positions, &mut chain, k);
                 }
                 chain
             })
             .collect();
-        let mut faces = Vec::new();
-        for chain in &cells {
-            let n = chain.len();
-            let c = positions.len();
-            positions.push(chain.iter().map(|&i| positions[i]).fold(DVec3::ZERO, |a, b| a + b) / n as f64);
-            faces.extend((0..n).map(|i| [c, chain[i], chain[(i + 1) % n]]));
-        }
+        let faces = fan_cells(&mut positions, &cells);
         (positions, faces)
     }
+
+    /// X*(m_e) at the midpoint of every edge e: X*(T) − ½ cot α_T Im(P⁻¹Q) for the half-edge
+    /// p → q of e in its face T, α_T the angle opposite e in T measured in the domain N (the
+    /// 1-form of Def. 135 integrated from X*(T) along the mid-perpendicular of e, Lemma 136).
+    /// Both faces of an interior edge give this point, since X*(T_L) − X*(T_R) = ½(cot α + cot β)
+    /// Im(P⁻¹Q); on a boundary edge it is `boundary_points[e]`. `domain` must be the domain whose
+    /// weights the conjugate was integrated with.
+    pub fn edge_points(&self, mesh: &SurfaceMesh, domain: &[DVec4], image: &[DVec4]) -> Result<Vec<DVec3>> {
+        let g = IntrinsicGeometry::from_positions(mesh, domain)?;
+        Ok((0..mesh.edge_count())
+            .map(|e| {
+                let h = mesh.edge_halfedge(e);
+                let step = 0.5 * g.opposite_cot(mesh, h) * lie_edge(image[mesh.tail(h)], image[mesh.head(h)]);
+                self.face_points[mesh.he_face(h)] - step
+            })
+            .collect())
+    }
+
+    /// The conjugate drawn through its edge points X*(m_e) (`edge_points`): one medial triangle
+    /// (X*(m_ab), X*(m_bc), X*(m_ca)) per domain triangle (a, b, c), and the polygon of the edge
+    /// points around each domain vertex triangulated with a centre at its mean (Remark 138), a
+    /// boundary vertex's polygon closed like [`Self::triangulated_dual`]'s cells (through
+    /// `corner`, else by the chord m_in → m_out). The face points X*(T) are not vertices: in the
+    /// Euclidean analogue X*(T) is the rotated circumcentre of T, outside T when T is obtuse,
+    /// while X*(m_e) is the rotated edge midpoint, so this drawing does not fold where the dual
+    /// graph does (a negative cot weight reverses a dual edge, not the edge points' order). The
+    /// rim is the same polygon as the dual cells' (X*(m_e) and the corner points). Vertices: the
+    /// edge points (indexed by edge), the corner points, then one centre per domain vertex.
+    pub fn midpoint_surface(
+        mesh: &SurfaceMesh,
+        edge_points: &[DVec3],
+        corner: &dyn Fn(VertexId, DVec3, DVec3) -> Option<DVec3>,
+    ) -> (Vec<DVec3>, Vec<[usize; 3]>) {
+        let mut positions = edge_points.to_vec();
+        let mut faces: Vec<[usize; 3]> =
+            (0..mesh.face_count()).map(|f| [0, 1, 2].map(|i| mesh.he_edge(mesh.face_halfedge(f, i)))).collect();
+        let cells: Vec<Vec<usize>> = (0..mesh.vertex_count())
+            .map(|v| {
+                let fan: Vec<usize> = mesh.outgoing(v).collect();
+                let mut chain: Vec<usize> = fan.iter().map(|&h| mesh.he_edge(h)).collect();
+                if mesh.is_boundary_vertex(v) {
+                    let (m_out, m_in) = (chain[0], mesh.he_edge(mesh.prev(*fan.last().unwrap_or(&fan[0]))));
+                    chain.push(m_in);
+                    let k = corner(v, positions[m_in], positions[m_out]);
+                    close_at_corner(&mut positions, &mut chain, k);
+                }
+                chain
+            })
+            .collect();
+        faces.extend(fan_cells(&mut positions, &cells));
+        (positions, faces)
+    }
+}
+
+/// Appends the corner point `k` (if any) to `positions` and to the cell `chain`.
+fn close_at_corner(positions: &mut Vec<DVec3>, chain: &mut Vec<usize>, k: Option<DVec3>) {
+    if let Some(k) = k {
+        chain.push(positions.len());
+        positions.push(k);
+    }
+}
+
+/// Triangulates every closed polygon of `cells` (indices into `positions`) as a fan around a
+/// centre vertex at the polygon's mean (Remark 138), appending the centres to `positions`.
+fn fan_cells(positions: &mut Vec<DVec3>, cells: &[Vec<usize>]) -> Vec<[usize; 3]> {
+    let mut faces = Vec::new();
+    for chain in cells {
+        let n = chain.len();
+        let c = positions.len();
+        positions.push(chain.iter().map(|&i| positions[i]).fold(DVec3::ZERO, |a, b| a + b) / n as f64);
+        faces.extend((0..n).map(|i| [c, chain[i], chain[(i + 1) % n]]));
+    }
+    faces
 }

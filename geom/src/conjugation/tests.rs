@@ -276,17 +276,18 @@ fn octo_reflection_group_has_order_48() {
     assert_eq!(g.len(), 48);
 }
 
-/// The written O,C-TO patch has no saw-tooth rim: its boundary is one closed polygon through the
-/// conjugate boundary points X*(m_e) and the five corner points only — no cell centre — and each
-/// of them lies in its arc plane(s) to 1e-9 (`OctoSetup::plane_tolerance`, Thm 141 (3)); corner
-/// points lie on both planes of their corner.
+/// The written O,C-TO patch (drawn through the edge points) has no saw-tooth rim: its boundary is
+/// one closed polygon through the conjugate boundary points X*(m_e) and the five corner points only
+/// — no cell centre — and each of them lies in its arc plane(s) to 1e-9
+/// (`OctoSetup::plane_tolerance`, Thm 141 (3)); corner points lie on both planes of their corner.
 #[test]
 fn octo_patch_boundary_is_the_conjugate_boundary_polygon() {
     let setup = OctoSetup::new(0.3, Branch::Plus, 31, 5).unwrap();
     let e = evaluate_octo(&setup, 0.11).unwrap();
-    let (pos, faces) = octo_patch_mesh(&e);
-    let nf = e.conjugate.face_points.len();
-    let nb = e.conjugate.boundary_points.iter().flatten().count();
+    let (pos, faces) = octo_patch_mesh(&e).unwrap();
+    let mesh = &e.patch.mesh;
+    let ne = mesh.edge_count();
+    let nb = (0..ne).filter(|&k| mesh.is_boundary_edge(k)).count();
     let mut count = std::collections::BTreeMap::new();
     for f in &faces {
         for i in 0..3 {
@@ -299,12 +300,100 @@ fn octo_patch_boundary_is_the_conjugate_boundary_polygon() {
     let mut on_rim: Vec<usize> = rim.iter().flat_map(|&(a, b)| [a, b]).collect();
     on_rim.sort_unstable();
     on_rim.dedup();
-    assert_eq!(on_rim, (nf..nf + nb + 5).collect::<Vec<_>>(), "rim = boundary points and corner points");
+    let expected: Vec<usize> = (0..ne).filter(|&k| mesh.is_boundary_edge(k)).chain(ne..ne + 5).collect();
+    assert_eq!(on_rim, expected, "rim = boundary edge points and corner points");
+    for k in (0..ne).filter(|&k| mesh.is_boundary_edge(k)) {
+        assert_eq!(Some(pos[k]), e.conjugate.boundary_points[k], "edge {k}: X*(m_e) is the boundary point");
+    }
     let dist = |x: DVec3, k: usize| (x.dot(e.planes[k].normal) - e.planes[k].height).abs();
     for &v in &on_rim {
         let mut d: Vec<f64> = (0..5).map(|k| dist(pos[v], k)).collect();
         d.sort_by(f64::total_cmp);
-        let planes_needed = if v < nf + nb { 1 } else { 2 };
+        let planes_needed = if v < ne { 1 } else { 2 };
         assert!(d[planes_needed - 1] < 1e-9, "rim vertex {v}: plane distances {d:?}");
+    }
+}
+
+/// Cor. 139 through the edge points: the octahedron's conjugate cube (edge 1/√3, centre 0) has its
+/// edge points at the cube's edge midpoints (equal angles: X*(m_e) halves the dual edge), at
+/// distance (1/√3)/√2 = 1/√6 from the centre; the midpoint surface is the cuboctahedron — 8
+/// triangles of edge (1/√3)/√2 = 1/√6 and 6 planar squares (the vertex polygons) of the same edge,
+/// each with its centre in the square's plane. Exact up to rounding (1e-14).
+#[test]
+fn octahedron_midpoint_surface_is_a_cuboctahedron() {
+    let s = octahedron().unwrap();
+    let x = on_s3(&s);
+    let w = domain_weights(&s.mesh, &x).unwrap();
+    let c = conjugate_s3(&s.mesh, &w, &x).unwrap();
+    let centre = c.face_points.iter().fold(DVec3::ZERO, |a, &b| a + b) / c.face_points.len() as f64;
+    let points = c.edge_points(&s.mesh, &x, &x).unwrap();
+    assert_eq!(points.len(), 12);
+    for (k, p) in points.iter().enumerate() {
+        let [a, b] = {
+            let h = s.mesh.edge_halfedge(k);
+            [c.face_points[s.mesh.he_face(h)], c.face_points[s.mesh.he_face(s.mesh.twin(h).unwrap())]]
+        };
+        assert!((*p - 0.5 * (a + b)).length() < 1e-14, "edge {k}: not the dual edge's midpoint");
+        assert!(((*p - centre).length() - 1.0 / 6f64.sqrt()).abs() < 1e-14);
+    }
+    let none = |_: usize, _: DVec3, _: DVec3| None;
+    let (pos, faces) = SphericalConjugate::midpoint_surface(&s.mesh, &points, &none);
+    assert_eq!((pos.len(), faces.len()), (12 + 6, 8 + 6 * 4));
+    for f in &faces {
+        let [a, b, cc] = f.map(|v| pos[v]);
+        let n = (b - a).cross(cc - a);
+        assert!(n.length() > 1e-3, "degenerate face {f:?}");
+        // outward orientation, consistently for triangles and squares
+        assert!(n.dot((a + b + cc) / 3.0 - centre) > 0.0 || n.dot(centre - (a + b + cc) / 3.0) > 0.0);
+    }
+    let orient: Vec<f64> = faces
+        .iter()
+        .map(|f| {
+            let [a, b, cc] = f.map(|v| pos[v]);
+            (b - a).cross(cc - a).dot((a + b + cc) / 3.0 - centre).signum()
+        })
+        .collect();
+    assert!(orient.iter().all(|&o| o == orient[0]), "faces not consistently oriented");
+    for f in &faces[..8] {
+        for i in 0..3 {
+            assert!(((pos[f[i]] - pos[f[(i + 1) % 3]]).length() - 1.0 / 6f64.sqrt()).abs() < 1e-14);
+        }
+    }
+    for v in 12..18 {
+        let square: Vec<DVec3> = faces.iter().filter(|f| f[0] == v).map(|f| pos[f[1]]).collect();
+        assert_eq!(square.len(), 4);
+        let n = (square[1] - square[0]).cross(square[2] - square[0]).normalize();
+        for q in square.iter().chain([&pos[v]]) {
+            assert!((*q - square[0]).dot(n).abs() < 1e-14, "vertex polygon {v} not planar");
+        }
+    }
+}
+
+/// Measurements of the O,C-TO drawings at the period-free point (l1 = 0.3, branch +, 5 steps,
+/// t ∈ [0.05, 0.35]) for 7/31/105/291 triangles: rim folds and distances beyond the arc planes of
+/// the dual-cell and the edge-point drawings. Run with `--ignored --nocapture`.
+#[test]
+#[ignore]
+fn octo_drawing_measurements() {
+    for n in THESIS_PENTAGON_SIZES {
+        let setup = OctoSetup::new(0.3, Branch::Plus, n, 5).unwrap();
+        let e = solve_octo_root(&setup, OctoFamily { t0: 0.05, t1: 0.35 }, 1e-10).unwrap().evaluation;
+        let a = e.period.half_size;
+        let (dp, df) = conjugate_patch_mesh(&e.patch, &e.conjugate, &e.planes);
+        let (mp, mf) = octo_patch_mesh(&e).unwrap();
+        let d = plane_sides(&dp, &df, &e.planes, 1e-9);
+        let m = plane_sides(&mp, &mf, &e.planes, 1e-9);
+        let rel = |v: &[f64]| v.iter().map(|x| format!("{:.3e}", x / a)).collect::<Vec<_>>().join(" ");
+        println!(
+            "n={n} t*={:.12} a={a:.6} period={:.2e} dual: folds {}/{} beyond/a [{}] | mid: folds {}/{} beyond/a [{}]",
+            e.t,
+            e.period.period,
+            d.rim_folds,
+            d.rim_points,
+            rel(&d.beyond),
+            m.rim_folds,
+            m.rim_points,
+            rel(&m.beyond)
+        );
     }
 }

@@ -236,10 +236,10 @@ fn period_row(p: &OctoPeriodParams, tau: f64, e: &OctoEvaluation) -> Row {
         .float("conformal_energy", last.map_or(f64::NAN, |l| l.conformal_energy))
 }
 
-/// The conjugate patch (dual cells triangulated) and its 48 copies under the reflections in the
+/// The conjugate patch (drawn through its edge points) and its 48 copies under the reflections in the
 /// planes of arcs 1, 3, 5 about the cube centre O*.
 fn mesh_artefacts(out: &mut PointOutput, e: &OctoEvaluation) -> Result<(), KindError> {
-    let (pos, faces) = octo_patch_mesh(e);
+    let (pos, faces) = octo_patch_mesh(e)?;
     let normals = [e.planes[0].normal, e.planes[2].normal, e.planes[4].normal];
     let group = reflection_group(&normals, 48)?;
     let (cell_p, cell_f) = reflect_patch(&pos, &faces, e.period.centre, &group);

@@ -37,31 +37,32 @@
 //!   as in experiments/octo_period/family.toml); at 31 triangles and 5 steps t* and H·a against
 //!   the `octo_period` kind's ci_octo_period_root baseline.
 //!
-//! **Saw-tooth and spikes.** The conjugate of a harmonic map into S³ has one point
-//! X*(T) per triangle and X*(m_e) per boundary edge (Thm 137); its boundary points lie in the arc
-//! planes (Thm 141 (3), spread ≤ 1e-15 here). The cell centres of Remark 138 are a drawing device.
-//! The first writer closed boundary cells by their centre projected onto the arc plane, so the rim
-//! ran X*(m), centre, X*(m), centre, … — part of the saw-tooth — and at the five corners it put the centre
-//! at the projection of the whole cell's mean onto the line of the two planes, up to 0.54 rim
-//! segments off the rim and partly outside (measured at 291 triangles, τ = 0.5): after the 48
-//! reflections, spikes at the rims of the handle openings (arcs 2 and 4, which are not mirrors of
-//! the cube cell). Those were the writer, not the geometry. The writer now closes boundary cells
-//! through X*(m_e) and one corner point per corner (`geom::conjugation::octo_patch_mesh`); checked
-//! here: no rim vertex is a centre, every rim vertex lies in its plane(s), and the reflected cube
-//! cell is closed along every mirror plane (its only open edges are the 48 copies of the rims on
-//! arcs 2 and 4).
-//!
-//! What stays rough is the geometry: an edge opposite an obtuse domain angle has a negative cot
-//! weight (Def. 135), so its dual edge is reversed — on the rim X*(m_e) lies behind X*(T), a tooth
-//! of the discrete conjugate itself; inside, the dual cell folds. `rim_edges_reversed` and
-//! `interior_edges_reversed` count the reversed dual edges read back from the conjugate points
-//! ([`geom::conjugation::SphericalConjugate::realised_weights`]) against the obtuse angles of
-//! M_{n+1} (±1 where an angle near 90° differs on the last domain M_n).
+//! **Saw-tooth and spikes.** The conjugate of a harmonic map into S³ has one point X*(T) per
+//! triangle, joined across every edge by X*(T_L) − X*(T_R) = w Im(P⁻¹Q), w = ½(cot α + cot β)
+//! from the domain (Def. 135, Thm 137). An edge opposite an obtuse domain angle has w < 0 and its
+//! dual edge is reversed: at a rim edge X*(T) lies beyond the arc plane that holds X*(m_e) (Thm
+//! 141 (3)), inside the dual cell folds. The pentagon meshes of the thesis' sizes have such angles
+//! after the harmonic-map steps, so the dual cells of Remark 138 drawn through X*(T) are spiky,
+//! with a saw-tooth rim, and their 48 reflected copies reach past the mirrors into each other
+//! (blotches). That fold is a property of the dual graph, counted in `rim_edges_reversed`,
+//! `interior_edges_reversed` and the `dual_cell_*` rows; it is not one of the conjugate surface:
+//! closing Def. 135 off at every edge midpoint gives one point X*(m_e) per edge, the same from both
+//! faces (Lemma 136), and in the Euclidean analogue X*(T) is the rotated circumcentre of T (outside
+//! an obtuse T) while X*(m_e) is the rotated edge midpoint. The patches are drawn through the edge
+//! points (`geom::conjugation::octo_patch_mesh`): one medial triangle per domain triangle (the
+//! drawn lines) and the polygon of edge points around each domain vertex with a centre (Remark
+//! 138), the rim the polygon of the X*(m_e) and one point per corner on the line of its two planes.
+//! Checked per panel: no rim point with a neighbour beyond its plane (`rim_folds`), nothing beyond
+//! any of the five planes (`beyond_planes`), no centre on the rim, every rim vertex in its
+//! plane(s); for the cube cell the seam gap on the mirrors, no overlap of the copies, and closed
+//! along every mirror (its only open edges are the 48 copies of the rims on arcs 2 and 4). The
+//! S³ solve, the period and t* do not depend on the drawing.
 
 use glam::{DMat3, DVec3, DVec4};
 
 use geom::conjugation::{
-    octo_patch_mesh, reflect_patch, reflection_group, solve_octo_root, OctoEvaluation, OctoFamily, OctoSetup,
+    conjugate_patch_mesh, octo_patch_mesh, plane_sides, reflect_patch, reflection_group, solve_octo_root,
+    OctoEvaluation, OctoFamily, OctoSetup,
 };
 use geom::harmonic::domain_weights;
 use geom::s3::Branch;
@@ -168,21 +169,20 @@ pub(super) fn octo_patches(p: &OctoRoot, out: &mut PointOutput) -> Result<Image,
         let e = &root.evaluation;
         check(out, panel, "period_at_root", e.period.period, 0.0, "Alg. 144 (5): Brent root of the period in τ");
         check(out, panel, "max_plane_spread", e.period.max_plane_spread, 0.0, "Thm 141 (3): planar symmetry arcs");
-        reversal_checks(out, panel, e)?;
         if triangles == 31 && p.octo_steps == 5 && p.octo_l1 == 0.3 && family == (OctoFamily { t0: 0.05, t1: 0.35 }) {
             check(out, panel, "t_star", e.t, OCTO_PERIOD_T_STAR_31, "octo_period kind: ci_octo_period_root baseline");
         }
-        let (pos, faces) = octo_patch_mesh(e);
+        let (pos, faces) = octo_patch_mesh(e)?;
+        let sides = fold_checks(out, panel, e, &pos, &faces, &ALL_PLANES)?;
         let planes: Vec<(DVec3, f64)> = e.planes.iter().map(|q| (q.normal, q.height)).collect();
-        let nf = e.conjugate.face_points.len();
-        let nb = e.conjugate.boundary_points.iter().flatten().count();
+        let ne = e.patch.mesh.edge_count();
         let rim = open_edges(&faces);
-        let centres_on_rim = rim.iter().flatten().filter(|&&v| v >= nf + nb + planes.len()).count();
+        let centres_on_rim = rim.iter().flatten().filter(|&&v| v >= ne + planes.len()).count();
         check(out, panel, "rim_centre_vertices", centres_on_rim as f64, 0.0, "Remark 138 centres are not on the rim");
-        let off = rim.iter().flatten().map(|&v| plane_distance(pos[v], &planes, v >= nf + nb)).fold(0.0, f64::max);
+        let off = rim.iter().flatten().map(|&v| plane_distance(pos[v], &planes, v >= ne)).fold(0.0, f64::max);
         check(out, panel, "rim_plane_distance", off, 0.0, "Thm 141 (3): X*(m_e) in the arc planes");
         let mesh = Mesh::new(pos.clone(), faces.clone());
-        let lines = dual_graph(e, &pos, &rim);
+        let lines = medial_lines(e, &pos, &faces, &rim);
         let scene = Scene { colour: SURFACE, ..Scene::new(&mesh) }.curves(&lines);
         panels.push(Panel {
             image: draw_scene(&scene, &facing(&mesh), &options(p.size)),
@@ -193,7 +193,18 @@ pub(super) fn octo_patches(p: &OctoRoot, out: &mut PointOutput) -> Result<Image,
             let group = reflection_group(&normals, 48)?;
             let free = rim_edges_on(&rim, &pos, &planes, &[1, 3]);
             let (cell_p, cell_f) = reflect_patch(&pos, &faces, e.period.centre, &group);
-            let open = open_edges(&weld(&cell_p, &cell_f, pos.len(), &rim));
+            let welded = weld(&cell_p, &cell_f, pos.len(), &rim);
+            let open = open_edges(&welded);
+            let a = e.period.half_size;
+            let seam = rim_mirror_distance(&rim, &pos, &planes);
+            let why = "reflected copies meet on the mirrors of arcs 1/3/5: gap = 2 × rim distance from the mirror, / a";
+            check(out, panel, "cube_cell_seam_gap", 2.0 * seam / a, 0.0, why);
+            let overlap = [0, 2, 4].map(|k| sides.drawn[k]).into_iter().fold(0.0, f64::max) / a;
+            let why = "edge-point drawing: no copy reaches past a mirror into its neighbour (depth / a)";
+            check(out, panel, "cube_cell_overlap", overlap, 0.0, why);
+            let dual = [0, 2, 4].map(|k| sides.dual[k]).into_iter().fold(0.0, f64::max) / a;
+            let why = "dual cells: copies overlap by the face points X*(T) beyond the mirrors (depth / a)";
+            check(out, panel, "dual_cell_cube_cell_overlap", dual, sides.face_points_beyond_mirrors / a, why);
             check(
                 out,
                 panel,
@@ -202,7 +213,7 @@ pub(super) fn octo_patches(p: &OctoRoot, out: &mut PointOutput) -> Result<Image,
                 (group.len() * free) as f64,
                 "48 copies closed along the mirrors of arcs 1/3/5: open only on arcs 2 and 4",
             );
-            cell = Some(Mesh::new(cell_p, cell_f));
+            cell = Some(Mesh::new(cell_p, welded));
         }
     }
     let cell = cell.ok_or_else(|| KindError("no patch".into()))?;
@@ -252,9 +263,10 @@ pub(super) fn octo_contour_and_patch(p: &OctoRoot, out: &mut PointOutput) -> Res
         image: draw_scene(&scene, &facing(&sphere), &options(p.size)),
         caption: "Γ ⊂ S^3, projected".into(),
     };
-    let (pos, faces) = octo_patch_mesh(&e);
+    let (pos, faces) = octo_patch_mesh(&e)?;
+    fold_checks(out, 1, &e, &pos, &faces, &ALL_PLANES)?;
     let patch = Mesh::new(pos.clone(), faces.clone());
-    let graph = dual_graph(&e, &pos, &open_edges(&faces));
+    let graph = medial_lines(&e, &pos, &faces, &open_edges(&faces));
     let scene = Scene { colour: SURFACE, ..Scene::new(&patch) }.curves(&graph);
     let right = Panel {
         image: draw_scene(&scene, &facing(&patch), &options(p.size)),
@@ -311,10 +323,12 @@ pub(super) fn octo_family(p: &OctoBranches, out: &mut PointOutput) -> Result<Ima
             check(out, panel, "t_star", e.t, t, source);
             check(out, panel, "signed_h_a", h_a, h, source);
         }
-        let (pos, faces) = octo_patch_mesh(&e);
+        let (pos, faces) = octo_patch_mesh(&e)?;
+        fold_checks(out, panel, &e, &pos, &faces, &ALL_PLANES)?;
         let normals = [e.planes[0].normal, e.planes[2].normal, e.planes[4].normal];
         let group = reflection_group(&normals, 48)?;
         let (cell_p, cell_f) = reflect_patch(&pos, &faces, e.period.centre, &group);
+        let cell_f = weld(&cell_p, &cell_f, pos.len(), &open_edges(&faces));
         let unit: Vec<DVec3> = cell_p.iter().map(|x| (*x - e.period.centre) / a).collect();
         let cube = cube_edges(DVec3::ZERO, 1.0, e.planes[3].normal, &group);
         cells.push((Mesh::new(unit, cell_f), cube, format!("l_1 = {l1}: H·a = {h_a:+.3}")));
@@ -345,7 +359,6 @@ pub(super) fn octo_keyframes(p: &OctoKeyframes, out: &mut PointOutput) -> Result
     for (panel, tau) in [0.0, 0.5, 1.0].into_iter().enumerate() {
         let e = family.evaluate(&setup, tau)?;
         check(out, panel, "max_plane_spread", e.period.max_plane_spread, 0.0, "Thm 141 (3): planar symmetry arcs");
-        reversal_checks(out, panel, &e)?;
         if p.keyframe_triangles == 31 {
             check(
                 out,
@@ -356,10 +369,13 @@ pub(super) fn octo_keyframes(p: &OctoKeyframes, out: &mut PointOutput) -> Result
                 "octo_period kind: ci_octo_period baseline",
             );
         }
-        let (pos, faces) = octo_patch_mesh(&e);
+        let (pos, faces) = octo_patch_mesh(&e)?;
+        // Off the root the planes of arcs 2 and 4 are not the cube's faces: the mirrors only.
+        fold_checks(out, panel, &e, &pos, &faces, &MIRRORS)?;
         let normals = [e.planes[0].normal, e.planes[2].normal, e.planes[4].normal];
         let group = reflection_group(&normals, 48)?;
         let (cell_p, cell_f) = reflect_patch(&pos, &faces, e.period.centre, &group);
+        let cell_f = weld(&cell_p, &cell_f, pos.len(), &open_edges(&faces));
         let cell = Mesh::new(cell_p, cell_f);
         let cube = cube_edges(e.period.centre, e.period.half_size, e.planes[3].normal, &group);
         let scene = Scene { colour: SURFACE, ..Scene::new(&cell) }.curves(&cube);
@@ -396,9 +412,35 @@ fn cube_edges(c: DVec3, a: f64, n: DVec3, group: &[DMat3]) -> Vec<Polyline> {
     lines
 }
 
-/// the rim and inside, against the edges whose cot weight is negative on M_{n+1} (the image of
-/// the last harmonic map; its domain M_n is within the iteration's last step of it).
-fn reversal_checks(out: &mut PointOutput, panel: usize, e: &OctoEvaluation) -> Result<(), KindError> {
+/// Distances beyond the five arc planes (per plane) of the edge-point drawing, the dual cells and
+/// the face points X*(T), from [`fold_checks`].
+struct SideDistances {
+    drawn: Vec<f64>,
+    dual: Vec<f64>,
+    face_points_beyond_mirrors: f64,
+}
+
+/// All five arc planes (a period-free patch lies inside each).
+const ALL_PLANES: [usize; 5] = [0, 1, 2, 3, 4];
+
+/// The mirror planes of the cube cell (arcs 1, 3, 5).
+const MIRRORS: [usize; 3] = [0, 2, 4];
+
+/// Rows for the folds of the conjugate at the rim and inside. The dual graph: the reversed dual
+/// edges read back from the conjugate points, against the edges whose cot weight is negative on
+/// M_{n+1} (the image of the last harmonic map; its domain M_n is within the iteration's last step
+/// of it). The drawings: rim points X*(m_e) with a neighbour beyond their arc plane and the largest
+/// distance beyond the arc planes (over a), of the edge-point drawing `pos`/`faces` (both 0)
+/// and of the dual cells (folded exactly where X*(T) lies beyond a plane), against the arc planes
+/// `which` (0-based arcs; the distances are returned for these, in this order).
+fn fold_checks(
+    out: &mut PointOutput,
+    panel: usize,
+    e: &OctoEvaluation,
+    pos: &[DVec3],
+    faces: &[[usize; 3]],
+    which: &[usize],
+) -> Result<SideDistances, KindError> {
     let mesh = &e.patch.mesh;
     let realised = e.conjugate.realised_weights(mesh, &e.image);
     let cot = domain_weights(mesh, &e.image)?;
@@ -415,7 +457,34 @@ fn reversal_checks(out: &mut PointOutput, panel: usize, e: &OctoEvaluation) -> R
         negative(&cot, false) as f64,
         source,
     );
-    Ok(())
+    let a = e.period.half_size;
+    let max = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
+    let planes: Vec<_> = which.iter().map(|&k| e.planes[k]).collect();
+    let drawn = plane_sides(pos, faces, &planes, ON_PLANE);
+    let (dp, df) = conjugate_patch_mesh(&e.patch, &e.conjugate, &e.planes);
+    let dual = plane_sides(&dp, &df, &planes, ON_PLANE);
+    let face_points = plane_sides(&e.conjugate.face_points, &[], &planes, ON_PLANE).beyond;
+    let why = "edge-point drawing: no rim point X*(m_e) has a neighbour beyond its arc plane";
+    check(out, panel, "rim_folds", drawn.rim_folds as f64, 0.0, why);
+    let why =
+        "edge-point drawing inside the arc half-spaces (all five at the root, mirrors off it; distance beyond / a)";
+    check(out, panel, "beyond_planes", max(&drawn.beyond) / a, 0.0, why);
+    let why = "dual cells: the rim points whose face point X*(T) is reversed (rim_edges_reversed)";
+    check(out, panel, "dual_cell_rim_folds", dual.rim_folds as f64, negative(&realised, true) as f64, why);
+    let why = "dual cells reach beyond the planes exactly as far as the face points X*(T) (/ a)";
+    check(out, panel, "dual_cell_beyond_planes", max(&dual.beyond) / a, max(&face_points) / a, why);
+    let mirror = |k: &usize| MIRRORS.contains(&which[*k]);
+    let face_points_beyond_mirrors = (0..which.len()).filter(mirror).map(|k| face_points[k]).fold(0.0, f64::max);
+    Ok(SideDistances { drawn: drawn.beyond, dual: dual.beyond, face_points_beyond_mirrors })
+}
+
+/// Largest distance of a rim vertex lying in a mirror plane (arcs 1, 3, 5) from that plane.
+fn rim_mirror_distance(rim: &[[usize; 2]], pos: &[DVec3], planes: &[(DVec3, f64)]) -> f64 {
+    rim.iter()
+        .flatten()
+        .flat_map(|&v| [0, 2, 4].map(|k| (pos[v].dot(planes[k].0) - planes[k].1).abs()))
+        .filter(|&d| d < ON_PLANE)
+        .fold(0.0, f64::max)
 }
 
 /// Distance of x from its nearest plane, or (corner point) from its second nearest.
@@ -453,20 +522,14 @@ fn weld(pos: &[DVec3], faces: &[[usize; 3]], per_copy: usize, rim: &[[usize; 2]]
     faces.iter().map(|f| f.map(|v| rep[v])).collect()
 }
 
-/// The edges of the dual graph (X*(T_L)–X*(T_R) across interior edges, X*(T)–X*(m_e) at boundary
-/// edges) and the rim, as polylines.
-fn dual_graph(e: &OctoEvaluation, pos: &[DVec3], rim: &[[usize; 2]]) -> Vec<Polyline> {
+/// The edges of the medial triangles (X*(m_ab), X*(m_bc), X*(m_ca)), the first faces of the
+/// edge-point drawing, one per domain triangle, and the rim, as polylines.
+fn medial_lines(e: &OctoEvaluation, pos: &[DVec3], faces: &[[usize; 3]], rim: &[[usize; 2]]) -> Vec<Polyline> {
     const INK: [f32; 3] = [0.15, 0.15, 0.2];
-    let (mesh, c) = (&e.patch.mesh, &e.conjugate);
-    let mut lines: Vec<Polyline> = (0..mesh.halfedge_count())
-        .filter_map(|h| {
-            let a = c.face_points[mesh.he_face(h)];
-            match mesh.twin(h) {
-                Some(t) if h < t => Some(vec![a, c.face_points[mesh.he_face(t)]]),
-                None => c.boundary_points[mesh.he_edge(h)].map(|m| vec![a, m]),
-                _ => None,
-            }
-        })
+    let medial = &faces[..e.patch.mesh.face_count()];
+    let mut lines: Vec<Polyline> = medial
+        .iter()
+        .flat_map(|f| (0..3).map(move |i| vec![pos[f[i]], pos[f[(i + 1) % 3]]]))
         .map(|pts| Polyline { width: 1.0, ..Polyline::new(pts, INK) })
         .collect();
     lines.extend(rim.iter().map(|&[a, b]| Polyline { width: 1.5, ..Polyline::new(vec![pos[a], pos[b]], INK) }));

@@ -369,31 +369,28 @@ fn octahedron_midpoint_surface_is_a_cuboctahedron() {
     }
 }
 
-/// Measurements of the O,C-TO drawings at the period-free point (l1 = 0.3, branch +, 5 steps,
-/// t ∈ [0.05, 0.35]) for 7/31/105/291 triangles: rim folds and distances beyond the arc planes of
-/// the dual-cell and the edge-point drawings. Run with `--ignored --nocapture`.
+/// The O,C-TO drawings at the period-free point (l1 = 0.3, branch +, 5 steps, t ∈ [0.05, 0.35])
+/// for the thesis' 7/31/105/291 triangles. Drawn through the edge points X*(m_e), no rim vertex has
+/// a neighbour beyond a plane that holds it and nothing lies beyond any of the five arc planes by
+/// more than 1e-9 a (`OctoSetup::plane_tolerance`; measured ≤ 3e-13 a, the period residual). The
+/// dual cells through the face points X*(T) fold (measured 7/4/10/18 rim vertices) and reach
+/// beyond the planes exactly as far as the face points do (measured 0.70/0.14/0.18/0.19 a): the
+/// fold is the dual graph's (negative cot weights at obtuse angles), not the drawing's rim.
 #[test]
-#[ignore]
-fn octo_drawing_measurements() {
+fn octo_edge_point_drawing_stays_inside_its_planes() {
     for n in THESIS_PENTAGON_SIZES {
         let setup = OctoSetup::new(0.3, Branch::Plus, n, 5).unwrap();
         let e = solve_octo_root(&setup, OctoFamily { t0: 0.05, t1: 0.35 }, 1e-10).unwrap().evaluation;
         let a = e.period.half_size;
-        let (dp, df) = conjugate_patch_mesh(&e.patch, &e.conjugate, &e.planes);
+        let max = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
         let (mp, mf) = octo_patch_mesh(&e).unwrap();
-        let d = plane_sides(&dp, &df, &e.planes, 1e-9);
-        let m = plane_sides(&mp, &mf, &e.planes, 1e-9);
-        let rel = |v: &[f64]| v.iter().map(|x| format!("{:.3e}", x / a)).collect::<Vec<_>>().join(" ");
-        println!(
-            "n={n} t*={:.12} a={a:.6} period={:.2e} dual: folds {}/{} beyond/a [{}] | mid: folds {}/{} beyond/a [{}]",
-            e.t,
-            e.period.period,
-            d.rim_folds,
-            d.rim_points,
-            rel(&d.beyond),
-            m.rim_folds,
-            m.rim_points,
-            rel(&m.beyond)
-        );
+        let drawn = plane_sides(&mp, &mf, &e.planes, 1e-9);
+        assert_eq!(drawn.rim_folds, 0, "{n} triangles: {drawn:?}");
+        assert!(drawn.rim_points > 0 && max(&drawn.beyond) < 1e-9 * a, "{n} triangles: {drawn:?}");
+        let (dp, df) = conjugate_patch_mesh(&e.patch, &e.conjugate, &e.planes);
+        let dual = plane_sides(&dp, &df, &e.planes, 1e-9);
+        let face_points = plane_sides(&e.conjugate.face_points, &[], &e.planes, 1e-9);
+        assert!(dual.rim_folds > 0 && max(&dual.beyond) > 0.01 * a, "{n} triangles: {dual:?}");
+        assert!((max(&dual.beyond) - max(&face_points.beyond)).abs() < 1e-12, "{n} triangles");
     }
 }

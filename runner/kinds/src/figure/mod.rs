@@ -21,8 +21,10 @@ mod common;
 mod cube_geodesics;
 mod cube_sheets;
 mod cube_wave;
+mod diagrams;
 mod eigenvectors;
 mod flat_grid;
+mod hierarchies;
 mod hodge;
 mod integrators;
 mod lawson;
@@ -31,6 +33,7 @@ mod octo;
 mod rivara;
 mod schwarz_cells;
 mod torus_waves;
+mod vertex_angles;
 mod view_dependent;
 
 pub use catenoid_stencils::CatenoidGrowth;
@@ -46,6 +49,7 @@ pub use minimal_modes::{CostaModes, EnneperModes, TrinoidModes};
 pub use octo::{OctoBranches, OctoKeyframes, OctoRoot};
 pub use schwarz_cells::SchwarzCells;
 pub use torus_waves::{CircleEvolution, TorusWave};
+pub use vertex_angles::VertexStars;
 pub use view_dependent::ViewDependent;
 
 variants! {
@@ -136,6 +140,18 @@ variants! {
         Fig4_2 = "4.2" (SchwarzCells),
         /// A triply periodic discrete minimal surface with Schwarz P's symmetry.
         Fig5_3 = "5.3" (SchwarzCells),
+        // ── chapters 1–2, definitions drawn on the voxel pretzel ──
+        /// Vertices classified by angle excess, with unfolded stars.
+        Fig1_2 = "1.2" (VertexStars),
+        /// Left and right curve angles of straightest geodesics through three vertices.
+        Fig2_3 = "2.3" (VertexStars),
+        // ── chapter 8, interpolating hierarchies ──
+        /// Red-green refinements overlap; Rivara hierarchies nest.
+        Fig8_6 = "8.6" (PanelSize),
+        /// Two hierarchies inside one infinite hierarchy, and their union.
+        Fig8_7 = "8.7" (PanelSize),
+        /// The central interpolation step: a refined T placed in the other realization of T.
+        Fig8_8 = "8.8" (PanelSize),
     }
 }
 
@@ -206,6 +222,8 @@ impl ExperimentKind for FigureKind {
             F::Fig6_8(q) => q.validate(),
             F::Fig6_9(q) => q.validate(),
             F::Fig4_2(q) | F::Fig5_3(q) => q.validate(),
+            F::Fig1_2(q) | F::Fig2_3(q) => q.validate(),
+            F::Fig8_6(q) | F::Fig8_7(q) | F::Fig8_8(q) => q.validate(),
         }
     }
 
@@ -257,6 +275,11 @@ impl ExperimentKind for FigureKind {
             F::Fig6_9(q) => minimal_modes::costa_modes(q, o)?,
             F::Fig4_2(q) => schwarz_cells::coarse_to_fine(q, o)?,
             F::Fig5_3(q) => schwarz_cells::periodic_cell(q, o)?,
+            F::Fig1_2(q) => vertex_angles::vertex_classes(q, o)?,
+            F::Fig2_3(q) => vertex_angles::curve_angles(q, o)?,
+            F::Fig8_6(q) => hierarchies::red_green_drawback(q, o)?,
+            F::Fig8_7(q) => hierarchies::two_in_one(q, o)?,
+            F::Fig8_8(q) => hierarchies::central_step(q, o)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)

@@ -1,0 +1,119 @@
+//! Figures 1.2, 2.3 and 8.6–8.8 (`experiments/ci/figures.toml` restricted to them): vertex
+//! classes and curve angles on the voxel pretzel, and the interpolation of Rivara hierarchies
+//! (module docs of runner/kinds/src/figure/vertex_angles.rs and hierarchies.rs). The `data`
+//! table holds each figure to its exact reference — Gauss–Bonnet Σ K = 2πχ = −4π, the exact cone
+//! angles 3π/2, 2π, 5π/2 and their halves θ_l = θ_r, the red-green crossings (2) against none
+//! for Rivara, the union and level-map identities exactly; the decoded images show every colour
+//! their keys name (flat fills, so exact pixel colours), and are byte-identical on a second run
+//! with another thread count.
+
+use std::f64::consts::PI;
+
+mod common;
+use common::{figure_png, polycmc, OutputText, Sandbox};
+
+const FIGURES: [&str; 5] = ["1.2", "2.3", "8.6", "8.7", "8.8"];
+
+fn run(sb: &Sandbox, out: &str, threads: &str) -> std::path::PathBuf {
+    let file = common::restricted_ci_figures(sb, &FIGURES, 25, "figures_more_b.toml");
+    let out = sb.path(out);
+    let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q", "-j", threads]);
+    assert!(r.status.success(), "{}\n{}", r.stdout_text(), r.stderr_text());
+    out.join("ci_figures")
+}
+
+/// (figure, panel, quantity, value, reference) from data.csv.
+fn data(dir: &std::path::Path) -> Vec<(String, usize, String, f64, f64)> {
+    common::csv_records(&dir.join("data.csv"))
+        .into_iter()
+        .map(|r| {
+            let f = |c: &str| r[c].parse::<f64>().unwrap();
+            (r["figure"].clone(), r["panel"].parse().unwrap(), r["quantity"].clone(), f("value"), f("reference"))
+        })
+        .collect()
+}
+
+/// Pixels of the decoded image within 2 of `rgb` in every channel (flat fills and key swatches).
+fn pixels_of(png: &[u8], rgb: [f32; 3]) -> usize {
+    let img = image::load_from_memory(png).unwrap().to_rgba8();
+    let want = rgb.map(|c| (c * 255.0).round() as i32);
+    img.pixels().filter(|p| (0..3).all(|k| (p.0[k] as i32 - want[k]).abs() <= 2)).count()
+}
+
+fn tint(c: [f32; 3], t: f32) -> [f32; 3] {
+    c.map(|x| x + (1.0 - x) * t)
+}
+
+#[test]
+fn definition_and_hierarchy_figures_show_their_data() {
+    let sb = Sandbox::new("figures-more-b");
+    let dir = run(&sb, "a", "1");
+    let rows = data(&dir);
+    let get = |fig: &str, panel: usize, q: &str| {
+        let r = rows.iter().find(|r| r.0 == fig && r.1 == panel && r.2 == q);
+        let r = r.unwrap_or_else(|| panic!("{fig} panel {panel} {q} missing"));
+        (r.3, r.4)
+    };
+    // 1.2: Gauss–Bonnet on the genus-2 pretzel, Σ K = −4π to rounding; the exact counts.
+    let (sum, reference) = get("1.2", 0, "gauss_bonnet");
+    assert!((reference + 4.0 * PI).abs() < 1e-14 && (sum - reference).abs() < 1e-12, "{sum}");
+    assert_eq!(get("1.2", 0, "spherical_vertices"), (8.0, 8.0));
+    assert_eq!(get("1.2", 0, "hyperbolic_vertices"), (16.0, 16.0));
+    for (panel, theta) in [(1, 1.5 * PI), (2, 2.0 * PI), (3, 2.5 * PI)] {
+        let (v, r) = get("1.2", panel, "theta");
+        assert!((r - theta).abs() < 1e-15 && (v - theta).abs() < 1e-12, "panel {panel}: θ = {v}");
+        assert!((get("1.2", panel, "excess").0 - (2.0 * PI - theta)).abs() < 1e-12);
+        assert!(get("1.2", panel, "unfolding_isometry").0 < 1e-12);
+    }
+    // 2.3: straightest through each vertex, θ_l = θ_r = θ/2 from the traced 3-D points.
+    for (panel, theta) in [(0, 1.5 * PI), (1, 2.0 * PI), (2, 2.5 * PI)] {
+        assert!(get("2.3", panel, "theta_l_minus_theta_r").0.abs() < 1e-9);
+        assert!((get("2.3", panel, "theta_l").0 - 0.5 * theta).abs() < 1e-9, "panel {panel}");
+    }
+    // 8.6: red-green overlays cross (new vertices at the midlines' midpoints), Rivara nests.
+    assert_eq!(get("8.6", 2, "crossings"), (2.0, 2.0));
+    assert!(get("8.6", 2, "crossing_offset").0 < 1e-12);
+    assert_eq!(get("8.6", 5, "crossings"), (0.0, 0.0));
+    assert_eq!(get("8.6", 5, "union_leaves_in_neither").0, 0.0);
+    // 8.7 and 8.8: Thms 179–180 and eq. 8.1 exactly.
+    assert_eq!(get("8.7", 1, "h1_nodes_outside").0, 0.0);
+    assert_eq!(get("8.7", 2, "h2_nodes_outside").0, 0.0);
+    assert_eq!(get("8.7", 3, "union_nodes_defect").0, 0.0);
+    let (leaves, expected) = get("8.7", 3, "union_leaves");
+    assert!(leaves == expected && leaves > 100.0, "{leaves}");
+    for (panel, q) in
+        [(0, "level_map_offset"), (2, "central_step_offset"), (1, "key_offset"), (3, "coarse_vertex_offset")]
+    {
+        assert!(get("8.8", panel, q).0 < 1e-12, "8.8 {q}");
+    }
+
+    // What the captions claim is visible: every key colour, as flat fills and swatches.
+    let (red, green, blue) = ([0.85, 0.25, 0.2], [0.3, 0.65, 0.35], [0.2, 0.4, 0.85]);
+    let png = figure_png(&dir, "1.2");
+    let img = image::load_from_memory(&png).unwrap();
+    assert!(img.width() >= 5 * 160 && img.height() >= 160, "{}×{}", img.width(), img.height());
+    for (name, c) in [("spherical", red), ("Euclidean", green), ("hyperbolic", blue)] {
+        assert!(pixels_of(&png, c) > 50, "1.2: the {name} swatch");
+        assert!(pixels_of(&png, tint(c, 0.6)) > 200, "1.2: the {name} star's faces");
+    }
+    assert!(pixels_of(&png, tint(blue, 0.15)) > 200, "1.2: the hyperbolic star's second sheet");
+    let png = figure_png(&dir, "2.3");
+    for (name, c) in [("θ_l", [0.95, 0.6, 0.1]), ("θ_r", [0.55, 0.3, 0.75]), ("geodesic", [0.8, 0.1, 0.2])] {
+        assert!(pixels_of(&png, c) > 200, "2.3: {name}");
+    }
+    let png = figure_png(&dir, "8.6");
+    assert!(pixels_of(&png, [0.92, 0.45, 0.4]) > 500 && pixels_of(&png, [0.45, 0.78, 0.45]) > 500, "8.6: red, green");
+    assert!(pixels_of(&png, [0.05, 0.05, 0.05]) > 20, "8.6: the crossings");
+    for fig in ["8.7", "8.8"] {
+        let png = figure_png(&dir, fig);
+        for c in [[0.93, 0.55, 0.45], [0.5, 0.65, 0.95], [0.8, 0.7, 0.9]] {
+            assert!(pixels_of(&png, c) > 100, "{fig}: {c:?}");
+        }
+    }
+
+    let again = run(&sb, "b", "2");
+    for fig in FIGURES {
+        assert!(figure_png(&dir, fig) == figure_png(&again, fig), "{fig} differs between -j 1 and -j 2");
+    }
+    assert_eq!(std::fs::read(dir.join("data.csv")).unwrap(), std::fs::read(again.join("data.csv")).unwrap());
+}

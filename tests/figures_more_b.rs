@@ -1,6 +1,7 @@
-//! Figures 1.2, 2.3 and 8.6–8.8 (`experiments/ci/figures.toml` restricted to them): vertex
+//! Figures 1.2, 2.3, 3.2, 3.3 and 8.6–8.8 (`experiments/ci/figures.toml` restricted to them): vertex
 //! classes and curve angles on the voxel pretzel, and the interpolation of Rivara hierarchies
-//! (module docs of runner/kinds/src/figure/vertex_angles.rs and hierarchies.rs). The `data`
+//! (module docs of runner/kinds/src/figure/vertex_angles.rs, nonconforming.rs and
+//! hierarchies.rs). The `data`
 //! table holds each figure to its exact reference — Gauss–Bonnet Σ K = 2πχ = −4π, the exact cone
 //! angles 3π/2, 2π, 5π/2 and their halves θ_l = θ_r, the red-green crossings (2) against none
 //! for Rivara, the union and level-map identities exactly; the decoded images show every colour
@@ -12,10 +13,10 @@ use std::f64::consts::PI;
 mod common;
 use common::{figure_png, polycmc, OutputText, Sandbox};
 
-const FIGURES: [&str; 5] = ["1.2", "2.3", "8.6", "8.7", "8.8"];
+const FIGURES: [&str; 7] = ["1.2", "2.3", "8.6", "8.7", "8.8", "3.2", "3.3"];
 
 fn run(sb: &Sandbox, out: &str, threads: &str) -> std::path::PathBuf {
-    let file = common::restricted_ci_figures(sb, &FIGURES, 25, "figures_more_b.toml");
+    let file = common::restricted_ci_figures(sb, &FIGURES, 30, "figures_more_b.toml");
     let out = sb.path(out);
     let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q", "-j", threads]);
     assert!(r.status.success(), "{}\n{}", r.stdout_text(), r.stderr_text());
@@ -87,6 +88,15 @@ fn definition_and_hierarchy_figures_show_their_data() {
         assert!(get("8.8", panel, q).0 < 1e-12, "8.8 {q}");
     }
 
+    // 3.2, 3.3: Thm 66's cotangent energy, Prop. 70's equal energies, Prop. 69's closed path.
+    let (cot, energy) = get("3.2", 0, "energy_cot_formula");
+    assert!((cot - energy).abs() < 1e-12 * energy && energy > 0.1, "{cot} {energy}");
+    let (e_star, e_u) = get("3.2", 0, "conjugate_energy");
+    assert!((e_star - e_u).abs() < 1e-12 * e_u, "{e_star} {e_u}");
+    assert!(get("3.3", 0, "flux_harmonic").0.abs() < 1e-12);
+    let (flux, cot_flux) = get("3.3", 1, "flux_r2");
+    assert!((flux - cot_flux).abs() < 1e-12 && flux > 0.0, "{flux} {cot_flux}");
+
     // What the captions claim is visible: every key colour, as flat fills and swatches.
     let (red, green, blue) = ([0.85, 0.25, 0.2], [0.3, 0.65, 0.35], [0.2, 0.4, 0.85]);
     let png = figure_png(&dir, "1.2");
@@ -110,6 +120,13 @@ fn definition_and_hierarchy_figures_show_their_data() {
             assert!(pixels_of(&png, c) > 100, "{fig}: {c:?}");
         }
     }
+
+    let png = figure_png(&dir, "3.2");
+    for c in [[0.95, 0.8, 0.55], [0.7, 0.82, 0.95]] {
+        assert!(pixels_of(&png, c) > 200, "3.2: T_1, T_2 {c:?}");
+    }
+    let png = figure_png(&dir, "3.3");
+    assert!(pixels_of(&png, [0.88, 0.9, 0.8]) > 200 && pixels_of(&png, [0.8, 0.1, 0.2]) > 100, "3.3: star, γ");
 
     let again = run(&sb, "b", "2");
     for fig in FIGURES {

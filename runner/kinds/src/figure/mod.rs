@@ -29,6 +29,7 @@ mod hodge;
 mod integrators;
 mod lawson;
 mod minimal_modes;
+mod nonconforming;
 mod octo;
 mod rivara;
 mod schwarz_cells;
@@ -46,6 +47,7 @@ pub use hodge::PretzelField;
 pub use integrators::Integrators;
 pub use lawson::LawsonPatch;
 pub use minimal_modes::{CostaModes, EnneperModes, TrinoidModes};
+pub use nonconforming::NonConformingMaps;
 pub use octo::{OctoBranches, OctoKeyframes, OctoRoot};
 pub use schwarz_cells::SchwarzCells;
 pub use torus_waves::{CircleEvolution, TorusWave};
@@ -152,6 +154,11 @@ variants! {
         Fig8_7 = "8.7" (PanelSize),
         /// The central interpolation step: a refined T placed in the other realization of T.
         Fig8_8 = "8.8" (PanelSize),
+        // ── chapter 3, non-conforming maps ──
+        /// A non-conforming map by its values on edge midpoints, with Thm 66's notation.
+        Fig3_2 = "3.2" (NonConformingMaps),
+        /// The dual edge graph around a vertex.
+        Fig3_3 = "3.3" (NonConformingMaps),
     }
 }
 
@@ -224,6 +231,7 @@ impl ExperimentKind for FigureKind {
             F::Fig4_2(q) | F::Fig5_3(q) => q.validate(),
             F::Fig1_2(q) | F::Fig2_3(q) => q.validate(),
             F::Fig8_6(q) | F::Fig8_7(q) | F::Fig8_8(q) => q.validate(),
+            F::Fig3_2(q) | F::Fig3_3(q) => q.validate(),
         }
     }
 
@@ -280,6 +288,8 @@ impl ExperimentKind for FigureKind {
             F::Fig8_6(q) => hierarchies::red_green_drawback(q, o)?,
             F::Fig8_7(q) => hierarchies::two_in_one(q, o)?,
             F::Fig8_8(q) => hierarchies::central_step(q, o)?,
+            F::Fig3_2(q) => nonconforming::midpoint_map(q, o)?,
+            F::Fig3_3(q) => nonconforming::dual_edge_graph(q, o)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)

@@ -253,7 +253,6 @@ pub(super) fn red_green_drawback(p: &PanelSize, out: &mut PointOutput) -> Result
                 (CROSSING, "crossing: new vertex needed"),
                 (FIRST, "union leaf from H_1"),
                 (SECOND, "union leaf from H_2"),
-                (BOTH, "leaf of both"),
             ],
             p.size,
         ),

@@ -21,9 +21,11 @@ mod common;
 mod cube_geodesics;
 mod cube_sheets;
 mod cube_wave;
+mod delaunay_surfaces;
 mod diagrams;
 mod eigenvectors;
 mod flat_grid;
+mod gauss_bonnet;
 mod hierarchies;
 mod hodge;
 mod integrators;
@@ -34,6 +36,7 @@ mod octo;
 mod rivara;
 mod schwarz_cells;
 mod torus_waves;
+mod unstable_graphs;
 mod vertex_angles;
 mod view_dependent;
 
@@ -41,8 +44,10 @@ pub use catenoid_stencils::CatenoidGrowth;
 pub use common::{Grid, PanelSize};
 pub use cube_geodesics::CubeGeodesics;
 pub use cube_wave::PointWave;
+pub use delaunay_surfaces::DelaunaySurfaces;
 pub use eigenvectors::{CatenoidModes, SquareModes};
 pub use flat_grid::FlatGridCircles;
+pub use gauss_bonnet::GaussBonnet;
 pub use hodge::PretzelField;
 pub use integrators::Integrators;
 pub use lawson::LawsonPatch;
@@ -51,6 +56,7 @@ pub use nonconforming::NonConformingMaps;
 pub use octo::{OctoBranches, OctoKeyframes, OctoRoot};
 pub use schwarz_cells::SchwarzCells;
 pub use torus_waves::{CircleEvolution, TorusWave};
+pub use unstable_graphs::{CatenoidPair, EnneperGraph};
 pub use vertex_angles::VertexStars;
 pub use view_dependent::ViewDependent;
 
@@ -142,6 +148,17 @@ variants! {
         Fig4_2 = "4.2" (SchwarzCells),
         /// A triply periodic discrete minimal surface with Schwarz P's symmetry.
         Fig5_3 = "5.3" (SchwarzCells),
+        // ── chapter 6, unstable discrete minimal surfaces ──
+        /// An unstable discrete surface that is locally a graph; its quarters are stable.
+        Fig6_1 = "6.1" (EnneperGraph),
+        /// Two discrete minimal annuli with one boundary and structure; the unstable one's variation.
+        Fig6_2 = "6.2" (CatenoidPair),
+        // ── chapter 5, Delaunay surfaces ──
+        /// Discrete cylinders and Delaunay surfaces (∇area = H∇vol at every vertex).
+        Fig5_2 = "5.2" (DelaunaySurfaces),
+        // ── chapter 2, Gauss–Bonnet ──
+        /// Polyhedral Gauss–Bonnet with the boundary's discrete geodesic curvature.
+        Fig2_7 = "2.7" (GaussBonnet),
         // ── chapters 1–2, definitions drawn on the voxel pretzel ──
         /// Vertices classified by angle excess, with unfolded stars.
         Fig1_2 = "1.2" (VertexStars),
@@ -229,6 +246,10 @@ impl ExperimentKind for FigureKind {
             F::Fig6_8(q) => q.validate(),
             F::Fig6_9(q) => q.validate(),
             F::Fig4_2(q) | F::Fig5_3(q) => q.validate(),
+            F::Fig6_1(q) => q.validate(),
+            F::Fig6_2(q) => q.validate(),
+            F::Fig5_2(q) => q.validate(),
+            F::Fig2_7(q) => q.validate(),
             F::Fig1_2(q) | F::Fig2_3(q) => q.validate(),
             F::Fig8_6(q) | F::Fig8_7(q) | F::Fig8_8(q) => q.validate(),
             F::Fig3_2(q) | F::Fig3_3(q) => q.validate(),
@@ -283,6 +304,10 @@ impl ExperimentKind for FigureKind {
             F::Fig6_9(q) => minimal_modes::costa_modes(q, o)?,
             F::Fig4_2(q) => schwarz_cells::coarse_to_fine(q, o)?,
             F::Fig5_3(q) => schwarz_cells::periodic_cell(q, o)?,
+            F::Fig6_1(q) => unstable_graphs::locally_graph(q, o)?,
+            F::Fig6_2(q) => unstable_graphs::annular_pair(q, o)?,
+            F::Fig5_2(q) => delaunay_surfaces::cylinders_and_delaunay(q, o)?,
+            F::Fig2_7(q) => gauss_bonnet::gauss_bonnet(q, o)?,
             F::Fig1_2(q) => vertex_angles::vertex_classes(q, o)?,
             F::Fig2_3(q) => vertex_angles::curve_angles(q, o)?,
             F::Fig8_6(q) => hierarchies::red_green_drawback(q, o)?,

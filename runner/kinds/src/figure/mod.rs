@@ -22,18 +22,22 @@ mod cube_geodesics;
 mod cube_sheets;
 mod cube_wave;
 mod delaunay_surfaces;
+mod diagrams;
 mod eigenvectors;
 mod flat_grid;
 mod gauss_bonnet;
+mod hierarchies;
 mod hodge;
 mod integrators;
 mod lawson;
 mod minimal_modes;
+mod nonconforming;
 mod octo;
 mod rivara;
 mod schwarz_cells;
 mod torus_waves;
 mod unstable_graphs;
+mod vertex_angles;
 mod view_dependent;
 
 pub use catenoid_stencils::CatenoidGrowth;
@@ -48,10 +52,12 @@ pub use hodge::PretzelField;
 pub use integrators::Integrators;
 pub use lawson::LawsonPatch;
 pub use minimal_modes::{CostaModes, EnneperModes, TrinoidModes};
+pub use nonconforming::NonConformingMaps;
 pub use octo::{OctoBranches, OctoKeyframes, OctoRoot};
 pub use schwarz_cells::SchwarzCells;
 pub use torus_waves::{CircleEvolution, TorusWave};
 pub use unstable_graphs::{CatenoidPair, EnneperGraph};
+pub use vertex_angles::VertexStars;
 pub use view_dependent::ViewDependent;
 
 variants! {
@@ -153,6 +159,23 @@ variants! {
         // ── chapter 2, Gauss–Bonnet ──
         /// Polyhedral Gauss–Bonnet with the boundary's discrete geodesic curvature.
         Fig2_7 = "2.7" (GaussBonnet),
+        // ── chapters 1–2, definitions drawn on the voxel pretzel ──
+        /// Vertices classified by angle excess, with unfolded stars.
+        Fig1_2 = "1.2" (VertexStars),
+        /// Left and right curve angles of straightest geodesics through three vertices.
+        Fig2_3 = "2.3" (VertexStars),
+        // ── chapter 8, interpolating hierarchies ──
+        /// Red-green refinements overlap; Rivara hierarchies nest.
+        Fig8_6 = "8.6" (PanelSize),
+        /// Two hierarchies inside one infinite hierarchy, and their union.
+        Fig8_7 = "8.7" (PanelSize),
+        /// The central interpolation step: a refined T placed in the other realization of T.
+        Fig8_8 = "8.8" (PanelSize),
+        // ── chapter 3, non-conforming maps ──
+        /// A non-conforming map by its values on edge midpoints, with Thm 66's notation.
+        Fig3_2 = "3.2" (NonConformingMaps),
+        /// The dual edge graph around a vertex.
+        Fig3_3 = "3.3" (NonConformingMaps),
     }
 }
 
@@ -227,6 +250,9 @@ impl ExperimentKind for FigureKind {
             F::Fig6_2(q) => q.validate(),
             F::Fig5_2(q) => q.validate(),
             F::Fig2_7(q) => q.validate(),
+            F::Fig1_2(q) | F::Fig2_3(q) => q.validate(),
+            F::Fig8_6(q) | F::Fig8_7(q) | F::Fig8_8(q) => q.validate(),
+            F::Fig3_2(q) | F::Fig3_3(q) => q.validate(),
         }
     }
 
@@ -282,6 +308,13 @@ impl ExperimentKind for FigureKind {
             F::Fig6_2(q) => unstable_graphs::annular_pair(q, o)?,
             F::Fig5_2(q) => delaunay_surfaces::cylinders_and_delaunay(q, o)?,
             F::Fig2_7(q) => gauss_bonnet::gauss_bonnet(q, o)?,
+            F::Fig1_2(q) => vertex_angles::vertex_classes(q, o)?,
+            F::Fig2_3(q) => vertex_angles::curve_angles(q, o)?,
+            F::Fig8_6(q) => hierarchies::red_green_drawback(q, o)?,
+            F::Fig8_7(q) => hierarchies::two_in_one(q, o)?,
+            F::Fig8_8(q) => hierarchies::central_step(q, o)?,
+            F::Fig3_2(q) => nonconforming::midpoint_map(q, o)?,
+            F::Fig3_3(q) => nonconforming::dual_edge_graph(q, o)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)

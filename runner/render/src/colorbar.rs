@@ -11,7 +11,7 @@ pub const BAR_WIDTH: u32 = 120;
 const LABEL_SIZE: u32 = 14;
 
 /// Label size of a colour bar `height` pixels high: 14 px, or 3 % of the height when larger.
-fn label_size(height: u32) -> u32 {
+pub(crate) fn label_size(height: u32) -> u32 {
     LABEL_SIZE.max((0.03 * height as f64).round() as u32)
 }
 

@@ -2,7 +2,7 @@
 //! an optional title above and an optional colour bar on the right — the layout of the thesis'
 //! multi-view figures.
 
-use super::colorbar::{bar_width, colour_bar};
+use super::colorbar::{bar_width, colour_bar, label_size};
 use super::field::ScalarField;
 use super::image::Image;
 use super::rasterizer::{Camera, RenderOptions};
@@ -13,6 +13,66 @@ const CAPTION_SIZE: u32 = 16;
 const TITLE_SIZE: u32 = 20;
 const GAP: u32 = 8;
 const INK: [u8; 4] = [20, 20, 20, 255];
+
+/// The ink box of a text a figure shows: pixels [x, x + width) × [y, y + height) of the image.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TextBox {
+    /// The text (markup as written).
+    pub text: String,
+    /// Left column.
+    pub x: i64,
+    /// Top row.
+    pub y: i64,
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+}
+
+impl TextBox {
+    /// The box of `mask` (text `text`) drawn with its top-left corner at (x, y); `None` for blank text.
+    fn of(text: &str, mask: &TextMask, x: i64, y: i64) -> Option<TextBox> {
+        let (ix, iy, width, height) = mask.ink()?;
+        Some(TextBox { text: text.to_string(), x: x + ix as i64, y: y + iy as i64, width, height })
+    }
+    /// Whether the two boxes share a pixel.
+    pub fn overlaps(&self, o: &TextBox) -> bool {
+        self.x < o.x + o.width as i64
+            && o.x < self.x + self.width as i64
+            && self.y < o.y + o.height as i64
+            && o.y < self.y + self.height as i64
+    }
+    /// Whether the box lies inside a `width × height` image.
+    pub fn inside(&self, width: u32, height: u32) -> bool {
+        self.x >= 0
+            && self.y >= 0
+            && self.x + self.width as i64 <= width as i64
+            && self.y + self.height as i64 <= height as i64
+    }
+}
+
+thread_local! {
+    /// The text boxes of the last [`compose`] on this thread while [`text_boxes`] records.
+    static BOXES: std::cell::RefCell<Option<Vec<TextBox>>> = const { std::cell::RefCell::new(None) };
+}
+
+/// Runs `f` and returns, with its result, the boxes of the texts (title, captions, colour-bar
+/// labels) of the last image [`compose`] made inside it, in that image's pixels.
+pub fn text_boxes<T>(f: impl FnOnce() -> T) -> (T, Vec<TextBox>) {
+    let outer = BOXES.with(|b| b.replace(Some(Vec::new())));
+    let value = f();
+    let boxes = BOXES.with(|b| b.replace(outer)).unwrap_or_default();
+    (value, boxes)
+}
+
+/// Records the boxes of one composed image (replacing those of an earlier one).
+fn record(boxes: Vec<TextBox>) {
+    BOXES.with(|b| {
+        if let Some(r) = b.borrow_mut().as_mut() {
+            *r = boxes;
+        }
+    });
+}
 
 /// An image with its caption.
 #[derive(Debug, Clone, PartialEq)]
@@ -135,25 +195,34 @@ pub fn compose(
     let width = (panels_w + bar_w).max(title_w);
     let height = gap + title_h + rows as u32 * (ch + gap);
     let mut img = Image::new(width, height, background);
-    if let Some(m) = &title_mask {
+    let mut boxes = Vec::new();
+    if let (Some(m), Some(t)) = (&title_mask, title) {
         // Centred over the panels when it fits there, else over the whole image.
         let centre = if title_w <= panels_w { panels_w / 2 } else { width / 2 };
-        draw_mask(&mut img, centre as i64 - m.width as i64 / 2, gap as i64, m, INK);
+        let x = centre as i64 - m.width as i64 / 2;
+        draw_mask(&mut img, x, gap as i64, m, INK);
+        boxes.extend(TextBox::of(t, m, x, gap as i64));
     }
-    for (k, (p, m)) in panels.iter().zip(&masks).enumerate() {
+    for (k, ((p, m), text)) in panels.iter().zip(&masks).zip(&captions).enumerate() {
         let (r, c) = (k / columns, k % columns);
         let x = (gap + c as u32 * (cw + gap)) as i64;
         let y = (gap + title_h + r as u32 * (ch + gap)) as i64;
         img.draw(&p.image, x + (cw - p.image.width) as i64 / 2, y + (ih - p.image.height) as i64 / 2);
         if let Some(m) = m {
             let top = y + ih as i64 + gap as i64 / 4 + (ascent - m.baseline) as i64;
-            draw_mask(&mut img, x + cw as i64 / 2 - m.width as i64 / 2, top, m, INK);
+            let left = x + cw as i64 / 2 - m.width as i64 / 2;
+            draw_mask(&mut img, left, top, m, INK);
+            boxes.extend(TextBox::of(text, m, left, top));
         }
     }
     if let Some(f) = bar {
         let b = colour_bar(f, bar_h, background);
-        img.draw(&b.image, (width - b.image.width - gap) as i64, (gap + title_h) as i64);
+        let (bx, by) = ((width - b.image.width - gap) as i64, (gap + title_h) as i64);
+        img.draw(&b.image, bx, by);
+        let size = label_size(bar_h);
+        boxes.extend(b.labels.iter().filter_map(|(s, x, y)| TextBox::of(s, &text_mask(s, size), bx + x, by + y)));
     }
+    record(boxes);
     img
 }
 

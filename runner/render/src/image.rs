@@ -39,17 +39,34 @@ impl Image {
         let oa = a + da * (1.0 - a);
         for c in 0..3 {
             let v = (colour[c] as f32 * a + self.rgba[k + c] as f32 * da * (1.0 - a)) / oa;
-            self.rgba[k + c] = v.round().clamp(0.0, 255.0) as u8;
+            self.rgba[k + c] = quantize(v);
         }
-        self.rgba[k + 3] = (oa * 255.0).round().clamp(0.0, 255.0) as u8;
+        self.rgba[k + 3] = quantize(oa * 255.0);
     }
 
-    /// Composites `src` over this image with its top-left corner at (x, y).
+    /// Composites `src` over this image with its top-left corner at (x, y): opaque source pixels
+    /// are copied, transparent ones skipped (what [`Image::blend`] gives them, without its
+    /// arithmetic), the others blended.
     pub fn draw(&mut self, src: &Image, x: i64, y: i64) {
         for sy in 0..src.height {
+            let ty = y + sy as i64;
+            if ty < 0 || ty >= self.height as i64 {
+                continue;
+            }
             for sx in 0..src.width {
+                let tx = x + sx as i64;
+                if tx < 0 || tx >= self.width as i64 {
+                    continue;
+                }
                 let p = src.pixel(sx, sy);
-                self.blend(x + sx as i64, y + sy as i64, [p[0], p[1], p[2], 255], p[3] as f32 / 255.0);
+                match p[3] {
+                    0 => {}
+                    255 => {
+                        let k = 4 * (ty as usize * self.width as usize + tx as usize);
+                        self.rgba[k..k + 4].copy_from_slice(&p);
+                    }
+                    a => self.blend(tx, ty, [p[0], p[1], p[2], 255], a as f32 / 255.0),
+                }
             }
         }
     }
@@ -84,11 +101,18 @@ impl Image {
     /// `margin` pixels on each side (within the image); a single background pixel if every
     /// pixel is background (an empty cell takes no room).
     pub fn crop_to_content(&self, background: [u8; 4], margin: u32) -> Image {
-        let differs = |x: u32, y: u32| self.pixel(x, y) != background;
-        let rows: Vec<u32> = (0..self.height).filter(|&y| (0..self.width).any(|x| differs(x, y))).collect();
-        let (Some(&top), Some(&bottom)) = (rows.first(), rows.last()) else { return Image::new(1, 1, background) };
-        let cols: Vec<u32> = (0..self.width).filter(|&x| rows.iter().any(|&y| differs(x, y))).collect();
-        let (left, right) = (cols[0], cols[cols.len() - 1]);
+        // One pass over the rows: the first and last differing pixel of each.
+        let (mut left, mut right, mut top, mut bottom) = (u32::MAX, 0, u32::MAX, 0);
+        for (y, row) in self.rgba.chunks_exact(4 * self.width.max(1) as usize).enumerate() {
+            let differs = |p: &[u8]| p != background;
+            let Some(first) = row.chunks_exact(4).position(differs) else { continue };
+            let last = row.chunks_exact(4).rposition(differs).unwrap_or(first);
+            (left, right) = (left.min(first as u32), right.max(last as u32));
+            (top, bottom) = (top.min(y as u32), y as u32);
+        }
+        if top == u32::MAX {
+            return Image::new(1, 1, background);
+        }
         let (x0, y0) = (left.saturating_sub(margin), top.saturating_sub(margin));
         self.crop(x0, y0, right + margin + 1 - x0, bottom + margin + 1 - y0)
     }
@@ -110,6 +134,20 @@ pub struct Png {
     pub height: u32,
     /// `4·width·height` bytes, rows top to bottom.
     pub rgba: Vec<u8>,
+}
+
+/// `v` rounded half away from zero and clamped to 0..=255, as `v.round().clamp(0.0, 255.0)`
+/// gives it (NaN to 0), without the library call: for 0 ≤ v < 256 the fraction v − ⌊v⌋ is
+/// exact in f32 (Sterbenz), so comparing it with ½ rounds exactly as `round` does.
+pub(crate) fn quantize(v: f32) -> u8 {
+    if v.is_nan() || v <= 0.0 {
+        return 0;
+    }
+    if v >= 255.0 {
+        return 255;
+    }
+    let i = v as u32;
+    (i + (v - i as f32 >= 0.5) as u32) as u8
 }
 
 /// An RGB colour in [0, 1] as opaque RGBA8.

@@ -34,7 +34,7 @@ mod text;
 pub use colorbar::{bar_width, colour_bar, nice_ticks, range_label, ColourBar, BAR_WIDTH};
 pub use colormap::{categorical, diverging, viridis};
 pub use field::{Arrows, ColourMap, ScalarField, Values, NORMAL_COLOUR, TANGENT_COLOUR};
-pub use figure::{compose, multi_view, Layout, Panel, View};
+pub use figure::{compose, multi_view, text_boxes, Layout, Panel, TextBox, View};
 pub use image::{rgba8, Image, Png};
 pub use mesh::{generate_group, reflection, replicate_values, replicate_vectors, Mesh, SymmetryError};
 pub use rasterizer::{render, Camera, Canvas, RenderOptions, Shading, LINE_REFERENCE};

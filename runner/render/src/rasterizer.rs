@@ -14,7 +14,7 @@
 
 use glam::DVec3;
 
-use super::image::Image;
+use super::image::{quantize, Image};
 
 /// Image size (the smaller side, pixels) at which line widths are in output pixels; larger
 /// images widen lines in proportion.
@@ -281,6 +281,12 @@ impl Canvas {
         let mut out = Vec::with_capacity(4 * ow * oh);
         for y in 0..oh {
             for x in 0..ow {
+                // A pixel no sample of which is covered is the background (what the average
+                // below gives it).
+                if (0..ss).all(|dy| !self.covered[(y * ss + dy) * self.w + x * ss..][..ss].contains(&true)) {
+                    out.extend_from_slice(&self.opts.background);
+                    continue;
+                }
                 // Covered samples weigh 1, background samples the background's opacity (so a
                 // transparent background does not tint the edges).
                 let (mut acc, mut weight, mut cov) = ([0.0f32; 3], 0.0f32, 0usize);
@@ -297,10 +303,10 @@ impl Canvas {
                 }
                 for c in 0..3 {
                     let v = if weight > 0.0 { acc[c] / weight } else { self.opts.background[c] as f32 / 255.0 };
-                    out.push((v * 255.0).round().clamp(0.0, 255.0) as u8);
+                    out.push(quantize(v * 255.0));
                 }
                 let frac = cov as f32 / n;
-                out.push((bg_a + (255.0 - bg_a) * frac).round() as u8);
+                out.push(quantize(bg_a + (255.0 - bg_a) * frac));
             }
         }
         Image { width: self.opts.width, height: self.opts.height, rgba: out }
@@ -322,10 +328,10 @@ impl Canvas {
                 if !d[k].is_finite() {
                     continue;
                 }
-                let near = [(x >= reach).then(|| k - reach), (x + reach < w).then(|| k + reach)]
-                    .into_iter()
-                    .chain([(y >= reach).then(|| k - reach * w), (y + reach < h).then(|| k + reach * w)]);
-                edge[k] = near.flatten().any(|j| far(k, j));
+                edge[k] = (x >= reach && far(k, k - reach))
+                    || (x + reach < w && far(k, k + reach))
+                    || (y >= reach && far(k, k - reach * w))
+                    || (y + reach < h && far(k, k + reach * w));
             }
         }
         for (k, e) in edge.iter().enumerate() {

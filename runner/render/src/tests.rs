@@ -452,3 +452,68 @@ fn discrete_key_has_one_swatch_per_integer() {
         assert!(is(b.image.pixel(x0 + 2, y), viridis(v / 3.0)), "swatch of {v} at row {y}");
     }
 }
+
+/// `quantize` is `round().clamp(0, 255)` (half away from zero) on every value the compositor
+/// feeds it: each k/4096 step of [−1, 257) and the halves and their float neighbours.
+#[test]
+fn quantize_rounds_as_the_library_does() {
+    let reference = |v: f32| v.round().clamp(0.0, 255.0) as u8;
+    let mut values: Vec<f32> = (-4096..257 * 4096).map(|k| k as f32 / 4096.0).collect();
+    for i in 0..256 {
+        let half = i as f32 + 0.5;
+        values.extend([half, f32::from_bits(half.to_bits() - 1), f32::from_bits(half.to_bits() + 1)]);
+    }
+    values.extend([f32::NAN, f32::INFINITY, f32::NEG_INFINITY, 1e30, -0.0]);
+    for v in values {
+        assert_eq!(super::image::quantize(v), reference(v), "{v:e}");
+    }
+}
+
+/// Cropping finds the bounding box of the non-background pixels in one pass, margin included
+/// and clipped at the image's sides; a blank image crops to one pixel.
+#[test]
+fn crop_to_content_keeps_the_object_and_its_margin() {
+    let bg = [255, 255, 255, 255];
+    let mut img = Image::new(50, 40, bg);
+    img.fill_rect(10, 5, 7, 3, [0, 0, 0, 255]);
+    img.fill_rect(30, 20, 1, 1, [0, 0, 0, 255]);
+    let c = img.crop_to_content(bg, 2);
+    assert_eq!((c.width, c.height), (31 - 10 + 4, 21 - 5 + 4));
+    assert_eq!(c.pixel(2, 2), [0, 0, 0, 255]);
+    let c = img.crop_to_content(bg, 12);
+    assert_eq!((c.width, c.height), (43, 33), "clipped at the left and top");
+    assert_eq!(Image::new(5, 5, bg).crop_to_content(bg, 3), Image::new(1, 1, bg));
+    // Drawing a half-transparent, an opaque and a transparent pixel: blended, copied, skipped.
+    let mut dst = Image::new(3, 1, [0, 0, 255, 255]);
+    let src = Image { width: 3, height: 1, rgba: vec![255, 0, 0, 128, 0, 255, 0, 255, 9, 9, 9, 0] };
+    dst.draw(&src, 0, 0);
+    let mut want = Image::new(1, 1, [0, 0, 255, 255]);
+    want.blend(0, 0, [255, 0, 0, 255], 128.0 / 255.0);
+    assert_eq!(dst.pixel(0, 0), want.pixel(0, 0));
+    assert_eq!((dst.pixel(1, 0), dst.pixel(2, 0)), ([0, 255, 0, 255], [0, 0, 255, 255]));
+}
+
+/// `text_boxes` reports the title, the lettered captions and the colour bar's labels of a
+/// composed figure where their ink is: each box has inked pixels on its border rows and columns,
+/// the boxes are disjoint and inside the image.
+#[test]
+fn composed_texts_are_reported_where_they_are_drawn() {
+    let bg = [255, 255, 255, 255];
+    let panel = |c: &str| Panel { image: Image::new(200, 150, [200, 210, 220, 255]), caption: c.into() };
+    let field = ScalarField::new(Values::Vertex(vec![0.0, 1.0]), ColourMap::Viridis, "u");
+    let (img, boxes) =
+        text_boxes(|| compose(&[panel("left λ_1"), panel("right")], 2, Some("Fig. 1: two"), Some(&field), bg));
+    let texts: Vec<&str> = boxes.iter().map(|b| b.text.as_str()).collect();
+    assert_eq!(&texts[..3], ["Fig. 1: two", "(a) left λ_1", "(b) right"]);
+    assert!(texts.contains(&"u") && texts.contains(&"0") && texts.contains(&"1"), "{texts:?}");
+    for (i, b) in boxes.iter().enumerate() {
+        assert!(b.inside(img.width, img.height), "{b:?}");
+        assert!(boxes[i + 1..].iter().all(|c| !b.overlaps(c)), "{b:?} overlaps");
+        let dark = |x: i64, y: i64| img.pixel(x as u32, y as u32) != bg;
+        let (x1, y1) = (b.x + b.width as i64 - 1, b.y + b.height as i64 - 1);
+        assert!((b.x..=x1).any(|x| dark(x, b.y)) && (b.x..=x1).any(|x| dark(x, y1)), "{b:?} rows");
+        assert!((b.y..=y1).any(|y| dark(b.x, y)) && (b.y..=y1).any(|y| dark(x1, y)), "{b:?} columns");
+    }
+    // Outside `text_boxes` nothing is recorded.
+    assert_eq!(text_boxes(|| ()).1, Vec::new());
+}

@@ -39,6 +39,20 @@ pub struct TextMask {
     pub coverage: Vec<u8>,
 }
 
+impl TextMask {
+    /// The box of the inked pixels (coverage > 0) as (x, y, width, height) in the mask; `None`
+    /// for blank text.
+    pub fn ink(&self) -> Option<(u32, u32, u32, u32)> {
+        let (mut x0, mut y0, mut x1, mut y1) = (u32::MAX, u32::MAX, 0, 0);
+        for (y, row) in self.coverage.chunks_exact(self.width.max(1) as usize).enumerate() {
+            let Some(first) = row.iter().position(|&c| c > 0) else { continue };
+            let last = row.iter().rposition(|&c| c > 0).unwrap_or(first);
+            (x0, x1, y0, y1) = (x0.min(first as u32), x1.max(last as u32), y0.min(y as u32), y as u32);
+        }
+        (y0 != u32::MAX).then(|| (x0, y0, x1 + 1 - x0, y1 + 1 - y0))
+    }
+}
+
 /// The embedded DejaVu Sans (regular).
 pub(crate) fn font() -> &'static FontRef<'static> {
     static FONT: OnceLock<FontRef<'static>> = OnceLock::new();

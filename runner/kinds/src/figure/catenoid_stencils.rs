@@ -40,6 +40,9 @@ params! {
     pub struct CatenoidGrowth {
         /// Panel width and height in pixels.
         size: u32 = 920,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Meridians k of the coarser catenoid (the other has 16).
         growth_k: usize = 4,
         /// Ring spacing δ of the catenoids.

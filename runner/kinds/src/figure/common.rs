@@ -2,6 +2,8 @@
 //! surface look-ups and the checks of the parameters every block has.
 
 use glam::{DVec3, DVec4};
+use serde::de::DeserializeOwned;
+use serde::Serialize;
 
 use geom::geodesics::{FaceCharts, GeodesicTrace, SurfacePoint};
 use geom::mesh::VertexId;
@@ -9,7 +11,7 @@ use geom::waves::BranchedTexture;
 use geom::Surface;
 
 use crate::wave_textures::{stack_height_colour, wave_frame_colour};
-use polycmc_engine::kind::{in_range, PointOutput, Rejection, Row};
+use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection, Row};
 use polycmc_engine::params;
 use polycmc_render::{
     draw_mask, draw_scene, render, text_mask, Camera, Canvas, Image, Mesh, Panel, Polyline, RenderOptions, Scene,
@@ -156,6 +158,69 @@ pub(super) fn wave_panels(
     ]
 }
 
+/// Width in pixels a figure is drawn at least at `scale = 1`: 15 cm at 300 dpi, a page-wide
+/// figure of a journal.
+pub(super) const PRINT_WIDTH: f64 = 1800.0;
+
+/// A figure's parameter table as TOML (tag and block fields).
+fn table_of<P: Serialize>(p: &P) -> Result<toml::Table, String> {
+    match toml::Value::try_from(p) {
+        Ok(toml::Value::Table(t)) => Ok(t),
+        Ok(_) => Err("a figure's parameters are not a table".into()),
+        Err(e) => Err(e.to_string()),
+    }
+}
+
+/// The block's `scale` (1 where a block has none).
+fn scale_of(t: &toml::Table) -> f64 {
+    t.get("scale").and_then(toml::Value::as_float).unwrap_or(1.0)
+}
+
+/// `scale`: the print scale, between 0.01 (thumbnails) and 4 (7200 pixels).
+pub(super) fn print_scale<P: Serialize>(p: &P) -> Result<(), Rejection> {
+    let t = table_of(p).map_err(|e| Rejection::new("scale", e))?;
+    in_range("scale", scale_of(&t), 0.01..=4.0)
+}
+
+/// Draws the figure of `p` with `draw` at least [`PRINT_WIDTH`] · `scale` pixels wide: when the
+/// image at the block's `size` is narrower (its panels are cropped to their objects), `size` is
+/// grown and the figure drawn again. The width is close to affine in `size` (captions and the
+/// minimal type and line sizes add a part that does not grow), so the first growth is by the
+/// missing ratio and the next ones along the secant through the last two drawings, at most
+/// five in all.
+pub(super) fn at_print_width<P: Serialize + DeserializeOwned>(
+    p: &P,
+    draw: impl Fn(&P, &mut PointOutput) -> Result<Image, KindError>,
+) -> Result<(PointOutput, Image), KindError> {
+    let mut out = PointOutput::default();
+    let mut image = draw(p, &mut out)?;
+    let mut table = table_of(p).map_err(KindError)?;
+    let target = (PRINT_WIDTH * scale_of(&table)).ceil() as u32;
+    let mut size = table.get("size").and_then(toml::Value::as_integer).unwrap_or(0);
+    let mut last: Option<(i64, u32)> = None;
+    for _ in 0..5 {
+        if image.width >= target || size <= 0 {
+            break;
+        }
+        let (s, w) = (size as f64, image.width as f64);
+        let wanted = match last {
+            Some((s0, w0)) if image.width > w0 => s + (target as f64 - w) * (s - s0 as f64) / (w - w0 as f64),
+            // A width that did not grow is set by text (a title wider than the panels): double.
+            Some(_) => 2.0 * s,
+            None => s * target as f64 / w,
+        };
+        last = Some((size, image.width));
+        // 1 % over the estimate so that rounding does not leave the figure a pixel short.
+        size = ((1.01 * wanted).ceil() as i64).max(size + 1);
+        table.insert("size".into(), toml::Value::Integer(size));
+        let q: P =
+            toml::Value::Table(table.clone()).try_into().map_err(|e: toml::de::Error| KindError(e.to_string()))?;
+        out = PointOutput::default();
+        image = draw(&q, &mut out)?;
+    }
+    Ok((out, image))
+}
+
 /// `size`: panel width and height between 64 and 2048 pixels.
 pub(super) fn panel_size(size: u32) -> Result<(), Rejection> {
     in_range("size", size, 64..=2048)
@@ -175,6 +240,9 @@ params! {
     pub struct Grid {
         /// Panel width and height in pixels.
         size: u32 = 920,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Squares per side of the flat grid (2.15) and of [−1, 1]² (7.2); rings of the annulus
         /// and the unit disk (7.3, 7.6). Even.
         grid: usize = 16,
@@ -193,6 +261,9 @@ params! {
     pub struct PanelSize {
         /// Panel width and height in pixels.
         size: u32 = 920,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
     }
 }
 

@@ -43,6 +43,9 @@ params! {
     pub struct CubeGeodesics {
         /// Panel width and height in pixels.
         size: u32 = 920,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Subdivision of each unit cube face.
         subdivision: usize = 4,
     }

@@ -41,6 +41,9 @@ params! {
     pub struct PointWave {
         /// Panel width and height in pixels.
         size: u32 = 920,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Resolution of the named cube surface of the point wave.
         wave_resolution: usize = 8,
         /// Base texel size of the branched texture map.

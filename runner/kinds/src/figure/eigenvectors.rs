@@ -34,6 +34,9 @@ params! {
     pub struct SquareModes {
         /// Panel width and height in pixels.
         size: u32 = 620,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Squares per side of the square.
         n: usize = 15,
     }
@@ -51,6 +54,9 @@ params! {
     pub struct CatenoidModes {
         /// Panel width and height in pixels.
         size: u32 = 620,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Catenoid meridians.
         meridians: usize = 14,
         /// Catenoid rings including the two boundary rings.

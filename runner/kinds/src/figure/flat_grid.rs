@@ -37,6 +37,9 @@ params! {
     pub struct FlatGridCircles {
         /// Panel width and height in pixels.
         size: u32 = 920,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Squares per side of the flat grid (2.1, 2.15) and of [−1, 1]² (7.2); rings of the
         /// annulus and the unit disk (7.3, 7.6). Even: the source of 2.1 and 2.15 is the centre vertex.
         grid: usize = 16,

@@ -62,6 +62,9 @@ params! {
     pub struct PretzelField {
         /// Panel width and height in pixels.
         size: u32 = 920,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Squares per unit edge of the pretzel.
         pretzel: usize = 2,
     }

@@ -27,6 +27,9 @@ params! {
     pub struct Integrators {
         /// Panel width and height in pixels.
         size: u32 = 920,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Geodesic Euler steps per revolution; Runge–Kutta takes a quarter of them.
         steps: usize = 16,
         /// Subdivision level of the icosphere.

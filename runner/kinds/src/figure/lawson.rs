@@ -44,6 +44,9 @@ params! {
     pub struct LawsonPatch {
         /// Panel width and height in pixels.
         size: u32 = 920,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Squares per side of the Lawson quadrilateral's grid (even, the order uses grid/2).
         lawson_grid: usize = 16,
         /// Harmonic-map steps of the Lawson Plateau solution.

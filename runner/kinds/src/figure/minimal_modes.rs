@@ -48,7 +48,10 @@ params! {
     /// Parameters of Fig. 6.7.
     pub struct EnneperModes {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 660,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Rings of the parameter disk (the gallery's `resolution`).
         resolution: usize = 16,
         /// Parameter-disk radius r (> 1: one negative eigenvalue).
@@ -62,7 +65,10 @@ params! {
     /// Parameters of Fig. 6.8.
     pub struct TrinoidModes {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 580,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Grid intervals per side of the fundamental region (the gallery's `resolution`).
         resolution: usize = 16,
         /// Radius ρ of the cut-off circles (the gallery's `cutoff`; ρ < 0.405: index 3).
@@ -76,7 +82,10 @@ params! {
     /// Parameters of Fig. 6.9.
     pub struct CostaModes {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 520,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Grid intervals per patch side (the gallery's `resolution`).
         resolution: usize = 16,
         /// Radius ρ of the parameter disks around the ends (the gallery's `cutoff`; index 5 at 0.05).

@@ -184,6 +184,7 @@ impl ExperimentKind for FigureKind {
 
     fn validate(p: &FigureParams) -> Result<(), Rejection> {
         use FigureParams as F;
+        common::print_scale(p)?;
         match p {
             F::Fig2_1(q) => q.validate(),
             F::Fig2_4(q) | F::Fig2_5(q) | F::Fig2_8(q) => q.validate(),
@@ -210,58 +211,64 @@ impl ExperimentKind for FigureKind {
     }
 
     fn run(p: &FigureParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
-        use FigureParams as F;
-        let mut out = PointOutput::default();
-        let o = &mut out;
-        let image = match p {
-            // ── chapter 2 ──
-            F::Fig2_1(q) => flat_grid::distance_circles(q, o)?,
-            F::Fig2_4(q) => cube_geodesics::through_vertices(q, o)?,
-            F::Fig2_5(q) => cube_geodesics::shortest_at_vertices(q, o)?,
-            F::Fig2_8(q) => cube_geodesics::parallel_translation(q, o)?,
-            F::Fig2_9(q) => integrators::euler_and_runge_kutta(q, o)?,
-            F::Fig2_10(q) => torus_waves::torus_wave(q, o)?,
-            F::Fig2_11(q) => cube_wave::cube_wave(q, o)?,
-            F::Fig2_13(q) => cube_wave::corner_layers(q, o)?,
-            F::Fig2_14(q) => cube_sheets::corner_stacks(q, o)?,
-            F::Fig2_16(q) => cube_sheets::texel_stack(q, o)?,
-            F::Fig2_15(q) => flat_grid::circles_with_directions(q, o)?,
-            F::Fig2_17(q) => torus_waves::circle_evolution(q, o)?,
-            // ── chapters 4–5 ──
-            F::Fig4_1(q) => catenoid_stencils::catenoid_growth(q, o)?,
-            F::Fig4_4(q) => catenoid_stencils::catenoid_and_helicoid(q, o)?,
-            F::Fig4_5(q) => catenoid_stencils::helicoid_stencils(q, o)?,
-            F::Fig5_5(q) => lawson::lawson_surface(q, o)?,
-            F::Fig5_8(q) => octo::octo_contour_and_patch(q, o)?,
-            F::Fig5_9(q) => octo::octo_keyframes(q, o)?,
-            F::Fig5_10(q) => octo::octo_patches(q, o)?,
-            F::Fig5_11(q) => octo::octo_family(q, o)?,
-            // ── chapter 6 ──
-            F::Fig6_4(q) => eigenvectors::square_modes(q, o)?,
-            F::Fig6_5(q) => eigenvectors::catenoid_lambda0(q, o)?,
-            F::Fig6_6(q) => eigenvectors::catenoid_tangential(q, o)?,
-            // ── chapters 7–8 ──
-            F::Fig7_1(q) => hodge::pretzel_rotation(q, o)?,
-            F::Fig7_2(q) => hodge::test_field(q, o)?,
-            F::Fig7_3(q) => hodge::cylinder_flow(q, o)?,
-            F::Fig7_6(q) => hodge::index_three(q, o)?,
-            F::Fig8_2(q) => rivara::rivara_children(q, o)?,
-            F::Fig8_3(q) => rivara::rivara_twice(q, o)?,
-            F::Fig8_4(q) => rivara::rivara_step(q, o)?,
-            F::Fig8_5(q) => rivara::rivara_numbering(q, o)?,
-            F::Fig8_9(q) => view_dependent::sphere_keyframes(q, o)?,
-            F::Fig8_10(q) => view_dependent::front_and_back(q, o)?,
-            F::Fig8_12(q) => view_dependent::two_parameter_family(q, o)?,
-            F::Fig6_7(q) => minimal_modes::enneper_mode(q, o)?,
-            F::Fig6_8(q) => minimal_modes::trinoid_modes(q, o)?,
-            F::Fig6_9(q) => minimal_modes::costa_modes(q, o)?,
-            F::Fig4_2(q) => schwarz_cells::coarse_to_fine(q, o)?,
-            F::Fig5_3(q) => schwarz_cells::periodic_cell(q, o)?,
-        };
+        let (mut out, image) = common::at_print_width(p, draw)?;
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)
     }
 }
+
+/// The image of figure `p` (its numbers pushed to `o`).
+fn draw(p: &FigureParams, o: &mut PointOutput) -> Result<polycmc_render::Image, KindError> {
+    use FigureParams as F;
+    Ok(match p {
+        // ── chapter 2 ──
+        F::Fig2_1(q) => flat_grid::distance_circles(q, o)?,
+        F::Fig2_4(q) => cube_geodesics::through_vertices(q, o)?,
+        F::Fig2_5(q) => cube_geodesics::shortest_at_vertices(q, o)?,
+        F::Fig2_8(q) => cube_geodesics::parallel_translation(q, o)?,
+        F::Fig2_9(q) => integrators::euler_and_runge_kutta(q, o)?,
+        F::Fig2_10(q) => torus_waves::torus_wave(q, o)?,
+        F::Fig2_11(q) => cube_wave::cube_wave(q, o)?,
+        F::Fig2_13(q) => cube_wave::corner_layers(q, o)?,
+        F::Fig2_14(q) => cube_sheets::corner_stacks(q, o)?,
+        F::Fig2_16(q) => cube_sheets::texel_stack(q, o)?,
+        F::Fig2_15(q) => flat_grid::circles_with_directions(q, o)?,
+        F::Fig2_17(q) => torus_waves::circle_evolution(q, o)?,
+        // ── chapters 4–5 ──
+        F::Fig4_1(q) => catenoid_stencils::catenoid_growth(q, o)?,
+        F::Fig4_4(q) => catenoid_stencils::catenoid_and_helicoid(q, o)?,
+        F::Fig4_5(q) => catenoid_stencils::helicoid_stencils(q, o)?,
+        F::Fig5_5(q) => lawson::lawson_surface(q, o)?,
+        F::Fig5_8(q) => octo::octo_contour_and_patch(q, o)?,
+        F::Fig5_9(q) => octo::octo_keyframes(q, o)?,
+        F::Fig5_10(q) => octo::octo_patches(q, o)?,
+        F::Fig5_11(q) => octo::octo_family(q, o)?,
+        // ── chapter 6 ──
+        F::Fig6_4(q) => eigenvectors::square_modes(q, o)?,
+        F::Fig6_5(q) => eigenvectors::catenoid_lambda0(q, o)?,
+        F::Fig6_6(q) => eigenvectors::catenoid_tangential(q, o)?,
+        // ── chapters 7–8 ──
+        F::Fig7_1(q) => hodge::pretzel_rotation(q, o)?,
+        F::Fig7_2(q) => hodge::test_field(q, o)?,
+        F::Fig7_3(q) => hodge::cylinder_flow(q, o)?,
+        F::Fig7_6(q) => hodge::index_three(q, o)?,
+        F::Fig8_2(q) => rivara::rivara_children(q, o)?,
+        F::Fig8_3(q) => rivara::rivara_twice(q, o)?,
+        F::Fig8_4(q) => rivara::rivara_step(q, o)?,
+        F::Fig8_5(q) => rivara::rivara_numbering(q, o)?,
+        F::Fig8_9(q) => view_dependent::sphere_keyframes(q, o)?,
+        F::Fig8_10(q) => view_dependent::front_and_back(q, o)?,
+        F::Fig8_12(q) => view_dependent::two_parameter_family(q, o)?,
+        F::Fig6_7(q) => minimal_modes::enneper_mode(q, o)?,
+        F::Fig6_8(q) => minimal_modes::trinoid_modes(q, o)?,
+        F::Fig6_9(q) => minimal_modes::costa_modes(q, o)?,
+        F::Fig4_2(q) => schwarz_cells::coarse_to_fine(q, o)?,
+        F::Fig5_3(q) => schwarz_cells::periodic_cell(q, o)?,
+    })
+}
+
+#[cfg(test)]
+mod layout_tests;
 
 #[cfg(test)]
 mod tests {
@@ -274,9 +281,10 @@ mod tests {
     #[test]
     fn each_figure_takes_its_own_keys_with_the_defaults() {
         let p = parse("figure = \"2.1\"\ngrid = 8").unwrap();
-        assert_eq!(p, FigureParams::Fig2_1(FlatGridCircles { size: 920, grid: 8, circles: 5, rays: 96 }));
+        assert_eq!(p, FigureParams::Fig2_1(FlatGridCircles { size: 920, scale: 1.0, grid: 8, circles: 5, rays: 96 }));
         let p = parse("figure = \"5.11\"\nkeyframe_triangles = 31").unwrap();
-        let want = OctoBranches { size: 620, octo_steps: 5, octo_t0: 0.05, octo_t1: 0.35, keyframe_triangles: 31 };
+        let want =
+            OctoBranches { size: 620, scale: 1.0, octo_steps: 5, octo_t0: 0.05, octo_t1: 0.35, keyframe_triangles: 31 };
         assert_eq!(p, FigureParams::Fig5_11(want));
         assert_eq!(p.tag(), "5.11");
     }

@@ -78,6 +78,9 @@ params! {
     pub struct OctoRoot {
         /// Panel width and height in pixels.
         size: u32 = 920,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Length l1 of arc 1 of the O,C-TO contour.
         octo_l1: f64 = 0.3,
         /// Harmonic-map steps per O,C-TO evaluation.
@@ -105,6 +108,9 @@ params! {
     pub struct OctoKeyframes {
         /// Panel width and height in pixels.
         size: u32 = 620,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Triangles per fundamental patch of the key frames (5.9; the thesis: 291) and the family (5.11).
         keyframe_triangles: usize = 291,
     }
@@ -122,6 +128,9 @@ params! {
     pub struct OctoBranches {
         /// Panel width and height in pixels.
         size: u32 = 620,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Harmonic-map steps per O,C-TO evaluation.
         octo_steps: usize = 5,
         /// Handle ratio at τ = 0 of the root search.

@@ -32,7 +32,10 @@ params! {
     /// Parameters of Figs. 4.2 and 5.3.
     pub struct SchwarzCells {
         /// Panel width and height in pixels.
-        size: u32 = 320,
+        size: u32 = 540,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Squares per side of the coarsest quadrilateral mesh (4.2: levels n, 2n, 4n; 5.3: n).
         resolution: usize = 4,
         /// Pinkall–Polthier steps per level.

@@ -43,6 +43,9 @@ params! {
     pub struct TorusWave {
         /// Panel width and height in pixels.
         size: u32 = 920,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Tube segments n of the torus R = 3, r = 1 (3n axial).
         torus_resolution: usize = 24,
         /// Radius of the last front of the torus wave.
@@ -66,6 +69,9 @@ params! {
     pub struct CircleEvolution {
         /// Panel width and height in pixels.
         size: u32 = 920,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Squares per unit edge of the pretzel (2.17 takes twice as many).
         pretzel: usize = 2,
         /// Tube segments n of the torus R = 3, r = 1 (3n axial).

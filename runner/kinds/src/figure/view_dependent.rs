@@ -19,6 +19,9 @@ params! {
     pub struct ViewDependent {
         /// Panel width and height in pixels.
         size: u32 = 620,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Refinement tolerance of the view-dependent hierarchies (8.12 refines its keys to twice it).
         tolerance: f64 = 0.01,
     }

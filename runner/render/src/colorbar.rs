@@ -20,6 +20,16 @@ pub fn bar_width(height: u32) -> u32 {
     BAR_WIDTH * label_size(height) / LABEL_SIZE
 }
 
+/// Width of the key of `field` `height` pixels high: [`bar_width`], or wider for the names of
+/// its categories and its label.
+pub(crate) fn key_width(field: &ScalarField, height: u32) -> u32 {
+    let size = label_size(height);
+    let k = |v: u32| v * size / LABEL_SIZE;
+    let names = field.categories.iter().map(|(n, _)| k(32) + size / 2 + text_mask(n, size).width + k(4));
+    let label = text_mask(&field.label, size).width + 8;
+    names.fold(bar_width(height).max(label), u32::max)
+}
+
 /// A rendered colour bar and where its parts are.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ColourBar {
@@ -80,14 +90,22 @@ pub fn nice_ticks(lo: f64, hi: f64, most: usize) -> Vec<f64> {
 pub fn colour_bar(field: &ScalarField, height: u32, background: [u8; 4]) -> ColourBar {
     let size = label_size(height);
     let k = |v: u32| v * size / LABEL_SIZE;
-    let mut img = Image::new(bar_width(height), height, background);
+    let mut img = Image::new(key_width(field, height), height, background);
     let ink = [20, 20, 20, 255];
     let name_h = text_mask(&field.label, size).height as i64;
     let (x0, x1) = (k(12), k(32));
     let y0 = (name_h + k(16) as i64).min(height as i64 / 3) as u32;
     let y1 = height.saturating_sub(k(16)).max(y0 + 2);
+    if !field.categories.is_empty() {
+        return discrete_key(&field.label, &field.categories, img, size, (x0, x1), y0, y1);
+    }
     if field.discrete && field.range.1 >= field.range.0 && field.range.1 - field.range.0 <= 32.0 {
-        return discrete_key(field, img, size, (x0, x1), y0, y1);
+        let (lo, hi) = field.range;
+        let entries: Vec<(String, [f32; 3])> = (lo.ceil() as i64..=hi.floor() as i64)
+            .rev()
+            .map(|v| (v.to_string(), field.map.at(if hi > lo { (v as f64 - lo) / (hi - lo) } else { 0.0 })))
+            .collect();
+        return discrete_key(&field.label, &entries, img, size, (x0, x1), y0, y1);
     }
     for y in y0..y1 {
         let t = 1.0 - (y - y0) as f64 / (y1 - 1 - y0).max(1) as f64;
@@ -120,24 +138,29 @@ pub fn colour_bar(field: &ScalarField, height: u32, background: [u8; 4]) -> Colo
     ColourBar { image: img, bar: (x0, y0, x1, y1), labels }
 }
 
-/// The key of integer data: one swatch per integer v of the range, top to bottom from the
-/// largest, in the colour of v, with v beside it.
-fn discrete_key(field: &ScalarField, mut img: Image, size: u32, (x0, x1): (u32, u32), y0: u32, y1: u32) -> ColourBar {
+/// A key of swatches: one per entry, top to bottom, in its colour with its name beside it (the
+/// integers of a discrete field from the largest, or named categories).
+fn discrete_key(
+    label: &str,
+    entries: &[(String, [f32; 3])],
+    mut img: Image,
+    size: u32,
+    (x0, x1): (u32, u32),
+    y0: u32,
+    y1: u32,
+) -> ColourBar {
     let ink = [20, 20, 20, 255];
-    let (lo, hi) = field.range;
-    let values: Vec<i64> = (lo.ceil() as i64..=hi.floor() as i64).rev().collect();
-    let step = ((y1 - y0) / values.len().max(1) as u32).min(2 * size);
-    let mut labels = vec![(field.label.clone(), 4, 2)];
-    for (i, &v) in values.iter().enumerate() {
+    let step = ((y1 - y0) / entries.len().max(1) as u32).min(2 * size);
+    let mut labels = vec![(label.to_string(), 4, 2)];
+    for (i, (name, colour)) in entries.iter().enumerate() {
         let y = y0 + i as u32 * step;
-        let t = if hi > lo { (v as f64 - lo) / (hi - lo) } else { 0.0 };
-        img.fill_rect(x0 as i64, y as i64, x1 - x0, step * 4 / 5, rgba8(field.map.at(t)));
+        img.fill_rect(x0 as i64, y as i64, x1 - x0, step * 4 / 5, rgba8(*colour));
         let top =
             y as i64 + (step * 2 / 5) as i64 - text_mask("0", size).baseline as i64 + (0.365 * size as f64) as i64;
-        labels.push((v.to_string(), (x1 + size / 2) as i64, top));
+        labels.push((name.clone(), (x1 + size / 2) as i64, top));
     }
     for (s, x, y) in &labels {
         draw_text(&mut img, *x, *y, s, size, ink);
     }
-    ColourBar { image: img, bar: (x0, y0, x1, y0 + step * values.len() as u32), labels }
+    ColourBar { image: img, bar: (x0, y0, x1, y0 + step * entries.len() as u32), labels }
 }

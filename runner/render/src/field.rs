@@ -53,6 +53,9 @@ pub struct ScalarField {
     pub label: String,
     /// Integer data: the key shows one swatch per integer of the range instead of a gradient.
     pub discrete: bool,
+    /// Named categories: when not empty, the key shows one swatch per entry, in its colour,
+    /// with its name (top to bottom as listed) instead of the map's range.
+    pub categories: Vec<(String, [f32; 3])>,
 }
 
 impl ScalarField {
@@ -71,7 +74,17 @@ impl ScalarField {
                 (-m, m)
             }
         };
-        ScalarField { values, map, range, label: label.to_string(), discrete: false }
+        ScalarField { values, map, range, label: label.to_string(), discrete: false, categories: Vec::new() }
+    }
+
+    /// The key of categorical colours (no values): `label` above one swatch per (name, colour).
+    pub fn categories(label: &str, entries: &[(&str, [f32; 3])]) -> ScalarField {
+        let categories = entries.iter().map(|&(n, c)| (n.to_string(), c)).collect();
+        ScalarField {
+            discrete: true,
+            categories,
+            ..ScalarField::new(Values::Vertex(Vec::new()), ColourMap::Viridis, label)
+        }
     }
 
     /// The same field keyed as integer data (one swatch per integer of the range).

@@ -2,7 +2,7 @@
 //! an optional title above and an optional colour bar on the right — the layout of the thesis'
 //! multi-view figures.
 
-use super::colorbar::{bar_width, colour_bar, label_size};
+use super::colorbar::{colour_bar, key_width, label_size};
 use super::field::ScalarField;
 use super::image::Image;
 use super::rasterizer::{Camera, RenderOptions};
@@ -187,7 +187,7 @@ pub fn compose(
     let title_mask = title.map(|t| text_mask(t, l.title));
     let title_h = title_mask.as_ref().map_or(0, |m| m.height + gap);
     let bar_h = rows as u32 * (ch + gap) - gap;
-    let bar_w = if bar.is_some() { bar_width(bar_h) + gap } else { 0 };
+    let bar_w = bar.map_or(0, |f| key_width(f, bar_h) + gap);
     // A title wider than the panels widens the image (the panels stay at the left) instead of
     // being cut off at both sides.
     let title_w = title_mask.as_ref().map_or(0, |m| m.width + 2 * gap);

@@ -217,7 +217,18 @@ pub(super) fn catenoid_and_helicoid(p: &PanelSize, out: &mut PointOutput) -> Res
     let helicoid = discrete_helicoid(&params)?;
     helicoid_checks(out, 1, &params, &helicoid);
     let right = Panel { image: draw_helicoid(p, &helicoid, &[]), caption: "helicoid, Thm 112".into() };
-    Ok(compose(&[left, right], 2, Some("Fig. 4.4: essential stencils"), None, BACKGROUND))
+    let quad = |v: f64| ColourMap::Diverging.at(0.5 * (v + 1.0));
+    let key = ScalarField::categories(
+        "",
+        &[
+            ("star(p)", STENCIL),
+            ("meridian plane", MERIDIAN_PLANE),
+            ("ring plane", RING_PLANE),
+            ("quads, even i", quad(0.3)),
+            ("quads, odd i", quad(-0.3)),
+        ],
+    );
+    Ok(compose(&[left, right], 2, Some("Fig. 4.4: essential stencils"), Some(&key), BACKGROUND))
 }
 
 /// Figure 4.4's overlay: the stencil's edges, the vertical meridian plane through p (from the

@@ -86,7 +86,8 @@ pub(super) fn facing(mesh: &Mesh) -> Camera {
 pub(super) fn mark_points(img: &mut Image, camera: &Camera, opts: &RenderOptions, marks: &[(DVec3, &str)]) {
     let canvas = Canvas::new(camera, opts);
     let unit = opts.width.min(opts.height) as f64;
-    let (r, size) = ((unit / 110.0).max(2.0), (unit / 18.0).round().max(12.0) as u32);
+    // Names a little larger than the captions (2.6 % of the panel): 3.5 % of the panel.
+    let (r, size) = ((unit / 110.0).max(2.0), (unit / 28.0).round().max(12.0) as u32);
     for (q, name) in marks {
         let Some((x, y)) = canvas.pixel_of(*q) else { continue };
         let ri = r.ceil() as i64;

@@ -385,7 +385,16 @@ pub(super) fn texel_stack(p: &PointWave, out: &mut PointOutput) -> Result<Image,
         Panel { image: left, caption: "branching at a corner".into() },
         Panel { image: stack_picture(p.size, &stack), caption: "one texel's stack".into() },
     ];
-    Ok(compose(&panels, 2, Some("Figure 2.16: a stack of texels"), None, BACKGROUND))
+    let key = ScalarField::categories(
+        "sheets",
+        &[
+            ("of the source", SHORTEST),
+            ("of the corner", STRAIGHTEST),
+            ("base texel", SURFACE_GREY),
+            ("texel of (b)", [0.0; 3]),
+        ],
+    );
+    Ok(compose(&panels, 2, Some("Figure 2.16: a stack of texels"), Some(&key), BACKGROUND))
 }
 
 /// The stack of abstract texels over one base texel as squares stacked over the (grey) base
@@ -394,7 +403,8 @@ pub(super) fn texel_stack(p: &PointWave, out: &mut PointOutput) -> Result<Image,
 fn stack_picture(size: u32, stack: &[geom::waves::AbstractTexel]) -> Image {
     let mut img = Image::new(size, size, BACKGROUND);
     let a = size / 6;
-    let (x0, label) = (size as i64 / 16, (size / 16).max(9));
+    // Labels at the size of the figure's captions (2.6 % of the panel).
+    let (x0, label) = (size as i64 / 16, (size * 3 / 100).max(9));
     let text_x = x0 + a as i64 + 2 * stack.len() as i64 + 8;
     let step = a as i64 * 5 / 4;
     let base_y = size as i64 - step - size as i64 / 16;

@@ -166,7 +166,17 @@ pub(super) fn rivara_step(p: &PanelSize, out: &mut PointOutput) -> Result<Image,
     check(out, 1, "all_vertices_used", used.len() as f64, h.positions.len() as f64, "no hanging vertex");
     let margin = (0.5 - min_angle(&h) / angle0).max(0.0);
     check(out, 1, "angle_bound_margin", margin, 0.0, "§8.1: angles stay ≥ half the smallest initial angle (0 = holds)");
-    Ok(compose(&panels, 2, Some("Fig. 8.4: one Rivara step"), None, BACKGROUND))
+    let shade = |v: f64| ColourMap::Diverging.at(0.5 * (v + 1.0));
+    let key = ScalarField::categories(
+        "",
+        &[
+            ("marked", shade(MARKED)),
+            ("closure", shade(CLOSURE)),
+            ("unrefined", shade(0.0)),
+            ("refinement edge", REFINEMENT_EDGE),
+        ],
+    );
+    Ok(compose(&panels, 2, Some("Fig. 8.4: one Rivara step"), Some(&key), BACKGROUND))
 }
 
 /// Figure 8.5: the children {l, k, i}, {l, i, j} of {i, j, k} with their vertex numbers 1, 2, 3;

@@ -40,6 +40,9 @@ params! {
     pub struct CatenoidGrowth {
         /// Panel width and height in pixels.
         size: u32 = 920,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Meridians k of the coarser catenoid (the other has 16).
         growth_k: usize = 4,
         /// Ring spacing δ of the catenoids.
@@ -214,7 +217,18 @@ pub(super) fn catenoid_and_helicoid(p: &PanelSize, out: &mut PointOutput) -> Res
     let helicoid = discrete_helicoid(&params)?;
     helicoid_checks(out, 1, &params, &helicoid);
     let right = Panel { image: draw_helicoid(p, &helicoid, &[]), caption: "helicoid, Thm 112".into() };
-    Ok(compose(&[left, right], 2, Some("Fig. 4.4: essential stencils"), None, BACKGROUND))
+    let quad = |v: f64| ColourMap::Diverging.at(0.5 * (v + 1.0));
+    let key = ScalarField::categories(
+        "",
+        &[
+            ("star(p)", STENCIL),
+            ("meridian plane", MERIDIAN_PLANE),
+            ("ring plane", RING_PLANE),
+            ("quads, even i", quad(0.3)),
+            ("quads, odd i", quad(-0.3)),
+        ],
+    );
+    Ok(compose(&[left, right], 2, Some("Fig. 4.4: essential stencils"), Some(&key), BACKGROUND))
 }
 
 /// Figure 4.4's overlay: the stencil's edges, the vertical meridian plane through p (from the

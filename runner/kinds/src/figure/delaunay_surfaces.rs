@@ -42,6 +42,9 @@ params! {
     pub struct DelaunaySurfaces {
         /// Panel width and height in pixels.
         size: u32 = 820,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Sectors k of the three explicit surfaces (even: the alternating cylinder's parity closes).
         sectors: usize = 12,
         /// Rows of quads of (a), (b); (c) has half as many rows of trapezoids (rounded up).

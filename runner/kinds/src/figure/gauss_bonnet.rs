@@ -37,6 +37,9 @@ params! {
     pub struct GaussBonnet {
         /// Panel width and height in pixels.
         size: u32 = 900,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Geodesic radius of the heptagon's corners from its centre vertex.
         radius: f64 = 0.9,
         /// Tube segments n of the torus R = 3, r = 1 (3n segments around the axis).

@@ -37,6 +37,9 @@ params! {
     pub struct NonConformingMaps {
         /// Panel width and height in pixels.
         size: u32 = 760,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Sectors of the disk.
         sectors: usize = 10,
         /// Rings of the disk (≥ 3: the edge of Fig. 3.2 joins two vertices of the second ring).

@@ -59,6 +59,9 @@ params! {
     pub struct EnneperGraph {
         /// Panel width and height in pixels.
         size: u32 = 720,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Rings of the parameter disk (the gallery's `resolution`).
         resolution: usize = 16,
         /// Parameter-disk radius r (> 1: index 1; the quarters are stable below r = √3).
@@ -101,6 +104,9 @@ params! {
     pub struct CatenoidPair {
         /// Panel width and height in pixels.
         size: u32 = 1080,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Meridians k of both catenoids (Thm 107).
         meridians: usize = 16,
         /// Rings of both catenoids, boundary rings included.

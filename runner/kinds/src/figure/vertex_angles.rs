@@ -42,6 +42,9 @@ params! {
     pub struct VertexStars {
         /// Panel width and height in pixels.
         size: u32 = 620,
+        /// Print scale: the figure is drawn at least 1800 · `scale` pixels wide, its panels grown
+        /// from `size` as needed.
+        scale: f64 = 1.0,
         /// Squares per unit cube edge of the voxel pretzel (even: the face centres are vertices).
         subdivision: usize = 2,
     }

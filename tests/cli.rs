@@ -115,16 +115,16 @@ fn cache_hits_force_and_resume_after_kill() {
     let mut child = Command::new(common::BIN).args(["run", &f, "--out", &out, "--jobs", "1", "-q"]).spawn().unwrap();
     let start = Instant::now();
     let cache = sb.path("out/slow/.cache");
-    while count_files(&cache) < 3 && start.elapsed() < Duration::from_secs(20) {
+    while common::segment_records(&cache).len() < 3 && start.elapsed() < Duration::from_secs(20) {
         std::thread::sleep(Duration::from_millis(20));
     }
     child.kill().unwrap();
     child.wait().unwrap();
-    let finished = count_files(&cache);
+    let finished = common::segment_records(&cache).len();
     assert!((3..12).contains(&finished), "killed mid-run: {finished} records");
     assert!(
-        fs::read_dir(&cache).unwrap().all(|e| e.unwrap().file_name().to_string_lossy().ends_with(".json")),
-        "no temporary files left visible as records"
+        fs::read_dir(&cache).unwrap().all(|e| e.unwrap().file_name().to_string_lossy().ends_with(".seg")),
+        "the records are in segment files"
     );
     let resumed = polycmc(&["run", &f, "--out", &out, "--jobs", "2", "-q"]);
     assert!(resumed.status.success());
@@ -345,12 +345,6 @@ fn experiment_files_are_complete_and_valid() {
     }
     let v = polycmc(&["validate", root.join("experiments/thesis.toml").to_str().unwrap()]);
     assert!(v.status.success(), "{}", v.stderr_text());
-}
-
-fn count_files(dir: &Path) -> usize {
-    fs::read_dir(dir)
-        .map(|d| d.filter(|e| e.as_ref().is_ok_and(|e| !e.file_name().to_string_lossy().starts_with('.'))).count())
-        .unwrap_or(0)
 }
 
 fn manifest(path: &Path) -> serde_json::Value {

@@ -128,8 +128,8 @@ fn non_finite_and_extreme_floats_are_cached_and_merge() {
     assert_eq!(fs::read_to_string(sb.path("merged/fl/values.csv")).unwrap(), csv);
 }
 
-/// A record edited by hand is not trusted: the run names the file, recomputes that point and
-/// keeps the others.
+/// A record edited by hand in its segment file is not trusted: the run names the file,
+/// recomputes that point and keeps the others.
 #[test]
 fn an_edited_record_is_recomputed_with_a_warning() {
     let sb = Sandbox::new("edited");
@@ -137,13 +137,14 @@ fn an_edited_record_is_recomputed_with_a_warning() {
     let (f, out) = (file.to_str().unwrap(), sb.path("out"));
     assert!(polycmc(&["run", f, "--out", out.to_str().unwrap(), "-q"]).status.success());
     let csv = fs::read_to_string(out.join("e/values.csv")).unwrap();
-    let record = fs::read_dir(out.join("e/.cache"))
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .find(|p| fs::read_to_string(p).unwrap().contains("\"6.25\""))
+    let (record, at, payload) = common::segment_records(&out.join("e/.cache"))
+        .into_iter()
+        .find(|(_, _, payload)| String::from_utf8_lossy(payload).contains("\"6.25\""))
         .expect("the record of x = 2.5");
-    let text = fs::read_to_string(&record).unwrap();
-    fs::write(&record, text.replace("\"6.25\"", "\"7.25\"")).unwrap();
+    let edited = String::from_utf8(payload.clone()).unwrap().replace("\"6.25\"", "\"7.25\"");
+    let mut bytes = fs::read(&record).unwrap();
+    bytes[at + 40..at + 40 + payload.len()].copy_from_slice(edited.as_bytes());
+    fs::write(&record, bytes).unwrap();
     let again = polycmc(&["run", f, "--out", out.to_str().unwrap(), "-q"]);
     let err = again.stderr_text();
     assert!(err.contains("warning") && err.contains(record.file_name().unwrap().to_str().unwrap()), "{err}");

@@ -180,3 +180,27 @@ pub fn restricted_ci_figures(sb: &Sandbox, figures: &[&str], min_expects: usize,
     }
     sb.write(name, &out)
 }
+
+/// The whole records of the segment files (`records-NNN.seg`) in a `.cache` directory, read by
+/// the documented frame layout (`PCR1`, payload length u32 LE, key, checksum, payload): each as
+/// (segment file, byte offset of its frame, payload). A torn tail ends a segment's list.
+pub fn segment_records(cache: &Path) -> Vec<(PathBuf, usize, Vec<u8>)> {
+    let mut files: Vec<PathBuf> =
+        std::fs::read_dir(cache).map(|d| d.flatten().map(|e| e.path()).collect()).unwrap_or_default();
+    files.retain(|p| p.extension().is_some_and(|e| e == "seg"));
+    files.sort();
+    let mut out = Vec::new();
+    for f in files {
+        let bytes = std::fs::read(&f).unwrap_or_default();
+        let mut at = 0;
+        while at + 40 <= bytes.len() && &bytes[at..at + 4] == b"PCR1" {
+            let len = u32::from_le_bytes(bytes[at + 4..at + 8].try_into().unwrap()) as usize;
+            if at + 40 + len > bytes.len() {
+                break;
+            }
+            out.push((f.clone(), at, bytes[at + 40..at + 40 + len].to_vec()));
+            at += 40 + len;
+        }
+    }
+    out
+}

@@ -4,14 +4,14 @@
 use std::path::{Path, PathBuf};
 
 use crate::baseline::{self, Difference};
-use crate::config::{Experiment, ResolvedPoint};
+use crate::config::Experiment;
 use crate::error::{Error, Result};
+use crate::exec::store::Store;
 use crate::exec::{self, cache, RunOptions};
-use crate::kind::PointOutput;
 use crate::output::expectations::{write_expectations, ExpectOutcome};
 use crate::output::manifest::{self, Manifest, ManifestPoint};
 use crate::output::points::{PointOutcome, PointStatus, PointsFile};
-use crate::output::table::{self, Table};
+use crate::output::table::{self, Table, TableStream};
 use crate::output::{plot, write_atomic};
 
 /// Where outputs and baselines go.
@@ -39,8 +39,8 @@ impl Dirs {
 pub struct Outcome {
     /// Per-point statuses.
     pub statuses: Vec<PointStatus>,
-    /// Assembled tables (empty for shard runs).
-    pub tables: Vec<Table>,
+    /// Names of the result tables written (none for shard runs).
+    pub tables: Vec<String>,
     /// Expectation results.
     pub expectations: Vec<ExpectOutcome>,
     /// Problems drawing plots, and columns the kind wrote without declaring them.
@@ -67,14 +67,15 @@ pub fn run(exp: &Experiment, dirs: &Dirs, opts: &RunOptions) -> Result<Outcome> 
     let out = dirs.out_dir(exp);
     let _lock = exec::lock::acquire(&out, opts.shard.is_some())?;
     let started = manifest::now_rfc3339();
-    let record = |(statuses, records): exec::PointsResult| record_run(exp, &out, opts, &started, statuses, records);
+    let store = Store::open(&out);
+    let record = |statuses: exec::PointsResult| record_run(exp, &out, &store, opts, &started, statuses);
     let abandon = |result: exec::PointsResult| {
         eprintln!("{}: grace period over; writing what finished and leaving the running points", exp.name);
         if let Err(e) = record(result) {
             eprintln!("error: {e}");
         }
     };
-    let result = exec::run_points(exp, &out, opts, &abandon)?;
+    let result = exec::run_points(exp, &out, &store, opts, &abandon)?;
     record(result)
 }
 
@@ -83,10 +84,10 @@ pub fn run(exp: &Experiment, dirs: &Dirs, opts: &RunOptions) -> Result<Outcome> 
 fn record_run(
     exp: &Experiment,
     out: &Path,
+    store: &Store,
     opts: &RunOptions,
     started: &str,
     statuses: Vec<PointStatus>,
-    records: Vec<exec::IndexedRecord>,
 ) -> Result<Outcome> {
     for s in statuses.iter().filter(|s| s.status == PointOutcome::Failed) {
         eprintln!("{}: point {} ({}) failed: {}", exp.name, s.index, s.id, s.message.as_deref().unwrap_or(""));
@@ -104,31 +105,29 @@ fn record_run(
     if opts.shard.is_some() {
         return Ok(Outcome { statuses, interrupted, ..Default::default() });
     }
-    PointsFile::of(exp, &statuses).write(out)?;
-    let outputs: Vec<(usize, PointOutput)> = records.iter().map(|(i, r)| (*i, r.output())).collect();
-    drop(records);
-    let mut outcome = finalize(exp, out, &outputs)?;
+    PointsFile::write_statuses(exp, &statuses, out)?;
+    let mut outcome = finalize(exp, out, store, &statuses)?;
     outcome.statuses = statuses;
     outcome.interrupted = interrupted;
     Ok(outcome)
 }
 
-/// Writes tables, plots and the expectation report from the points' outputs.
-pub fn finalize(exp: &Experiment, out: &Path, outputs: &[(usize, PointOutput)]) -> Result<Outcome> {
-    let pairs: Vec<(&ResolvedPoint, &PointOutput)> = outputs.iter().map(|(i, o)| (&exp.points[*i], o)).collect();
-    let (tables, timings) = split_timings(table::assemble(&pairs));
-    for t in tables.iter().chain(&timings) {
-        table::write_csv(out, t)?;
+/// Writes tables, plots and the expectation report from the records in `store` of the points
+/// that finished (`ok` or `cached` in `statuses`), streaming the rows to disk in sweep order.
+pub fn finalize(exp: &Experiment, out: &Path, store: &Store, statuses: &[PointStatus]) -> Result<Outcome> {
+    let mut stream = TableStream::new(out);
+    let mut sorted: Vec<&PointStatus> =
+        statuses.iter().filter(|s| matches!(s.status, PointOutcome::Ok | PointOutcome::Cached)).collect();
+    sorted.sort_by_key(|s| s.index);
+    for s in sorted {
+        let rec = store.get(&s.key).ok_or_else(|| {
+            Error::Other(format!("{}: the record of point {} is gone from the cache", exp.name, s.index))
+        })?;
+        stream.push(&exp.points[s.index], &rec.tables)?;
     }
+    let undeclared = crate::config::columns::undeclared(exp.kind, &stream.written());
+    let names = stream.finish()?;
     let mut plot_errors = Vec::new();
-    let mut undeclared: Vec<String> = Vec::new();
-    for (_, o) in outputs {
-        for c in crate::config::columns::undeclared(exp.kind, &o.tables) {
-            if !undeclared.contains(&c) {
-                undeclared.push(c);
-            }
-        }
-    }
     if !undeclared.is_empty() {
         let e = format!(
             "kind `{}` wrote what its tables() do not declare: {} (update the declaration)",
@@ -138,6 +137,9 @@ pub fn finalize(exp: &Experiment, out: &Path, outputs: &[(usize, PointOutput)]) 
         eprintln!("{}: {e}", exp.name);
         plot_errors.push(e);
     }
+    // Plots and expectations read the tables back; a sweep without them never holds its rows.
+    let tables =
+        if exp.raw.plots.is_empty() && exp.raw.expect.is_empty() { Vec::new() } else { read_tables(out, &names)? };
     for spec in &exp.raw.plots {
         let result = match tables.iter().find(|t| t.name == spec.table) {
             Some(t) if !plot::selects_rows(spec, t) => {
@@ -168,42 +170,16 @@ pub fn finalize(exp: &Experiment, out: &Path, outputs: &[(usize, PointOutput)]) 
     for e in expectations.iter().filter(|e| !e.applicable) {
         eprintln!("{}: {}", exp.name, e.message);
     }
-    Ok(Outcome { statuses: Vec::new(), tables, expectations, plot_errors, interrupted: None })
+    Ok(Outcome { statuses: Vec::new(), tables: names, expectations, plot_errors, interrupted: None })
 }
 
-/// Columns that time the computation instead of describing its result.
-pub const TIMING_COLUMNS: [&str; 1] = ["seconds"];
+/// The result tables `names` as written into `out`.
+fn read_tables(out: &Path, names: &[String]) -> Result<Vec<Table>> {
+    names.iter().map(|n| table::read_csv(&out.join(format!("{n}.csv")))).collect()
+}
 
 /// Name of the table (and CSV) the timing columns move to; never compared with a baseline.
-pub const TIMINGS_TABLE: &str = "timings";
-
-/// Moves the timing columns out of the result tables (which must be byte-identical for any
-/// thread count and run) into one `timings` table: `table, point, <column>` per timed row.
-pub fn split_timings(mut tables: Vec<Table>) -> (Vec<Table>, Option<Table>) {
-    let mut timings =
-        Table { name: TIMINGS_TABLE.into(), columns: vec!["table".into(), "point".into()], rows: Vec::new() };
-    for t in &mut tables {
-        for name in TIMING_COLUMNS {
-            let Some(c) = t.column(name) else { continue };
-            if !timings.columns.iter().any(|x| x == name) {
-                timings.columns.push(name.to_string());
-                timings.rows.iter_mut().for_each(|r| r.push(String::new()));
-            }
-            let at = timings.column(name).expect("just added");
-            let point = t.column("point");
-            for row in &mut t.rows {
-                let mut cells = vec![String::new(); timings.columns.len()];
-                cells[0] = t.name.clone();
-                cells[1] = point.map(|p| row[p].clone()).unwrap_or_default();
-                cells[at] = row.remove(c);
-                timings.rows.push(cells);
-            }
-            t.columns.remove(c);
-        }
-    }
-    let any = !timings.rows.is_empty();
-    (tables, any.then_some(timings))
-}
+pub use crate::output::table::TIMINGS_TABLE;
 
 fn write_manifest(
     exp: &Experiment,
@@ -213,10 +189,7 @@ fn write_manifest(
     started: &str,
 ) -> Result<()> {
     let (git_commit, git_dirty) = manifest::git_state(&exp.root);
-    let points = statuses
-        .iter()
-        .map(|s| ManifestPoint { status: s.clone(), params: exp.points[s.index].canonical.clone() })
-        .collect();
+    let points = ManifestPoints { exp, statuses };
     let m = Manifest {
         experiment: exp.name.clone(),
         kind: exp.kind.name().to_string(),
@@ -238,20 +211,38 @@ fn write_manifest(
     m.write(path)
 }
 
+/// The manifest's points, each made when it is written.
+struct ManifestPoints<'a> {
+    exp: &'a Experiment,
+    statuses: &'a [PointStatus],
+}
+
+impl serde::Serialize for ManifestPoints<'_> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.collect_seq(
+            self.statuses
+                .iter()
+                .map(|st| ManifestPoint { status: st.clone(), params: self.exp.points[st.index].canonical.clone() }),
+        )
+    }
+}
+
 /// Compares the outcome's tables with the baselines.
-pub fn check(exp: &Experiment, dirs: &Dirs, outcome: &Outcome) -> Vec<Difference> {
-    baseline::compare(&outcome.tables, &dirs.baseline_dir(exp), &exp.raw.checks)
+pub fn check(exp: &Experiment, dirs: &Dirs, outcome: &Outcome) -> Result<Vec<Difference>> {
+    let tables = read_tables(&dirs.out_dir(exp), &outcome.tables)?;
+    Ok(baseline::compare(&tables, &dirs.baseline_dir(exp), &exp.raw.checks))
 }
 
 /// Writes the outcome's tables as baselines.
 pub fn bless(exp: &Experiment, dirs: &Dirs, outcome: &Outcome) -> Result<PathBuf> {
     let dir = dirs.baseline_dir(exp);
-    let selected: Vec<Table> = outcome
+    let chosen: Vec<String> = outcome
         .tables
         .iter()
-        .filter(|t| exp.raw.checks.tables.is_empty() || exp.raw.checks.tables.contains(&t.name))
+        .filter(|t| exp.raw.checks.tables.is_empty() || exp.raw.checks.tables.contains(t))
         .cloned()
         .collect();
+    let selected = read_tables(&dirs.out_dir(exp), &chosen)?;
     baseline::bless(&selected, &dir)?;
     Ok(dir)
 }
@@ -262,25 +253,29 @@ pub fn merge(exp: &Experiment, dirs: &Dirs, from: &[PathBuf]) -> Result<Outcome>
     let out = dirs.out_dir(exp);
     let _lock = exec::lock::acquire(&out, false)?;
     let started = manifest::now_rfc3339();
-    let mut outputs = Vec::new();
+    let store = Store::open(&out);
+    let shards: Vec<(PathBuf, Store)> = from
+        .iter()
+        .map(|d| d.join(&exp.name))
+        .map(|d| {
+            let s = Store::open(&d);
+            (d, s)
+        })
+        .collect();
     let mut statuses = Vec::new();
     let mut missing = Vec::new();
     for p in &exp.points {
         let key = cache::point_key(exp, p);
-        let found =
-            cache::load(&out, &key).or_else(|| from.iter().find_map(|d| import(&d.join(&exp.name), &out, &key)));
+        let found = store.get(&key).or_else(|| shards.iter().find_map(|(d, s)| import(d, s, &out, &store, &key)));
         match found {
-            Some(rec) => {
-                outputs.push((p.index, rec.output()));
-                statuses.push(PointStatus {
-                    index: p.index,
-                    id: rec.point_id.clone(),
-                    key,
-                    status: PointOutcome::Cached,
-                    message: None,
-                    seconds: rec.seconds,
-                });
-            }
+            Some(rec) => statuses.push(PointStatus {
+                index: p.index,
+                id: rec.point_id,
+                key,
+                status: PointOutcome::Cached,
+                message: None,
+                seconds: rec.seconds,
+            }),
             None => missing.push(p.index),
         }
     }
@@ -299,20 +294,21 @@ pub fn merge(exp: &Experiment, dirs: &Dirs, from: &[PathBuf]) -> Result<Outcome>
     // shards' records, hence `cached`) and points.csv, so `report` works after a sharded run.
     let opts = RunOptions { jobs: 1, quiet: true, ..RunOptions::default() };
     write_manifest(exp, &out.join(manifest::MANIFEST_JSON), &statuses, &opts, &started)?;
-    PointsFile::of(exp, &statuses).write(&out)?;
-    let mut outcome = finalize(exp, &out, &outputs)?;
+    PointsFile::write_statuses(exp, &statuses, &out)?;
+    let mut outcome = finalize(exp, &out, &store, &statuses)?;
     outcome.statuses = statuses;
     Ok(outcome)
 }
 
-/// Copies a record and its artefacts from a shard's output directory into `out`.
-fn import(shard_out: &Path, out: &Path, key: &str) -> Option<cache::PointRecord> {
-    let rec = cache::load(shard_out, key)?;
+/// Copies a record and its artefacts from a shard's output directory (`shard_out`, its records
+/// `shard`) into `out`'s `store`.
+fn import(shard_out: &Path, shard: &Store, out: &Path, store: &Store, key: &str) -> Option<cache::PointRecord> {
+    let rec = shard.get(key)?;
     for f in &rec.artefact_files {
         let bytes = std::fs::read(shard_out.join(f)).ok()?;
         write_atomic(&out.join(f), &bytes).ok()?;
     }
-    cache::store(out, &rec).ok()?;
+    store.put(&rec).ok()?;
     Some(rec)
 }
 

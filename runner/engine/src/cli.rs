@@ -367,7 +367,7 @@ fn run(cat: &Catalogue, a: &RunArgs, mode: Option<(Mode, Option<PathBuf>)>) -> R
         }
         code = code.max(expectation_code(&outcome));
         match mode.as_ref().map(|m| m.0) {
-            Some(Mode::Check) if outcome.failed() == 0 => code = code.max(report_check(e, &dirs, &outcome)),
+            Some(Mode::Check) if outcome.failed() == 0 => code = code.max(report_check(e, &dirs, &outcome)?),
             Some(Mode::Bless) if outcome.failed() == 0 && outcome.failed_expectations() > 0 => eprintln!(
                 "{}: not blessed: {} [[expect]] reference(s) fail (see above); fix them, or pass --force-bless",
                 e.name,
@@ -418,8 +418,8 @@ fn expectation_code(o: &Outcome) -> u8 {
     }
 }
 
-fn report_check(e: &Experiment, dirs: &Dirs, outcome: &Outcome) -> u8 {
-    let diffs = app::check(e, dirs, outcome);
+fn report_check(e: &Experiment, dirs: &Dirs, outcome: &Outcome) -> Result<u8> {
+    let diffs = app::check(e, dirs, outcome)?;
     if diffs.is_empty() {
         say!(
             "{}: {} table(s) match the baselines; {} expectation(s) hold",
@@ -427,7 +427,7 @@ fn report_check(e: &Experiment, dirs: &Dirs, outcome: &Outcome) -> u8 {
             outcome.tables.len(),
             outcome.expectations.len()
         );
-        return 0;
+        return Ok(0);
     }
     eprintln!("{}: {} difference(s) from {}:", e.name, diffs.len(), dirs.baseline_dir(e).display());
     for d in diffs.iter().take(50) {
@@ -436,7 +436,7 @@ fn report_check(e: &Experiment, dirs: &Dirs, outcome: &Outcome) -> u8 {
     if diffs.len() > 50 {
         eprintln!("  … and {} more", diffs.len() - 50);
     }
-    3
+    Ok(3)
 }
 
 /// `polycmc list [KIND]`: hidden (test-only) kinds only when named.

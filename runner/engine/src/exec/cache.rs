@@ -1,4 +1,4 @@
-//! Content-addressed point records.
+//! Content-addressed point records (stored by [`super::store`]).
 //!
 //! **Key.** A point's key hashes what determines its result: the kind (name and output version),
 //! its canonical parameters, the contents of its input files, the record format, and the code
@@ -23,9 +23,8 @@ use serde::{Deserialize, Serialize};
 use crate::canonical::canonical_string;
 use crate::canonical::format_float;
 use crate::config::{Experiment, ResolvedPoint};
-use crate::error::{Error, Result};
-use crate::kind::{PointOutput, Row, Value};
-use crate::output::{table::parse_number, write_atomic};
+use crate::kind::{Row, Value};
+use crate::output::table::parse_number;
 
 /// Version of the record layout below (part of the key: a new layout recomputes).
 const RECORD_FORMAT: u32 = 2;
@@ -43,13 +42,6 @@ pub struct PointRecord {
     pub tables: Vec<(String, Vec<Row>)>,
     /// Artefact files written, relative to the experiment's output directory.
     pub artefact_files: Vec<String>,
-}
-
-impl PointRecord {
-    /// The tabular part as a [`PointOutput`].
-    pub fn output(&self) -> PointOutput {
-        PointOutput { tables: self.tables.clone(), artefacts: Vec::new() }
-    }
 }
 
 /// Hash of the running executable (provenance for the manifest).
@@ -90,33 +82,9 @@ pub fn point_key(exp: &Experiment, p: &ResolvedPoint) -> String {
     h.finalize().to_hex()[..32].to_string()
 }
 
-/// Directory of the records of one experiment output directory.
+/// Directory of the records of one experiment output directory (see [`super::store`]).
 pub fn cache_dir(out: &Path) -> PathBuf {
     out.join(".cache")
-}
-
-fn record_path(out: &Path, key: &str) -> PathBuf {
-    cache_dir(out).join(format!("{key}.json"))
-}
-
-/// Loads the record of `key` if there is one whose artefact files all still exist. A record file
-/// that is unreadable, edited or corrupt is reported on stderr (naming the file) and ignored.
-pub fn load(out: &Path, key: &str) -> Option<PointRecord> {
-    let path = record_path(out, key);
-    let bytes = std::fs::read(&path).ok()?;
-    match decode(&bytes, key) {
-        Ok(rec) => rec.artefact_files.iter().all(|f| out.join(f).is_file()).then_some(rec),
-        Err(why) => {
-            eprintln!("warning: ignoring cache record {}: {why}; the point is recomputed", path.display());
-            None
-        }
-    }
-}
-
-/// Stores a record atomically.
-pub fn store(out: &Path, rec: &PointRecord) -> Result<()> {
-    let path = record_path(out, &rec.key);
-    write_atomic(&path, &encode(rec).map_err(|e| Error::io(&path, e))?)
 }
 
 /// The JSON form of a record.
@@ -149,7 +117,8 @@ enum Cell {
     Bool(bool),
 }
 
-fn encode(rec: &PointRecord) -> serde_json::Result<Vec<u8>> {
+/// The bytes of a record (JSON with its checksum).
+pub(super) fn encode(rec: &PointRecord) -> serde_json::Result<Vec<u8>> {
     let tables = rec
         .tables
         .iter()
@@ -171,12 +140,27 @@ fn encode(rec: &PointRecord) -> serde_json::Result<Vec<u8>> {
     serde_json::to_vec(&stored)
 }
 
-fn decode(bytes: &[u8], key: &str) -> std::result::Result<PointRecord, String> {
-    let mut stored: Stored = serde_json::from_slice(bytes).map_err(|e| format!("not a point record ({e})"))?;
+/// A record of `key` from its bytes, its checksum verified.
+pub(super) fn decode(bytes: &[u8], key: &str) -> std::result::Result<PointRecord, String> {
+    let mut stored = parse(bytes)?;
     let written = std::mem::take(&mut stored.checksum);
     if checksum(&stored).map_err(|e| e.to_string())? != written {
         return Err("its checksum does not match its content (edited or corrupt)".into());
     }
+    from_stored(stored, key)
+}
+
+/// A record of `key` from the payload of a segment frame, whose own checksum (of these very
+/// bytes and the key) has been verified.
+pub(super) fn decode_framed(bytes: &[u8], key: &str) -> std::result::Result<PointRecord, String> {
+    from_stored(parse(bytes)?, key)
+}
+
+fn parse(bytes: &[u8]) -> std::result::Result<Stored, String> {
+    serde_json::from_slice(bytes).map_err(|e| format!("not a point record ({e})"))
+}
+
+fn from_stored(stored: Stored, key: &str) -> std::result::Result<PointRecord, String> {
     if stored.format != RECORD_FORMAT || stored.key != key {
         return Err(format!("it holds key {} (format {}), not {key}", stored.key, stored.format));
     }

@@ -7,6 +7,7 @@ pub mod isolate;
 pub mod lock;
 mod progress;
 pub mod stop;
+pub mod store;
 pub use progress::PROGRESS_FILE;
 
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -22,6 +23,7 @@ use crate::kind::PointContext;
 use crate::output::artefacts;
 use crate::output::points::{point_folder, PointOutcome, PointStatus};
 use cache::PointRecord;
+use store::Store;
 
 /// How to run.
 #[derive(Debug, Clone)]
@@ -54,20 +56,18 @@ impl Default for RunOptions {
     }
 }
 
-/// A finished point's record with its sweep index.
-pub type IndexedRecord = (usize, PointRecord);
-
 /// Whether point `index` belongs to shard `(i, n)`: round-robin, so every shard gets a mix of
 /// cheap and expensive points of a sweep ordered by size.
 pub fn in_shard(index: usize, shard: Option<(usize, usize)>) -> bool {
     shard.is_none_or(|(i, n)| index % n == i)
 }
 
-/// What became of the selected points: statuses in sweep order, records of those that succeeded.
-pub type PointsResult = (Vec<PointStatus>, Vec<IndexedRecord>);
+/// What became of the selected points, in sweep order (the records of those that succeeded are
+/// in the store).
+pub type PointsResult = Vec<PointStatus>;
 
-/// Runs the selected points of `exp` into `out`; returns per-point statuses (in sweep order) and
-/// the records of the points that succeeded.
+/// Runs the selected points of `exp` into `out`'s record `store`; returns per-point statuses (in
+/// sweep order).
 ///
 /// After a stop request (see [`stop`]) no point starts; once `opts.grace` has passed, isolated
 /// children are killed, and if points computing in this process are still running, `abandon`
@@ -76,6 +76,7 @@ pub type PointsResult = (Vec<PointStatus>, Vec<IndexedRecord>);
 pub fn run_points(
     exp: &Experiment,
     out: &Path,
+    store: &Store,
     opts: &RunOptions,
     abandon: &dyn Fn(PointsResult),
 ) -> Result<PointsResult> {
@@ -85,14 +86,14 @@ pub fn run_points(
         .build()
         .map_err(|e| Error::Other(format!("thread pool: {e}")))?;
     let progress = progress::Progress::new(&exp.name, selected.len(), opts.quiet).with_file(out);
-    let slots: Vec<OnceLock<(PointStatus, Option<PointRecord>)>> = selected.iter().map(|_| OnceLock::new()).collect();
+    let slots: Vec<OnceLock<PointStatus>> = selected.iter().map(|_| OnceLock::new()).collect();
     let (done_tx, done_rx) = mpsc::channel::<()>();
     std::thread::scope(|scope| {
         scope.spawn(|| {
             pool.install(|| {
                 selected.par_iter().zip(&slots).for_each(|(p, slot)| {
-                    let r = run_point(exp, out, p, opts);
-                    progress.tick(r.0.status == PointOutcome::Failed);
+                    let r = run_point(exp, out, store, p, opts);
+                    progress.tick(r.status == PointOutcome::Failed);
                     let _ = slot.set(r);
                 })
             });
@@ -130,26 +131,13 @@ fn watch_for_stop(done: &mpsc::Receiver<()>, grace: Duration, abandon: impl FnOn
     }
 }
 
-/// Statuses and records of the selected points; a point without a result is `interrupted`.
+/// Statuses of the selected points; a point without a result is `interrupted`.
 fn collect(
     selected: &[&ResolvedPoint],
-    results: impl Iterator<Item = Option<(PointStatus, Option<PointRecord>)>>,
+    results: impl Iterator<Item = Option<PointStatus>>,
     exp: &Experiment,
 ) -> PointsResult {
-    let mut statuses = Vec::with_capacity(selected.len());
-    let mut records = Vec::new();
-    for (p, result) in selected.iter().zip(results) {
-        match result {
-            Some((s, r)) => {
-                if let Some(r) = r {
-                    records.push((s.index, r));
-                }
-                statuses.push(s);
-            }
-            None => statuses.push(interrupted(exp, p, 0.0)),
-        }
-    }
-    (statuses, records)
+    selected.iter().zip(results).map(|(p, r)| r.unwrap_or_else(|| interrupted(exp, p, 0.0))).collect()
 }
 
 /// The status of a point the stop request kept from starting or finishing.
@@ -164,7 +152,7 @@ fn interrupted(exp: &Experiment, p: &ResolvedPoint, seconds: f64) -> PointStatus
     }
 }
 
-fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, opts: &RunOptions) -> (PointStatus, Option<PointRecord>) {
+fn run_point(exp: &Experiment, out: &Path, store: &Store, p: &ResolvedPoint, opts: &RunOptions) -> PointStatus {
     let key = cache::point_key(exp, p);
     let status = |s: PointOutcome, message: Option<String>, seconds: f64| PointStatus {
         index: p.index,
@@ -175,41 +163,41 @@ fn run_point(exp: &Experiment, out: &Path, p: &ResolvedPoint, opts: &RunOptions)
         seconds,
     };
     if !opts.force {
-        if let Some(rec) = cache::load(out, &key) {
-            return (status(PointOutcome::Cached, None, rec.seconds), Some(rec));
+        if let Some(rec) = store.get(&key) {
+            return status(PointOutcome::Cached, None, rec.seconds);
         }
     }
     if stop::requested().is_some() {
-        return (status(PointOutcome::Interrupted, None, 0.0), None);
+        return status(PointOutcome::Interrupted, None, 0.0);
     }
     if opts.isolation.applies(p) {
         return match isolate::run_in_child(exp, out, p, &opts.isolation) {
-            Err((_, seconds)) if stop::requested().is_some() => {
-                (status(PointOutcome::Interrupted, None, seconds), None)
-            }
-            Ok(seconds) => match cache::load(out, &key) {
-                Some(rec) => (status(PointOutcome::Ok, None, seconds), Some(rec)),
-                None => {
-                    (status(PointOutcome::Failed, Some("the child process stored no record".into()), seconds), None)
+            Err((_, seconds)) if stop::requested().is_some() => status(PointOutcome::Interrupted, None, seconds),
+            Ok(seconds) => {
+                store.catch_up();
+                match store.get(&key) {
+                    Some(_) => status(PointOutcome::Ok, None, seconds),
+                    None => status(PointOutcome::Failed, Some("the child process stored no record".into()), seconds),
                 }
-            },
-            Err((message, seconds)) => (status(PointOutcome::Failed, Some(message), seconds), None),
+            }
+            Err((message, seconds)) => status(PointOutcome::Failed, Some(message), seconds),
         };
     }
-    match compute_and_store(exp, out, p, &key) {
-        Ok((rec, seconds)) => (status(PointOutcome::Ok, None, seconds), Some(rec)),
-        Err((message, seconds)) => (status(PointOutcome::Failed, Some(message), seconds), None),
+    match compute_and_store(exp, out, store, p, &key) {
+        Ok(seconds) => status(PointOutcome::Ok, None, seconds),
+        Err((message, seconds)) => status(PointOutcome::Failed, Some(message), seconds),
     }
 }
 
-/// Runs point `p` in this process and stores its record: the record and the computation's wall
-/// time, or the failure message (kind error, panic, write error) and the time.
+/// Runs point `p` in this process and stores its record: the computation's wall time, or the
+/// failure message (kind error, panic, write error) and the time.
 fn compute_and_store(
     exp: &Experiment,
     out: &Path,
+    store: &Store,
     p: &ResolvedPoint,
     key: &str,
-) -> std::result::Result<(PointRecord, f64), (String, f64)> {
+) -> std::result::Result<f64, (String, f64)> {
     let ctx = PointContext { point_id: p.id.clone(), index: p.index, inputs: exp.read_inputs(p) };
     let start = Instant::now();
     let outcome = catch_unwind(AssertUnwindSafe(|| exp.kind.run(&p.canonical, &ctx)));
@@ -219,8 +207,8 @@ fn compute_and_store(
         Ok(Err(e)) => return Err((e.0, seconds)),
         Err(panic) => return Err((format!("panic: {}", panic_message(&panic)), seconds)),
     };
-    match persist(out, p, exp.points.len(), key, seconds, output) {
-        Ok(rec) => Ok((rec, seconds)),
+    match persist(out, store, p, exp.points.len(), key, seconds, output) {
+        Ok(()) => Ok(seconds),
         Err(e) => Err((format!("writing results: {e}"), seconds)),
     }
 }
@@ -232,20 +220,22 @@ pub fn run_child_point(exp: &Experiment, out: &Path, index: usize) -> Result<iso
         Error::Usage(format!("{}: there is no point {index} ({} points)", exp.name, exp.points.len()))
     })?;
     let key = cache::point_key(exp, p);
-    Ok(match compute_and_store(exp, out, p, &key) {
-        Ok((_, seconds)) => isolate::ChildReport { error: None, seconds },
+    let store = Store::open_for_append(out);
+    Ok(match compute_and_store(exp, out, &store, p, &key) {
+        Ok(seconds) => isolate::ChildReport { error: None, seconds },
         Err((message, seconds)) => isolate::ChildReport { error: Some(message), seconds },
     })
 }
 
 fn persist(
     out: &Path,
+    store: &Store,
     p: &ResolvedPoint,
     total: usize,
     key: &str,
     seconds: f64,
     output: crate::kind::PointOutput,
-) -> Result<PointRecord> {
+) -> Result<()> {
     let mut files = Vec::new();
     let folder = point_folder(p, total);
     for a in &output.artefacts {
@@ -260,8 +250,7 @@ fn persist(
         tables: output.tables,
         artefact_files: files,
     };
-    cache::store(out, &rec)?;
-    Ok(rec)
+    store.put(&rec)
 }
 
 fn panic_message(p: &Box<dyn std::any::Any + Send>) -> String {

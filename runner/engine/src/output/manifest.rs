@@ -7,7 +7,7 @@ use std::time::{SystemTime, UNIX_EPOCH};
 use serde::{Deserialize, Serialize};
 
 use crate::error::{Error, Result};
-use crate::output::write_atomic;
+use crate::output::AtomicFile;
 
 use crate::output::points::PointStatus;
 
@@ -22,9 +22,12 @@ pub fn shard_manifest_name(i: usize, n: usize) -> String {
 /// Written as `manifest.json` (or `manifest.shard-I-of-N.json`) next to the tables; read back by
 /// `merge` (the shards' failures) and `report` (provenance), where a missing or unknown key is an
 /// error naming the file and the key.
+///
+/// `P` is the type of the point list: a `Vec` when read, any sequence when written (a run
+/// writes its points one at a time, never holding them all).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
-pub struct Manifest {
+pub struct Manifest<P = Vec<ManifestPoint>> {
     /// Experiment name.
     pub experiment: String,
     /// Kind and its output version.
@@ -57,7 +60,7 @@ pub struct Manifest {
     /// End time.
     pub finished: String,
     /// Per-point status, canonical parameters and wall time.
-    pub points: Vec<ManifestPoint>,
+    pub points: P,
 }
 
 /// A point in the manifest.
@@ -70,13 +73,16 @@ pub struct ManifestPoint {
     pub params: toml::Table,
 }
 
-impl Manifest {
-    /// Writes the manifest as pretty-printed JSON.
+impl<P: Serialize> Manifest<P> {
+    /// Writes the manifest as pretty-printed JSON, streamed to disk.
     pub fn write(&self, path: &Path) -> Result<()> {
-        let json = serde_json::to_vec_pretty(self).map_err(|e| Error::io(path, e))?;
-        write_atomic(path, &json)
+        let mut w = AtomicFile::create(path)?;
+        serde_json::to_writer_pretty(&mut w, self).map_err(|e| w.fail(e))?;
+        w.commit()
     }
+}
 
+impl Manifest {
     /// Reads a manifest written by [`Manifest::write`].
     pub fn read(path: &Path) -> Result<Manifest> {
         let text = std::fs::read_to_string(path).map_err(|e| Error::io(path, e))?;

@@ -13,9 +13,13 @@ use serde::{Deserialize, Serialize};
 
 use crate::canonical::cell_text;
 use crate::config::{Experiment, ResolvedPoint};
-use crate::error::Result;
-use crate::output::table::{parse_cell, read_by_header, to_csv, Table};
+use crate::error::{Error, Result};
+#[cfg(test)]
+use crate::output::table::to_csv;
+use crate::output::table::{parse_cell, read_by_header, Table};
+#[cfg(test)]
 use crate::output::write_atomic;
+use crate::output::AtomicFile;
 
 /// How a point ended, written as `ok`, `cached`, `failed` or `interrupted` in manifest.json.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize, PartialEq, Eq)]
@@ -127,25 +131,6 @@ pub struct PointsFile {
 }
 
 impl PointsFile {
-    /// The file of experiment `exp` after the points in `statuses` ran.
-    pub fn of(exp: &Experiment, statuses: &[PointStatus]) -> PointsFile {
-        let swept = exp.points.first().map(|p| p.varying.iter().map(|(k, _)| k.clone()).collect()).unwrap_or_default();
-        let lines = statuses
-            .iter()
-            .map(|s| {
-                let p = &exp.points[s.index];
-                PointLine {
-                    point: s.index,
-                    id: s.id.clone(),
-                    folder: point_folder(p, exp.points.len()),
-                    status: s.status,
-                    values: p.varying.iter().map(|(_, v)| cell_text(v)).collect(),
-                }
-            })
-            .collect();
-        PointsFile { swept, lines }
-    }
-
     /// The header: the fixed columns, then the swept parameters.
     pub fn columns(swept: &[String]) -> Vec<String> {
         FIXED_COLUMNS.iter().map(|c| c.to_string()).chain(swept.iter().cloned()).collect()
@@ -165,8 +150,28 @@ impl PointsFile {
     }
 
     /// Writes `<out>/points.csv`.
+    #[cfg(test)]
     pub fn write(&self, out: &Path) -> Result<()> {
         write_atomic(&out.join(POINTS_CSV), &to_csv(&self.to_table()))
+    }
+
+    /// Writes `<out>/points.csv` of experiment `exp` after the points in `statuses` ran, one line
+    /// at a time.
+    pub fn write_statuses(exp: &Experiment, statuses: &[PointStatus], out: &Path) -> Result<()> {
+        let path = out.join(POINTS_CSV);
+        let swept: Vec<String> =
+            exp.points.first().map(|p| p.varying.iter().map(|(k, _)| k.clone()).collect()).unwrap_or_default();
+        let mut w =
+            csv::WriterBuilder::new().terminator(csv::Terminator::Any(b'\n')).from_writer(AtomicFile::create(&path)?);
+        let bad = |e: csv::Error| Error::io(&path, e);
+        w.write_record(PointsFile::columns(&swept)).map_err(bad)?;
+        for s in statuses {
+            let p = &exp.points[s.index];
+            let fixed =
+                [s.index.to_string(), s.id.clone(), point_folder(p, exp.points.len()), s.status.as_str().into()];
+            w.write_record(fixed.into_iter().chain(p.varying.iter().map(|(_, v)| cell_text(v)))).map_err(bad)?;
+        }
+        w.into_inner().map_err(|e| Error::io(&path, e.into_error()))?.commit()
     }
 
     /// Reads `<out>/points.csv` of an experiment sweeping the parameters `swept`; `None` when the

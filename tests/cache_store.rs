@@ -31,14 +31,16 @@ fn count(v: &[String], s: &str) -> usize {
     v.iter().filter(|x| *x == s).count()
 }
 
-/// The tables (and points.csv) of a run directory, by file name.
-fn tables(dir: &Path) -> Vec<(String, Vec<u8>)> {
-    let mut v: Vec<(String, Vec<u8>)> = fs::read_dir(dir)
+/// The result tables of a run directory by file name (not timings.csv, nor points.csv, whose
+/// statuses say which points were cached).
+fn tables(dir: &Path) -> Vec<(String, String)> {
+    let mut v: Vec<(String, String)> = fs::read_dir(dir)
         .unwrap()
         .flatten()
         .map(|e| e.path())
-        .filter(|p| p.extension().is_some_and(|e| e == "csv") && !p.ends_with("timings.csv"))
-        .map(|p| (p.file_name().unwrap().to_string_lossy().into_owned(), fs::read(&p).unwrap()))
+        .filter(|p| p.extension().is_some_and(|e| e == "csv"))
+        .filter(|p| !p.ends_with("timings.csv") && !p.ends_with("points.csv"))
+        .map(|p| (p.file_name().unwrap().to_string_lossy().into_owned(), fs::read_to_string(&p).unwrap()))
         .collect();
     v.sort();
     v

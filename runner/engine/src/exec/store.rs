@@ -126,7 +126,7 @@ impl Store {
             Some((loc, file)) => {
                 let mut payload = vec![0; loc.len as usize];
                 file.read_exact_at(&mut payload, loc.offset + HEADER as u64).ok()?;
-                self.decoded(cache::decode_framed(&payload, key), || {
+                decoded(cache::decode_framed(&payload, key), || {
                     let st = self.lock();
                     format!("{} at byte {}", st.segments[loc.segment as usize].path.display(), loc.offset)
                 })?
@@ -134,19 +134,11 @@ impl Store {
             None if self.legacy.contains(&k) => {
                 let path = cache::cache_dir(&self.out).join(format!("{key}.json"));
                 let bytes = std::fs::read(&path).ok()?;
-                self.decoded(cache::decode(&bytes, key), || path.display().to_string())?
+                decoded(cache::decode(&bytes, key), || path.display().to_string())?
             }
             None => return None,
         };
         rec.artefact_files.iter().all(|f| self.out.join(f).is_file()).then_some(rec)
-    }
-
-    fn decoded(
-        &self,
-        r: std::result::Result<PointRecord, String>,
-        what: impl FnOnce() -> String,
-    ) -> Option<PointRecord> {
-        r.map_err(|why| eprintln!("warning: ignoring cache record {}: {why}; the point is recomputed", what())).ok()
     }
 
     /// Appends a record to this process's segment (one `write`; a kill leaves a torn tail at
@@ -178,10 +170,8 @@ impl Store {
     fn take_segment(&self, st: &mut State) -> Result<Writer> {
         for (i, seg) in st.segments.iter().enumerate() {
             let Ok(file) = OpenOptions::new().read(true).write(true).open(&seg.path) else { continue };
-            match file.try_lock() {
-                Ok(()) => {}
-                Err(TryLockError::WouldBlock) => continue,
-                Err(TryLockError::Error(_)) => continue,
+            if file.try_lock().is_err() {
+                continue; // held by another writer (or the file system has no locks: take a new one)
             }
             // Frames another process appended since the scan (it has finished) become visible.
             let end = scan(&seg.path, &file, i as u32, seg.valid_end, &mut st.index);
@@ -241,6 +231,11 @@ impl Store {
     }
 }
 
+/// The record, or `None` with a warning naming where it is (`what`) and why it is not used.
+fn decoded(r: std::result::Result<PointRecord, String>, what: impl FnOnce() -> String) -> Option<PointRecord> {
+    r.map_err(|why| eprintln!("warning: ignoring cache record {}: {why}; the point is recomputed", what())).ok()
+}
+
 fn segment_name(n: u32) -> String {
     format!("records-{n:03}.seg")
 }
@@ -296,7 +291,7 @@ fn scan(path: &Path, file: &File, segment: u32, from: u64, index: &mut HashMap<[
     let mut header = [0u8; HEADER];
     let mut payload = Vec::new();
     let torn = loop {
-        if at == size {
+        if at >= size {
             break None;
         }
         if r.read_exact(&mut header).is_err() {

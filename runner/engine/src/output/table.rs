@@ -54,6 +54,20 @@ pub fn value_text(v: &Value) -> String {
     }
 }
 
+/// A row's cells in the order their columns are registered: `point`, the swept and derived values,
+/// then the kind's cells (a kind's cell of a swept name replaces the swept value in place).
+fn row_cells(point: &ResolvedPoint, row: &crate::kind::Row) -> Vec<(String, String)> {
+    let mut cells: Vec<(String, String)> = vec![("point".into(), point.index.to_string())];
+    cells.extend(point.varying.iter().map(|(k, v)| (k.clone(), cell_text(v))));
+    for (k, v) in &row.0 {
+        match cells.iter_mut().find(|(c, _)| c == k) {
+            Some(cell) => cell.1 = value_text(v),
+            None => cells.push((k.clone(), value_text(v))),
+        }
+    }
+    cells
+}
+
 /// Assembles every table from the points that succeeded, in sweep order, in memory: the
 /// reference [`TableStream`] is tested against.
 #[cfg(test)]
@@ -71,15 +85,7 @@ pub fn assemble(points: &[(&ResolvedPoint, &PointOutput)]) -> Vec<Table> {
                 }
             };
             for row in rows {
-                let mut cells: Vec<(String, String)> = vec![("point".into(), point.index.to_string())];
-                cells.extend(point.varying.iter().map(|(k, v)| (k.clone(), cell_text(v))));
-                for (k, v) in &row.0 {
-                    match cells.iter_mut().find(|(c, _)| c == k) {
-                        Some(cell) => cell.1 = value_text(v),
-                        None => cells.push((k.clone(), value_text(v))),
-                    }
-                }
-                push_row(t, cells);
+                push_row(t, row_cells(point, row));
             }
         }
     }
@@ -226,15 +232,7 @@ impl TableStream {
                         t.written.push(k.clone());
                     }
                 }
-                let mut cells: Vec<(String, String)> = vec![("point".into(), point.index.to_string())];
-                cells.extend(point.varying.iter().map(|(k, v)| (k.clone(), cell_text(v))));
-                for (k, v) in &row.0 {
-                    match cells.iter_mut().find(|(c, _)| c == k) {
-                        Some(cell) => cell.1 = value_text(v),
-                        None => cells.push((k.clone(), value_text(v))),
-                    }
-                }
-                t.push(cells)?;
+                t.push(row_cells(point, row))?;
             }
         }
         Ok(())

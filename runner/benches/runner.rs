@@ -83,6 +83,8 @@ fn main() {
 }
 
 /// Wall time, CPU time (user + system) and peak resident memory (bytes) of `polycmc ARGS`.
+// The child is reaped by `wait4` (which also gives its rusage), not by `Child::wait`.
+#[allow(clippy::zombie_processes)]
 fn measured(args: &[&str]) -> (f64, f64, f64) {
     let t = Instant::now();
     let child = Command::new(env!("CARGO_BIN_EXE_polycmc")).args(args).spawn().unwrap();

@@ -406,7 +406,7 @@ mod tests {
             o.push("values", r.clone());
             o.push("values", Row::new().float("x", -0.0));
             if i > 0 {
-                o.push("other", Row::new().bool("b", i % 2 == 0));
+                o.push("other", Row::new().bool("b", i.is_multiple_of(2)));
             }
             o
         };

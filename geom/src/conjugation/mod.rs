@@ -34,6 +34,7 @@ pub use polygon_patch::{
     quadrilateral_polygon_mesh, triangle_polygon_mesh, BoundaryLabel, ContourPatch, PlanarPolygonMesh,
 };
 pub use reflection::{reflect_patch, reflection_group};
+pub(crate) use root_bracket::brent_root;
 pub use root_bracket::BracketedRoot;
 pub use schwarz::{
     schwarz_p, MirrorPlane, SchwarzP, SchwarzPOptions, SideVertices, SCHWARZ_D_CORNERS, SCHWARZ_P_UNIT_CELL_AREA,

@@ -101,3 +101,60 @@ fn study_costa_small_tangential_steps() {
         }
     }
 }
+
+/// Study (--ignored --nocapture): why full relaxation stalls on Costa. At the normal-gauge
+/// critical point, where the full gradient is largest (distance of the vertex's parameter point
+/// from the planar end 0 and from the catenoidal ends ½, i/2), and how many eigenvalues of the
+/// full 3n pencil lie below 0, −1e-3, −1e-2 (a negative tangential cluster beyond the normal
+/// index makes the tangential problem a saddle, not a minimization); the trinoid as control.
+#[test]
+#[ignore]
+fn study_costa_stall() {
+    use crate::spectra::{JacobiPencil, OperatorChoice};
+    let costa = |m: usize| {
+        let p = costa_portion(0.05, m).unwrap();
+        (
+            p.surface,
+            p.domain
+                .points
+                .iter()
+                .map(|w| {
+                    (
+                        w.norm(),
+                        (w - nalgebra::Complex::new(0.5, 0.0))
+                            .norm()
+                            .min((w - nalgebra::Complex::new(-0.5, 0.0)).norm()),
+                    )
+                })
+                .collect::<Vec<_>>(),
+        )
+    };
+    let cases: Vec<(String, crate::mesh::Surface, Vec<(f64, f64)>)> = [2, 4, 8]
+        .into_iter()
+        .map(|m| {
+            let (s, d) = costa(m);
+            (format!("costa 0.05 m={m}"), s, d)
+        })
+        .chain(std::iter::once(("trinoid 0.3 m=8".to_string(), noid_portion(3, 0.3, 8).unwrap().surface, Vec::new())))
+        .collect();
+    for (name, start, dist) in cases {
+        let gauge = NewtonOptions { tolerance: 1e-12, max_steps: 30 };
+        let s = normal_gauge_critical_point(&start, 0.0, &gauge).unwrap().surface;
+        let interior = crate::operators::InteriorVertices::of(&s.mesh);
+        let g = super::full_newton::full_gradient(&s, &interior, 0.0);
+        let normals = crate::geometry::vertex_normals_angle_weighted(&s.mesh, &s.positions);
+        let (k, gmax) = (0..interior.len())
+            .map(|k| (k, glam::DVec3::new(g[3 * k], g[3 * k + 1], g[3 * k + 2]).length()))
+            .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+        let v = interior.vertices[k];
+        let gk = glam::DVec3::new(g[3 * k], g[3 * k + 1], g[3 * k + 2]);
+        let gn = gk.dot(normals[v]).abs();
+        let pencil = JacobiPencil::new(&s, 0.0, OperatorChoice::Full).unwrap();
+        let normal = JacobiPencil::new(&s, 0.0, OperatorChoice::Normal).unwrap().index(1e-9).unwrap().below;
+        let counts: Vec<usize> = [1e-9, 1e-3, 1e-2, 1e-1].iter().map(|&e| pencil.index(e).unwrap().below).collect();
+        let place = dist.get(v).map(|d| format!("|w| = {:.3}, |w ∓ ½| = {:.3}", d.0, d.1)).unwrap_or_default();
+        eprintln!(
+            "{name}: max|G| {gmax:.2e} at vertex {v} ({place}), normal part {gn:.1e}; normal index {normal}; full #(λ < −ε) for ε = 1e-9, 1e-3, 1e-2, 1e-1: {counts:?}"
+        );
+    }
+}

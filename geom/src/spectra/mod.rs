@@ -31,7 +31,7 @@ pub use planar_reference::{
     planar_jacobi_spectrum, planar_jacobi_spectrum_doubled, planar_jacobi_spectrum_mixed, planar_jacobi_spectrum_torus,
 };
 pub use request::{Eigenpairs, LowerEnd, SpectrumRequest, SpectrumSolution, WindowCounts, BELOW_SPECTRUM_TRIES};
-pub use richardson::{richardson_extrapolation, Extrapolated};
+pub use richardson::{extrapolated_root, richardson_extrapolation, Extrapolated, ExtrapolatedRoot};
 pub use smooth_catenoid::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode};
 pub use smooth_cylinder::{cylinder_eigenvalue_list, cylinder_eigenvalues, CylinderMode};
 pub use smooth_rectangle::{rectangle_eigenvalues, rectangle_eigenvalues_numeric, RectangleMode};

@@ -15,7 +15,22 @@
 //! bounds the remainder when the table is in its asymptotic regime), and the observed order
 //! log₂((λ_{L−3} − λ_{L−2})/(λ_{L−2} − λ_{L−1})) of the last three levels says whether it is
 //! (≈ 2 when the leading term dominates).
+//!
+//! **Zeros of an extrapolated eigenvalue** ([`extrapolated_root`]; the critical cut-offs of the
+//! trinoid and Costa portions, where a reference eigenvalue μ_k(ρ) changes sign and the index
+//! grows). Brent's bracketing method (secant and inverse quadratic steps safeguarded by
+//! bisection) on ρ ↦ T(ρ), each evaluation a Romberg value over the same levels. T is a smooth
+//! function of ρ when the meshes are smooth maps of ρ, and it differs from μ_k by an error e(ρ)
+//! of the size of its estimate, so the zero ρ̂ of T differs from the zero ρ* of μ_k by
+//!
+//! ```text
+//! |ρ̂ − ρ*| ≈ |e(ρ̂)| / |μ_k′(ρ̂)|   (first order in e; the slope is the secant through the two
+//!                                   evaluations nearest ρ̂)
+//! ```
+//!
+//! to which the bracket's own width (the root-finder's tolerance) is added.
 
+use crate::conjugation::brent_root;
 use crate::error::{GeomError, Result};
 
 /// An extrapolated value with the evidence for it.
@@ -53,6 +68,71 @@ pub fn richardson_extrapolation(levels: &[f64]) -> Result<Extrapolated> {
     Ok(Extrapolated { value: best, error_estimate: (best - previous_best).abs(), observed_order })
 }
 
+/// A zero ρ̂ of an extrapolated value T(ρ) with its error estimate (module doc).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExtrapolatedRoot {
+    /// ρ̂.
+    pub root: f64,
+    /// propagated + tolerance: the estimate of |ρ̂ − ρ*|.
+    pub error_estimate: f64,
+    /// |e(ρ̂)| / |T′(ρ̂)|: the extrapolation error carried through the root.
+    pub propagated_error: f64,
+    /// The Romberg error estimate |e| of T at the evaluation nearest ρ̂.
+    pub value_error: f64,
+    /// T′(ρ̂) by the secant through the two evaluations nearest ρ̂.
+    pub slope: f64,
+    /// Observed order of the raw levels at the evaluation nearest ρ̂.
+    pub observed_order: f64,
+    /// Width of the final bracket (the root-finder's tolerance).
+    pub tolerance: f64,
+    /// Evaluations of T (each a Romberg extrapolation over every level).
+    pub evaluations: usize,
+}
+
+/// The zero of `value(ρ)` (a Romberg extrapolation at each ρ) in `bracket`, where it changes sign,
+/// by Brent's method to a bracket of width `tolerance`, with the error of the extrapolation
+/// propagated through it (module doc). Errors: a bracket without sign change, no convergence within
+/// `max_evaluations`, or an error of `value`.
+pub fn extrapolated_root(
+    mut value: impl FnMut(f64) -> Result<Extrapolated>,
+    bracket: [f64; 2],
+    tolerance: f64,
+    max_evaluations: usize,
+) -> Result<ExtrapolatedRoot> {
+    let mut evaluated: Vec<(f64, Extrapolated)> = Vec::new();
+    let found = brent_root(
+        |x| {
+            let e = value(x)?;
+            evaluated.push((x, e));
+            Ok(e.value)
+        },
+        bracket[0],
+        bracket[1],
+        tolerance,
+        max_evaluations,
+    )?;
+    let root = found.x;
+    evaluated.sort_by(|a, b| (a.0 - root).abs().total_cmp(&(b.0 - root).abs()));
+    let (x0, nearest) = evaluated[0];
+    // The second point of the secant: the nearest one that is not a rounding-level neighbour
+    // (the last Brent steps are `tolerance` apart, where the eigenvalues' own solver tolerance
+    // would dominate the difference quotient).
+    let spread = 1e-3 * (bracket[1] - bracket[0]).abs();
+    let &(x1, other) = evaluated[1..].iter().find(|(x, _)| (x - x0).abs() >= spread).unwrap_or(&evaluated[1]);
+    let slope = (other.value - nearest.value) / (x1 - x0);
+    let propagated_error = nearest.error_estimate / slope.abs();
+    Ok(ExtrapolatedRoot {
+        root,
+        error_estimate: propagated_error + tolerance,
+        propagated_error,
+        value_error: nearest.error_estimate,
+        slope,
+        observed_order: nearest.observed_order,
+        tolerance,
+        evaluations: found.evaluations,
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -70,5 +150,29 @@ mod tests {
         assert!((three.value - 1.0).abs() <= three.error_estimate, "{three:?}");
         assert!((three.observed_order - 2.0).abs() < 1e-2, "{three:?}");
         assert!(richardson_extrapolation(&levels[..2]).is_err());
+    }
+
+    /// A family T_h(ρ) = (ρ − 0.3)(1 + ρ) + 3ρh² − 5h⁴ + 40h⁶ (the h-expansion of a P1 eigenvalue
+    /// whose limit vanishes at ρ* = 0.3): four levels remove h², h⁴, h⁶ exactly, so the root is ρ*
+    /// to the bracket tolerance and the secant slope is T′(0.3) = 1.3; with three levels the h⁶
+    /// remainder shifts the root, and the propagated estimate (the h⁴ correction over |T′|, larger
+    /// than the remainder) bounds the shift.
+    #[test]
+    fn root_of_an_extrapolated_value_carries_its_error() {
+        let level =
+            |rho: f64, h: f64| (rho - 0.3) * (1.0 + rho) + 3.0 * rho * h * h - 5.0 * h.powi(4) + 40.0 * h.powi(6);
+        let at = |levels: usize| {
+            move |rho: f64| {
+                let v: Vec<f64> = (0..levels).map(|i| level(rho, 0.2 * 0.5f64.powi(i as i32))).collect();
+                richardson_extrapolation(&v)
+            }
+        };
+        let exact = extrapolated_root(at(4), [0.2, 0.4], 1e-10, 40).unwrap();
+        assert!((exact.root - 0.3).abs() < 1e-9, "{exact:?}");
+        assert!((exact.slope - 1.3).abs() < 1e-3, "T′(0.3) = 1.3: {exact:?}");
+        let three = extrapolated_root(at(3), [0.2, 0.4], 1e-10, 40).unwrap();
+        assert!((three.root - 0.3).abs() <= three.error_estimate, "{three:?}");
+        assert!(three.propagated_error > 1e-6, "the h⁴ remainder is seen: {three:?}");
+        assert!(extrapolated_root(at(3), [0.35, 0.4], 1e-10, 40).is_err(), "no sign change");
     }
 }

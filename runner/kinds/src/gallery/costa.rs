@@ -15,7 +15,8 @@ use geom::spectra::planar_jacobi_spectrum_torus;
 use geom::surfaces::{costa_portion, WeierstrassData};
 
 use super::{
-    critical_point, reference_rings_ok, richardson, GalleryStudy, GallerySurface, Prepared, Reference, Relaxation,
+    critical_point, crossing_ok, reference_rings_ok, richardson, Crossing, GalleryStudy, GallerySurface, Prepared,
+    Reference, Relaxation,
 };
 use crate::spectrum_options::{Operator, Solver};
 use polycmc_engine::kind::{require, KindError, Rejection};
@@ -48,6 +49,13 @@ params! {
         /// reference_rings), or 3–6 (reference_rings/2^k, Romberg with error estimates in the
         /// `reference` table).
         reference_levels: usize = 2,
+        /// Rank k of a reference eigenvalue μ_k whose zero in ρ is sought (study "crossing"):
+        /// Brent's method on the Romberg-extrapolated μ_k(ρ) (reference_levels ≥ 3) over
+        /// [cutoff − crossing_width, cutoff + crossing_width]; the point then writes only the
+        /// `crossing` table (no discrete surface).
+        crossing: Option<usize> = None,
+        /// Half-width of the bracket of the crossing search around `cutoff`.
+        crossing_width: f64 = 0.01,
         /// Write the discrete surface as a mesh artefact `surface` (OBJ + PLY).
         export_mesh: bool = false,
         /// Write the lowest `modes` normal eigenvectors as the field mesh `modes`.
@@ -65,8 +73,12 @@ impl GallerySurface for CostaParams {
     }
 
     fn references(&self) -> Result<Vec<Reference>, KindError> {
+        self.references_at(self.cutoff)
+    }
+
+    fn references_at(&self, cutoff: f64) -> Result<Vec<Reference>, KindError> {
         richardson(self.reference_rings, self.reference_levels, |m| {
-            let domain = costa_portion(self.cutoff, m)?.domain;
+            let domain = costa_portion(cutoff, m)?.domain;
             Ok(planar_jacobi_spectrum_torus(WeierstrassData::Costa, &domain, self.modes)?)
         })
     }
@@ -96,7 +108,9 @@ impl GallerySurface for CostaParams {
             "cutoff",
             "must be in (0, ¼) (Costa: the parameter disks around 0 and ½ overlap beyond)",
         )?;
-        reference_rings_ok(self.reference_rings, self.reference_levels)
+        reference_rings_ok(self.reference_rings, self.reference_levels)?;
+        let bracket = self.crossing().map(|c| c.bracket);
+        crossing_ok(self.crossing, bracket, 0.25, self.reference_levels, self.modes)
     }
 
     fn relaxation(&self) -> Relaxation {
@@ -105,6 +119,13 @@ impl GallerySurface for CostaParams {
 
     fn reference_levels(&self) -> usize {
         self.reference_levels
+    }
+
+    fn crossing(&self) -> Option<Crossing> {
+        self.crossing.map(|mode| Crossing {
+            mode,
+            bracket: [self.cutoff - self.crossing_width, self.cutoff + self.crossing_width],
+        })
     }
 
     fn double_eigenvalue(&self) -> bool {

@@ -19,10 +19,13 @@
 
 use std::time::Instant;
 
+use geom::linalg::LanczosOptions;
 use geom::minimal::{
     full_critical_point, normal_gauge_critical_point, relax_to_critical_point, CmcFit, NewtonOptions, RelaxationOptions,
 };
-use geom::spectra::{richardson_extrapolation, JacobiPencil, OperatorChoice};
+use geom::spectra::{
+    extrapolated_root, richardson_extrapolation, Extrapolated, JacobiPencil, NormalJacobiOperator, OperatorChoice,
+};
 use geom::Surface;
 
 use crate::spectrum_options::{self, NormalEigenvalue, Operator, Solver, ZERO};
@@ -129,6 +132,12 @@ choice! {
         Cutoff = "cutoff",
         /// The planar reference extrapolated over ≥ 3 levels (the `reference` table).
         Reference = "reference",
+        /// A critical cut-off: the zero in ρ of an extrapolated reference eigenvalue (the
+        /// `crossing` table).
+        Crossing = "crossing",
+        /// The trinoid's choices (cut-off, mass, operator, resolution) against the thesis'
+        /// eigenvalues (the `thesis` table).
+        Thesis = "thesis",
     }
 }
 
@@ -155,6 +164,20 @@ trait GallerySurface {
     fn prepare(&self, resolution: usize) -> Result<Prepared, KindError>;
     /// The lowest `modes` reference eigenvalues with their labels.
     fn references(&self) -> Result<Vec<Reference>, KindError>;
+    /// The reference eigenvalues of the portion with cut-off `cutoff` (the trinoid's and Costa's;
+    /// the surfaces without a cut-off ignore it).
+    fn references_at(&self, _cutoff: f64) -> Result<Vec<Reference>, KindError> {
+        self.references()
+    }
+    /// The crossing search of the point (study "crossing"), if any.
+    fn crossing(&self) -> Option<Crossing> {
+        None
+    }
+    /// The thesis' eigenvalues of this surface when the point compares with them (the
+    /// `thesis` table).
+    fn thesis_eigenvalues(&self) -> Option<&'static [f64]> {
+        None
+    }
     /// Mesh size h of the discrete surface at `resolution`.
     fn mesh_size(&self, resolution: usize) -> f64;
     /// The least `resolution` and its unit ("sectors", "rings", …).
@@ -186,6 +209,123 @@ trait GallerySurface {
 
 /// The gallery kind.
 pub struct Gallery;
+
+/// A critical cut-off search: the zero of the reference eigenvalue of rank `mode` in `bracket`.
+#[derive(Debug, Clone, Copy)]
+struct Crossing {
+    mode: usize,
+    bracket: [f64; 2],
+}
+
+/// Bracket width of the crossing search (in ρ): two orders below the propagated extrapolation
+/// errors measured (≥ 1e-7), so the root-finder's own error does not show in the estimate.
+const CROSSING_TOLERANCE: f64 = 1e-9;
+
+/// Evaluations of the crossing search (Brent needs 6–9 on these smooth, nearly linear μ_k(ρ)).
+const CROSSING_EVALUATIONS: usize = 30;
+
+/// The keys of a crossing search: the mode among the `modes` computed, Romberg over ≥ 3 levels,
+/// the bracket inside (0, `max_cutoff`).
+fn crossing_ok(
+    crossing: Option<usize>,
+    bracket: Option<[f64; 2]>,
+    max_cutoff: f64,
+    levels: usize,
+    modes: usize,
+) -> Result<(), Rejection> {
+    let (Some(mode), Some([lo, hi])) = (crossing, bracket) else { return Ok(()) };
+    require(mode < modes, "crossing", "must be below `modes` (the rank of a computed reference eigenvalue)")?;
+    require(levels >= 3, "reference_levels", "a crossing needs ≥ 3 levels (its error estimate is Romberg's)")?;
+    require(
+        lo > 0.0 && hi < max_cutoff && lo < hi,
+        "crossing_width",
+        &format!("the bracket cutoff ± crossing_width must be a non-empty interval inside (0, {max_cutoff:.4}) "),
+    )
+}
+
+/// The lowest `count` eigenvalues of the normal pencil of `s` with the lumped mass (S_N replaced
+/// by the diagonal of ⅓ of each vertex star's area, the row sums of the P1 mass matrix), by
+/// shift-invert at `sigma` (below the spectrum), ascending.
+fn lumped_normal_eigenvalues(s: &Prepared, sigma: f64, count: usize) -> Result<Vec<f64>, KindError> {
+    let mut pencil = NormalJacobiOperator::new(&s.surface, s.h)?;
+    let mut lumped = vec![0.0; pencil.dim()];
+    for face in s.surface.mesh.faces() {
+        let [a, b, c] = face.map(|v| s.surface.positions[v]);
+        let third = (b - a).cross(c - a).length() / 6.0;
+        for &v in face {
+            if let Some(k) = pencil.interior.index[v] {
+                lumped[k] += third;
+            }
+        }
+    }
+    pencil.s = lumped.into_iter().enumerate().map(|(k, m)| (k, k, m)).collect();
+    let mut values = pencil.spectrum_near(sigma, count, &LanczosOptions::default())?.values;
+    values.sort_by(f64::total_cmp);
+    Ok(values)
+}
+
+/// The `thesis` rows: per mode the thesis' value, the point's (consistent mass), the lumped and
+/// the reference eigenvalue, each as λ_k/|λ₀| (scale-free) and scaled by thesis₀/λ₀ (the surface
+/// enlarged by √(λ₀/thesis₀), which matches λ₀: eigenvalues of −Δ − |A|² scale like 1/length²);
+/// with `full` (a fully relaxed minimal surface) also the full 3n operator's normal eigenvalues.
+fn thesis_rows(thesis: &[f64], consistent: &[f64], lumped: &[f64], reference: &[f64], full: &[f64]) -> Vec<Row> {
+    let t0 = thesis[0];
+    let (c0, l0, r0) = (consistent[0], lumped[0], reference[0]);
+    (0..thesis.len().min(consistent.len()).min(lumped.len()).min(reference.len()))
+        .map(|k| {
+            let row = Row::new()
+                .count("mode", k)
+                .float("thesis", thesis[k])
+                .float("thesis_ratio", thesis[k] / t0.abs())
+                .float("ratio", consistent[k] / c0.abs())
+                .float("lumped_ratio", lumped[k] / l0.abs())
+                .float("reference_ratio", reference[k] / r0.abs())
+                .float("lambda", consistent[k])
+                .float("lumped", lumped[k])
+                .float("reference", reference[k])
+                .float("scale", (c0 / t0).sqrt())
+                .float("scaled_lambda", consistent[k] * t0 / c0)
+                .float("scaled_lumped", lumped[k] * t0 / l0)
+                .float("scaled_reference", reference[k] * t0 / r0);
+            match (full.first(), full.get(k)) {
+                (Some(f0), Some(f)) => row.float("full_ratio", f / f0.abs()).float("full", *f),
+                _ => row,
+            }
+        })
+        .collect()
+}
+
+/// The root of the extrapolated reference eigenvalue of rank `c.mode` in ρ, as a `crossing` row.
+fn crossing_row(surface: &dyn GallerySurface, c: Crossing) -> Result<Row, KindError> {
+    let start = Instant::now();
+    let value = |rho: f64| -> geom::Result<Extrapolated> {
+        let reference = surface.references_at(rho).map_err(|e| geom::GeomError::InvalidParameter {
+            name: "cutoff",
+            value: rho.to_string(),
+            reason: e.to_string(),
+        })?;
+        let r = reference.get(c.mode).ok_or(geom::GeomError::InvalidParameter {
+            name: "crossing",
+            value: c.mode.to_string(),
+            reason: "no reference eigenvalue of this rank".into(),
+        })?;
+        let (error_estimate, observed_order) = r.estimate.unwrap_or((f64::NAN, f64::NAN));
+        Ok(Extrapolated { value: r.lambda, error_estimate, observed_order })
+    };
+    let root = extrapolated_root(value, c.bracket, CROSSING_TOLERANCE, CROSSING_EVALUATIONS)?;
+    Ok(Row::new()
+        .count("mode", c.mode)
+        .count("levels", surface.reference_levels())
+        .float("root", root.root)
+        .float("error_estimate", root.error_estimate)
+        .float("propagated_error", root.propagated_error)
+        .float("value_error", root.value_error)
+        .float("slope", root.slope)
+        .float("observed_order", root.observed_order)
+        .float("tolerance", root.tolerance)
+        .count("evaluations", root.evaluations)
+        .float("seconds", start.elapsed().as_secs_f64()))
+}
 
 /// A discrete surface of the gallery with the constant H it is critical for.
 struct Prepared {
@@ -381,6 +521,42 @@ impl ExperimentKind for Gallery {
                     ("observed_order", "", "log₂ ratio of the differences of the three finest raw levels"),
                 ],
             ),
+            TableDoc::new(
+                "crossing",
+                &[
+                    ("seconds", "s", "wall time of the search (moved to timings.csv)"),
+                    ("mode", "", "rank k of the reference eigenvalue μ_k whose zero in ρ is sought"),
+                    ("levels", "", "meshes of the Romberg extrapolation at each evaluation"),
+                    ("root", "", "critical cut-off ρ̂: μ_k(ρ̂) = 0 for the extrapolated μ_k"),
+                    ("error_estimate", "", "propagated_error + tolerance: the estimate of |ρ̂ − ρ*|"),
+                    ("propagated_error", "", "value_error / |slope|: the extrapolation error carried through the root"),
+                    ("value_error", "", "Romberg error estimate of μ_k at the evaluation nearest ρ̂"),
+                    ("slope", "", "dμ_k/dρ at ρ̂ (secant through the two nearest evaluations)"),
+                    ("observed_order", "", "observed order of the raw levels at ρ̂"),
+                    ("tolerance", "", "width of Brent's final bracket"),
+                    ("evaluations", "", "extrapolated reference solves of the search"),
+                ],
+            ),
+            TableDoc::new(
+                "thesis",
+                &[
+                    ("mode", "", "rank k of the normal eigenvalue, from 0"),
+                    ("thesis", "", "the thesis' value (trinoid, §6.5: −3.79, −1.31, −1.31, 0.014)"),
+                    ("thesis_ratio", "", "thesis / |thesis₀| (scale-free)"),
+                    ("ratio", "", "lambda / |lambda₀| (scale-free)"),
+                    ("lumped_ratio", "", "lumped / |lumped₀|"),
+                    ("reference_ratio", "", "reference / |reference₀|"),
+                    ("lambda", "", "normal eigenvalue of the point's operator (consistent mass, Lemma 156)"),
+                    ("lumped", "", "normal-pencil eigenvalue with lumped mass (⅓ star area on the diagonal)"),
+                    ("reference", "", "planar reference eigenvalue"),
+                    ("scale", "", "√(lambda₀/thesis₀): the enlargement of the surface that matches λ₀"),
+                    ("scaled_lambda", "", "lambda · thesis₀/lambda₀ (the surface enlarged by `scale`)"),
+                    ("scaled_lumped", "", "lumped · thesis₀/lumped₀"),
+                    ("scaled_reference", "", "reference · thesis₀/reference₀"),
+                    ("full_ratio", "", "relaxation = full: the full 3n operator's normal eigenvalue / |its λ₀|"),
+                    ("full", "", "relaxation = full: the full 3n operator's normal eigenvalue"),
+                ],
+            ),
             TableDoc::new("lambda0", &[("source", "", "discrete or reference"), ("lambda0", "", "lowest eigenvalue")]),
         ]
     }
@@ -404,6 +580,11 @@ impl ExperimentKind for Gallery {
         let start = Instant::now();
         let surface = p.surface();
         let set = surface.settings();
+        if let Some(c) = surface.crossing() {
+            let mut out = PointOutput::default();
+            out.push("crossing", crossing_row(surface, c)?);
+            return Ok(out);
+        }
         let s = surface.prepare(set.resolution)?;
         let (interior, dim, normal) = normal_modes(&set, &s)?;
         let coarse_surface = if set.observed_order { Some(surface.prepare(set.resolution / 2)?) } else { None };
@@ -505,6 +686,16 @@ impl ExperimentKind for Gallery {
                 .float("error_estimate", error_estimate)
                 .float("observed_order", order);
             out.push("reference", row);
+        }
+        if let Some(thesis) = surface.thesis_eigenvalues() {
+            let consistent: Vec<f64> = normal.iter().map(|n| n.1).collect();
+            let lumped = lumped_normal_eigenvalues(&s, set.sigma, thesis.len())?;
+            let planar: Vec<f64> = reference.iter().map(|r| r.lambda).collect();
+            let full_modes = if full { normal_modes_of(&set, &s, Operator::Full)?.2 } else { Vec::new() };
+            let full_values: Vec<f64> = full_modes.iter().map(|n| n.1).collect();
+            for row in thesis_rows(thesis, &consistent, &lumped, &planar, &full_values) {
+                out.push("thesis", row);
+            }
         }
         for (source, value) in [("discrete", lambda0), ("reference", reference0)] {
             out.push("lambda0", Row::new().text("source", source).float("lambda0", value));

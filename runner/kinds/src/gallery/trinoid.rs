@@ -15,7 +15,8 @@ use geom::spectra::planar_jacobi_spectrum_doubled;
 use geom::surfaces::{noid_portion, WeierstrassData};
 
 use super::{
-    critical_point, reference_rings_ok, richardson, GalleryStudy, GallerySurface, Prepared, Reference, Relaxation,
+    critical_point, crossing_ok, reference_rings_ok, richardson, Crossing, GalleryStudy, GallerySurface, Prepared,
+    Reference, Relaxation,
 };
 use crate::spectrum_options::{Operator, Solver};
 use polycmc_engine::kind::{require, KindError, Rejection};
@@ -49,6 +50,18 @@ params! {
         /// reference_rings), or 3–6 (reference_rings/2^k, Romberg with error estimates in the
         /// `reference` table).
         reference_levels: usize = 2,
+        /// Rank k of a reference eigenvalue μ_k whose zero in ρ is sought (study "crossing"):
+        /// Brent's method on the Romberg-extrapolated μ_k(ρ) (reference_levels ≥ 3) over
+        /// [cutoff − crossing_width, cutoff + crossing_width]; the point then writes only the
+        /// `crossing` table (no discrete surface).
+        crossing: Option<usize> = None,
+        /// Half-width of the bracket of the crossing search around `cutoff`.
+        crossing_width: f64 = 0.01,
+        /// Also write the `thesis` table: the lowest four normal eigenvalues (the point's operator
+        /// with the consistent mass of Lemma 156, and the normal pencil with lumped mass) beside
+        /// the thesis' −3.79, −1.31, −1.31, 0.014 (§6.5), as ratios λ_k/|λ₀| and scaled to the
+        /// thesis' λ₀.
+        thesis_comparison: bool = false,
         /// Write the discrete surface as a mesh artefact `surface` (OBJ + PLY).
         export_mesh: bool = false,
         /// Write the lowest `modes` normal eigenvectors as the field mesh `modes`.
@@ -66,8 +79,12 @@ impl GallerySurface for TrinoidParams {
     }
 
     fn references(&self) -> Result<Vec<Reference>, KindError> {
+        self.references_at(self.cutoff)
+    }
+
+    fn references_at(&self, cutoff: f64) -> Result<Vec<Reference>, KindError> {
         richardson(self.reference_rings, self.reference_levels, |rings| {
-            let portion = noid_portion(3, self.cutoff, rings)?;
+            let portion = noid_portion(3, cutoff, rings)?;
             let data = WeierstrassData::JorgeMeeks { ends: 3 };
             Ok(planar_jacobi_spectrum_doubled(data, &portion.lower, &portion.mirror, self.modes)?)
         })
@@ -97,7 +114,9 @@ impl GallerySurface for TrinoidParams {
             "cutoff",
             "must be in (0, √3) (the cut-off disks of the trinoid overlap beyond tan(π/3))",
         )?;
-        reference_rings_ok(self.reference_rings, self.reference_levels)
+        reference_rings_ok(self.reference_rings, self.reference_levels)?;
+        let bracket = self.crossing().map(|c| c.bracket);
+        crossing_ok(self.crossing, bracket, 3f64.sqrt(), self.reference_levels, self.modes)
     }
 
     fn relaxation(&self) -> Relaxation {
@@ -108,7 +127,22 @@ impl GallerySurface for TrinoidParams {
         self.reference_levels
     }
 
+    fn crossing(&self) -> Option<Crossing> {
+        self.crossing.map(|mode| Crossing {
+            mode,
+            bracket: [self.cutoff - self.crossing_width, self.cutoff + self.crossing_width],
+        })
+    }
+
     fn double_eigenvalue(&self) -> bool {
         true
     }
+
+    fn thesis_eigenvalues(&self) -> Option<&'static [f64]> {
+        self.thesis_comparison.then_some(&THESIS_EIGENVALUES[..])
+    }
 }
+
+/// The first four eigenvalues of the thesis' discrete trinoid (§6.5, Fig. 6.8: "approximately
+/// −3.79, −1.31, −1.31, 0.014").
+const THESIS_EIGENVALUES: [f64; 4] = [-3.79, -1.31, -1.31, 0.014];

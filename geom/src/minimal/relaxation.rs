@@ -49,6 +49,20 @@
 //! factorizations, and on 2 every trial is rejected. At the relaxed trinoid the full operator's
 //! certified index equals the normal one (3), so the tangential block adds no negative direction.
 //!
+//! **What stops Costa** (measured with the `mesh_spectrum` kind, operator full, on the gallery's
+//! exported normal-gauge surfaces at ρ = 0.05): the full 3n pencil there has 52, 173 and 731
+//! eigenvalues below −1e-9 on 2, 4 and 8 intervals (125, 573, 2429 interior vertices: ≈ 0.3 n),
+//! down to −4.8, −20.1 and −38.1, with normal fractions ≤ 0.03 — tangential directions far
+//! below the normal λ₀ ≈ −1.5 and growing under refinement; the trinoid ρ = 0.3 on 8 intervals
+//! has exactly its 3 normal ones and a tangential cluster ≥ +0.013. So on Costa the tangential
+//! block at the normal-gauge point is not a near-kernel but strongly indefinite (the portion's
+//! triangles grow to a mean edge of 28.7 towards the planar end, where the normal gauge leaves
+//! max|G| = 5.4e-3 at 8 intervals): the tangential problem is not a minimization there, the
+//! shift μD_T must exceed |λ_min| of that block before a step is accepted, and the iteration
+//! degenerates to shifted gradient steps that stall. Normal-gauge Newton alternated with a
+//! tangential minimization meets the same obstacle (with ≈ 0.3 n descending tangential
+//! directions that minimization has no minimizer near the start; not implemented).
+//!
 //! The result satisfies max_p |G_p| ≤ tolerance × scale (scale = bounding-box diameter).
 
 use super::cmc_fit::bounding_diameter;

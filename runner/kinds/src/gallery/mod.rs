@@ -796,5 +796,20 @@ mod tests {
         assert_eq!(levels(24, 4), None);
         assert_eq!(levels(64, 7).as_deref(), Some("reference_levels"));
         assert_eq!(levels(64, 1).as_deref(), Some("reference_levels"));
+        // A crossing search: a computed rank, Romberg over ≥ 3 levels, the bracket inside (0, ρ_max).
+        let crossing = |extra: &str| {
+            key(&format!("surface = \"trinoid\"\ncutoff = 0.4\nreference_rings = 16\nmodes = 3\n{extra}"))
+        };
+        assert_eq!(crossing("crossing = 1\nreference_levels = 3"), None);
+        assert_eq!(crossing("crossing = 1").as_deref(), Some("reference_levels"));
+        assert_eq!(crossing("crossing = 3\nreference_levels = 3").as_deref(), Some("crossing"));
+        assert_eq!(
+            crossing("crossing = 1\nreference_levels = 3\ncrossing_width = 0.5").as_deref(),
+            Some("crossing_width")
+        );
+        assert_eq!(
+            crossing("crossing = 1\nreference_levels = 3\ncrossing_width = -0.01").as_deref(),
+            Some("crossing_width")
+        );
     }
 }

@@ -154,9 +154,9 @@ mod tests {
 
     /// A family T_h(ρ) = (ρ − 0.3)(1 + ρ) + 3ρh² − 5h⁴ + 40h⁶ (the h-expansion of a P1 eigenvalue
     /// whose limit vanishes at ρ* = 0.3): four levels remove h², h⁴, h⁶ exactly, so the root is ρ*
-    /// to the bracket tolerance and the secant slope is T′(0.3) = 1.3; with three levels the h⁶
-    /// remainder shifts the root, and the propagated estimate (the h⁴ correction over |T′|, larger
-    /// than the remainder) bounds the shift.
+    /// to the bracket tolerance and the secant slope is T′(0.3) = 1.3 (to the secant's spread);
+    /// with three levels the h⁶ remainder shifts the root, and the propagated estimate (the h⁴
+    /// correction over |T′|, larger than the remainder) bounds the shift.
     #[test]
     fn root_of_an_extrapolated_value_carries_its_error() {
         let level =
@@ -169,7 +169,10 @@ mod tests {
         };
         let exact = extrapolated_root(at(4), [0.2, 0.4], 1e-10, 40).unwrap();
         assert!((exact.root - 0.3).abs() < 1e-9, "{exact:?}");
-        assert!((exact.slope - 1.3).abs() < 1e-3, "T′(0.3) = 1.3: {exact:?}");
+        // The secant's second point is the nearest evaluation ≥ 1e-3 of the bracket away (here
+        // 0.0077), so the slope is T′(0.3) = 1.3 up to T″·d = 2d: a few per cent, enough for an
+        // error estimate.
+        assert!((exact.slope - 1.3).abs() < 0.05, "T′(0.3) = 1.3: {exact:?}");
         let three = extrapolated_root(at(3), [0.2, 0.4], 1e-10, 40).unwrap();
         assert!((three.root - 0.3).abs() <= three.error_estimate, "{three:?}");
         assert!(three.propagated_error > 1e-6, "the h⁴ remainder is seen: {three:?}");

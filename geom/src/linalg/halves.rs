@@ -31,8 +31,9 @@ fn row_split(n: usize) -> Option<usize> {
     (n >= MIN_SPLIT_ROWS).then(|| n / 2 / 8 * 8)
 }
 
-/// `(a(), b())`, the two in parallel when the caller is not a rayon worker (module doc).
-pub(crate) fn join<A, B, RA, RB>(a: A, b: B) -> (RA, RB)
+/// `(a(), b())`, the two in parallel when the caller is not a rayon worker (module doc): for
+/// work whose results do not depend on which thread runs it.
+pub fn join<A, B, RA, RB>(a: A, b: B) -> (RA, RB)
 where
     A: FnOnce() -> RA + Send,
     B: FnOnce() -> RB + Send,

@@ -172,17 +172,23 @@ impl SymmetricPencil {
             supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SUPERNODAL,
             ..Default::default()
         };
-        let analyse = |ordering| {
+        let analyse = |ordering: SymmetricOrdering<'_, usize>| {
             factorize_symbolic_cholesky(pattern.as_ref(), Side::Lower, ordering, params)
                 .map_err(|e| GeomError::LinearAlgebra(format!("symbolic LBLᵀ: {e:?}")))
         };
-        let mut symbolic = analyse(SymmetricOrdering::Amd)?;
-        let mut ordering = FillOrdering::Amd;
-        if tried != OrderingsTried::Amd {
-            let forward = nested_dissection(n, pattern.col_ptr(), pattern.row_idx());
-            let inv = inverse(&forward);
-            let perm = faer::perm::PermRef::new_checked(&forward, &inv, n);
-            let dissected = analyse(SymmetricOrdering::Custom(perm))?;
+        // The two orderings and their symbolic factorizations are independent: two cores.
+        let (amd, dissected) = join(
+            || analyse(SymmetricOrdering::Amd),
+            || {
+                (tried != OrderingsTried::Amd).then(|| {
+                    let forward = nested_dissection(n, pattern.col_ptr(), pattern.row_idx());
+                    let inv = inverse(&forward);
+                    analyse(SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(&forward, &inv, n)))
+                })
+            },
+        );
+        let (mut symbolic, mut ordering) = (amd?, FillOrdering::Amd);
+        if let Some(dissected) = dissected.transpose()? {
             if tried == OrderingsTried::Dissection || dissected.len_val() < symbolic.len_val() {
                 (symbolic, ordering) = (dissected, FillOrdering::NestedDissection);
             }
@@ -252,7 +258,7 @@ impl SymmetricPencil {
         let mut subdiag = vec![0.0; n];
         let mut fwd = vec![0usize; n];
         let mut inv = vec![0usize; n];
-        let par = Par::Seq;
+        let par = super::sparse::factor_par(&self.symbolic);
         let params = Default::default();
         let mut buf = MemBuffer::new(self.symbolic.factorize_numeric_intranode_lblt_scratch::<f64>(par, params));
         self.symbolic.factorize_numeric_intranode_lblt(

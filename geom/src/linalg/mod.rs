@@ -35,16 +35,17 @@
 
 mod block_krylov_schur;
 mod dense_eigen;
-mod halves;
+pub(crate) mod halves;
 mod inertia;
 mod krylov;
 mod lanczos;
 mod nested_dissection;
-mod sparse;
-mod spectrum_slicing;
+pub(crate) mod sparse;
+pub(crate) mod spectrum_slicing;
 
 pub use block_krylov_schur::BlockKrylovOptions;
 pub use dense_eigen::{dense_from_triplets, generalized_eigen_dense};
+pub use halves::join;
 pub use inertia::{EigenvalueCount, FillOrdering, Inertia, ShiftedLblt, SymmetricPencil, NESTED_DISSECTION_MIN};
 pub use lanczos::{shift_invert_eigen, LanczosOptions};
 pub use sparse::{ShiftedFactor, SparseCholesky, SparseLu, SparseMatrix};

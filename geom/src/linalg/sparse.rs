@@ -10,14 +10,40 @@ use super::halves::row_halves;
 use super::Triplet;
 use crate::error::{GeomError, Result};
 
-/// The numeric LLᵀ factor values of `a` (lower triangle read) on `symbolic`'s structure, one
-/// thread; `None` if `a` is not positive definite.
+/// Factors with more entries than this use faer's parallel dense kernels ([`factor_par`]):
+/// 2²⁷ entries (1 GiB of values), where two factors no longer run side by side.
+pub(crate) const PARALLEL_FACTOR_MIN: usize = 1 << 27;
+
+/// faer's parallelism for a numeric factorization on `symbolic`: `Par::rayon(2)` for a factor of
+/// more than [`PARALLEL_FACTOR_MIN`] entries when the caller is not a rayon worker (module doc of
+/// `halves`), else `Par::Seq`. faer's supernodal factorization goes through the supernodes in
+/// order and splits only each supernode's dense product, Cholesky and triangular solve, by
+/// output blocks: every entry is the same sum in the same order, so the factor is bit-identical
+/// to the sequential one whatever the thread count (checked by the tests).
+pub(crate) fn factor_par(symbolic: &SymbolicCholesky<usize>) -> Par {
+    if symbolic.len_val() > PARALLEL_FACTOR_MIN && rayon::current_thread_index().is_none() {
+        Par::rayon(2)
+    } else {
+        Par::Seq
+    }
+}
+
+/// The numeric LLᵀ factor values of `a` (lower triangle read) on `symbolic`'s structure, with
+/// [`factor_par`]; `None` if `a` is not positive definite.
 pub(crate) fn numeric_llt(
     symbolic: &SymbolicCholesky<usize>,
     a: faer::sparse::SparseColMatRef<'_, usize, f64>,
 ) -> Option<Vec<f64>> {
+    numeric_llt_with(symbolic, a, factor_par(symbolic))
+}
+
+/// [`numeric_llt`] with parallelism `par`.
+pub(crate) fn numeric_llt_with(
+    symbolic: &SymbolicCholesky<usize>,
+    a: faer::sparse::SparseColMatRef<'_, usize, f64>,
+    par: Par,
+) -> Option<Vec<f64>> {
     let mut values = vec![0.0; symbolic.len_val()];
-    let par = Par::Seq;
     let mut buf = MemBuffer::new(symbolic.factorize_numeric_llt_scratch::<f64>(par, Default::default()));
     let ok = symbolic
         .factorize_numeric_llt(
@@ -34,13 +60,13 @@ pub(crate) fn numeric_llt(
 }
 
 /// The numeric LDLᵀ (no pivoting) factor values of `a` (lower triangle read) on `symbolic`'s
-/// structure, one thread; `None` on a zero pivot.
+/// structure, with [`factor_par`]; `None` on a zero pivot.
 pub(crate) fn numeric_ldlt(
     symbolic: &SymbolicCholesky<usize>,
     a: faer::sparse::SparseColMatRef<'_, usize, f64>,
 ) -> Option<Vec<f64>> {
     let mut values = vec![0.0; symbolic.len_val()];
-    let par = Par::Seq;
+    let par = factor_par(symbolic);
     let mut buf = MemBuffer::new(symbolic.factorize_numeric_ldlt_scratch::<f64>(par, Default::default()));
     let stack = MemStack::new(&mut buf);
     let ok = symbolic

@@ -129,7 +129,17 @@ pub fn eigenpairs_below_count(
             reason: "needs finite lo < hi".into(),
         });
     }
-    let (lower, factor) = reliable_lower_count(pencil, lo)?;
+    eigenpairs_below_count_from(pencil, reliable_lower_count(pencil, lo)?, upper, options)
+}
+
+/// [`eigenpairs_below_count`] with the count and factor at lo already computed by
+/// [`reliable_lower_count`].
+pub(crate) fn eigenpairs_below_count_from<'p>(
+    pencil: &'p SymmetricPencil,
+    (lower, factor): (EigenvalueCount, ShiftedLblt<'p>),
+    upper: EigenvalueCount,
+    options: &SliceOptions,
+) -> Result<CertifiedEigenPairs> {
     let mut w = solve_counted_window(pencil, &factor, lower, upper, options)?;
     w.lower = certify_lower(&factor, w.lower)?;
     Ok(w)
@@ -143,8 +153,19 @@ pub fn lowest_eigenpairs_above(
     k: usize,
     options: &SliceOptions,
 ) -> Result<CertifiedEigenPairs> {
-    check_k(k, options)?;
-    let (lower, factor) = reliable_lower_count(pencil, lo)?;
+    check_count(k, options)?;
+    lowest_eigenpairs_above_from(pencil, reliable_lower_count(pencil, lo)?, k, options)
+}
+
+/// [`lowest_eigenpairs_above`] with the count and factor at lo already computed by
+/// [`reliable_lower_count`] (`k` checked by [`check_count`]).
+pub(crate) fn lowest_eigenpairs_above_from<'p>(
+    pencil: &'p SymmetricPencil,
+    (lower, factor): (EigenvalueCount, ShiftedLblt<'p>),
+    k: usize,
+    options: &SliceOptions,
+) -> Result<CertifiedEigenPairs> {
+    let lo = lower.shift;
     let extra = options.krylov.block.max(1) + 2;
     let wanted = Wanted { accurate: k, rough: extra, cluster: options.cluster_tolerance, separation: None };
     let ritz = search(pencil, &factor, wanted, &options.krylov)?;
@@ -201,7 +222,7 @@ pub fn lowest_eigenpairs_uncertified(
     k: usize,
     options: &SliceOptions,
 ) -> Result<ApproximateEigenPairs> {
-    check_k(k, options)?;
+    check_count(k, options)?;
     let factor = match pencil.factor_spd_at(lo)? {
         Some(f) => f,
         None => pencil.factor_at(lo)?,
@@ -250,7 +271,7 @@ pub struct ApproximateEigenPairs {
 }
 
 /// k must be in 1..=max_window.
-fn check_k(k: usize, options: &SliceOptions) -> Result<()> {
+pub(crate) fn check_count(k: usize, options: &SliceOptions) -> Result<()> {
     if k == 0 || k > options.max_window {
         return Err(GeomError::InvalidParameter {
             name: "k",
@@ -267,7 +288,7 @@ fn check_k(k: usize, options: &SliceOptions) -> Result<()> {
 /// LLᵀ is tried first: the lower end is usually below the spectrum. When it succeeds its count
 /// (0) is returned provisionally and checked by [`certify_lower`] after the search, from the
 /// search's own first solves (the check's evidence without the check's solves).
-fn reliable_lower_count(pencil: &SymmetricPencil, lo: f64) -> Result<(EigenvalueCount, ShiftedLblt<'_>)> {
+pub(crate) fn reliable_lower_count(pencil: &SymmetricPencil, lo: f64) -> Result<(EigenvalueCount, ShiftedLblt<'_>)> {
     if let Some(factor) = pencil.factor_spd_at(lo)? {
         factor.probe_solves(CHECK_BLOCK * CHECK_STEPS);
         let provisional =

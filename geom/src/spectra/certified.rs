@@ -93,7 +93,7 @@ impl JacobiPencil {
         Ok(self.spectrum(eigenpairs_below_count(&self.pencil, lo, upper, options)?))
     }
 
-    fn spectrum(&self, c: CertifiedEigenPairs) -> CertifiedSpectrum {
+    pub(super) fn spectrum(&self, c: CertifiedEigenPairs) -> CertifiedSpectrum {
         let normal_fractions = c.pairs.vectors.iter().map(|x| self.normal_fraction(x)).collect();
         CertifiedSpectrum {
             dim: self.pencil.dim(),

@@ -25,7 +25,12 @@
 use super::certified::{CertifiedSpectrum, JacobiPencil};
 use super::compute::OperatorChoice;
 use crate::error::{GeomError, Result};
-use crate::linalg::{lowest_eigenpairs_uncertified, EigenvalueCount, SliceOptions};
+use crate::linalg::halves::join;
+use crate::linalg::sparse::PARALLEL_FACTOR_MIN;
+use crate::linalg::spectrum_slicing::{
+    check_count, eigenpairs_below_count_from, lowest_eigenpairs_above_from, reliable_lower_count,
+};
+use crate::linalg::{lowest_eigenpairs_uncertified, EigenvalueCount, ShiftedLblt, SliceOptions};
 
 /// Shifts [`LowerEnd::BelowSpectrum`] tries (−1 · 4ᵏ, k < 40: down to about −3·10²³).
 pub const BELOW_SPECTRUM_TRIES: usize = 40;
@@ -181,7 +186,7 @@ impl JacobiPencil {
     /// eigenvalues of Def. 159's spectrum at sizes beyond the dense solver).
     pub fn solve(&self, request: &SpectrumRequest) -> Result<SpectrumSolution> {
         request.check()?;
-        let index = request.index_epsilon.map(|e| self.index(e)).transpose()?;
+        let (index, mut at_lo) = self.index_and_lower_end(request)?;
         let options = &request.options;
         let certified = match request.eigenpairs {
             Eigenpairs::None => None,
@@ -203,7 +208,9 @@ impl JacobiPencil {
                 // (it holds at most index.below eigenvalues: fewer than `count` is known unsolved).
                 let below_index = match (index, request.index_epsilon) {
                     (Some(upper), Some(e)) if lo < -e && upper.below >= count => {
-                        Some(self.window_below_count(lo, upper, options)?).filter(|w| w.values.len() >= count)
+                        let lower = self.lower_end(at_lo.take(), lo)?;
+                        let w = eigenpairs_below_count_from(&self.pencil, lower, upper, options)?;
+                        Some(self.spectrum(w)).filter(|w| w.values.len() >= count)
                     }
                     _ => None,
                 };
@@ -215,12 +222,48 @@ impl JacobiPencil {
                                 self.check_isolated_above_index(upper, e, count)?;
                             }
                         }
-                        self.lowest_above(lo, count, options).map_err(|err| name_count(err, count))?
+                        check_count(count, options)?;
+                        let lower = self.lower_end(at_lo, lo)?;
+                        let found = lowest_eigenpairs_above_from(&self.pencil, lower, count, options);
+                        self.spectrum(found.map_err(|err| name_count(err, count))?)
                     }
                 })
             }
         };
         Ok(self.solution(index, certified))
+    }
+
+    /// The index #{λ < −ε} (when asked for) and, for certified lowest eigenpairs above a given
+    /// lo, the count and factor at lo: two independent factorizations, run by `join` (on two
+    /// cores outside a rayon worker, one after the other inside one; the same values either way).
+    /// Factors above `PARALLEL_FACTOR_MIN` entries are not held two at once: each is computed on
+    /// two cores by itself (`linalg::sparse::factor_par`), and the factor at lo later.
+    #[allow(clippy::type_complexity)]
+    fn index_and_lower_end(
+        &self,
+        request: &SpectrumRequest,
+    ) -> Result<(Option<EigenvalueCount>, Option<Result<(EigenvalueCount, ShiftedLblt<'_>)>>)> {
+        let index = || request.index_epsilon.map(|e| self.index(e)).transpose();
+        match request.eigenpairs {
+            Eigenpairs::Lowest { lo: LowerEnd::At(lo), .. }
+                if request.certify
+                    && request.index_epsilon.is_some()
+                    && self.pencil.factor_nnz() <= PARALLEL_FACTOR_MIN =>
+            {
+                let (index, lower) = join(index, || reliable_lower_count(&self.pencil, lo));
+                Ok((index?, Some(lower)))
+            }
+            _ => Ok((index()?, None)),
+        }
+    }
+
+    /// The count and factor at lo: `computed` by [`Self::index_and_lower_end`], else now.
+    fn lower_end<'p>(
+        &'p self,
+        computed: Option<Result<(EigenvalueCount, ShiftedLblt<'p>)>>,
+        lo: f64,
+    ) -> Result<(EigenvalueCount, ShiftedLblt<'p>)> {
+        computed.unwrap_or_else(|| reliable_lower_count(&self.pencil, lo))
     }
 
     /// The full operator's tangential eigenvalues accumulate at 0 (thesis §6.5: they fill

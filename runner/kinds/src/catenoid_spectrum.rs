@@ -6,6 +6,7 @@
 
 use std::time::Instant;
 
+use geom::linalg::join;
 use geom::spectra::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode};
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
 use geom::Surface;
@@ -184,17 +185,30 @@ impl ExperimentKind for CatenoidSpectrum {
     }
 
     fn run(p: &CatenoidSpectrumParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
-        let start = Instant::now();
-        let surface = catenoid(p, p.meridians, p.rings)?;
-        let run = solve(p, &surface)?;
+        // The mesh's solve, and the coarse mesh's with the smooth reference, are independent: two
+        // cores when the point runs outside a rayon worker (an isolated point), the same values
+        // either way.
+        let (fine, (coarse, smooth)) = join(
+            || {
+                let start = Instant::now();
+                let surface = catenoid(p, p.meridians, p.rings)?;
+                let run = solve(p, &surface)?;
+                Ok::<_, KindError>((surface, run, start.elapsed().as_secs_f64()))
+            },
+            || {
+                let coarse = p
+                    .observed_order
+                    .then(|| {
+                        Ok::<_, KindError>(solve(p, &catenoid(p, p.meridians / 2, (p.rings - 1) / 2 + 1)?)?.normal)
+                    })
+                    .transpose();
+                (coarse, smooth_modes(p.height, p.modes))
+            },
+        );
+        let (surface, run, seconds) = fine?;
         let normal = &run.normal;
-        let seconds = start.elapsed().as_secs_f64();
-        let smooth = smooth_modes(p.height, p.modes)?;
-        let coarse = if p.observed_order {
-            Some(solve(p, &catenoid(p, p.meridians / 2, (p.rings - 1) / 2 + 1)?)?.normal)
-        } else {
-            None
-        };
+        let smooth = smooth?;
+        let coarse = coarse?;
         let ratio = p.meridians as f64 / (p.meridians / 2) as f64;
         let mut out = PointOutput::default();
         for (k, mode) in smooth.iter().enumerate() {

@@ -277,6 +277,13 @@ impl SymmetricPencil {
         Ok(ShiftedLblt { pencil: self, sigma, values, kind, log: Default::default() })
     }
 
+    /// The factor values of Q − σS by `numeric` with parallelism `par` (for the tests of
+    /// `sparse::factor_par`).
+    #[cfg(test)]
+    pub(crate) fn numeric_with(&self, sigma: f64, numeric: super::sparse::NumericWith, par: Par) -> Option<Vec<f64>> {
+        numeric(&self.symbolic, SparseColMatRef::new(self.pattern(), &self.shifted_values(sigma)), par)
+    }
+
     /// LLᵀ of Q − σS, or `None` when a pivot is not positive (Q − σS numerically not SPD).
     pub fn factor_spd_at(&self, sigma: f64) -> Result<Option<ShiftedLblt<'_>>> {
         self.factor_unpivoted_at(sigma, super::sparse::numeric_llt, Kind::Llt)

@@ -37,6 +37,11 @@ pub(crate) fn numeric_llt(
     numeric_llt_with(symbolic, a, factor_par(symbolic))
 }
 
+#[cfg(test)]
+/// A numeric factorization with a given parallelism ([`numeric_llt_with`], [`numeric_ldlt_with`]).
+pub(crate) type NumericWith =
+    fn(&SymbolicCholesky<usize>, faer::sparse::SparseColMatRef<'_, usize, f64>, Par) -> Option<Vec<f64>>;
+
 /// [`numeric_llt`] with parallelism `par`.
 pub(crate) fn numeric_llt_with(
     symbolic: &SymbolicCholesky<usize>,
@@ -65,8 +70,16 @@ pub(crate) fn numeric_ldlt(
     symbolic: &SymbolicCholesky<usize>,
     a: faer::sparse::SparseColMatRef<'_, usize, f64>,
 ) -> Option<Vec<f64>> {
+    numeric_ldlt_with(symbolic, a, factor_par(symbolic))
+}
+
+/// [`numeric_ldlt`] with parallelism `par`.
+pub(crate) fn numeric_ldlt_with(
+    symbolic: &SymbolicCholesky<usize>,
+    a: faer::sparse::SparseColMatRef<'_, usize, f64>,
+    par: Par,
+) -> Option<Vec<f64>> {
     let mut values = vec![0.0; symbolic.len_val()];
-    let par = factor_par(symbolic);
     let mut buf = MemBuffer::new(symbolic.factorize_numeric_ldlt_scratch::<f64>(par, Default::default()));
     let stack = MemStack::new(&mut buf);
     let ok = symbolic
@@ -325,6 +338,32 @@ impl ShiftedFactor {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// faer's parallel supernodal factorization gives the sequential factor's bits: the LLᵀ at
+    /// σ = −1 and the LDLᵀ at σ = −10⁻³ of the 112 × 81 catenoid's full operator (26 544
+    /// unknowns, 3.3 M factor entries, supernodes up to a few hundred columns) with `Par::Seq`
+    /// and with `Par::rayon(2)` and `Par::rayon(4)`, run on pools of 1 and 2 threads.
+    #[test]
+    fn parallel_factors_are_bit_identical_to_sequential() {
+        use crate::spectra::JacobiOperator;
+        use crate::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
+        let surface = discrete_catenoid(&DiscreteCatenoidParams::symmetric(112, 81, 1.91, 1.0).unwrap()).unwrap();
+        let op = JacobiOperator::new(&surface, 0.0).unwrap();
+        let pencil = super::super::SymmetricPencil::from_triplets(op.dim(), &op.q, &op.s).unwrap();
+        for (sigma, numeric) in [(-1.0, numeric_llt_with as NumericWith), (-1e-3, numeric_ldlt_with)] {
+            let factor = |par| pencil.numeric_with(sigma, numeric, par).expect("factor");
+            let sequential = factor(Par::Seq);
+            assert!(sequential.len() > 3_000_000);
+            for threads in [1, 2] {
+                let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+                for par in [Par::rayon(2), Par::rayon(4)] {
+                    let parallel = pool.install(|| factor(par));
+                    let same = sequential.iter().zip(&parallel).all(|(a, b)| a.to_bits() == b.to_bits());
+                    assert!(same, "σ = {sigma}, {threads} thread(s), {par:?}");
+                }
+            }
+        }
+    }
 
     /// Duplicates are summed, y = A x is exact for small integers, and Cholesky/LU solve a 3 × 3
     /// SPD system to rounding.

@@ -264,7 +264,12 @@ impl ExperimentKind for CatenoidSpectrum {
     fn estimate(p: &CatenoidSpectrumParams) -> polycmc_engine::kind::Estimate {
         let per_vertex = if p.operator == Operator::Full { 3.0 } else { 1.0 };
         let dim = per_vertex * p.meridians as f64 * (p.rings as f64 - 2.0).max(1.0);
-        let (bytes, work) = if p.index_only || p.solver == Solver::Certified {
+        let (bytes, work) = if p.operator == Operator::Full && p.solver == Solver::Certified && !p.index_only {
+            // The coarse mesh's solve runs beside the mesh's (one quarter of the unknowns).
+            let coarse = if p.observed_order { 0.25 * dim } else { 0.0 };
+            let work = crate::estimates::sparse_eigen_work(dim) + crate::estimates::sparse_eigen_work(coarse);
+            (crate::estimates::catenoid_full_certified(dim + coarse), work)
+        } else if p.index_only || p.solver == Solver::Certified {
             (crate::estimates::sparse_eigen(dim), crate::estimates::sparse_eigen_work(dim))
         } else {
             crate::estimates::eigen(dim, p.solver == Solver::Dense)

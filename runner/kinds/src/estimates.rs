@@ -125,6 +125,22 @@ pub fn sparse_eigen(unknowns: f64) -> f64 {
     BASE + SPARSE_BYTES_PER_UNKNOWN_LOG * unknowns * unknowns.max(2.0).log2()
 }
 
+/// Bytes per unknown at the peak of the catenoid's full-operator certified point (λ₀ and the
+/// index): the operator's triplets, their compressed columns and the merged pattern of the
+/// assembly, then one or two factors (see [`catenoid_full_certified`]). Measured (VmHWM):
+/// 448 × 321 (428 736 unknowns) 1357 MiB one thread, with the 224 × 161 coarse solve beside it
+/// on two threads 1652 MiB (535 584 unknowns in all); 1184 × 847 with 592 × 424 beside it
+/// (3 750 912 unknowns) 11 686 MiB. 3300 taken (model / measured 1.02–1.06).
+const CATENOID_FULL_BYTES_PER_UNKNOWN: f64 = 3300.0;
+
+/// Peak memory of the catenoid's full-operator certified point whose solves hold `unknowns`
+/// unknowns at once (the mesh's, plus the coarse mesh's when its solve runs beside it): linear in
+/// the unknowns, the assembly's copies outweighing the O(N log N) factor up to 3·10⁶ unknowns
+/// (factors above 2²⁷ entries are held one at a time).
+pub fn catenoid_full_certified(unknowns: f64) -> f64 {
+    BASE + CATENOID_FULL_BYTES_PER_UNKNOWN * unknowns
+}
+
 /// Work of a sparse factorization of a 2-D mesh operator: nested dissection costs O(N^{3/2})
 /// flops (George 1973); 100·N^{3/2} covers the constant and a few dozen Lanczos solves.
 pub fn sparse_eigen_work(unknowns: f64) -> f64 {
@@ -195,6 +211,9 @@ mod tests {
             ("dense 1521", dense_eigen(1521.0), 189.0),
             ("sparse 10443", sparse_eigen(10443.0), 86.0),
             ("sparse 42483", sparse_eigen(42483.0), 224.0),
+            ("catenoid full 448", catenoid_full_certified(428_736.0), 1357.4),
+            ("catenoid full 448 + 224", catenoid_full_certified(535_584.0), 1651.9),
+            ("catenoid full 1184 + 592", catenoid_full_certified(3_750_912.0), 11686.3),
             ("10⁴ polygons", geodesic_polygons(432.0, 1e4, 10.0).0, 88.2),
             ("3·10⁴ polygons", geodesic_polygons(432.0, 3e4, 10.0).0, 139.7),
             ("3·10⁴ corners", geodesic_polygons(432.0, 8.0, 3e4).0, 96.0),

@@ -267,7 +267,8 @@ impl ExperimentKind for CatenoidSpectrum {
         let (bytes, work) = if p.operator == Operator::Full && p.solver == Solver::Certified && !p.index_only {
             // The coarse mesh's solve runs beside the mesh's (one quarter of the unknowns).
             let coarse = if p.observed_order { 0.25 * dim } else { 0.0 };
-            let work = crate::estimates::sparse_eigen_work(dim) + crate::estimates::sparse_eigen_work(coarse);
+            let work = crate::estimates::catenoid_full_certified_work(dim)
+                + crate::estimates::catenoid_full_certified_work(coarse);
             (crate::estimates::catenoid_full_certified(dim + coarse), work)
         } else if p.index_only || p.solver == Solver::Certified {
             (crate::estimates::sparse_eigen(dim), crate::estimates::sparse_eigen_work(dim))

@@ -141,6 +141,14 @@ pub fn catenoid_full_certified(unknowns: f64) -> f64 {
     BASE + CATENOID_FULL_BYTES_PER_UNKNOWN * unknowns
 }
 
+/// Work of the catenoid's full-operator certified point with a solve of `unknowns` unknowns:
+/// 2400·N^{5/4} ns, calibrated on the CPU seconds of 448 × 321 with its 224 × 161 coarse solve
+/// (20.5 s on one thread) and 1184 × 847 with 592 × 424 (213 s on two threads; model / measured
+/// 1.5 and 1.7): its factorizations and ~12 solves grow more slowly than N^{3/2} at these sizes.
+pub fn catenoid_full_certified_work(unknowns: f64) -> f64 {
+    2400.0 * unknowns.max(0.0).powf(1.25)
+}
+
 /// Work of a sparse factorization of a 2-D mesh operator: nested dissection costs O(N^{3/2})
 /// flops (George 1973); 100·N^{3/2} covers the constant and a few dozen Lanczos solves.
 pub fn sparse_eigen_work(unknowns: f64) -> f64 {
@@ -188,6 +196,16 @@ mod tests {
             ("10³ corners", geodesic_polygons(cube(6.0), 8.0, 1e3).1, 0.73),
             ("10⁴ corners", geodesic_polygons(cube(6.0), 8.0, 1e4).1, 4.67),
             ("3·10⁴ corners", geodesic_polygons(cube(6.0), 8.0, 3e4).1, 11.81),
+            (
+                "catenoid full 448 + 224",
+                catenoid_full_certified_work(428_736.0) + catenoid_full_certified_work(107_184.0),
+                20.53,
+            ),
+            (
+                "catenoid full 1184 + 592",
+                catenoid_full_certified_work(3_001_440.0) + catenoid_full_certified_work(750_360.0),
+                213.0,
+            ),
         ];
         for (what, model, seconds) in cases {
             let ratio = model / (seconds * 1e9);

@@ -6,6 +6,7 @@
 
 use std::time::Instant;
 
+use geom::linalg::join;
 use geom::spectra::{catenoid_eigenvalues, critical_catenoid_height, CatenoidMode};
 use geom::surfaces::{discrete_catenoid, DiscreteCatenoidParams};
 use geom::Surface;
@@ -184,17 +185,30 @@ impl ExperimentKind for CatenoidSpectrum {
     }
 
     fn run(p: &CatenoidSpectrumParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
-        let start = Instant::now();
-        let surface = catenoid(p, p.meridians, p.rings)?;
-        let run = solve(p, &surface)?;
+        // The mesh's solve, and the coarse mesh's with the smooth reference, are independent: two
+        // cores when the point runs outside a rayon worker (an isolated point), the same values
+        // either way.
+        let (fine, (coarse, smooth)) = join(
+            || {
+                let start = Instant::now();
+                let surface = catenoid(p, p.meridians, p.rings)?;
+                let run = solve(p, &surface)?;
+                Ok::<_, KindError>((surface, run, start.elapsed().as_secs_f64()))
+            },
+            || {
+                let coarse = p
+                    .observed_order
+                    .then(|| {
+                        Ok::<_, KindError>(solve(p, &catenoid(p, p.meridians / 2, (p.rings - 1) / 2 + 1)?)?.normal)
+                    })
+                    .transpose();
+                (coarse, smooth_modes(p.height, p.modes))
+            },
+        );
+        let (surface, run, seconds) = fine?;
         let normal = &run.normal;
-        let seconds = start.elapsed().as_secs_f64();
-        let smooth = smooth_modes(p.height, p.modes)?;
-        let coarse = if p.observed_order {
-            Some(solve(p, &catenoid(p, p.meridians / 2, (p.rings - 1) / 2 + 1)?)?.normal)
-        } else {
-            None
-        };
+        let smooth = smooth?;
+        let coarse = coarse?;
         let ratio = p.meridians as f64 / (p.meridians / 2) as f64;
         let mut out = PointOutput::default();
         for (k, mode) in smooth.iter().enumerate() {
@@ -250,7 +264,13 @@ impl ExperimentKind for CatenoidSpectrum {
     fn estimate(p: &CatenoidSpectrumParams) -> polycmc_engine::kind::Estimate {
         let per_vertex = if p.operator == Operator::Full { 3.0 } else { 1.0 };
         let dim = per_vertex * p.meridians as f64 * (p.rings as f64 - 2.0).max(1.0);
-        let (bytes, work) = if p.index_only || p.solver == Solver::Certified {
+        let (bytes, work) = if p.operator == Operator::Full && p.solver == Solver::Certified && !p.index_only {
+            // The coarse mesh's solve runs beside the mesh's (one quarter of the unknowns).
+            let coarse = if p.observed_order { 0.25 * dim } else { 0.0 };
+            let work = crate::estimates::catenoid_full_certified_work(dim)
+                + crate::estimates::catenoid_full_certified_work(coarse);
+            (crate::estimates::catenoid_full_certified(dim + coarse), work)
+        } else if p.index_only || p.solver == Solver::Certified {
             (crate::estimates::sparse_eigen(dim), crate::estimates::sparse_eigen_work(dim))
         } else {
             crate::estimates::eigen(dim, p.solver == Solver::Dense)

@@ -2,16 +2,26 @@
 //!
 //! With S = L Lᵀ (Cholesky), Q x = λ S x ⇔ C y = λ y for C = L⁻¹ Q L⁻ᵀ and x = L⁻ᵀ y; C is
 //! symmetric, so its eigenvalues are real and the x are S-orthonormal.
+//!
+//! Every step (Cholesky, the two triangular solves of the reduction, the tridiagonalization,
+//! divide and conquer, the back-transforms) runs on [`DENSE_SPLIT`] parallel parts. faer partitions
+//! its kernels by the part count it is given, not by the threads that run them, so the result is
+//! the same to the bit whatever the rayon pool's size (one thread runs the parts in turn).
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::{cholesky_in_place, cholesky_in_place_scratch};
 use faer::linalg::triangular_solve::{solve_lower_triangular_in_place, solve_upper_triangular_in_place};
 use faer::{Mat, Par};
 
-use super::krylov::symmetric_eigen_named;
+use faer::diag::Diag;
+use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigenvectors};
+
 use super::EigenPairs;
 use super::Triplet;
 use crate::error::{GeomError, Result};
+
+/// Parallel parts of every dense kernel: fixed, so that the bits do not depend on the machine.
+const DENSE_SPLIT: usize = 2;
 
 /// Dense n × n matrix from triplets (duplicates summed).
 pub fn dense_from_triplets(n: usize, triplets: &[Triplet]) -> Mat<f64> {
@@ -34,7 +44,7 @@ pub fn generalized_eigen_dense(q: &Mat<f64>, s: &Mat<f64>) -> Result<EigenPairs>
             s.ncols()
         )));
     }
-    let par = Par::Seq;
+    let par = Par::rayon(DENSE_SPLIT);
     let mut l = s.clone();
     let mut buf = MemBuffer::new(cholesky_in_place_scratch::<f64>(n, par, Default::default()));
     cholesky_in_place(l.as_mut(), Default::default(), par, MemStack::new(&mut buf), Default::default())
@@ -57,7 +67,11 @@ pub fn generalized_eigen_dense(q: &Mat<f64>, s: &Mat<f64>) -> Result<EigenPairs>
             c[(j, i)] = avg;
         }
     }
-    let (vals, mut y) = symmetric_eigen_named(c.as_ref(), "symmetric eigensolver")?;
+    let mut vals = Diag::<f64>::zeros(n);
+    let mut y = Mat::<f64>::zeros(n, n);
+    let mut buf = MemBuffer::new(self_adjoint_evd_scratch::<f64>(n, ComputeEigenvectors::Yes, par, Default::default()));
+    self_adjoint_evd(c.as_ref(), vals.as_mut(), Some(y.as_mut()), par, MemStack::new(&mut buf), Default::default())
+        .map_err(|e| GeomError::LinearAlgebra(format!("symmetric eigensolver: {e:?}")))?;
     solve_upper_triangular_in_place(l.transpose(), y.as_mut(), par);
     let mut order: Vec<usize> = (0..n).collect();
     order.sort_by(|&a, &b| vals[a].total_cmp(&vals[b]));
@@ -102,5 +116,46 @@ mod tests {
         let q = dense_from_triplets(2, &[(0, 0, 1.0), (1, 1, 1.0)]);
         let s = dense_from_triplets(2, &[(0, 0, 1.0), (1, 1, -1.0)]);
         assert!(matches!(generalized_eigen_dense(&q, &s), Err(GeomError::LinearAlgebra(_))));
+    }
+
+    /// The parts are fixed, so the pool's size does not change a bit: a 1-thread and a 3-thread
+    /// pool give identical pairs. n = 400 is above faer's sequential cutoff of the
+    /// tridiagonalization (rem²/2 < 192·256, i.e. below 313 rows), so the split kernels run. The
+    /// pairs are also checked against the pencil itself: ‖Qx − λSx‖ ≤ 1e-11 (‖Q‖ + |λ|‖S‖)‖x‖,
+    /// rounding of n = 400 accumulated over the reduction (n ε ≈ 1e-13, with margin).
+    #[test]
+    fn same_bits_on_any_pool() {
+        let n = 400;
+        let mut q = Vec::new();
+        let mut s = Vec::new();
+        for i in 0..n {
+            q.push((i, i, 4.0 + (i % 7) as f64));
+            s.push((i, i, 4.0 / 6.0));
+            for (j, v) in [(i + 1, -1.0 - (i % 3) as f64 * 0.25), (i + 20, -0.5)] {
+                if j < n {
+                    q.extend([(i, j, v), (j, i, v)]);
+                }
+            }
+            if i + 1 < n {
+                s.extend([(i, i + 1, 1.0 / 6.0), (i + 1, i, 1.0 / 6.0)]);
+            }
+        }
+        let (q, s) = (dense_from_triplets(n, &q), dense_from_triplets(n, &s));
+        let on_pool = |threads: usize| {
+            let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+            pool.install(|| generalized_eigen_dense(&q, &s).unwrap())
+        };
+        let (one, three) = (on_pool(1), on_pool(3));
+        let bits = |e: &EigenPairs| -> Vec<u64> {
+            e.values.iter().chain(e.vectors.iter().flatten()).map(|x| x.to_bits()).collect()
+        };
+        assert!(bits(&one) == bits(&three), "the pool's size changed the result");
+        let norm = |m: &Mat<f64>| m.norm_max() * n as f64;
+        for (lambda, x) in one.values.iter().zip(&one.vectors) {
+            let x = faer::ColRef::from_slice(x);
+            let r = &q * x - (&s * x) * lambda;
+            let scale = (norm(&q) + lambda.abs() * norm(&s)) * x.norm_l2();
+            assert!(r.norm_l2() <= 1e-11 * scale, "λ = {lambda}: residual {:e} vs {scale:e}", r.norm_l2());
+        }
     }
 }

@@ -189,6 +189,42 @@ fn write_mtx(name: &str, n: usize, t: &[Triplet]) -> std::path::PathBuf {
     path
 }
 
+/// The mesh as a Surface Evolver datafile (soapfilm model, area energy): vertices, edges and faces
+/// as oriented edge loops, the boundary vertices and edges `fixed`, so that Evolver's Hessian acts on
+/// the same 3n interior unknowns as the full operator.
+fn write_evolver(name: &str, surface: &Surface) -> std::path::PathBuf {
+    use std::fmt::Write as _;
+    let mesh = &surface.mesh;
+    let mut text = String::from("// discrete catenoid (Thm 107), boundary fixed\n\nvertices\n");
+    for (v, p) in surface.positions.iter().enumerate() {
+        let fixed = if mesh.is_boundary_vertex(v) { " fixed" } else { "" };
+        let _ = writeln!(text, "{} {:.17e} {:.17e} {:.17e}{fixed}", v + 1, p.x, p.y, p.z);
+    }
+    let mut edges = std::collections::HashMap::new();
+    let mut edge_lines = String::from("\nedges\n");
+    let mut face_lines = String::from("\nfaces\n");
+    for (f, corners) in mesh.faces().iter().enumerate() {
+        let _ = write!(face_lines, "{}", f + 1);
+        for k in 0..3 {
+            let (a, b) = (corners[k], corners[(k + 1) % 3]);
+            let next = edges.len() + 1;
+            let id = *edges.entry((a.min(b), a.max(b))).or_insert_with(|| {
+                let fixed = if mesh.is_boundary_vertex(a) && mesh.is_boundary_vertex(b) { " fixed" } else { "" };
+                let _ = writeln!(edge_lines, "{next} {} {}{fixed}", a.min(b) + 1, a.max(b) + 1);
+                next
+            });
+            let sign = if a < b { "" } else { "-" };
+            let _ = write!(face_lines, " {sign}{id}");
+        }
+        face_lines.push('\n');
+    }
+    text.push_str(&edge_lines);
+    text.push_str(&face_lines);
+    let path = out_dir().join(name);
+    std::fs::write(&path, text).expect("write");
+    path
+}
+
 fn run_stage(stage: &str) {
     // A stage runs alone on the machine, so its block solves may use the idle second core
     // (`split_solves`; the runner keeps it off, its sweep points fill the cores).
@@ -206,6 +242,8 @@ fn run_stage(stage: &str) {
             let small = JacobiOperator::new(&catenoid(40, 27), 0.0).expect("dense case");
             write_mtx("dense_Q.mtx", small.dim(), &small.q);
             write_mtx("dense_S.mtx", small.dim(), &small.s);
+            write_evolver("big.fe", &surface);
+            write_evolver("medium.fe", &catenoid(112, 81));
             emit(stage, &[("interior", full.interior.len().to_string()), ("full_dim", full.dim().to_string())]);
         }
         "full-cholesky" => {
@@ -452,13 +490,134 @@ fn median_ratio(ours: &[Fields], base: &[Fields], key: &str) -> f64 {
 
 /// Runs one stage in a fresh process; returns its RESULT fields.
 fn spawn(stage: &str) -> std::collections::BTreeMap<String, String> {
+    spawn_with(stage, &[])
+}
+
+/// [`spawn`] with extra environment variables; adds `process_seconds`, the wall time of the whole
+/// process (mesh, assembly and start-up included).
+fn spawn_with(stage: &str, envs: &[(&str, String)]) -> Fields {
     let exe = std::env::current_exe().expect("bench executable");
-    let out = Command::new(exe).env("BENCH_STAGE", stage).output().expect("stage process");
+    let t = Instant::now();
+    let out = Command::new(exe)
+        .env("BENCH_STAGE", stage)
+        .envs(envs.iter().map(|(k, v)| (k, v)))
+        .output()
+        .expect("stage process");
+    let process_seconds = t.elapsed().as_secs_f64();
     let text = String::from_utf8_lossy(&out.stdout);
     if !out.status.success() {
         panic!("stage {stage} failed: {}\n{}", text, String::from_utf8_lossy(&out.stderr));
     }
-    parse_result(&text)
+    let mut fields = parse_result(&text);
+    fields.insert("process_seconds".into(), format!("{process_seconds:.3}"));
+    fields
+}
+
+/// The sparse factorizations behind scipy's `eigsh` (bench/scipy_eigsh.py), in the table's order.
+const PEERS: [(&str, &str); 3] =
+    [("pardiso", "MKL PARDISO"), ("cholmod", "CHOLMOD (METIS)"), ("superlu", "SuperLU (COLAMD)")];
+
+/// Each peer's `eigsh(k)` at σ = −1 on the exported pencil `name`_Q/S.mtx, in its best thread
+/// configuration: every count of BENCH_PEER_THREADS (default "1,2") is run and the fastest counts
+/// (SuperLU is single-threaded: run once). `None`: the peer is not installed.
+fn peer_runs(dir: &std::path::Path, name: &str, k: usize) -> Vec<Option<Fields>> {
+    let threads = std::env::var("BENCH_PEER_THREADS").unwrap_or_else(|_| "1,2".into());
+    let p = |m: &str| dir.join(format!("{name}_{m}.mtx")).display().to_string();
+    PEERS
+        .iter()
+        .map(|&(peer, _)| {
+            let counts: Vec<&str> = if peer == "superlu" { vec!["1"] } else { threads.split(',').collect() };
+            counts
+                .iter()
+                .filter_map(|t| {
+                    python("scipy_eigsh.py", &[peer.into(), p("Q"), p("S"), "-1".into(), k.to_string(), t.to_string()])
+                })
+                .min_by(|a, b| num(a, "seconds").total_cmp(&num(b, "seconds")))
+        })
+        .collect()
+}
+
+/// One peer's cell: factorization + eigsh − callback overhead = total.
+fn peer_cell(run: &Option<Fields>) -> String {
+    match run {
+        Some(r) => format!(
+            "{:.2} + {:.2} − {:.2} = **{:.2} s** (CPU {:.2} s; {} solves, {})",
+            num(r, "factor_seconds"),
+            num(r, "eigsh_seconds"),
+            num(r, "overhead_seconds"),
+            num(r, "seconds"),
+            num(r, "cpu"),
+            r["solves"],
+            r["blas"].replace('_', " ")
+        ),
+        None => "skipped (not installed)".into(),
+    }
+}
+
+/// The fastest installed peer's (name, wall seconds, CPU seconds).
+fn fastest_peer(runs: &[Option<Fields>]) -> Option<(&'static str, f64, f64)> {
+    PEERS
+        .iter()
+        .zip(runs)
+        .filter_map(|(&(_, label), r)| r.as_ref().map(|r| (label, num(r, "seconds"), num(r, "cpu"))))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+}
+
+/// Surface Evolver's `ritz(σ, k)` on a datafile written by the export stage, after `eigenprobe −ε`
+/// (its index, as polycmc's certified index), as a whole process (`evolver-nox-d -f CMD FILE`,
+/// killed after BENCH_EVOLVER_TIMEOUT seconds, default 600): (wall seconds, the Eigencounts lines
+/// of the probe and of ritz, the eigenvalues printed) or why it was skipped.
+fn evolver_ritz(datafile: &std::path::Path, sigma: f64, k: usize) -> Result<(f64, String, String), String> {
+    let timeout = env_usize("BENCH_EVOLVER_TIMEOUT", 600);
+    let evolver = std::env::var("EVOLVER").unwrap_or_else(|_| "evolver-nox-d".into());
+    let cmd = out_dir().join("ritz.cmd");
+    std::fs::write(
+        &cmd,
+        format!(
+            "linear_metric_mix := 1\nlinear_metric\nhessian_normal off\neigenprobe {}\nritz({sigma},{k})\nq\nq\n",
+            -INDEX_EPSILON
+        ),
+    )
+    .expect("write");
+    let t = Instant::now();
+    let out = Command::new("timeout")
+        .arg(timeout.to_string())
+        .arg(&evolver)
+        .arg("-f")
+        .arg(&cmd)
+        .arg(datafile)
+        .stdin(std::process::Stdio::null())
+        .output()
+        .map_err(|e| format!("skipped ({evolver}: {e})"))?;
+    let seconds = t.elapsed().as_secs_f64();
+    let text = String::from_utf8_lossy(&out.stdout);
+    if out.status.code() == Some(124) {
+        return Err(format!("did not finish in {timeout} s"));
+    }
+    let counts: Vec<String> = text
+        .lines()
+        .filter(|l| l.contains("Eigencounts"))
+        .map(|l| l.split_whitespace().skip(1).collect::<Vec<_>>().join(" "))
+        .collect();
+    let counts = counts.join("; ");
+    if counts.is_empty() {
+        let why = String::from_utf8_lossy(&out.stderr).lines().last().unwrap_or("no Eigencounts line").to_string();
+        return Err(format!("skipped ({evolver}: {why})"));
+    }
+    // The eigenvalues follow the counts, one `i  value` per line.
+    let values: Vec<&str> = text
+        .lines()
+        .skip_while(|l| !l.contains("ritz"))
+        .skip_while(|l| !l.contains("Eigencounts"))
+        .skip(1)
+        .filter_map(|l| {
+            let mut w = l.split_whitespace();
+            (w.next()?.trim_end_matches('.').parse::<usize>().is_ok()).then_some(())?;
+            w.next().filter(|v| v.parse::<f64>().is_ok())
+        })
+        .take(k)
+        .collect();
+    Ok((seconds, counts, values.join(",")))
 }
 
 fn parse_result(text: &str) -> std::collections::BTreeMap<String, String> {
@@ -514,7 +673,8 @@ fn main() {
     let rounds = env_usize("BENCH_ROUNDS", 3).max(1);
     let full_runs = spawn_rounds(&["full-cholesky", "full-l0-index"], rounds);
     let (chol, ours) = (median_run(&full_runs[0]), median_run(&full_runs[1]));
-    let scipy1 = python("scipy_eigsh.py", &[p("full_Q.mtx"), p("full_S.mtx"), "-1".into(), "1".into()]);
+    let peers1 = peer_runs(&dir, "full", 1);
+    let scipy1 = peers1[2].clone();
     let normal_runs = spawn_rounds(&["normal-cholesky40", "normal-20", "normal-20-uncertified"], rounds);
     let (nchol, n20, n20u) = (median_run(&normal_runs[0]), median_run(&normal_runs[1]), median_run(&normal_runs[2]));
     let ratio =
@@ -524,10 +684,22 @@ fn main() {
         ratio(&normal_runs[1], &normal_runs[0]),
         ratio(&normal_runs[2], &normal_runs[0]),
     ];
-    let scipy20 = python("scipy_eigsh.py", &[p("normal_Q.mtx"), p("normal_S.mtx"), "-1".into(), "20".into()]);
+    let peers20 = peer_runs(&dir, "normal", 20);
+    let scipy20 = peers20[2].clone();
     let fnormal = spawn("full-normal20");
     let dense = spawn("dense");
     let lapack = python("scipy_dense_eigh.py", &[p("dense_Q.mtx"), p("dense_S.mtx")]);
+    // The field's own tool on the 112 × 81 catenoid and on the big mesh, against this bench's
+    // full-l0-index stage on the same mesh, both timed as whole processes.
+    let evolver_cases: Vec<_> =
+        [("medium.fe", 112, 81), ("big.fe", env_usize("BENCH_MERIDIANS", 448), env_usize("BENCH_RINGS", 226))]
+            .into_iter()
+            .map(|(file, m, r)| {
+                let ours =
+                    spawn_with("full-l0-index", &[("BENCH_MERIDIANS", m.to_string()), ("BENCH_RINGS", r.to_string())]);
+                (m, r, ours, evolver_ritz(&dir.join(file), -1.0, 1))
+            })
+            .collect();
 
     // Peak memory against what must be stored: one factor (8 bytes per entry; the counts' second
     // factor and the Krylov basis come on top, so peak/factor over-states the ratio to
@@ -624,5 +796,72 @@ fn main() {
             "LAPACK dsygvd (scipy.linalg.eigh)",
         ),
         None => println!("| 5. dense {} | {} s | (LAPACK peer missing) | | |", dense["dim"], dense["seconds"]),
+    }
+
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    println!();
+    println!(
+        "Peers (eigsh(Q, k, M=S, sigma=−1, OPinv=factor, tol=1e-12): factorization + eigsh − Python callback overhead; load average {}, {} cores):",
+        load.split_whitespace().take(3).collect::<Vec<_>>().join(" "),
+        std::thread::available_parallelism().map_or(0, |n| n.get())
+    );
+    println!("| work | polycmc | {} | fastest peer / polycmc (target) |", PEERS.map(|p| p.1).join(" | "));
+    println!("|---|---|---|---|---|---|");
+    // Wall-time ratio (the target), CPU-time ratio beside it (steadier on a loaded machine).
+    let target_row = |what: &str, mine: &Fields, runs: &[Option<Fields>], target: f64| {
+        let ours = num(mine, "seconds");
+        let ratio = match fastest_peer(runs) {
+            Some((name, t, cpu)) => format!(
+                "{name}: **{:.2}×** wall, {:.2}× CPU (≥ {target}×: {})",
+                t / ours,
+                cpu / num(mine, "cpu"),
+                if t / ours >= target { "met" } else { "not met" }
+            ),
+            None => "skipped: no peer installed".into(),
+        };
+        let cells: Vec<String> = runs.iter().map(peer_cell).collect();
+        println!("| {what} | {ours:.2} s (CPU {:.2} s) | {} | {ratio} |", num(mine, "cpu"), cells.join(" | "));
+    };
+    target_row("1. full λ₀ (polycmc: + certified index)", &ours, &peers1, 2.0);
+    target_row("2. normal 20 lowest (polycmc: certified)", &n20, &peers20, 3.0);
+    target_row("2. normal 20 lowest (polycmc: uncertified)", &n20u, &peers20, 3.0);
+    let nnz: Vec<String> = peers1
+        .iter()
+        .zip(PEERS)
+        .map(|(r, (peer, _))| match r {
+            Some(r) if peer == "superlu" => format!("{} (L + U)", r["factor_nnz"]),
+            Some(r) => r["factor_nnz"].clone(),
+            None => "skipped".into(),
+        })
+        .collect();
+    let metis = peers1[1].as_ref().map(|r| num(r, "factor_nnz"));
+    println!(
+        "| 3. factor nnz, full operator | {} | {} | {} |",
+        ours["factor_nnz"],
+        nnz.join(" | "),
+        match metis {
+            Some(m) => {
+                let r = num(&ours, "factor_nnz") / m;
+                format!("polycmc / METIS **{r:.3}** (≤ 1: {})", if r <= 1.0 { "met" } else { "not met" })
+            }
+            None => "skipped: CHOLMOD not installed".into(),
+        }
+    );
+    println!();
+    println!("Surface Evolver (linear_metric_mix := 1; linear_metric; hessian_normal off; ritz(−1, 1)), both sides whole processes (mesh, assembly, λ₀; polycmc also its certified index):");
+    println!("| mesh | polycmc full λ₀ + index | Surface Evolver ritz(−1, 1) | Evolver / polycmc |");
+    println!("|---|---|---|---|");
+    for (m, r, ours, evolver) in &evolver_cases {
+        let mine = num(ours, "process_seconds");
+        let (cell, ratio) = match evolver {
+            Ok((t, counts, values)) => (format!("{t:.2} s ({counts}; λ = {values})"), format!("{:.2}×", t / mine)),
+            Err(why) => (why.clone(), String::new()),
+        };
+        println!(
+            "| {m} × {r} catenoid, {} unknowns | {mine:.2} s (λ₀ = {}, index {}) | {cell} | {ratio} |",
+            3 * m * (r - 2),
+            ours["lambda0"],
+            ours["index"]
+        );
     }
 }

@@ -451,6 +451,67 @@ fn run_stage(stage: &str) {
                 ],
             );
         }
+        "dense-profile" => {
+            // The dense path's parts on the same pencil, each with faer on two parts as
+            // generalized_eigen_dense runs them, and one n³ product as the machine's flop rate.
+            use faer::dyn_stack::{MemBuffer, MemStack};
+            use faer::linalg::cholesky::llt::factor::{cholesky_in_place, cholesky_in_place_scratch};
+            use faer::linalg::evd::tridiag::{tridiag_in_place, tridiag_in_place_scratch};
+            use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigenvectors};
+            use faer::linalg::triangular_solve::{solve_lower_triangular_in_place, solve_upper_triangular_in_place};
+            use faer::{Mat, Par};
+            let small = JacobiOperator::new(&catenoid(40, 27), 0.0).expect("dense case");
+            let n = small.dim();
+            let (q, s) = (dense_from_triplets(n, &small.q), dense_from_triplets(n, &small.s));
+            let par = Par::rayon(2);
+            let mut f = Vec::new();
+            let mut t = Instant::now();
+            let mut lap = |name: &'static str, t: &mut Instant| {
+                f.push((name, format!("{:.3}", t.elapsed().as_secs_f64())));
+                *t = Instant::now();
+            };
+            let mut l = s.clone();
+            let mut buf = MemBuffer::new(cholesky_in_place_scratch::<f64>(n, par, Default::default()));
+            cholesky_in_place(l.as_mut(), Default::default(), par, MemStack::new(&mut buf), Default::default())
+                .expect("SPD");
+            for j in 0..n {
+                for i in 0..j {
+                    l[(i, j)] = 0.0;
+                }
+            }
+            lap("cholesky", &mut t);
+            let mut w = q.clone();
+            solve_lower_triangular_in_place(l.as_ref(), w.as_mut(), par);
+            let mut c = w.transpose().to_owned();
+            solve_lower_triangular_in_place(l.as_ref(), c.as_mut(), par);
+            lap("reduction_2trsm", &mut t);
+            let mut trid = c.clone();
+            let bs = 128; // faer's block size for n > 2048 (qr::recommended_block_size)
+            let mut h = Mat::<f64>::zeros(bs, n - 1);
+            let mut buf = MemBuffer::new(tridiag_in_place_scratch::<f64>(n, par, Default::default()));
+            tridiag_in_place(trid.as_mut(), h.as_mut(), par, MemStack::new(&mut buf), Default::default());
+            lap("tridiag", &mut t);
+            let mut d = faer::diag::Diag::<f64>::zeros(n);
+            let mut y = Mat::<f64>::zeros(n, n);
+            let mut buf =
+                MemBuffer::new(self_adjoint_evd_scratch::<f64>(n, ComputeEigenvectors::Yes, par, Default::default()));
+            self_adjoint_evd(
+                c.as_ref(),
+                d.as_mut(),
+                Some(y.as_mut()),
+                par,
+                MemStack::new(&mut buf),
+                Default::default(),
+            )
+            .expect("evd");
+            lap("evd", &mut t);
+            solve_upper_triangular_in_place(l.transpose(), y.as_mut(), par);
+            lap("back_trsm", &mut t);
+            let mut m = Mat::<f64>::zeros(n, n);
+            faer::linalg::matmul::matmul(m.as_mut(), faer::Accum::Replace, q.as_ref(), y.as_ref(), 1.0, par);
+            lap("gemm", &mut t);
+            emit(stage, &f);
+        }
         other => panic!("unknown BENCH_STAGE {other}"),
     }
 }
@@ -688,7 +749,12 @@ fn main() {
     let scipy20 = peers20[2].clone();
     let fnormal = spawn("full-normal20");
     let dense = spawn("dense");
-    let lapack = python("scipy_dense_eigh.py", &[p("dense_Q.mtx"), p("dense_S.mtx")]);
+    // LAPACK in its best thread configuration, as the sparse peers.
+    let lapack = std::env::var("BENCH_PEER_THREADS")
+        .unwrap_or_else(|_| "1,2".into())
+        .split(',')
+        .filter_map(|t| python("scipy_dense_eigh.py", &[p("dense_Q.mtx"), p("dense_S.mtx"), t.to_string()]))
+        .min_by(|a, b| num(a, "seconds").total_cmp(&num(b, "seconds")));
     // The field's own tool on the 112 × 81 catenoid and on the big mesh, against this bench's
     // full-l0-index stage on the same mesh, both timed as whole processes.
     let evolver_cases: Vec<_> =
@@ -793,7 +859,7 @@ fn main() {
             &format!("5. dense {0}×{0} all eigenpairs", dense["dim"]),
             &dense,
             num(l, "seconds"),
-            "LAPACK dsygvd (scipy.linalg.eigh)",
+            &format!("LAPACK dsygvd (scipy.linalg.eigh, {} OpenBLAS threads)", l["threads"]),
         ),
         None => println!("| 5. dense {} | {} s | (LAPACK peer missing) | | |", dense["dim"], dense["seconds"]),
     }

@@ -3,10 +3,11 @@
 //! With S = L Lᵀ (Cholesky), Q x = λ S x ⇔ C y = λ y for C = L⁻¹ Q L⁻ᵀ and x = L⁻ᵀ y; C is
 //! symmetric, so its eigenvalues are real and the x are S-orthonormal.
 //!
-//! Every step (Cholesky, the two triangular solves of the reduction, the tridiagonalization,
-//! divide and conquer, the back-transforms) runs on [`DENSE_SPLIT`] parallel parts. faer partitions
-//! its kernels by the part count it is given, not by the threads that run them, so the result is
-//! the same to the bit whatever the rayon pool's size (one thread runs the parts in turn).
+//! From [`DENSE_SPLIT_MIN`] unknowns every step (Cholesky, the two triangular solves of the
+//! reduction, the tridiagonalization, divide and conquer, the back-transforms) runs on
+//! [`DENSE_SPLIT`] parallel parts; below it, sequentially. faer partitions its kernels by the part
+//! count it is given, not by the threads that run them, so the result is the same to the bit
+//! whatever the rayon pool's size (one thread runs the parts in turn).
 
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::llt::factor::{cholesky_in_place, cholesky_in_place_scratch};
@@ -23,6 +24,10 @@ use crate::error::{GeomError, Result};
 /// Parallel parts of every dense kernel: fixed, so that the bits do not depend on the machine.
 const DENSE_SPLIT: usize = 2;
 
+/// Smallest dimension solved on [`DENSE_SPLIT`] parts: below it the split gains little and the
+/// sequential kernels keep the small problems' rounding as it is.
+const DENSE_SPLIT_MIN: usize = 2048;
+
 /// Dense n × n matrix from triplets (duplicates summed).
 pub fn dense_from_triplets(n: usize, triplets: &[Triplet]) -> Mat<f64> {
     let mut m = Mat::<f64>::zeros(n, n);
@@ -34,6 +39,12 @@ pub fn dense_from_triplets(n: usize, triplets: &[Triplet]) -> Mat<f64> {
 
 /// All eigenpairs of Q x = λ S x for symmetric `q` and symmetric positive definite `s`.
 pub fn generalized_eigen_dense(q: &Mat<f64>, s: &Mat<f64>) -> Result<EigenPairs> {
+    let par = if q.nrows() >= DENSE_SPLIT_MIN { Par::rayon(DENSE_SPLIT) } else { Par::Seq };
+    generalized_eigen_dense_on(q, s, par)
+}
+
+/// [`generalized_eigen_dense`] with faer's kernels on `par`.
+fn generalized_eigen_dense_on(q: &Mat<f64>, s: &Mat<f64>, par: Par) -> Result<EigenPairs> {
     let n = q.nrows();
     if q.ncols() != n || s.nrows() != n || s.ncols() != n {
         return Err(GeomError::LinearAlgebra(format!(
@@ -44,7 +55,6 @@ pub fn generalized_eigen_dense(q: &Mat<f64>, s: &Mat<f64>) -> Result<EigenPairs>
             s.ncols()
         )));
     }
-    let par = Par::rayon(DENSE_SPLIT);
     let mut l = s.clone();
     let mut buf = MemBuffer::new(cholesky_in_place_scratch::<f64>(n, par, Default::default()));
     cholesky_in_place(l.as_mut(), Default::default(), par, MemStack::new(&mut buf), Default::default())
@@ -118,8 +128,8 @@ mod tests {
         assert!(matches!(generalized_eigen_dense(&q, &s), Err(GeomError::LinearAlgebra(_))));
     }
 
-    /// The parts are fixed, so the pool's size does not change a bit: a 1-thread and a 3-thread
-    /// pool give identical pairs. n = 400 is above faer's sequential cutoff of the
+    /// The parts are fixed, so the pool's size does not change a bit: on [`DENSE_SPLIT`] parts a
+    /// 1-thread and a 3-thread pool give identical pairs. n = 400 is above faer's sequential cutoff of the
     /// tridiagonalization (rem²/2 < 192·256, i.e. below 313 rows), so the split kernels run. The
     /// pairs are also checked against the pencil itself: ‖Qx − λSx‖ ≤ 1e-11 (‖Q‖ + |λ|‖S‖)‖x‖,
     /// rounding of n = 400 accumulated over the reduction (n ε ≈ 1e-13, with margin).
@@ -143,7 +153,7 @@ mod tests {
         let (q, s) = (dense_from_triplets(n, &q), dense_from_triplets(n, &s));
         let on_pool = |threads: usize| {
             let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
-            pool.install(|| generalized_eigen_dense(&q, &s).unwrap())
+            pool.install(|| generalized_eigen_dense_on(&q, &s, Par::rayon(DENSE_SPLIT)).unwrap())
         };
         let (one, three) = (on_pool(1), on_pool(3));
         let bits = |e: &EigenPairs| -> Vec<u64> {

@@ -23,6 +23,7 @@ mod cube_sheets;
 mod cube_wave;
 mod delaunay_surfaces;
 mod eigenvectors;
+mod exponential_map;
 mod flat_grid;
 mod gauss_bonnet;
 mod hodge;
@@ -42,6 +43,7 @@ pub use cube_geodesics::CubeGeodesics;
 pub use cube_wave::PointWave;
 pub use delaunay_surfaces::DelaunaySurfaces;
 pub use eigenvectors::{CatenoidModes, SquareModes};
+pub use exponential_map::ExponentialMap;
 pub use flat_grid::FlatGridCircles;
 pub use gauss_bonnet::GaussBonnet;
 pub use hodge::PretzelField;
@@ -153,6 +155,9 @@ variants! {
         // ── chapter 2, Gauss–Bonnet ──
         /// Polyhedral Gauss–Bonnet with the boundary's discrete geodesic curvature.
         Fig2_7 = "2.7" (GaussBonnet),
+        // ── chapter 2, the exponential map ──
+        /// Straightest geodesics from a point in all directions, through a spherical and a hyperbolic vertex.
+        Fig2_12 = "2.12" (ExponentialMap),
     }
 }
 
@@ -227,6 +232,7 @@ impl ExperimentKind for FigureKind {
             F::Fig6_2(q) => q.validate(),
             F::Fig5_2(q) => q.validate(),
             F::Fig2_7(q) => q.validate(),
+            F::Fig2_12(q) => q.validate(),
         }
     }
 
@@ -282,6 +288,7 @@ impl ExperimentKind for FigureKind {
             F::Fig6_2(q) => unstable_graphs::annular_pair(q, o)?,
             F::Fig5_2(q) => delaunay_surfaces::cylinders_and_delaunay(q, o)?,
             F::Fig2_7(q) => gauss_bonnet::gauss_bonnet(q, o)?,
+            F::Fig2_12(q) => exponential_map::exponential_map(q, o)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)

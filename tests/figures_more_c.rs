@@ -1,0 +1,103 @@
+//! Figure 2.12 (`experiments/ci/figures.toml` restricted to it; the print size from
+//! `experiments/figures.toml`): the exponential map of straightest geodesics on the L-shaped
+//! union of three unit cubes (module doc of runner/kinds/src/figure/exponential_map.rs). The
+//! `data` table holds every ray's length t, the even split of the source's total angle (2π at a
+//! face point, 5π/2 at the hyperbolic corner), κ_g = 0 at every vertex passed (Lemma 40), the rays
+//! aimed at the spherical and hyperbolic corners passing through them, and Thm 42 / Lemma 44 on a
+//! geodesic triangle around the spherical corner (∫_Δ K = π/2), to rounding; the image decodes,
+//! shows crimson rays and blue distance circles in both panels, is byte-identical with another
+//! thread count and at print size is at least 1800 pixels wide.
+
+mod common;
+use common::{figure_png, polycmc, project_root, OutputText, Sandbox};
+
+const FIGURES: [&str; 1] = ["2.12"];
+
+/// Runs `file` into `out` with `threads`: every expectation holds (exit status 0).
+fn run(sb: &Sandbox, file: &std::path::Path, out: &str, threads: &str, name: &str) -> std::path::PathBuf {
+    let out = sb.path(out);
+    let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q", "-j", threads]);
+    assert!(r.status.success(), "{}\n{}", r.stdout_text(), r.stderr_text());
+    out.join(name)
+}
+
+/// (figure, panel, quantity, value, reference) from data.csv.
+fn data(dir: &std::path::Path) -> Vec<(String, usize, String, f64, f64)> {
+    common::csv_records(&dir.join("data.csv"))
+        .into_iter()
+        .map(|r| {
+            let f = |c: &str| r[c].parse::<f64>().unwrap();
+            (r["figure"].clone(), r["panel"].parse().unwrap(), r["quantity"].clone(), f("value"), f("reference"))
+        })
+        .collect()
+}
+
+/// Crimson (ray) and blue (circle) pixels in the columns [x0, x1) of a decoded image.
+fn crimson_and_blue(img: &image::RgbaImage, x0: u32, x1: u32) -> (usize, usize) {
+    let (mut crimson, mut blue) = (0, 0);
+    for (x, _, p) in img.enumerate_pixels() {
+        let [r, g, b, _] = p.0.map(i32::from);
+        if x < x0 || x >= x1 {
+            continue;
+        }
+        if r > 150 && r - g > 100 && r - b > 80 {
+            crimson += 1;
+        }
+        if b > 150 && b - r > 100 {
+            blue += 1;
+        }
+    }
+    (crimson, blue)
+}
+
+#[test]
+fn exponential_map_figure_shows_the_fans_and_their_identities() {
+    let sb = Sandbox::new("figures-more-c");
+    let file = common::restricted_ci_figures(&sb, &FIGURES, 11, "figures_more_c.toml");
+    let dir = run(&sb, &file, "a", "1", "ci_figures");
+    let rows = data(&dir);
+    let get = |panel: usize, q: &str| {
+        let r = rows.iter().find(|r| r.0 == "2.12" && r.1 == panel && r.2 == q);
+        let r = r.unwrap_or_else(|| panic!("2.12 panel {panel} {q} missing"));
+        (r.3, r.4)
+    };
+    let (pi, tau) = (std::f64::consts::PI, std::f64::consts::TAU);
+    for k in 0..2 {
+        for q in ["ray_length", "angle_split", "kappa_g", "flat_circle"] {
+            let (v, reference) = get(k, q);
+            assert!(reference == 0.0 && v.abs() < 1e-13, "2.12 panel {k} {q}: {v}");
+        }
+        assert!(get(k, "developed_straightness").0 < 1e-11, "2.12 panel {k}");
+    }
+    // The total angles: Euclidean at the face point, five right angles at h.
+    assert!((get(0, "source_angle").0 - tau).abs() < 1e-13);
+    assert!((get(1, "source_angle").0 - 2.5 * pi).abs() < 1e-13);
+    assert_eq!(get(0, "through_spherical"), (1.0, 1.0));
+    assert_eq!(get(0, "through_hyperbolic"), (1.0, 1.0));
+    // Thm 42 and Lemma 44 on the triangle holding s: K(s) = 2π − 3π/2.
+    assert!((get(0, "gauss_bonnet").0 - tau).abs() < 1e-13);
+    let (excess, k_delta) = get(0, "lemma_44");
+    assert!((k_delta - pi / 2.0).abs() < 1e-13 && (excess - k_delta).abs() < 1e-13, "{excess} {k_delta}");
+
+    let again = run(&sb, &file, "b", "2", "ci_figures");
+    let png = figure_png(&dir, "2.12");
+    let img = image::load_from_memory(&png).unwrap().to_rgba8();
+    for k in 0..2 {
+        let (crimson, blue) = crimson_and_blue(&img, k * img.width() / 2, (k + 1) * img.width() / 2);
+        assert!(crimson > 200 && blue > 100, "2.12 panel {k}: crimson {crimson}, blue {blue}");
+    }
+    assert!(png == figure_png(&again, "2.12"), "2.12 differs between -j 1 and -j 2");
+    assert_eq!(std::fs::read(dir.join("data.csv")).unwrap(), std::fs::read(again.join("data.csv")).unwrap());
+
+    // Print size: experiments/figures.toml draws it at least 1800 pixels wide.
+    let text = std::fs::read_to_string(project_root().join("experiments/figures.toml")).unwrap();
+    let start = text.find("figure = [").unwrap();
+    let end = start + text[start..].find("\n]").unwrap() + 2;
+    let head = text.split("\n[[expect]]").next().unwrap().len();
+    let print = sb.write("print.toml", &format!("{}figure = [\"2.12\"]{}", &text[..start], &text[end..head]));
+    let full = run(&sb, &print, "print", "2", "figures");
+    let img = image::load_from_memory(&figure_png(&full, "2.12")).unwrap();
+    assert!(img.width() >= 1800, "2.12: {} px wide", img.width());
+    let (crimson, blue) = crimson_and_blue(&img.to_rgba8(), 0, img.width());
+    assert!(crimson > 10_000 && blue > 5_000, "print: crimson {crimson}, blue {blue}");
+}

@@ -33,8 +33,8 @@ use std::f64::consts::{PI, TAU};
 use glam::{DVec3, IVec3};
 
 use geom::geodesics::{
-    normalized_corner_angles, trace, Direction, FaceCharts, GeodesicPolygon, GeodesicTrace, TangentVector,
-    TraceEvent, TraceOptions,
+    normalized_corner_angles, trace, Direction, FaceCharts, GeodesicPolygon, GeodesicTrace, TangentVector, TraceEvent,
+    TraceOptions,
 };
 use geom::surfaces::voxel_surface;
 
@@ -197,7 +197,8 @@ fn face_fan(
     fan_rows(s, &fan, p.length, TAU, 0, out);
     check(out, 0, "source_angle", point.total_angle(s), TAU, "a face point is Euclidean: θ = 2π (Def. 17)");
     let passed = |k: usize, v: usize| {
-        let hit = fan.traces[k].events.iter().any(|e| matches!(*e, TraceEvent::ThroughVertex { vertex, .. } if vertex == v));
+        let hit =
+            fan.traces[k].events.iter().any(|e| matches!(*e, TraceEvent::ThroughVertex { vertex, .. } if vertex == v));
         f64::from(u8::from(hit))
     };
     check(out, 0, "through_spherical", passed(0, sv), 1.0, "φ_0 aims at s = (2, 0, 1)");

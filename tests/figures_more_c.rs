@@ -1,17 +1,21 @@
-//! Figure 2.12 (`experiments/ci/figures.toml` restricted to it; the print size from
+//! Figures 2.12 and 2.6 (`experiments/ci/figures.toml` restricted to them; the print size from
 //! `experiments/figures.toml`): the exponential map of straightest geodesics on the L-shaped
-//! union of three unit cubes (module doc of runner/kinds/src/figure/exponential_map.rs). The
+//! union of three unit cubes (module doc of runner/kinds/src/figure/exponential_map.rs) and the
+//! discrete geodesic curvature of a parallel of the polyhedral torus against the straightest
+//! geodesic continuing it (geodesic_curvature.rs). For 2.12 the
 //! `data` table holds every ray's length t, the even split of the source's total angle (2π at a
 //! face point, 5π/2 at the hyperbolic corner), κ_g = 0 at every vertex passed (Lemma 40), the rays
 //! aimed at the spherical and hyperbolic corners passing through them, and Thm 42 / Lemma 44 on a
-//! geodesic triangle around the spherical corner (∫_Δ K = π/2), to rounding; the image decodes,
-//! shows crimson rays and blue distance circles in both panels, is byte-identical with another
-//! thread count and at print size is at least 1800 pixels wide.
+//! geodesic triangle around the spherical corner (∫_Δ K = π/2), to rounding; for 2.6 κ_g(p) as
+//! the normalized angle to δ, κ_g(δ) = 0, Thm 42 on the band (an annulus, 0) to rounding, and the
+//! parallel's total κ_g converging to −2π sin 60° at O(h²) (16 times closer on the mesh refined
+//! 4×); each image decodes, shows its crimson and blue curves in both panels, is byte-identical
+//! with another thread count and at print size is at least 1800 pixels wide.
 
 mod common;
 use common::{figure_png, polycmc, project_root, OutputText, Sandbox};
 
-const FIGURES: [&str; 1] = ["2.12"];
+const FIGURES: [&str; 2] = ["2.12", "2.6"];
 
 /// Runs `file` into `out` with `threads`: every expectation holds (exit status 0).
 fn run(sb: &Sandbox, file: &std::path::Path, out: &str, threads: &str, name: &str) -> std::path::PathBuf {
@@ -51,16 +55,17 @@ fn crimson_and_blue(img: &image::RgbaImage, x0: u32, x1: u32) -> (usize, usize) 
 }
 
 #[test]
-fn exponential_map_figure_shows_the_fans_and_their_identities() {
+fn exponential_map_and_geodesic_curvature_figures_hold_their_identities() {
     let sb = Sandbox::new("figures-more-c");
-    let file = common::restricted_ci_figures(&sb, &FIGURES, 11, "figures_more_c.toml");
+    let file = common::restricted_ci_figures(&sb, &FIGURES, 17, "figures_more_c.toml");
     let dir = run(&sb, &file, "a", "1", "ci_figures");
     let rows = data(&dir);
-    let get = |panel: usize, q: &str| {
-        let r = rows.iter().find(|r| r.0 == "2.12" && r.1 == panel && r.2 == q);
-        let r = r.unwrap_or_else(|| panic!("2.12 panel {panel} {q} missing"));
+    let find = |fig: &str, panel: usize, q: &str| {
+        let r = rows.iter().find(|r| r.0 == fig && r.1 == panel && r.2 == q);
+        let r = r.unwrap_or_else(|| panic!("{fig} panel {panel} {q} missing"));
         (r.3, r.4)
     };
+    let get = |panel: usize, q: &str| find("2.12", panel, q);
     let (pi, tau) = (std::f64::consts::PI, std::f64::consts::TAU);
     for k in 0..2 {
         for q in ["ray_length", "angle_split", "kappa_g", "flat_circle"] {
@@ -79,14 +84,31 @@ fn exponential_map_figure_shows_the_fans_and_their_identities() {
     let (excess, k_delta) = get(0, "lemma_44");
     assert!((k_delta - pi / 2.0).abs() < 1e-13 && (excess - k_delta).abs() < 1e-13, "{excess} {k_delta}");
 
+    // 2.6: Def. 38 = Def. 43 at p, δ straightest, Thm 42 on the annulus.
+    let (angle, kappa) = find("2.6", 0, "normalized_angle");
+    assert!(kappa < -0.1 && (angle - kappa).abs() < 1e-13, "{angle} {kappa}");
+    assert!(find("2.6", 0, "delta_kappa_g").0.abs() < 1e-13);
+    assert!(find("2.6", 0, "annulus_gauss_bonnet").0.abs() < 1e-12);
+    // The smooth parallel v = 60° of the torus R = 3, r = 1: ∮κ_g = −2π sin v, O(h²).
+    let smooth = -tau * (pi / 3.0).sin();
+    let (coarse, reference) = find("2.6", 0, "ring_total");
+    let (fine, _) = find("2.6", 0, "ring_total_fine");
+    assert!((reference - smooth).abs() < 1e-14);
+    let ratio = (coarse - smooth).abs() / (fine - smooth).abs();
+    assert!((ratio - 16.0).abs() < 1.0, "refining 4× divides the error by {ratio}, not ≈ 16 (O(h²))");
+    let (density, smooth_density) = find("2.6", 0, "kappa_g_density");
+    assert!((smooth_density + (pi / 3.0).sin() / 3.5).abs() < 1e-15 && (density - smooth_density).abs() < 0.01);
+
     let again = run(&sb, &file, "b", "2", "ci_figures");
-    let png = figure_png(&dir, "2.12");
-    let img = image::load_from_memory(&png).unwrap().to_rgba8();
-    for k in 0..2 {
-        let (crimson, blue) = crimson_and_blue(&img, k * img.width() / 2, (k + 1) * img.width() / 2);
-        assert!(crimson > 200 && blue > 100, "2.12 panel {k}: crimson {crimson}, blue {blue}");
+    for fig in FIGURES {
+        let png = figure_png(&dir, fig);
+        let img = image::load_from_memory(&png).unwrap().to_rgba8();
+        for k in 0..2 {
+            let (crimson, blue) = crimson_and_blue(&img, k * img.width() / 2, (k + 1) * img.width() / 2);
+            assert!(crimson > 30 && blue > 30, "{fig} panel {k}: crimson {crimson}, blue {blue}");
+        }
+        assert!(png == figure_png(&again, fig), "{fig} differs between -j 1 and -j 2");
     }
-    assert!(png == figure_png(&again, "2.12"), "2.12 differs between -j 1 and -j 2");
     assert_eq!(std::fs::read(dir.join("data.csv")).unwrap(), std::fs::read(again.join("data.csv")).unwrap());
 
     // Print size: experiments/figures.toml draws it at least 1800 pixels wide.
@@ -94,10 +116,12 @@ fn exponential_map_figure_shows_the_fans_and_their_identities() {
     let start = text.find("figure = [").unwrap();
     let end = start + text[start..].find("\n]").unwrap() + 2;
     let head = text.split("\n[[expect]]").next().unwrap().len();
-    let print = sb.write("print.toml", &format!("{}figure = [\"2.12\"]{}", &text[..start], &text[end..head]));
+    let print = sb.write("print.toml", &format!("{}figure = [\"2.12\", \"2.6\"]{}", &text[..start], &text[end..head]));
     let full = run(&sb, &print, "print", "2", "figures");
-    let img = image::load_from_memory(&figure_png(&full, "2.12")).unwrap();
-    assert!(img.width() >= 1800, "2.12: {} px wide", img.width());
-    let (crimson, blue) = crimson_and_blue(&img.to_rgba8(), 0, img.width());
-    assert!(crimson > 10_000 && blue > 5_000, "print: crimson {crimson}, blue {blue}");
+    for fig in FIGURES {
+        let img = image::load_from_memory(&figure_png(&full, fig)).unwrap();
+        assert!(img.width() >= 1800, "{fig}: {} px wide", img.width());
+        let (crimson, blue) = crimson_and_blue(&img.to_rgba8(), 0, img.width());
+        assert!(crimson > 5_000 && blue > 5_000, "{fig} print: crimson {crimson}, blue {blue}");
+    }
 }

@@ -26,6 +26,7 @@ mod eigenvectors;
 mod exponential_map;
 mod flat_grid;
 mod gauss_bonnet;
+mod geodesic_curvature;
 mod hodge;
 mod integrators;
 mod lawson;
@@ -46,6 +47,7 @@ pub use eigenvectors::{CatenoidModes, SquareModes};
 pub use exponential_map::ExponentialMap;
 pub use flat_grid::FlatGridCircles;
 pub use gauss_bonnet::GaussBonnet;
+pub use geodesic_curvature::CurveCurvature;
 pub use hodge::PretzelField;
 pub use integrators::Integrators;
 pub use lawson::LawsonPatch;
@@ -158,6 +160,9 @@ variants! {
         // ── chapter 2, the exponential map ──
         /// Straightest geodesics from a point in all directions, through a spherical and a hyperbolic vertex.
         Fig2_12 = "2.12" (ExponentialMap),
+        // ── chapter 2, discrete geodesic curvature ──
+        /// κ_g of a curve as the normalized angle to the straightest geodesic continuing it.
+        Fig2_6 = "2.6" (CurveCurvature),
     }
 }
 
@@ -233,6 +238,7 @@ impl ExperimentKind for FigureKind {
             F::Fig5_2(q) => q.validate(),
             F::Fig2_7(q) => q.validate(),
             F::Fig2_12(q) => q.validate(),
+            F::Fig2_6(q) => q.validate(),
         }
     }
 
@@ -289,6 +295,7 @@ impl ExperimentKind for FigureKind {
             F::Fig5_2(q) => delaunay_surfaces::cylinders_and_delaunay(q, o)?,
             F::Fig2_7(q) => gauss_bonnet::gauss_bonnet(q, o)?,
             F::Fig2_12(q) => exponential_map::exponential_map(q, o)?,
+            F::Fig2_6(q) => geodesic_curvature::curve_curvature(q, o)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)

@@ -40,6 +40,7 @@ use geom::surfaces::voxel_surface;
 
 use super::common::{check, line, locate, marked_panel, nearest_vertex, panel_size, render_mesh, BACKGROUND, GRID};
 use super::common::{SHORTEST, STRAIGHTEST};
+use super::geodesic_curvature::passed_vertex_kappa;
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
 use polycmc_render::{compose, Image, Mesh, Panel, Polyline, Scene};
@@ -99,13 +100,7 @@ fn fan_rows(s: &FaceCharts, fan: &Fan, t: f64, theta: f64, panel: usize, out: &m
     let mut kappa: f64 = 0.0;
     let mut straight: f64 = 0.0;
     for tr in &fan.traces {
-        for e in &tr.events {
-            if let TraceEvent::ThroughVertex { vertex, back_angle, out_angle, .. } = *e {
-                let th = s.total_angle(vertex);
-                let left = (out_angle - back_angle).rem_euclid(th);
-                kappa = kappa.max((TAU / th * (0.5 * th - left)).abs());
-            }
-        }
+        kappa = kappa.max(passed_vertex_kappa(s, tr));
         let dir = |k: usize| {
             let g = &tr.segments[k];
             g.develop(g.b) - g.develop(g.a)

@@ -20,7 +20,7 @@ use std::f64::consts::TAU;
 use glam::DVec3;
 
 use geom::geodesics::{
-    normalized_angle_between, trace, Direction, FaceCharts, SurfacePoint, TangentVector, TraceEvent,
+    normalized_angle_between, trace, Direction, FaceCharts, GeodesicTrace, SurfacePoint, TangentVector, TraceEvent,
 };
 use geom::surfaces::torus;
 use geom::Surface;
@@ -96,6 +96,19 @@ fn kappa(theta: f64, beta: f64) -> f64 {
     TAU / theta * (0.5 * theta - beta)
 }
 
+/// max |κ_g| over the vertices a trace passes, β = θ_l from its vertex events (Lemma 40: 0 for a
+/// straightest geodesic).
+pub(super) fn passed_vertex_kappa(s: &FaceCharts, tr: &GeodesicTrace) -> f64 {
+    let mut k: f64 = 0.0;
+    for e in &tr.events {
+        if let TraceEvent::ThroughVertex { vertex, back_angle, out_angle, .. } = *e {
+            let th = s.total_angle(vertex);
+            k = k.max(kappa(th, (out_angle - back_angle).rem_euclid(th)).abs());
+        }
+    }
+    k
+}
+
 /// Σ κ_g over the parallel at v₁ (domain: the band below) on the torus with `segments`.
 fn ring_total(segments: usize) -> Result<f64, KindError> {
     let surface = torus(R, 1.0, 3 * segments, segments)?;
@@ -137,13 +150,7 @@ pub(super) fn curve_curvature(p: &CurveCurvature, out: &mut PointOutput) -> Resu
     check(out, 0, "normalized_angle", angle, kappa_p, "Def. 38 = Def. 43: κ_g(p) is the normalized angle ∠(δ, γ)");
     let start = TangentVector { point: SurfacePoint::Vertex(pv), direction: Direction::Vertex { angle: phi_delta } };
     let delta = trace(&s, &start, p.length, &Default::default())?;
-    let mut k_delta: f64 = 0.0;
-    for e in &delta.events {
-        if let TraceEvent::ThroughVertex { vertex, back_angle, out_angle, .. } = *e {
-            let th = s.total_angle(vertex);
-            k_delta = k_delta.max(kappa(th, (out_angle - back_angle).rem_euclid(th)).abs());
-        }
-    }
+    let k_delta = passed_vertex_kappa(&s, &delta);
     check(out, 0, "delta_kappa_g", k_delta, 0.0, "Lemma 40: δ is straightest, κ_g = 0 at every vertex it passes");
     // Thm 42 on the band 0 < v < 60° (an annulus): both parallels with their inner angles.
     let interior: f64 = (0..surface.positions.len())

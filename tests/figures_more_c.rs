@@ -1,8 +1,9 @@
-//! Figures 2.12 and 2.6 (`experiments/ci/figures.toml` restricted to them; the print size from
+//! Figures 2.12, 2.6 and 6.3 (`experiments/ci/figures.toml` restricted to them; the print size from
 //! `experiments/figures.toml`): the exponential map of straightest geodesics on the L-shaped
 //! union of three unit cubes (module doc of runner/kinds/src/figure/exponential_map.rs) and the
 //! discrete geodesic curvature of a parallel of the polyhedral torus against the straightest
-//! geodesic continuing it (geodesic_curvature.rs). For 2.12 the
+//! geodesic continuing it (geodesic_curvature.rs), and two discrete minimal meshes with one trace
+//! (tangential_freedom.rs: ∇area = 0 on both, the same area, Hausdorff distance 0). For 2.12 the
 //! `data` table holds every ray's length t, the even split of the source's total angle (2π at a
 //! face point, 5π/2 at the hyperbolic corner), κ_g = 0 at every vertex passed (Lemma 40), the rays
 //! aimed at the spherical and hyperbolic corners passing through them, and Thm 42 / Lemma 44 on a
@@ -15,7 +16,7 @@
 mod common;
 use common::{figure_png, polycmc, project_root, OutputText, Sandbox};
 
-const FIGURES: [&str; 2] = ["2.12", "2.6"];
+const FIGURES: [&str; 3] = ["2.12", "2.6", "6.3"];
 
 /// Runs `file` into `out` with `threads`: every expectation holds (exit status 0).
 fn run(sb: &Sandbox, file: &std::path::Path, out: &str, threads: &str, name: &str) -> std::path::PathBuf {
@@ -55,9 +56,9 @@ fn crimson_and_blue(img: &image::RgbaImage, x0: u32, x1: u32) -> (usize, usize) 
 }
 
 #[test]
-fn exponential_map_and_geodesic_curvature_figures_hold_their_identities() {
+fn geodesic_and_tangential_freedom_figures_hold_their_identities() {
     let sb = Sandbox::new("figures-more-c");
-    let file = common::restricted_ci_figures(&sb, &FIGURES, 17, "figures_more_c.toml");
+    let file = common::restricted_ci_figures(&sb, &FIGURES, 23, "figures_more_c.toml");
     let dir = run(&sb, &file, "a", "1", "ci_figures");
     let rows = data(&dir);
     let find = |fig: &str, panel: usize, q: &str| {
@@ -99,10 +100,32 @@ fn exponential_map_and_geodesic_curvature_figures_hold_their_identities() {
     let (density, smooth_density) = find("2.6", 0, "kappa_g_density");
     assert!((smooth_density + (pi / 3.0).sin() / 3.5).abs() < 1e-15 && (density - smooth_density).abs() < 0.01);
 
+    // 6.3: both meshes critical, Q planar, the same area and trace, different vertices.
+    for k in 0..2 {
+        assert!(find("6.3", k, "gradient_residual").0 < 1e-11, "6.3 panel {k}");
+    }
+    assert!(find("6.3", 0, "planarity").0 < 1e-12);
+    let (area_b, area_a) = find("6.3", 1, "area");
+    assert!(area_a > 4.0 && (area_b - area_a).abs() < 1e-12, "{area_a} {area_b}");
+    assert!(find("6.3", 1, "hausdorff").0 < 1e-12);
+    assert!(find("6.3", 1, "displacement").0 > 1e-3);
+    assert_eq!(find("6.3", 1, "gauge_steps").0, 0.0);
+    assert_eq!(find("6.3", 1, "vertices").0, find("6.3", 0, "vertices").0 + 4.0);
+
     let again = run(&sb, &file, "b", "2", "ci_figures");
     for fig in FIGURES {
         let png = figure_png(&dir, fig);
         let img = image::load_from_memory(&png).unwrap().to_rgba8();
+        if fig == "6.3" {
+            // Grey surfaces with dark edges in both halves.
+            for k in 0..2 {
+                let (x0, x1) = (k * img.width() / 2, (k + 1) * img.width() / 2);
+                let ink = img.enumerate_pixels().filter(|(x, _, p)| *x >= x0 && *x < x1 && p.0[0] < 60).count();
+                assert!(ink > 200, "6.3 half {k}: {ink}");
+            }
+            assert!(png == figure_png(&again, fig), "{fig} differs between -j 1 and -j 2");
+            continue;
+        }
         for k in 0..2 {
             let (crimson, blue) = crimson_and_blue(&img, k * img.width() / 2, (k + 1) * img.width() / 2);
             assert!(crimson > 30 && blue > 30, "{fig} panel {k}: crimson {crimson}, blue {blue}");
@@ -116,11 +139,15 @@ fn exponential_map_and_geodesic_curvature_figures_hold_their_identities() {
     let start = text.find("figure = [").unwrap();
     let end = start + text[start..].find("\n]").unwrap() + 2;
     let head = text.split("\n[[expect]]").next().unwrap().len();
-    let print = sb.write("print.toml", &format!("{}figure = [\"2.12\", \"2.6\"]{}", &text[..start], &text[end..head]));
+    let print =
+        sb.write("print.toml", &format!("{}figure = [\"2.12\", \"2.6\", \"6.3\"]{}", &text[..start], &text[end..head]));
     let full = run(&sb, &print, "print", "2", "figures");
     for fig in FIGURES {
         let img = image::load_from_memory(&figure_png(&full, fig)).unwrap();
         assert!(img.width() >= 1800, "{fig}: {} px wide", img.width());
+        if fig == "6.3" {
+            continue;
+        }
         let (crimson, blue) = crimson_and_blue(&img.to_rgba8(), 0, img.width());
         assert!(crimson > 5_000 && blue > 5_000, "{fig} print: crimson {crimson}, blue {blue}");
     }

@@ -34,6 +34,7 @@ mod minimal_modes;
 mod octo;
 mod rivara;
 mod schwarz_cells;
+mod tangential_freedom;
 mod torus_waves;
 mod unstable_graphs;
 mod view_dependent;
@@ -54,6 +55,7 @@ pub use lawson::LawsonPatch;
 pub use minimal_modes::{CostaModes, EnneperModes, TrinoidModes};
 pub use octo::{OctoBranches, OctoKeyframes, OctoRoot};
 pub use schwarz_cells::SchwarzCells;
+pub use tangential_freedom::TangentialFreedom;
 pub use torus_waves::{CircleEvolution, TorusWave};
 pub use unstable_graphs::{CatenoidPair, EnneperGraph};
 pub use view_dependent::ViewDependent;
@@ -163,6 +165,9 @@ variants! {
         // ── chapter 2, discrete geodesic curvature ──
         /// κ_g of a curve as the normalized angle to the straightest geodesic continuing it.
         Fig2_6 = "2.6" (CurveCurvature),
+        // ── chapter 6, the tangential freedom ──
+        /// Two discrete minimal meshes with the same trace: the middle planar square re-meshed.
+        Fig6_3 = "6.3" (TangentialFreedom),
     }
 }
 
@@ -239,6 +244,7 @@ impl ExperimentKind for FigureKind {
             F::Fig2_7(q) => q.validate(),
             F::Fig2_12(q) => q.validate(),
             F::Fig2_6(q) => q.validate(),
+            F::Fig6_3(q) => q.validate(),
         }
     }
 
@@ -296,6 +302,7 @@ impl ExperimentKind for FigureKind {
             F::Fig2_7(q) => gauss_bonnet::gauss_bonnet(q, o)?,
             F::Fig2_12(q) => exponential_map::exponential_map(q, o)?,
             F::Fig2_6(q) => geodesic_curvature::curve_curvature(q, o)?,
+            F::Fig6_3(q) => tangential_freedom::two_minimal_meshes(q, o)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)

@@ -24,8 +24,10 @@ mod cube_wave;
 mod delaunay_surfaces;
 mod diagrams;
 mod eigenvectors;
+mod exponential_map;
 mod flat_grid;
 mod gauss_bonnet;
+mod geodesic_curvature;
 mod hierarchies;
 mod hodge;
 mod integrators;
@@ -35,6 +37,7 @@ mod nonconforming;
 mod octo;
 mod rivara;
 mod schwarz_cells;
+mod tangential_freedom;
 mod torus_waves;
 mod unstable_graphs;
 mod vertex_angles;
@@ -46,8 +49,10 @@ pub use cube_geodesics::CubeGeodesics;
 pub use cube_wave::PointWave;
 pub use delaunay_surfaces::DelaunaySurfaces;
 pub use eigenvectors::{CatenoidModes, SquareModes};
+pub use exponential_map::ExponentialMap;
 pub use flat_grid::FlatGridCircles;
 pub use gauss_bonnet::GaussBonnet;
+pub use geodesic_curvature::CurveCurvature;
 pub use hodge::PretzelField;
 pub use integrators::Integrators;
 pub use lawson::LawsonPatch;
@@ -55,6 +60,7 @@ pub use minimal_modes::{CostaModes, EnneperModes, TrinoidModes};
 pub use nonconforming::NonConformingMaps;
 pub use octo::{OctoBranches, OctoKeyframes, OctoRoot};
 pub use schwarz_cells::SchwarzCells;
+pub use tangential_freedom::TangentialFreedom;
 pub use torus_waves::{CircleEvolution, TorusWave};
 pub use unstable_graphs::{CatenoidPair, EnneperGraph};
 pub use vertex_angles::VertexStars;
@@ -176,6 +182,15 @@ variants! {
         Fig3_2 = "3.2" (NonConformingMaps),
         /// The dual edge graph around a vertex.
         Fig3_3 = "3.3" (NonConformingMaps),
+        // ── chapter 2, the exponential map ──
+        /// Straightest geodesics from a point in all directions, through a spherical and a hyperbolic vertex.
+        Fig2_12 = "2.12" (ExponentialMap),
+        // ── chapter 2, discrete geodesic curvature ──
+        /// κ_g of a curve as the normalized angle to the straightest geodesic continuing it.
+        Fig2_6 = "2.6" (CurveCurvature),
+        // ── chapter 6, the tangential freedom ──
+        /// Two discrete minimal meshes with the same trace: the middle planar square re-meshed.
+        Fig6_3 = "6.3" (TangentialFreedom),
     }
 }
 
@@ -254,6 +269,9 @@ impl ExperimentKind for FigureKind {
             F::Fig1_2(q) | F::Fig2_3(q) => q.validate(),
             F::Fig8_6(q) | F::Fig8_7(q) | F::Fig8_8(q) => q.validate(),
             F::Fig3_2(q) | F::Fig3_3(q) => q.validate(),
+            F::Fig2_12(q) => q.validate(),
+            F::Fig2_6(q) => q.validate(),
+            F::Fig6_3(q) => q.validate(),
         }
     }
 
@@ -322,6 +340,9 @@ fn draw(p: &FigureParams, o: &mut PointOutput) -> Result<polycmc_render::Image, 
         F::Fig8_8(q) => hierarchies::central_step(q, o)?,
         F::Fig3_2(q) => nonconforming::midpoint_map(q, o)?,
         F::Fig3_3(q) => nonconforming::dual_edge_graph(q, o)?,
+        F::Fig2_12(q) => exponential_map::exponential_map(q, o)?,
+        F::Fig2_6(q) => geodesic_curvature::curve_curvature(q, o)?,
+        F::Fig6_3(q) => tangential_freedom::two_minimal_meshes(q, o)?,
     })
 }
 

@@ -23,6 +23,7 @@ mod cube_sheets;
 mod cube_wave;
 mod delaunay_surfaces;
 mod diagrams;
+mod dual_paths;
 mod eigenvectors;
 mod flat_grid;
 mod gauss_bonnet;
@@ -45,6 +46,7 @@ pub use common::{Grid, PanelSize};
 pub use cube_geodesics::CubeGeodesics;
 pub use cube_wave::PointWave;
 pub use delaunay_surfaces::DelaunaySurfaces;
+pub use dual_paths::DualPaths;
 pub use eigenvectors::{CatenoidModes, SquareModes};
 pub use flat_grid::FlatGridCircles;
 pub use gauss_bonnet::GaussBonnet;
@@ -176,6 +178,13 @@ variants! {
         Fig3_2 = "3.2" (NonConformingMaps),
         /// The dual edge graph around a vertex.
         Fig3_3 = "3.3" (NonConformingMaps),
+        // ── chapters 3 and 5, cotangent weights and the dual map ──
+        /// A pair of triangles: midpoints, opposite angles α, β and the weight ½(cot α + cot β).
+        Fig3_4 = "3.4" (DualPaths),
+        /// The dual 1-form *dF on the mid-perpendiculars of every triangle.
+        Fig5_6 = "5.6" (DualPaths),
+        /// The dual map F* along the paths γ of mid-perpendiculars: a dual cell per vertex.
+        Fig5_7 = "5.7" (DualPaths),
     }
 }
 
@@ -253,6 +262,7 @@ impl ExperimentKind for FigureKind {
             F::Fig1_2(q) | F::Fig2_3(q) => q.validate(),
             F::Fig8_6(q) | F::Fig8_7(q) | F::Fig8_8(q) => q.validate(),
             F::Fig3_2(q) | F::Fig3_3(q) => q.validate(),
+            F::Fig3_4(q) | F::Fig5_6(q) | F::Fig5_7(q) => q.validate(),
         }
     }
 
@@ -315,6 +325,9 @@ impl ExperimentKind for FigureKind {
             F::Fig8_8(q) => hierarchies::central_step(q, o)?,
             F::Fig3_2(q) => nonconforming::midpoint_map(q, o)?,
             F::Fig3_3(q) => nonconforming::dual_edge_graph(q, o)?,
+            F::Fig3_4(q) => dual_paths::triangle_pair(q, o)?,
+            F::Fig5_6(q) => dual_paths::mid_perpendiculars(q, o)?,
+            F::Fig5_7(q) => dual_paths::dual_map_figure(q, o)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)

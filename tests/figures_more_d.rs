@@ -1,0 +1,75 @@
+//! Figures 3.4, 5.6 and 5.7 (`experiments/ci/figures.toml` restricted to them): the cotangent
+//! weight of a pair of triangles, the mid-perpendiculars carrying *dF and the dual map F* of a
+//! discrete harmonic map (module doc of runner/kinds/src/figure/dual_paths.rs). The `data` table
+//! holds each figure to an exact reference — ½(cot α + cot β) against the circumcentres' distance,
+//! eq. 3.16's two forms, Lemma 136's mid-perpendiculars, Thm 137's closedness, the dual edges'
+//! cotangent formula and the rotated identity — to machine precision; the decoded images show
+//! every colour their keys name (flat fills) and are byte-identical on a second run with another
+//! thread count.
+
+mod common;
+use common::{figure_png, polycmc, OutputText, Sandbox};
+
+const FIGURES: [&str; 3] = ["3.4", "5.6", "5.7"];
+
+fn run(sb: &Sandbox, out: &str, threads: &str) -> std::path::PathBuf {
+    let file = common::restricted_ci_figures(sb, &FIGURES, 30, "figures_more_d.toml");
+    let out = sb.path(out);
+    let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q", "-j", threads]);
+    assert!(r.status.success(), "{}\n{}", r.stdout_text(), r.stderr_text());
+    out.join("ci_figures")
+}
+
+/// Pixels of the decoded image within 2 of `rgb` in every channel (flat fills and key swatches).
+fn pixels_of(png: &[u8], rgb: [f32; 3]) -> usize {
+    let img = image::load_from_memory(png).unwrap().to_rgba8();
+    let want = rgb.map(|c| (c * 255.0).round() as i32);
+    img.pixels().filter(|p| (0..3).all(|k| (p.0[k] as i32 - want[k]).abs() <= 2)).count()
+}
+
+#[test]
+fn cotangent_and_dual_map_figures_show_their_data() {
+    let sb = Sandbox::new("figures-more-d");
+    let dir = run(&sb, "a", "1");
+    let rows = common::csv_records(&dir.join("data.csv"));
+    let get = |fig: &str, q: &str| {
+        let r = rows.iter().find(|r| r["figure"] == fig && r["quantity"] == q);
+        let r = r.unwrap_or_else(|| panic!("{fig} {q} missing"));
+        (r["value"].parse::<f64>().unwrap(), r["reference"].parse::<f64>().unwrap())
+    };
+    // 3.4: the weight from the angles is the circumcentres' signed distance over |c_i|.
+    let (w, dual) = get("3.4", "cot_weight");
+    assert!((w - dual).abs() < 1e-13 && w > 0.1, "{w} {dual}");
+    let (mid, vert) = get("3.4", "gradient_identity");
+    assert!((mid - vert).abs() < 1e-13 && vert.abs() > 0.1, "{mid} {vert}");
+    // 5.6, 5.7: identities to rounding (reference 0).
+    for (fig, q, tol) in [
+        ("5.6", "mid_perpendicular", 1e-12),
+        ("5.6", "dual_halves_parallel", 1e-11),
+        ("5.7", "closedness", 1e-12),
+        ("5.7", "geom_closedness", 1e-12),
+        ("5.7", "dual_edge_cot_formula", 1e-12),
+        ("5.7", "rotated_identity", 1e-12),
+    ] {
+        let (v, r) = get(fig, q);
+        assert!(r == 0.0 && v.abs() < tol, "{fig} {q}: {v}");
+    }
+    // What the keys name is visible.
+    let png = figure_png(&dir, "3.4");
+    for c in [[0.95, 0.8, 0.55], [0.7, 0.82, 0.95], [0.1, 0.45, 0.2]] {
+        assert!(pixels_of(&png, c) > 30, "3.4: {c:?}");
+    }
+    let png = figure_png(&dir, "5.6");
+    for c in [[0.88, 0.9, 0.8], [0.15, 0.35, 0.85], [0.1, 0.45, 0.2], [0.8, 0.1, 0.2]] {
+        assert!(pixels_of(&png, c) > 30, "5.6: {c:?}");
+    }
+    let png = figure_png(&dir, "5.7");
+    for c in [[0.88, 0.9, 0.8], [0.98, 0.78, 0.78], [0.15, 0.35, 0.85], [0.8, 0.1, 0.2], [0.1, 0.45, 0.2]] {
+        assert!(pixels_of(&png, c) > 30, "5.7: {c:?}");
+    }
+    let again = run(&sb, "b", "2");
+    for fig in FIGURES {
+        assert!(figure_png(&dir, fig) == figure_png(&again, fig), "{fig} differs between -j 1 and -j 2");
+    }
+    assert_eq!(std::fs::read(dir.join("data.csv")).unwrap(), std::fs::read(again.join("data.csv")).unwrap());
+}

@@ -13,7 +13,7 @@ use common::{figure_png, polycmc, OutputText, Sandbox};
 const FIGURES: [&str; 3] = ["3.4", "5.6", "5.7"];
 
 fn run(sb: &Sandbox, out: &str, threads: &str) -> std::path::PathBuf {
-    let file = common::restricted_ci_figures(sb, &FIGURES, 30, "figures_more_d.toml");
+    let file = common::restricted_ci_figures(sb, &FIGURES, 8, "figures_more_d.toml");
     let out = sb.path(out);
     let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q", "-j", threads]);
     assert!(r.status.success(), "{}\n{}", r.stdout_text(), r.stderr_text());

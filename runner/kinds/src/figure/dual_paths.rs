@@ -75,6 +75,9 @@ const CIRCUMCENTRE: [f32; 3] = [0.1, 0.45, 0.2];
 const MID_PERPENDICULAR: [f32; 3] = [0.15, 0.35, 0.85];
 const WHITE: [f32; 3] = [1.0, 1.0, 1.0];
 
+/// An interior edge p → q with (face, apex) of T_1 left of it and of T_2 right of it.
+type InteriorEdge = (VertexId, VertexId, (usize, VertexId), (usize, VertexId));
+
 /// The disk with irregular interior vertices, its circumcentres and an edge look-up.
 struct Disk {
     surface: Surface,
@@ -119,13 +122,16 @@ impl Disk {
 
     /// The face with the directed side p → q (counter-clockwise) and its third vertex.
     fn left_of(&self, p: VertexId, q: VertexId) -> Option<(usize, VertexId)> {
-        self.surface.mesh.faces().iter().enumerate().find_map(|(f, t)| {
-            (0..3).find(|&i| t[i] == p && t[(i + 1) % 3] == q).map(|i| (f, t[(i + 2) % 3]))
-        })
+        self.surface
+            .mesh
+            .faces()
+            .iter()
+            .enumerate()
+            .find_map(|(f, t)| (0..3).find(|&i| t[i] == p && t[(i + 1) % 3] == q).map(|i| (f, t[(i + 2) % 3])))
     }
 
     /// The interior edges as (p, q, T_1 left of p → q with apex a, T_2 right with apex b).
-    fn interior_edges(&self) -> Vec<(VertexId, VertexId, (usize, VertexId), (usize, VertexId))> {
+    fn interior_edges(&self) -> Vec<InteriorEdge> {
         let mut edges: Vec<_> = self.edge.keys().copied().collect();
         edges.sort_unstable();
         edges.into_iter().filter_map(|(p, q)| Some((p, q, self.left_of(p, q)?, self.left_of(q, p)?))).collect()
@@ -287,7 +293,7 @@ pub(super) fn triangle_pair(p: &DualPaths, out: &mut PointOutput) -> Result<Imag
     pair.labels.push((up(m + 0.14 * (pj - pi).length() * (d.pos(b) - m).normalize(), 3.0), "m_i".into()));
     for (c, name) in [(c1, "c_1"), (c2, "c_2")] {
         pair.dots.push((up(c, 3.0), CIRCUMCENTRE));
-        pair.labels.push((up(c + 0.12 * v.length() * v.normalize(), 3.0), name.into()));
+        pair.labels.push((up(c - 0.12 * v.length() * v.normalize(), 3.0), name.into()));
     }
     for (x, name) in [(a, "\\alpha"), (b, "\\beta")] {
         pair.labels.push((up(d.pos(x) + 0.25 * (m - d.pos(x)), 3.0), name.into()));
@@ -377,7 +383,8 @@ pub(super) fn mid_perpendiculars(p: &DualPaths, out: &mut PointOutput) -> Result
         star.labels.push((up(d.pos(x) + 0.3 * (m - d.pos(x)), 3.0), name.into()));
     }
     for (f, name) in [(f1, "w_1"), (f2, "w_2")] {
-        star.labels.push((up(0.5 * (m + d.centres[f]) + 0.5 * (d.centres[f] - m).perp_z(), 3.0), name.into()));
+        let side = 0.12 * (d.pos(b1) - d.pos(P)).length() * (d.centres[f] - m).normalize().perp_z();
+        star.labels.push((up(0.5 * (m + d.centres[f]) + side, 3.0), name.into()));
     }
     star.labels.push((up(d.pos(P) + 0.25 * (d.pos(a1) - d.pos(P)), 3.0), "p".into()));
     star.labels.push((up(0.8 * d.pos(b1) + 0.2 * m - 0.15 * (d.pos(b1) - d.pos(P)).perp_z(), 3.0), "v".into()));
@@ -391,7 +398,9 @@ pub(super) fn mid_perpendiculars(p: &DualPaths, out: &mut PointOutput) -> Result
     let panels = vec![
         Panel {
             image: star.top_view(p.size, &[]),
-            caption: format!("w_1 = ½cot \\alpha J v, w_2 = ½cot \\beta J v: cot \\alpha = {cot_a:.3}, cot \\beta = {cot_b:.3}"),
+            caption: format!(
+                "w_1 = ½cot \\alpha J v, w_2 = ½cot \\beta J v: cot \\alpha = {cot_a:.3}, cot \\beta = {cot_b:.3}"
+            ),
         },
         Panel { image: all.top_view(p.size, &[]), caption: "mid-perpendiculars of every triangle".into() },
         category_key(
@@ -428,11 +437,8 @@ pub(super) fn dual_map_figure(p: &DualPaths, out: &mut PointOutput) -> Result<Im
     let top = image.iter().fold(0.0f64, |a, q| a.max(q.length()));
     let mut closed: f64 = 0.0;
     for v in (0..s.mesh.vertex_count()).filter(|&v| !s.mesh.is_boundary_vertex(v)) {
-        let sum: DVec3 = d
-            .fan(v)?
-            .iter()
-            .map(|&(_, q, _)| d.cot_weight(v, q).unwrap_or(0.0) * (image[q] - image[v]))
-            .sum();
+        let sum: DVec3 =
+            d.fan(v)?.iter().map(|&(_, q, _)| d.cot_weight(v, q).unwrap_or(0.0) * (image[q] - image[v])).sum();
         closed = closed.max(sum.length() / top);
     }
     let why = "Thm 137: Σ_q ½(cot α + cot β)(F(q) − F(p)) = 0 at interior p for harmonic F";
@@ -485,7 +491,10 @@ pub(super) fn dual_map_figure(p: &DualPaths, out: &mut PointOutput) -> Result<Im
         dual.dots.push((up(q, 3.0), CIRCUMCENTRE));
     }
     let panels = vec![
-        Panel { image: domain.top_view(p.size, &[]), caption: "N: the path \\gamma of mid-perpendiculars around p".into() },
+        Panel {
+            image: domain.top_view(p.size, &[]),
+            caption: "N: the path \\gamma of mid-perpendiculars around p".into(),
+        },
         Panel { image: target.top_view(p.size, &[]), caption: "M = F(N), F the discrete z + 0.3z^2".into() },
         Panel {
             image: dual.top_view(p.size, &[]),

@@ -75,17 +75,17 @@ impl PretzelField {
 }
 
 /// A decomposed field on its surface, with the vertex values of w for drawing.
-struct Decomposed {
-    surface: Surface,
-    field: FaceField,
-    parts: HodgeDecomposition,
-    w_vertex: Vec<f64>,
+pub(super) struct Decomposed {
+    pub surface: Surface,
+    pub field: FaceField,
+    pub parts: HodgeDecomposition,
+    pub w_vertex: Vec<f64>,
 }
 
 const POTENTIAL_LABEL: &str = "u, w / max|·|";
 
 /// The rows every decomposition figure checks (module doc).
-fn check_parts(out: &mut PointOutput, d: &Decomposed) {
+pub(super) fn check_parts(out: &mut PointOutput, d: &Decomposed) {
     let (m, pos) = (&d.surface.mesh, &d.surface.positions);
     let ip = |a: &[DVec3], b: &[DVec3]| hodge::face_inner_product(m, pos, a, b);
     let total = ip(&d.field, &d.field);
@@ -139,7 +139,7 @@ fn face_arrows(mesh: &Mesh, field: &[DVec3], spacing: f64, scale: f64) -> Arrows
 
 /// The panels of a decomposition figure in the thesis' order (rotation-free, divergence-free,
 /// harmonic, original), each with the arrows of that part; u and w colour their panels.
-fn panels(
+pub(super) fn panels(
     size: u32,
     d: &Decomposed,
     view: &View,
@@ -190,7 +190,7 @@ fn panels(
         .collect()
 }
 
-fn compose_decomposition(panels: &[Panel], title: &str) -> Image {
+pub(super) fn compose_decomposition(panels: &[Panel], title: &str) -> Image {
     let bar = ScalarField::new(Values::Vertex(vec![-1.0, 1.0]), ColourMap::Diverging, POTENTIAL_LABEL);
     compose(panels, 2, Some(title), Some(&bar), BACKGROUND)
 }
@@ -222,7 +222,7 @@ fn centroid(s: &Surface, f: usize) -> DVec3 {
 }
 
 /// ξ = ∇f_h + J∇g_h on a planar surface with the exact-decomposition checks of the module doc.
-fn from_potentials(
+pub(super) fn from_potentials(
     out: &mut PointOutput,
     surface: Surface,
     f: &dyn Fn(DVec3) -> f64,
@@ -249,12 +249,12 @@ fn from_potentials(
     Ok(Decomposed { surface, field, parts, w_vertex })
 }
 
-fn gaussian(c: [f64; 2], sigma: f64) -> impl Fn(DVec3) -> f64 {
+pub(super) fn gaussian(c: [f64; 2], sigma: f64) -> impl Fn(DVec3) -> f64 {
     move |q: DVec3| (-((q.x - c[0]).powi(2) + (q.y - c[1]).powi(2)) / (sigma * sigma)).exp()
 }
 
 /// The extremum (minimum or maximum) of `f` nearest to `c` among the critical points, and its distance to c.
-fn extremum_error(s: &Surface, f: &[f64], kind: CriticalKind, c: [f64; 2]) -> f64 {
+pub(super) fn extremum_error(s: &Surface, f: &[f64], kind: CriticalKind, c: [f64; 2]) -> f64 {
     let target = DVec3::new(c[0], c[1], 0.0);
     critical_points(&s.mesh, f)
         .iter()
@@ -269,7 +269,7 @@ fn centre_line(c: [f64; 2], colour: [f32; 3]) -> Polyline {
 }
 
 /// Mean edge length of a surface.
-fn mesh_size(s: &Surface) -> f64 {
+pub(super) fn mesh_size(s: &Surface) -> f64 {
     let m = &s.mesh;
     (0..m.edge_count()).map(|e| m.edge_vertices(e)).map(|[a, b]| s.positions[a].distance(s.positions[b])).sum::<f64>()
         / m.edge_count() as f64

@@ -16,6 +16,7 @@
 use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, TableDoc};
 use polycmc_engine::variants;
 
+mod bay_flow;
 mod catenoid_stencils;
 mod common;
 mod cube_geodesics;
@@ -41,6 +42,7 @@ mod unstable_graphs;
 mod vertex_angles;
 mod view_dependent;
 
+pub use bay_flow::BayFlow;
 pub use catenoid_stencils::CatenoidGrowth;
 pub use common::{Grid, PanelSize};
 pub use cube_geodesics::CubeGeodesics;
@@ -185,6 +187,11 @@ variants! {
         Fig5_6 = "5.6" (DualPaths),
         /// The dual map F* along the paths γ of mid-perpendiculars: a dual cell per vertex.
         Fig5_7 = "5.7" (DualPaths),
+        // ── chapter 7, a substitute for the Bay of Gdansk flow ──
+        /// Vortices of a coastal flow from the clipped potential w of its divergence-free part.
+        Fig7_4 = "7.4" (BayFlow),
+        /// A coastal flow decomposed: rotation-free with potential, divergence-free, harmonic.
+        Fig7_5 = "7.5" (BayFlow),
     }
 }
 
@@ -263,6 +270,7 @@ impl ExperimentKind for FigureKind {
             F::Fig8_6(q) | F::Fig8_7(q) | F::Fig8_8(q) => q.validate(),
             F::Fig3_2(q) | F::Fig3_3(q) => q.validate(),
             F::Fig3_4(q) | F::Fig5_6(q) | F::Fig5_7(q) => q.validate(),
+            F::Fig7_4(q) | F::Fig7_5(q) => q.validate(),
         }
     }
 
@@ -328,6 +336,8 @@ impl ExperimentKind for FigureKind {
             F::Fig3_4(q) => dual_paths::triangle_pair(q, o)?,
             F::Fig5_6(q) => dual_paths::mid_perpendiculars(q, o)?,
             F::Fig5_7(q) => dual_paths::dual_map_figure(q, o)?,
+            F::Fig7_4(q) => bay_flow::bay_vortices(q, o)?,
+            F::Fig7_5(q) => bay_flow::bay_decomposition(q, o)?,
         };
         out.artefact(image.into_png(&format!("fig-{}", p.tag())));
         Ok(out)

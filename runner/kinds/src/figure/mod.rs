@@ -1,4 +1,4 @@
-//! `figure`: 39 figures of the thesis' chapters 2–8 as images named after the thesis
+//! `figure`: 58 figures of the thesis' chapters 1–8 as images named after the thesis
 //! (`fig-2.1.png` … `fig-8.12.png`), one point per figure, each with the numbers it shows so the
 //! picture can be checked:
 //!
@@ -16,6 +16,7 @@
 use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, TableDoc};
 use polycmc_engine::variants;
 
+mod bay_flow;
 mod catenoid_stencils;
 mod common;
 mod cube_geodesics;
@@ -23,6 +24,7 @@ mod cube_sheets;
 mod cube_wave;
 mod delaunay_surfaces;
 mod diagrams;
+mod dual_paths;
 mod eigenvectors;
 mod exponential_map;
 mod flat_grid;
@@ -43,11 +45,13 @@ mod unstable_graphs;
 mod vertex_angles;
 mod view_dependent;
 
+pub use bay_flow::BayFlow;
 pub use catenoid_stencils::CatenoidGrowth;
 pub use common::{Grid, PanelSize};
 pub use cube_geodesics::CubeGeodesics;
 pub use cube_wave::PointWave;
 pub use delaunay_surfaces::DelaunaySurfaces;
+pub use dual_paths::DualPaths;
 pub use eigenvectors::{CatenoidModes, SquareModes};
 pub use exponential_map::ExponentialMap;
 pub use flat_grid::FlatGridCircles;
@@ -191,6 +195,18 @@ variants! {
         // ── chapter 6, the tangential freedom ──
         /// Two discrete minimal meshes with the same trace: the middle planar square re-meshed.
         Fig6_3 = "6.3" (TangentialFreedom),
+        // ── chapters 3 and 5, cotangent weights and the dual map ──
+        /// A pair of triangles: midpoints, opposite angles α, β and the weight ½(cot α + cot β).
+        Fig3_4 = "3.4" (DualPaths),
+        /// The dual 1-form *dF on the mid-perpendiculars of every triangle.
+        Fig5_6 = "5.6" (DualPaths),
+        /// The dual map F* along the paths γ of mid-perpendiculars: a dual cell per vertex.
+        Fig5_7 = "5.7" (DualPaths),
+        // ── chapter 7, a substitute for the Bay of Gdansk flow ──
+        /// Vortices of a coastal flow from the clipped potential w of its divergence-free part.
+        Fig7_4 = "7.4" (BayFlow),
+        /// A coastal flow decomposed: rotation-free with potential, divergence-free, harmonic.
+        Fig7_5 = "7.5" (BayFlow),
     }
 }
 
@@ -200,8 +216,8 @@ pub struct FigureKind;
 impl ExperimentKind for FigureKind {
     type Params = FigureParams;
     const NAME: &'static str = "figure";
-    const DOC: &'static str = "39 figures of the thesis' chapters 2–8 as PNG images named after the thesis \
-        (fig-2.1.png … fig-8.12.png): straightest geodesics, geodesic integrators and point waves with \
+    const DOC: &'static str = "58 figures of the thesis' chapters 1–8 as PNG images named after the thesis \
+        (fig-1.2.png … fig-8.12.png): straightest geodesics, geodesic integrators and point waves with \
         branched textures (ch. 2), discrete catenoids, helicoids, Schwarz P (free-boundary piece and periodic cell), O,C-TO and Lawson CMC patches (ch. 4–5), \
         Jacobi eigenvectors on the square, the catenoid and the gallery's Enneper, trinoid and Costa portions (ch. 6), Hodge decompositions (ch. 7) and Rivara hierarchies (ch. 8), each with \
         the numbers it shows and an independent reference for each (tables `panels` and `data`)";
@@ -272,6 +288,8 @@ impl ExperimentKind for FigureKind {
             F::Fig2_12(q) => q.validate(),
             F::Fig2_6(q) => q.validate(),
             F::Fig6_3(q) => q.validate(),
+            F::Fig3_4(q) | F::Fig5_6(q) | F::Fig5_7(q) => q.validate(),
+            F::Fig7_4(q) | F::Fig7_5(q) => q.validate(),
         }
     }
 
@@ -343,6 +361,11 @@ fn draw(p: &FigureParams, o: &mut PointOutput) -> Result<polycmc_render::Image, 
         F::Fig2_12(q) => exponential_map::exponential_map(q, o)?,
         F::Fig2_6(q) => geodesic_curvature::curve_curvature(q, o)?,
         F::Fig6_3(q) => tangential_freedom::two_minimal_meshes(q, o)?,
+        F::Fig3_4(q) => dual_paths::triangle_pair(q, o)?,
+        F::Fig5_6(q) => dual_paths::mid_perpendiculars(q, o)?,
+        F::Fig5_7(q) => dual_paths::dual_map_figure(q, o)?,
+        F::Fig7_4(q) => bay_flow::bay_vortices(q, o)?,
+        F::Fig7_5(q) => bay_flow::bay_decomposition(q, o)?,
     })
 }
 

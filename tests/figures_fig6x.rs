@@ -9,7 +9,7 @@
 //! order 48 and cell area converging at O(h²) to Schoen's 2.3451 (schwarz_cells.rs).
 
 mod common;
-use common::{figure_png, polycmc, OutputText, Sandbox};
+use common::{figure_png, Sandbox};
 
 const FIGURES: [&str; 5] = ["6.7", "6.8", "6.9", "4.2", "5.3"];
 
@@ -21,21 +21,7 @@ fn restricted_file(sb: &Sandbox) -> std::path::PathBuf {
 /// Runs the restricted file with `threads`: every expectation holds (exit status 0).
 fn run(sb: &Sandbox, out: &str, threads: &str) -> std::path::PathBuf {
     let file = restricted_file(sb);
-    let out = sb.path(out);
-    let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q", "-j", threads]);
-    assert!(r.status.success(), "{}\n{}", r.stdout_text(), r.stderr_text());
-    out.join("ci_figures")
-}
-
-/// (figure, panel, quantity, value, reference) from data.csv.
-fn data(dir: &std::path::Path) -> Vec<(String, usize, String, f64, f64)> {
-    common::csv_records(&dir.join("data.csv"))
-        .into_iter()
-        .map(|r| {
-            let f = |c: &str| r[c].parse::<f64>().unwrap();
-            (r["figure"].clone(), r["panel"].parse().unwrap(), r["quantity"].clone(), f("value"), f("reference"))
-        })
-        .collect()
+    common::run_all_expectations_hold(sb, &file, out, threads, "ci_figures")
 }
 
 /// (pixels that are not background, strongly red, strongly blue) of a decoded image.
@@ -58,7 +44,7 @@ fn colours(png: &[u8]) -> (usize, usize, usize) {
 fn minimal_surface_eigenvector_figures_show_their_data() {
     let sb = Sandbox::new("figures-fig6x");
     let dir = run(&sb, "a", "1");
-    let rows = data(&dir);
+    let rows = common::figure_data(&dir);
     let get = |fig: &str, panel: usize, q: &str| {
         let r = rows.iter().find(|r| r.0 == fig && r.1 == panel && r.2 == q);
         let r = r.unwrap_or_else(|| panic!("{fig} panel {panel} {q} missing"));

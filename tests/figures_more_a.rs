@@ -13,28 +13,9 @@
 //! least 1800 pixels wide.
 
 mod common;
-use common::{figure_png, polycmc, project_root, OutputText, Sandbox};
+use common::{figure_png, project_root, Sandbox};
 
 const FIGURES: [&str; 4] = ["6.1", "6.2", "5.2", "2.7"];
-
-/// Runs `file` into `out` with `threads`: every expectation holds (exit status 0).
-fn run(sb: &Sandbox, file: &std::path::Path, out: &str, threads: &str, name: &str) -> std::path::PathBuf {
-    let out = sb.path(out);
-    let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q", "-j", threads]);
-    assert!(r.status.success(), "{}\n{}", r.stdout_text(), r.stderr_text());
-    out.join(name)
-}
-
-/// (figure, panel, quantity, value, reference) from data.csv.
-fn data(dir: &std::path::Path) -> Vec<(String, usize, String, f64, f64)> {
-    common::csv_records(&dir.join("data.csv"))
-        .into_iter()
-        .map(|r| {
-            let f = |c: &str| r[c].parse::<f64>().unwrap();
-            (r["figure"].clone(), r["panel"].parse().unwrap(), r["quantity"].clone(), f("value"), f("reference"))
-        })
-        .collect()
-}
 
 /// Strongly red pixels in the columns [x0, x1) of a decoded image, and strongly blue ones anywhere.
 fn red_and_blue(img: &image::RgbaImage, x0: u32, x1: u32) -> (usize, usize) {
@@ -49,8 +30,8 @@ fn red_and_blue(img: &image::RgbaImage, x0: u32, x1: u32) -> (usize, usize) {
 fn unstable_minimal_surface_figures_show_their_variation() {
     let sb = Sandbox::new("figures-more-a");
     let file = common::restricted_ci_figures(&sb, &FIGURES, 29, "figures_more_a.toml");
-    let dir = run(&sb, &file, "a", "1", "ci_figures");
-    let rows = data(&dir);
+    let dir = common::run_all_expectations_hold(&sb, &file, "a", "1", "ci_figures");
+    let rows = common::figure_data(&dir);
     let get = |fig: &str, panel: usize, q: &str| {
         let r = rows.iter().find(|r| r.0 == fig && r.1 == panel && r.2 == q);
         let r = r.unwrap_or_else(|| panic!("{fig} panel {panel} {q} missing"));
@@ -105,7 +86,7 @@ fn unstable_minimal_surface_figures_show_their_variation() {
         assert!(k_in > 0.1 && (k_in - recomputed).abs() < 1e-13, "2.7 panel {k}: {k_in}");
     }
 
-    let again = run(&sb, &file, "b", "2", "ci_figures");
+    let again = common::run_all_expectations_hold(&sb, &file, "b", "2", "ci_figures");
     for fig in FIGURES {
         let png = figure_png(&dir, fig);
         let img = image::load_from_memory(&png).unwrap().to_rgba8();
@@ -151,7 +132,7 @@ fn unstable_minimal_surface_figures_show_their_variation() {
         "print.toml",
         &format!("{}figure = [\"6.1\", \"6.2\", \"5.2\", \"2.7\"]{}", &text[..start], &text[end..head]),
     );
-    let full = run(&sb, &print, "print", "2", "figures");
+    let full = common::run_all_expectations_hold(&sb, &print, "print", "2", "figures");
     for fig in FIGURES {
         let img = image::load_from_memory(&figure_png(&full, fig)).unwrap();
         assert!(img.width() >= 1800, "{fig}: {} px wide", img.width());

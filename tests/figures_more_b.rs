@@ -11,34 +11,13 @@
 use std::f64::consts::PI;
 
 mod common;
-use common::{figure_png, polycmc, OutputText, Sandbox};
+use common::{figure_png, Sandbox};
 
 const FIGURES: [&str; 7] = ["1.2", "2.3", "8.6", "8.7", "8.8", "3.2", "3.3"];
 
 fn run(sb: &Sandbox, out: &str, threads: &str) -> std::path::PathBuf {
     let file = common::restricted_ci_figures(sb, &FIGURES, 30, "figures_more_b.toml");
-    let out = sb.path(out);
-    let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q", "-j", threads]);
-    assert!(r.status.success(), "{}\n{}", r.stdout_text(), r.stderr_text());
-    out.join("ci_figures")
-}
-
-/// (figure, panel, quantity, value, reference) from data.csv.
-fn data(dir: &std::path::Path) -> Vec<(String, usize, String, f64, f64)> {
-    common::csv_records(&dir.join("data.csv"))
-        .into_iter()
-        .map(|r| {
-            let f = |c: &str| r[c].parse::<f64>().unwrap();
-            (r["figure"].clone(), r["panel"].parse().unwrap(), r["quantity"].clone(), f("value"), f("reference"))
-        })
-        .collect()
-}
-
-/// Pixels of the decoded image within 2 of `rgb` in every channel (flat fills and key swatches).
-fn pixels_of(png: &[u8], rgb: [f32; 3]) -> usize {
-    let img = image::load_from_memory(png).unwrap().to_rgba8();
-    let want = rgb.map(|c| (c * 255.0).round() as i32);
-    img.pixels().filter(|p| (0..3).all(|k| (p.0[k] as i32 - want[k]).abs() <= 2)).count()
+    common::run_all_expectations_hold(sb, &file, out, threads, "ci_figures")
 }
 
 fn tint(c: [f32; 3], t: f32) -> [f32; 3] {
@@ -49,7 +28,7 @@ fn tint(c: [f32; 3], t: f32) -> [f32; 3] {
 fn definition_and_hierarchy_figures_show_their_data() {
     let sb = Sandbox::new("figures-more-b");
     let dir = run(&sb, "a", "1");
-    let rows = data(&dir);
+    let rows = common::figure_data(&dir);
     let get = |fig: &str, panel: usize, q: &str| {
         let r = rows.iter().find(|r| r.0 == fig && r.1 == panel && r.2 == q);
         let r = r.unwrap_or_else(|| panic!("{fig} panel {panel} {q} missing"));
@@ -103,30 +82,36 @@ fn definition_and_hierarchy_figures_show_their_data() {
     let img = image::load_from_memory(&png).unwrap();
     assert!(img.width() >= 5 * 160 && img.height() >= 160, "{}×{}", img.width(), img.height());
     for (name, c) in [("spherical", red), ("Euclidean", green), ("hyperbolic", blue)] {
-        assert!(pixels_of(&png, c) > 50, "1.2: the {name} swatch");
-        assert!(pixels_of(&png, tint(c, 0.6)) > 200, "1.2: the {name} star's faces");
+        assert!(common::pixels_of(&png, c) > 50, "1.2: the {name} swatch");
+        assert!(common::pixels_of(&png, tint(c, 0.6)) > 200, "1.2: the {name} star's faces");
     }
-    assert!(pixels_of(&png, tint(blue, 0.15)) > 200, "1.2: the hyperbolic star's second sheet");
+    assert!(common::pixels_of(&png, tint(blue, 0.15)) > 200, "1.2: the hyperbolic star's second sheet");
     let png = figure_png(&dir, "2.3");
     for (name, c) in [("θ_l", [0.95, 0.6, 0.1]), ("θ_r", [0.55, 0.3, 0.75]), ("geodesic", [0.8, 0.1, 0.2])] {
-        assert!(pixels_of(&png, c) > 200, "2.3: {name}");
+        assert!(common::pixels_of(&png, c) > 200, "2.3: {name}");
     }
     let png = figure_png(&dir, "8.6");
-    assert!(pixels_of(&png, [0.92, 0.45, 0.4]) > 500 && pixels_of(&png, [0.45, 0.78, 0.45]) > 500, "8.6: red, green");
-    assert!(pixels_of(&png, [0.05, 0.05, 0.05]) > 20, "8.6: the crossings");
+    assert!(
+        common::pixels_of(&png, [0.92, 0.45, 0.4]) > 500 && common::pixels_of(&png, [0.45, 0.78, 0.45]) > 500,
+        "8.6: red, green"
+    );
+    assert!(common::pixels_of(&png, [0.05, 0.05, 0.05]) > 20, "8.6: the crossings");
     for fig in ["8.7", "8.8"] {
         let png = figure_png(&dir, fig);
         for c in [[0.93, 0.55, 0.45], [0.5, 0.65, 0.95], [0.8, 0.7, 0.9]] {
-            assert!(pixels_of(&png, c) > 100, "{fig}: {c:?}");
+            assert!(common::pixels_of(&png, c) > 100, "{fig}: {c:?}");
         }
     }
 
     let png = figure_png(&dir, "3.2");
     for c in [[0.95, 0.8, 0.55], [0.7, 0.82, 0.95]] {
-        assert!(pixels_of(&png, c) > 200, "3.2: T_1, T_2 {c:?}");
+        assert!(common::pixels_of(&png, c) > 200, "3.2: T_1, T_2 {c:?}");
     }
     let png = figure_png(&dir, "3.3");
-    assert!(pixels_of(&png, [0.88, 0.9, 0.8]) > 200 && pixels_of(&png, [0.8, 0.1, 0.2]) > 100, "3.3: star, γ");
+    assert!(
+        common::pixels_of(&png, [0.88, 0.9, 0.8]) > 200 && common::pixels_of(&png, [0.8, 0.1, 0.2]) > 100,
+        "3.3: star, γ"
+    );
 
     let again = run(&sb, "b", "2");
     for fig in FIGURES {

@@ -14,28 +14,9 @@
 //! with another thread count and at print size is at least 1800 pixels wide.
 
 mod common;
-use common::{figure_png, polycmc, project_root, OutputText, Sandbox};
+use common::{figure_png, project_root, Sandbox};
 
 const FIGURES: [&str; 3] = ["2.12", "2.6", "6.3"];
-
-/// Runs `file` into `out` with `threads`: every expectation holds (exit status 0).
-fn run(sb: &Sandbox, file: &std::path::Path, out: &str, threads: &str, name: &str) -> std::path::PathBuf {
-    let out = sb.path(out);
-    let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q", "-j", threads]);
-    assert!(r.status.success(), "{}\n{}", r.stdout_text(), r.stderr_text());
-    out.join(name)
-}
-
-/// (figure, panel, quantity, value, reference) from data.csv.
-fn data(dir: &std::path::Path) -> Vec<(String, usize, String, f64, f64)> {
-    common::csv_records(&dir.join("data.csv"))
-        .into_iter()
-        .map(|r| {
-            let f = |c: &str| r[c].parse::<f64>().unwrap();
-            (r["figure"].clone(), r["panel"].parse().unwrap(), r["quantity"].clone(), f("value"), f("reference"))
-        })
-        .collect()
-}
 
 /// Crimson (ray) and blue (circle) pixels in the columns [x0, x1) of a decoded image.
 fn crimson_and_blue(img: &image::RgbaImage, x0: u32, x1: u32) -> (usize, usize) {
@@ -59,8 +40,8 @@ fn crimson_and_blue(img: &image::RgbaImage, x0: u32, x1: u32) -> (usize, usize) 
 fn geodesic_and_tangential_freedom_figures_hold_their_identities() {
     let sb = Sandbox::new("figures-more-c");
     let file = common::restricted_ci_figures(&sb, &FIGURES, 23, "figures_more_c.toml");
-    let dir = run(&sb, &file, "a", "1", "ci_figures");
-    let rows = data(&dir);
+    let dir = common::run_all_expectations_hold(&sb, &file, "a", "1", "ci_figures");
+    let rows = common::figure_data(&dir);
     let find = |fig: &str, panel: usize, q: &str| {
         let r = rows.iter().find(|r| r.0 == fig && r.1 == panel && r.2 == q);
         let r = r.unwrap_or_else(|| panic!("{fig} panel {panel} {q} missing"));
@@ -112,7 +93,7 @@ fn geodesic_and_tangential_freedom_figures_hold_their_identities() {
     assert_eq!(find("6.3", 1, "gauge_steps").0, 0.0);
     assert_eq!(find("6.3", 1, "vertices").0, find("6.3", 0, "vertices").0 + 4.0);
 
-    let again = run(&sb, &file, "b", "2", "ci_figures");
+    let again = common::run_all_expectations_hold(&sb, &file, "b", "2", "ci_figures");
     for fig in FIGURES {
         let png = figure_png(&dir, fig);
         let img = image::load_from_memory(&png).unwrap().to_rgba8();
@@ -141,7 +122,7 @@ fn geodesic_and_tangential_freedom_figures_hold_their_identities() {
     let head = text.split("\n[[expect]]").next().unwrap().len();
     let print =
         sb.write("print.toml", &format!("{}figure = [\"2.12\", \"2.6\", \"6.3\"]{}", &text[..start], &text[end..head]));
-    let full = run(&sb, &print, "print", "2", "figures");
+    let full = common::run_all_expectations_hold(&sb, &print, "print", "2", "figures");
     for fig in FIGURES {
         let img = image::load_from_memory(&figure_png(&full, fig)).unwrap();
         assert!(img.width() >= 1800, "{fig}: {} px wide", img.width());

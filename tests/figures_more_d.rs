@@ -10,23 +10,13 @@
 //! thread count.
 
 mod common;
-use common::{figure_png, polycmc, OutputText, Sandbox};
+use common::{figure_png, Sandbox};
 
 const FIGURES: [&str; 5] = ["3.4", "5.6", "5.7", "7.4", "7.5"];
 
 fn run(sb: &Sandbox, out: &str, threads: &str) -> std::path::PathBuf {
     let file = common::restricted_ci_figures(sb, &FIGURES, 16, "figures_more_d.toml");
-    let out = sb.path(out);
-    let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q", "-j", threads]);
-    assert!(r.status.success(), "{}\n{}", r.stdout_text(), r.stderr_text());
-    out.join("ci_figures")
-}
-
-/// Pixels of the decoded image within 2 of `rgb` in every channel (flat fills and key swatches).
-fn pixels_of(png: &[u8], rgb: [f32; 3]) -> usize {
-    let img = image::load_from_memory(png).unwrap().to_rgba8();
-    let want = rgb.map(|c| (c * 255.0).round() as i32);
-    img.pixels().filter(|p| (0..3).all(|k| (p.0[k] as i32 - want[k]).abs() <= 2)).count()
+    common::run_all_expectations_hold(sb, &file, out, threads, "ci_figures")
 }
 
 #[test]
@@ -65,15 +55,15 @@ fn cotangent_and_dual_map_figures_show_their_data() {
     // What the keys name is visible.
     let png = figure_png(&dir, "3.4");
     for c in [[0.95, 0.8, 0.55], [0.7, 0.82, 0.95], [0.1, 0.45, 0.2]] {
-        assert!(pixels_of(&png, c) > 30, "3.4: {c:?}");
+        assert!(common::pixels_of(&png, c) > 30, "3.4: {c:?}");
     }
     let png = figure_png(&dir, "5.6");
     for c in [[0.88, 0.9, 0.8], [0.15, 0.35, 0.85], [0.1, 0.45, 0.2], [0.8, 0.1, 0.2]] {
-        assert!(pixels_of(&png, c) > 30, "5.6: {c:?}");
+        assert!(common::pixels_of(&png, c) > 30, "5.6: {c:?}");
     }
     let png = figure_png(&dir, "5.7");
     for c in [[0.88, 0.9, 0.8], [0.98, 0.78, 0.78], [0.15, 0.35, 0.85], [0.8, 0.1, 0.2], [0.1, 0.45, 0.2]] {
-        assert!(pixels_of(&png, c) > 30, "5.7: {c:?}");
+        assert!(common::pixels_of(&png, c) > 30, "5.7: {c:?}");
     }
     // 7.4: the vortices put in (two clockwise, one counter-clockwise), each within the mesh size.
     assert_eq!(get("7.4", "cw_vortices"), (2.0, 2.0));
@@ -86,7 +76,7 @@ fn cotangent_and_dual_map_figures_show_their_data() {
     assert!((pyth - one).abs() < 1e-12, "{pyth}");
     let png = figure_png(&dir, "7.4");
     for c in [[0.85, 0.25, 0.2], [0.3, 0.65, 0.35], [0.85, 0.87, 0.9]] {
-        assert!(pixels_of(&png, c) > 30, "7.4: {c:?}");
+        assert!(common::pixels_of(&png, c) > 30, "7.4: {c:?}");
     }
     let img = image::load_from_memory(&figure_png(&dir, "7.5")).unwrap();
     assert!(img.width() >= 2 * 160 && img.height() >= 160, "7.5: {}×{}", img.width(), img.height());

@@ -204,3 +204,30 @@ pub fn segment_records(cache: &Path) -> Vec<(PathBuf, usize, Vec<u8>)> {
     }
     out
 }
+
+/// Runs experiment `file` into the sandbox folder `out` with `threads` threads and returns the
+/// output folder of experiment `name`; every expectation holds (exit status 0).
+pub fn run_all_expectations_hold(sb: &Sandbox, file: &Path, out: &str, threads: &str, name: &str) -> PathBuf {
+    let out = sb.path(out);
+    let r = polycmc(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "-q", "-j", threads]);
+    assert!(r.status.success(), "{}\n{}", r.stdout_text(), r.stderr_text());
+    out.join(name)
+}
+
+/// (figure, panel, quantity, value, reference) of every row of a figure run's data.csv.
+pub fn figure_data(dir: &Path) -> Vec<(String, usize, String, f64, f64)> {
+    csv_records(&dir.join("data.csv"))
+        .into_iter()
+        .map(|r| {
+            let f = |c: &str| r[c].parse::<f64>().unwrap();
+            (r["figure"].clone(), r["panel"].parse().unwrap(), r["quantity"].clone(), f("value"), f("reference"))
+        })
+        .collect()
+}
+
+/// Pixels of a decoded PNG within 2 of `rgb` in every channel (flat fills and key swatches).
+pub fn pixels_of(png: &[u8], rgb: [f32; 3]) -> usize {
+    let img = image::load_from_memory(png).unwrap().to_rgba8();
+    let want = rgb.map(|c| (c * 255.0).round() as i32);
+    img.pixels().filter(|p| (0..3).all(|k| (p.0[k] as i32 - want[k]).abs() <= 2)).count()
+}

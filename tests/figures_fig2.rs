@@ -225,6 +225,13 @@ fn chapter_2_figures_show_their_data() {
     assert!(t < value("2.16", "t_around")[0] && t < value("2.16", "t_corner")[0], "the direct sheet arrives first");
     let ratio = value("2.9", "rk4_over_euler_error")[0];
     assert!(ratio > 0.0 && ratio < 1.0, "RK4 at 4h beats Euler at h: {ratio}");
+    // Euler's final distance from the flow line against geodesic Euler on the smooth sphere (the
+    // row's reference, sin φ' = sin φ cos(h cos φ)): the level-3 faces lie up to 4e-3 inside
+    // the sphere, a fraction of that is allowed (measured 7.5e-5); RK4 ends nearer the line.
+    let (euler, e) = d[&("2.9".to_string(), "euler_circle_distance".to_string())][0];
+    assert!(e <= 1e-3 && euler > 0.3, "2.9 Euler drift {euler} off the smooth one by {e}");
+    let rk = value("2.9", "rk4_circle_distance")[0];
+    assert!(rk > 0.0 && rk < euler, "2.9 RK4 ends nearer the flow line: {rk} vs {euler}");
     // Every row's stored error is |value − reference|, all finite.
     assert!(d.values().flatten().all(|(v, e)| v.is_finite() && e.is_finite()));
 }

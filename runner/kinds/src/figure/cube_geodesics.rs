@@ -14,7 +14,9 @@
 //!   one is the straightest.
 //! - 2.8: vectors parallel-translated along two straightest geodesics γ₁, γ₂ passing on either
 //!   side of a cube corner and along a closed geodesic polygon δ around it (Def. 45, Lemma 46:
-//!   along a straightest geodesic the vector is constant in the trace's developed plane). Checked:
+//!   along a straightest geodesic the vector is constant in the trace's developed plane), drawn
+//!   as arrows of one length on the faces at each curve's start, cube-edge crossings and end, in
+//!   the colour of their curve, with a key. Checked:
 //!   the vector's rotation around δ against the enclosed curvature K = π/2 (Lemma 47), and
 //!   geom's holonomy defect 2πχ − K.
 
@@ -31,12 +33,13 @@ use geom::surfaces::{cube, voxel_surface};
 use geom::Surface;
 
 use super::common::{
-    check, line, locate, marked_panel, nearest_vertex, panel, panel_size, render_mesh, BACKGROUND, FLOW, GRID,
-    SHORTEST, STRAIGHTEST,
+    check, line, locate, marked_panel, nearest_vertex, panel, panel_size, render_mesh, BACKGROUND, GRID, SHORTEST,
+    STRAIGHTEST,
 };
+use super::diagrams::category_key;
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
-use polycmc_render::{compose, Arrows, Image, Polyline, Scene};
+use polycmc_render::{compose, Image, Polyline, Scene};
 
 params! {
     /// Parameters of Figs. 2.4, 2.5 and 2.8.
@@ -278,32 +281,52 @@ pub(super) fn shortest_at_vertices(p: &CubeGeodesics, out: &mut PointOutput) -> 
 
 // ── Figure 2.8 ──
 
+/// The curves' colours of Fig. 2.8 (with their arrows): γ₁ crimson, γ₂ blue, δ amber.
+const GAMMA_1: [f32; 3] = STRAIGHTEST;
+const GAMMA_2: [f32; 3] = SHORTEST;
+const DELTA: [f32; 3] = [0.85, 0.5, 0.05];
+
 /// Arrows of a vector parallel-translated along a straightest trace (Lemma 46: constant in the
-/// developed plane), sampled every `spacing`; `w` is the vector in the chart of the trace's first
-/// face. Returns the arrows (base, vector, normal) and the vector at the end (end face's chart).
-fn translated_arrows(
-    s: &FaceCharts,
-    tr: &GeodesicTrace,
-    w: DVec2,
-    spacing: f64,
-    arrows: &mut [Vec<DVec3>; 3],
-) -> DVec2 {
+/// developed plane) at its start, where it crosses onto another plane of the cube (a cube edge)
+/// and at its end; `w` is the vector in the chart of the trace's first face. Pushes (base,
+/// vector, face normal) to `arrows` and returns the vector at the end (end face's chart).
+fn translated_arrows(s: &FaceCharts, tr: &GeodesicTrace, w: DVec2, arrows: &mut Vec<[DVec3; 3]>) -> DVec2 {
     let Some(first) = tr.segments.first() else { return w };
     let w_dev = first.rot.rotate(w);
     let unrotate = |rot: DVec2| DVec2::new(rot.x, -rot.y).rotate(w_dev);
-    let mut next = 0.0;
+    let normal = |face: usize| {
+        let [i, j, k] = s.mesh.face(face).map(|v| s.positions[v]);
+        (j - i).cross(k - i).normalize()
+    };
+    let mut plane: Option<DVec3> = None;
     for seg in &tr.segments {
-        let len = seg.a.distance(seg.b);
-        while next < seg.s0 + len {
-            let x = seg.a + (next - seg.s0) / len * (seg.b - seg.a);
-            let [i, j, k] = s.mesh.face(seg.face).map(|v| s.positions[v]);
-            arrows[0].push(s.ambient(seg.face, x));
-            arrows[1].push(chart_to_ambient(s, seg.face, unrotate(seg.rot)));
-            arrows[2].push((j - i).cross(k - i).normalize());
-            next += spacing;
+        let n = normal(seg.face);
+        // Faces of one cube side share their normal to rounding; 1e-9 tells the sides apart.
+        if plane.is_none_or(|m| m.distance(n) > 1e-9) {
+            arrows.push([s.ambient(seg.face, seg.a), chart_to_ambient(s, seg.face, unrotate(seg.rot)), n]);
+            plane = Some(n);
         }
     }
+    if let Some(seg) = tr.segments.last() {
+        arrows.push([s.ambient(seg.face, seg.b), chart_to_ambient(s, seg.face, unrotate(seg.rot)), normal(seg.face)]);
+    }
     tr.segments.last().map_or(w, |seg| unrotate(seg.rot))
+}
+
+/// An arrow of world length `length` along `vector` at `base`, lying in the plane normal to
+/// `normal` (lifted off it by 0.2 % of the length so the surface does not hide it): its shaft
+/// and a head of two strokes at ±25°.
+fn arrow_on_face([base, vector, normal]: [DVec3; 3], length: f64, colour: [f32; 3]) -> [Polyline; 2] {
+    let lift = normal * 2e-3 * length;
+    let d = vector.normalize_or_zero();
+    let side = normal.cross(d);
+    let (a, tip) = (base + lift, base + lift + d * length);
+    let (c, sn) = (25f64.to_radians().cos(), 25f64.to_radians().sin());
+    let head = |sign: f64| tip - 0.3 * length * (d * c + side * sn * sign);
+    [
+        Polyline { width: 2.5, ..Polyline::new(vec![a, tip], colour) },
+        Polyline { width: 2.5, ..Polyline::new(vec![head(1.0), tip, head(-1.0)], colour) },
+    ]
 }
 
 /// `w` in the chart of face `from` expressed in the chart of `to` (the same face, or a neighbour
@@ -324,8 +347,7 @@ pub(super) fn parallel_translation(p: &CubeGeodesics, out: &mut PointOutput) -> 
     let surface = cube(2.0, p.subdivision)?;
     let s = FaceCharts::new(&surface)?;
     let corner = nearest_vertex(&surface, DVec3::ONE);
-    let spacing = 0.16;
-    let mut arrows: [Vec<DVec3>; 3] = Default::default();
+    let mut arrows: Vec<(Vec<[DVec3; 3]>, [f32; 3])> = Vec::new();
     let start = aimed_at(&s, corner, inbound(235.0), 1.0)?;
     let mut curves = Vec::new();
     for (k, side) in [0.3, -0.3].into_iter().enumerate() {
@@ -333,8 +355,11 @@ pub(super) fn parallel_translation(p: &CubeGeodesics, out: &mut PointOutput) -> 
         let Direction::Face { dir, .. } = t.direction else { unreachable!() };
         let tr = straightest_geodesic(&s, &t, 2.0)?;
         let w = DVec2::from_angle(1.2).rotate(dir) * 0.8;
-        translated_arrows(&s, &tr, w, spacing, &mut arrows);
-        curves.push(line(&s, &tr, if k == 0 { STRAIGHTEST } else { SHORTEST }));
+        let colour = if k == 0 { GAMMA_1 } else { GAMMA_2 };
+        let mut at = Vec::new();
+        translated_arrows(&s, &tr, w, &mut at);
+        arrows.push((at, colour));
+        curves.push(line(&s, &tr, colour));
     }
     // δ: a geodesic pentagon around the corner (Ω to its left contains only the corner).
     let corners = GeodesicPolygon::ring_corners(&s, corner, 0.55, 5, false)?;
@@ -344,14 +369,16 @@ pub(super) fn parallel_translation(p: &CubeGeodesics, out: &mut PointOutput) -> 
     };
     let w0 = DVec2::from_angle(1.0).rotate(d0) * 0.8;
     let mut w = w0;
+    let mut at = Vec::new();
     for (i, side) in poly.sides.iter().enumerate() {
-        let end = translated_arrows(&s, side, w, spacing, &mut arrows);
+        let end = translated_arrows(&s, side, w, &mut at);
         let Direction::Face { face: next, .. } = poly.side_starts[(i + 1) % poly.sides.len()].direction else {
             return Err(KindError("a polygon corner lies on a vertex".into()));
         };
         w = chart_vector_in(&s, side.end_chart.0, end, next)?;
-        curves.push(Polyline { width: 1.5, ..line(&s, side, FLOW) });
+        curves.push(Polyline { width: 1.5, ..line(&s, side, DELTA) });
     }
+    arrows.push((at, DELTA));
     let rotation = w0.perp_dot(w).atan2(w0.dot(w));
     let k = s.angle_excess(corner);
     check(out, 2, "corner_curvature", k, FRAC_PI_2, "cube corner: K = 2π − 3π/2");
@@ -366,13 +393,17 @@ pub(super) fn parallel_translation(p: &CubeGeodesics, out: &mut PointOutput) -> 
     let defect = holonomy(&s, &poly, 0.3)?.defect();
     check(out, 2, "holonomy_defect", defect, TAU - FRAC_PI_2, "Lemma 47: α(ℓ) − α(0) = 2πχ(Ω) − K, χ = 1");
     let mesh = render_mesh(&surface);
-    let [base, vector, normal] = arrows;
-    let arr = Arrows::new(base, vector, normal, 2.0);
-    let scene = Scene::new(&mesh).wireframe(GRID).curves(&curves).arrows(&arr);
+    // Arrows of one length, 0.3 (the polygon's ring radius is 0.55, the cube's edge 2): short
+    // beside the curves and on the faces they start on.
+    for (at, colour) in &arrows {
+        curves.extend(at.iter().flat_map(|a| arrow_on_face(*a, 0.3, *colour)));
+    }
     let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
+    let scene = Scene::new(&mesh).wireframe(GRID).curves(&curves);
+    let key = [(GAMMA_1, "γ_1 (straightest)"), (GAMMA_2, "γ_2 (straightest)"), (DELTA, "δ (geodesic polygon)")];
     let panels = [
-        panel(p.size, &scene, &focus, (45.0, 35.0), "γ_1 (red), γ_2 (blue), δ (grey)".into()),
-        panel(p.size, &scene, &focus, (20.0, 15.0), "the same from the side".into()),
+        panel(p.size, &scene, &focus, (45.0, 35.0), "seen from above the corner".into()),
+        category_key(&key, p.size),
     ];
     Ok(compose(&panels, 2, Some("Figure 2.8: parallel translation along γ_1, γ_2 and δ"), None, BACKGROUND))
 }

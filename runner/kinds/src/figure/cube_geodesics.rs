@@ -401,9 +401,7 @@ pub(super) fn parallel_translation(p: &CubeGeodesics, out: &mut PointOutput) -> 
     let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
     let scene = Scene::new(&mesh).wireframe(GRID).curves(&curves);
     let key = [(GAMMA_1, "γ_1 (straightest)"), (GAMMA_2, "γ_2 (straightest)"), (DELTA, "δ (geodesic polygon)")];
-    let panels = [
-        panel(p.size, &scene, &focus, (45.0, 35.0), "seen from above the corner".into()),
-        category_key(&key, p.size),
-    ];
+    let panels =
+        [panel(p.size, &scene, &focus, (45.0, 35.0), "seen from above the corner".into()), category_key(&key, p.size)];
     Ok(compose(&panels, 2, Some("Figure 2.8: parallel translation along γ_1, γ_2 and δ"), None, BACKGROUND))
 }

@@ -36,10 +36,10 @@ use super::common::{
     check, line, locate, marked_panel, nearest_vertex, panel, panel_size, render_mesh, BACKGROUND, GRID, SHORTEST,
     STRAIGHTEST,
 };
-use super::diagrams::category_key;
+use super::diagrams::{category_key, Diagram};
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
-use polycmc_render::{compose, Image, Polyline, Scene};
+use polycmc_render::{compose, Image, Panel, Polyline, Scene};
 
 params! {
     /// Parameters of Figs. 2.4, 2.5 and 2.8.
@@ -401,7 +401,77 @@ pub(super) fn parallel_translation(p: &CubeGeodesics, out: &mut PointOutput) -> 
     let focus: Vec<DVec3> = curves.iter().flat_map(|c| c.points.iter().copied()).collect();
     let scene = Scene::new(&mesh).wireframe(GRID).curves(&curves);
     let key = [(GAMMA_1, "γ_1 (straightest)"), (GAMMA_2, "γ_2 (straightest)"), (DELTA, "δ (geodesic polygon)")];
-    let panels =
-        [panel(p.size, &scene, &focus, (45.0, 35.0), "seen from above the corner".into()), category_key(&key, p.size)];
-    Ok(compose(&panels, 2, Some("Figure 2.8: parallel translation along γ_1, γ_2 and δ"), None, BACKGROUND))
+    let panels = [
+        panel(p.size, &scene, &focus, (45.0, 35.0), "seen from above the corner".into()),
+        Panel { image: unfolded_net(&curves).top_view(p.size, &[]), caption: "the faces unfolded".into() },
+        category_key(&key, p.size),
+    ];
+    Ok(compose(&panels, 3, Some("Figure 2.8: parallel translation along γ_1, γ_2 and δ"), None, BACKGROUND))
 }
+
+/// The side of the cube [−1, 1]³ a point lies on: (axis, sign) of its largest coordinate.
+fn cube_side(m: DVec3) -> (usize, f64) {
+    let a = m.abs();
+    let axis = if a.x >= a.y && a.x >= a.z {
+        0
+    } else if a.y >= a.z {
+        1
+    } else {
+        2
+    };
+    (axis, m[axis].signum())
+}
+
+/// The point q of cube side `side` in the plane of the net: the top side as [−1, 1]², the four
+/// sides folded down about its edges, the bottom beyond the +x side.
+fn net_point(side: (usize, f64), q: DVec3) -> DVec3 {
+    let (u, v) = match side {
+        (2, s) if s > 0.0 => (q.x, q.y),
+        (0, s) if s > 0.0 => (2.0 - q.z, q.y),
+        (0, _) => (q.z - 2.0, q.y),
+        (1, s) if s > 0.0 => (q.x, 2.0 - q.z),
+        (1, _) => (q.x, q.z - 2.0),
+        _ => (4.0 - q.x, q.y),
+    };
+    DVec3::new(u, v, 0.0)
+}
+
+/// The net of the cube sides the `curves` pass near the corner (1, 1, 1) (each segment unfolded
+/// with the side of its midpoint, so a curve across an edge between two folded-down sides jumps
+/// the gap of angle K = π/2 the corner leaves), with the sides' outlines.
+fn unfolded_net(curves: &[Polyline]) -> Diagram {
+    let mut d = Diagram::default();
+    let mut sides = Vec::new();
+    for c in curves {
+        for w in c.points.windows(2) {
+            let side = cube_side(0.5 * (w[0] + w[1]));
+            if !sides.contains(&side) {
+                sides.push(side);
+            }
+            d.lines.push((net_point(side, w[0]), net_point(side, w[1]), c.colour, c.width));
+        }
+    }
+    for &side in &sides {
+        // The side's corners: the net images of its square's corners.
+        let (a, _) = side;
+        let corner = |i: f64, j: f64| {
+            let mut q = DVec3::splat(side.1);
+            q[(a + 1) % 3] = i;
+            q[(a + 2) % 3] = j;
+            net_point(side, q)
+        };
+        // Clipped to the window of half width 1.4 around the corner's image (1, 1), where the
+        // curves run (the polygon's radius is 0.55, the geodesics' length 2 from 1.0 away).
+        let clip = |q: DVec3| q.clamp(DVec3::new(-0.4, -0.4, 0.0), DVec3::new(2.4, 2.4, 0.0));
+        let c = [corner(-1.0, -1.0), corner(1.0, -1.0), corner(1.0, 1.0), corner(-1.0, 1.0)].map(clip);
+        d.triangles.push(([c[0], c[1], c[2]], SIDE));
+        d.triangles.push(([c[0], c[2], c[3]], SIDE));
+        for k in 0..4 {
+            d.lines.push((c[k], c[(k + 1) % 4], [0.3, 0.3, 0.33], 1.0));
+        }
+    }
+    d
+}
+
+/// The cube's sides in the net.
+const SIDE: [f32; 3] = [0.9, 0.91, 0.93];

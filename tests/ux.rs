@@ -542,7 +542,8 @@ fn a_gallery_key_of_another_surface_is_rejected_naming_its_surfaces() {
 fn readme_states_the_main_jobs_size() {
     let root = project_root();
     let readme = fs::read_to_string(root.join("README.md")).unwrap();
-    let claim = readme.lines().find_map(|l| l.strip_prefix("# every thesis experiment: ")).expect("the main job's line");
+    let claim =
+        readme.lines().find_map(|l| l.strip_prefix("# every thesis experiment: ")).expect("the main job's line");
     let out = polycmc(&["validate", root.join("experiments/thesis.toml").to_str().unwrap()]);
     let said = out.stdout_text();
     let counted = said.lines().find_map(|l| l.strip_prefix("ok: ")).expect("validate's summary");

@@ -45,11 +45,7 @@ fn minimal_surface_eigenvector_figures_show_their_data() {
     let sb = Sandbox::new("figures-fig6x");
     let dir = run(&sb, "a", "1");
     let rows = common::figure_data(&dir);
-    let get = |fig: &str, panel: usize, q: &str| {
-        let r = rows.iter().find(|r| r.0 == fig && r.1 == panel && r.2 == q);
-        let r = r.unwrap_or_else(|| panic!("{fig} panel {panel} {q} missing"));
-        (r.3, r.4)
-    };
+    let get = |fig: &str, panel: usize, q: &str| common::figure_row(&rows, fig, panel, q);
     // The thesis' indexes (§6.5: Enneper 1, trinoid 3, Costa 5) as certified inertia counts.
     for (fig, index) in [("6.7", 1.0), ("6.8", 3.0), ("6.9", 5.0)] {
         assert_eq!(get(fig, 0, "index"), (index, index), "{fig}");

@@ -32,11 +32,7 @@ fn unstable_minimal_surface_figures_show_their_variation() {
     let file = common::restricted_ci_figures(&sb, &FIGURES, 29, "figures_more_a.toml");
     let dir = common::run_all_expectations_hold(&sb, &file, "a", "1", "ci_figures");
     let rows = common::figure_data(&dir);
-    let get = |fig: &str, panel: usize, q: &str| {
-        let r = rows.iter().find(|r| r.0 == fig && r.1 == panel && r.2 == q);
-        let r = r.unwrap_or_else(|| panic!("{fig} panel {panel} {q} missing"));
-        (r.3, r.4)
-    };
+    let get = |fig: &str, panel: usize, q: &str| common::figure_row(&rows, fig, panel, q);
     // 6.1: index 1 for 1 < r < √3, one negative eigenvalue drawn, the quarters stable and equal.
     assert_eq!(get("6.1", 0, "index"), (1.0, 1.0));
     assert!(get("6.1", 0, "lambda").0 < 0.0);

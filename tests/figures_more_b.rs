@@ -29,11 +29,7 @@ fn definition_and_hierarchy_figures_show_their_data() {
     let sb = Sandbox::new("figures-more-b");
     let dir = run(&sb, "a", "1");
     let rows = common::figure_data(&dir);
-    let get = |fig: &str, panel: usize, q: &str| {
-        let r = rows.iter().find(|r| r.0 == fig && r.1 == panel && r.2 == q);
-        let r = r.unwrap_or_else(|| panic!("{fig} panel {panel} {q} missing"));
-        (r.3, r.4)
-    };
+    let get = |fig: &str, panel: usize, q: &str| common::figure_row(&rows, fig, panel, q);
     // 1.2: Gauss–Bonnet on the genus-2 pretzel, Σ K = −4π to rounding; the exact counts.
     let (sum, reference) = get("1.2", 0, "gauss_bonnet");
     assert!((reference + 4.0 * PI).abs() < 1e-14 && (sum - reference).abs() < 1e-12, "{sum}");

@@ -42,11 +42,7 @@ fn geodesic_and_tangential_freedom_figures_hold_their_identities() {
     let file = common::restricted_ci_figures(&sb, &FIGURES, 23, "figures_more_c.toml");
     let dir = common::run_all_expectations_hold(&sb, &file, "a", "1", "ci_figures");
     let rows = common::figure_data(&dir);
-    let find = |fig: &str, panel: usize, q: &str| {
-        let r = rows.iter().find(|r| r.0 == fig && r.1 == panel && r.2 == q);
-        let r = r.unwrap_or_else(|| panic!("{fig} panel {panel} {q} missing"));
-        (r.3, r.4)
-    };
+    let find = |fig: &str, panel: usize, q: &str| common::figure_row(&rows, fig, panel, q);
     let get = |panel: usize, q: &str| find("2.12", panel, q);
     let (pi, tau) = (std::f64::consts::PI, std::f64::consts::TAU);
     for k in 0..2 {

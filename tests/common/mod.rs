@@ -225,6 +225,18 @@ pub fn figure_data(dir: &Path) -> Vec<(String, usize, String, f64, f64)> {
         .collect()
 }
 
+/// (value, reference) of the row of `rows` ([`figure_data`]) for `figure`, `panel` and `quantity`.
+pub fn figure_row(
+    rows: &[(String, usize, String, f64, f64)],
+    figure: &str,
+    panel: usize,
+    quantity: &str,
+) -> (f64, f64) {
+    let r = rows.iter().find(|r| r.0 == figure && r.1 == panel && r.2 == quantity);
+    let r = r.unwrap_or_else(|| panic!("{figure} panel {panel} {quantity} missing"));
+    (r.3, r.4)
+}
+
 /// Pixels of a decoded PNG within 2 of `rgb` in every channel (flat fills and key swatches).
 pub fn pixels_of(png: &[u8], rgb: [f32; 3]) -> usize {
     let img = image::load_from_memory(png).unwrap().to_rgba8();

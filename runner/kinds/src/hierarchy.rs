@@ -219,6 +219,18 @@ pub(crate) fn deviation(h: &TriangleHierarchy, n: usize, shape: Shape) -> f64 {
 
 /// Icosahedron refined until every leaf (facing `camera`, if given) deviates less than `tol`.
 pub(crate) fn key_hierarchy(shape: Shape, camera: Option<DVec3>, tol: f64) -> Result<TriangleHierarchy, KindError> {
+    refined_shape(shape, |h, n| {
+        let facing = camera.is_none_or(|c| h.vertices(n).iter().any(|&v| h.positions[v].normalize().dot(c) > 0.0));
+        facing && deviation(h, n, shape) > tol
+    })
+}
+
+/// The icosahedron projected onto `shape`, refined (Alg. 177, new vertices projected onto the
+/// shape) at every leaf `marks` until it marks none.
+pub(crate) fn refined_shape(
+    shape: Shape,
+    marks: impl Fn(&TriangleHierarchy, usize) -> bool,
+) -> Result<TriangleHierarchy, KindError> {
     // Condition 178.2: every key uses the marking of the unit icosahedron, whatever its shape.
     let base = surfaces::icosahedron()?;
     let marking = TriangleHierarchy::from_surface(&base);
@@ -226,15 +238,7 @@ pub(crate) fn key_hierarchy(shape: Shape, camera: Option<DVec3>, tol: f64) -> Re
     let mut h =
         TriangleHierarchy::from_marked_roots(base.positions.iter().map(|&q| shape.project(q)).collect(), &roots);
     loop {
-        let marked: Vec<usize> = h
-            .leaves()
-            .into_iter()
-            .filter(|&n| {
-                let facing =
-                    camera.is_none_or(|c| h.vertices(n).iter().any(|&v| h.positions[v].normalize().dot(c) > 0.0));
-                facing && deviation(&h, n, shape) > tol
-            })
-            .collect();
+        let marked: Vec<usize> = h.leaves().into_iter().filter(|&n| marks(&h, n)).collect();
         if marked.is_empty() {
             return Ok(h);
         }

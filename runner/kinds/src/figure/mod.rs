@@ -1,4 +1,4 @@
-//! `figure`: 58 figures of the thesis' chapters 1–8 as images named after the thesis
+//! `figure`: 59 figures of the thesis' chapters 1–8 as images named after the thesis
 //! (`fig-2.1.png` … `fig-8.12.png`), one point per figure, each with the numbers it shows so the
 //! picture can be checked:
 //!
@@ -16,6 +16,7 @@
 use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, TableDoc};
 use polycmc_engine::variants;
 
+mod adaptive_family;
 mod bay_flow;
 mod catenoid_stencils;
 mod common;
@@ -45,6 +46,7 @@ mod unstable_graphs;
 mod vertex_angles;
 mod view_dependent;
 
+pub use adaptive_family::AdaptiveFamily;
 pub use bay_flow::BayFlow;
 pub use catenoid_stencils::CatenoidGrowth;
 pub use common::{Grid, PanelSize};
@@ -207,6 +209,9 @@ variants! {
         Fig7_4 = "7.4" (BayFlow),
         /// A coastal flow decomposed: rotation-free with potential, divergence-free, harmonic.
         Fig7_5 = "7.5" (BayFlow),
+        // ── chapter 8, a parameter-dependent boundary value problem ──
+        /// Members of a harmonic family, each adaptively refined over one marked root triangulation.
+        Fig8_1 = "8.1" (AdaptiveFamily),
     }
 }
 
@@ -216,7 +221,7 @@ pub struct FigureKind;
 impl ExperimentKind for FigureKind {
     type Params = FigureParams;
     const NAME: &'static str = "figure";
-    const DOC: &'static str = "58 figures of the thesis' chapters 1–8 as PNG images named after the thesis \
+    const DOC: &'static str = "59 figures of the thesis' chapters 1–8 as PNG images named after the thesis \
         (fig-1.2.png … fig-8.12.png): straightest geodesics, geodesic integrators and point waves with \
         branched textures (ch. 2), discrete catenoids, helicoids, Schwarz P (free-boundary piece and periodic cell), O,C-TO and Lawson CMC patches (ch. 4–5), \
         Jacobi eigenvectors on the square, the catenoid and the gallery's Enneper, trinoid and Costa portions (ch. 6), Hodge decompositions (ch. 7) and Rivara hierarchies (ch. 8), each with \
@@ -290,6 +295,7 @@ impl ExperimentKind for FigureKind {
             F::Fig6_3(q) => q.validate(),
             F::Fig3_4(q) | F::Fig5_6(q) | F::Fig5_7(q) => q.validate(),
             F::Fig7_4(q) | F::Fig7_5(q) => q.validate(),
+            F::Fig8_1(q) => q.validate(),
         }
     }
 
@@ -366,6 +372,7 @@ fn draw(p: &FigureParams, o: &mut PointOutput) -> Result<polycmc_render::Image, 
         F::Fig5_7(q) => dual_paths::dual_map_figure(q, o)?,
         F::Fig7_4(q) => bay_flow::bay_vortices(q, o)?,
         F::Fig7_5(q) => bay_flow::bay_decomposition(q, o)?,
+        F::Fig8_1(q) => adaptive_family::boundary_value_family(q, o)?,
     })
 }
 

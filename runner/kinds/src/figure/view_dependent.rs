@@ -37,12 +37,12 @@ impl ViewDependent {
     }
 }
 
-const CAMERA_MARK: [f32; 3] = [0.1, 0.45, 0.85];
+pub(super) const CAMERA_MARK: [f32; 3] = [0.1, 0.45, 0.85];
 
 /// The leaves of `h` from `view`, with a line from `camera` (if any) towards the centre, framed
 /// to hold the shape and the points `frame`.
-fn leaf_panel(
-    p: &ViewDependent,
+pub(super) fn leaf_panel(
+    size: u32,
     h: &TriangleHierarchy,
     view: &View,
     camera: Option<DVec3>,
@@ -58,11 +58,11 @@ fn leaf_panel(
         .wireframe(Wireframe { colour: [0.2, 0.2, 0.3], width: 0.6 })
         .curves(&curves);
     let framed: Vec<DVec3> = mesh.positions.iter().chain(frame).copied().collect();
-    Ok(Panel { image: draw_scene(&scene, &view.camera(&framed), &options(p.size)), caption })
+    Ok(Panel { image: draw_scene(&scene, &view.camera(&framed), &options(size)), caption })
 }
 
 /// (root, path) of every node of `h`: its place in the infinite Rivara hierarchy (Thm 179).
-fn topological_nodes(h: &TriangleHierarchy) -> std::collections::BTreeSet<(NodeId, Vec<usize>)> {
+pub(super) fn topological_nodes(h: &TriangleHierarchy) -> std::collections::BTreeSet<(NodeId, Vec<usize>)> {
     (0..h.node_count()).map(|n| h.path(n)).collect()
 }
 
@@ -104,9 +104,23 @@ pub(super) fn sphere_keyframes(p: &ViewDependent, out: &mut PointOutput) -> Resu
     let view = View { distance: 3.0, ..View::new(-10.0, 20.0, "") };
     let frame = cameras.map(|c| 2.4 * c);
     let panels = vec![
-        leaf_panel(p, &keys[0], &view, Some(cameras[0]), &frame, format!("t_1: {} triangles", keys[0].leaves().len()))?,
-        leaf_panel(p, &middle, &view, None, &frame, format!("t: {} triangles", middle.leaves().len()))?,
-        leaf_panel(p, &keys[1], &view, Some(cameras[1]), &frame, format!("t_2: {} triangles", keys[1].leaves().len()))?,
+        leaf_panel(
+            p.size,
+            &keys[0],
+            &view,
+            Some(cameras[0]),
+            &frame,
+            format!("t_1: {} triangles", keys[0].leaves().len()),
+        )?,
+        leaf_panel(p.size, &middle, &view, None, &frame, format!("t: {} triangles", middle.leaves().len()))?,
+        leaf_panel(
+            p.size,
+            &keys[1],
+            &view,
+            Some(cameras[1]),
+            &frame,
+            format!("t_2: {} triangles", keys[1].leaves().len()),
+        )?,
     ];
     Ok(compose(&panels, 3, Some("Fig. 8.9: view-dependent keyframes, interpolated"), None, BACKGROUND))
 }
@@ -132,8 +146,8 @@ pub(super) fn front_and_back(p: &ViewDependent, out: &mut PointOutput) -> Result
     let coarse = ico.leaves().iter().map(|&n| deviation(&ico, n, Shape::Ellipsoid)).fold(0.0, f64::max);
     check(out, 0, "back_deviation", back, coarse, "the back keeps (at most) the root icosahedron's deviation");
     let panels = vec![
-        leaf_panel(p, &h, &View::new(180.0, 15.0, ""), None, &[], "back: coarse".into())?,
-        leaf_panel(p, &h, &View::new(0.0, 15.0, ""), None, &[], "from the camera".into())?,
+        leaf_panel(p.size, &h, &View::new(180.0, 15.0, ""), None, &[], "back: coarse".into())?,
+        leaf_panel(p.size, &h, &View::new(0.0, 15.0, ""), None, &[], "from the camera".into())?,
     ];
     Ok(compose(&panels, 2, Some("Fig. 8.10: view-dependent hierarchy"), None, BACKGROUND))
 }
@@ -174,7 +188,14 @@ pub(super) fn two_parameter_family(p: &ViewDependent, out: &mut PointOutput) -> 
                 let key = [t, (t + 1) % 4, 4][k];
                 worst_key = worst_key.max((area(&h)? - area(&keys[key])?).abs() / area(&keys[key])?);
             }
-            panels.push(leaf_panel(p, &h, &view, None, &[], format!("({x}, {y}): {} triangles", h.leaves().len()))?);
+            panels.push(leaf_panel(
+                p.size,
+                &h,
+                &view,
+                None,
+                &[],
+                format!("({x}, {y}): {} triangles", h.leaves().len()),
+            )?);
         }
     }
     check(out, 0, "key_area_defect", worst_key, 0.0, "eq. 8.5: at a domain vertex H(b) is that vertex's key");

@@ -1,19 +1,24 @@
-//! Figure 8.1 (`experiments/ci/figures.toml` restricted to it): a parameter-dependent boundary
-//! value problem whose members are refined adaptively over one marked root triangulation (module
+//! Figures 8.1 and 8.11 (`experiments/ci/figures.toml` restricted to them). 8.1: a
+//! parameter-dependent boundary value problem whose members are refined adaptively over one marked root triangulation (module
 //! doc of runner/kinds/src/figure/adaptive_family.rs). Its `data` rows hold each member to the
 //! exact harmonic solution and to Euler's face count of a disk, and the interpolation property
 //! (members inside their union, the union at a member's weight on its graph) to exact counts and
 //! rounding; the family is mirror-symmetric (x → 2 − x sends the pole p(t) to p(1 − t) and the
 //! marked roots to themselves), so members t and 1 − t must agree; the decoded image shows the
-//! five surfaces and is byte-identical on a second run with another thread count.
+//! five surfaces. 8.11: view-dependent keys of a star for a moving camera (keyframes.rs), the
+//! interpolated frame on the union of their trees (at least as many leaves as either key, as a
+//! union of binary trees must have) and a reference refined for the frame's camera directly,
+//! within the 2-pixel screen-space tolerance; every hierarchy a conforming sphere (Euler); the
+//! camera's key colour visible. Both images are byte-identical on a second run with another
+//! thread count.
 
 mod common;
 use common::{figure_png, figure_row, Sandbox};
 
-const FIGURES: [&str; 1] = ["8.1"];
+const FIGURES: [&str; 2] = ["8.1", "8.11"];
 
 fn run(sb: &Sandbox, out: &str, threads: &str) -> std::path::PathBuf {
-    let file = common::restricted_ci_figures(sb, &FIGURES, 7, "figures_more_f.toml");
+    let file = common::restricted_ci_figures(sb, &FIGURES, 13, "figures_more_f.toml");
     common::run_all_expectations_hold(sb, &file, out, threads, "ci_figures")
 }
 
@@ -30,7 +35,7 @@ fn inked_columns(png: &[u8], n: u32) -> Vec<u32> {
 }
 
 #[test]
-fn adaptive_family_keeps_the_interpolation_property() {
+fn adaptive_family_and_keyframes_keep_the_interpolation_property() {
     let sb = Sandbox::new("figures-more-f");
     let dir = run(&sb, "a", "1");
     let rows = common::figure_data(&dir);
@@ -67,6 +72,24 @@ fn adaptive_family_keeps_the_interpolation_property() {
     for (k, n) in inked_columns(&png, 5).into_iter().enumerate() {
         assert!(n > img.width() / 5 / 2, "panel {k}: {n} inked columns");
     }
+    // 8.11: every hierarchy a closed conforming triangulation; the frame on the union of the keys.
+    for panel in 0..4 {
+        let (leaves, sphere) = figure_row(&rows, "8.11", panel, "leaves");
+        assert!(leaves == sphere && leaves > 200.0, "8.11 panel {panel}: {leaves} leaves, Euler {sphere}");
+        assert_eq!(figure_row(&rows, "8.11", panel, "hanging_vertices"), (0.0, 0.0), "8.11 panel {panel}");
+    }
+    let (frame, union) = figure_row(&rows, "8.11", 1, "union_leaves");
+    let keys = [0, 2].map(|k| figure_row(&rows, "8.11", k, "leaves").0);
+    assert!(frame == union && frame >= keys[0].max(keys[1]), "8.11: frame {frame}, union {union}, keys {keys:?}");
+    // The reference meets the 2-pixel tolerance (and needed it: its worst leaf is close to it);
+    // the interpolated frame errs by a few pixels on a few leaves.
+    let (interpolated, direct) = figure_row(&rows, "8.11", 1, "screen_error");
+    assert!(direct <= 2.0 && direct > 1.0, "8.11: reference screen error {direct}");
+    assert!(interpolated < 8.0, "8.11: frame screen error {interpolated}");
+    let (share, none) = figure_row(&rows, "8.11", 1, "share_over_tolerance");
+    assert!(none == 0.0 && share < 0.05, "8.11: share over tolerance {share}");
+    let png = figure_png(&dir, "8.11");
+    assert!(common::pixels_of(&png, [0.1, 0.45, 0.85]) > 30, "8.11: the camera's colour");
     let again = run(&sb, "b", "2");
     for fig in FIGURES {
         assert!(figure_png(&dir, fig) == figure_png(&again, fig), "{fig} differs between -j 1 and -j 2");

@@ -1,4 +1,4 @@
-//! `figure`: 59 figures of the thesis' chapters 1–8 as images named after the thesis
+//! `figure`: 60 figures of the thesis' chapters 1–8 as images named after the thesis
 //! (`fig-2.1.png` … `fig-8.12.png`), one point per figure, each with the numbers it shows so the
 //! picture can be checked:
 //!
@@ -34,6 +34,7 @@ mod geodesic_curvature;
 mod hierarchies;
 mod hodge;
 mod integrators;
+mod keyframes;
 mod lawson;
 mod minimal_modes;
 mod nonconforming;
@@ -61,6 +62,7 @@ pub use gauss_bonnet::GaussBonnet;
 pub use geodesic_curvature::CurveCurvature;
 pub use hodge::PretzelField;
 pub use integrators::Integrators;
+pub use keyframes::Keyframes;
 pub use lawson::LawsonPatch;
 pub use minimal_modes::{CostaModes, EnneperModes, TrinoidModes};
 pub use nonconforming::NonConformingMaps;
@@ -212,6 +214,9 @@ variants! {
         // ── chapter 8, a parameter-dependent boundary value problem ──
         /// Members of a harmonic family, each adaptively refined over one marked root triangulation.
         Fig8_1 = "8.1" (AdaptiveFamily),
+        // ── chapter 8, view-dependent keyframes of an animated scene ──
+        /// Keyframes H(t₁), H(t₂) refined for a moving camera and the interpolated frame H(t).
+        Fig8_11 = "8.11" (Keyframes),
     }
 }
 
@@ -221,7 +226,7 @@ pub struct FigureKind;
 impl ExperimentKind for FigureKind {
     type Params = FigureParams;
     const NAME: &'static str = "figure";
-    const DOC: &'static str = "59 figures of the thesis' chapters 1–8 as PNG images named after the thesis \
+    const DOC: &'static str = "60 figures of the thesis' chapters 1–8 as PNG images named after the thesis \
         (fig-1.2.png … fig-8.12.png): straightest geodesics, geodesic integrators and point waves with \
         branched textures (ch. 2), discrete catenoids, helicoids, Schwarz P (free-boundary piece and periodic cell), O,C-TO and Lawson CMC patches (ch. 4–5), \
         Jacobi eigenvectors on the square, the catenoid and the gallery's Enneper, trinoid and Costa portions (ch. 6), Hodge decompositions (ch. 7) and Rivara hierarchies (ch. 8), each with \
@@ -296,6 +301,7 @@ impl ExperimentKind for FigureKind {
             F::Fig3_4(q) | F::Fig5_6(q) | F::Fig5_7(q) => q.validate(),
             F::Fig7_4(q) | F::Fig7_5(q) => q.validate(),
             F::Fig8_1(q) => q.validate(),
+            F::Fig8_11(q) => q.validate(),
         }
     }
 
@@ -373,6 +379,7 @@ fn draw(p: &FigureParams, o: &mut PointOutput) -> Result<polycmc_render::Image, 
         F::Fig7_4(q) => bay_flow::bay_vortices(q, o)?,
         F::Fig7_5(q) => bay_flow::bay_decomposition(q, o)?,
         F::Fig8_1(q) => adaptive_family::boundary_value_family(q, o)?,
+        F::Fig8_11(q) => keyframes::keyframe_interpolation(q, o)?,
     })
 }
 

@@ -59,9 +59,36 @@
 //! triangles grow to a mean edge of 28.7 towards the planar end, where the normal gauge leaves
 //! max|G| = 5.4e-3 at 8 intervals): the tangential problem is not a minimization there, the
 //! shift μD_T must exceed |λ_min| of that block before a step is accepted, and the iteration
-//! degenerates to shifted gradient steps that stall. Normal-gauge Newton alternated with a
-//! tangential minimization meets the same obstacle (with ≈ 0.3 n descending tangential
-//! directions that minimization has no minimizer near the start; not implemented).
+//! degenerates to shifted gradient steps that stall.
+//!
+//! **Two further attempts on Costa, measured** (ρ = 0.05; the studies `study_costa_*` in
+//! `relaxation_tests.rs`, release):
+//!
+//! - *A start mesh graded by the surface metric* ([`crate::surfaces::EndGrading::Metric`], nodes
+//!   at equal arc length across the cut-off circles, so the planar end's triangles are not
+//!   stretched 10:1): on 2 intervals the full pencil at the normal-gauge point still has 44
+//!   (p = 1) and 45 (p = ½) negative eigenvalues against 52 uniform, the tangential residual is
+//!   0.58 and 0.31 (uniform 0.45), and the shifted Newton above stalls at max|G| = 1.41 and 2.41
+//!   after 200 factorizations (uniform 2.21); on 4 intervals the p = 1 mesh defeats even the
+//!   normal-gauge Newton (residual 0.20 after 30 steps). The indefiniteness is not a matter of
+//!   the triangles' shape near the end.
+//! - *Normal-gauge Newton alternated with tangential area minimization*: steepest descent along
+//!   the lumped-mass-scaled tangential gradient G_T/m_p (the gradient of the area on the manifold
+//!   of normal-gauge critical points), each trial followed by the normal-gauge re-solve and
+//!   accepted when the area decreases and no face normal turns by more than 90° (the
+//!   triangulation stays valid), the step grown ×1.5 after a success and cut ×¼ after a failure.
+//!   On 2 intervals the area falls from 367.136 to 362.832 (−1.2%) while max|G| *rises* from 0.45
+//!   to 1.04, and after 261 steps no trial down to a step of 1e-35 is accepted; on 4 intervals
+//!   the area falls from 366.9691 to 366.7345 in 25 steps, max|G| from 3.3e-2 to 1.08e-2, and
+//!   then no trial down to 1e-29 is accepted (the study does not separate the three reasons a
+//!   trial fails: no decrease, a turning face, a failed gauge re-solve — on 4 intervals the
+//!   normal λ₄ is near 0, index 4 against 5, where the gauge Newton is nearly singular). Either
+//!   way the descent ends far from a critical point (1.08e-2 against the 1e-12 × scale ≈ 3e-11
+//!   asked), with ≈ 0.3 n descending tangential directions left; a re-triangulation (edge
+//!   flips, vertex removal) would change the mesh the gallery compares across resolutions.
+//!
+//! So Costa stays at the normal-gauge critical point, and its gallery rows carry the
+//! normal-only operator.
 //!
 //! The result satisfies max_p |G_p| ≤ tolerance × scale (scale = bounding-box diameter).
 

@@ -101,3 +101,136 @@ fn study_costa_small_tangential_steps() {
         }
     }
 }
+
+/// Study (--ignored --nocapture): Costa ρ = COSTA_RHO on COSTA_M intervals from the uniform and
+/// the metric-graded parameter meshes (COSTA_EXP): the full 3n pencil's certified index at the
+/// normal-gauge point, then the relaxation's residual history.
+#[test]
+#[ignore]
+fn study_costa_graded_relaxation() {
+    use crate::spectra::{JacobiPencil, OperatorChoice};
+    use crate::surfaces::{costa_portion_graded, EndGrading};
+    let var = |name: &str, default: &str| std::env::var(name).unwrap_or(default.into());
+    let rho: f64 = var("COSTA_RHO", "0.05").parse().unwrap();
+    let steps: usize = var("COSTA_STEPS", "200").parse().unwrap();
+    for m in var("COSTA_M", "2,4").split(',').map(|x| x.parse::<usize>().unwrap()) {
+        for exponent in var("COSTA_EXP", "0,1").split(',').map(|x| x.parse::<f64>().unwrap()) {
+            let grading = if exponent == 0.0 { EndGrading::Uniform } else { EndGrading::Metric { exponent } };
+            let s = costa_portion_graded(rho, m, grading).unwrap().surface;
+            let gauge = match crate::minimal::normal_gauge_critical_point(&s, 0.0, &Default::default()) {
+                Ok(g) => g,
+                Err(e) => {
+                    eprintln!("{grading:?} m={m}: normal-gauge Newton: {e}");
+                    continue;
+                }
+            };
+            let full = JacobiPencil::new(&gauge.surface, 0.0, OperatorChoice::Full).unwrap().index(1e-9).unwrap();
+            let normal = JacobiPencil::new(&gauge.surface, 0.0, OperatorChoice::Normal).unwrap().index(1e-9).unwrap();
+            eprintln!(
+                "{grading:?} m={m}: normal-gauge tangential residual {:.3e}, full index {} (certified {}), normal {}",
+                gauge.tangential_residual, full.below, full.certified, normal.below
+            );
+            let t = std::time::Instant::now();
+            let options = RelaxationOptions { max_steps: steps, ..Default::default() };
+            match relax_to_critical_point(&s, 0.0, &options) {
+                Ok(r) => {
+                    let full = JacobiPencil::new(&r.surface, 0.0, OperatorChoice::Full).unwrap().index(1e-9).unwrap();
+                    eprintln!(
+                        "  relaxed: {} steps, {} factorizations, disp {:.3e}, scale {:.3}, {:.2}s, full index {} ({})\n  res {:?}",
+                        r.residuals.len() - 1,
+                        r.factorizations,
+                        r.max_displacement,
+                        r.scale,
+                        t.elapsed().as_secs_f64(),
+                        full.below,
+                        full.certified,
+                        r.residuals.iter().map(|x| format!("{x:.2e}")).collect::<Vec<_>>()
+                    )
+                }
+                Err(e) => eprintln!("  {e} ({:.2}s)", t.elapsed().as_secs_f64()),
+            }
+        }
+    }
+}
+
+/// Study (--ignored --nocapture): normal-gauge Newton alternated with tangential area
+/// minimization — steepest descent on the area along the mass-scaled tangential gradient
+/// (step ×1.5 after a success, backtracked by ×¼ until the area decreases after the normal-gauge re-solve
+/// and no face normal turns by more than 90°) — on Costa ρ = COSTA_RHO, COSTA_M intervals.
+#[test]
+#[ignore]
+fn study_costa_tangential_descent() {
+    use super::full_newton::{displaced, full_gradient, max_norm};
+    use crate::geometry::{face_normals, vertex_normals_angle_weighted};
+    use crate::surfaces::costa_portion;
+    let var = |name: &str, default: &str| std::env::var(name).unwrap_or(default.into());
+    let rho: f64 = var("COSTA_RHO", "0.05").parse().unwrap();
+    let iterations: usize = var("COSTA_STEPS", "300").parse().unwrap();
+    let gauge = NewtonOptions::default();
+    for m in var("COSTA_M", "2,4").split(',').map(|x| x.parse::<usize>().unwrap()) {
+        let start = costa_portion(rho, m).unwrap().surface;
+        let interior = super::newton::checked_free_vertices(&start, 0.0, &gauge).unwrap();
+        let mut s = normal_gauge_critical_point(&start, 0.0, &gauge).unwrap().surface;
+        let area = |s: &crate::mesh::Surface| crate::operators::area(&s.mesh, &s.positions);
+        let mut step = 1e-3;
+        let mut history = Vec::new();
+        let t = std::time::Instant::now();
+        for it in 0..iterations {
+            let g = full_gradient(&s, &interior, 0.0);
+            let normals = vertex_normals_angle_weighted(&s.mesh, &s.positions);
+            // Tangential part of G, divided by the lumped vertex area.
+            let mut mass = vec![0.0; interior.len()];
+            for f in s.mesh.faces() {
+                let [a, b, c] = f.map(|v| s.positions[v]);
+                for &v in f {
+                    if let Some(k) = interior.index[v] {
+                        mass[k] += (b - a).cross(c - a).length() / 6.0;
+                    }
+                }
+            }
+            let mut d = vec![0.0; g.len()];
+            for (k, &v) in interior.vertices.iter().enumerate() {
+                let n = normals[v];
+                let gk = glam::DVec3::new(g[3 * k], g[3 * k + 1], g[3 * k + 2]);
+                let tangential = (gk - n * gk.dot(n)) / mass[k];
+                for c in 0..3 {
+                    d[3 * k + c] = -tangential[c];
+                }
+            }
+            if it % 25 == 0 || it + 1 == iterations {
+                history.push(format!("{it}: max|G| {:.3e} area {:.6} step {:.1e}", max_norm(&g), area(&s), step));
+            }
+            let before = face_normals(&s.mesh, &s.positions);
+            let a0 = area(&s);
+            let mut accepted = false;
+            for _ in 0..30 {
+                let delta: Vec<f64> = d.iter().map(|x| step * x).collect();
+                let trial = displaced(&s, &interior, &delta);
+                let valid =
+                    face_normals(&trial.mesh, &trial.positions).iter().zip(&before).all(|(a, b)| a.dot(*b) > 0.0);
+                if valid {
+                    if let Ok(c) = normal_gauge_critical_point(&trial, 0.0, &gauge) {
+                        if area(&c.surface) < a0 {
+                            s = c.surface;
+                            accepted = true;
+                            step *= 1.5;
+                            break;
+                        }
+                    }
+                }
+                step *= 0.25;
+            }
+            if !accepted {
+                history.push(format!("{it}: no descent step (step {step:.1e})"));
+                break;
+            }
+        }
+        let g = full_gradient(&s, &interior, 0.0);
+        eprintln!(
+            "costa ρ={rho} m={m}: final max|G| {:.3e} ({:.1}s)\n  {}",
+            max_norm(&g),
+            t.elapsed().as_secs_f64(),
+            history.join("\n  ")
+        );
+    }
+}

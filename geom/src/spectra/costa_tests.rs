@@ -63,8 +63,9 @@ fn discrete(rho: f64, m: usize, count: usize) -> (crate::mesh::Surface, Vec<f64>
 
 /// ρ = 0.15 (index 1). The planar reference on the torus domain converges under refinement
 /// (self-convergence orders from 4/8/16, in [1.3, 2.1]; measured 1.41 for μ₀, 1.87 μ₁, 1.81 μ₃,
-/// rising to 1.68, 1.94, 1.92 at 8/16/32 — pre-asymptotic: Λ² ~ |z|⁻⁴ at the planar end varies
-/// by ~5× across the first ring of cells at these resolutions), the 2-dimensional
+/// rising to 1.68, 1.94, 1.92 at 8/16/32 and 1.88, 1.98, 1.97 at 16/32/64 — pre-asymptotic on
+/// coarse levels, from the core rather than the ends: grading the mesh towards the ends makes it
+/// worse, [`crate::surfaces::costa_portion`]'s **Measured**), the 2-dimensional
 /// representation forces μ₁ = μ₂ and μ₆ = μ₇ (1e-10 relative; measured ~1e-14), and the discrete
 /// minimal surfaces on 8 and 16 intervals converge to the planar 8/16 Richardson values at the
 /// same rate: orders in [1.6, 2.3] for the lowest six (measured 1.78, 1.84, 1.84, 1.84, 1.80,

@@ -19,23 +19,50 @@ fn extrapolate(levels: &[Vec<f64>]) -> Vec<Extrapolated> {
         .collect()
 }
 
-/// Study (--ignored --nocapture): Costa planar reference, uniform vs graded, levels 4..32.
+fn env_list<T: std::str::FromStr>(name: &str, default: &str) -> Vec<T> {
+    std::env::var(name).unwrap_or(default.into()).split(',').filter_map(|x| x.trim().parse().ok()).collect()
+}
+
+/// Study (--ignored --nocapture): Costa planar reference, uniform vs metric-graded, over the
+/// levels COSTA_M at the cut-offs COSTA_RHO with the grading exponents COSTA_EXP (0: uniform).
 #[test]
 #[ignore]
 fn study_costa_graded() {
-    for grading in [EndGrading::Uniform, EndGrading::Conformal] {
-        for rho in [0.05, 0.15] {
+    for exponent in env_list::<f64>("COSTA_EXP", "0,1") {
+        let grading = if exponent == 0.0 { EndGrading::Uniform } else { EndGrading::Metric { exponent } };
+        for rho in env_list::<f64>("COSTA_RHO", "0.05,0.15") {
             let mut levels = Vec::new();
-            for m in [4, 8, 16, 32] {
+            for m in env_list::<usize>("COSTA_M", "4,8,16,32") {
                 let t = std::time::Instant::now();
                 levels.push(costa_planar(rho, m, grading, 7));
                 eprintln!("{grading:?} ρ={rho} m={m}: {:?} {:.2}s", levels.last().unwrap(), t.elapsed().as_secs_f64());
             }
-            for e in extrapolate(&levels) {
-                eprintln!("  {:.6} ± {:.1e} (order {:.2})", e.value, e.error_estimate, e.observed_order);
-            }
-            for e in extrapolate(&levels[1..]) {
-                eprintln!("  3-level {:.6} ± {:.1e} (order {:.2})", e.value, e.error_estimate, e.observed_order);
+            for start in 0..levels.len().saturating_sub(2) {
+                let e = extrapolate(&levels[start..]);
+                let orders: Vec<String> = (0..levels.len() - 2)
+                    .map(|s| {
+                        let x: Vec<f64> = levels[s..s + 3].iter().map(|l| l[0]).collect();
+                        format!("{:.3}", ((x[0] - x[1]) / (x[1] - x[2])).abs().log2())
+                    })
+                    .collect();
+                if start == 0 {
+                    eprintln!("  μ₀ orders along the levels: {}", orders.join(" "));
+                    for k in 0..7 {
+                        let o: Vec<String> = (0..levels.len() - 2)
+                            .map(|s| {
+                                let x: Vec<f64> = levels[s..s + 3].iter().map(|l| l[k]).collect();
+                                format!("{:.3}", ((x[0] - x[1]) / (x[1] - x[2])).abs().log2())
+                            })
+                            .collect();
+                        eprintln!("  μ{k} orders: {}", o.join(" "));
+                    }
+                }
+                for (k, e) in e.iter().enumerate() {
+                    eprintln!(
+                        "  from level {start}: μ{k} {:.8} ± {:.1e} (order {:.3})",
+                        e.value, e.error_estimate, e.observed_order
+                    );
+                }
             }
         }
     }

@@ -40,21 +40,43 @@
 //! the coordinates; the mirror sides are exact: y = 0, x = y, x = ½), so the mesh is exactly
 //! symmetric.
 //!
-//! **Grading** ([`costa_portion_graded`]). The conformal factor of the planar end grows like
-//! Λ² ~ |z|⁻⁴ (X ~ 1/z) and that of a catenoidal end like |z − e|⁻² (X ~ log|z − e|), so in the
-//! parameter plane the eigenfunctions vary on the scale of the distance to the end: φ(z) = ψ(1/z)
-//! with ψ smooth has |D²φ| ~ |z|⁻⁴. On the uniform mesh the first cells at |z| = ρ are long
-//! radially and short angularly (ρ = 0.05: 0.025 × 0.0025 at m = 8), and the P1 error is far
-//! from its O(h²) asymptote until h ≪ ρ². The scale-invariant mesh of such an end is log-polar
-//! (cells of size ∝ the distance to the end, square in ln|z − e| and arg(z − e)); the patches
-//! next to each circle get the exponential grading γ(t) = (e^{κt} − 1)/(e^κ − 1) of their
-//! parameter across the circle, κ chosen so that the first row of cells is square
-//! ([`EndGrading::Conformal`]). The graded sides are shared consistently: patch 0's top and patch
-//! 4's right side are the segment M₄O, graded alike; patch 1's right and patch 2's top are M₁O.
-//! Measured (planar reference, 4/8/16/32 intervals): the grading does *not* reach the
-//! asymptotic order sooner — at ρ = 0.05 the self-convergence orders of the last three levels are
-//! 1.53–1.70 graded against 1.78–1.95 uniform, at ρ = 0.15 the same for μ₀ (1.70 / 1.69); the
-//! Romberg values of the two families agree to 6e-6 at ρ = 0.15 and to 2e-4 at ρ = 0.05.
+//! **Ends and grading** ([`costa_portion_graded`]). All three ends are embedded ends of finite
+//! total curvature: in ζ = z − e the horizontal part of X grows like c/ζ, so the conformal factor
+//! grows like Λ ~ |c|/|ζ|², Λ² ~ |ζ|⁻⁴, at the catenoidal ends as at the planar one (a catenoidal
+//! end only adds the logarithm of X₃). From the closed form of [`super::costa`]: at the planar end
+//! X₁ + iX₂ ≈ −1/(2z̄) (the −½ζ(z) term, c = ½); at ½ and i/2 the term (π/(4e₁)) ζ(z ± ½) gives
+//! c = π/(4e₁) ≈ 0.114, and X₃ ≈ (A/(4e₁)) ln|ζ| = (√(2π)/2) ln|ζ| (℘ − e₁ has a double zero at ½).
+//! Along the real axis from the circle |z| = ρ to z = ¼ the factor is Λ ≈ ½|℘| ≈ 1/(2x²) to ~10%
+//! (|g| = A|z|³/2 ≤ 0.3 there), so near the ends the parameter plane is the wrong scale:
+//! a function smooth on the surface, φ = ψ(1/ζ), has |D²φ| ~ |ζ|⁻⁴ |D²ψ|.
+//!
+//! [`EndGrading::Metric`] spaces the Coons parameter across each circle by equal increments of
+//! ∫ Λ^p along the end's radial side (the real segment from the circle to ¼): p = 1 puts the
+//! nodes at equal surface arc length, which for Λ ≈ c/|ζ|² is uniform in 1/ζ (the metric-adapted
+//! mesh of the end: in w = 1/ζ the problem −Δφ − Vφ = μΛ²φ keeps its form, Δ and the densities
+//! V|dz|², Λ²|dz|² being conformally invariant, and Λ_w² = Λ²|ζ|⁴ → |c|² is bounded), p = ½ is
+//! half-way. γ is one smooth map of [0, 1] for every m (64 Gauss–Legendre panels and Newton in
+//! the panel, to rounding), so the family stays a smooth map of uniform grids. The graded sides
+//! are shared consistently: patch 0's top and patch 4's right side are the segment M₄O, graded
+//! alike; patch 1's right and patch 2's top are M₁O.
+//!
+//! **Measured** (planar reference [`crate::spectra::planar_jacobi_spectrum_torus`], release):
+//! grading does *not* bring the asymptotic order sooner, because the error does not live at the
+//! ends. At ρ = 0.05 on 4/8/16/32 intervals the self-convergence orders of μ₀ over the last three
+//! levels are 1.80 uniform, 1.78 with p = ½ and 1.58 with p = 1, and the error at 32 intervals
+//! grows with the grading (|μ₀ − μ₀*| = 6.1e-4 uniform, 8.1e-4 p = ½, 1.7e-3 p = 1): the cells the
+//! grading moves to the ends are taken from the core, where |D²φ| is largest on the parameter
+//! scale. An exponential (log-polar) grading, cells ∝ |ζ| with a square first row, measured 1.53–1.70
+//! against 1.78–1.95 uniform. The uniform mesh is asymptotic only on fine levels: at ρ = 0.05 the
+//! orders of (4, 8, 16), (8, 16, 32), (16, 32, 64) are 1.70, 1.80, 1.91 for μ₀, 1.88, 1.93, 1.97
+//! for μ₁ = μ₂, 1.90, 1.95, 1.98 for μ₃ and 1.57, 1.78, 1.91 for μ₄; at ρ = 0.15, where the ends
+//! are mild (h/ρ ≤ 0.7/m at the circles), μ₀ runs 1.41, 1.69, 1.88 and μ₁…μ₆ reach 1.97–1.99 —
+//! the same slow approach, so its source is the mesh map of the core rather than the ends. The
+//! deviation from 2 roughly halves per level, as an h³ term of the expansion would make it (the
+//! mesh map is only piecewise smooth: five Coons patches with an irregular vertex at O and eight
+//! 45° patch corners at D), so Romberg tables must start fine: over 4/8/16/32 the last
+//! correction underestimates the error about 5-fold (μ₀ at ρ = 0.05: −1.502295 ± 3.5e-6, 1.7e-5
+//! from −1.5023113 over 4…64), while 4…64 and 8…64 agree within their estimates (6.5e-8, 3.1e-7).
 
 use std::f64::consts::{FRAC_PI_4, PI};
 
@@ -146,13 +168,17 @@ pub fn costa_portion(hole_radius: f64, resolution: usize) -> Result<CostaPortion
 }
 
 /// How the parameter mesh of [`costa_portion_graded`] is spaced towards the cut-off circles.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum EndGrading {
     /// Uniform Coons parameters (the mesh of [`costa_portion`]).
     Uniform,
-    /// Exponentially graded towards each cut-off circle so that the first row of cells there is
-    /// square (module doc, **Grading**): locally the log-polar mesh of the end.
-    Conformal,
+    /// The parameter across each circle spaced by equal increments of ∫ Λ^exponent along the
+    /// end's radial side (module doc, **Grading**): exponent 1 spaces the nodes by equal arc
+    /// length of the surface, which near an end is uniform in 1/(z − e).
+    Metric {
+        /// p of the density Λ^p (0: uniform, 1: surface arc length).
+        exponent: f64,
+    },
 }
 
 /// The Costa portion of [`costa_portion`] with the patches next to the cut-off circles graded
@@ -167,11 +193,17 @@ pub fn costa_portion_graded(hole_radius: f64, resolution: usize, grading: EndGra
             reason: "must be in (0, ¼): the disks around 0 and ½ overlap beyond".into(),
         });
     }
-    let kappa = match grading {
-        EndGrading::Uniform => [0.0; 2],
-        EndGrading::Conformal => conformal_grading(hole_radius),
+    let radial = match grading {
+        EndGrading::Uniform => [RadialMap::Identity, RadialMap::Identity],
+        EndGrading::Metric { exponent } => {
+            let quarter = C::new(0.25, 0.0);
+            [
+                RadialMap::arc_length(C::new(hole_radius, 0.0), quarter, exponent),
+                RadialMap::arc_length(C::new(0.5 - hole_radius, 0.0), quarter, exponent),
+            ]
+        }
     };
-    let domain = torus_domain(hole_radius, resolution, kappa)?;
+    let domain = torus_domain(hole_radius, resolution, &radial)?;
     let centre = costa_point(C::new(0.5, 0.5));
     let positions = domain.points.iter().map(|&w| costa_point(w) - centre).collect();
     let surface = Surface::new(positions, domain.faces.clone())?;
@@ -205,7 +237,7 @@ fn pentagon_corners(rho: f64) -> [C; 5] {
 /// The pentagon T ∖ disks as five Coons patches (m × m cells each) around the centroid O of
 /// its corners: patch k has the corners P_k, M_k, O, M_{k−1} (M_k the parameter midpoint of side
 /// k), so every corner of the pentagon is a patch corner. Points merged where patches meet.
-fn pentagon_mesh(rho: f64, m: usize, kappa: [f64; 2]) -> (Vec<C>, Vec<[usize; 3]>) {
+fn pentagon_mesh(rho: f64, m: usize, radial: &[RadialMap; 2]) -> (Vec<C>, Vec<[usize; 3]>) {
     let corners = pentagon_corners(rho);
     let o = corners.iter().sum::<C>() / 5.0;
     let mid = |k: usize| pentagon_side(rho, k % 5, 0.5);
@@ -219,9 +251,10 @@ fn pentagon_mesh(rho: f64, m: usize, kappa: [f64; 2]) -> (Vec<C>, Vec<[usize; 3]
         let right = |v: f64| mk + v * (o - mk);
         // Exact values on the four sides (shared with the neighbours and the mirrors).
         // The circle is patch k's left side (u = 0) for k = 0, 2 and its bottom (v = 0) for
-        // k = 4, 1; side 0 (planar end) takes κ₀, the catenoidal ends κ₁.
-        let graded = |k: f64| move |t: f64| exponential_grading(k, t);
-        let (flat, planar, catenoidal) = (graded(0.0), graded(kappa[0]), graded(kappa[1]));
+        // k = 4, 1; the planar end takes radial[0], the catenoidal ends radial[1].
+        let flat = |t: f64| t;
+        let planar = |t: f64| radial[0].apply(t);
+        let catenoidal = |t: f64| radial[1].apply(t);
         let grading: [&dyn Fn(f64) -> f64; 2] = match k {
             0 => [&planar, &flat],
             4 => [&flat, &planar],
@@ -244,44 +277,87 @@ fn pentagon_mesh(rho: f64, m: usize, kappa: [f64; 2]) -> (Vec<C>, Vec<[usize; 3]
     (merged.points, faces)
 }
 
-/// γ(t) = (e^{κt} − 1)/(e^κ − 1) (t for κ = 0): γ(0) = 0, γ(1) = 1 exactly, γ′(0) = κ/(e^κ − 1).
-fn exponential_grading(kappa: f64, t: f64) -> f64 {
-    if kappa == 0.0 {
-        t
-    } else {
-        (kappa * t).exp_m1() / kappa.exp_m1()
+/// A map γ of [0, 1] onto itself (γ(0) = 0, γ(1) = 1 exactly) spacing the Coons parameter
+/// across a cut-off circle.
+enum RadialMap {
+    Identity,
+    /// γ(t) = x with F(x) = t F(1), F(x) = ∫₀ˣ Λ^p(a + s(b − a)) ds along the segment from a (on
+    /// the circle) to b: `cumulative[k]` = F(k/PANELS) by 8-point Gauss–Legendre per panel.
+    ArcLength {
+        start: C,
+        end: C,
+        exponent: f64,
+        cumulative: Vec<f64>,
+    },
+}
+
+/// Panels of the arc-length table (Λ varies by ≲ 25% across one at ρ ≥ 0.02: the 8-point
+/// rule is exact to rounding there).
+const PANELS: usize = 64;
+
+impl RadialMap {
+    fn arc_length(start: C, end: C, exponent: f64) -> RadialMap {
+        let mut map = RadialMap::ArcLength { start, end, exponent, cumulative: vec![0.0] };
+        let mut cumulative = vec![0.0];
+        for k in 0..PANELS {
+            let (lo, hi) = (k as f64 / PANELS as f64, (k + 1) as f64 / PANELS as f64);
+            cumulative.push(cumulative[k] + map.integral(lo, hi));
+        }
+        if let RadialMap::ArcLength { cumulative: c, .. } = &mut map {
+            *c = cumulative;
+        }
+        map
+    }
+
+    /// Λ^p at the fraction s of the segment.
+    fn density(&self, s: f64) -> f64 {
+        match self {
+            RadialMap::Identity => 1.0,
+            RadialMap::ArcLength { start, end, exponent, .. } => {
+                super::WeierstrassData::Costa.conformal_factor(start + (end - start) * s).powf(0.5 * exponent)
+            }
+        }
+    }
+
+    /// ∫_lo^hi of the density (8-point Gauss–Legendre).
+    fn integral(&self, lo: f64, hi: f64) -> f64 {
+        let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+        super::weierstrass::GAUSS_LEGENDRE_8.iter().map(|&(x, w)| w * half * self.density(mid + half * x)).sum()
+    }
+
+    /// γ(t): the panel holding t·F(1), then Newton on F(x) − t·F(1) safeguarded by bisection
+    /// inside it (F′ = density > 0), to rounding.
+    fn apply(&self, t: f64) -> f64 {
+        let RadialMap::ArcLength { cumulative, .. } = self else { return t };
+        if t <= 0.0 || t >= 1.0 {
+            return t.clamp(0.0, 1.0);
+        }
+        let target = t * cumulative[PANELS];
+        let k = cumulative.partition_point(|&c| c <= target).clamp(1, PANELS) - 1;
+        let (mut lo, mut hi) = (k as f64 / PANELS as f64, (k + 1) as f64 / PANELS as f64);
+        let base = lo;
+        let mut x = lo + (hi - lo) * (target - cumulative[k]) / (cumulative[k + 1] - cumulative[k]);
+        for _ in 0..100 {
+            let f = cumulative[k] + self.integral(base, x) - target;
+            if f > 0.0 {
+                hi = x;
+            } else {
+                lo = x;
+            }
+            let newton = x - f / self.density(x);
+            let next = if newton > lo && newton < hi { newton } else { 0.5 * (lo + hi) };
+            if (next - x).abs() <= 1e-16 {
+                return next;
+            }
+            x = next;
+        }
+        x
     }
 }
 
-/// [κ₀, κ₁] of [`EndGrading::Conformal`]: the first cell next to a circle is square, i.e.
-/// L γ′(0) equals the angular spacing ρ·α/2 of the circle's nodes per 1/m (α = π/4 for the
-/// eighth circle around 0, π/2 for the quarter circle around ½; each carries 2m intervals), with
-/// L = (½ − 2ρ)/2 the radial side of the patch (half of AB). κ = 0 when the uniform cell is
-/// already as short radially as angularly.
-fn conformal_grading(rho: f64) -> [f64; 2] {
-    let length = 0.5 * (0.5 - 2.0 * rho);
-    [PI / 8.0, PI / 4.0].map(|half_angle| {
-        let target = rho * half_angle / length;
-        if target >= 1.0 {
-            return 0.0;
-        }
-        // κ/(e^κ − 1) decreases from 1 (κ → 0) to 0: bisection on [0, 60] to rounding.
-        let (mut lo, mut hi) = (0.0f64, 60.0f64);
-        for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            if mid / mid.exp_m1() > target {
-                lo = mid;
-            } else {
-                hi = mid;
-            }
-        }
-        0.5 * (lo + hi)
-    })
-}
-
 /// The 8 images of the meshed pentagon, welded on the torus.
-fn torus_domain(rho: f64, m: usize, kappa: [f64; 2]) -> Result<TorusDomain> {
-    let (grid, cell_faces) = pentagon_mesh(rho, m, kappa);
+fn torus_domain(rho: f64, m: usize, radial: &[RadialMap; 2]) -> Result<TorusDomain> {
+    let (grid, cell_faces) = pentagon_mesh(rho, m, radial);
     for f in &cell_faces {
         let [p, q, r] = f.map(|v| grid[v]);
         if ((q - p).conj() * (r - p)).im <= 0.0 {
@@ -354,6 +430,59 @@ mod tests {
         let exact = 1.0 - 3.0 * std::f64::consts::PI * 0.15f64.powi(2);
         assert!((area - exact).abs() < 1e-2 * exact, "{area} vs {exact}");
         assert!(costa_portion(0.25, 8).is_err() && costa_portion(0.1, 0).is_err() && costa_portion(0.0, 8).is_err());
+    }
+
+    /// [`EndGrading::Metric`] with p = 1: the nodes on the planar end's radial side (the real
+    /// segment from ρ to ¼) split the surface arc length ∫Λ dx into m equal parts — checked by
+    /// composite Simpson on 4000 intervals between consecutive nodes (relative 1e-9; Λ ≈ 1/(2x²)
+    /// is smooth there), independent of the Gauss–Legendre table and Newton inversion that placed
+    /// them — and likewise on the catenoidal end's side (½ − ρ down to ¼); the graded portion is
+    /// still the torus minus three disks, its triangles counter-clockwise.
+    #[test]
+    fn metric_grading_spaces_nodes_by_arc_length() {
+        let (rho, m) = (0.05, 8);
+        let p = costa_portion_graded(rho, m, EndGrading::Metric { exponent: 1.0 }).unwrap();
+        assert_eq!(p.surface.mesh.euler_characteristic(), -3);
+        let lambda = |x: f64| super::super::WeierstrassData::Costa.conformal_factor(C::new(x, 0.0)).sqrt();
+        let simpson = |a: f64, b: f64| {
+            let n = 4000;
+            let h = (b - a) / n as f64;
+            let weight = |i: usize| {
+                if i == 0 || i == n {
+                    1.0
+                } else if i % 2 == 1 {
+                    4.0
+                } else {
+                    2.0
+                }
+            };
+            (0..=n).map(|i| weight(i) * lambda(a + i as f64 * h)).sum::<f64>() * h / 3.0
+        };
+        for (lo, hi) in [(rho, 0.25), (0.25, 0.5 - rho)] {
+            let mut nodes: Vec<f64> = p
+                .domain
+                .points
+                .iter()
+                .filter(|w| w.im == 0.0 && w.re >= lo - 1e-15 && w.re <= hi + 1e-15)
+                .map(|w| w.re)
+                .collect();
+            nodes.sort_by(f64::total_cmp);
+            assert_eq!(nodes.len(), m + 1, "{nodes:?}");
+            let pieces: Vec<f64> = nodes.windows(2).map(|w| simpson(w[0], w[1])).collect();
+            let mean = pieces.iter().sum::<f64>() / m as f64;
+            for piece in &pieces {
+                assert!((piece - mean).abs() < 1e-9 * mean, "{pieces:?}");
+            }
+            // Uniform in 1/x near the planar end: the first interval is ≈ 1/5 of the uniform one.
+            if lo == rho {
+                let first = (nodes[1] - nodes[0]) / ((0.25 - rho) / m as f64);
+                assert!(first > 0.15 && first < 0.3, "{first}");
+            }
+        }
+        for f in 0..p.domain.faces.len() {
+            let [a, b, c] = p.domain.corners(f);
+            assert!(((b - a).conj() * (c - a)).im > 0.0);
+        }
     }
 
     /// The eight symmetries map the vertex set to itself exactly in the parameter (bitwise) and,

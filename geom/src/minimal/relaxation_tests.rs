@@ -1,6 +1,7 @@
 //! Full relaxation of the gallery's minimal surfaces (Enneper, trinoid, Costa portions).
 
 use super::*;
+use crate::spectra::reference_studies::env_list;
 use crate::surfaces::{costa_portion, noid_portion, weierstrass_surface, ParameterDomain, WeierstrassData};
 
 fn enneper(r: f64, rings: usize) -> crate::mesh::Surface {
@@ -110,11 +111,9 @@ fn study_costa_small_tangential_steps() {
 fn study_costa_graded_relaxation() {
     use crate::spectra::{JacobiPencil, OperatorChoice};
     use crate::surfaces::{costa_portion_graded, EndGrading};
-    let var = |name: &str, default: &str| std::env::var(name).unwrap_or(default.into());
-    let rho: f64 = var("COSTA_RHO", "0.05").parse().unwrap();
-    let steps: usize = var("COSTA_STEPS", "200").parse().unwrap();
-    for m in var("COSTA_M", "2,4").split(',').map(|x| x.parse::<usize>().unwrap()) {
-        for exponent in var("COSTA_EXP", "0,1").split(',').map(|x| x.parse::<f64>().unwrap()) {
+    let (rho, steps) = (env_list::<f64>("COSTA_RHO", "0.05")[0], env_list::<usize>("COSTA_STEPS", "200")[0]);
+    for m in env_list::<usize>("COSTA_M", "2,4") {
+        for exponent in env_list::<f64>("COSTA_EXP", "0,1") {
             let grading = if exponent == 0.0 { EndGrading::Uniform } else { EndGrading::Metric { exponent } };
             let s = costa_portion_graded(rho, m, grading).unwrap().surface;
             let gauge = match crate::minimal::normal_gauge_critical_point(&s, 0.0, &Default::default()) {
@@ -162,12 +161,9 @@ fn study_costa_graded_relaxation() {
 fn study_costa_tangential_descent() {
     use super::full_newton::{displaced, full_gradient, max_norm};
     use crate::geometry::{face_normals, vertex_normals_angle_weighted};
-    use crate::surfaces::costa_portion;
-    let var = |name: &str, default: &str| std::env::var(name).unwrap_or(default.into());
-    let rho: f64 = var("COSTA_RHO", "0.05").parse().unwrap();
-    let iterations: usize = var("COSTA_STEPS", "300").parse().unwrap();
+    let (rho, iterations) = (env_list::<f64>("COSTA_RHO", "0.05")[0], env_list::<usize>("COSTA_STEPS", "300")[0]);
     let gauge = NewtonOptions::default();
-    for m in var("COSTA_M", "2,4").split(',').map(|x| x.parse::<usize>().unwrap()) {
+    for m in env_list::<usize>("COSTA_M", "2,4") {
         let start = costa_portion(rho, m).unwrap().surface;
         let interior = super::newton::checked_free_vertices(&start, 0.0, &gauge).unwrap();
         let mut s = normal_gauge_critical_point(&start, 0.0, &gauge).unwrap().surface;

@@ -48,7 +48,7 @@ mod enneper_tests;
 #[cfg(test)]
 mod noid_tests;
 #[cfg(test)]
-mod reference_studies;
+pub(crate) mod reference_studies;
 #[cfg(test)]
 mod request_tests;
 #[cfg(test)]

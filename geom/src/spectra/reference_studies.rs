@@ -19,7 +19,9 @@ fn extrapolate(levels: &[Vec<f64>]) -> Vec<Extrapolated> {
         .collect()
 }
 
-fn env_list<T: std::str::FromStr>(name: &str, default: &str) -> Vec<T> {
+/// The comma-separated values of the environment variable `name` (a study's setting), or of
+/// `default` when it is unset.
+pub(crate) fn env_list<T: std::str::FromStr>(name: &str, default: &str) -> Vec<T> {
     std::env::var(name).unwrap_or(default.into()).split(',').filter_map(|x| x.trim().parse().ok()).collect()
 }
 
@@ -37,26 +39,16 @@ fn study_costa_graded() {
                 levels.push(costa_planar(rho, m, grading, 7));
                 eprintln!("{grading:?} ρ={rho} m={m}: {:?} {:.2}s", levels.last().unwrap(), t.elapsed().as_secs_f64());
             }
+            // Self-convergence order of μ_k over each run of three consecutive levels.
+            for k in 0..7 {
+                let orders: Vec<String> = levels
+                    .windows(3)
+                    .map(|w| format!("{:.3}", ((w[0][k] - w[1][k]) / (w[1][k] - w[2][k])).abs().log2()))
+                    .collect();
+                eprintln!("  μ{k} orders: {}", orders.join(" "));
+            }
             for start in 0..levels.len().saturating_sub(2) {
                 let e = extrapolate(&levels[start..]);
-                let orders: Vec<String> = (0..levels.len() - 2)
-                    .map(|s| {
-                        let x: Vec<f64> = levels[s..s + 3].iter().map(|l| l[0]).collect();
-                        format!("{:.3}", ((x[0] - x[1]) / (x[1] - x[2])).abs().log2())
-                    })
-                    .collect();
-                if start == 0 {
-                    eprintln!("  μ₀ orders along the levels: {}", orders.join(" "));
-                    for k in 0..7 {
-                        let o: Vec<String> = (0..levels.len() - 2)
-                            .map(|s| {
-                                let x: Vec<f64> = levels[s..s + 3].iter().map(|l| l[k]).collect();
-                                format!("{:.3}", ((x[0] - x[1]) / (x[1] - x[2])).abs().log2())
-                            })
-                            .collect();
-                        eprintln!("  μ{k} orders: {}", o.join(" "));
-                    }
-                }
                 for (k, e) in e.iter().enumerate() {
                     eprintln!(
                         "  from level {start}: μ{k} {:.8} ± {:.1e} (order {:.3})",

@@ -8,8 +8,19 @@
 //! Reference: the planar problem Λ⁻²(−Δ₀ − V), V = 8|g′|²/(1 + |g|²)², on the same torus domain
 //! (P1 with the flat torus metric, Dirichlet on the three circles;
 //! geom::spectra::planar_jacobi_spectrum_torus), Richardson of reference_rings/2 and
-//! reference_rings intervals. The double eigenvalues λ₁ = λ₂ (half-turn-odd eigenfunctions, the
-//! 2-dimensional representation of D₄) are reported as `double_split`.
+//! reference_rings intervals, or Romberg over `reference_levels` ≥ 3 meshes. On the uniform mesh
+//! the levels reach their asymptotic O(h²) order only near 64 intervals (orders 1.91–1.98 over
+//! 16/32/64 at ρ = 0.05), so gallery/costa.toml's reference study takes five levels 4…64; grading
+//! the mesh towards the ends by the surface metric makes the orders worse
+//! (geom::surfaces::costa_portion, **Measured**). The double eigenvalues λ₁ = λ₂
+//! (half-turn-odd eigenfunctions, the 2-dimensional representation of D₄) are reported as
+//! `double_split`.
+//!
+//! The surface stays at the normal-gauge critical point: full relaxation (`relaxation = "full"`)
+//! does not converge on Costa — tangentially shifted Newton, metric-graded start meshes and
+//! tangential area descent alternated with normal-gauge Newton were tried and measured
+//! (geom::minimal::relaxation, module doc) — so the gallery's Costa rows carry the normal-only
+//! operator.
 
 use geom::spectra::planar_jacobi_spectrum_torus;
 use geom::surfaces::{costa_portion, WeierstrassData};

@@ -8,6 +8,18 @@ fn enneper(r: f64, rings: usize) -> crate::mesh::Surface {
     weierstrass_surface(WeierstrassData::Enneper, &ParameterDomain::disk(r, rings, 8).unwrap()).unwrap()
 }
 
+/// Steps, factorizations, displacement, scale, time and residual history of a relaxation.
+fn relaxation_record(r: &RelaxedSurface, seconds: f64) -> String {
+    format!(
+        "{} steps, {} factorizations, disp {:.3e}, scale {:.3}, {seconds:.2}s\n  res {:?}",
+        r.residuals.len() - 1,
+        r.factorizations,
+        r.max_displacement,
+        r.scale,
+        r.residuals.iter().map(|x| format!("{x:.2e}")).collect::<Vec<_>>()
+    )
+}
+
 /// Study (run with --ignored --nocapture): residual histories of the relaxation.
 #[test]
 #[ignore]
@@ -23,13 +35,8 @@ fn study_relaxation() {
         let t = std::time::Instant::now();
         match relax_to_critical_point(&s, 0.0, &RelaxationOptions::default()) {
             Ok(r) => eprintln!(
-                "{name}: {} steps, {} factorizations, disp {:.3e}, scale {:.3}, {:.2}s\n  res {:?}\n  mu {:?}",
-                r.residuals.len() - 1,
-                r.factorizations,
-                r.max_displacement,
-                r.scale,
-                t.elapsed().as_secs_f64(),
-                r.residuals.iter().map(|x| format!("{x:.2e}")).collect::<Vec<_>>(),
+                "{name}: {}\n  mu {:?}",
+                relaxation_record(&r, t.elapsed().as_secs_f64()),
                 r.shifts.iter().map(|x| format!("{x:.1e}")).collect::<Vec<_>>()
             ),
             Err(e) => eprintln!("{name}: {e}"),
@@ -135,15 +142,10 @@ fn study_costa_graded_relaxation() {
                 Ok(r) => {
                     let full = JacobiPencil::new(&r.surface, 0.0, OperatorChoice::Full).unwrap().index(1e-9).unwrap();
                     eprintln!(
-                        "  relaxed: {} steps, {} factorizations, disp {:.3e}, scale {:.3}, {:.2}s, full index {} ({})\n  res {:?}",
-                        r.residuals.len() - 1,
-                        r.factorizations,
-                        r.max_displacement,
-                        r.scale,
-                        t.elapsed().as_secs_f64(),
+                        "  relaxed: {}, full index {} ({})",
+                        relaxation_record(&r, t.elapsed().as_secs_f64()),
                         full.below,
-                        full.certified,
-                        r.residuals.iter().map(|x| format!("{x:.2e}")).collect::<Vec<_>>()
+                        full.certified
                     )
                 }
                 Err(e) => eprintln!("  {e} ({:.2}s)", t.elapsed().as_secs_f64()),

@@ -114,10 +114,6 @@ fn chapter_2_figures_show_their_data() {
             let (crimson, blue) = (count(&img, [0.8, 0.1, 0.2]), count(&img, [0.1, 0.3, 0.85]));
             assert!(crimson > 200 && blue > 200, "fig 2.16: crimson {crimson}, blue {blue}");
             assert!(count(&img, [0.0, 0.0, 0.0]) > 10, "fig 2.16: the marked texel");
-        } else if *fig == "2.10" {
-            // One and two layers (the band along the bottom circle behind the self-hit).
-            let layers = [[0.35, 0.60, 0.85], [0.95, 0.65, 0.20]].map(|c| count_hue(&img, c));
-            assert!(layers.iter().all(|&n| n > 40), "fig 2.10: layer pixels {layers:?}");
         } else {
             let (crimson, blue) = (count(&img, [0.8, 0.1, 0.2]), count(&img, [0.1, 0.3, 0.85]));
             assert!(crimson > 40 && blue > 40, "fig {fig}: curve pixels crimson {crimson}, blue {blue}");
@@ -165,6 +161,14 @@ fn chapter_2_figures_show_their_data() {
     near("2.10", "first_self_hit_time", &[24.0 * (PI / 24.0).sin()], 0.03);
     near("2.10", "first_self_hit_z", &[-1.0], 0.01);
     near("2.10", "first_self_hit_y", &[0.0], 1e-9);
+    // The smooth torus R = 3, r = 1 from its top point, integrated independently (RK4 of the
+    // geodesic and Jacobi equations, 4000 initial angles, step 0.002): the first conjugate point
+    // at t ∈ (7.0, 7.25), near the bottom circle, and at t = 8 four cusps, two on each side of
+    // y = 0, at mean |φ| = 2.097 and mean z = −0.975.
+    near("2.10", "tails", &[2.0], 0.0);
+    near("2.10", "tail_azimuth", &[2.097], 0.05);
+    near("2.10", "tail_z", &[-0.975], 0.05);
+    near("2.10", "fold_onset", &[7.12], 0.4);
     near("2.11", "branch_events", &[4.0], 0.0);
     near("2.11", "first_branch_time", &[SQRT_2], 1e-9);
     // π(T − √2)², T = 2.8: texels of 0.05 on the region boundaries, 6 % (measured 0.6 %).

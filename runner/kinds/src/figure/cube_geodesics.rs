@@ -469,8 +469,24 @@ fn unfolded_net(curves: &[Polyline]) -> Diagram {
         for k in 0..4 {
             d.lines.push((c[k], c[(k + 1) % 4], [0.3, 0.3, 0.33], 1.0));
         }
+        // The side's name outside the net, under it (above it for the side folded up in the
+        // picture, +y), clear of the curves around the corner's image (1, 1).
+        let (lo, hi) = (c[0].min(c[2]), c[0].max(c[2]));
+        let below = !matches!(side, (1, s) if s > 0.0);
+        let v = if below { lo.y - 0.25 } else { hi.y + 0.25 };
+        d.labels.push((DVec3::new(0.5 * (lo.x + hi.x), v, 0.0), side_name(side)));
     }
     d
+}
+
+/// The name of a cube side in the net: its plane (the top is z = 1).
+fn side_name((axis, sign): (usize, f64)) -> String {
+    let plane = format!("{} = {}", ["x", "y", "z"][axis], if sign > 0.0 { "1" } else { "−1" });
+    match (axis, sign > 0.0) {
+        (2, true) => format!("top, {plane}"),
+        (2, false) => format!("bottom, {plane}"),
+        _ => format!("side {plane}"),
+    }
 }
 
 /// The cube's sides in the net.

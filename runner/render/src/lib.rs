@@ -39,7 +39,7 @@ pub use image::{rgba8, Image, Png};
 pub use mesh::{generate_group, reflection, replicate_values, replicate_vectors, Mesh, SymmetryError};
 pub use rasterizer::{render, Camera, Canvas, RenderOptions, Shading, LINE_REFERENCE};
 pub use scene::{draw_scene, Polyline, Scene, Wireframe};
-pub use text::{draw_mask, draw_text, symbol, text_mask, TextMask};
+pub use text::{draw_mask, draw_text, markup_runs, symbol, text_mask, TextMask, TextRun};
 
 pub use font::register_font;
 

@@ -125,28 +125,47 @@ struct Placed {
 
 /// Lays out the markup `text` at `size` pixels: the placed glyphs and the pen's end x.
 fn layout(text: &str, size: f32) -> (Vec<Placed>, f32) {
-    let chars: Vec<char> = text.chars().collect();
+    let f = font();
     let mut out = Vec::new();
     let mut pen = 0.0f32;
     let mut prev: Option<(GlyphId, f32)> = None;
-    place_group(&chars, &mut 0, size, 0.0, false, &mut out, &mut pen, &mut prev);
+    parse(text, size, &mut |c, size, y| put(f, c, size, y, &mut out, &mut pen, &mut prev));
     (out, pen)
 }
 
-/// Places the characters from `*i` to the end of `chars` (or to the `}` closing this group when
+/// A run of the markup's characters at one size and baseline: `scale` times the base size,
+/// its baseline `shift` base sizes below the main one (negative: above).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TextRun {
+    /// The characters (symbols resolved).
+    pub text: String,
+    /// Size relative to the base size.
+    pub scale: f32,
+    /// Baseline shift in base sizes, down.
+    pub shift: f32,
+}
+
+/// The markup `text` as runs of one size and baseline each, for drawing it with another text
+/// engine (plots, SVG).
+pub fn markup_runs(text: &str) -> Vec<TextRun> {
+    let mut runs: Vec<TextRun> = Vec::new();
+    parse(text, 1.0, &mut |c, scale, shift| match runs.last_mut() {
+        Some(r) if r.scale == scale && r.shift == shift => r.text.push(c),
+        _ => runs.push(TextRun { text: c.to_string(), scale, shift }),
+    });
+    runs
+}
+
+/// Parses the markup `text` at `size`, passing each character with its size and baseline y
+/// (down) to `emit`.
+fn parse(text: &str, size: f32, emit: &mut dyn FnMut(char, f32, f32)) {
+    let chars: Vec<char> = text.chars().collect();
+    parse_group(&chars, &mut 0, size, 0.0, false, emit);
+}
+
+/// Parses the characters from `*i` to the end of `chars` (or to the `}` closing this group when
 /// `in_group`) at `size` on the baseline `y`.
-#[allow(clippy::too_many_arguments)]
-fn place_group(
-    chars: &[char],
-    i: &mut usize,
-    size: f32,
-    y: f32,
-    in_group: bool,
-    out: &mut Vec<Placed>,
-    pen: &mut f32,
-    prev: &mut Option<(GlyphId, f32)>,
-) {
-    let f = font();
+fn parse_group(chars: &[char], i: &mut usize, size: f32, y: f32, in_group: bool, emit: &mut dyn FnMut(char, f32, f32)) {
     while *i < chars.len() {
         let c = chars[*i];
         *i += 1;
@@ -157,11 +176,11 @@ fn place_group(
                 let (small, base) = (size * SCRIPT_SCALE, y + dy * s * size);
                 if chars[*i] == '{' {
                     *i += 1;
-                    place_group(chars, i, small, base, true, out, pen, prev);
+                    parse_group(chars, i, small, base, true, emit);
                 } else {
                     let one = [chars[*i]];
                     *i += 1;
-                    place_group(&one, &mut 0, small, base, false, out, pen, prev);
+                    parse_group(&one, &mut 0, small, base, false, emit);
                 }
             }
             '\\' if *i < chars.len() => {
@@ -172,16 +191,16 @@ fn place_group(
                 if *i == start {
                     // An escaped character: `\_`, `\{`, `\\`, …
                     *i += 1;
-                    put(f, chars[start], size, y, out, pen, prev);
+                    emit(chars[start], size, y);
                 } else {
                     let name: String = chars[start..*i].iter().collect();
                     match symbol(&name) {
-                        Some(s) => put(f, s, size, y, out, pen, prev),
-                        None => "\\".chars().chain(name.chars()).for_each(|c| put(f, c, size, y, out, pen, prev)),
+                        Some(s) => emit(s, size, y),
+                        None => "\\".chars().chain(name.chars()).for_each(|c| emit(c, size, y)),
                     }
                 }
             }
-            c => put(f, c, size, y, out, pen, prev),
+            c => emit(c, size, y),
         }
     }
 }

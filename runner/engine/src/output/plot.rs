@@ -7,13 +7,16 @@
 //! series columns in a panel beside the data (never over it), ticks chosen here — every decade a
 //! log axis spans is labelled, and labels are printed with as many digits as it takes to make them
 //! distinct — and reference lines: a constant, a column (e.g. the smooth limit) and a slope
-//! triangle.
+//! triangle. The experiment file's `title`, `x_label` and `y_label` are the figures' markup
+//! (`λ_{h}`, `h^2`, `\lambda`: real subscripts, superscripts and symbols in PNG and SVG); column
+//! names and values are set as written.
 
 use std::path::Path;
 
 use plotters::coord::ranged1d::{AsRangedCoord, DefaultFormatting, KeyPointHint, Ranged};
 use plotters::coord::Shift;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use crate::canonical::{cell_text, format_float};
 use crate::config::model::{PlotSpec, PlotStyle, ReferenceSpec};
@@ -328,8 +331,10 @@ fn render<DB: DrawingBackend>(
     series: &[Series],
 ) -> std::result::Result<(), String> {
     root.fill(&WHITE).map_err(|e| e.to_string())?;
-    let title = spec.title.clone().unwrap_or_else(|| default_title(spec));
-    let root = root.titled(&title, ("sans-serif", 24)).map_err(|e| e.to_string())?;
+    let title = spec.title.clone().unwrap_or_else(|| verbatim(&default_title(spec)));
+    let (top, root) = root.split_vertically(TITLE_HEIGHT);
+    let centre = ((SIZE.0 / 2) as i32, TITLE_HEIGHT as i32 - 10);
+    draw_markup(&top, &title, centre, 24.0, Align::Centre).map_err(|e| e.to_string())?;
     let (data, legend) = if has_legend(spec) {
         let (a, b) = root.split_horizontally((SIZE.0 - LEGEND_WIDTH) as i32);
         (a, Some(b))
@@ -407,16 +412,24 @@ where
     c.configure_mesh()
         .x_label_formatter(&|v| label_of(*v, &ticks.0.major, &xl))
         .y_label_formatter(&|v| label_of(*v, &ticks.1.major, &yl))
-        .x_desc(spec.x_label.as_deref().unwrap_or(&spec.x))
-        .y_desc(spec.y_label.as_deref().unwrap_or(&spec.y))
         .label_style(("sans-serif", 15))
         .axis_desc_style(("sans-serif", 17))
         .light_line_style(RGBColor(235, 235, 235))
         .bold_line_style(RGBColor(200, 200, 200))
         .draw()
         .map_err(|x| e(&x))?;
-    let mut entries = Vec::new();
+    // Axis names in the figure markup, under the x axis and left of the y labels (rotated).
+    let (w, h) = area.dim_in_pixel();
+    let (px, py) = c.plotting_area().get_pixel_range();
     let base = area.get_base_pixel();
+    let mid_x = (px.start + px.end) / 2 - base.0;
+    let x_name = spec.x_label.clone().unwrap_or_else(|| verbatim(&spec.x));
+    draw_markup(area, &x_name, (mid_x, h as i32 - 22), 17.0, Align::Centre).map_err(|x| e(&x))?;
+    let mid_y = (py.start + py.end) / 2 - base.1;
+    let y_name = spec.y_label.clone().unwrap_or_else(|| verbatim(&spec.y));
+    draw_markup(area, &y_name, (30, mid_y), 17.0, Align::CentreUp).map_err(|x| e(&x))?;
+    let _ = w;
+    let mut entries = Vec::new();
     let to_area = |(x, y): (i32, i32)| (x - base.0, y - base.1);
     let inside = |p: &(f64, f64)| p.0 >= frame.x.0 && p.0 <= frame.x.1 && p.1 >= frame.y.0 && p.1 <= frame.y.1;
     // Reference constants and columns first, so the data is drawn over them.
@@ -577,7 +590,7 @@ fn draw_legend<DB: DrawingBackend>(
     let e = |x: DrawingAreaErrorKind<DB::ErrorType>| x.to_string();
     let (x0, mut y) = (12, 40);
     if !title.is_empty() {
-        area.draw(&Text::new(title.to_string(), (x0, y), ("sans-serif", 16).into_font())).map_err(e)?;
+        draw_markup(area, &verbatim(title), (x0, y + 14), 16.0, Align::Left).map_err(e)?;
         y += 26;
     }
     let room = (SIZE.1 as i32 - 40 - y) / 22;
@@ -605,8 +618,79 @@ fn draw_legend<DB: DrawingBackend>(
         if let Some(m) = en.marker {
             draw_marker(area, (x0 + 18, mid), m, en.color).map_err(e)?;
         }
-        area.draw(&Text::new(en.label.clone(), (x0 + 46, y), ("sans-serif", 14).into_font())).map_err(e)?;
+        draw_markup(area, &verbatim(&en.label), (x0 + 46, y + 13), 14.0, Align::Left).map_err(e)?;
         y += 22;
+    }
+    Ok(())
+}
+
+/// `text` as markup that draws it as written: column names and values (`source_on`) are not
+/// markup, only the experiment file's `title`, `x_label` and `y_label` are.
+fn verbatim(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        if matches!(c, '\\' | '_' | '^' | '{' | '}') {
+            out.push('\\');
+        }
+        out.push(c);
+    }
+    out
+}
+
+/// Height of the title band above the plot.
+const TITLE_HEIGHT: u32 = 44;
+
+/// Where a markup string is anchored.
+#[derive(Clone, Copy, PartialEq)]
+enum Align {
+    /// Its baseline starts at the point.
+    Left,
+    /// Its baseline is centred on the point.
+    Centre,
+    /// Rotated to read upwards, its baseline centred on the point.
+    CentreUp,
+}
+
+/// Draws the figure markup `text` (`λ_{h}`, `h^2`, `\lambda`; see `polycmc_render::text`) at
+/// `size` pixels on the baseline through `at`: each run of one size and baseline is a text
+/// element of its own, scripts at 70 % of the size with their baselines shifted, in PNG and SVG
+/// alike.
+fn draw_markup<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    text: &str,
+    at: (i32, i32),
+    size: f64,
+    align: Align,
+) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let runs = polycmc_render::markup_runs(text);
+    let font = |r: &polycmc_render::TextRun| {
+        let f = ("sans-serif", size * r.scale as f64).into_font();
+        if align == Align::CentreUp {
+            f.transform(FontTransform::Rotate270)
+        } else {
+            f
+        }
+    };
+    let width = |r: &polycmc_render::TextRun| {
+        area.estimate_text_size(&r.text, &TextStyle::from(("sans-serif", size * r.scale as f64).into_font()))
+            .map(|(w, _)| w as f64)
+    };
+    let mut total = 0.0;
+    for r in &runs {
+        total += width(r)?;
+    }
+    let mut pen = if align == Align::Left { 0.0 } else { -0.5 * total };
+    // Anchored at the left end of the baseline (plotters places the bottom of the text's box at
+    // the anchor: the descent, 0.24 of the size for DejaVu Sans, below the baseline).
+    for r in &runs {
+        let down = r.shift as f64 * size + 0.24 * size * r.scale as f64;
+        let style = TextStyle::from(font(r)).pos(Pos::new(HPos::Left, VPos::Bottom));
+        let (x, y) = match align {
+            Align::CentreUp => (at.0 as f64 + down, at.1 as f64 - pen),
+            _ => (at.0 as f64 + pen, at.1 as f64 + down),
+        };
+        area.draw(&Text::new(r.text.clone(), (x.round() as i32, y.round() as i32), style))?;
+        pen += width(r)?;
     }
     Ok(())
 }

@@ -120,3 +120,46 @@ fn default_title_names_the_filter() {
     let s = spec("x = \"h\"\ny = \"rel_error\"\nwhere = { pattern = \"ll_ur\" }");
     assert_eq!(default_title(&s), "rel_error vs h (pattern = ll_ur)");
 }
+
+#[test]
+fn titles_and_axis_names_set_subscripts_and_superscripts() {
+    let rows: Vec<Vec<String>> = (1..=4).map(|i| vec![i.to_string(), (i * i).to_string()]).collect();
+    let t = table(&["h", "err"], &rows);
+    let s = spec("x = \"h\"\ny = \"err\"\ntitle = \"\\\\lambda_{h}\"\nx_label = \"h^2\"\ny_label = \"λ_{h}\"");
+    let (png, svg) = render_kept("markup", &s, &t);
+    // PNG: the title band holds λ then a subscript h at 70 % size with its baseline 0.18 of the
+    // size (24 px: 4.3 px) lower. The lowest ink row of the right third of the title's ink (the
+    // h) lies below that of the left third (the λ, sitting on the baseline): by ≥ 3 px.
+    let img = decode_png(&png);
+    let ink: Vec<(u32, u32)> =
+        img.enumerate_pixels().filter(|(_, y, p)| *y < TITLE_HEIGHT && p.0[0] < 128).map(|(x, y, _)| (x, y)).collect();
+    let (x0, x1) = (ink.iter().map(|p| p.0).min().unwrap(), ink.iter().map(|p| p.0).max().unwrap());
+    let third = (x1 - x0) / 3;
+    let bottom = |r: std::ops::Range<u32>| ink.iter().filter(|p| r.contains(&p.0)).map(|p| p.1).max().unwrap();
+    let (base, sub) = (bottom(x0..x0 + third), bottom(x1 - third..x1 + 1));
+    assert!(sub >= base + 3, "subscript bottom row {sub}, base glyph bottom row {base}");
+    // The subscript is smaller: its ink is at most 0.8 of the λ's height.
+    let top = |r: std::ops::Range<u32>| ink.iter().filter(|p| r.contains(&p.0)).map(|p| p.1).min().unwrap();
+    let (hl, hh) = (base - top(x0..x0 + third), sub - top(x1 - third..x1 + 1));
+    assert!((hh as f64) < 0.85 * hl as f64, "heights λ {hl}, h {hh}");
+    // SVG: each run a text element of its own (plotters writes sizes in its own unit, so
+    // compared as ratios): the title's h at 0.7 of the λ's size with a lower baseline (larger y),
+    // the x name's 2 at 0.7 of its h's size and higher.
+    let elements: Vec<(String, f64, f64)> = svg
+        .split("<text")
+        .skip(1)
+        .filter_map(|e| {
+            let (attrs, rest) = e.split_once('>')?;
+            let attr = |name: &str| -> Option<f64> {
+                attrs.split_once(&format!(" {name}=\""))?.1.split_once('"')?.0.parse().ok()
+            };
+            Some((rest.split_once("</text>")?.0.trim().to_string(), attr("y")?, attr("font-size")?))
+        })
+        .collect();
+    let find = |text: &'static str| elements.iter().filter(move |e| e.0 == text);
+    let lambda = find("λ").max_by(|a, b| a.2.total_cmp(&b.2)).expect("the title's λ");
+    let sub = find("h").find(|e| (e.2 / lambda.2 - 0.7).abs() < 1e-3).expect("h at 0.7 of the λ's size");
+    assert!(sub.1 > lambda.1, "subscript y {} below the λ's {}", sub.1, lambda.1);
+    let sup = find("2").find(|two| find("h").any(|h| (two.2 / h.2 - 0.7).abs() < 1e-3 && two.1 < h.1));
+    assert!(sup.is_some(), "a raised 2 at 0.7 of its h: {elements:?}");
+}

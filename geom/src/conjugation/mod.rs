@@ -17,6 +17,7 @@ mod reflection;
 mod root_bracket;
 mod schwarz;
 mod spherical;
+mod tetragonal_p;
 
 pub use catenoid_patch::half_catenoid;
 pub use euclidean::{
@@ -42,6 +43,7 @@ pub use schwarz::{
     schwarz_p, MirrorPlane, SchwarzP, SchwarzPOptions, SideVertices, SCHWARZ_D_CORNERS, SCHWARZ_P_UNIT_CELL_AREA,
 };
 pub use spherical::{conjugate_s3, SphericalConjugate};
+pub use tetragonal_p::{box_member, box_pentagon, cube_member, BoxFamily, BoxMember};
 
 #[cfg(test)]
 mod lawson_tests;

@@ -152,7 +152,7 @@ impl SchwarzP {
     }
 }
 
-fn triangle_area([a, b, c]: [DVec3; 3]) -> f64 {
+pub(super) fn triangle_area([a, b, c]: [DVec3; 3]) -> f64 {
     0.5 * (b - a).cross(c - a).length()
 }
 
@@ -182,7 +182,9 @@ pub fn schwarz_p(options: &SchwarzPOptions) -> Result<SchwarzP> {
     let minimality_residual = constrained_area_gradient(&mesh, &pp.image, &constraints)?;
     let conjugate = conjugate_harmonic_map(&mesh, &pp.domain, &pp.image)?;
     let conjugate_area = conjugate.corners.iter().map(|&c| triangle_area(c)).sum();
-    let planes = mirror_planes(&mesh, &reference.labels, &conjugate)?;
+    let normals: Vec<DVec3> = (0..4).map(side_direction).collect();
+    let planes = mirror_planes(&mesh, &reference.labels, &conjugate, &normals)?;
+    let planes = [planes[0], planes[1], planes[2], planes[3]];
     let centre = plane_intersection([planes[1], planes[2], planes[3]])?;
     let other = plane_intersection([planes[0], planes[1], planes[2]])?;
     let distance = |q: DVec3, p: &MirrorPlane| (p.normal.dot(q) - p.offset).abs();
@@ -203,7 +205,7 @@ pub fn schwarz_p(options: &SchwarzPOptions) -> Result<SchwarzP> {
 
 /// max over non-fixed vertices of the area gradient (cot weights of `positions`) projected to the
 /// vertex's constraint subspace.
-fn constrained_area_gradient(
+pub(super) fn constrained_area_gradient(
     mesh: &SurfaceMesh,
     positions: &[DVec3],
     constraints: &[EuclideanConstraint],
@@ -219,32 +221,31 @@ fn constrained_area_gradient(
         .fold(0.0, f64::max))
 }
 
-/// The plane of each side from the conjugate values at the midpoints of its boundary edges.
-fn mirror_planes(
+/// The plane of each side k (normal `normals[k]`, the side's direction) from the conjugate values
+/// at the midpoints of its boundary edges.
+pub(super) fn mirror_planes(
     mesh: &SurfaceMesh,
     labels: &[BoundaryLabel],
     conjugate: &NonConformingConjugate,
-) -> Result<[MirrorPlane; 4]> {
-    let mut planes = [MirrorPlane { normal: DVec3::ZERO, offset: 0.0, width: 0.0 }; 4];
-    for (k, plane) in planes.iter_mut().enumerate() {
-        let normal = side_direction(k);
+    normals: &[DVec3],
+) -> Result<Vec<MirrorPlane>> {
+    let sides = normals.len();
+    let mut planes = Vec::with_capacity(sides);
+    for (k, &normal) in normals.iter().enumerate() {
         let heights: Vec<f64> = (0..mesh.edge_count())
             .filter(|&e| {
                 let [a, b] = mesh.edge_vertices(e);
                 mesh.is_boundary_edge(e)
-                    && side_fraction(labels[a], k, 4).is_some()
-                    && side_fraction(labels[b], k, 4).is_some()
+                    && side_fraction(labels[a], k, sides).is_some()
+                    && side_fraction(labels[b], k, sides).is_some()
             })
             .map(|e| normal.dot(conjugate.midpoints[e]))
             .collect();
         if heights.is_empty() {
-            return Err(GeomError::Degenerate {
-                what: "Schwarz D contour mesh",
-                reason: format!("side {k} has no edge"),
-            });
+            return Err(GeomError::Degenerate { what: "contour mesh", reason: format!("side {k} has no edge") });
         }
         let (lo, hi) = heights.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| (l.min(x), h.max(x)));
-        *plane = MirrorPlane { normal, offset: 0.5 * (lo + hi), width: hi - lo };
+        planes.push(MirrorPlane { normal, offset: 0.5 * (lo + hi), width: hi - lo });
     }
     Ok(planes)
 }

@@ -28,6 +28,7 @@ mod dual_paths;
 mod eigenvectors;
 mod exponential_map;
 mod flat_grid;
+mod free_boundary;
 mod gauss_bonnet;
 mod geodesic_curvature;
 mod hierarchies;
@@ -55,6 +56,7 @@ pub use dual_paths::DualPaths;
 pub use eigenvectors::{CatenoidModes, SquareModes};
 pub use exponential_map::ExponentialMap;
 pub use flat_grid::FlatGridCircles;
+pub use free_boundary::FreeBoundaryFamily;
 pub use gauss_bonnet::GaussBonnet;
 pub use geodesic_curvature::CurveCurvature;
 pub use hodge::PretzelField;
@@ -207,6 +209,9 @@ variants! {
         Fig7_4 = "7.4" (BayFlow),
         /// A coastal flow decomposed: rotation-free with potential, divergence-free, harmonic.
         Fig7_5 = "7.5" (BayFlow),
+        // ── chapter 4, a free-boundary problem as a Dirichlet family ──
+        /// Schwarz P's free-boundary problem as the member of a Dirichlet family that closes in a cube.
+        Fig4_3 = "4.3" (FreeBoundaryFamily),
     }
 }
 
@@ -290,6 +295,7 @@ impl ExperimentKind for FigureKind {
             F::Fig6_3(q) => q.validate(),
             F::Fig3_4(q) | F::Fig5_6(q) | F::Fig5_7(q) => q.validate(),
             F::Fig7_4(q) | F::Fig7_5(q) => q.validate(),
+            F::Fig4_3(q) => q.validate(),
         }
     }
 
@@ -366,6 +372,7 @@ fn draw(p: &FigureParams, o: &mut PointOutput) -> Result<polycmc_render::Image, 
         F::Fig5_7(q) => dual_paths::dual_map_figure(q, o)?,
         F::Fig7_4(q) => bay_flow::bay_vortices(q, o)?,
         F::Fig7_5(q) => bay_flow::bay_decomposition(q, o)?,
+        F::Fig4_3(q) => free_boundary::dirichlet_family(q, o)?,
     })
 }
 

@@ -51,6 +51,8 @@ mod lawson_tests;
 mod schwarz_tests;
 #[cfg(test)]
 mod tests;
+#[cfg(test)]
+mod tetragonal_p_tests;
 
 /// The values reached by integrating along a spanning tree; an unreached element (vertex, edge or
 /// face `what` i) means the mesh is not connected.

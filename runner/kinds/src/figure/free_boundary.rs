@@ -30,7 +30,9 @@ use super::common::{check, options, panel_size, BACKGROUND, GRID, STRAIGHTEST};
 use super::diagrams::{category_key, Diagram};
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
-use polycmc_render::{compose, draw_scene, Camera, ColourMap, Image, Mesh, Panel, Polyline, ScalarField, Scene, Values};
+use polycmc_render::{
+    compose, draw_scene, Camera, ColourMap, Image, Mesh, Panel, Polyline, ScalarField, Scene, Values,
+};
 
 params! {
     /// Parameters of Fig. 4.3.

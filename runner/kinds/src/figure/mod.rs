@@ -1,4 +1,4 @@
-//! `figure`: 60 figures of the thesis' chapters 1–8 as images named after the thesis
+//! `figure`: 61 figures of the thesis' chapters 1–8 as images named after the thesis
 //! (`fig-2.1.png` … `fig-8.12.png`), one point per figure, each with the numbers it shows so the
 //! picture can be checked:
 //!
@@ -29,6 +29,7 @@ mod dual_paths;
 mod eigenvectors;
 mod exponential_map;
 mod flat_grid;
+mod free_boundary;
 mod gauss_bonnet;
 mod geodesic_curvature;
 mod hierarchies;
@@ -58,6 +59,7 @@ pub use dual_paths::DualPaths;
 pub use eigenvectors::{CatenoidModes, SquareModes};
 pub use exponential_map::ExponentialMap;
 pub use flat_grid::FlatGridCircles;
+pub use free_boundary::FreeBoundaryFamily;
 pub use gauss_bonnet::GaussBonnet;
 pub use geodesic_curvature::CurveCurvature;
 pub use hodge::PretzelField;
@@ -217,6 +219,9 @@ variants! {
         // ── chapter 8, view-dependent keyframes of an animated scene ──
         /// Keyframes H(t₁), H(t₂) refined for a moving camera and the interpolated frame H(t).
         Fig8_11 = "8.11" (Keyframes),
+        // ── chapter 4, a free-boundary problem as a Dirichlet family ──
+        /// Schwarz P's free-boundary problem as the member of a Dirichlet family that closes in a cube.
+        Fig4_3 = "4.3" (FreeBoundaryFamily),
     }
 }
 
@@ -226,7 +231,7 @@ pub struct FigureKind;
 impl ExperimentKind for FigureKind {
     type Params = FigureParams;
     const NAME: &'static str = "figure";
-    const DOC: &'static str = "60 figures of the thesis' chapters 1–8 as PNG images named after the thesis \
+    const DOC: &'static str = "61 figures of the thesis' chapters 1–8 as PNG images named after the thesis \
         (fig-1.2.png … fig-8.12.png): straightest geodesics, geodesic integrators and point waves with \
         branched textures (ch. 2), discrete catenoids, helicoids, Schwarz P (free-boundary piece and periodic cell), O,C-TO and Lawson CMC patches (ch. 4–5), \
         Jacobi eigenvectors on the square, the catenoid and the gallery's Enneper, trinoid and Costa portions (ch. 6), Hodge decompositions (ch. 7) and Rivara hierarchies (ch. 8), each with \
@@ -302,6 +307,7 @@ impl ExperimentKind for FigureKind {
             F::Fig7_4(q) | F::Fig7_5(q) => q.validate(),
             F::Fig8_1(q) => q.validate(),
             F::Fig8_11(q) => q.validate(),
+            F::Fig4_3(q) => q.validate(),
         }
     }
 
@@ -380,6 +386,7 @@ fn draw(p: &FigureParams, o: &mut PointOutput) -> Result<polycmc_render::Image, 
         F::Fig7_5(q) => bay_flow::bay_decomposition(q, o)?,
         F::Fig8_1(q) => adaptive_family::boundary_value_family(q, o)?,
         F::Fig8_11(q) => keyframes::keyframe_interpolation(q, o)?,
+        F::Fig4_3(q) => free_boundary::dirichlet_family(q, o)?,
     })
 }
 

@@ -107,7 +107,7 @@ pub struct EigenvalueCount {
 type NumericFactor = fn(&SymbolicCholesky<usize>, SparseColMatRef<'_, usize, f64>) -> Option<Vec<f64>>;
 
 /// The pencil (Q, S) on the union of their sparsity patterns, with one symbolic LBLᵀ analysis
-/// (AMD ordering, supernodal) shared by every shift.
+/// (fill-reducing ordering: [`FillOrdering`], supernodal) shared by every shift.
 #[derive(Debug)]
 pub struct SymmetricPencil {
     n: usize,
@@ -121,8 +121,9 @@ pub struct SymmetricPencil {
     ordering: FillOrdering,
 }
 
-/// Fewest unknowns at which [`SymmetricPencil`] also tries nested dissection: below it AMD's fill is
-/// within a few percent of the dissection's and one ordering keeps small problems' rounding fixed.
+/// Fewest unknowns at which [`SymmetricPencil`] also tries METIS' nested dissection: below it the
+/// factor is small (AMD: 0.81 M entries at 8 448 unknowns, METIS 7 % fewer), so the second
+/// ordering and analysis buy little, and AMD alone keeps small problems' rounding fixed.
 pub const NESTED_DISSECTION_MIN: usize = 20_000;
 
 /// Which orderings [`SymmetricPencil::with_orderings`] analyses.
@@ -143,7 +144,7 @@ pub(crate) enum OrderingsTried {
 pub enum FillOrdering {
     /// Approximate minimum degree (faer's).
     Amd,
-    /// Nested dissection by level-set separators (`nested_dissection`).
+    /// METIS' multilevel nested dissection of the vertex graph (`nested_dissection`).
     NestedDissection,
 }
 
@@ -181,7 +182,7 @@ impl SymmetricPencil {
             || analyse(SymmetricOrdering::Amd),
             || {
                 (tried != OrderingsTried::Amd).then(|| {
-                    let forward = nested_dissection(n, pattern.col_ptr(), pattern.row_idx());
+                    let forward = nested_dissection(n, pattern.col_ptr(), pattern.row_idx())?;
                     let inv = inverse(&forward);
                     analyse(SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(&forward, &inv, n)))
                 })

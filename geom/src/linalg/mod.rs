@@ -12,8 +12,8 @@
 //! - [`SymmetricPencil`]: (Q, S) on one pattern with one symbolic LBLᵀ analysis; its
 //!   [`SymmetricPencil::count_below`] counts the eigenvalues below σ by Sylvester's law of inertia
 //!   (checked, see the `inertia` module doc), without an eigensolve. Its ordering is AMD or, from
-//!   [`NESTED_DISSECTION_MIN`] unknowns, nested dissection (`nested_dissection`) when its
-//!   symbolic factor is smaller.
+//!   [`NESTED_DISSECTION_MIN`] unknowns, METIS' nested dissection of the vertex graph
+//!   (`nested_dissection`) when its symbolic factor is smaller.
 //! - [`eigenpairs_in_window`] / [`lowest_eigenpairs_above`]: certified eigenpairs by spectrum
 //!   slicing (two counts) and block Krylov–Schur on (Q − lo·S)⁻¹ S;
 //!   [`lowest_eigenpairs_uncertified`]: the same search from one factorization, no count (what

@@ -9,7 +9,7 @@ use crate::error::{Error, Result};
 use crate::exec::store::Store;
 use crate::exec::{self, cache, RunOptions};
 use crate::output::expectations::{write_expectations, ExpectOutcome};
-use crate::output::manifest::{self, Manifest, ManifestPoint};
+use crate::output::manifest::{self, Manifest};
 use crate::output::points::{PointOutcome, PointStatus, PointsFile};
 use crate::output::table::{self, Table, TableStream};
 use crate::output::{plot, write_atomic};
@@ -120,10 +120,11 @@ pub fn finalize(exp: &Experiment, out: &Path, store: &Store, statuses: &[PointSt
         statuses.iter().filter(|s| matches!(s.status, PointOutcome::Ok | PointOutcome::Cached)).collect();
     sorted.sort_by_key(|s| s.index);
     for s in sorted {
-        let rec = store.get(&s.key).ok_or_else(|| {
+        let rec = store.get(&s.key.to_string()).ok_or_else(|| {
             Error::Other(format!("{}: the record of point {} is gone from the cache", exp.name, s.index))
         })?;
-        stream.push(&exp.points[s.index], &rec.tables)?;
+        let p = exp.points.get(s.index).expect("a point of this experiment");
+        stream.push(&p, &rec.tables)?;
     }
     let undeclared = crate::config::columns::undeclared(exp.kind, &stream.written());
     let names = stream.finish()?;
@@ -189,7 +190,7 @@ fn write_manifest(
     started: &str,
 ) -> Result<()> {
     let (git_commit, git_dirty) = manifest::git_state(&exp.root);
-    let points = ManifestPoints { exp, statuses };
+    let points = statuses;
     let m = Manifest {
         experiment: exp.name.clone(),
         kind: exp.kind.name().to_string(),
@@ -209,22 +210,6 @@ fn write_manifest(
         points,
     };
     m.write(path)
-}
-
-/// The manifest's points, each made when it is written.
-struct ManifestPoints<'a> {
-    exp: &'a Experiment,
-    statuses: &'a [PointStatus],
-}
-
-impl serde::Serialize for ManifestPoints<'_> {
-    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
-        s.collect_seq(
-            self.statuses
-                .iter()
-                .map(|st| ManifestPoint { status: st.clone(), params: self.exp.points[st.index].canonical.clone() }),
-        )
-    }
 }
 
 /// Compares the outcome's tables with the baselines.
@@ -264,18 +249,13 @@ pub fn merge(exp: &Experiment, dirs: &Dirs, from: &[PathBuf]) -> Result<Outcome>
         .collect();
     let mut statuses = Vec::new();
     let mut missing = Vec::new();
-    for p in &exp.points {
-        let key = cache::point_key(exp, p);
-        let found = store.get(&key).or_else(|| shards.iter().find_map(|(d, s)| import(d, s, &out, &store, &key)));
+    for p in exp.points.iter() {
+        let key = cache::point_key(exp, &p);
+        let found = store
+            .seconds_of(&key)
+            .or_else(|| shards.iter().find_map(|(d, s)| import(d, s, &out, &store, &key).map(|r| r.seconds)));
         match found {
-            Some(rec) => statuses.push(PointStatus {
-                index: p.index,
-                id: rec.point_id,
-                key,
-                status: PointOutcome::Cached,
-                message: None,
-                seconds: rec.seconds,
-            }),
+            Some(seconds) => statuses.push(PointStatus::new(&p, &key, PointOutcome::Cached, None, seconds)),
             None => missing.push(p.index),
         }
     }

@@ -275,7 +275,7 @@ fn dispatch(cat: &Catalogue, cmd: Command) -> Result<u8> {
                         if exps.len() > 1 { " (applies to every included file; NAME.KEY=… targets one)" } else { "" };
                     say!("# --set {o}{scope}");
                 }
-                for p in &e.points {
+                for p in e.points.iter() {
                     say!("{} {} {}", p.index, p.id, crate::canonical::canonical_string(&p.canonical));
                 }
             }

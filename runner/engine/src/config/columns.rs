@@ -7,7 +7,6 @@ use std::path::Path;
 
 use super::model::RawFile;
 use super::spans::SpanIndex;
-use super::ResolvedPoint;
 use crate::catalogue::DynKind;
 use crate::error::{Error, Result};
 use crate::kind::TableDoc;
@@ -52,7 +51,7 @@ pub(crate) fn check(
     raw: &RawFile,
     spans: &SpanIndex,
     kind: &dyn DynKind,
-    points: &[ResolvedPoint],
+    swept: &[String],
 ) -> Result<()> {
     check_plot_shapes(path, raw, spans)?;
     let tables = kind.tables();
@@ -60,11 +59,9 @@ pub(crate) fn check(
         return Ok(());
     }
     let mut common = vec!["point".to_string()];
-    for p in points {
-        for (k, _) in &p.varying {
-            if !common.contains(k) {
-                common.push(k.clone());
-            }
+    for k in swept {
+        if !common.contains(k) {
+            common.push(k.clone());
         }
     }
     let known = Known { tables, common };

@@ -11,6 +11,9 @@ use crate::input::{read_regular, read_regular_limited};
 use crate::kind::Estimate;
 use crate::sweep;
 
+use super::points::{self, Compact};
+use super::Points;
+
 /// One `--set key=value`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Override {
@@ -63,8 +66,8 @@ pub struct Experiment {
     pub kind: &'static dyn DynKind,
     /// The file after overrides.
     pub raw: RawFile,
-    /// Expanded, validated points.
-    pub points: Vec<ResolvedPoint>,
+    /// The validated points, each rebuilt from its sweep index when asked for.
+    pub points: Points,
     /// The catalogue's source hash (the cache's code version; see [`Catalogue::with_source_hash`]).
     pub source_hash: Option<&'static str>,
     /// The `--set` arguments applied to this experiment, as given (a `NAME.` target prefix
@@ -456,9 +459,10 @@ fn resolve(
         return Err(err("name", format!("`{name}` is not a valid directory name (use letters, digits, _ - .)")));
     }
     let spec = sweep::parse(&raw.sweep, &raw.derived).map_err(|(k, m)| err(&k, m))?;
-    let param_names: Vec<&'static str> = kind.params().iter().map(|p| p.name).collect();
+    let param_names = points::kind_params(kind);
     let is_param = |k: &str| param_names.contains(&k);
-    let mut resolved = Vec::with_capacity(sweep::count(&spec).map_err(|(k, m)| err(&k, m))?);
+    // Every point is expanded, validated and hashed here; only its id and estimate are kept.
+    let mut kept = Vec::with_capacity(sweep::count(&spec).map_err(|(k, m)| err(&k, m))?);
     for p in sweep::points(&spec, &raw.params, &is_param).map_err(|(k, m)| err(&k, m))? {
         let p = p.map_err(|(k, m)| err(&k, m))?;
         let at = if p.varying.is_empty() { String::new() } else { format!(" (at sweep point {})", p.index) };
@@ -473,19 +477,19 @@ fn resolve(
             let more = keys.iter().skip(1).map(|k| format!(", {k}{}", position(spans, k))).collect::<String>();
             return Err(err(&key, format!("sweep point {}: {why}{more}", p.index)));
         }
-        let id = point_id(kind.name(), &canonical);
-        resolved.push(ResolvedPoint { index: p.index, id, canonical, varying: p.varying, estimate });
+        kept.push(Compact::new(&point_id(kind.name(), &canonical), &estimate));
     }
+    let points = Points::new(kind, spec, raw.params.clone(), kept);
     let root = project_root(path);
     validate_outputs(path, &raw, spans)?;
-    super::columns::check(path, &raw, spans, kind, &resolved)?;
+    super::columns::check(path, &raw, spans, kind, points.columns())?;
     Ok(Experiment {
         file: path.to_path_buf(),
         root,
         name,
         kind,
         raw,
-        points: resolved,
+        points,
         source_hash: catalogue.source_hash(),
         overrides: Vec::new(),
     })
@@ -511,6 +515,9 @@ fn with_inputs(kind: &dyn DynKind, path: &Path, canonical: &toml::Table, estimat
 /// Why `e` exceeds `limits` (naming the estimate, the limit, the flag and the driving parameters
 /// with their values), or `None` if it is within them.
 fn over_limit(e: &Estimate, limits: &Limits, canonical: &toml::Table) -> Option<String> {
+    if e.bytes <= limits.max_memory && e.work <= limits.max_work {
+        return None;
+    }
     let drivers: Vec<String> =
         e.drivers.iter().map(|k| canonical.get(*k).map_or(k.to_string(), |v| format!("{k} = {v}"))).collect();
     let from = if drivers.is_empty() { String::new() } else { format!(" (from {})", drivers.join(", ")) };

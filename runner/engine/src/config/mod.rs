@@ -6,7 +6,9 @@ pub mod columns;
 pub mod limits;
 mod load;
 pub mod model;
+mod points;
 pub mod spans;
 
 pub use limits::Limits;
+pub use points::Points;
 pub use load::{load, load_limited, parse_override, Experiment, Override, ResolvedPoint};

@@ -156,6 +156,41 @@ pub(super) fn decode_framed(bytes: &[u8], key: &str) -> std::result::Result<Poin
     from_stored(parse(bytes)?, key)
 }
 
+/// What a cache check needs of a record: its time and its artefact files.
+pub(super) struct Summary {
+    /// Wall time of the computation in seconds.
+    pub seconds: f64,
+    /// Artefact files written, relative to the experiment's output directory.
+    pub artefact_files: Vec<String>,
+}
+
+/// A record's fields but its tables, which are skipped unread (they are decoded once, when the
+/// tables are written).
+#[derive(Deserialize)]
+struct StoredSummary<'a> {
+    format: u32,
+    key: &'a str,
+    seconds: &'a str,
+    artefact_files: Vec<String>,
+}
+
+/// The [`Summary`] of the record of `key` from the payload of a segment frame, whose own checksum
+/// has been verified.
+pub(super) fn summary_framed(bytes: &[u8], key: &str) -> std::result::Result<Summary, String> {
+    let s: StoredSummary = serde_json::from_slice(bytes).map_err(|e| format!("not a point record ({e})"))?;
+    if s.format != RECORD_FORMAT || s.key != key {
+        return Err(format!("it holds key {} (format {}), not {key}", s.key, s.format));
+    }
+    let seconds = parse_float_text(s.seconds).ok_or_else(|| format!("`{}` is not a float", s.seconds))?;
+    Ok(Summary { seconds, artefact_files: s.artefact_files })
+}
+
+/// The [`Summary`] of a record file of the one-file-per-record layout (decoded whole: its
+/// checksum covers every field).
+pub(super) fn summary(bytes: &[u8], key: &str) -> std::result::Result<Summary, String> {
+    decode(bytes, key).map(|r| Summary { seconds: r.seconds, artefact_files: r.artefact_files })
+}
+
 fn parse(bytes: &[u8]) -> std::result::Result<Stored, String> {
     serde_json::from_slice(bytes).map_err(|e| format!("not a point record ({e})"))
 }

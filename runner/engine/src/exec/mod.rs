@@ -80,7 +80,7 @@ pub fn run_points(
     opts: &RunOptions,
     abandon: &dyn Fn(PointsResult),
 ) -> Result<PointsResult> {
-    let selected: Vec<&ResolvedPoint> = exp.points.iter().filter(|p| in_shard(p.index, opts.shard)).collect();
+    let selected: Vec<usize> = (0..exp.points.len()).filter(|&i| in_shard(i, opts.shard)).collect();
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(opts.jobs)
         .build()
@@ -91,8 +91,8 @@ pub fn run_points(
     std::thread::scope(|scope| {
         scope.spawn(|| {
             pool.install(|| {
-                selected.par_iter().zip(&slots).for_each(|(p, slot)| {
-                    let r = run_point(exp, out, store, p, opts);
+                selected.par_iter().zip(&slots).for_each(|(&index, slot)| {
+                    let r = run_point(exp, out, store, index, opts);
                     progress.tick(r.status == PointOutcome::Failed);
                     let _ = slot.set(r);
                 })
@@ -101,11 +101,13 @@ pub fn run_points(
         });
         watch_for_stop(&done_rx, opts.grace, || {
             progress.finish();
-            abandon(collect(&selected, slots.iter().map(|s| s.get().cloned()), exp));
+            let finished = selected.iter().zip(&slots).map(|(&i, s)| s.get().cloned().unwrap_or_else(|| interrupted(exp, i)));
+            abandon(finished.collect());
         });
     });
     progress.finish();
-    Ok(collect(&selected, slots.into_iter().map(OnceLock::into_inner), exp))
+    // Converted in place: the statuses of 10⁶ points are held once.
+    Ok(slots.into_iter().enumerate().map(|(j, s)| s.into_inner().unwrap_or_else(|| interrupted(exp, selected[j]))).collect())
 }
 
 /// Waits for the workers' end (`done`); after a stop request and `grace`, kills the isolated
@@ -131,40 +133,20 @@ fn watch_for_stop(done: &mpsc::Receiver<()>, grace: Duration, abandon: impl FnOn
     }
 }
 
-/// Statuses of the selected points; a point without a result is `interrupted`.
-fn collect(
-    selected: &[&ResolvedPoint],
-    results: impl Iterator<Item = Option<PointStatus>>,
-    exp: &Experiment,
-) -> PointsResult {
-    selected.iter().zip(results).map(|(p, r)| r.unwrap_or_else(|| interrupted(exp, p, 0.0))).collect()
+/// The status of point `index`, which the stop request kept from starting or finishing.
+fn interrupted(exp: &Experiment, index: usize) -> PointStatus {
+    let p = exp.points.get(index).expect("a selected point");
+    PointStatus::new(&p, &cache::point_key(exp, &p), PointOutcome::Interrupted, None, 0.0)
 }
 
-/// The status of a point the stop request kept from starting or finishing.
-fn interrupted(exp: &Experiment, p: &ResolvedPoint, seconds: f64) -> PointStatus {
-    PointStatus {
-        index: p.index,
-        id: p.id.clone(),
-        key: cache::point_key(exp, p),
-        status: PointOutcome::Interrupted,
-        message: None,
-        seconds,
-    }
-}
-
-fn run_point(exp: &Experiment, out: &Path, store: &Store, p: &ResolvedPoint, opts: &RunOptions) -> PointStatus {
+fn run_point(exp: &Experiment, out: &Path, store: &Store, index: usize, opts: &RunOptions) -> PointStatus {
+    let p = exp.points.get(index).expect("a selected point");
+    let p = &p;
     let key = cache::point_key(exp, p);
-    let status = |s: PointOutcome, message: Option<String>, seconds: f64| PointStatus {
-        index: p.index,
-        id: p.id.clone(),
-        key: key.clone(),
-        status: s,
-        message,
-        seconds,
-    };
+    let status = |s: PointOutcome, message: Option<String>, seconds: f64| PointStatus::new(p, &key, s, message, seconds);
     if !opts.force {
-        if let Some(rec) = store.get(&key) {
-            return status(PointOutcome::Cached, None, rec.seconds);
+        if let Some(seconds) = store.seconds_of(&key) {
+            return status(PointOutcome::Cached, None, seconds);
         }
     }
     if stop::requested().is_some() {
@@ -219,9 +201,9 @@ pub fn run_child_point(exp: &Experiment, out: &Path, index: usize) -> Result<iso
     let p = exp.points.get(index).ok_or_else(|| {
         Error::Usage(format!("{}: there is no point {index} ({} points)", exp.name, exp.points.len()))
     })?;
-    let key = cache::point_key(exp, p);
+    let key = cache::point_key(exp, &p);
     let store = Store::open_for_append(out);
-    Ok(match compute_and_store(exp, out, &store, p, &key) {
+    Ok(match compute_and_store(exp, out, &store, &p, &key) {
         Ok(seconds) => isolate::ChildReport { error: None, seconds },
         Err((message, seconds)) => isolate::ChildReport { error: Some(message), seconds },
     })

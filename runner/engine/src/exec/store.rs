@@ -117,6 +117,24 @@ impl Store {
 
     /// The record of `key`, if there is one whose artefact files all still exist.
     pub fn get(&self, key: &str) -> Option<PointRecord> {
+        self.read(key, cache::decode_framed, cache::decode, |r| &r.artefact_files)
+    }
+
+    /// The computation time of the record of `key`, if there is one whose artefact files all
+    /// still exist: the cache check, which leaves the record's tables undecoded.
+    pub fn seconds_of(&self, key: &str) -> Option<f64> {
+        self.read(key, cache::summary_framed, cache::summary, |s| &s.artefact_files).map(|s| s.seconds)
+    }
+
+    /// What `framed` (a segment's payload) or `whole` (a record file) decodes of the record of
+    /// `key`, if its `artefacts` all exist.
+    fn read<T>(
+        &self,
+        key: &str,
+        framed: fn(&[u8], &str) -> std::result::Result<T, String>,
+        whole: fn(&[u8], &str) -> std::result::Result<T, String>,
+        artefacts: fn(&T) -> &[String],
+    ) -> Option<T> {
         let k = key_bytes(key)?;
         let found = {
             let st = self.lock();
@@ -126,7 +144,7 @@ impl Store {
             Some((loc, file)) => {
                 let mut payload = vec![0; loc.len as usize];
                 file.read_exact_at(&mut payload, loc.offset + HEADER as u64).ok()?;
-                decoded(cache::decode_framed(&payload, key), || {
+                decoded(framed(&payload, key), || {
                     let st = self.lock();
                     format!("{} at byte {}", st.segments[loc.segment as usize].path.display(), loc.offset)
                 })?
@@ -134,11 +152,11 @@ impl Store {
             None if self.legacy.contains(&k) => {
                 let path = cache::cache_dir(&self.out).join(format!("{key}.json"));
                 let bytes = std::fs::read(&path).ok()?;
-                decoded(cache::decode(&bytes, key), || path.display().to_string())?
+                decoded(whole(&bytes, key), || path.display().to_string())?
             }
             None => return None,
         };
-        rec.artefact_files.iter().all(|f| self.out.join(f).is_file()).then_some(rec)
+        artefacts(&rec).iter().all(|f| self.out.join(f).is_file()).then_some(rec)
     }
 
     /// Appends a record to this process's segment (one `write`; a kill leaves a torn tail at
@@ -232,7 +250,7 @@ impl Store {
 }
 
 /// The record, or `None` with a warning naming where it is (`what`) and why it is not used.
-fn decoded(r: std::result::Result<PointRecord, String>, what: impl FnOnce() -> String) -> Option<PointRecord> {
+fn decoded<T>(r: std::result::Result<T, String>, what: impl FnOnce() -> String) -> Option<T> {
     r.map_err(|why| eprintln!("warning: ignoring cache record {}: {why}; the point is recomputed", what())).ok()
 }
 

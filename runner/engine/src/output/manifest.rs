@@ -59,18 +59,21 @@ pub struct Manifest<P = Vec<ManifestPoint>> {
     pub started: String,
     /// End time.
     pub finished: String,
-    /// Per-point status, canonical parameters and wall time.
+    /// Per-point status and wall time.
     pub points: P,
 }
 
-/// A point in the manifest.
+/// A point in the manifest: its status, id, cache key and time. Its canonical parameters are
+/// those of its sweep index in `resolved_config` (`polycmc show` lists them); a manifest that
+/// also lists them per point (`params`) is read as well.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct ManifestPoint {
     /// Status.
     #[serde(flatten)]
     pub status: PointStatus,
-    /// Canonical parameters.
-    pub params: toml::Table,
+    /// Canonical parameters, where the manifest lists them.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub params: Option<toml::Table>,
 }
 
 impl<P: Serialize> Manifest<P> {

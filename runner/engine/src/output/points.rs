@@ -59,15 +59,15 @@ impl std::str::FromStr for PointOutcome {
     }
 }
 
-/// Status of one point after a run.
+/// Status of one point after a run (72 bytes: a run of 10⁶ points holds them all).
 #[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
 pub struct PointStatus {
     /// Sweep index.
     pub index: usize,
     /// Point id.
-    pub id: String,
+    pub id: Hex<8>,
     /// Cache key.
-    pub key: String,
+    pub key: Hex<16>,
     /// How the point ended.
     pub status: PointOutcome,
     /// Failure message.
@@ -75,6 +75,64 @@ pub struct PointStatus {
     pub message: Option<String>,
     /// Wall time of the computation (of the original run, for cached points).
     pub seconds: f64,
+}
+
+impl PointStatus {
+    /// The status of point `p`, cache key `key` (32 hex digits).
+    pub fn new(p: &ResolvedPoint, key: &str, status: PointOutcome, message: Option<String>, seconds: f64) -> Self {
+        let (id, key) = (hex(&p.id), hex(key));
+        PointStatus { index: p.index, id, key, status, message, seconds }
+    }
+}
+
+/// The bytes of `s`, an id or key this program made.
+fn hex<const N: usize>(s: &str) -> Hex<N> {
+    s.parse().unwrap_or_else(|e| panic!("{e}"))
+}
+
+/// `N` bytes written as `2N` lowercase hex digits (point ids and cache keys), held as bytes.
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+pub struct Hex<const N: usize>(pub [u8; N]);
+
+impl<const N: usize> std::fmt::Display for Hex<N> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        self.0.iter().try_for_each(|b| write!(f, "{b:02x}"))
+    }
+}
+
+impl<const N: usize> std::fmt::Debug for Hex<N> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{self}")
+    }
+}
+
+impl<const N: usize> std::str::FromStr for Hex<N> {
+    type Err = String;
+    /// Reads exactly `2N` hex digits.
+    fn from_str(s: &str) -> std::result::Result<Self, String> {
+        let bad = || format!("`{s}` is not {} hex digits", 2 * N);
+        if s.len() != 2 * N || !s.is_ascii() {
+            return Err(bad());
+        }
+        let mut out = [0u8; N];
+        for (i, b) in out.iter_mut().enumerate() {
+            *b = u8::from_str_radix(&s[2 * i..2 * i + 2], 16).map_err(|_| bad())?;
+        }
+        Ok(Hex(out))
+    }
+}
+
+impl<const N: usize> Serialize for Hex<N> {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> std::result::Result<S::Ok, S::Error> {
+        s.collect_str(self)
+    }
+}
+
+impl<'de, const N: usize> Deserialize<'de> for Hex<N> {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        let s = <std::borrow::Cow<'de, str>>::deserialize(d)?;
+        s.parse().map_err(serde::de::Error::custom)
+    }
 }
 
 /// Longest folder name (bytes), well inside every file system's 255.
@@ -159,16 +217,15 @@ impl PointsFile {
     /// at a time.
     pub fn write_statuses(exp: &Experiment, statuses: &[PointStatus], out: &Path) -> Result<()> {
         let path = out.join(POINTS_CSV);
-        let swept: Vec<String> =
-            exp.points.first().map(|p| p.varying.iter().map(|(k, _)| k.clone()).collect()).unwrap_or_default();
+        let swept = exp.points.columns();
         let mut w =
             csv::WriterBuilder::new().terminator(csv::Terminator::Any(b'\n')).from_writer(AtomicFile::create(&path)?);
         let bad = |e: csv::Error| Error::io(&path, e);
-        w.write_record(PointsFile::columns(&swept)).map_err(bad)?;
+        w.write_record(PointsFile::columns(swept)).map_err(bad)?;
         for s in statuses {
-            let p = &exp.points[s.index];
+            let p = exp.points.get(s.index).expect("a point of this experiment");
             let fixed =
-                [s.index.to_string(), s.id.clone(), point_folder(p, exp.points.len()), s.status.as_str().into()];
+                [s.index.to_string(), s.id.to_string(), point_folder(&p, exp.points.len()), s.status.as_str().into()];
             w.write_record(fixed.into_iter().chain(p.varying.iter().map(|(_, v)| cell_text(v)))).map_err(bad)?;
         }
         w.into_inner().map_err(|e| Error::io(&path, e.into_error()))?.commit()

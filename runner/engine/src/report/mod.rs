@@ -74,7 +74,7 @@ pub fn write(file: &Path, exps: &[Experiment], dirs: &Dirs) -> Result<PathBuf> {
 
 /// Names of the parameters `e` sweeps: the columns of its `points.csv` after the fixed ones.
 fn swept(e: &Experiment) -> Vec<String> {
-    e.points.first().map(|p| p.varying.iter().map(|(k, _)| k.clone()).collect()).unwrap_or_default()
+    e.points.columns().to_vec()
 }
 
 /// How many of `list` hold, as `H/N expectations hold` (N those that apply), with the number

@@ -226,7 +226,7 @@ pub fn expand(spec: &SweepSpec, fixed: &toml::Table) -> Result<Vec<Point>, Sweep
 }
 
 /// The point at `index` of the product (last axis fastest).
-fn point_at(
+pub(crate) fn point_at(
     spec: &SweepSpec,
     fixed: &toml::Table,
     is_param: &dyn Fn(&str) -> bool,

@@ -458,6 +458,15 @@ fn oversized_spectrum_points_are_rejected_naming_the_estimate() {
     assert_rejected_then_accepted("hodge", "resolution = 4096", &need, &raise);
 }
 
+/// A figure's print `scale` has no upper range: its estimate (the measured draw grown by the
+/// image's width, 1800 · scale pixels) stops scale = 1000 (2.1 ≈ 992 times wider, ~90 TiB).
+#[test]
+fn oversized_figures_are_rejected_naming_the_estimate() {
+    let raise = ["--max-memory", "1e18", "--max-work", "1e30"];
+    let need = ["big.toml:5:1: key `params.scale`", "scale = 1000.0", "estimated peak memory", "--max-memory"];
+    assert_rejected_then_accepted("figure", "figure = \"2.1\"\nscale = 1000.0", &need, &raise);
+}
+
 /// O,C-TO's `triangles` has no upper range, so only its estimate
 /// (mesh + one sparse factor of the harmonic-map step) stops 10⁸ triangles: ≥ 200 B per face alone
 /// is 18.6 GiB, above half of this 24 GiB machine.

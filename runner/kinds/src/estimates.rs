@@ -27,6 +27,7 @@
 //! | [`harmonic_conjugation`] | conjugation lawson r = 64 / 128 / 256, 5 / 5 / 1 steps: 0.56 / 3.48 / 19.9 s; r = 64, 50 steps: 3.42 s | 1.14 / 1.37 / 1.06 / 1.05 |
 //! | [`harmonic_conjugation`] | conjugation clifford r = 64 / 128, octant r = 64 / 128, catenoid r = 64 / 256 (5 steps): 0.38 / 3.71, 0.21 / 1.33, 0.07 / 2.47 s | 1.68 / 1.29, 1.14 / 1.17, 1.39 / 1.24 |
 //! | [`mesh_spectrum`] | mesh_spectrum, catenoid OBJ of 1536 / 2·10⁴ / 8·10⁴ vertices, 8 modes, normal: 0.06 / 0.48 / 2.52 s; full (1536 / 2·10⁴): 0.57 / 50.6 s | 1.1–1.5 |
+//! | [`figure`] | each shipped figure at `scale = 1` (0.10–22.9 s; memory 103–589 MiB): the model's own table, ×1.2 (×1.3 memory); 2.1 / 3.4 / 6.3 at `scale = 2`: 2.94 / 0.44 / 0.84 s, 398 / 213 / 135 MiB | 1.43 / 1.25 / 1.34 (memory 1.14 / 1.75 / 1.33) |
 //!
 //! (these from the CPU time of one-thread runs, `/usr/bin/time -f %U`, on a loaded machine), and
 //! with the polygons' memory: 10⁴ / 3·10⁴ polygons 88 / 140 MiB, 3·10⁴ corners 96 MiB (model 1.2–1.4×).
@@ -241,6 +242,112 @@ pub fn mesh_spectrum(vertices: f64, file_bytes: f64, full: bool, modes: f64) -> 
     (bytes, 5e7 + 60.0 * file_bytes + solve * ((modes + 4.0) / 12.0).max(1.0))
 }
 
+/// One shipped figure drawn at `scale = 1` (`experiments/figures.toml`, one figure per
+/// `polycmc run … --jobs 1`): CPU time (`/usr/bin/time -f %U`, s), peak resident memory
+/// (VmHWM, MiB), the image's width and height (px) and the block's panel `size`.
+#[derive(Clone, Copy)]
+struct FigureDraw {
+    tag: &'static str,
+    seconds: f64,
+    mib: f64,
+    width: f64,
+    height: f64,
+    size: f64,
+}
+
+/// The measured draws (release build, this machine under the load of other builds).
+const FIGURE_DRAWS: &[FigureDraw] = &[
+    FigureDraw { tag: "2.1", seconds: 0.97, mib: 132.1, width: 1815.0, height: 868.0, size: 920.0 },
+    FigureDraw { tag: "2.4", seconds: 0.67, mib: 124.1, width: 1876.0, height: 1019.0, size: 920.0 },
+    FigureDraw { tag: "2.5", seconds: 0.80, mib: 123.9, width: 1876.0, height: 1019.0, size: 920.0 },
+    FigureDraw { tag: "2.8", seconds: 0.56, mib: 123.7, width: 2808.0, height: 1022.0, size: 920.0 },
+    FigureDraw { tag: "2.9", seconds: 0.70, mib: 129.9, width: 1813.0, height: 1725.0, size: 920.0 },
+    FigureDraw { tag: "2.10", seconds: 0.88, mib: 181.5, width: 1813.0, height: 800.0, size: 920.0 },
+    FigureDraw { tag: "2.11", seconds: 0.96, mib: 128.8, width: 2808.0, height: 1019.0, size: 920.0 },
+    FigureDraw { tag: "2.13", seconds: 0.64, mib: 125.5, width: 1826.0, height: 885.0, size: 920.0 },
+    FigureDraw { tag: "4.1", seconds: 0.33, mib: 169.7, width: 1810.0, height: 585.0, size: 920.0 },
+    FigureDraw { tag: "5.9", seconds: 0.91, mib: 90.5, width: 1820.0, height: 666.0, size: 620.0 },
+    FigureDraw { tag: "5.10", seconds: 0.46, mib: 135.5, width: 3270.0, height: 860.0, size: 920.0 },
+    FigureDraw { tag: "6.4", seconds: 0.56, mib: 91.4, width: 2039.0, height: 830.0, size: 620.0 },
+    FigureDraw { tag: "6.5", seconds: 0.50, mib: 91.2, width: 1814.0, height: 521.0, size: 620.0 },
+    FigureDraw { tag: "6.6", seconds: 0.58, mib: 140.7, width: 2111.0, height: 1393.0, size: 620.0 },
+    FigureDraw { tag: "7.1", seconds: 0.88, mib: 130.6, width: 2182.0, height: 1429.0, size: 920.0 },
+    FigureDraw { tag: "7.2", seconds: 0.79, mib: 130.9, width: 1849.0, height: 1598.0, size: 920.0 },
+    FigureDraw { tag: "7.3", seconds: 0.71, mib: 131.2, width: 2321.0, height: 771.0, size: 920.0 },
+    FigureDraw { tag: "7.6", seconds: 0.70, mib: 131.0, width: 1881.0, height: 1604.0, size: 920.0 },
+    FigureDraw { tag: "8.2", seconds: 0.31, mib: 122.7, width: 2568.0, height: 807.0, size: 920.0 },
+    FigureDraw { tag: "8.3", seconds: 0.35, mib: 125.9, width: 3421.0, height: 807.0, size: 920.0 },
+    FigureDraw { tag: "8.4", seconds: 0.33, mib: 118.9, width: 2021.0, height: 757.0, size: 920.0 },
+    FigureDraw { tag: "8.5", seconds: 0.47, mib: 133.9, width: 1826.0, height: 859.0, size: 920.0 },
+    FigureDraw { tag: "8.9", seconds: 0.58, mib: 88.3, width: 1805.0, height: 564.0, size: 620.0 },
+    FigureDraw { tag: "8.10", seconds: 1.17, mib: 173.7, width: 1820.0, height: 728.0, size: 620.0 },
+    FigureDraw { tag: "8.12", seconds: 0.98, mib: 90.3, width: 1868.0, height: 2092.0, size: 620.0 },
+    FigureDraw { tag: "5.8", seconds: 0.44, mib: 145.7, width: 1819.0, height: 973.0, size: 920.0 },
+    FigureDraw { tag: "5.11", seconds: 2.65, mib: 103.3, width: 1821.0, height: 1359.0, size: 620.0 },
+    FigureDraw { tag: "2.17", seconds: 0.54, mib: 126.4, width: 1870.0, height: 840.0, size: 920.0 },
+    FigureDraw { tag: "2.15", seconds: 0.74, mib: 123.5, width: 1876.0, height: 1022.0, size: 920.0 },
+    FigureDraw { tag: "2.14", seconds: 0.94, mib: 125.3, width: 2106.0, height: 917.0, size: 920.0 },
+    FigureDraw { tag: "2.16", seconds: 0.31, mib: 108.0, width: 1816.0, height: 944.0, size: 920.0 },
+    FigureDraw { tag: "4.4", seconds: 0.52, mib: 139.1, width: 1828.0, height: 734.0, size: 920.0 },
+    FigureDraw { tag: "4.5", seconds: 0.37, mib: 129.1, width: 2041.0, height: 905.0, size: 920.0 },
+    FigureDraw { tag: "5.5", seconds: 0.85, mib: 137.0, width: 1818.0, height: 745.0, size: 920.0 },
+    FigureDraw { tag: "6.7", seconds: 1.45, mib: 97.6, width: 1821.0, height: 576.0, size: 660.0 },
+    FigureDraw { tag: "6.8", seconds: 1.96, mib: 143.8, width: 1926.0, height: 990.0, size: 580.0 },
+    FigureDraw { tag: "6.9", seconds: 22.86, mib: 588.5, width: 1916.0, height: 1200.0, size: 520.0 },
+    FigureDraw { tag: "4.2", seconds: 4.43, mib: 119.2, width: 1927.0, height: 1242.0, size: 540.0 },
+    FigureDraw { tag: "5.3", seconds: 1.62, mib: 124.7, width: 1822.0, height: 880.0, size: 540.0 },
+    FigureDraw { tag: "6.1", seconds: 0.61, mib: 140.5, width: 1907.0, height: 597.0, size: 720.0 },
+    FigureDraw { tag: "6.2", seconds: 0.56, mib: 117.1, width: 1891.0, height: 726.0, size: 1080.0 },
+    FigureDraw { tag: "5.2", seconds: 0.93, mib: 149.9, width: 1854.0, height: 905.0, size: 820.0 },
+    FigureDraw { tag: "2.7", seconds: 0.92, mib: 122.3, width: 2084.0, height: 996.0, size: 900.0 },
+    FigureDraw { tag: "1.2", seconds: 0.28, mib: 126.3, width: 3148.0, height: 602.0, size: 620.0 },
+    FigureDraw { tag: "2.3", seconds: 0.26, mib: 88.5, width: 3148.0, height: 522.0, size: 620.0 },
+    FigureDraw { tag: "8.6", seconds: 0.36, mib: 87.4, width: 2198.0, height: 1234.0, size: 620.0 },
+    FigureDraw { tag: "8.7", seconds: 0.47, mib: 127.2, width: 2708.0, height: 602.0, size: 620.0 },
+    FigureDraw { tag: "8.8", seconds: 0.27, mib: 87.9, width: 2708.0, height: 606.0, size: 620.0 },
+    FigureDraw { tag: "3.2", seconds: 0.19, mib: 138.0, width: 2300.0, height: 785.0, size: 760.0 },
+    FigureDraw { tag: "3.3", seconds: 0.15, mib: 136.6, width: 2210.0, height: 712.0, size: 760.0 },
+    FigureDraw { tag: "2.12", seconds: 0.50, mib: 122.7, width: 1833.0, height: 999.0, size: 900.0 },
+    FigureDraw { tag: "2.6", seconds: 0.42, mib: 130.3, width: 2030.0, height: 867.0, size: 1000.0 },
+    FigureDraw { tag: "6.3", seconds: 0.94, mib: 138.3, width: 3888.0, height: 2294.0, size: 1000.0 },
+    FigureDraw { tag: "3.4", seconds: 0.16, mib: 143.3, width: 2148.0, height: 784.0, size: 820.0 },
+    FigureDraw { tag: "5.6", seconds: 0.17, mib: 144.2, width: 2220.0, height: 781.0, size: 820.0 },
+    FigureDraw { tag: "5.7", seconds: 0.24, mib: 147.5, width: 3069.0, height: 820.0, size: 820.0 },
+    FigureDraw { tag: "7.4", seconds: 0.18, mib: 120.1, width: 2792.0, height: 650.0, size: 920.0 },
+    FigureDraw { tag: "7.5", seconds: 0.66, mib: 130.6, width: 2024.0, height: 1234.0, size: 920.0 },
+];
+
+/// Bytes a figure adds per pixel drawn beyond its image at `scale = 1`: the image, its
+/// supersampled panels and the PNG encoder's buffers (measured 25 B per added pixel for 3.4,
+/// 59 B for 2.1, from `scale = 1` to `2`).
+const FIGURE_BYTES_PER_PIXEL: f64 = 64.0;
+
+/// (Memory, work) of drawing figure `tag` with panels of `size` pixels at least `target`
+/// pixels wide (`1800 · scale`). The image at the block's size is the measured one grown
+/// with the size, w = w₁ · size / size₁; if that is narrower than `target`, it is drawn again
+/// at the size that reaches it, so the image grows by r = max(1, w / w₁, target / w₁) in both
+/// directions. Memory: 1.3 × the measured peak plus [`FIGURE_BYTES_PER_PIXEL`] per added
+/// pixel; work: 1.2 × the measured time for the first drawing plus 0.8 r² of it for the grown
+/// one (whose raster grows as r², the geometry not at all: an upper bound). A figure that is
+/// not in the table of measurements takes the largest measured memory and time.
+pub fn figure(tag: &str, size: f64, target: f64) -> (f64, f64) {
+    let largest = || FigureDraw {
+        tag: "",
+        seconds: FIGURE_DRAWS.iter().map(|d| d.seconds).fold(0.0, f64::max),
+        mib: FIGURE_DRAWS.iter().map(|d| d.mib).fold(0.0, f64::max),
+        width: 1800.0,
+        height: 1800.0,
+        size,
+    };
+    let d = FIGURE_DRAWS.iter().find(|d| d.tag == tag).copied().unwrap_or_else(largest);
+    let grown = d.width * size / d.size;
+    let r = (grown.max(target) / d.width).max(1.0);
+    let added = d.width * d.height * (r * r - 1.0);
+    let bytes = 1.3 * d.mib * 1048576.0 + FIGURE_BYTES_PER_PIXEL * added;
+    let work = d.seconds * 1e9 * if r > 1.0 { 1.2 + 0.8 * r * r } else { 1.2 };
+    (bytes, work)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -331,5 +438,28 @@ mod tests {
             let ratio = model / (measured * MIB);
             assert!((1.0..2.0).contains(&ratio), "{what}: model {:.0} MiB, measured {measured} MiB", model / MIB);
         }
+    }
+
+    /// The figure model against draws at `scale = 2` measured like its table (one figure per
+    /// run, CPU time and VmHWM): 2.1 and 3.4 are drawn again wider (r = 1.98, 1.68), 6.3 is
+    /// already 3888 pixels wide at its size (r = 1); and at `scale = 1` it is 1.2× / 1.3× the
+    /// table.
+    #[test]
+    fn figure_model_brackets_the_grown_draws() {
+        let draw = |tag: &str| *FIGURE_DRAWS.iter().find(|d| d.tag == tag).unwrap();
+        // (tag, measured CPU s, measured KiB) at scale 2.
+        for (tag, seconds, kib) in [("2.1", 2.94, 407_784.0), ("3.4", 0.44, 217_740.0), ("6.3", 0.84, 137_936.0)] {
+            let (bytes, work) = figure(tag, draw(tag).size, 3600.0);
+            let (w, m) = (work / (seconds * 1e9), bytes / (kib * 1024.0));
+            assert!((1.0..2.0).contains(&w), "{tag}: work model / measured {w:.2}");
+            assert!((1.0..2.0).contains(&m), "{tag}: memory model / measured {m:.2}");
+        }
+        assert_eq!(FIGURE_DRAWS.len(), 58, "every shipped figure is measured");
+        for d in FIGURE_DRAWS {
+            let (bytes, work) = figure(d.tag, d.size, 1800.0);
+            assert!((work / (d.seconds * 1e9) - 1.2).abs() < 1e-12 && (bytes / (d.mib * MIB) - 1.3).abs() < 1e-12);
+        }
+        // At scale = 1000 the 2.1 image is r ≈ 992 times wider: ~10¹⁴ bytes.
+        assert!(figure("2.1", 920.0, 1.8e6).0 > 5e13);
     }
 }

@@ -46,13 +46,7 @@ impl Known {
 }
 
 /// Checks the column names of plots, expectations and checks of one experiment.
-pub(crate) fn check(
-    path: &Path,
-    raw: &RawFile,
-    spans: &SpanIndex,
-    kind: &dyn DynKind,
-    swept: &[String],
-) -> Result<()> {
+pub(crate) fn check(path: &Path, raw: &RawFile, spans: &SpanIndex, kind: &dyn DynKind, swept: &[String]) -> Result<()> {
     check_plot_shapes(path, raw, spans)?;
     let tables = kind.tables();
     if tables.is_empty() {

@@ -10,5 +10,5 @@ mod points;
 pub mod spans;
 
 pub use limits::Limits;
-pub use points::Points;
 pub use load::{load, load_limited, parse_override, Experiment, Override, ResolvedPoint};
+pub use points::Points;

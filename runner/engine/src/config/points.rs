@@ -114,3 +114,95 @@ impl std::fmt::Debug for Points {
         write!(f, "Points({} of kind {})", self.len(), self.kind.name())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::catalogue::{entry, Catalogue};
+    use crate::kind::{ExperimentKind, KindError, PointContext, PointOutput};
+
+    crate::params! {
+        /// Parameters of the test kind.
+        pub struct ToyParams {
+            /// A count.
+            n: u32 = 1,
+            /// A length.
+            h: f64 = 0.5,
+            /// A name.
+            label: String = "a".to_string(),
+            /// Set by one point set.
+            m: u32 = 0,
+            /// Set by the other point set.
+            k: i64 = 0,
+            /// A derived parameter.
+            d: f64 = 0.0,
+        }
+    }
+
+    struct Toy;
+
+    impl ExperimentKind for Toy {
+        type Params = ToyParams;
+        const NAME: &'static str = "toy";
+        const DOC: &'static str = "test kind";
+        fn run(_p: &ToyParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {
+            Ok(PointOutput::default())
+        }
+    }
+
+    const TOY: &str = r#"name = "toy"
+kind = "toy"
+[sweep]
+h = { linspace = [0.0, 1.0, 4] }
+[[sweep.zip]]
+n = [1, 2, 3]
+label = ["x", "y", "z"]
+[[sweep.points]]
+m = 7
+[[sweep.points]]
+k = -3
+[derived]
+d = "2*n + h"
+q = "n*h"
+"#;
+
+    /// A sweep of every axis form (a generator, a zip group, point sets that omit a key) with a
+    /// derived parameter and a derived column: each point rebuilt from its index has the index,
+    /// id, canonical parameters and swept values of the full expansion (the sweep expanded in one
+    /// pass, each point canonicalized by the kind and hashed), and the derived values their
+    /// formulas.
+    #[test]
+    fn rebuilt_points_are_those_of_the_full_expansion() {
+        let dir = std::env::temp_dir().join(format!("polycmc-points-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("toy.toml");
+        std::fs::write(&file, TOY).unwrap();
+        let cat = Catalogue::new(vec![entry::<Toy>()]);
+        let exps = crate::config::load(&cat, &file, &[]).unwrap();
+        std::fs::remove_dir_all(&dir).unwrap();
+        let (exp, kind) = (&exps[0], cat.find("toy").unwrap());
+        let spec = crate::sweep::parse(&exp.raw.sweep, &exp.raw.derived).unwrap();
+        let is_param = |k: &str| k != "q";
+        let full: Vec<_> =
+            crate::sweep::points(&spec, &exp.raw.params, &is_param).unwrap().map(Result::unwrap).collect();
+        assert_eq!((exp.points.len(), full.len()), (4 * 3 * 2, 4 * 3 * 2));
+        let mut ids = std::collections::HashSet::new();
+        for (rebuilt, p) in exp.points.iter().zip(&full) {
+            let canonical = kind.canonicalize(&p.params).unwrap();
+            assert_eq!(rebuilt.index, p.index);
+            assert_eq!(rebuilt.canonical, canonical, "point {}", p.index);
+            assert_eq!(rebuilt.id, super::super::load::point_id("toy", &canonical), "point {}", p.index);
+            assert_eq!(exp.points.id(p.index).as_deref(), Some(rebuilt.id.as_str()));
+            assert_eq!(rebuilt.varying, p.varying, "point {}", p.index);
+            let keys: Vec<&String> = rebuilt.varying.iter().map(|(k, _)| k).collect();
+            assert_eq!(keys, exp.points.columns().iter().collect::<Vec<_>>());
+            assert!(ids.insert(rebuilt.id.clone()), "ids are distinct");
+            let c = |k: &str| rebuilt.canonical[k].clone();
+            let (n, h) = (c("n").as_integer().unwrap() as f64, c("h").as_float().unwrap());
+            assert_eq!(c("d").as_float(), Some(2.0 * n + h));
+            let q = rebuilt.varying.iter().find(|(k, _)| k == "q").unwrap().1.clone();
+            assert_eq!(crate::sweep::numeric(&q), Some(n * h));
+            assert!(c("m").as_integer() == Some(7) || c("k").as_integer() == Some(-3));
+        }
+        assert!(exp.points.get(exp.points.len()).is_none());
+    }
+}

@@ -101,13 +101,18 @@ pub fn run_points(
         });
         watch_for_stop(&done_rx, opts.grace, || {
             progress.finish();
-            let finished = selected.iter().zip(&slots).map(|(&i, s)| s.get().cloned().unwrap_or_else(|| interrupted(exp, i)));
+            let finished =
+                selected.iter().zip(&slots).map(|(&i, s)| s.get().cloned().unwrap_or_else(|| interrupted(exp, i)));
             abandon(finished.collect());
         });
     });
     progress.finish();
     // Converted in place: the statuses of 10⁶ points are held once.
-    Ok(slots.into_iter().enumerate().map(|(j, s)| s.into_inner().unwrap_or_else(|| interrupted(exp, selected[j]))).collect())
+    Ok(slots
+        .into_iter()
+        .enumerate()
+        .map(|(j, s)| s.into_inner().unwrap_or_else(|| interrupted(exp, selected[j])))
+        .collect())
 }
 
 /// Waits for the workers' end (`done`); after a stop request and `grace`, kills the isolated
@@ -143,7 +148,8 @@ fn run_point(exp: &Experiment, out: &Path, store: &Store, index: usize, opts: &R
     let p = exp.points.get(index).expect("a selected point");
     let p = &p;
     let key = cache::point_key(exp, p);
-    let status = |s: PointOutcome, message: Option<String>, seconds: f64| PointStatus::new(p, &key, s, message, seconds);
+    let status =
+        |s: PointOutcome, message: Option<String>, seconds: f64| PointStatus::new(p, &key, s, message, seconds);
     if !opts.force {
         if let Some(seconds) = store.seconds_of(&key) {
             return status(PointOutcome::Cached, None, seconds);

@@ -14,9 +14,9 @@ use std::collections::HashMap;
 
 pub use generators::{axis_values, AxisValues};
 
-/// Upper bound on the number of points of one file (a typo guard, and a memory bound: a
-/// validated point costs about 1.1 KB — 10⁶ `sleep` points validate in 1.15 GB peak — so the
-/// cap bounds `validate` of any file to about a gigabyte).
+/// Upper bound on the number of points of one file (a typo guard, and a bound on the work of
+/// validating every point at load; a validated point is held as 24 bytes, see
+/// `config::Points`).
 pub const MAX_POINTS: usize = 1_000_000;
 
 /// A sweep problem: the dotted key it concerns and why.

@@ -177,10 +177,11 @@ fn scale_of(t: &toml::Table) -> f64 {
     t.get("scale").and_then(toml::Value::as_float).unwrap_or(1.0)
 }
 
-/// `scale`: the print scale, between 0.01 (thumbnails) and 4 (7200 pixels).
+/// `scale`: the print scale, at least 0.01 (thumbnails); how large it may be is the figure
+/// estimate's to say (`--max-memory`, `--max-work`).
 pub(super) fn print_scale<P: Serialize>(p: &P) -> Result<(), Rejection> {
     let t = table_of(p).map_err(|e| Rejection::new("scale", e))?;
-    in_range("scale", scale_of(&t), 0.01..=4.0)
+    in_range("scale", scale_of(&t), 0.01..=f64::MAX)
 }
 
 /// Draws the figure of `p` with `draw` at least [`PRINT_WIDTH`] · `scale` pixels wide: when the

@@ -13,7 +13,7 @@
 //! with its own parameter block; `common` holds the drawing helpers they share; this module the
 //! tagged parameters, the tables and the dispatch.
 
-use polycmc_engine::kind::{ExperimentKind, KindError, PointContext, PointOutput, Rejection, TableDoc};
+use polycmc_engine::kind::{Estimate, ExperimentKind, KindError, PointContext, PointOutput, Rejection, TableDoc};
 use polycmc_engine::variants;
 
 mod bay_flow;
@@ -291,6 +291,16 @@ impl ExperimentKind for FigureKind {
             F::Fig3_4(q) | F::Fig5_6(q) | F::Fig5_7(q) => q.validate(),
             F::Fig7_4(q) | F::Fig7_5(q) => q.validate(),
         }
+    }
+
+    /// The figure's measured draw grown to its `size` and print width (see
+    /// [`crate::estimates::figure`]).
+    fn estimate(p: &FigureParams) -> Estimate {
+        let t = toml::Value::try_from(p).ok();
+        let get = |k: &str| t.as_ref().and_then(|t| t.get(k)?.as_float().or(t.get(k)?.as_integer().map(|i| i as f64)));
+        let target = common::PRINT_WIDTH * get("scale").unwrap_or(1.0);
+        let (bytes, work) = crate::estimates::figure(p.tag(), get("size").unwrap_or(0.0), target);
+        Estimate::new(bytes, work, &["scale", "size"])
     }
 
     fn run(p: &FigureParams, _ctx: &PointContext) -> Result<PointOutput, KindError> {

@@ -7,7 +7,6 @@ use std::path::Path;
 
 use super::model::RawFile;
 use super::spans::SpanIndex;
-use super::ResolvedPoint;
 use crate::catalogue::DynKind;
 use crate::error::{Error, Result};
 use crate::kind::TableDoc;
@@ -47,24 +46,16 @@ impl Known {
 }
 
 /// Checks the column names of plots, expectations and checks of one experiment.
-pub(crate) fn check(
-    path: &Path,
-    raw: &RawFile,
-    spans: &SpanIndex,
-    kind: &dyn DynKind,
-    points: &[ResolvedPoint],
-) -> Result<()> {
+pub(crate) fn check(path: &Path, raw: &RawFile, spans: &SpanIndex, kind: &dyn DynKind, swept: &[String]) -> Result<()> {
     check_plot_shapes(path, raw, spans)?;
     let tables = kind.tables();
     if tables.is_empty() {
         return Ok(());
     }
     let mut common = vec!["point".to_string()];
-    for p in points {
-        for (k, _) in &p.varying {
-            if !common.contains(k) {
-                common.push(k.clone());
-            }
+    for k in swept {
+        if !common.contains(k) {
+            common.push(k.clone());
         }
     }
     let known = Known { tables, common };

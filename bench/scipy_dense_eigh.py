@@ -4,10 +4,12 @@ numpy/scipy's LAPACK) on the MatrixMarket matrices exported by `cargo bench -p g
 
 Usage: scipy_dense_eigh.py Q.mtx S.mtx [THREADS] [parts]
 THREADS (default 2) pins OMP/OPENBLAS/MKL_NUM_THREADS before numpy loads. Prints
-`RESULT seconds=<t> lambda0=<smallest eigenvalue> threads=<THREADS> peak_mb=<VmHWM>` (all eigenpairs computed).
+`RESULT seconds=<t> cpu=<CPU seconds, all threads> lambda0=<smallest eigenvalue> threads=<THREADS> peak_mb=<VmHWM>`
+(all eigenpairs computed).
 With `parts`, times instead dsygvd's pieces one by one, the counterparts of the bench's dense-profile
 stage: dpotrf (Cholesky of S), dsygst (C = L⁻¹QL⁻ᵀ), dsytrd (tridiagonalization), dsyevd of C (so
-divide and conquer + back-transform = dsyevd − dsytrd), and one n³ product (dgemm).
+divide and conquer + back-transform = dsyevd − dsytrd), the back-substitution x = L⁻ᵀy (dtrsm) and
+one n³ product (dgemm).
 """
 import os
 import sys
@@ -37,10 +39,15 @@ def parts(q, s) -> None:
     lap("dpotrf")
     c, info = lapack.dsygst(q, l, lower=1)
     lap("dsygst")
-    lapack.dsytrd(c, lower=1)
+    # The wrapper's default workspace (n) makes dsytrd fall back to its unblocked dsytd2; the
+    # optimal one (dsytrd_lwork) is what dsyevd gives it.
+    lwork, info = lapack.dsytrd_lwork(c.shape[0], lower=1)
+    lapack.dsytrd(c, lower=1, lwork=int(lwork))
     lap("dsytrd")
-    scipy.linalg.eigh(c, lower=True, driver="evd")
+    _, y = scipy.linalg.eigh(c, lower=True, driver="evd")
     lap("dsyevd")
+    scipy.linalg.solve_triangular(l, y, trans="T", lower=True, overwrite_b=True, check_finite=False)
+    lap("dtrsm")
     q @ s
     lap("dgemm")
     print(f"RESULT {' '.join(laps)} threads={THREADS}")
@@ -52,11 +59,13 @@ def main() -> None:
     if "parts" in sys.argv[3:]:
         parts(q, s)
         return
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     values, _ = scipy.linalg.eigh(q, s)
-    seconds = time.perf_counter() - start
+    seconds, cpu = time.perf_counter() - start, time.process_time() - cpu
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
-    print(f"RESULT seconds={seconds:.6f} lambda0={values[0]:.12e} threads={THREADS} peak_mb={peak:.0f}")
+    print(
+        f"RESULT seconds={seconds:.6f} cpu={cpu:.3f} lambda0={values[0]:.12e} threads={THREADS} peak_mb={peak:.0f}"
+    )
 
 
 if __name__ == "__main__":

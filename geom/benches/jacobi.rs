@@ -11,7 +11,8 @@
 //! 4. peak memory: every stage runs in its own process (this binary re-executed with
 //!    BENCH_STAGE=…), so each VmHWM is that stage's alone (assembly included);
 //! 5. dense 3000 × 3000 generalized problem vs LAPACK (`scipy.linalg.eigh(Q, S)`, dsygvd via numpy's
-//!    LAPACK) on the same matrices.
+//!    LAPACK) on the same matrices, back to back in BENCH_ROUNDS rounds, each stage beside its LAPACK
+//!    counterpart (`BENCH_ONLY=dense` runs this stage alone).
 //!
 //! The Cholesky baselines are timed in both faer configurations, `Par::Seq` and `Par::rayon(2)`, and
 //! the faster of each piece counts (ours runs its block passes on two cores).
@@ -25,7 +26,7 @@ use std::time::Instant;
 
 use geom::linalg::Triplet;
 use geom::linalg::{
-    dense_from_triplets, eigenpairs_below_count, generalized_eigen_dense, lowest_eigenpairs_above,
+    dense_from_triplets, eigenpairs_below_count, generalized_eigen_dense_stages, lowest_eigenpairs_above,
     lowest_eigenpairs_uncertified, SliceOptions, SparseMatrix, SymmetricPencil,
 };
 use geom::spectra::{assemble_normal_operator, JacobiOperator, JacobiPencil, OperatorChoice};
@@ -66,6 +67,18 @@ fn out_dir() -> std::path::PathBuf {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/bench-jacobi");
     std::fs::create_dir_all(&dir).expect("bench dir");
     dir
+}
+
+/// The dense stage's mesh: the 40 × 27 catenoid, 3000 unknowns in the full operator.
+fn dense_case() -> Surface {
+    catenoid(40, 27)
+}
+
+/// Writes the dense stage's pencil for the LAPACK peer.
+fn export_dense() {
+    let small = JacobiOperator::new(&dense_case(), 0.0).expect("dense case");
+    write_mtx("dense_Q.mtx", small.dim(), &small.q);
+    write_mtx("dense_S.mtx", small.dim(), &small.s);
 }
 
 fn catenoid(meridians: usize, rings: usize) -> Surface {
@@ -239,9 +252,7 @@ fn run_stage(stage: &str) {
             let normal = assemble_normal_operator(&surface, 0.0).expect("normal");
             write_mtx("normal_Q.mtx", normal.dim(), &normal.q);
             write_mtx("normal_S.mtx", normal.dim(), &normal.s);
-            let small = JacobiOperator::new(&catenoid(40, 27), 0.0).expect("dense case");
-            write_mtx("dense_Q.mtx", small.dim(), &small.q);
-            write_mtx("dense_S.mtx", small.dim(), &small.s);
+            export_dense();
             write_evolver("big.fe", &surface);
             write_evolver("medium.fe", &catenoid(112, 81));
             emit(stage, &[("interior", full.interior.len().to_string()), ("full_dim", full.dim().to_string())]);
@@ -436,80 +447,49 @@ fn run_stage(stage: &str) {
                 ],
             );
         }
-        "dense" => {
-            let small = JacobiOperator::new(&catenoid(40, 27), 0.0).expect("dense case");
-            let n = small.dim();
-            let (q, s) = (dense_from_triplets(n, &small.q), dense_from_triplets(n, &small.s));
-            let t = Instant::now();
-            let e = generalized_eigen_dense(&q, &s).expect("dense");
-            emit(
-                stage,
-                &[
-                    ("seconds", format!("{:.3}", t.elapsed().as_secs_f64())),
-                    ("dim", n.to_string()),
-                    ("lambda0", format!("{:.12}", e.values[0])),
-                ],
-            );
-        }
-        "dense-profile" => {
-            // The dense path's parts on the same pencil, each with faer on two parts as
-            // generalized_eigen_dense runs them, and one n³ product as the machine's flop rate.
+        "export-dense" => export_dense(),
+        "dense" | "dense-profile" => {
+            // The dense path with the wall time of its stages; the profile adds faer's
+            // tridiagonalization alone (on a copy of Q: same size and flops as on C) to split it
+            // from the rest of the symmetric EVD, and one n³ product, the machine's flop rate in
+            // that minute. Neither is part of generalized_eigen_dense.
             use faer::dyn_stack::{MemBuffer, MemStack};
-            use faer::linalg::cholesky::llt::factor::{cholesky_in_place, cholesky_in_place_scratch};
             use faer::linalg::evd::tridiag::{tridiag_in_place, tridiag_in_place_scratch};
-            use faer::linalg::evd::{self_adjoint_evd, self_adjoint_evd_scratch, ComputeEigenvectors};
-            use faer::linalg::triangular_solve::{solve_lower_triangular_in_place, solve_upper_triangular_in_place};
             use faer::{Mat, Par};
-            let small = JacobiOperator::new(&catenoid(40, 27), 0.0).expect("dense case");
+            let small = JacobiOperator::new(&dense_case(), 0.0).expect("dense case");
             let n = small.dim();
             let (q, s) = (dense_from_triplets(n, &small.q), dense_from_triplets(n, &small.s));
-            let par = Par::rayon(2);
-            let mut f = Vec::new();
-            let mut t = Instant::now();
-            let mut lap = |name: &'static str, t: &mut Instant| {
-                f.push((name, format!("{:.3}", t.elapsed().as_secs_f64())));
-                *t = Instant::now();
-            };
-            let mut l = s.clone();
-            let mut buf = MemBuffer::new(cholesky_in_place_scratch::<f64>(n, par, Default::default()));
-            cholesky_in_place(l.as_mut(), Default::default(), par, MemStack::new(&mut buf), Default::default())
-                .expect("SPD");
-            for j in 0..n {
-                for i in 0..j {
-                    l[(i, j)] = 0.0;
-                }
+            let (t, cpu) = (Instant::now(), cpu_seconds());
+            let (e, parts) = generalized_eigen_dense_stages(&q, &s).expect("dense");
+            let mut f = vec![
+                ("seconds", format!("{:.3}", t.elapsed().as_secs_f64())),
+                ("cpu", format!("{:.3}", cpu_seconds() - cpu)),
+                ("dim", n.to_string()),
+                ("lambda0", format!("{:.12}", e.values[0])),
+                ("cholesky", format!("{:.3}", parts.cholesky)),
+                ("reduction", format!("{:.3}", parts.reduction)),
+                ("symmetric_evd", format!("{:.3}", parts.symmetric_evd)),
+                ("back_substitution", format!("{:.3}", parts.back_substitution)),
+            ];
+            if stage == "dense-profile" {
+                drop(e);
+                let par = Par::rayon(2);
+                let t = Instant::now();
+                let mut trid = q.clone();
+                let bs = 128; // faer's block size for n > 2048 (qr::recommended_block_size)
+                let mut h = Mat::<f64>::zeros(bs, n - 1);
+                let mut buf = MemBuffer::new(tridiag_in_place_scratch::<f64>(n, par, Default::default()));
+                tridiag_in_place(trid.as_mut(), h.as_mut(), par, MemStack::new(&mut buf), Default::default());
+                f.push(("tridiag", format!("{:.3}", t.elapsed().as_secs_f64())));
+                let t = Instant::now();
+                let mut m = Mat::<f64>::zeros(n, n);
+                faer::linalg::matmul::matmul(m.as_mut(), faer::Accum::Replace, q.as_ref(), s.as_ref(), 1.0, par);
+                f.push(("gemm", format!("{:.3}", t.elapsed().as_secs_f64())));
+                // The same product on one part: what the split gains (or loses) on this machine.
+                let t = Instant::now();
+                faer::linalg::matmul::matmul(m.as_mut(), faer::Accum::Replace, q.as_ref(), s.as_ref(), 1.0, Par::Seq);
+                f.push(("gemm_seq", format!("{:.3}", t.elapsed().as_secs_f64())));
             }
-            lap("cholesky", &mut t);
-            let mut w = q.clone();
-            solve_lower_triangular_in_place(l.as_ref(), w.as_mut(), par);
-            let mut c = w.transpose().to_owned();
-            solve_lower_triangular_in_place(l.as_ref(), c.as_mut(), par);
-            lap("reduction_2trsm", &mut t);
-            let mut trid = c.clone();
-            let bs = 128; // faer's block size for n > 2048 (qr::recommended_block_size)
-            let mut h = Mat::<f64>::zeros(bs, n - 1);
-            let mut buf = MemBuffer::new(tridiag_in_place_scratch::<f64>(n, par, Default::default()));
-            tridiag_in_place(trid.as_mut(), h.as_mut(), par, MemStack::new(&mut buf), Default::default());
-            lap("tridiag", &mut t);
-            let mut d = faer::diag::Diag::<f64>::zeros(n);
-            let mut y = Mat::<f64>::zeros(n, n);
-            let mut buf =
-                MemBuffer::new(self_adjoint_evd_scratch::<f64>(n, ComputeEigenvectors::Yes, par, Default::default()));
-            self_adjoint_evd(
-                c.as_ref(),
-                d.as_mut(),
-                Some(y.as_mut()),
-                par,
-                MemStack::new(&mut buf),
-                Default::default(),
-            )
-            .expect("evd");
-            lap("evd", &mut t);
-            solve_upper_triangular_in_place(l.transpose(), y.as_mut(), par);
-            lap("back_trsm", &mut t);
-            let mut m = Mat::<f64>::zeros(n, n);
-            faer::linalg::matmul::matmul(m.as_mut(), faer::Accum::Replace, q.as_ref(), y.as_ref(), 1.0, par);
-            lap("gemm", &mut t);
             emit(stage, &f);
         }
         other => panic!("unknown BENCH_STAGE {other}"),
@@ -713,6 +693,101 @@ fn python(script: &str, args: &[String]) -> Option<std::collections::BTreeMap<St
     }
 }
 
+/// Stage 5's runs: per round, ours (`dense-profile`), then LAPACK's dsygvd on each of
+/// BENCH_PEER_THREADS (default 1,2) OpenBLAS threads, then dsygvd's parts on the faster count.
+struct DenseRounds {
+    ours: Vec<Fields>,
+    /// The faster dsygvd run of each round (`None`: the peer is missing).
+    lapack: Vec<Option<Fields>>,
+    lapack_parts: Vec<Option<Fields>>,
+    /// Load average (1 min) at each round's start.
+    load: Vec<String>,
+}
+
+fn dense_rounds(dir: &std::path::Path, rounds: usize) -> DenseRounds {
+    let p = |name: &str| dir.join(name).display().to_string();
+    let threads = std::env::var("BENCH_PEER_THREADS").unwrap_or_else(|_| "1,2".into());
+    let mut r = DenseRounds { ours: Vec::new(), lapack: Vec::new(), lapack_parts: Vec::new(), load: Vec::new() };
+    for _ in 0..rounds {
+        let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+        r.load.push(load.split_whitespace().next().unwrap_or("?").to_string());
+        r.ours.push(spawn("dense-profile"));
+        let best = threads
+            .split(',')
+            .filter_map(|t| python("scipy_dense_eigh.py", &[p("dense_Q.mtx"), p("dense_S.mtx"), t.to_string()]))
+            .min_by(|a, b| num(a, "seconds").total_cmp(&num(b, "seconds")));
+        let parts = best.as_ref().and_then(|b| {
+            python("scipy_dense_eigh.py", &[p("dense_Q.mtx"), p("dense_S.mtx"), b["threads"].clone(), "parts".into()])
+        });
+        r.lapack.push(best);
+        r.lapack_parts.push(parts);
+    }
+    r
+}
+
+/// The median of `key` over the runs that have it.
+fn median_of<'a>(runs: impl Iterator<Item = &'a Fields>, key: impl Fn(&Fields) -> f64) -> f64 {
+    let mut v: Vec<f64> = runs.map(key).filter(|x| x.is_finite()).collect();
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied().unwrap_or(f64::NAN)
+}
+
+/// Stage 5's rows: the whole solve against dsygvd (medians over rounds, the ratio as the median of
+/// the per-round ratios) and each stage against its LAPACK counterpart.
+fn print_dense_rows(d: &DenseRounds) {
+    let ours = median_run(&d.ours);
+    let dim = &ours["dim"];
+    let lapack: Vec<Fields> = d.lapack.iter().flatten().cloned().collect();
+    if lapack.is_empty() {
+        println!("| 5. dense {dim}×{dim} | {} s | (LAPACK peer missing) | | |", ours["seconds"]);
+        return;
+    }
+    let base = median_run(&lapack);
+    let threads: Vec<&str> = lapack.iter().map(|l| l["threads"].as_str()).collect();
+    // The rounds where the peer ran, ours and its run side by side.
+    let (paired_ours, paired_lapack): (Vec<Fields>, Vec<Fields>) =
+        d.ours.iter().zip(&d.lapack).filter_map(|(o, l)| Some((o.clone(), l.clone()?))).unzip();
+    let ratio = median_ratio(&paired_ours, &paired_lapack, "seconds");
+    println!(
+        "| 5. dense {dim}×{dim} all eigenpairs | {:.2} s (runs {}) | LAPACK dsygvd (scipy.linalg.eigh), best of 1 / 2 OpenBLAS threads: {:.2} s (runs {}, threads {}) | ours/LAPACK {ratio:.2}, median of {} rounds (≤ 1.2×: {}; load {}) | peak {} MB |",
+        num(&ours, "seconds"),
+        ours["runs"],
+        num(&base, "seconds"),
+        base["runs"],
+        threads.join("/"),
+        d.ours.len(),
+        if ratio <= 1.2 { "met" } else { "not met" },
+        d.load.join("/"),
+        ours.get("peak_mb").map(String::as_str).unwrap_or("?")
+    );
+    println!(
+        "|   CPU seconds (all threads) | {:.2} s | dsygvd {:.2} s | {:.2} | |",
+        median_of(d.ours.iter(), |f| num(f, "cpu")),
+        median_of(lapack.iter(), |f| num(f, "cpu")),
+        median_ratio(&paired_ours, &paired_lapack, "cpu")
+    );
+    let parts: Vec<&Fields> = d.lapack_parts.iter().flatten().collect();
+    let mine = |key: &str| median_of(d.ours.iter(), |f| num(f, key));
+    let theirs = |key: &dyn Fn(&Fields) -> f64| median_of(parts.iter().copied(), key);
+    let rows: [(&str, f64, &str, f64); 7] = [
+        ("Cholesky", mine("cholesky"), "dpotrf", theirs(&|f| num(f, "dpotrf"))),
+        ("reduction C = L⁻¹QL⁻ᵀ", mine("reduction"), "dsygst", theirs(&|f| num(f, "dsygst"))),
+        ("tridiagonalization (alone)", mine("tridiag"), "dsytrd", theirs(&|f| num(f, "dsytrd"))),
+        (
+            "rest of the symmetric EVD",
+            median_of(d.ours.iter(), |f| num(f, "symmetric_evd") - num(f, "tridiag")),
+            "dsyevd − dsytrd",
+            theirs(&|f| num(f, "dsyevd") - num(f, "dsytrd")),
+        ),
+        ("back-substitution x = L⁻ᵀy", mine("back_substitution"), "dtrsm", theirs(&|f| num(f, "dtrsm"))),
+        ("one n³ product (flop rate), 2 parts", mine("gemm"), "dgemm", theirs(&|f| num(f, "dgemm"))),
+        ("one n³ product, 1 part", mine("gemm_seq"), "dgemm", theirs(&|f| num(f, "dgemm"))),
+    ];
+    for (what, t, name, base) in rows {
+        println!("|   {what} | {t:.2} s | {name} {base:.2} s | {:.2} | |", t / base);
+    }
+}
+
 fn num(m: &std::collections::BTreeMap<String, String>, k: &str) -> f64 {
     m.get(k).and_then(|v| v.parse().ok()).unwrap_or(f64::NAN)
 }
@@ -723,7 +798,11 @@ fn main() {
         return;
     }
     let dir = out_dir();
-    let p = |name: &str| dir.join(name).display().to_string();
+    if std::env::var("BENCH_ONLY").is_ok_and(|v| v == "dense") {
+        spawn("export-dense");
+        print_dense_rows(&dense_rounds(&dir, env_usize("BENCH_ROUNDS", 3).max(1)));
+        return;
+    }
     let export = spawn("export");
     println!(
         "catenoid: {} interior vertices, full operator {} unknowns (matrices in {})",
@@ -748,13 +827,7 @@ fn main() {
     let peers20 = peer_runs(&dir, "normal", 20);
     let scipy20 = peers20[2].clone();
     let fnormal = spawn("full-normal20");
-    let dense = spawn("dense");
-    // LAPACK in its best thread configuration, as the sparse peers.
-    let lapack = std::env::var("BENCH_PEER_THREADS")
-        .unwrap_or_else(|_| "1,2".into())
-        .split(',')
-        .filter_map(|t| python("scipy_dense_eigh.py", &[p("dense_Q.mtx"), p("dense_S.mtx"), t.to_string()]))
-        .min_by(|a, b| num(a, "seconds").total_cmp(&num(b, "seconds")));
+    let dense = dense_rounds(&dir, rounds);
     // The field's own tool on the 112 × 81 catenoid and on the big mesh, against this bench's
     // full-l0-index stage on the same mesh, both timed as whole processes.
     let evolver_cases: Vec<_> =
@@ -776,14 +849,6 @@ fn main() {
             "| 4. memory {what}: peak {} MB, one factor {factor_mb:.0} MB, peak/factor {:.2} (target ≤ 3 × (factor + vectors)) | | | | |",
             m.get("peak_mb").map(String::as_str).unwrap_or("?"),
             num(m, "peak_mb") / factor_mb
-        );
-    };
-    let row = |what: &str, ours: &std::collections::BTreeMap<String, String>, base: f64, base_name: &str| {
-        let t = num(ours, "seconds");
-        println!(
-            "| {what} | {t:.2} s | {base_name} {base:.2} s | ratio ours/base {:.2} | peak {} MB |",
-            t / base,
-            ours.get("peak_mb").map(String::as_str).unwrap_or("?")
         );
     };
     // Repeated stages: medians of `rounds` interleaved runs, the ratio as the median of the
@@ -854,16 +919,7 @@ fn main() {
         "|   λ₀ = {} (normal fraction {}, certified {}); #{{λ < σ}} (σ:count, ? = uncertain): {} | | | | |",
         fnormal["lambda0"], fnormal["lambda0_normal_fraction"], fnormal["certified"], fnormal["counts"]
     );
-    match &lapack {
-        Some(l) => row(
-            &format!("5. dense {0}×{0} all eigenpairs", dense["dim"]),
-            &dense,
-            num(l, "seconds"),
-            &format!("LAPACK dsygvd (scipy.linalg.eigh, {} OpenBLAS threads)", l["threads"]),
-        ),
-        None => println!("| 5. dense {} | {} s | (LAPACK peer missing) | | |", dense["dim"], dense["seconds"]),
-    }
-
+    print_dense_rows(&dense);
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     println!();
     println!(

@@ -44,7 +44,9 @@ pub(crate) mod sparse;
 pub(crate) mod spectrum_slicing;
 
 pub use block_krylov_schur::BlockKrylovOptions;
-pub use dense_eigen::{dense_from_triplets, generalized_eigen_dense, generalized_eigen_dense_stages, DenseStageSeconds};
+pub use dense_eigen::{
+    dense_from_triplets, generalized_eigen_dense, generalized_eigen_dense_stages, DenseStageSeconds,
+};
 pub use halves::join;
 pub use inertia::{EigenvalueCount, FillOrdering, Inertia, ShiftedLblt, SymmetricPencil, NESTED_DISSECTION_MIN};
 pub use lanczos::{shift_invert_eigen, LanczosOptions};

@@ -13,6 +13,9 @@ const CAPTION_SIZE: u32 = 16;
 const TITLE_SIZE: u32 = 20;
 const GAP: u32 = 8;
 const INK: [u8; 4] = [20, 20, 20, 255];
+/// The least ink height of a caption as a fraction of the image width: 17 cm of print width
+/// × 0.0115 ≈ 2 mm ≈ the cap height of 8 pt type (7 pt is the least a journal prints).
+pub const PRINT_TEXT: f64 = 0.0115;
 
 /// The ink box of a text a figure shows: pixels [x, x + width) × [y, y + height) of the image.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -125,7 +128,10 @@ pub struct Layout {
 impl Layout {
     /// The layout of `rows` rows of panels `panel_height` pixels high.
     pub fn for_panels(rows: usize, panel_height: u32) -> Layout {
-        let caption = CAPTION_SIZE.max((0.026 * (rows as u32 * panel_height) as f64).round() as u32);
+        Layout::with_caption(CAPTION_SIZE.max((0.026 * (rows as u32 * panel_height) as f64).round() as u32))
+    }
+    /// The layout of captions `caption` pixels high.
+    fn with_caption(caption: u32) -> Layout {
         Layout { caption, title: TITLE_SIZE.max(caption * 5 / 4), gap: GAP.max(caption / 2) }
     }
 }
@@ -170,15 +176,42 @@ pub fn compose(
         .collect();
     let panels = &cropped[..];
     let ih = panels.iter().map(|p| p.image.height).max().unwrap_or(1);
-    let l = Layout::for_panels(rows, ih);
-    let gap = l.gap;
     let captions = lettered(panels);
-    let masks: Vec<Option<TextMask>> =
-        captions.iter().map(|c| (!c.is_empty()).then(|| text_mask(c, l.caption))).collect();
-    // Cells as wide as the widest panel or caption (a caption wider than its picture would run
-    // into its neighbour's).
-    let caption_w = |m: &Option<TextMask>| m.as_ref().map_or(0, |m| m.width + gap);
-    let cw = panels.iter().zip(&masks).map(|(p, m)| p.image.width.max(caption_w(m))).max().unwrap_or(1);
+    let pw = panels.iter().map(|p| p.image.width).max().unwrap_or(1);
+    let bar_w = |gap: u32| bar.map_or(0, |f| key_width(f, rows as u32 * (ih + gap)) + gap);
+    // The caption size grows until the captions' ink is PRINT_TEXT of the panels' width (a wide
+    // one-row strip printed at a column's width would shrink its type below legibility); each
+    // step sets the size for the width the previous one made. Captions wider than their panels
+    // widen the image with the type, so the steps are bounded (the layout test flags a figure
+    // that needs more columns of text than fit).
+    let mut l = Layout::for_panels(rows, ih);
+    let (mut masks, mut cw);
+    let mut step = 0;
+    loop {
+        let gap = l.gap;
+        masks = captions.iter().map(|c| (!c.is_empty()).then(|| text_mask(c, l.caption))).collect::<Vec<_>>();
+        // Cells as wide as the widest panel or caption (a caption wider than its picture would
+        // run into its neighbour's).
+        let caption_w = |m: &Option<TextMask>| m.as_ref().map_or(0, |m: &TextMask| m.width + gap);
+        cw = panels.iter().zip(&masks).map(|(p, m)| p.image.width.max(caption_w(m))).max().unwrap_or(1);
+        let width = gap + columns as u32 * (cw + gap) + bar_w(gap);
+        let ink = masks.iter().flatten().map(|m| m.ink().map_or(0, |i| i.3)).min().unwrap_or(u32::MAX);
+        let needed = PRINT_TEXT * width as f64;
+        if ink as f64 >= needed || ink == 0 || step == 8 {
+            break;
+        }
+        // Grown no wider than the panels: a caption wider than its picture widens the image with
+        // the type and never reaches the fraction (such a figure needs fewer columns).
+        let text_w = masks.iter().flatten().map(|m| m.width + gap).max().unwrap_or(1);
+        let fit = (l.caption as f64 * pw as f64 / text_w as f64).floor() as u32;
+        let size = ((l.caption as f64 * needed / ink as f64).ceil() as u32).max(l.caption + 1).min(fit);
+        if size <= l.caption {
+            break;
+        }
+        l = Layout::with_caption(size);
+        step += 1;
+    }
+    let gap = l.gap;
     // Captions share one baseline per row: room for the tallest ascent and descent.
     let ascent = masks.iter().flatten().map(|m| m.baseline).max().unwrap_or(0);
     let descent = masks.iter().flatten().map(|m| m.height - m.baseline).max().unwrap_or(0);

@@ -280,7 +280,7 @@ pub(super) fn vertex_classes(p: &VertexStars, out: &mut PointOutput) -> Result<I
     ));
     let title =
         "Figure 1.2: vertices by angle excess 2\\pi − \\theta, and their stars unfolded (face angles \\theta_i)";
-    Ok(compose(&panels, 5, Some(title), None, BACKGROUND))
+    Ok(compose(&panels, 3, Some(title), None, BACKGROUND))
 }
 
 /// The band of angle coordinates [a, a + len] of a star of total angle θ (coordinates taken mod
@@ -359,5 +359,5 @@ pub(super) fn curve_angles(p: &VertexStars, out: &mut PointOutput) -> Result<Ima
         p.size,
     ));
     let title = "Figure 2.3: left and right curve angles \\theta_l, \\theta_r with \\theta_l + \\theta_r = \\theta";
-    Ok(compose(&panels, 5, Some(title), None, BACKGROUND))
+    Ok(compose(&panels, 3, Some(title), None, BACKGROUND))
 }

@@ -76,7 +76,8 @@ fn definition_and_hierarchy_figures_show_their_data() {
     let (red, green, blue) = ([0.85, 0.25, 0.2], [0.3, 0.65, 0.35], [0.2, 0.4, 0.85]);
     let png = figure_png(&dir, "1.2");
     let img = image::load_from_memory(&png).unwrap();
-    assert!(img.width() >= 5 * 160 && img.height() >= 160, "{}×{}", img.width(), img.height());
+    // Five panels in two rows of three (160-pixel CI panels).
+    assert!(img.width() >= 3 * 160 && img.height() >= 2 * 160, "{}×{}", img.width(), img.height());
     for (name, c) in [("spherical", red), ("Euclidean", green), ("hyperbolic", blue)] {
         assert!(common::pixels_of(&png, c) > 50, "1.2: the {name} swatch");
         assert!(common::pixels_of(&png, tint(c, 0.6)) > 200, "1.2: the {name} star's faces");

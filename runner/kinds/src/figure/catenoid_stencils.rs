@@ -337,7 +337,7 @@ pub(super) fn helicoid_stencils(p: &PanelSize, out: &mut PointOutput) -> Result<
     }
     let g = max_relative_area_gradient(&s.mesh, &all);
     check(out, 1, "moved_centres_max_relative_area_gradient", g, 0.0, "Remark 146 / Thm 112: every p' moved");
-    panels.push(Panel { image: draw_star(p, &quad, Some(moved[0])), caption: "star(p'), p' moved".into() });
+    panels.push(Panel { image: draw_star(p, &quad, Some(moved[0])), caption: "star(p'), p' moved to q".into() });
 
     let params = stencil_helicoid(0.0);
     let h = discrete_helicoid(&params)?;
@@ -384,7 +384,7 @@ fn draw_star(p: &PanelSize, star: &Surface, moved: Option<DVec3>) -> Image {
     let mut img = draw_scene(&scene.curves(&curves), &camera, &opts);
     match moved {
         None => mark_points(&mut img, &camera, &opts, &[(x[0], "p")]),
-        Some(m) => mark_points(&mut img, &camera, &opts, &[(x[0], "p′"), (m, "p′ moved")]),
+        Some(m) => mark_points(&mut img, &camera, &opts, &[(x[0], "p′"), (m, "q")]),
     }
     img
 }

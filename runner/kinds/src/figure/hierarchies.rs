@@ -327,7 +327,7 @@ pub(super) fn two_in_one(p: &PanelSize, out: &mut PointOutput) -> Result<Image, 
         ),
     ];
     let title = "Figure 8.7: two hierarchies inside one infinite hierarchy; H is their union";
-    Ok(compose(&panels, 5, Some(title), None, BACKGROUND))
+    Ok(compose(&panels, 3, Some(title), None, BACKGROUND))
 }
 
 /// A smooth warp of the square: H₂'s geometric realization differs from H₁'s.
@@ -449,7 +449,7 @@ pub(super) fn central_step(p: &PanelSize, out: &mut PointOutput) -> Result<Image
         category_key(&[(FIRST, "below T in H_1"), (SECOND, "T in H_2"), (BOTH, "the union below T")], p.size),
     ];
     let title = "Figure 8.8: the central interpolation step: H_1's refinement of T placed in H_2's T";
-    Ok(compose(&panels, 5, Some(title), None, BACKGROUND))
+    Ok(compose(&panels, 3, Some(title), None, BACKGROUND))
 }
 
 fn leaves_below(h: &TriangleHierarchy, t: NodeId) -> usize {

@@ -318,7 +318,8 @@ pub(super) fn test_field(p: &Grid, out: &mut PointOutput) -> Result<Image, KindE
         centre_line(VORTEX_CW, [0.1, 0.5, 0.1]),
     ];
     let panels = panels(p.size, &d, &View::new(-90.0, 90.0, ""), 14.0, &curves, out);
-    Ok(compose_decomposition(&panels, "Fig. 7.2: a source and two vortices"))
+    let title = "Fig. 7.2: a source and two vortices (green bars: the potentials' centres)";
+    Ok(compose_decomposition(&panels, title))
 }
 
 /// Cylinder radius and outer radius of the annulus of Fig. 7.3.

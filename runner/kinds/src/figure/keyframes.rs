@@ -152,5 +152,5 @@ pub(super) fn keyframe_interpolation(p: &Keyframes, out: &mut PointOutput) -> Re
         category_key(&[(CAMERA_MARK, "camera at t_1, t, t_2")], p.size),
     ];
     let title = "Fig. 8.11: view-dependent keyframes H(t_1), H(t_2) and the interpolated H(t)";
-    Ok(compose(&panels, panels.len(), Some(title), None, BACKGROUND))
+    Ok(compose(&panels, 3, Some(title), None, BACKGROUND))
 }

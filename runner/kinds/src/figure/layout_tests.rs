@@ -1,6 +1,7 @@
 //! Every figure of `experiments/ci/figures.toml`, drawn at a reduced print scale: at least
-//! 1800 · scale pixels wide, and the texts of its composed image (title, captions, colour-bar
-//! labels) inside the image and pairwise disjoint.
+//! 1800 · scale pixels wide, its panel captions at least 1.1 % of its width high, and the texts
+//! of its composed image (title, captions, colour-bar labels) inside the image and pairwise
+//! disjoint.
 
 use polycmc_engine::kind::{Artefact, ExperimentKind, PointContext};
 use polycmc_render::text_boxes;
@@ -11,6 +12,11 @@ use super::{FigureKind, FigureParams};
 /// 0.3 × 1800 = 540 pixels: the CI panels of 160 pixels have to grow for every figure, and the
 /// figures stay small enough to draw all of them in a test.
 const SCALE: f64 = 0.3;
+
+/// Figures whose captions (formulas with their values) are wider than their panels: their type
+/// stays below 1.1 % of the width until the captions are shortened or set on two lines, or (8.1,
+/// five members side by side) the panels reflowed into two rows.
+const WIDE_CAPTIONS: [&str; 5] = ["3.4", "5.6", "5.7", "6.2", "8.1"];
 
 /// Each figure's parameter table of the CI file: `[params]`, then `[params."tag"]`, the tag and `scale`.
 fn ci_figures() -> Vec<(String, toml::Table)> {
@@ -53,6 +59,16 @@ fn every_figure_is_wide_enough_and_its_texts_are_disjoint_and_inside() {
             failures.push(format!("fig {tag}: {w} px wide, under {target}"));
         }
         assert!(boxes.len() >= 2, "fig {tag}: a title and captions, got {boxes:?}");
+        // Panel captions ("(a) …") stay legible printed at a column's width: their ink at least
+        // 1.1 % of the image width (7 pt at 17 cm). WIDE_CAPTIONS lists the figures whose
+        // captions are wider than their panels, which stop the type's growth below that.
+        let lettered =
+            |b: &&polycmc_render::TextBox| b.text.starts_with('(') && b.text.as_bytes().get(2) == Some(&b')');
+        for b in boxes.iter().filter(lettered).filter(|_| !WIDE_CAPTIONS.contains(&tag.as_str())) {
+            if (b.height as f64) < 0.011 * w as f64 {
+                failures.push(format!("fig {tag}: caption {:?} {} px high in a {w} px wide image", b.text, b.height));
+            }
+        }
         for (i, b) in boxes.iter().enumerate() {
             if !b.inside(w, h) {
                 failures.push(format!("fig {tag}: {b:?} runs out of the {w} × {h} image"));

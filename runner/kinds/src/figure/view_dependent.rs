@@ -122,7 +122,13 @@ pub(super) fn sphere_keyframes(p: &ViewDependent, out: &mut PointOutput) -> Resu
             format!("t_2: {} triangles", keys[1].leaves().len()),
         )?,
     ];
-    Ok(compose(&panels, 3, Some("Fig. 8.9: view-dependent keyframes, interpolated"), None, BACKGROUND))
+    // Lengths in radii of the unit sphere; the blue line runs from each key's camera.
+    let title = format!(
+        "Fig. 8.9: keyframes of the unit sphere (deviation ≤ {} radii where facing the camera, blue), \
+         interpolated at t = (t_1 + t_2)/2",
+        p.tolerance
+    );
+    Ok(compose(&panels, 3, Some(&title), None, BACKGROUND))
 }
 
 /// Figure 8.10: an ellipsoid refined only where it faces the camera, seen from behind (coarse)

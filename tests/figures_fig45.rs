@@ -92,6 +92,38 @@ fn chapter_4_and_5_figures_draw_their_data() {
     let open = values(&rows, "5.10", "cube_cell_open_edges", "value");
     let expected = values(&rows, "5.10", "cube_cell_open_edges", "reference");
     assert!(open.len() == 1 && open == expected && open[0] > 0.0 && open[0] % 48.0 == 0.0, "{open:?} vs {expected:?}");
+    // The corner tips: at each of the five corners the drawn rim angle against the dihedral angle
+    // of the two arc planes, which by Thm 141 (1) and the O,C-TO contour are π/2 at four corners
+    // and π/4 at one (reference 1e-8: the angle bound evaluate_octo enforces). The drawn angle
+    // converges with the mesh (measured 0.650/0.048/0.016 rad at 7/31/105 triangles; bounds 0.7,
+    // 0.06, 0.03), and the corner point stays within O(1) rim edges of its neighbours (≤ 2.2, 1.2).
+    let angle = |c: &str| {
+        let rows: Vec<_> = rows.iter().filter(|r| r["figure"] == "5.10" && r["quantity"] == "corner_angle").collect();
+        rows.iter().map(|r| (r["panel"].parse::<usize>().unwrap(), r[c].parse::<f64>().unwrap())).collect::<Vec<_>>()
+    };
+    let (drawn, dihedral) = (angle("value"), angle("reference"));
+    assert_eq!(drawn.len(), 15, "five corners per panel: {drawn:?}");
+    for panel in 0..3 {
+        let mut wedges: Vec<f64> = dihedral.iter().filter(|(p, _)| *p == panel).map(|(_, d)| *d).collect();
+        wedges.sort_by(f64::total_cmp);
+        let exact = [
+            std::f64::consts::FRAC_PI_4,
+            std::f64::consts::FRAC_PI_2,
+            std::f64::consts::FRAC_PI_2,
+            std::f64::consts::FRAC_PI_2,
+            std::f64::consts::FRAC_PI_2,
+        ];
+        assert!(wedges.iter().zip(exact).all(|(w, x)| (w - x).abs() < 1e-8), "panel {panel}: {wedges:?}");
+        let worst = drawn
+            .iter()
+            .zip(&dihedral)
+            .filter(|((p, _), _)| *p == panel)
+            .map(|((_, a), (_, d))| (a - d).abs())
+            .fold(0.0, f64::max);
+        assert!(worst < [0.7, 0.06, 0.03][panel], "panel {panel}: corner angle error {worst}");
+    }
+    let reach = values(&rows, "5.10", "corner_reach", "value");
+    assert!(reach.len() == 3 && reach[0] < 2.2 && reach[1] < 1.2 && reach[2] < 1.2, "{reach:?}");
 
     // 5.8: the closed contour Γ ⊂ S³ carries ∂M, its stereographic image is five circle arcs
     // (references: 0 — closing, incidence and circle-preservation are identities, rounding ~1e-16,

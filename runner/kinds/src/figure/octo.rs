@@ -57,12 +57,27 @@
 //! plane(s); for the cube cell the seam gap on the mirrors, no overlap of the copies, and closed
 //! along every mirror (its only open edges are the 48 copies of the rims on arcs 2 and 4). The
 //! S³ solve, the period and t* do not depend on the drawing.
+//!
+//! **Corner tips.** Near a contour corner the patch is a wedge between the corner's two arc
+//! planes (reflection principle): its rim leaves the corner across the planes' line L at their
+//! dihedral angle (π/2 at four corners, π/4 at the fifth, = the contour's corner angles by Thm 141
+//! (1)). The `corner_angle` rows measure the drawn rim angle at each corner point (between the rim
+//! edges to m_in and m_out) against that dihedral angle, `corner_reach` the largest |K − m| over
+//! the following rim edge |m − m'| (½ for a corner point at the vertex and m at the edge
+//! midpoint). Measured at the period-free point (l1 = 0.3, branch +, 5 steps), largest angle
+//! error over the five corners with 7/31/105/291 triangles: 0.650/0.048/0.016/0.031 rad, reach
+//! 2.14/1.02/1.12/0.69 — the corner point closes a wedge of the right angle and does not
+//! overshoot. Extrapolating the rim edges before → m_in and m_out → after into L instead gave
+//! 0.60/0.25/0.20/0.20 rad (the last rim edges are not perpendicular to L, so the extrapolation
+//! overshoots along L). So the thin tips at the top and lower-left corners of (b), (c) are
+//! wedges of the right angle (π/2 there) seen at a grazing angle, not an overshoot of the corner
+//! point; (a)'s dark fold is the 7-triangle corner of arcs 2, 3 drawn at 2.22 rad for π/2.
 
 use glam::{DMat3, DVec3, DVec4};
 
 use geom::conjugation::{
     conjugate_patch_mesh, octo_patch_mesh, plane_sides, reflect_patch, reflection_group, solve_octo_root,
-    OctoEvaluation, OctoFamily, OctoSetup,
+    BoundaryLabel, OctoEvaluation, OctoFamily, OctoSetup,
 };
 use geom::harmonic::domain_weights;
 use geom::s3::Branch;
@@ -189,13 +204,23 @@ pub(super) fn octo_patches(p: &OctoRoot, out: &mut PointOutput) -> Result<Image,
         let centres_on_rim = rim.iter().flatten().filter(|&&v| v >= ne + planes.len()).count();
         check(out, panel, "rim_centre_vertices", centres_on_rim as f64, 0.0, "Remark 138 centres are not on the rim");
         let off = rim.iter().flatten().map(|&v| plane_distance(pos[v], &planes, v >= ne)).fold(0.0, f64::max);
+        let wedges = corner_wedges(e, &pos, &rim);
+        for w in &wedges {
+            let why =
+                "reflection principle: the patch is a wedge of the corner's two arc planes (their dihedral angle)";
+            check(out, panel, "corner_angle", w.drawn, w.dihedral, why);
+        }
+        let worst = wedges.iter().map(|w| (w.drawn - w.dihedral).abs()).fold(0.0, f64::max);
+        let reach = wedges.iter().map(|w| w.reach).fold(0.0, f64::max);
+        let why = "corner point K at the vertex, m at its edge's midpoint: |K − m| ≈ ½ the rim edge m → m'";
+        check(out, panel, "corner_reach", reach, 0.5, why);
         check(out, panel, "rim_plane_distance", off, 0.0, "Thm 141 (3): X*(m_e) in the arc planes");
         let mesh = Mesh::new(pos.clone(), faces.clone());
         let lines = medial_lines(e, &pos, &faces, &rim);
         let scene = Scene { colour: SURFACE, ..Scene::new(&mesh) }.curves(&lines);
         panels.push(Panel {
             image: draw_scene(&scene, &facing(&mesh), &options(p.size)),
-            caption: format!("{triangles} triangles"),
+            caption: format!("{triangles} triangles, corners ±{:.1}°", worst.to_degrees()),
         });
         if panel + 1 == OCTO_TRIANGLES.len() {
             let normals = [e.planes[0].normal, e.planes[2].normal, e.planes[4].normal];
@@ -543,4 +568,53 @@ fn medial_lines(e: &OctoEvaluation, pos: &[DVec3], faces: &[[usize; 3]], rim: &[
         .collect();
     lines.extend(rim.iter().map(|&[a, b]| Polyline { width: 1.5, ..Polyline::new(vec![pos[a], pos[b]], INK) }));
     lines
+}
+
+/// One contour corner of a drawn patch: the rim's angle at the corner point against the
+/// dihedral angle of the corner's two arc planes, and how far the corner point reaches.
+#[derive(Debug, Clone, Copy)]
+struct CornerWedge {
+    /// Angle at the corner point K between the rim edges K → m_in and K → m_out.
+    drawn: f64,
+    /// Interior angle of the wedge of the two arc planes through K (the side of the patch).
+    dihedral: f64,
+    /// max(|K − m|/|m − m'|) over the two rim neighbours m of K, m' the next rim point.
+    reach: f64,
+}
+
+/// The corner wedges of the edge-point drawing `pos` with rim `rim`: the corner points follow
+/// the edge points, one per contour corner v (label Corner(k), between the planes of arcs k and
+/// k + 1, 0-based k − 1 and k) in the order of v.
+fn corner_wedges(e: &OctoEvaluation, pos: &[DVec3], rim: &[[usize; 2]]) -> Vec<CornerWedge> {
+    let ne = e.patch.mesh.edge_count();
+    let n = e.planes.len();
+    let mean = pos.iter().fold(DVec3::ZERO, |a, &b| a + b) / pos.len() as f64;
+    let next = |v: usize, not: usize| {
+        rim.iter().find_map(|&[a, b]| match (a == v, b == v) {
+            (true, _) if b != not => Some(b),
+            (_, true) if a != not => Some(a),
+            _ => None,
+        })
+    };
+    let inward = |j: usize| {
+        let p = &e.planes[j];
+        p.normal * (mean.dot(p.normal) - p.height).signum()
+    };
+    let corners = e.patch.labels.iter().filter_map(|l| if let BoundaryLabel::Corner(k) = l { Some(*k) } else { None });
+    corners
+        .enumerate()
+        .filter_map(|(i, k)| {
+            let c = ne + i;
+            let (na, nb) = (inward((k + n - 1) % n), inward(k));
+            let m_in = next(c, usize::MAX)?;
+            let m_out = next(c, m_in)?;
+            let (u, v) = (pos[m_in] - pos[c], pos[m_out] - pos[c]);
+            let reach = |m: usize| (pos[m] - pos[c]).length() / (pos[next(m, c).unwrap_or(m)] - pos[m]).length();
+            Some(CornerWedge {
+                drawn: u.angle_between(v),
+                dihedral: std::f64::consts::PI - na.angle_between(nb),
+                reach: reach(m_in).max(reach(m_out)),
+            })
+        })
+        .collect()
 }

@@ -20,13 +20,17 @@
 
 use glam::DVec3;
 
-use geom::conjugation::{schwarz_p, SchwarzP, SchwarzPOptions, SideVertices, SCHWARZ_P_UNIT_CELL_AREA};
+use geom::conjugation::{
+    schwarz_p, SchwarzP, SchwarzPOptions, SideVertices, SphericalConjugate, SCHWARZ_P_UNIT_CELL_AREA,
+};
 use geom::harmonic::HarmonicOptions;
 
 use super::common::{check, facing, options, panel_size, BACKGROUND};
 use polycmc_engine::kind::{in_range, KindError, PointOutput, Rejection};
 use polycmc_engine::params;
-use polycmc_render::{compose, draw_scene, ColourMap, Image, Mesh, Panel, ScalarField, Scene, Values, View, Wireframe};
+use polycmc_render::{
+    compose, draw_scene, ColourMap, Image, Mesh, Panel, Polyline, ScalarField, Scene, Values, View, Wireframe,
+};
 
 params! {
     /// Parameters of Figs. 4.2 and 5.3.
@@ -76,10 +80,26 @@ fn panel(mesh: &Mesh, field: &ScalarField, size: u32, view: (f64, f64), caption:
     Panel { image: draw_scene(&scene, &camera, &options(size)), caption }
 }
 
-fn conjugate_mesh(s: &SchwarzP) -> Mesh {
-    let tris: Vec<[DVec3; 3]> = s.conjugate.corners.clone();
-    Mesh::from_triangles(&tris)
+/// The non-conforming conjugate F*(M_i) drawn through its edge points X*(m_e) (Def. 135: a
+/// non-conforming surface is determined by its values at the edge midpoints; the conjugate
+/// triangles themselves meet only there, so drawn as triangles they gap and overlap at every
+/// vertex): the medial triangles and a fan around each vertex cell
+/// (`SphericalConjugate::midpoint_surface`, the boundary cells closed by the chord of their two
+/// rim points, which lie in the mirror planes), with the medial net m_ab m_bc m_ca of every domain
+/// triangle as its lines.
+fn conjugate_midpoint_mesh(s: &SchwarzP) -> (Mesh, Vec<Polyline>) {
+    let (positions, faces) = SphericalConjugate::midpoint_surface(&s.mesh, &s.conjugate.midpoints, &|_, _, _| None);
+    let net = (0..s.mesh.face_count())
+        .map(|f| {
+            let points = [0, 1, 2].map(|i| s.conjugate.midpoints[s.mesh.he_edge(s.mesh.face_halfedge(f, i))]).to_vec();
+            Polyline { width: 1.0, closed: true, ..Polyline::new(points, NET) }
+        })
+        .collect();
+    (Mesh::new(positions, faces), net)
 }
+
+/// Colour of the drawn nets.
+const NET: [f32; 3] = [0.25, 0.25, 0.3];
 
 /// The level rows of `s` at panel `level`.
 fn level_rows(out: &mut PointOutput, level: usize, s: &SchwarzP) {
@@ -98,8 +118,10 @@ pub(super) fn coarse_to_fine(p: &SchwarzCells, out: &mut PointOutput) -> Result<
         let s = construct(n, p.steps)?;
         let plateau = Mesh::new(s.plateau.clone(), s.mesh.faces().to_vec());
         let caption = format!("Plateau piece, n = {n}");
-        plateaus.push(facing_panel(&plateau, p.size, caption));
-        conjugates.push(facing_panel(&conjugate_mesh(&s), p.size, format!("conjugate piece, n = {n}")));
+        plateaus.push(facing_panel(&plateau, Lines::Edges, p.size, caption));
+        let (conjugate, net) = conjugate_midpoint_mesh(&s);
+        let caption = format!("conjugate piece, n = {n}");
+        conjugates.push(facing_panel(&conjugate, Lines::Net(&net), p.size, caption));
         level_rows(out, level, &s);
     }
     plateaus.extend(conjugates);
@@ -113,8 +135,14 @@ pub(super) fn coarse_to_fine(p: &SchwarzCells, out: &mut PointOutput) -> Result<
 
 const PIECE_KEY: &str = "x₃ / its range";
 
-/// `mesh` coloured by x₃ over its own range, with its edges, seen along its mean normal.
-fn facing_panel(mesh: &Mesh, size: u32, caption: String) -> Panel {
+/// The lines drawn over a piece: its own edges, or a given net.
+enum Lines<'a> {
+    Edges,
+    Net(&'a [Polyline]),
+}
+
+/// `mesh` coloured by x₃ over its own range, with its lines, seen along its mean normal.
+fn facing_panel(mesh: &Mesh, lines: Lines, size: u32, caption: String) -> Panel {
     let (lo, hi) = bounds(&mesh.positions);
     let values = mesh.positions.iter().map(|q| (q.z - lo.z) / (hi.z - lo.z)).collect();
     let field = ScalarField {
@@ -122,7 +150,10 @@ fn facing_panel(mesh: &Mesh, size: u32, caption: String) -> Panel {
         range: (0.0, 1.0),
         ..ScalarField::new(Values::Vertex(vec![0.0, 1.0]), ColourMap::Viridis, PIECE_KEY)
     };
-    let scene = Scene::new(mesh).scalar(&field).wireframe(Wireframe { colour: [0.25, 0.25, 0.3], width: 0.5 });
+    let scene = match lines {
+        Lines::Edges => Scene::new(mesh).scalar(&field).wireframe(Wireframe { colour: NET, width: 0.5 }),
+        Lines::Net(net) => Scene::new(mesh).scalar(&field).curves(net),
+    };
     Panel { image: draw_scene(&scene, &facing(mesh), &options(size)), caption }
 }
 

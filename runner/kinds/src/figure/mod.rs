@@ -17,6 +17,7 @@ use polycmc_engine::kind::{Estimate, ExperimentKind, KindError, PointContext, Po
 use polycmc_engine::variants;
 
 mod adaptive_family;
+mod basic_notions;
 mod bay_flow;
 mod catenoid_stencils;
 mod common;
@@ -49,6 +50,7 @@ mod vertex_angles;
 mod view_dependent;
 
 pub use adaptive_family::AdaptiveFamily;
+pub use basic_notions::MeanCurvatureVector;
 pub use bay_flow::BayFlow;
 pub use catenoid_stencils::CatenoidGrowth;
 pub use common::{Grid, PanelSize};
@@ -222,6 +224,9 @@ variants! {
         // ── chapter 4, a free-boundary problem as a Dirichlet family ──
         /// Schwarz P's free-boundary problem as the member of a Dirichlet family that closes in a cube.
         Fig4_3 = "4.3" (FreeBoundaryFamily),
+        // ── chapter 3, the mean curvature vector ──
+        /// The discrete mean curvature vector Δ_h id = ∇area at the vertices of a sphere and an ellipsoid.
+        Fig3_1 = "3.1" (MeanCurvatureVector),
     }
 }
 
@@ -308,6 +313,7 @@ impl ExperimentKind for FigureKind {
             F::Fig8_1(q) => q.validate(),
             F::Fig8_11(q) => q.validate(),
             F::Fig4_3(q) => q.validate(),
+            F::Fig3_1(q) => q.validate(),
         }
     }
 
@@ -397,6 +403,7 @@ fn draw(p: &FigureParams, o: &mut PointOutput) -> Result<polycmc_render::Image, 
         F::Fig8_1(q) => adaptive_family::boundary_value_family(q, o)?,
         F::Fig8_11(q) => keyframes::keyframe_interpolation(q, o)?,
         F::Fig4_3(q) => free_boundary::dirichlet_family(q, o)?,
+        F::Fig3_1(q) => basic_notions::mean_curvature_vector(q, o)?,
     })
 }
 

@@ -172,6 +172,7 @@ pub(super) fn mean_curvature_vector(p: &MeanCurvatureVector, out: &mut PointOutp
     let range = (lo.min(hi - 1e-9), hi);
     let a = arrow_panel(p, &sphere, 0, &format!("sphere, R = {}", p.radius), range, out)?;
     let b = arrow_panel(p, &ellipsoid, 1, &format!("ellipsoid, semi-axes R, R, {}R", p.squash), range, out)?;
-    let title = "Figure 3.1: mean curvature vector H(p) = Δ_{h} id(p) = ∇_{p} area (normal part crimson, tangential black)";
+    let title =
+        "Figure 3.1: mean curvature vector H(p) = Δ_{h} id(p) = ∇_{p} area (normal part crimson, tangential black)";
     Ok(compose(&[a, b], 2, Some(title), Some(&ScalarField { range, ..key(all) }), BACKGROUND))
 }

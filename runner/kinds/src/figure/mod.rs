@@ -1,4 +1,4 @@
-//! `figure`: 61 figures of the thesis' chapters 1–8 as images named after the thesis
+//! `figure`: 62 figures of the thesis' chapters 1–8 as images named after the thesis
 //! (`fig-2.1.png` … `fig-8.12.png`), one point per figure, each with the numbers it shows so the
 //! picture can be checked:
 //!
@@ -236,7 +236,7 @@ pub struct FigureKind;
 impl ExperimentKind for FigureKind {
     type Params = FigureParams;
     const NAME: &'static str = "figure";
-    const DOC: &'static str = "61 figures of the thesis' chapters 1–8 as PNG images named after the thesis \
+    const DOC: &'static str = "62 figures of the thesis' chapters 1–8 as PNG images named after the thesis \
         (fig-1.2.png … fig-8.12.png): straightest geodesics, geodesic integrators and point waves with \
         branched textures (ch. 2), discrete catenoids, helicoids, Schwarz P (free-boundary piece and periodic cell), O,C-TO and Lawson CMC patches (ch. 4–5), \
         Jacobi eigenvectors on the square, the catenoid and the gallery's Enneper, trinoid and Costa portions (ch. 6), Hodge decompositions (ch. 7) and Rivara hierarchies (ch. 8), each with \

@@ -341,7 +341,7 @@ mod tests {
 
     /// faer's parallel supernodal factorization gives the sequential factor's bits: the LLᵀ at
     /// σ = −1 and the LDLᵀ at σ = −10⁻³ of the 112 × 81 catenoid's full operator (26 544
-    /// unknowns, 3.3 M factor entries, supernodes up to a few hundred columns) with `Par::Seq`
+    /// unknowns, 2.9 M factor entries under METIS' ordering, supernodes up to a few hundred columns) with `Par::Seq`
     /// and with `Par::rayon(2)` and `Par::rayon(4)`, run on pools of 1 and 2 threads.
     #[test]
     fn parallel_factors_are_bit_identical_to_sequential() {
@@ -353,7 +353,7 @@ mod tests {
         for (sigma, numeric) in [(-1.0, numeric_llt_with as NumericWith), (-1e-3, numeric_ldlt_with)] {
             let factor = |par| pencil.numeric_with(sigma, numeric, par).expect("factor");
             let sequential = factor(Par::Seq);
-            assert!(sequential.len() > 3_000_000);
+            assert!(sequential.len() > 2_500_000);
             for threads in [1, 2] {
                 let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
                 for par in [Par::rayon(2), Par::rayon(4)] {
